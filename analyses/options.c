@@ -5,12 +5,15 @@
 #include <string.h>
 #include <strings.h>
 #include "dots.h"
+#include "../util/sivalue.h"
 
-static void set(ms_design *dsn, ms_optvalue *o, const nl_card *c, int i, ms_diag *d)
+static void set(ms_design *dsn, ms_optvalue *o, const char *key, const char *unit, const nl_card *c, int i, ms_diag *d)
 {
-    const ms_expr *e = nl_item_expr(c->it[i], dsn->arena, d);
+    const nl_item *it = c->it[i];
+    if (it->k == NL_I_WORD && ms_si_text(d, &it->loc, key, it->text, unit) < 0) return;
+    const ms_expr *e = nl_item_expr(it, dsn->arena, d);
     if (!e) return;
-    o->v = (ms_pvalue){e, dsn->global};
+    o->v = (ms_pvalue){e, dsn->global, it->k == NL_I_WORD ? ms_strdup(dsn->arena, it->text) : NULL};
     o->loc = c->it[i]->loc;
 }
 
@@ -34,14 +37,15 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
         }
         if (has_val && i + 2 >= c->nit) { ms_error(d, &c->it[i + 1]->loc, "missing value after '%s='", key); return; }
         ms_optvalue *o = NULL;
+        const char *unit = "";
         if (has_val) {
             if (!strcmp(key, "numdgt")) o = &dsn->opt_numdgt;
-            else if (!strcmp(key, "temp")) o = &dsn->opt_temp;
-            else if (!strcmp(key, "pressure")) o = &dsn->opt_pressure;
-            else if (!strcmp(key, "rho")) o = &dsn->opt_rho;
-            else if (!strcmp(key, "c")) o = &dsn->opt_c;
+            else if (!strcmp(key, "temp")) o = &dsn->opt_temp, unit = "C";
+            else if (!strcmp(key, "pressure")) o = &dsn->opt_pressure, unit = "Pa";
+            else if (!strcmp(key, "rho")) o = &dsn->opt_rho, unit = "kg/m^3";
+            else if (!strcmp(key, "c")) o = &dsn->opt_c, unit = "m/s";
         }
-        if (o) set(dsn, o, c, i + 2, d);
+        if (o) set(dsn, o, key, unit, c, i + 2, d);
         else {
             int known = 0;   /* ngspice options without effect in AC are accepted */
             for (int j = 0; ignored[j]; j++)

@@ -1,7 +1,9 @@
 #include "design.h"
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "../util/sivalue.h"
 #include "../util/xalloc.h"
 #include "common.h"
 #include "medium.h"
@@ -18,6 +20,7 @@ ms_design *ms_design_new(void)
     ms_vec_push(a, &d->scopes, d->global);
     ms_strmap_init(&d->nodemap);
     ms_strmap_init(&d->elemmap);
+    ms_strmap_init(&d->failed);
     ms_vec_push(a, &d->nodes, "0");
     ms_vec_push(a, &d->nodelocs, ms_alloc(a, sizeof(ms_loc)));
     d->nnodes = 1;
@@ -29,6 +32,7 @@ void ms_design_free(ms_design **d)
     if (!d || !*d) return;
     ms_strmap_free(&(*d)->nodemap);
     ms_strmap_free(&(*d)->elemmap);
+    ms_strmap_free(&(*d)->failed);
     ms_arena *a = (*d)->arena;
     *d = NULL;
     ms_arena_free(&a);
@@ -56,6 +60,7 @@ int ms_design_node(ms_design *d, const char *name, const ms_loc *loc)
 }
 
 int ms_design_find_elem(const ms_design *d, const char *name) { return ms_strmap_get(&d->elemmap, name); }
+int ms_design_failed_elem(const ms_design *d, const char *name) { return ms_strmap_get(&d->failed, name) >= 0; }
 
 int ms_design_find_model(const ms_design *d, const char *name)
 {
@@ -126,7 +131,7 @@ int ms_design_ncols(const ms_design *d)
 static int value(const ms_pvalue *pv, ms_eval *ev, double *out) { return ms_expr_eval(pv->e, pv->s, ev, out); }
 
 /* Range flags of the parameter table. */
-static int check_ranges(const ms_elem *e, ms_diag *d)
+static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *d)
 {
     int n = 0;
     for (const ms_param *p = e->type->params; p && p->name; p++) {
@@ -137,6 +142,11 @@ static int check_ranges(const ms_elem *e, ms_diag *d)
         else if ((p->flags & MS_PF_GE0) && !(v >= 0)) bad = "must not be negative";
         else if ((p->flags & MS_PF_NZ) && v == 0) bad = "must not be zero";
         if (bad) { ms_error(d, &e->ploc[p->id], "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
+        else if (p->lo || p->hi) {
+            char owner[160];
+            snprintf(owner, sizeof owner, "%s '%s'", e->type->name, e->name);
+            ms_si_plausible(d, &e->ploc[p->id], p->name, owner, texts ? texts[p->id].text : NULL, v, p->unit, p->lo, p->hi);
+        }
     }
     return n;
 }
@@ -145,6 +155,8 @@ void ms_eval_medium(const ms_design *d, ms_eval *ev, ms_medium *m, int *numdgt)
 {
     ms_diag *dg = ev->d;
     double x;
+    ev->fallback = ms_medium_lookup;   /* rho and c: defined here, so not readable here */
+    ev->fctx = NULL;
     m->temp = 20.0;
     m->pressure = 101325.0;
     m->fullspace = d->fullspace;
@@ -160,17 +172,28 @@ void ms_eval_medium(const ms_design *d, ms_eval *ev, ms_medium *m, int *numdgt)
     }
     if (d->opt_pressure.v.e && !value(&d->opt_pressure.v, ev, &x)) {
         if (x <= 0) ms_error(dg, &d->opt_pressure.loc, "pressure must be positive (got %g)", x);
-        else m->pressure = x;
+        else {
+            m->pressure = x;
+            ms_si_plausible(dg, &d->opt_pressure.loc, "pressure", "the medium", d->opt_pressure.v.text, x, "Pa", 1e3, 1e7);
+        }
     }
     if (d->opt_rho.v.e && !value(&d->opt_rho.v, ev, &x)) {
         if (x <= 0) ms_error(dg, &d->opt_rho.loc, "rho must be positive (got %g)", x);
-        else { m->rho = x; rho_given = 1; }
+        else {
+            m->rho = x; rho_given = 1;
+            ms_si_plausible(dg, &d->opt_rho.loc, "rho", "the medium", d->opt_rho.v.text, x, "kg/m^3", 0.05, 2000);
+        }
     }
     if (d->opt_c.v.e && !value(&d->opt_c.v, ev, &x)) {
         if (x <= 0) ms_error(dg, &d->opt_c.loc, "c must be positive (got %g)", x);
-        else { m->c = x; c_given = 1; }
+        else {
+            m->c = x; c_given = 1;
+            ms_si_plausible(dg, &d->opt_c.loc, "c", "the medium", d->opt_c.v.text, x, "m/s", 50, 2000);
+        }
     }
     ms_medium_resolve(m, rho_given, c_given);
+    ev->fallback = ms_medium_lookup;
+    ev->fctx = m;
 }
 
 int ms_eval_model(const ms_modelcard *mc, ms_eval *ev, ms_kv *kv, ms_modelval *m)
@@ -199,7 +222,7 @@ int ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev)
             if (q->type == MS_P_REAL && de->given[id] && value(&de->pv[id], ev, &p[id])) bad++;
     }
     if (bad) return bad;
-    if ((bad = check_ranges(e, ev->d))) return bad;
+    if ((bad = check_ranges(e, de->pv, ev->d))) return bad;
     return e->type->check ? e->type->check(e, ev->d) : 0;
 }
 
@@ -309,6 +332,8 @@ void ms_values_evaluator(const ms_values *v, ms_eval *ev, ms_diag *d)
     ms_eval_init(ev, v->d->params, NULL, NULL, d);
     ev->val = v->param;
     ev->state = v->pstate;
+    ev->fallback = ms_medium_lookup;
+    ev->fctx = &v->med;
 }
 
 const ms_sweep *ms_prep_sweep(const ms_prep *pp) { return &pp->v->sweep; }

@@ -18,7 +18,9 @@
 
 /* A value as the design keeps it: an expression and the scope it is
  * evaluated in (its location is the expression's). */
-typedef struct ms_pvalue { const ms_expr *e; const ms_scope *s; } ms_pvalue;
+/* A value: its expression, the scope it reads, and the text as written
+ * (NULL for an expression), for messages that quote it. */
+typedef struct ms_pvalue { const ms_expr *e; const ms_scope *s; const char *text; } ms_pvalue;
 
 /* An element of the design: the template every variant copies, its values
  * as expressions, and its references as element or model indices. */
@@ -66,6 +68,7 @@ typedef struct ms_design {
     /* elements */
     ms_vec elems;                /* ms_delem * */
     ms_strmap elemmap;
+    ms_strmap failed;            /* elements whose cards had errors: references to them stay silent */
     /* .options */
     ms_optvalue opt_temp, opt_pressure, opt_rho, opt_c, opt_numdgt;
     int fullspace;
@@ -87,6 +90,8 @@ void ms_design_free(ms_design **d);
 int  ms_design_node(ms_design *d, const char *name, const ms_loc *loc);   /* finds or adds; "0"/"gnd" = 0 */
 int  ms_design_find_node(const ms_design *d, const char *name);           /* -1 if absent */
 int  ms_design_find_elem(const ms_design *d, const char *name);           /* index or -1 */
+/* An element written in the deck whose card was rejected (its error told). */
+int  ms_design_failed_elem(const ms_design *d, const char *name);
 int  ms_design_find_model(const ms_design *d, const char *name);          /* index or -1 */
 static inline ms_delem *ms_design_elem(const ms_design *d, int i) { return d->elems.v[i]; }
 static inline int ms_design_nelems(const ms_design *d) { return d->elems.n; }

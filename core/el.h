@@ -65,6 +65,9 @@ typedef struct ms_param {
     const struct ms_elem_type *ref_type;
     const char *ref_what;
     const struct ms_model_type *model_type;
+    /* MS_P_REAL of a Y-device: the plausible range of |value| (both 0: none);
+     * outside it, a warning that names the likely intended value */
+    double lo, hi;
 } ms_param;
 
 #define MS_MAXSLOT 16

@@ -52,7 +52,7 @@ static int bind_i(ms_design *c, ms_print *p, const char *const *args, const ms_l
     }
     int ei = ms_design_find_elem(c, args[0]);
     if (ei < 0) {
-        ms_error(dg, &argloc[0], "no element '%s' in the circuit", args[0]);
+        if (!ms_design_failed_elem(c, args[0])) ms_error(dg, &argloc[0], "no element '%s' in the circuit", args[0]);
         return -1;
     }
     const ms_elem *e = &ms_design_elem(c, ei)->e;
@@ -106,7 +106,10 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             continue;
         }
         int ei = ms_design_find_elem(c, args[i]);
-        if (ei < 0) { ms_error(dg, &argloc[i], "no element '%s' in the circuit", args[i]); return -1; }
+        if (ei < 0) {
+            if (!ms_design_failed_elem(c, args[i])) ms_error(dg, &argloc[i], "no element '%s' in the circuit", args[i]);
+            return -1;
+        }
         const ms_elem *e = &ms_design_elem(c, ei)->e;
         if (!e->type->probe || e->nnode < 2) {
             ms_error(dg, &argloc[i], "%s '%s' carries no volume velocity", e->type->name, args[i]);

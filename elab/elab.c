@@ -6,6 +6,7 @@
 #include "../core/common.h"
 #include "../core/quantity.h"
 #include "../elements/registry.h"
+#include "../util/sivalue.h"
 #include "../util/xalloc.h"
 #include "dots.h"
 
@@ -153,9 +154,12 @@ static int set_param(elab *x, binding *b, const ms_param *p, int id, const nl_it
     }
     b->ploc[id] = it->loc;
     if (p->type == MS_P_REAL) {
+        /* Y-device values are SI: a unit word after the number is an error (SPICE letters keep SPICE's reading) */
+        int si = strlen(b->t->prefix) > 1 && it->k == NL_I_WORD;
+        if (si && ms_si_text(x->dg, &it->loc, p->name, it->text, p->unit) < 0) return -1;
         const ms_expr *e = nl_item_expr(it, x->d->arena, x->dg);
         if (!e) return -1;
-        b->pv[id] = (ms_pvalue){e, in->scope};
+        b->pv[id] = (ms_pvalue){e, in->scope, si ? ms_strdup(x->d->arena, it->text) : NULL};
     } else {
         if (it->k != NL_I_WORD) {
             ms_error(x->dg, &it->loc, "'%s' of '%s' must be a name", p->name, b->name);
@@ -272,7 +276,10 @@ static void bind_elem(elab *x, const nl_card *c, inst *in)
         bad |= set_param(x, &b, p, p->id, it, in, NULL);
         pos++, i++;
     }
-    if (x->dg->nerr != nerr0 || bad) return;
+    if (x->dg->nerr != nerr0 || bad) {
+        ms_strmap_put(&x->d->failed, ms_strdup(x->d->arena, fullname), 1);
+        return;
+    }
     for (const ms_param *p = t->params; p && p->name; p++)
         if (!b.given[p->id] && (p->flags & MS_PF_REQ))
             ms_error(x->dg, &nameit->loc, "%s '%s' needs parameter '%s' (%s)", t->name, fullname, p->name, p->help);
@@ -414,7 +421,8 @@ static void resolve_refs(elab *x)
             if (p->type == MS_P_ELEM) {
                 int r = ms_design_find_elem(d, name);
                 if (r < 0) {
-                    ms_error(x->dg, &de->ploc[p->id], "%s '%s' of '%s' is not in the circuit", p->ref_what, name, e->name);
+                    if (!ms_design_failed_elem(d, name))
+                        ms_error(x->dg, &de->ploc[p->id], "%s '%s' of '%s' is not in the circuit", p->ref_what, name, e->name);
                     continue;
                 }
                 const ms_elem_type *rt = ms_design_elem(d, r)->e.type;

@@ -5,7 +5,7 @@
 
 enum { P_V, P_Q };
 static const ms_param params[] = {
-    {"v", P_V, MS_P_REAL, "m^3", "volume", -1, MS_PF_REQ | MS_PF_GT0, 0},
+    {"v", P_V, MS_P_REAL, "m^3", "volume", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-09, .hi = 10},
     {"q", P_Q, MS_P_REAL, "", "quality factor of the air-spring loss (none if absent)", -1, MS_PF_GT0, 0},
     {0},
 };

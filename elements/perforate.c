@@ -9,10 +9,10 @@
 
 enum { P_A, P_B, P_T, P_N };
 static const ms_param params[] = {
-    {"a", P_A, MS_P_REAL, "m", "hole radius", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"b", P_B, MS_P_REAL, "m", "distance between hole centres", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"t", P_T, MS_P_REAL, "m", "sheet thickness", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"n", P_N, MS_P_REAL, "", "number of holes", -1, MS_PF_REQ | MS_PF_GT0, 0},
+    {"a", P_A, MS_P_REAL, "m", "hole radius", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-06, .hi = 0.05},
+    {"b", P_B, MS_P_REAL, "m", "distance between hole centres", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-06, .hi = 0.5},
+    {"t", P_T, MS_P_REAL, "m", "sheet thickness", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-06, .hi = 0.1},
+    {"n", P_N, MS_P_REAL, "", "number of holes", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1, .hi = 1e+08},
     {0},
 };
 

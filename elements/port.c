@@ -8,9 +8,9 @@
 
 enum { P_R, P_L, P_K };
 static const ms_param params[] = {
-    {"r", P_R, MS_P_REAL, "m", "radius", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"l", P_L, MS_P_REAL, "m", "length", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"endcorr", P_K, MS_P_REAL, "", "end correction in radii (default 1.46)", -1, MS_PF_GE0, 0},
+    {"r", P_R, MS_P_REAL, "m", "radius", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 0.0001, .hi = 0.5},
+    {"l", P_L, MS_P_REAL, "m", "length", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 0.0001, .hi = 5},
+    {"endcorr", P_K, MS_P_REAL, "", "end correction in radii (default 1.46)", -1, MS_PF_GE0, 0, .lo = 0.1, .hi = 5},
     {0},
 };
 

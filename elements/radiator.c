@@ -15,7 +15,7 @@
 
 enum { P_A, P_MODEL };
 static const ms_param params[] = {
-    {"a", P_A, MS_P_REAL, "m", "piston radius", -1, MS_PF_REQ | MS_PF_GT0, 0},
+    {"a", P_A, MS_P_REAL, "m", "piston radius", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 0.0001, .hi = 1},
     {"model", P_MODEL, MS_P_WORD, "", "baffle (default), tube or exact", -1, 0, 0},
     {0},
 };

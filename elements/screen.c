@@ -7,8 +7,8 @@
 enum { P_MESH, P_S, P_R };
 static const ms_param params[] = {
     {"mesh", P_MESH, MS_P_REAL, "1/inch", "wires per inch, 30 to 200", -1, MS_PF_GT0, 0},
-    {"s", P_S, MS_P_REAL, "m^2", "screen area", -1, MS_PF_GT0, 0},
-    {"r", P_R, MS_P_REAL, "N s/m^5", "acoustic resistance, instead of mesh and s", -1, MS_PF_GT0, 0},
+    {"s", P_S, MS_P_REAL, "m^2", "screen area", -1, MS_PF_GT0, 0, .lo = 1e-08, .hi = 10},
+    {"r", P_R, MS_P_REAL, "N s/m^5", "acoustic resistance, instead of mesh and s", -1, MS_PF_GT0, 0, .lo = 0.1, .hi = 1e+12},
     {0},
 };
 

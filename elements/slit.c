@@ -6,9 +6,9 @@
 
 enum { P_T, P_W, P_L };
 static const ms_param params[] = {
-    {"t", P_T, MS_P_REAL, "m", "slit height (gap)", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"w", P_W, MS_P_REAL, "m", "slit width", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"l", P_L, MS_P_REAL, "m", "length in the flow direction", -1, MS_PF_REQ | MS_PF_GT0, 0},
+    {"t", P_T, MS_P_REAL, "m", "slit height (gap)", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-06, .hi = 0.01},
+    {"w", P_W, MS_P_REAL, "m", "slit width", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-05, .hi = 1},
+    {"l", P_L, MS_P_REAL, "m", "length in the flow direction", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-06, .hi = 1},
     {0},
 };
 

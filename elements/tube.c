@@ -10,9 +10,9 @@
 
 enum { P_R, P_L, P_K };
 static const ms_param params[] = {
-    {"r", P_R, MS_P_REAL, "m", "radius", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"l", P_L, MS_P_REAL, "m", "length", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"endcorr", P_K, MS_P_REAL, "", "end correction of the mass in radii (default 1.7)", -1, MS_PF_GE0, 0},
+    {"r", P_R, MS_P_REAL, "m", "radius", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-05, .hi = 0.5},
+    {"l", P_L, MS_P_REAL, "m", "length", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-05, .hi = 10},
+    {"endcorr", P_K, MS_P_REAL, "", "end correction of the mass in radii (default 1.7)", -1, MS_PF_GE0, 0, .lo = 0.1, .hi = 5},
     {0},
 };
 

@@ -14,8 +14,8 @@
 
 enum { P_S, P_L, P_LOSS };
 static const ms_param params[] = {
-    {"s", P_S, MS_P_REAL, "m^2", "cross-section area", -1, MS_PF_REQ | MS_PF_GT0, 0},
-    {"l", P_L, MS_P_REAL, "m", "length", -1, MS_PF_REQ | MS_PF_GT0, 0},
+    {"s", P_S, MS_P_REAL, "m^2", "cross-section area", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-08, .hi = 10},
+    {"l", P_L, MS_P_REAL, "m", "length", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 1e-05, .hi = 20},
     {"loss", P_LOSS, MS_P_REAL, "", "1: viscothermal losses, 0: lossless (default)", -1, MS_PF_GE0, 0},
     {0},
 };

@@ -11,52 +11,70 @@
 #include <dlfcn.h>
 #include "gmsh.h"
 #include "../util/hash.h"
+#include "../util/sivalue.h"
 
 /* ---- configuration ------------------------------------------------------ */
 
-typedef struct keydef { const char *key; int kind; size_t off; double lo; const char *help; } keydef;
+/* lo: values must be above it; unit and the plausible range of |value|
+ * (plo, phi; both 0: none) for the checks of util/sivalue.h */
+typedef struct keydef {
+    const char *key; int kind; size_t off; double lo; const char *help; const char *unit; double plo, phi;
+} keydef;
 enum { K_REAL, K_INT, K_WORD };
 #define OFF(f) offsetof(fea_model, f)
 static const keydef keys[] = {
-    {"r", K_REAL, OFF(g.R), 0, "outer radius (microspeaker)"},
-    {"t", K_REAL, OFF(mat[0].t), 0, "diaphragm thickness"},
-    {"hdome", K_REAL, OFF(g.H), -1, "inner dome height H"},
-    {"hroll", K_REAL, OFF(g.h), -1e9, "outer arc (roll) height h"},
-    {"d", K_REAL, OFF(g.d), 0, "roll width d"},
-    {"rc", K_REAL, OFF(g.rc), 0, "voice-coil radius (default r - d)"},
-    {"hvc", K_REAL, OFF(g.hvc), 0, "voice-coil height"},
-    {"ncorr", K_INT, OFF(g.ncorr), -1, "radial corrugations in the roll"},
-    {"corrdepth", K_REAL, OFF(g.corr_depth), -1e9, "corrugation depth"},
-    {"nsec", K_INT, OFF(g.nc), 0, "mesh: core cells per side (4 nsec sectors)"},
-    {"ndome", K_INT, OFF(g.ndome), 0, "mesh: radial divisions of the dome ring"},
-    {"nroll", K_INT, OFF(g.nroll), 0, "mesh: divisions across the roll"},
-    {"ncoil", K_INT, OFF(g.ncoil), 0, "mesh: divisions along the coil"},
-    {"ncirc", K_INT, OFF(g.ncirc), 0, "mesh: points around the roll and the coil (4 nsec times a power of 2)"},
-    {"a", K_REAL, OFF(a), 0, "disc radius"},
-    {"nr", K_INT, OFF(nr), 0, "disc: radial divisions"},
-    {"nc", K_INT, OFF(nc), 0, "disc: core cells per side"},
-    {"lx", K_REAL, OFF(lx), 0, "rectangle side x"},
-    {"ly", K_REAL, OFF(ly), 0, "rectangle side y"},
-    {"nx", K_INT, OFF(nx), 0, "rectangle: divisions along x"},
-    {"ny", K_INT, OFF(ny), 0, "rectangle: divisions along y"},
-    {"e", K_REAL, OFF(mat[0].E), 0, "Young's modulus of the diaphragm"},
-    {"nu", K_REAL, OFF(mat[0].nu), -1, "Poisson's ratio of the diaphragm"},
-    {"rho", K_REAL, OFF(mat[0].rho), 0, "density of the diaphragm"},
-    {"ecoil", K_REAL, OFF(mat[1].E), 0, "Young's modulus of the coil"},
-    {"nucoil", K_REAL, OFF(mat[1].nu), -1, "Poisson's ratio of the coil"},
-    {"rhocoil", K_REAL, OFF(mat[1].rho), 0, "density of the coil"},
-    {"tcoil", K_REAL, OFF(mat[1].t), 0, "wall thickness of the coil"},
-    {"force", K_REAL, OFF(force), 0, "drive force, N"},
-    {"zeta", K_REAL, OFF(damp.zeta[0]), -1e-300, "modal damping ratio (first band)"},
-    {"zeta2", K_REAL, OFF(damp.zeta[1]), -1e-300, "modal damping ratio above fband"},
-    {"fband", K_REAL, OFF(damp.fedge[0]), 0, "edge between the two damping bands, Hz"},
-    {"eta", K_REAL, OFF(damp.eta), -1e-300, "hysteretic loss factor"},
-    {"alpha", K_REAL, OFF(damp.alpha), -1e-300, "Rayleigh mass coefficient"},
-    {"beta", K_REAL, OFF(damp.beta), -1e-300, "Rayleigh stiffness coefficient"},
-    {"nmodes", K_INT, OFF(nmodes), 0, "modal: number of modes (default: up to modesfactor x top frequency)"},
-    {"modesfactor", K_REAL, OFF(modes_factor), 1, "modal: modes up to this multiple of the top frequency (1.5)"},
+    {"r", K_REAL, OFF(g.R), 0, "outer radius (microspeaker)", "m", 0.001, 0.5},
+    {"t", K_REAL, OFF(mat[0].t), 0, "diaphragm thickness", "m", 1e-06, 0.005},
+    {"hdome", K_REAL, OFF(g.H), -1, "inner dome height H", "m", 1e-06, 0.05},
+    {"hroll", K_REAL, OFF(g.h), -1e9, "outer arc (roll) height h", "m", 1e-06, 0.05},
+    {"d", K_REAL, OFF(g.d), 0, "roll width d", "m", 0.0001, 0.2},
+    {"rc", K_REAL, OFF(g.rc), 0, "voice-coil radius (default r - d)", "m", 0.0001, 0.5},
+    {"hvc", K_REAL, OFF(g.hvc), 0, "voice-coil height", "m", 1e-05, 0.05},
+    {"ncorr", K_INT, OFF(g.ncorr), -1, "radial corrugations in the roll", ""},
+    {"corrdepth", K_REAL, OFF(g.corr_depth), -1e9, "corrugation depth", "m", 1e-06, 0.02},
+    {"nsec", K_INT, OFF(g.nc), 0, "mesh: core cells per side (4 nsec sectors)", ""},
+    {"ndome", K_INT, OFF(g.ndome), 0, "mesh: radial divisions of the dome ring", ""},
+    {"nroll", K_INT, OFF(g.nroll), 0, "mesh: divisions across the roll", ""},
+    {"ncoil", K_INT, OFF(g.ncoil), 0, "mesh: divisions along the coil", ""},
+    {"ncirc", K_INT, OFF(g.ncirc), 0, "mesh: points around the roll and the coil (4 nsec times a power of 2)", ""},
+    {"a", K_REAL, OFF(a), 0, "disc radius", "m", 0.001, 1},
+    {"nr", K_INT, OFF(nr), 0, "disc: radial divisions", ""},
+    {"nc", K_INT, OFF(nc), 0, "disc: core cells per side", ""},
+    {"lx", K_REAL, OFF(lx), 0, "rectangle side x", "m", 0.001, 2},
+    {"ly", K_REAL, OFF(ly), 0, "rectangle side y", "m", 0.001, 2},
+    {"nx", K_INT, OFF(nx), 0, "rectangle: divisions along x", ""},
+    {"ny", K_INT, OFF(ny), 0, "rectangle: divisions along y", ""},
+    {"e", K_REAL, OFF(mat[0].E), 0, "Young's modulus of the diaphragm", "Pa", 100000, 1e+12},
+    {"nu", K_REAL, OFF(mat[0].nu), -1, "Poisson's ratio of the diaphragm", ""},
+    {"rho", K_REAL, OFF(mat[0].rho), 0, "density of the diaphragm", "kg/m^3", 10, 30000},
+    {"ecoil", K_REAL, OFF(mat[1].E), 0, "Young's modulus of the coil", "Pa", 100000, 1e+12},
+    {"nucoil", K_REAL, OFF(mat[1].nu), -1, "Poisson's ratio of the coil", ""},
+    {"rhocoil", K_REAL, OFF(mat[1].rho), 0, "density of the coil", "kg/m^3", 10, 30000},
+    {"tcoil", K_REAL, OFF(mat[1].t), 0, "wall thickness of the coil", "m", 1e-06, 0.01},
+    {"force", K_REAL, OFF(force), 0, "drive force, N", "N", 1e-06, 10000},
+    {"zeta", K_REAL, OFF(damp.zeta[0]), -1e-300, "modal damping ratio (first band)", "", 1e-05, 1},
+    {"zeta2", K_REAL, OFF(damp.zeta[1]), -1e-300, "modal damping ratio above fband", "", 1e-05, 1},
+    {"fband", K_REAL, OFF(damp.fedge[0]), 0, "edge between the two damping bands, Hz", "Hz", 1, 1e+06},
+    {"eta", K_REAL, OFF(damp.eta), -1e-300, "hysteretic loss factor", "", 1e-05, 2},
+    {"alpha", K_REAL, OFF(damp.alpha), -1e-300, "Rayleigh mass coefficient", ""},
+    {"beta", K_REAL, OFF(damp.beta), -1e-300, "Rayleigh stiffness coefficient", ""},
+    {"nmodes", K_INT, OFF(nmodes), 0, "modal: number of modes (default: up to modesfactor x top frequency)", ""},
+    {"modesfactor", K_REAL, OFF(modes_factor), 1, "modal: modes up to this multiple of the top frequency (1.5)", ""},
     {NULL, 0, 0, 0, NULL},
 };
+
+static const keydef *key_of(const char *k)
+{
+    for (const keydef *q = keys; q->key; q++) if (!strcmp(q->key, k)) return q;
+    return NULL;
+}
+
+static void plausible(ms_diag *d, const ms_kv *kv, const char *k, const char *model, const keydef *kd)
+{
+    char owner[96];
+    snprintf(owner, sizeof owner, "model '%s'", model);
+    ms_si_plausible(d, &kv->vloc, k, owner, strcmp(kv->text, "{...}") ? kv->text : NULL, kv->num, kd->unit, kd->plo, kd->phi);
+}
 
 static void defaults(fea_model *fm)
 {
@@ -176,6 +194,10 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
                 nerr++;
                 continue;
             }
+            const keydef *kd = key_of(pi == 0 ? "e" : pi == 1 ? "nu" : pi == 2 ? "rho" : "t");
+            const char *text = strcmp(kv->text, "{...}") ? kv->text : NULL;
+            if (text && ms_si_text(d, &kv->vloc, k, text, kd->unit) < 0) { nerr++; continue; }
+            if (kv->isnum) plausible(d, kv, k, card->name, kd);
             if (!kv->isnum || !(kv->num > (pi == 1 ? -1 : 0)) || (pi == 1 && kv->num >= 0.5)) {
                 ms_error(d, &kv->vloc, "'%s' must be a %s number", k, pi == 1 ? "Poisson's ratio below 0.5:" : "positive");
                 nerr++;
@@ -195,11 +217,13 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
             if (pi == 0) mt->E = kv->num; else if (pi == 1) mt->nu = kv->num; else if (pi == 2) mt->rho = kv->num; else mt->t = kv->num;
             continue;
         }
-        const keydef *kd = NULL;
-        for (const keydef *q = keys; q->key; q++) if (!strcmp(q->key, k)) kd = q;
+        const keydef *kd = key_of(k);
         if (!kd) { ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s'", k, card->name); nerr++; continue; }
+        const char *text = strcmp(kv->text, "{...}") ? kv->text : NULL;
+        if (text && ms_si_text(d, &kv->vloc, k, text, kd->unit) < 0) { nerr++; continue; }
         if (!kv->isnum) { ms_error(d, &kv->vloc, "'%s' (%s) needs a number, found '%s'", k, kd->help, kv->text); nerr++; continue; }
         double v = kv->num;
+        plausible(d, kv, k, card->name, kd);
         if (!(v > kd->lo) || !isfinite(v)) {
             ms_error(d, &kv->vloc, "'%s' (%s) must be %s (got %g)", k, kd->help, kd->lo == 0 ? "positive" : "larger", v);
             nerr++;

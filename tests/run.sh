@@ -43,13 +43,15 @@ suite() {   # $1 = binary dir, $2 = label
            "$bin" diff "$tmp/out.csv" "$ref" --rtol 1e-9 --atol 1e-15 > "$tmp/diff" 2>&1; then ok
         else bad "$label $deck"; cat "$tmp/err" "$tmp/diff" | sed 's/^/    /' | head -20; fi
     done
-    # bad input: exit status 2 and the exact diagnostics
+    # bad input: the exact diagnostics; exit status 2 and nothing on standard
+    # output where they hold an error, else (warnings, notes) a run that completes
     for deck in tests/errors/*.cir; do
         exp=${deck%.cir}.expected
+        want=0; grep -q ': error: ' "$exp" && want=2
         "$bin" run "$deck" > "$tmp/out" 2> "$tmp/err"
         st=$?
-        if [ $st -eq 2 ] && [ ! -s "$tmp/out" ] && cmp -s "$tmp/err" "$exp"; then ok
-        else bad "$label $deck (exit $st)"; diff "$exp" "$tmp/err" | sed 's/^/    /' | head -20; fi
+        if [ $st -eq $want ] && { [ $want -eq 0 ] || [ ! -s "$tmp/out" ]; } && cmp -s "$tmp/err" "$exp"; then ok
+        else bad "$label $deck (exit $st, want $want)"; diff "$exp" "$tmp/err" | sed 's/^/    /' | head -20; fi
     done
     # .meas against ngspice 39's own results
     for deck in tests/meas/*.cir; do
@@ -62,9 +64,13 @@ suite() {   # $1 = binary dir, $2 = label
     for deck in netlists/*.cir tests/golden/0[0-9]*.cir; do
         [ -f "$deck" ] || continue
         grep -q '^\* determinism test: skip' "$deck" && continue
-        OMP_NUM_THREADS=1 "$bin" run "$deck" --no-cache > "$tmp/t1" 2>/dev/null
+        OMP_NUM_THREADS=1 "$bin" run "$deck" --no-cache > "$tmp/t1" 2> "$tmp/e1"
         OMP_NUM_THREADS=2 "$bin" run "$deck" --no-cache > "$tmp/t2" 2>/dev/null
         if cmp -s "$tmp/t1" "$tmp/t2" && [ -s "$tmp/t1" ]; then ok; else bad "$label determinism $deck"; fi
+        # a correct deck runs without warnings (unless it tests them: "* warnings: expected")
+        if grep -q ': warning: ' "$tmp/e1" && ! grep -q '^\* warnings: expected' "$deck"; then
+            bad "$label warnings from $deck"; sed 's/^/    /' "$tmp/e1" | head -5
+        else ok; fi
     done
     # physics: elements and loudspeaker figures against closed forms and published tables
     for t in tests/physics/[a-z]*.py; do

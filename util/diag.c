@@ -75,6 +75,10 @@ void ms_note(ms_diag *d, const ms_loc *loc, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
+    int rep = repeated(d, loc, "note", fmt, ap);
+    va_end(ap);
+    if (rep) return;
+    va_start(ap, fmt);
     emit(d, loc, "note", fmt, ap);
     va_end(ap);
 }

@@ -368,6 +368,10 @@ static int eval_var(const ms_expr *e, const ms_scope *s, const frame *fr, ms_eva
     }
     if (slot >= 0) return ms_eval_slot(ev, slot, out);
     if (!strcmp(e->name, "pi")) { *out = M_PI; return 0; }
+    if (ev->fallback) {
+        int r = ev->fallback(ev->fctx, e->name, out, &e->loc, ev->d);
+        if (r <= 0) return r;
+    }
     ms_error(ev->d, &e->loc, "undefined parameter '%s'", e->name);
     return -1;
 }

@@ -79,6 +79,10 @@ typedef struct ms_eval {
      * reported: the evaluation fails quietly). */
     int (*lookup)(void *ctx, const char *name, double *out);
     void *ctx;
+    /* Names tried after the scopes (the medium's rho and c): as lookup, with
+     * its own context; NULL: none. */
+    int (*fallback)(const void *ctx, const char *name, double *out, const ms_loc *loc, ms_diag *d);
+    const void *fctx;
 } ms_eval;
 
 /* val and state hold ms_params_count(P) entries each (may be NULL if 0). */

@@ -1,8 +1,34 @@
 #include "units.h"
 #include <ctype.h>
 #include <stdlib.h>
+#include <string.h>
 #include <strings.h>
 #include <math.h>
+
+double ms_scale_suffix(const char *suf, int *len)
+{
+    *len = 0;
+    if (!*suf) return 1.0;
+    if (!strncasecmp(suf, "meg", 3)) { *len = 3; return 1e6; }
+    if (!strncasecmp(suf, "mil", 3)) { *len = 3; return 25.4e-6; }
+    static const char letters[] = "fpnumkgt";
+    static const double scales[] = {1e-15, 1e-12, 1e-9, 1e-6, 1e-3, 1e3, 1e9, 1e12};
+    const char *q = strchr(letters, tolower((unsigned char)suf[0]));
+    if (!q) return 1.0;
+    *len = 1;
+    return scales[q - letters];
+}
+
+const char *ms_scale_name(const char *suf)
+{
+    if (!strncasecmp(suf, "meg", 3)) return "mega";
+    if (!strncasecmp(suf, "mil", 3)) return "mil, 25.4e-6";
+    switch (tolower((unsigned char)suf[0])) {
+    case 'f': return "femto"; case 'p': return "pico"; case 'n': return "nano"; case 'u': return "micro";
+    case 'm': return "milli"; case 'k': return "kilo"; case 'g': return "giga"; case 't': return "tera";
+    }
+    return NULL;
+}
 
 static double scale_of(const char *suf, const char **trap)
 {
@@ -32,6 +58,21 @@ static double scale_of(const char *suf, const char **trap)
     case 't': return 1e12;
     default: return 1.0; /* other trailing letters are ignored, as in SPICE */
     }
+}
+
+int ms_number_prefix(const char *s, double *val)
+{
+    const char *p = s;
+    if (*p == '+' || *p == '-') p++;
+    if (!isdigit((unsigned char)*p) && !(*p == '.' && isdigit((unsigned char)p[1])))
+        return 0;
+    char *end;
+    double v = strtod(s, &end);
+    for (const char *q = s; q < end; q++)
+        if (!(isdigit((unsigned char)*q) || *q == '.' || *q == 'e' || *q == 'E' || *q == '+' || *q == '-'))
+            return 0;
+    *val = v;
+    return (int)(end - s);
 }
 
 int ms_parse_number(const char *s, double *val, const char **trap)

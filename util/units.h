@@ -11,4 +11,12 @@ int ms_parse_number(const char *s, double *val, const char **trap);
 /* As ms_parse_number, but -1 when s is a number too large for a double. */
 int ms_parse_number_range(const char *s, double *val, const char **trap);
 
+/* The scale of a suffix at the start of suf ("meg", "mil" or one of
+ * f p n u m k g t, any case), 1 with *len 0 if none; its name ("giga"). */
+double ms_scale_suffix(const char *suf, int *len);
+const char *ms_scale_name(const char *suf);
+/* The length of the decimal number at the start of s (no suffix), 0 if s
+ * does not start with one; *val its value. */
+int ms_number_prefix(const char *s, double *val);
+
 #endif

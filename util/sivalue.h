@@ -1,0 +1,28 @@
+/* Values of loudspeaker parameters as written: Y-device and .model values
+ * are SI numbers with SPICE scale suffixes, so "20L" (20 litres?) reads as
+ * 20 m^3 and "15g" (15 grams?) as 1.5e10 kg. These checks make such slips
+ * visible: a unit word after a number is an error with the SI spelling, and
+ * a value outside its parameter's plausible range is a warning that names
+ * the likely intended value. SPICE-letter elements keep SPICE's reading. */
+#ifndef MS_SIVALUE_H
+#define MS_SIVALUE_H
+#include "diag.h"
+
+/* The text of a value of parameter pname whose SI unit is unit ("m^3",
+ * "kg", "" if dimensionless). Returns -1 after an error (a unit word that
+ * would be misread or ignored, as "20L", "1.2mm/N", "7.5Tm"), 0 otherwise
+ * (with a note where a unit word after a suffix reads right, as "35mm" for
+ * a length). Texts that are not numbers, or are plain SPICE numbers, pass. */
+int ms_si_text(ms_diag *d, const ms_loc *loc, const char *pname, const char *text, const char *unit);
+
+/* Parameter pname of owner ("driver 'drv'") has value v, written as text
+ * (NULL for an expression): outside [lo, hi] (on |v|; lo and hi both 0:
+ * no range; 0 itself is not checked) a warning with the value as read, the
+ * meaning of its suffix and the likely intended value. */
+void ms_si_plausible(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text, double v,
+                     const char *unit, double lo, double hi);
+
+/* v with a SPICE scale suffix ("20m", "2.7k", "1.5meg"), up to 6 digits. */
+void ms_fmt_suffix(char *buf, size_t cap, double v);
+
+#endif
