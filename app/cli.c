@@ -11,6 +11,7 @@ int ms_usage(FILE *f, int rc)
           "       msspice ts DECK.cir [-o FILE]\n"
           "       msspice modes DECK.cir [--model NAME] [-n N] [--vtk FILE.vtu] [--inp FILE.inp] [-o FILE]\n"
           "       msspice plot A.csv [B.csv ...] [-o OUT.png|OUT.svg] [--title T]\n"
+          "       msspice elements\n"
           "       msspice --version | --help\n"
           "See msspice(1) and msspice-netlist(5).\n", f);
     return rc;

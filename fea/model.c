@@ -63,6 +63,13 @@ static const keydef keys[] = {
     {NULL, 0, 0, 0, NULL},
 };
 
+int fea_model_keydef(int i, const char **key, const char **unit, double *plo, double *phi, const char **help)
+{
+    if (i < 0 || i >= (int)(sizeof keys / sizeof keys[0]) - 1) return 0;
+    *key = keys[i].key, *unit = keys[i].unit, *plo = keys[i].plo, *phi = keys[i].phi, *help = keys[i].help;
+    return 1;
+}
+
 static const keydef *key_of(const char *k)
 {
     for (const keydef *q = keys; q->key; q++) if (!strcmp(q->key, k)) return q;

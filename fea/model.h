@@ -51,6 +51,9 @@ typedef struct fea_model {
 
 /* Read the card (errors at its key/value locations). 0 or errors. */
 int fea_model_configure(fea_model *fm, const fea_card *card, ms_diag *d);
+/* The i-th numeric key of a shell63 card (0 past the last): its name, SI
+ * unit, plausible range of |value| (both 0: none) and help. */
+int fea_model_keydef(int i, const char **key, const char **unit, double *plo, double *phi, const char **help);
 /* A hash of everything the model's matrices and modes depend on: the card's
  * evaluated values and the mesh file's contents. */
 uint64_t fea_model_key(const fea_model *fm);

@@ -1,0 +1,35 @@
+/* msspice elements: every Y-device's and .model type's numeric parameters
+ * with their SI unit and plausible range, the table the manual prints
+ * (msspice-netlist(5), PLAUSIBLE VALUES) and the checks of util/sivalue.c
+ * apply. */
+#include <stdio.h>
+#include <string.h>
+#include "cli.h"
+#include "../elements/registry.h"
+#include "../fea/model.h"
+
+static void row(const char *owner, const char *key, const char *unit, double lo, double hi, const char *help)
+{
+    char range[48] = "-";
+    if (lo || hi) snprintf(range, sizeof range, "%g to %g", lo, hi);
+    printf("%-14s %-11s %-8s %-16s %s\n", owner, key, *unit ? unit : "-", range, help);
+}
+
+int ms_cmd_elements(int argc, char **argv)
+{
+    if (argc > 0) {
+        fprintf(stderr, "msspice: error: elements takes no arguments (found '%s')\n", argv[0]);
+        return 2;
+    }
+    printf("%-14s %-11s %-8s %-16s %s\n", "element", "parameter", "unit", "plausible", "meaning");
+    for (int i = 0; el_types[i]; i++) {
+        const ms_elem_type *t = el_types[i];
+        if (strlen(t->prefix) < 2) continue;   /* SPICE letters keep SPICE's reading */
+        for (const ms_param *p = t->params; p && p->name; p++)
+            if (p->type == MS_P_REAL) row(t->prefix, p->name, p->unit, p->lo, p->hi, p->help);
+    }
+    const char *key, *unit, *help;
+    double lo, hi;
+    for (int i = 0; fea_model_keydef(i, &key, &unit, &lo, &hi, &help); i++) row(".model shell63", key, unit, lo, hi, help);
+    return 0;
+}
