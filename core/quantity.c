@@ -3,6 +3,7 @@
 #include <stdlib.h>
 #include <stdio.h>
 #include <string.h>
+#include "../util/strdist.h"
 #include "../util/units.h"
 #include "../util/xalloc.h"
 
@@ -18,6 +19,19 @@ typedef struct ms_quantity {
 
 static const ms_elem *inst(const ms_sol *s, int i) { return &s->v->el[i]; }
 
+/* "no element 'x' in the circuit", with the nearest element name; silent
+ * for an element whose own card was rejected. */
+static void no_elem(const ms_design *c, const char *name, const ms_loc *loc, ms_diag *dg)
+{
+    if (ms_design_failed_elem(c, name)) return;
+    const char **names = ms_xmalloc(((size_t)c->elems.n + 1) * sizeof *names);
+    for (int i = 0; i < c->elems.n; i++) names[i] = ms_design_elem(c, i)->e.name;
+    const char *near = strlen(name) >= 2 ? ms_nearest(name, names, c->elems.n) : NULL;
+    if (near) ms_error(dg, loc, "no element '%s' in the circuit: did you mean '%s'?", name, near);
+    else ms_error(dg, loc, "no element '%s' in the circuit", name);
+    free(names);
+}
+
 static int bind_v(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int nargs,
                   ms_diag *dg)
 {
@@ -29,7 +43,9 @@ static int bind_v(ms_design *c, ms_print *p, const char *const *args, const ms_l
     for (int i = 0; i < nargs; i++) {
         n[i] = ms_design_find_node(c, args[i]);
         if (n[i] < 0) {
-            ms_error(dg, &argloc[i], "no node '%s' in the circuit", args[i]);
+            const char *near = strlen(args[i]) >= 2 ? ms_nearest(args[i], (const char *const *)c->nodes.v, c->nnodes) : NULL;
+            if (near) ms_error(dg, &argloc[i], "no node '%s' in the circuit: did you mean '%s'?", args[i], near);
+            else ms_error(dg, &argloc[i], "no node '%s' in the circuit", args[i]);
             return -1;
         }
     }
@@ -52,7 +68,7 @@ static int bind_i(ms_design *c, ms_print *p, const char *const *args, const ms_l
     }
     int ei = ms_design_find_elem(c, args[0]);
     if (ei < 0) {
-        if (!ms_design_failed_elem(c, args[0])) ms_error(dg, &argloc[0], "no element '%s' in the circuit", args[0]);
+        no_elem(c, args[0], &argloc[0], dg);
         return -1;
     }
     const ms_elem *e = &ms_design_elem(c, ei)->e;
@@ -107,7 +123,7 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
         }
         int ei = ms_design_find_elem(c, args[i]);
         if (ei < 0) {
-            if (!ms_design_failed_elem(c, args[i])) ms_error(dg, &argloc[i], "no element '%s' in the circuit", args[i]);
+            no_elem(c, args[i], &argloc[i], dg);
             return -1;
         }
         const ms_elem *e = &ms_design_elem(c, ei)->e;

@@ -30,8 +30,9 @@ void ms_result_init(ms_result *r, const ms_design *d, const ms_topo *t, const ms
     size_t nx = want_x ? np * (size_t)(t->n ? t->n : 1) : 0;
     if (nv > r->cap_val) { free(r->val); r->val = ms_xmalloc(nv * sizeof(double)); r->cap_val = nv; }
     if (np > r->cap_pts) {
-        free(r->flag); free(r->rcond); free(r->berr);
+        free(r->flag); free(r->rcond); free(r->berr); free(r->where);
         r->flag = ms_xmalloc(np);
+        r->where = ms_xmalloc(np * sizeof(int));
         r->rcond = ms_xmalloc(np * sizeof(double));
         r->berr = ms_xmalloc(np * sizeof(double));
         r->cap_pts = np;
@@ -47,7 +48,7 @@ void ms_result_init(ms_result *r, const ms_design *d, const ms_topo *t, const ms
 
 void ms_result_free(ms_result *r)
 {
-    free(r->val); free(r->flag); free(r->rcond); free(r->berr); free(r->x);
+    free(r->val); free(r->flag); free(r->rcond); free(r->berr); free(r->where); free(r->x);
     memset(r, 0, sizeof *r);
 }
 
@@ -105,7 +106,7 @@ static void load(const ms_values *v, ms_stamp *st, double omega, int k)
  * that the loop is plain arithmetic; the value decides re-pivoting and
  * warnings only, never an output digit. */
 static double backward_error(const ms_pattern *p, const double *A, const double *x, const double *b, double *r,
-                             double *den)
+                             double *den, int *row)
 {
     int n = p->n;
     const int *Ap = p->Ap, *Ai = p->Ai;
@@ -125,11 +126,26 @@ static double backward_error(const ms_pattern *p, const double *A, const double 
         }
     }
     double w = 0;
+    *row = -1;
     for (int i = 0; i < n; i++) {
         double e = fabs(r[2 * i]) + fabs(r[2 * i + 1]);
-        if (e > 0) { double q = den[i] > 0 ? e / den[i] : INFINITY; if (q > w) w = q; }
+        if (e > 0) { double q = den[i] > 0 ? e / den[i] : INFINITY; if (q > w) w = q, *row = i; }
     }
     return w;
+}
+
+/* The unknown (a column of A) of the smallest pivot of U: where a nearly
+ * singular matrix loses its rank. U is of P A Q, so pivot k is column Q[k]. */
+static int weakest_pivot(const ms_topo *t, const klu_numeric *num)
+{
+    const double *u = (const double *)num->Udiag;
+    int best = -1;
+    double m = INFINITY;
+    for (int k = 0; k < t->n; k++) {
+        double a = hypot(u[2 * k], u[2 * k + 1]);
+        if (a < m) m = a, best = k;
+    }
+    return best < 0 ? -1 : t->sym->Q[best];
 }
 
 /* Full factorization with pivoting; NULL if the matrix is singular. */
@@ -156,7 +172,7 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
         load(v, &w->st, omega, k);
         if (w->timing) { t1 = ms_now(); sa->t_load += t1 - t0; }
         sa->points++;
-        int fresh = 0;
+        int fresh = 0, row = -1;
         if (num) {
             if (klu_z_refactor(p->Ap, p->Ai, Ax, t->sym, num, kc)) sa->refactor++;
             else klu_z_free_numeric(&num, kc);
@@ -169,7 +185,7 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
         if (!num) { r->flag[k] |= MS_PT_SINGULAR; continue; }
         memcpy(x, w->st.b, (size_t)n * sizeof *x);
         klu_z_solve(t->sym, num, n, 1, (double *)x, kc);
-        double berr = backward_error(p, Ax, (const double *)x, (const double *)w->st.b, (double *)w->r, w->den);
+        double berr = backward_error(p, Ax, (const double *)x, (const double *)w->st.b, (double *)w->r, w->den, &row);
         if (!(berr <= RESID_TOL) && !fresh) {
             /* stale pivots: factor this point afresh */
             klu_z_free_numeric(&num, kc);
@@ -179,12 +195,13 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
             if (!num) { r->flag[k] |= MS_PT_SINGULAR; continue; }
             memcpy(x, w->st.b, (size_t)n * sizeof *x);
             klu_z_solve(t->sym, num, n, 1, (double *)x, kc);
-            berr = backward_error(p, Ax, (const double *)x, (const double *)w->st.b, (double *)w->r, w->den);
+            berr = backward_error(p, Ax, (const double *)x, (const double *)w->st.b, (double *)w->r, w->den, &row);
         }
         klu_z_rcond(t->sym, num, kc);
         r->rcond[k] = kc->rcond;
         r->berr[k] = berr;
-        if (kc->rcond < RCOND_WARN) r->flag[k] |= MS_PT_NEARSING;
+        r->where[k] = row;
+        if (kc->rcond < RCOND_WARN) { r->flag[k] |= MS_PT_NEARSING; r->where[k] = weakest_pivot(t, num); }
         if (!(berr <= RESID_TOL)) r->flag[k] |= MS_PT_INACCURATE;
         if (kc->rcond < sa->rcond_min) sa->rcond_min = kc->rcond;
         if (berr > sa->berr_max) sa->berr_max = berr;
@@ -208,6 +225,19 @@ void ms_ac_finish(const ms_values *v, ms_result *r)
         }
 }
 
+/* ", at node 'o'" or ", in the branch of port 'duct'": where unknown u lives. */
+static void where_name(const ms_values *v, int u, char *buf, size_t cap)
+{
+    buf[0] = 0;
+    if (u < 0) return;
+    if (u < v->d->nnodes - 1) { snprintf(buf, cap, ", at node '%s'", (const char *)v->d->nodes.v[u + 1]); return; }
+    for (int i = 0; i < v->d->elems.n; i++) {
+        const ms_elem *e = &v->el[i];
+        for (int j = 0; j < e->type->nbr; j++)
+            if (e->br[j] == u) { snprintf(buf, cap, ", in the branch of %s '%s'", e->type->name, e->name); return; }
+    }
+}
+
 void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d)
 {
     const ms_loc *loc = &v->d->sweep.loc;
@@ -217,11 +247,16 @@ void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, m
         double f = v->sweep.f[k];
         if ((r->flag[k] & MS_PT_SINGULAR) && ++nfail <= 5)
             ms_error(d, loc, "singular matrix at %.6g Hz%s%s: no solution printed for this point", f, in, vn);
-        if ((r->flag[k] & MS_PT_NEARSING) && ++nnear <= 5)
-            ms_warning(d, loc, "matrix is nearly singular at %.6g Hz%s%s (rcond %.2g): results there are unreliable",
-                       f, in, vn, r->rcond[k]);
-        if ((r->flag[k] & MS_PT_INACCURATE) && !(r->flag[k] & MS_PT_SINGULAR) && ++ninacc <= 5)
-            ms_warning(d, loc, "inaccurate solution at %.6g Hz%s%s (backward error %.2g)", f, in, vn, r->berr[k]);
+        char at[160];
+        if ((r->flag[k] & MS_PT_NEARSING) && ++nnear <= 5) {
+            where_name(v, r->where[k], at, sizeof at);
+            ms_warning(d, loc, "matrix is nearly singular at %.6g Hz%s%s (rcond %.2g%s): results there are unreliable",
+                       f, in, vn, r->rcond[k], at);
+        }
+        if ((r->flag[k] & MS_PT_INACCURATE) && !(r->flag[k] & MS_PT_SINGULAR) && ++ninacc <= 5) {
+            where_name(v, (r->flag[k] & MS_PT_NEARSING) ? -1 : r->where[k], at, sizeof at);
+            ms_warning(d, loc, "inaccurate solution at %.6g Hz%s%s (backward error %.2g%s)", f, in, vn, r->berr[k], at);
+        }
     }
     if (nfail > 5) ms_error(d, loc, "%d more singular points%s%s", nfail - 5, in, vn);
     if (nnear > 5) ms_warning(d, loc, "%d more nearly singular points%s%s", nnear - 5, in, vn);

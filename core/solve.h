@@ -17,6 +17,8 @@ typedef struct ms_result {
     double *val;                 /* npts x ncols, row-major */
     unsigned char *flag;         /* per point: MS_PT_* */
     double *rcond, *berr;        /* per point */
+    int *where;                  /* per flagged point: the unknown most to blame (the row of the
+                                  * worst backward error, or the column of the smallest pivot) */
     double complex *x;           /* npts x n unknowns, if asked for (raw output) */
     int nfail;                   /* singular points (their values NaN) */
     size_t cap_val, cap_pts, cap_x;   /* what the arrays hold room for */

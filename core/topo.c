@@ -1,6 +1,8 @@
 #include "topo.h"
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
+#include "../util/strdist.h"
 #include "../util/xalloc.h"
 #include "common.h"
 
@@ -41,6 +43,43 @@ static void loop_names(const ms_design *c, const int *vlist, int nv, const ms_ed
         snprintf(buf + l, cap - l, "%s'%s'", l ? ", " : "", e->name);
     }
     free(prev); free(via); free(queue);
+}
+
+/* A node that one element alone touches is almost always a misspelt name
+ * ("raer" for "rear", the letter O for ground): a warning naming it, its
+ * element and the nearest node name. */
+static void check_dangling(const ms_design *c, ms_diag *dg)
+{
+    int n = c->nnodes;
+    int *count = ms_xcalloc((size_t)n, sizeof(int)), *last = ms_xmalloc((size_t)n * sizeof(int));
+    for (int k = 0; k < n; k++) last[k] = -1;
+    for (int i = 0; i < c->elems.n; i++) {
+        const ms_elem *e = &ms_design_elem(c, i)->e;
+        for (int t = 0; t < e->nnode; t++) {
+            int k = e->node[t];
+            if (last[k] != i) { count[k]++; last[k] = i; }
+        }
+    }
+    for (int k = 1; k < n; k++) {
+        if (count[k] != 1) continue;
+        const char *name = c->nodes.v[k];
+        const ms_elem *e = &ms_design_elem(c, last[k])->e;
+        char hint[160] = "";
+        if (!strcasecmp(name, "o")) snprintf(hint, sizeof hint, ": did you mean '0' (ground)?");
+        else if (strlen(name) >= 3 && strpbrk(name, "abcdefghijklmnopqrstuvwxyz_")) {
+            int best = -1, bd = 1 << 30;
+            for (int j = 1; j < n; j++) {
+                if (j == k || count[j] < 2 || !ms_strclose(name, c->nodes.v[j])) continue;
+                int dd = ms_strdist(name, c->nodes.v[j]);
+                if (dd < bd) bd = dd, best = j;
+            }
+            if (best > 0) snprintf(hint, sizeof hint, ": did you mean '%s'?", (const char *)c->nodes.v[best]);
+        }
+        ms_warning(dg, c->nodelocs.v[k], "node '%s' has one connection (%s '%s'): nothing else is connected to it%s",
+                   name, e->type->name, e->name, hint);
+    }
+    free(count);
+    free(last);
 }
 
 /* Names the floating node, the loop of voltage-defined branches or the
@@ -127,6 +166,7 @@ static int check(const ms_design *c, ms_diag *dg)
 ms_topo *ms_topo_build(const ms_design *d, ms_common *cm)
 {
     if (check(d, cm->d)) return NULL;
+    check_dangling(d, cm->d);
     int ne = d->elems.n;
     ms_topo *t = ms_xcalloc(1, sizeof *t);
     t->broff = ms_xmalloc(((size_t)ne + 1) * sizeof(int));

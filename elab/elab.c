@@ -7,6 +7,7 @@
 #include "../core/quantity.h"
 #include "../elements/registry.h"
 #include "../util/sivalue.h"
+#include "../util/strdist.h"
 #include "../util/xalloc.h"
 #include "dots.h"
 
@@ -181,7 +182,15 @@ static void bind_elem(elab *x, const nl_card *c, inst *in)
     const ms_elem_type *t = el_lookup(first->text);
     if (!t) {
         if (tolower((unsigned char)first->text[0]) == 'y')
-            ms_error(x->dg, &first->loc, "unknown element type '%s'", first->text);
+        {
+            const char *names[64];
+            int nn = 0;
+            for (int q = 0; el_types[q] && nn < 64; q++)
+                if (strlen(el_types[q]->prefix) > 1) names[nn++] = el_types[q]->prefix;
+            const char *near = ms_nearest(first->text, names, nn);
+            if (near) ms_error(x->dg, &first->loc, "unknown element type '%s': did you mean '%s'?", first->text, near);
+            else ms_error(x->dg, &first->loc, "unknown element type '%s'", first->text);
+        }
         else
             ms_error(x->dg, &first->loc, "unknown element '%s': no element type starts with '%c'", first->text,
                      first->text[0]);
@@ -218,7 +227,14 @@ static void bind_elem(elab *x, const nl_card *c, inst *in)
             char *key = ms_strlower(x->t, it->text);
             const ms_param *p = find_param(t, key);
             if (!p) {
-                ms_error(x->dg, &it->loc, "unknown parameter '%s' for %s '%s'", key, t->name, lname);
+                const char *names[64];
+                int nn = 0;
+                for (const ms_param *q = t->params; q && q->name && nn < 64; q++) names[nn++] = q->name;
+                const char *near = ms_nearest(key, names, nn);
+                if (near)
+                    ms_error(x->dg, &it->loc, "unknown parameter '%s' for %s '%s': did you mean '%s'?", key, t->name, lname,
+                             near);
+                else ms_error(x->dg, &it->loc, "unknown parameter '%s' for %s '%s'", key, t->name, lname);
                 i += 3;
                 continue;
             }
