@@ -11,6 +11,7 @@
 
 #define RESID_TOL 1e-10      /* relative residual that triggers re-pivoting */
 #define RCOND_WARN 1e-14     /* KLU's pivot-ratio estimate below this: warn */
+#define DEN_FLOOR 1e-8       /* rows below this share of the largest: measured normwise */
 
 struct ms_ac_work {
     klu_common kc;
@@ -125,11 +126,19 @@ static double backward_error(const ms_pattern *p, const double *A, const double 
             den[i] += (fabs(ar) + fabs(ai)) * xj;
         }
     }
+    /* A row whose terms all vanish against the rest of the system (the
+     * current of an element left open, zero but for roundoff) is measured
+     * against DEN_FLOOR times the largest row instead: relative to zero,
+     * any roundoff would count as a total loss of accuracy. */
+    double dmax = 0;
+    for (int i = 0; i < n; i++) if (den[i] > dmax) dmax = den[i];
+    double floor_ = DEN_FLOOR * dmax;
     double w = 0;
     *row = -1;
     for (int i = 0; i < n; i++) {
         double e = fabs(r[2 * i]) + fabs(r[2 * i + 1]);
-        if (e > 0) { double q = den[i] > 0 ? e / den[i] : INFINITY; if (q > w) w = q, *row = i; }
+        double dd = den[i] > floor_ ? den[i] : floor_;
+        if (e > 0) { double q = dd > 0 ? e / dd : INFINITY; if (q > w) w = q, *row = i; }
     }
     return w;
 }

@@ -9,11 +9,20 @@
  * absent: j w Le alone); model=lr2: Re + j w Le + (j w L2 || R2);
  * model=semi: Re + Ke (j w)^n (the lossy inductance of eq. 20-21).
  * The diaphragm mass is Mmd; Mms = Mmd + 2 M1 with the low-frequency air load
- * M1 = 8 rho a^3/3 on each side (eq. 17), so a deck may give either. */
+ * M1 = 8 rho a^3/3 on each side (eq. 17), so a deck may give either.
+ * With mms=, a side that a YCAVITY loads and no YRADIATOR does gets M1 back
+ * inside the driver: the air the diaphragm moves into a box, taken equal to
+ * its free-air load, as Small's closed- and vented-box models do (Mmc =
+ * Mms; Beranek's box loading mass is of that size). So the obvious deck
+ * (mms=, a radiator in front, a cavity behind) has Small's fc and Qtc.
+ * A side on node 0 has no load at all: a warning says what mms= then lacks. */
 #include <math.h>
 #include <complex.h>
 #include <string.h>
+#include <stdlib.h>
 #include "driver.h"
+#include "../core/design.h"
+#include "../util/xalloc.h"
 
 enum { P_RE, P_LE, P_RLE, P_BL, P_MMS, P_MMD, P_CMS, P_RMS, P_SD, P_A, P_MODEL, P_L2, P_R2, P_KE, P_N };
 static const ms_param params[] = {
@@ -50,6 +59,8 @@ static double radius(const ms_elem *e) { return e->given[P_A] ? e->p[P_A] : sqrt
 static double area(const ms_elem *e) { return e->given[P_SD] ? e->p[P_SD] : M_PI * e->p[P_A] * e->p[P_A]; }
 static double air_load2(const ms_elem *e) { double a = radius(e); return 16.0 * e->med->rho * a * a * a / 3.0; }
 static double mmd(const ms_elem *e) { return e->given[P_MMD] ? e->p[P_MMD] : e->p[P_MMS] - air_load2(e); }
+/* the mass the mechanical branch carries: Mmd and the box loading of derive */
+static double mass(const ms_elem *e) { return mmd(e) + (e->priv ? *(const double *)e->priv : 0); }
 
 static int either(const ms_elem *e, ms_diag *d, int p1, int p2, const char *n1, const char *n2)
 {
@@ -89,6 +100,39 @@ static int check(const ms_elem *e, ms_diag *d)
     return n;
 }
 
+/* A side node loaded by a YCAVITY and by no YRADIATOR gets its air load back. */
+static int derive(ms_elem *e, const ms_prep *pp)
+{
+    e->priv = NULL;
+    if (!e->given[P_MMS]) return 0;
+    for (int s = 2; s < 4; s++)
+        if (e->node[s] == 0)
+            ms_warning(pp->d, &e->ploc[P_MMS], "driver '%s': mms= includes a free-air load of 8 rho a^3/3 = %.4g kg on "
+                       "each side, but its %s side is node 0, which has none, so it moves %.4g kg less than mms: "
+                       "load that side with a YRADIATOR, or give mmd= (the diaphragm and coil alone)", e->name,
+                       air_load2(e) / 2, s == 2 ? "front" : "rear", air_load2(e) / 2);
+    double add = 0;
+    for (int s = 2; s < 4; s++) {
+        int node = e->node[s], cav = 0, rad = 0;
+        if (!node) continue;
+        for (int i = 0; i < pp->v->d->elems.n; i++) {
+            const ms_elem *o = &pp->v->el[i];
+            if (o == e || (o->type != &el_cavity && o->type != &el_radiator)) continue;
+            for (int t = 0; t < o->nnode; t++)
+                if (o->node[t] == node) { cav |= o->type == &el_cavity; rad |= o->type == &el_radiator; }
+        }
+        if (cav && !rad) add += air_load2(e) / 2;
+    }
+    if (add > 0) {
+        double *m = ms_xmalloc(sizeof *m);
+        *m = add;
+        e->priv = m;
+    }
+    return 0;
+}
+
+static void destroy(ms_elem *e) { free(e->priv); e->priv = NULL; }
+
 static double complex coil_z(const ms_elem *e, double w)
 {
     double complex jw = I * w, z = e->p[P_RE];
@@ -123,7 +167,7 @@ static int setup(ms_elem *e, ms_stamp *s)
 static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     double bl = e->p[P_BL], sd = area(e);
-    double complex zm = e->p[P_RMS] + I * w * mmd(e) + 1.0 / (I * w * e->p[P_CMS]);
+    double complex zm = e->p[P_RMS] + I * w * mass(e) + 1.0 / (I * w * e->p[P_CMS]);
     el_load_branch(s, e->slot);
     ms_stamp_add(s, e->slot[4], -coil_z(e, w));
     ms_stamp_add(s, e->slot[5], -bl);
@@ -181,6 +225,7 @@ void el_driver_ts(const ms_elem *e, el_ts *t)
 
 const ms_elem_type el_driver = {
     .name = "driver", .prefix = "YDRIVER", .nterm = 4, .nbr = 2, .params = params,
-    .help = "moving-coil driver from Thiele-Small parameters", .check = check, .setup = setup,
+    .help = "moving-coil driver from Thiele-Small parameters", .check = check, .derive = derive,
+    .destroy = destroy, .setup = setup,
     .ac_load = ac_load, .probe = probe, .edges = el_edges_twoport,
 };
