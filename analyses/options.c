@@ -35,6 +35,17 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
             i += 2;
             continue;
         }
+        if (!strcmp(key, "validity") && has_val && i + 2 < c->nit) {
+            const nl_item *w = c->it[i + 2];
+            static const char *const modes[] = {"warn", "note", "off"};
+            int m = -1;
+            for (int j = 0; j < 3; j++)
+                if (nl_is_word(w) && !strcasecmp(w->text, modes[j])) m = j;
+            if (m < 0) ms_error(d, &w->loc, "validity must be 'warn', 'note' or 'off', found '%s'", nl_item_text(w));
+            else dsn->validity = m;
+            i += 2;
+            continue;
+        }
         if (has_val && i + 2 >= c->nit) { ms_error(d, &c->it[i + 1]->loc, "missing value after '%s='", key); return; }
         ms_optvalue *o = NULL;
         const char *unit = "";

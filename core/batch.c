@@ -1,4 +1,5 @@
 #include "batch.h"
+#include <stdio.h>
 #include <stdlib.h>
 #include "../util/xalloc.h"
 #include "common.h"
@@ -34,7 +35,7 @@ static int thread_num(void)
 
 /* Variant i evaluated on a worker thread, its diagnostics counted but
  * not printed (an evaluation reads the design only). NULL if it has errors. */
-static ms_values *eval_quiet(const ms_design *d, const ms_run *ru, const ms_common *cm)
+static ms_values *eval_quiet(const ms_design *d, const ms_run *ru, const ms_common *cm, int *nwarn)
 {
     ms_diag q;
     ms_diag_init(&q);
@@ -43,6 +44,7 @@ static ms_values *eval_quiet(const ms_design *d, const ms_run *ru, const ms_comm
     c.d = &q;
     ms_values *v = ms_design_eval(d, ru->ov, ru->nov, &c);
     if (q.nerr) ms_values_free(&v);
+    if (nwarn) *nwarn = q.nwarn;
     return v;
 }
 
@@ -59,14 +61,29 @@ static int report_bad(const ms_design *d, const ms_run *ru, ms_common *cm)
  * last variant stops the run before the first is computed. */
 static int check_all(const ms_design *d, const ms_run *runs, int n, ms_common *cm)
 {
-    int first_bad = n;
-#pragma omp parallel for schedule(dynamic, 16) reduction(min : first_bad) num_threads(nthreads(cm))
+    int first_bad = n, first_warn = n, nwarned = 0;
+#pragma omp parallel for schedule(dynamic, 16) reduction(min : first_bad, first_warn) reduction(+ : nwarned) \
+    num_threads(nthreads(cm))
     for (int i = 0; i < n; i++) {
-        ms_values *v = eval_quiet(d, &runs[i], cm);
+        int nw = 0;
+        ms_values *v = eval_quiet(d, &runs[i], cm, &nw);
         if (!v && i < first_bad) first_bad = i;
+        if (v && nw) { nwarned++; if (i < first_warn) first_warn = i; }
         ms_values_free(&v);
     }
-    return first_bad < n ? report_bad(d, &runs[first_bad], cm) : 0;
+    if (first_bad < n) return report_bad(d, &runs[first_bad], cm);
+    if (first_warn < n) {
+        /* the first variant's warnings, once: the others' would differ only in their values */
+        int before = cm->d->nwarn;
+        ms_values *v = ms_design_eval(d, runs[first_warn].ov, runs[first_warn].nov, cm);
+        ms_values_free(&v);
+        if (cm->d->nwarn > before && runs[first_warn].label) {
+            char more[64] = "";
+            if (nwarned > 1) snprintf(more, sizeof more, "; %d variants have warnings", nwarned);
+            ms_note(cm->d, NULL, "in variant %s%s", runs[first_warn].label, more);
+        }
+    }
+    return 0;
 }
 
 int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
@@ -89,7 +106,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
         double ta = cm->timing ? ms_now() : 0;
         if (n > 1) {   /* checked already: evaluated again on the threads, quietly */
 #pragma omp parallel for schedule(dynamic, 8) num_threads(nt)
-            for (int j = 0; j < nc; j++) vals[j] = eval_quiet(d, &runs[c0 + j], cm);
+            for (int j = 0; j < nc; j++) vals[j] = eval_quiet(d, &runs[c0 + j], cm, NULL);
             for (int j = 0; j < nc && !rc; j++)
                 if (!vals[j]) rc = report_bad(d, &runs[c0 + j], cm);
         } else {

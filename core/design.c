@@ -238,6 +238,8 @@ int ms_eval_sweep(const ms_sweepspec *sp, ms_eval *ev, double **f)
     return n;
 }
 
+static void check_validity(const ms_values *v, ms_diag *dg);
+
 ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms_common *cm)
 {
     ms_diag *dg = cm->d;
@@ -295,7 +297,31 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
         if (n >= 0) { v->sweep.n = n; v->sweep.f = v->f; }
     }
     v->nerr = dg->nerr - before;
+    if (!v->nerr) check_validity(v, dg);
     return v;
+}
+
+/* Each element's model against the variant's sweep: a warning at the first
+ * frequency outside each of its ranges of validity. */
+static void check_validity(const ms_values *v, ms_diag *dg)
+{
+    for (int i = 0; i < v->d->elems.n; i++) {
+        const ms_elem *e = &v->el[i];
+        if (!e->type->validity || v->d->validity == 2) continue;
+        ms_validity c[MS_MAXVALID];
+        int n = e->type->validity(e, c);
+        for (int j = 0; j < n; j++) {
+            int k = 0;
+            while (k < v->sweep.n && v->sweep.f[k] >= c[j].flo && v->sweep.f[k] <= c[j].fhi) k++;
+            if (k == v->sweep.n) continue;
+            char range[64];
+            if (c[j].flo > 0 && isfinite(c[j].fhi)) snprintf(range, sizeof range, "from %.4g to %.4g Hz", c[j].flo, c[j].fhi);
+            else if (c[j].flo > 0) snprintf(range, sizeof range, "above %.4g Hz", c[j].flo);
+            else snprintf(range, sizeof range, "below %.4g Hz", c[j].fhi);
+            (v->d->validity ? ms_note : ms_warning)(dg, &e->loc, "%s '%s': %s, which holds %s; the sweep leaves that range "
+                                                    "at %.6g Hz", e->type->name, e->name, c[j].what, range, v->sweep.f[k]);
+        }
+    }
 }
 
 static void free_priv(ms_values *v)

@@ -72,6 +72,7 @@ typedef struct ms_design {
     /* .options */
     ms_optvalue opt_temp, opt_pressure, opt_rho, opt_c, opt_numdgt;
     int fullspace;
+    int validity;                /* .options validity=warn (0), note (1), off (2) */
     /* .ac */
     ms_sweepspec sweep;
     /* output requests: .print columns first, then quantities that only

@@ -120,6 +120,11 @@ const ms_sweep *ms_prep_sweep(const ms_prep *pp);
 /* The variant's model card of that name (the name was checked at elaboration). */
 const ms_modelval *ms_prep_model(const ms_prep *pp, const char *name);
 
+/* One condition of an element's model: it holds for flo <= f <= fhi (Hz;
+ * 0 and INFINITY: unbounded); what says which approximation it is. */
+typedef struct ms_validity { double flo, fhi; char what[192]; } ms_validity;
+#define MS_MAXVALID 4
+
 typedef struct ms_elem_type {
     const char *name;            /* "resistor" */
     const char *prefix;          /* "R" for SPICE letters, "YGYRATOR" for extended types */
@@ -141,6 +146,9 @@ typedef struct ms_elem_type {
     int (*edges)(const ms_elem *, ms_edge *out);
     /* Releases e->priv (one variant's). */
     void (*destroy)(ms_elem *);
+    /* The frequency ranges of its model (up to MS_MAXVALID); each variant's
+     * sweep is checked against them, with a warning at the first point outside. */
+    int (*validity)(const ms_elem *, ms_validity *out);
 } ms_elem_type;
 
 /* A .model type (one registry entry): what its cards mean. */

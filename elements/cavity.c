@@ -1,6 +1,8 @@
 /* YCAVITY name a+ a- v=VOLUME [q=Q]: enclosed air, acoustic compliance
  * C = V/(rho c^2) (thesis eq. 27). With q, a loss factor 1/q on the air
  * stiffness: Z = (1 + j/q) / (j w C) = 1/(j w C) + 1/(q w C). */
+#include <math.h>
+#include <stdio.h>
 #include "impedance.h"
 
 enum { P_V, P_Q };
@@ -23,8 +25,17 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
+static int validity(const ms_elem *e, ms_validity *out)
+{
+    double d = cbrt(e->p[P_V]);
+    out[0] = (ms_validity){0, e->med->c / (6 * d), ""};
+    snprintf(out[0].what, sizeof out[0].what,
+             "a lumped compliance needs the box (V^(1/3) = %g m) below a sixth of the wavelength", d);
+    return 1;
+}
+
 const ms_elem_type el_cavity = {
     .name = "cavity", .prefix = "YCAVITY", .nterm = 2, .nbr = 1, .params = params,
     .help = "acoustic compliance of an enclosed volume", .setup = el_z_setup, .ac_load = ac_load,
-    .probe = el_probe_branch,
+    .probe = el_probe_branch, .validity = validity,
 };

@@ -1,4 +1,5 @@
 #include "impedance.h"
+#include <stdio.h>
 #include <math.h>
 
 double el_wide_tube_r(const ms_medium *med, double a, double l, double w)
@@ -17,4 +18,18 @@ void el_z_load(const ms_elem *e, ms_stamp *s, double complex z)
 {
     el_load_branch(s, e->slot);
     ms_stamp_add(s, e->slot[4], -z);
+}
+
+int el_valid_lumped(const ms_elem *e, const char *what, double l, ms_validity *out, int n)
+{
+    out[n] = (ms_validity){0, e->med->c / (8 * l), ""};
+    snprintf(out[n].what, sizeof out[n].what, "%s needs its length (%g m) below an eighth of the wavelength", what, l);
+    return n + 1;
+}
+
+int el_valid_wide(const char *what, double r, ms_validity *out, int n)
+{
+    out[n] = (ms_validity){(0.01 / r) * (0.01 / r), 10 / r, ""};
+    snprintf(out[n].what, sizeof out[n].what, "%s needs 0.01/sqrt(f) < r < 10/f (r = %g m)", what, r);
+    return n + 1;
 }

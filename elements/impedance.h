@@ -11,5 +11,10 @@ static inline double complex el_par(double complex a, double complex b) { return
 /* Viscous resistance of a wide tube (Beranek; thesis eq. 41, 65), radius a,
  * length l: rho/(pi a^2) sqrt(2 w nu) (l/a + 2). */
 double el_wide_tube_r(const ms_medium *med, double a, double l, double w);
+/* Validity conditions the acoustic elements share, appended at out[n]:
+ * a lumped element of length l needs l below an eighth of the wavelength;
+ * the wide-tube resistance needs 0.01/sqrt(f) < r < 10/f (r in m). */
+int el_valid_lumped(const ms_elem *e, const char *what, double l, ms_validity *out, int n);
+int el_valid_wide(const char *what, double r, ms_validity *out, int n);
 
 #endif

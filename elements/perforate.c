@@ -36,8 +36,13 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
+static int validity(const ms_elem *e, ms_validity *out)
+{
+    return el_valid_wide("the holes' wide-tube resistance", e->p[P_A], out, 0);
+}
+
 const ms_elem_type el_perforate = {
     .name = "perforate", .prefix = "YPERFORATE", .nterm = 2, .nbr = 1, .params = params,
     .help = "perforated sheet: resistance and mass of N holes", .check = check, .setup = el_z_setup,
-    .ac_load = ac_load, .probe = el_probe_branch,
+    .ac_load = ac_load, .probe = el_probe_branch, .validity = validity,
 };

@@ -4,6 +4,7 @@
  * Beranek's wide-tube form): R = rho/(pi r^2) sqrt(2 w nu) (l/r + 2).
  * endcorr=0 gives eq. 66 exactly. */
 #include <math.h>
+#include <stdio.h>
 #include "impedance.h"
 
 enum { P_R, P_L, P_K };
@@ -29,8 +30,14 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
+static int validity(const ms_elem *e, ms_validity *out)
+{
+    int n = el_valid_wide("the wide-tube resistance (for a narrower tube, YTUBE)", e->p[P_R], out, 0);
+    return el_valid_lumped(e, "a lumped acoustic mass (for a long duct, YWAVEGUIDE)", e->p[P_L], out, n);
+}
+
 const ms_elem_type el_port = {
     .name = "port", .prefix = "YPORT", .nterm = 2, .nbr = 1, .params = params,
     .help = "vent or duct: acoustic mass with end corrections and viscous resistance",
-    .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch,
+    .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch, .validity = validity,
 };

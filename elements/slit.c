@@ -2,6 +2,8 @@
  * for t < 0.003/sqrt(f); end corrections neglected. The printed eq. 42 is
  * garbled (omega in both denominators); the form used here is
  *   R = 12 eta l / (w t^3),   M = 6 rho l / (5 w t). */
+#include <math.h>
+#include <stdio.h>
 #include "impedance.h"
 
 enum { P_T, P_W, P_L };
@@ -20,8 +22,16 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
+static int validity(const ms_elem *e, ms_validity *out)
+{
+    double t = e->p[P_T];
+    out[0] = (ms_validity){0, (0.003 / t) * (0.003 / t), ""};
+    snprintf(out[0].what, sizeof out[0].what, "the narrow-slit model needs t < 0.003/sqrt(f) (t = %g m)", t);
+    return el_valid_lumped(e, "a lumped slit", e->p[P_L], out, 1);
+}
+
 const ms_elem_type el_slit = {
     .name = "slit", .prefix = "YSLIT", .nterm = 2, .nbr = 1, .params = params,
     .help = "narrow slit: viscous resistance and mass", .setup = el_z_setup, .ac_load = ac_load,
-    .probe = el_probe_branch,
+    .probe = el_probe_branch, .validity = validity,
 };

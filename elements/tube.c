@@ -6,6 +6,7 @@
  * l' = l + K r, K = 1.7 (two flanged ends) unless given. The printed eq. 41
  * reads "(l/s + 2)"; Beranek's form, used here, is (l/a + 2). */
 #include <math.h>
+#include <stdio.h>
 #include "impedance.h"
 
 enum { P_R, P_L, P_K };
@@ -35,8 +36,15 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
+static int validity(const ms_elem *e, ms_validity *out)
+{
+    out[0] = (ms_validity){0, 10 / e->p[P_R], ""};
+    snprintf(out[0].what, sizeof out[0].what, "the wide-tube resistance needs r < 10/f (r = %g m)", e->p[P_R]);
+    return el_valid_lumped(e, "a lumped acoustic mass (for a long tube, YWAVEGUIDE)", e->p[P_L], out, 1);
+}
+
 const ms_elem_type el_tube = {
     .name = "tube", .prefix = "YTUBE", .nterm = 2, .nbr = 1, .params = params,
     .help = "narrow tube: viscous resistance and mass, Poiseuille to wide-tube",
-    .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch,
+    .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch, .validity = validity,
 };

@@ -10,7 +10,7 @@ MSSPICE=${MSSPICE:-build/msspice}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 deck=netlists/closed-box.cir
 $MSSPICE run $deck --digits 16 -o "$t/auto.csv" 2> "$t/err" || { cat "$t/err"; exit 1; }
-[ ! -s "$t/err" ] || { cat "$t/err"; exit 1; }
+grep -q warning "$t/err" && { cat "$t/err"; exit 1; }
 # explicit: mmd= (no air load handling) and both loads as elements
 sed -e 's/mms=1.25998e-4/mmd={1.25998e-4 - 16*1.21*a^3\/3}/' \
     -e 's/^YCAVITY box r 0/Lair r bx {8*1.21\/(3*pi^2*a)}\nYCAVITY box bx 0/' $deck > "$t/explicit.cir"

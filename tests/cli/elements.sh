@@ -18,7 +18,7 @@ port
 V1 1 0 AC 1
 R1 1 a 1
 YPORT duct a 0 r=$r l=0.1
-.ac lin 2 100 200
+.ac lin 2 5 10
 .print ac vm(a)
 .end
 EOD
