@@ -13,7 +13,7 @@ int ms_read_quantity_args(const nl_card *c, int i, const nl_item *f, const char 
     while (i < c->nit && c->it[i]->k != NL_I_RPAREN) {
         const nl_item *a = c->it[i];
         if (a->k == NL_I_COMMA) { i++; continue; }
-        if (!nl_is_word(a) || *na == 8) {
+        if (!nl_is_word(a)) {
             ms_error(d, &a->loc, "unexpected '%s' in '%s(...)'", nl_item_text(a), f->text);
             return -1;
         }
@@ -39,10 +39,10 @@ ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *d
         *pi = -1;
         return NULL;
     }
-    const char *args[8];
-    ms_loc argloc[8];
-    int na;
     ms_arena *A = dsn->arena;
+    const char **args = ms_alloc(A, (size_t)c->nit * sizeof *args);   /* room for every item */
+    ms_loc *argloc = ms_alloc(A, (size_t)c->nit * sizeof *argloc);
+    int na;
     const char *name = ms_strlower(A, f->text);
     if (!strcmp(name, "gd")) {
         const nl_item *g = i + 2 < c->nit ? c->it[i + 2] : f;

@@ -112,6 +112,7 @@ static double complex value_z(const ms_print *p, const ms_sol *s)
 static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int from, int nargs,
                       ms_diag *dg)
 {
+    p->elems = ms_alloc(c->arena, (size_t)(nargs > 0 ? nargs : 1) * sizeof *p->elems);
     for (int i = from; i < nargs; i++) {
         if (!strncmp(args[i], "r=", 2)) {
             const char *trap;
@@ -131,7 +132,6 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             ms_error(dg, &argloc[i], "%s '%s' carries no volume velocity", e->type->name, args[i]);
             return -1;
         }
-        if (p->nelem == 8) { ms_error(dg, &argloc[i], "at most 8 radiators in '%s'", p->col); return -1; }
         p->elems[p->nelem++] = ei;
     }
     if (p->nelem == 0) {

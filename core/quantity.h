@@ -21,7 +21,7 @@ struct ms_print {
     int col0;                    /* first column in the result */
     int n1, n2;                  /* nodes */
     int elem;                    /* element index (-1: none) */
-    int elems[8];                /* spl(), eta(): the radiators */
+    int *elems;                  /* spl(), eta(): the radiators (in the design's arena) */
     int nelem;
     double dist;                 /* spl(): distance, m */
     const ms_print *inner;       /* gd(): the quantity whose phase is differentiated */
