@@ -6,6 +6,7 @@
 #include <strings.h>
 #include "dots.h"
 #include "../util/sivalue.h"
+#include "../util/units.h"
 
 static void set(ms_design *dsn, ms_optvalue *o, const char *key, const char *unit, const nl_card *c, int i, ms_diag *d)
 {
@@ -43,6 +44,18 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
                 if (nl_is_word(w) && !strcasecmp(w->text, modes[j])) m = j;
             if (m < 0) ms_error(d, &w->loc, "validity must be 'warn', 'note' or 'off', found '%s'", nl_item_text(w));
             else dsn->validity = m;
+            i += 2;
+            continue;
+        }
+        if (!strcmp(key, "vport") && has_val && i + 2 < c->nit) {
+            const nl_item *w = c->it[i + 2];
+            double v;
+            const char *trap;
+            if (w->k != NL_I_WORD || ms_si_text(d, &w->loc, key, w->text, "m/s") < 0) { i += 2; continue; }
+            if (ms_parse_number(w->text, &v, &trap) != 1 || !(v >= 0))
+                ms_error(d, &w->loc, "vport must be a number, m/s, not negative (0: no warning), found '%s'",
+                         nl_item_text(w));
+            else dsn->vport = v;
             i += 2;
             continue;
         }

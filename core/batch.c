@@ -98,6 +98,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
     ms_ac_work **work = ms_xcalloc((size_t)nt, sizeof *work);
     for (int i = 0; i < nt; i++) work[i] = ms_ac_work_new(t, cm);
     ms_store *store = ms_store_new();
+    unsigned char *told = ms_xcalloc((size_t)d->portwatch.n + 1, 1);
     ms_values **vals = ms_xcalloc(CHUNK, sizeof *vals);
     ms_result *res = ms_xcalloc(CHUNK, sizeof *res);
     ms_progress_start(&cm->prog, cm->progress, n);
@@ -165,7 +166,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
             }
             rc = prc;
             for (int j = 0; j < nc && !rc; j++) {
-                ms_ac_report(vals[j], &res[j], runs[c0 + j].label, cm->d);
+                ms_ac_report(vals[j], &res[j], runs[c0 + j].label, cm->d, told);
                 cm->st.variants++;
                 rc = sink ? sink(ctx, c0 + j, vals[j], &res[j]) : 0;
             }
@@ -183,6 +184,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
     free(vals);
     free(res);
     ms_store_free(&store);
+    free(told);
     ms_topo_free(&t);
     return rc;
 }

@@ -24,6 +24,7 @@ ms_design *ms_design_new(void)
     ms_vec_push(a, &d->nodes, "0");
     ms_vec_push(a, &d->nodelocs, ms_alloc(a, sizeof(ms_loc)));
     d->nnodes = 1;
+    d->vport = 17;               /* m/s peak: a usual limit against audible port noise */
     return d;
 }
 

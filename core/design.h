@@ -78,6 +78,8 @@ typedef struct ms_design {
     /* output requests: .print columns first, then quantities that only
      * measures use (not printed) */
     ms_vec prints;               /* ms_print * */
+    ms_vec portwatch;            /* ms_print *: u() of every YPORT, for the air-speed warning */
+    double vport;                /* .options vport: that warning's level, m/s peak (0: none) */
     int nprint;                  /* of them printed */
     /* .model cards */
     ms_vec models;               /* ms_modelcard * */

@@ -15,6 +15,7 @@ typedef struct ms_quantity {
     int ncols;                            /* 2 for complex v()/i() */
     int (*bind)(ms_design *, ms_print *, const char *const *args, const ms_loc *argloc, int nargs, ms_diag *);
     double complex (*value)(const ms_print *, const ms_sol *);
+    int real;                             /* a real value with no phase: not for gd() */
 } ms_quantity;
 
 static const ms_elem *inst(const ms_sol *s, int i) { return &s->v->el[i]; }
@@ -211,6 +212,110 @@ static double complex value_eta(const ms_print *p, const ms_sol *s)
     return pa / pe;
 }
 
+/* ---- loudspeaker quantities of a YDRIVER. Phasors are RMS values (the
+ * source magnitudes are), so x() is the RMS excursion and xpk() the peak. */
+static int bind_driver(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int nargs,
+                       ms_diag *dg, const char *need)
+{
+    if (nargs < 1) { ms_error(dg, &p->loc, "'%s' takes a YDRIVER", p->col); return -1; }
+    if (bind_i(c, p, args, argloc, 1, dg)) return -1;
+    const ms_delem *de = ms_design_elem(c, p->elem);
+    if (strcmp(de->e.type->prefix, "YDRIVER")) {
+        ms_error(dg, &argloc[0], "'%s' needs a YDRIVER, '%s' is a %s", p->col, args[0], de->e.type->name);
+        return -1;
+    }
+    if (!need) return 0;
+    int gx = 0, gp = 0;
+    for (const ms_param *t = de->e.type->params; t->name; t++) {
+        if (!strcmp(t->name, "xmax")) gx = de->given[t->id];
+        if (!strcmp(t->name, "pe")) gp = de->given[t->id];
+    }
+    if (!strcmp(need, "xmax") && !gx) {
+        ms_error(dg, &argloc[0], "'%s' needs xmax= on driver '%s'", p->col, args[0]);
+        return -1;
+    }
+    if (!gx && !gp) {
+        ms_error(dg, &argloc[0], "'%s' needs xmax= or pe= on driver '%s'", p->col, args[0]);
+        return -1;
+    }
+    return 0;
+}
+
+static int bind_drv(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int nargs, ms_diag *dg)
+{
+    if (nargs != 1) { ms_error(dg, &p->loc, "'%s' takes one YDRIVER", p->col); return -1; }
+    return bind_driver(c, p, args, argloc, nargs, dg, NULL);
+}
+
+static int bind_drv_x(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int nargs, ms_diag *dg)
+{
+    if (nargs != 1) { ms_error(dg, &p->loc, "'%s' takes one YDRIVER", p->col); return -1; }
+    return bind_driver(c, p, args, argloc, nargs, dg, "xmax");
+}
+
+/* splmax(drv, rad... [, r=]): the driver's own limits, and the radiators of spl() */
+static int bind_splmax(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int nargs,
+                       ms_diag *dg)
+{
+    if (nargs < 2) { ms_error(dg, &p->loc, "'%s' needs a YDRIVER and at least one radiator", p->col); return -1; }
+    if (bind_driver(c, p, args, argloc, nargs, dg, "xmax|pe")) return -1;
+    p->dist = 1.0;
+    return bind_flows(c, p, args, argloc, 1, nargs, dg);
+}
+
+static double dprobe(const ms_elem *e, const ms_sol *s, const char *q)
+{
+    double complex v = 0;
+    e->type->probe(e, s, q, &v);
+    return creal(v);
+}
+
+static double complex probe_c(const ms_elem *e, const ms_sol *s, const char *q)
+{
+    double complex v = 0;
+    e->type->probe(e, s, q, &v);
+    return v;
+}
+
+static double complex value_xpk(const ms_print *p, const ms_sol *s) { return M_SQRT2 * value_x(p, s); }
+
+/* the electrical power into the driver, Re(v i*) */
+static double pin_of(const ms_elem *e, const ms_sol *s) { return creal(probe_c(e, s, "vt") * conj(probe_c(e, s, "i"))); }
+static double complex value_pin(const ms_print *p, const ms_sol *s) { return pin_of(inst(s, p->elem), s); }
+
+/* the drive scale at which the peak excursion is xmax */
+static double xscale(const ms_print *p, const ms_sol *s)
+{
+    return dprobe(inst(s, p->elem), s, "xmax") / cabs(value_xpk(p, s));
+}
+
+static double complex value_vxmax(const ms_print *p, const ms_sol *s)
+{
+    return cabs(probe_c(inst(s, p->elem), s, "vt")) * xscale(p, s);
+}
+
+static double complex value_pxmax(const ms_print *p, const ms_sol *s)
+{
+    double k = xscale(p, s);
+    return pin_of(inst(s, p->elem), s) * k * k;
+}
+
+/* The pressure at the largest drive the limits allow: peak excursion at
+ * most xmax, power dissipated in the coil's re at most pe. */
+static double complex value_splmax(const ms_print *p, const ms_sol *s)
+{
+    const ms_elem *e = inst(s, p->elem);
+    double k = INFINITY, xmax = dprobe(e, s, "xmax"), pe = dprobe(e, s, "pe");
+    if (xmax > 0) k = xscale(p, s);
+    if (pe > 0) {
+        double ia = cabs(probe_c(e, s, "i")), pd = ia * ia * dprobe(e, s, "re");
+        if (sqrt(pe / pd) < k) k = sqrt(pe / pd);
+    }
+    return value_spl(p, s) * k;
+}
+
+static double complex value_q(const ms_print *p, const ms_sol *s) { return flow(p->elem, s); }
+
 static double complex value_gd(const ms_print *p, const ms_sol *s);
 
 static const ms_quantity quantities[] = {
@@ -224,7 +329,10 @@ static const ms_quantity quantities[] = {
     {"zr", MS_PART_RE, 1, bind_z, value_z},    {"zi", MS_PART_IM, 1, bind_z, value_z},
     {"spl", MS_PART_SPL, 1, bind_spl, value_spl}, {"splp", MS_PART_DEG, 1, bind_spl, value_spl},
     {"x", MS_PART_MAG, 1, bind_mech, value_x}, {"u", MS_PART_MAG, 1, bind_mech, velocity},
-    {"eta", MS_PART_RE, 1, bind_eta, value_eta}, {"gd", MS_PART_GD, 1, NULL, value_gd},
+    {"eta", MS_PART_RE, 1, bind_eta, value_eta, 1}, {"gd", MS_PART_GD, 1, NULL, value_gd},
+    {"xpk", MS_PART_MAG, 1, bind_drv, value_xpk}, {"q", MS_PART_MAG, 1, bind_mech, value_q},
+    {"pin", MS_PART_RE, 1, bind_drv, value_pin, 1}, {"vxmax", MS_PART_RE, 1, bind_drv_x, value_vxmax, 1},
+    {"pxmax", MS_PART_RE, 1, bind_drv_x, value_pxmax, 1}, {"splmax", MS_PART_SPL, 1, bind_splmax, value_splmax},
     {NULL, 0, 0, NULL, NULL},
 };
 
@@ -279,7 +387,7 @@ ms_print *ms_print_bind_gd(ms_design *d, const char *inner, const char *const *a
 {
     ms_print *in = ms_print_bind(d, inner, args, argloc, nargs, loc, dg);
     if (!in) return NULL;
-    if (in->part == MS_PART_GD || !strcmp(inner, "eta")) {
+    if (in->part == MS_PART_GD || quantities[in->kind].real) {
         ms_error(dg, loc, "gd() needs a complex quantity such as v(n), i(x) or spl(r)");
         return NULL;
     }

@@ -247,8 +247,31 @@ static void where_name(const ms_values *v, int u, char *buf, size_t cap)
     }
 }
 
-void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d)
+/* The peak air speed in each port against .options vport: once per port and run. */
+static void port_speed(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d, unsigned char *told)
 {
+    const ms_design *ds = v->d;
+    for (int j = 0; j < ds->portwatch.n; j++) {
+        const ms_print *p = ds->portwatch.v[j];
+        if (told && told[j]) continue;
+        double m = 0;
+        int at = -1;
+        for (int k = 0; k < r->npts; k++) {
+            double u = r->val[(size_t)k * (size_t)r->ncols + p->col0];
+            if (u > m) m = u, at = k;
+        }
+        if (at < 0 || !(M_SQRT2 * m > ds->vport)) continue;
+        const ms_elem *e = &v->el[p->elem];
+        ms_warning(d, &e->loc, "port '%s': the air speed reaches %.3g m/s peak at %.6g Hz%s%s, above vport=%g m/s, "
+                   "where ports are heard (chuffing): a larger port area, or a lower drive", e->name, M_SQRT2 * m,
+                   v->sweep.f[at], variant ? " in variant " : "", variant ? variant : "", ds->vport);
+        if (told) told[j] = 1;
+    }
+}
+
+void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d, unsigned char *told)
+{
+    port_speed(v, r, variant, d, told);
     const ms_loc *loc = &v->d->sweep.loc;
     const char *in = variant ? " in variant " : "", *vn = variant ? variant : "";
     int nfail = 0, nnear = 0, ninacc = 0;
@@ -292,6 +315,6 @@ int ms_ac_solve(const ms_topo *t, ms_values *v, ms_result *r, int want_x, ms_com
     }
     cm->st.variants++;
     ms_ac_finish(v, r);
-    ms_ac_report(v, r, NULL, cm->d);
+    ms_ac_report(v, r, NULL, cm->d, NULL);
     return 0;
 }

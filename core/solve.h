@@ -43,7 +43,9 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
  * points; then the point messages in frequency order (variant names the
  * variant in them, NULL if there is one). */
 void ms_ac_finish(const ms_values *v, ms_result *r);
-void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d);
+/* told: per port of the design, whether its air-speed warning was given in
+ * this run (a stepped run warns once per port); NULL: always. */
+void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d, unsigned char *told);
 
 /* The whole sweep of one variant, blocks on OpenMP threads. 0 or -1. */
 int ms_ac_solve(const ms_topo *t, ms_values *v, ms_result *r, int want_x, ms_common *cm);

@@ -506,5 +506,13 @@ ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
         return d;
     }
     if (!d->nprint) ms_print_default(d);
+    /* the air speed in every port, watched for the vport warning */
+    for (int i = 0; d->vport > 0 && i < d->elems.n; i++) {
+        const ms_elem *e = &ms_design_elem(d, i)->e;
+        if (strcmp(e->type->prefix, "YPORT")) continue;
+        const char *args[1] = {e->name};
+        ms_print *p = ms_print_bind(d, "u", args, &e->loc, 1, &e->loc, dg);
+        if (p) ms_vec_push(d->arena, &d->portwatch, (void *)ms_print_add_measured(d, p));
+    }
     return d;
 }

@@ -24,7 +24,7 @@
 #include "../core/design.h"
 #include "../util/xalloc.h"
 
-enum { P_RE, P_LE, P_RLE, P_BL, P_MMS, P_MMD, P_CMS, P_RMS, P_SD, P_A, P_MODEL, P_L2, P_R2, P_KE, P_N };
+enum { P_RE, P_LE, P_RLE, P_BL, P_MMS, P_MMD, P_CMS, P_RMS, P_SD, P_A, P_MODEL, P_L2, P_R2, P_KE, P_N, P_XMAX, P_PE };
 static const ms_param params[] = {
     {"re", P_RE, MS_P_REAL, "ohm", "voice-coil DC resistance", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 0.01, .hi = 1000},
     {"le", P_LE, MS_P_REAL, "H", "voice-coil inductance", -1, MS_PF_GE0, 0, .lo = 1e-08, .hi = 0.1},
@@ -41,6 +41,10 @@ static const ms_param params[] = {
     {"r2", P_R2, MS_P_REAL, "ohm", "lr2: resistance in parallel with l2", -1, MS_PF_GT0, 0, .lo = 0.01, .hi = 100000},
     {"ke", P_KE, MS_P_REAL, "ohm s^n", "semi: semi-inductance factor", -1, MS_PF_GT0, 0, .lo = 1e-05, .hi = 10},
     {"n", P_N, MS_P_REAL, "", "semi: exponent, 0 < n < 1", -1, MS_PF_GT0, 0},
+    {"xmax", P_XMAX, MS_P_REAL, "m", "peak linear excursion (for xpk, vxmax, pxmax, splmax)", -1, MS_PF_GT0, 0,
+     .lo = 1e-6, .hi = 0.1},
+    {"pe", P_PE, MS_P_REAL, "W", "thermal power limit, dissipated in re (for splmax)", -1, MS_PF_GT0, 0, .lo = 1e-4,
+     .hi = 1e4},
     {0},
 };
 
@@ -180,12 +184,18 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
-/* i: coil current; u: diaphragm velocity; q: volume velocity out of front. */
+/* i: coil current; u: diaphragm velocity; q: volume velocity out of front;
+ * vt: the voltage across the coil terminals; re, xmax, pe: the parameters
+ * (xmax and pe -1 if absent), for the loudspeaker quantities. */
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {
     if (!strcmp(q, "i")) *out = s->x[e->br[0]];
     else if (!strcmp(q, "u")) *out = s->x[e->br[1]];
     else if (!strcmp(q, "q")) *out = area(e) * s->x[e->br[1]];
+    else if (!strcmp(q, "vt")) *out = ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]);
+    else if (!strcmp(q, "re")) *out = e->p[P_RE];
+    else if (!strcmp(q, "xmax")) *out = e->given[P_XMAX] ? e->p[P_XMAX] : -1;
+    else if (!strcmp(q, "pe")) *out = e->given[P_PE] ? e->p[P_PE] : -1;
     else return -1;
     return 0;
 }

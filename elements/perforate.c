@@ -41,8 +41,14 @@ static int validity(const ms_elem *e, ms_validity *out)
     return el_valid_wide("the holes' wide-tube resistance", e->p[P_A], out, 0);
 }
 
+/* u: the air's mean particle velocity in the open area, m/s */
+static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+{
+    return el_probe_duct(e, s, q, out, e->p[P_N] * M_PI * e->p[P_A] * e->p[P_A]);
+}
+
 const ms_elem_type el_perforate = {
     .name = "perforate", .prefix = "YPERFORATE", .nterm = 2, .nbr = 1, .params = params,
     .help = "perforated sheet: resistance and mass of N holes", .check = check, .setup = el_z_setup,
-    .ac_load = ac_load, .probe = el_probe_branch, .validity = validity,
+    .ac_load = ac_load, .probe = probe, .validity = validity,
 };

@@ -64,6 +64,13 @@ int el_edges_twoport(const ms_elem *e, ms_edge *out)
     return 2;
 }
 
+int el_probe_duct(const ms_elem *e, const ms_sol *s, const char *q, double complex *out, double area)
+{
+    if (strcmp(q, "u")) return el_probe_branch(e, s, q, out);
+    *out = s->x[e->br[0]] / area;
+    return 0;
+}
+
 int el_probe_branch(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {
     if (strcmp(q, "i")) return -1;

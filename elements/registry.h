@@ -30,5 +30,8 @@ int el_edges_twoport(const ms_elem *e, ms_edge *out);
 /* Current through a branch element (V, L, E, H, ...). */
 double el_inductance(const ms_elem *inductor);
 int el_probe_branch(const ms_elem *e, const ms_sol *s, const char *q, double complex *out);
+/* As el_probe_branch, and "u": the mean particle velocity, the branch's
+ * volume velocity over the open area. */
+int el_probe_duct(const ms_elem *e, const ms_sol *s, const char *q, double complex *out, double area);
 
 #endif

@@ -30,8 +30,14 @@ static int validity(const ms_elem *e, ms_validity *out)
     return el_valid_lumped(e, "a lumped slit", e->p[P_L], out, 1);
 }
 
+/* u: the air's mean particle velocity in the open area, m/s */
+static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+{
+    return el_probe_duct(e, s, q, out, e->p[P_T] * e->p[P_W]);
+}
+
 const ms_elem_type el_slit = {
     .name = "slit", .prefix = "YSLIT", .nterm = 2, .nbr = 1, .params = params,
     .help = "narrow slit: viscous resistance and mass", .setup = el_z_setup, .ac_load = ac_load,
-    .probe = el_probe_branch, .validity = validity,
+    .probe = probe, .validity = validity,
 };

@@ -43,8 +43,14 @@ static int validity(const ms_elem *e, ms_validity *out)
     return el_valid_lumped(e, "a lumped acoustic mass (for a long tube, YWAVEGUIDE)", e->p[P_L], out, 1);
 }
 
+/* u: the air's mean particle velocity in the open area, m/s */
+static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+{
+    return el_probe_duct(e, s, q, out, M_PI * e->p[P_R] * e->p[P_R]);
+}
+
 const ms_elem_type el_tube = {
     .name = "tube", .prefix = "YTUBE", .nterm = 2, .nbr = 1, .params = params,
     .help = "narrow tube: viscous resistance and mass, Poiseuille to wide-tube",
-    .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch, .validity = validity,
+    .setup = el_z_setup, .ac_load = ac_load, .probe = probe, .validity = validity,
 };

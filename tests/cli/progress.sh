@@ -7,7 +7,7 @@ command -v script > /dev/null || { echo "script (util-linux) not installed: skip
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 # 10,000 variants of the vented microspeaker: a few seconds
 sed -e 's/^Xorig 1 vented ap=1.785m lp=28m vb=3e-6/.param vb=3e-6\nXorig 1 vented ap=1.785m lp=28m vb={vb}/' \
-    -e 's/validity=note/validity=off/' -e 's/^\.ac .*/.ac lin 200 20 20k\n.step param vb 1e-6 100.99e-6 0.01e-6\n.meas ac z400 FIND zm(v1) AT=400/' \
+    -e 's/validity=note/validity=off/' -e 's/vport=40/vport=0/' -e 's/^\.ac .*/.ac lin 200 20 20k\n.step param vb 1e-6 100.99e-6 0.01e-6\n.meas ac z400 FIND zm(v1) AT=400/' \
     netlists/microspeaker-vented.cir > "$t/deck.cir"
 script -qec "$MSSPICE run $t/deck.cir --meas $t/tty.csv -o /dev/null" "$t/typescript" > /dev/null 2>&1
 $MSSPICE run "$t/deck.cir" --meas "$t/pipe.csv" -o /dev/null 2> "$t/err"
