@@ -4,6 +4,7 @@
  * in a measure file, which has no freq, the leading columns whose values
  * the two files share row for row (the stepped parameters, whatever their
  * names). Exit 0 equal, 1 different, 2 bad input. */
+#include <fnmatch.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -112,15 +113,49 @@ static void where(const ms_table *t, int k, int nk, int freq, char *buf, size_t 
     if (!nk) snprintf(buf, cap, "row %d", k + 1);
 }
 
-static int compare(const ms_table *a, const ms_table *b, int nk, int freq, const int *map, double rtol, double atol,
-                   FILE *out)
+/* Tolerances: the global rtol and atol, turned for levels and phases into
+ * the absolute tolerance they imply (a relative error rtol of a pressure is
+ * 20 log10(1 + rtol) dB; of a phase, rtol of a half turn), then the --tol
+ * entries whose glob matches the column, the last one winning. */
+typedef struct tolspec { const char *glob; double v; int rel; } tolspec;
+
+static int has_kind(const char *col, const char *const *kinds)
 {
-    int ndiff = 0;
+    for (int i = 0; kinds[i]; i++) {
+        size_t n = strlen(kinds[i]);
+        if (!strncmp(col, kinds[i], n) && col[n] == '(') return 1;
+    }
+    return 0;
+}
+
+static void col_tol(const char *col, double rtol, double atol, const tolspec *ts, int nts, double *r, double *a)
+{
+    static const char *const db[] = {"spl", "splmax", "vdb", "idb", NULL};
+    static const char *const deg[] = {"zp", "splp", NULL};
+    static const char *const rad[] = {"vp", "ip", NULL};
+    *r = rtol, *a = atol;
+    if (has_kind(col, db)) *r = 0, *a = atol + 20 * log10(1 + rtol);
+    else if (has_kind(col, deg)) *r = 0, *a = atol + 180 * rtol;
+    else if (has_kind(col, rad)) *r = 0, *a = atol + M_PI * rtol;
+    for (int i = 0; i < nts; i++)
+        if (!fnmatch(ts[i].glob, col, 0)) {
+            if (ts[i].rel) *r = ts[i].v, *a = 0;
+            else *r = 0, *a = ts[i].v;
+        }
+}
+
+static int compare(const ms_table *a, const ms_table *b, int nk, int freq, const int *map, const int *bcol,
+                   double rtol_g, double atol_g, const tolspec *ts, int nts, FILE *out)
+{
+    int ndiff = 0, special = nts > 0;
     for (int j = nk; j < a->ncols; j++) {
+        double rtol, atol;
+        col_tol(a->hdr[j], rtol_g, atol_g, ts, nts, &rtol, &atol);
+        if (rtol != rtol_g || atol != atol_g) special = 1;
         int nbad = 0, first = -1, worst = -1;
         double wdev = 0;
         for (int k = 0; k < a->nrows; k++) {
-            size_t ia = (size_t)k * a->ncols + j, ib = (size_t)map[k] * b->ncols + j;
+            size_t ia = (size_t)k * a->ncols + j, ib = (size_t)map[k] * b->ncols + bcol[j];
             double x = a->v[ia], y = b->v[ib];
             int ok;
             double dev;
@@ -136,36 +171,73 @@ static int compare(const ms_table *a, const ms_table *b, int nk, int freq, const
         }
         if (!nbad) continue;
         ndiff++;
-        double x = a->v[(size_t)worst * a->ncols + j], y = b->v[(size_t)map[worst] * b->ncols + j];
+        double x = a->v[(size_t)worst * a->ncols + j], y = b->v[(size_t)map[worst] * b->ncols + bcol[j]];
         char w[512], f[512];
         where(a, worst, nk, freq, w, sizeof w);
         where(a, first, nk, freq, f, sizeof f);
-        fprintf(out, "%s: %d of %d %s differ; worst at %s: %.10g vs %.10g (|a-b| = %.3g, rel %.3g); first at %s\n",
-                a->hdr[j], nbad, a->nrows, freq >= 0 ? "points" : "rows", w, x, y, fabs(x - y),
-                y != 0 ? fabs(x - y) / fabs(y) : INFINITY, f);
+        fprintf(out, "%s: %d of %d %s differ; worst at %s: %.10g vs %.10g (|a-b| = %.3g, rel %.3g; tolerance "
+                "rtol=%g atol=%g); first at %s\n", a->hdr[j], nbad, a->nrows, freq >= 0 ? "points" : "rows", w, x, y,
+                fabs(x - y), y != 0 ? fabs(x - y) / fabs(y) : INFINITY, rtol, atol, f);
     }
     if (!ndiff)
-        fprintf(out, "equal: %d columns, %d %s within rtol=%g atol=%g\n", a->ncols - nk, a->nrows,
-                freq >= 0 ? "points" : "rows", rtol, atol);
+        fprintf(out, "equal: %d columns, %d %s within rtol=%g atol=%g%s\n", a->ncols - nk, a->nrows,
+                freq >= 0 ? "points" : "rows", rtol_g, atol_g,
+                special ? " (levels and phases: the absolute tolerance that implies; --tol where given)" : "");
     return ndiff ? 1 : 0;
 }
 
-static int diff_files(const char *pa, const char *pb, double rtol, double atol, FILE *out, FILE *err)
+/* The columns of a found in b by name (bcol), the keys in the same places;
+ * the columns that only one file has named. 0 or -1 (reported). */
+static int pair_columns(const ms_table *a, const ms_table *b, const char *pa, const char *pb, int nk, int *bcol,
+                        FILE *err)
+{
+    int bad = 0;
+    for (int j = 0; j < a->ncols; j++) {
+        bcol[j] = -1;
+        for (int i = 0; i < b->ncols; i++)
+            if (!strcmp(a->hdr[j], b->hdr[i])) { bcol[j] = i; break; }
+        if (bcol[j] < 0) { fprintf(err, "msspice diff: error: column '%s' is in %s, not in %s\n", a->hdr[j], pa, pb); bad = 1; }
+        else if (j < nk && bcol[j] != j) {
+            fprintf(err, "msspice diff: error: key column '%s' is column %d in %s, %d in %s\n", a->hdr[j], j + 1, pa,
+                    bcol[j] + 1, pb);
+            bad = 1;
+        }
+    }
+    for (int i = 0; i < b->ncols; i++) {
+        int found = 0;
+        for (int j = 0; j < a->ncols && !found; j++) found = !strcmp(a->hdr[j], b->hdr[i]);
+        if (!found) { fprintf(err, "msspice diff: error: column '%s' is in %s, not in %s\n", b->hdr[i], pb, pa); bad = 1; }
+    }
+    return bad ? -1 : 0;
+}
+
+static int diff_files(const char *pa, const char *pb, double rtol, double atol, const tolspec *ts, int nts, FILE *out,
+                      FILE *err)
 {
     ms_table a, b;
     int ra = ms_table_read(&a, pa, err), rb = ms_table_read(&b, pb, err);
-    int rc = 2, *map = NULL;
+    int rc = 2, *map = NULL, *bcol = NULL;
     if (ra || rb) goto done;
-    if (a.ncols != b.ncols) {
-        fprintf(err, "msspice diff: error: headers differ: %s has %d columns, %s has %d\n", pa, a.ncols, pb, b.ncols);
-        goto done;
-    }
-    for (int j = 0; j < a.ncols; j++)
-        if (strcmp(a.hdr[j], b.hdr[j])) {
-            fprintf(err, "msspice diff: error: headers differ in column %d: '%s' vs '%s'\n", j + 1, a.hdr[j], b.hdr[j]);
-            goto done;
-        }
     int freq = ms_table_col(&a, "freq");
+    bcol = ms_xmalloc((size_t)(a.ncols ? a.ncols : 1) * sizeof *bcol);
+    if (pair_columns(&a, &b, pa, pb, freq >= 0 ? freq + 1 : 0, bcol, err)) goto done;
+    for (int j = 0; j < a.ncols; j++)
+        if (bcol[j] != j) {   /* the same columns in another order: keys are compared in place, so reorder b */
+            ms_table c = b;
+            c.v = ms_xmalloc((size_t)b.nrows * (size_t)b.ncols * sizeof *c.v);
+            c.empty = ms_xmalloc((size_t)b.nrows * (size_t)b.ncols);
+            for (int k = 0; k < b.nrows; k++)
+                for (int q = 0; q < a.ncols; q++) {
+                    c.v[(size_t)k * b.ncols + q] = b.v[(size_t)k * b.ncols + bcol[q]];
+                    c.empty[(size_t)k * b.ncols + q] = b.empty[(size_t)k * b.ncols + bcol[q]];
+                }
+            free(b.v);
+            free(b.empty);
+            b.v = c.v;
+            b.empty = c.empty;
+            for (int q = 0; q < a.ncols; q++) bcol[q] = q;
+            break;
+        }
     const char *what = freq == 0 ? "frequency columns" : "rows";
     if (a.nrows != b.nrows) {
         fprintf(err, "msspice diff: error: %s differ: %d rows in %s, %d in %s\n", what, a.nrows, pa, b.nrows, pb);
@@ -187,9 +259,10 @@ static int diff_files(const char *pa, const char *pb, double rtol, double atol, 
         }
         goto done;
     }
-    rc = compare(&a, &b, nk, freq, map, rtol, atol, out);
+    rc = compare(&a, &b, nk, freq, map, bcol, rtol, atol, ts, nts, out);
 done:
     free(map);
+    free(bcol);
     ms_table_free(&a);
     ms_table_free(&b);
     return rc;
@@ -198,16 +271,47 @@ done:
 int ms_cmd_diff(int argc, char **argv)
 {
     const char *f[2] = {NULL, NULL};
-    int nf = 0;
+    int nf = 0, nts = 0, rc;
     double rtol = 1e-9, atol = 0;
+    tolspec *ts = ms_xcalloc((size_t)argc + 1, sizeof *ts);
     for (int i = 0; i < argc; i++) {
         const char *a = argv[i];
-        if (!strcmp(a, "--rtol") && i + 1 < argc) { if (ms_parse_num(a, argv[++i], &rtol) || rtol < 0) return 2; }
-        else if (!strcmp(a, "--atol") && i + 1 < argc) { if (ms_parse_num(a, argv[++i], &atol) || atol < 0) return 2; }
-        else if (a[0] == '-' && a[1]) return ms_bad_option(a);
+        if ((!strcmp(a, "--rtol") || !strcmp(a, "--atol") || !strcmp(a, "--tol")) && i + 1 >= argc) {
+            fprintf(stderr, "msspice: error: %s needs a value\n", a);
+            free(ts);
+            return 2;
+        }
+        if (!strcmp(a, "--rtol") || !strcmp(a, "--atol")) {
+            double *v = a[2] == 'r' ? &rtol : &atol;
+            if (ms_parse_num(a, argv[++i], v)) { free(ts); return 2; }
+            if (!(*v >= 0)) {
+                fprintf(stderr, "msspice: error: %s must not be negative, got '%s'\n", a, argv[i]);
+                free(ts);
+                return 2;
+            }
+        } else if (!strcmp(a, "--tol")) {
+            /* GLOB=VALUE (absolute, in the column's unit) or GLOB=VALUE% (relative) */
+            const char *s = argv[++i], *eq = strrchr(s, '=');
+            char *end = NULL;
+            double v = eq ? strtod(eq + 1, &end) : 0;
+            int rel = end && *end == '%';
+            if (!eq || eq == s || !end || end == eq + 1 || (*end && !(rel && !end[1])) || !(v >= 0)) {
+                fprintf(stderr, "msspice: error: --tol takes COLUMNS=VALUE or COLUMNS=VALUE%% (as 'spl*=0.05' or "
+                        "'zm*=0.5%%'), got '%s'\n", s);
+                free(ts);
+                return 2;
+            }
+            char *glob = ms_xmalloc((size_t)(eq - s) + 1);
+            memcpy(glob, s, (size_t)(eq - s));
+            glob[eq - s] = 0;
+            ts[nts++] = (tolspec){glob, rel ? v / 100 : v, rel};
+        } else if (a[0] == '-' && a[1]) { free(ts); return ms_bad_option(a); }
         else if (nf < 2) f[nf++] = a;
-        else { fprintf(stderr, "msspice: error: diff takes two files\n"); return 2; }
+        else { fprintf(stderr, "msspice: error: diff takes two files\n"); free(ts); return 2; }
     }
-    if (nf != 2) return ms_usage(stderr, 2);
-    return diff_files(f[0], f[1], rtol, atol, stdout, stderr);
+    if (nf != 2) { free(ts); return ms_usage(stderr, 2); }
+    rc = diff_files(f[0], f[1], rtol, atol, ts, nts, stdout, stderr);
+    for (int i = 0; i < nts; i++) free((void *)ts[i].glob);
+    free(ts);
+    return rc;
 }

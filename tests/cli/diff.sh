@@ -17,7 +17,8 @@ $MSSPICE diff "$t/c.csv" "$t/a.csv" --rtol 1e-5 > /dev/null
 # header mismatch and frequency mismatch: exit 2
 sed '1s/vm(out)/vm(x)/' "$t/a.csv" > "$t/d.csv"
 st=0; $MSSPICE diff "$t/d.csv" "$t/a.csv" 2> "$t/err" || st=$?
-[ $st -eq 2 ] && grep -q 'headers differ' "$t/err"
+[ $st -eq 2 ] && grep -q "column 'vm(x)' is in $t/d.csv, not in $t/a.csv" "$t/err" &&
+    grep -q "column 'vm(out)' is in $t/a.csv, not in $t/d.csv" "$t/err"
 awk -F, 'BEGIN{OFS=","} NR==3{$1="1.5e+02"} {print}' "$t/a.csv" > "$t/e.csv"
 st=0; $MSSPICE diff "$t/e.csv" "$t/a.csv" 2> "$t/err" || st=$?
 [ $st -eq 2 ] && grep -q 'frequency columns differ at row 2' "$t/err"
@@ -29,4 +30,24 @@ printf 'freq,x\n1,0\n' > "$t/g.csv"; printf 'freq,x\n1,1e-20\n' > "$t/h.csv"
 st=0; $MSSPICE diff "$t/g.csv" "$t/h.csv" > /dev/null || st=$?
 [ $st -eq 1 ]
 $MSSPICE diff "$t/g.csv" "$t/h.csv" --atol 1e-18 > /dev/null
+# the same columns in another order compare by name
+awk -F, 'BEGIN{OFS=","} {t=$2; $2=$3; $3=t; print}' "$t/a.csv" > "$t/r.csv"
+$MSSPICE diff "$t/r.csv" "$t/a.csv" | grep -q '^equal: 3 columns'
+# per-column tolerances: levels absolute in dB, magnitudes relative in %
+printf 'freq,spl(f),zm(v1)\n100,90,8\n200,91,9\n' > "$t/m.csv"
+printf 'freq,spl(f),zm(v1)\n100,90.04,8.03\n200,91,9\n' > "$t/n.csv"
+st=0; $MSSPICE diff "$t/m.csv" "$t/n.csv" > "$t/out" || st=$?
+[ $st -eq 1 ] && grep -q '^spl(f): 1 of 2 points differ' "$t/out" && grep -q '^zm(v1): 1 of 2 points differ' "$t/out"
+$MSSPICE diff "$t/m.csv" "$t/n.csv" --tol 'spl*=0.05' --tol 'zm*=0.5%' > "$t/out"
+grep -q '^equal: 2 columns' "$t/out"
+st=0; $MSSPICE diff "$t/m.csv" "$t/n.csv" --tol 'spl*=0.03' --tol 'zm*=0.5%' > "$t/out" || st=$?
+[ $st -eq 1 ] && grep -q '^spl(f): 1 of 2 points differ.*tolerance rtol=0 atol=0.03' "$t/out" && ! grep -q '^zm' "$t/out"
+# a level's default tolerance is what rtol implies in dB: 1e-9 relative is 8.7e-9 dB, near 0 dB too
+printf 'freq,spl(f)\n100,0\n' > "$t/p.csv"; printf 'freq,spl(f)\n100,5e-9\n' > "$t/q.csv"
+$MSSPICE diff "$t/p.csv" "$t/q.csv" > /dev/null
+# bad option values are messages
+for bad in "--rtol -1" "--rtol x" "--atol" "--tol spl" "--tol =1" "--tol spl=x" "--tol spl=1%%" "--tol spl=-1"; do
+    st=0; $MSSPICE diff "$t/m.csv" "$t/n.csv" $bad 2> "$t/err" > /dev/null || st=$?
+    [ $st -eq 2 ] && grep -q '^msspice: error: ' "$t/err" || { echo "no message for $bad"; cat "$t/err"; exit 1; }
+done
 echo pass

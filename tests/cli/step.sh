@@ -137,5 +137,5 @@ grep -q "^vdb(out): 1 of 369 points differ; worst at $want" "$t/out" || { cat "$
 grep -v '^\.step param c' "$t/rc.cir" > "$t/fewer.cir"
 $MSSPICE run "$t/fewer.cir" -o "$t/d.csv"
 st=0; $MSSPICE diff "$t/d.csv" "$t/a.csv" 2> "$t/err" || st=$?
-[ $st -eq 2 ] && grep -q 'headers differ' "$t/err"
+[ $st -eq 2 ] && grep -q "column 'c' is in $t/a.csv, not in $t/d.csv" "$t/err"
 echo pass
