@@ -25,6 +25,8 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
+double el_cavity_volume(const ms_elem *e) { return e->p[P_V]; }
+
 static int validity(const ms_elem *e, ms_validity *out)
 {
     double d = cbrt(e->p[P_V]);

@@ -135,6 +135,27 @@ static int derive(ms_elem *e, const ms_prep *pp)
     return 0;
 }
 
+int el_driver_box(const ms_elem *e, const ms_elem *all, int n, el_box *box)
+{
+    for (int s = 3; s >= 2; s--) {   /* the rear first: the usual box */
+        int node = e->node[s];
+        if (!node) continue;
+        *box = (el_box){s, 0, 0, 0};
+        double inv = 0;
+        for (int i = 0; i < n; i++) {
+            const ms_elem *o = &all[i];
+            int on = o->nnode == 2 && (o->node[0] == node || o->node[1] == node);
+            if (on && o->type == &el_cavity) box->vb += el_cavity_volume(o);
+            if (on && o->type == &el_port) { inv += 1 / el_port_mass(o); box->nport++; }
+        }
+        if (box->vb > 0) {
+            box->mport = box->nport ? 1 / inv : 0;
+            return 1;
+        }
+    }
+    return 0;
+}
+
 static void destroy(ms_elem *e) { free(e->priv); e->priv = NULL; }
 
 static double complex coil_z(const ms_elem *e, double w)

@@ -36,6 +36,12 @@ static int validity(const ms_elem *e, ms_validity *out)
     return el_valid_lumped(e, "a lumped acoustic mass (for a long duct, YWAVEGUIDE)", e->p[P_L], out, n);
 }
 
+double el_port_mass(const ms_elem *e)
+{
+    double a = e->p[P_R], k = e->given[P_K] ? e->p[P_K] : 0.85 + 0.61;
+    return e->med->rho * (e->p[P_L] + k * a) / (M_PI * a * a);
+}
+
 /* u: the air's mean particle velocity in the open area, m/s */
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {

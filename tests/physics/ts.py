@@ -48,4 +48,24 @@ ck.close("table16 spl_1w vs eq. 76", t16["spl_1w"], 10 * math.log10(t16["eta0"] 
 # mmd given instead of mms: the same driver
 t16b = ts("YDRIVER d 1 0 f 0 re=6.17548 bl=0.974776 mmd=0.000119545 cms=0.000463863 rms=0.109264 a=10m")
 ck.close("mmd -> mms", t16b["mms"], 0.000125998, rtol=1e-5)
+# the box system: Small's closed box (fc = fs sqrt(1 + alpha), Qtc = Qts sqrt(1 + alpha), alpha = Vas/Vb)
+# and the Helmholtz tuning of a vented one (fb = c/(2 pi) sqrt(S/(Vb (l + 1.46 r)))), computed here
+drv = "YDRIVER d 1 0 f r re=6.17548 bl=0.974776 mms=1.25998e-4 cms=4.63863e-4 rms=0.109264 a=10m"
+sd = math.pi * 0.01 ** 2
+mms, cms, rms, re_, bl = 1.25998e-4, 4.63863e-4, 0.109264, 6.17548, 0.974776
+ws = 1 / math.sqrt(mms * cms)
+qts = 1 / (1 / (ws * mms / rms) + 1 / (ws * mms * re_ / bl ** 2))
+vas = 1.21 * 343 ** 2 * sd * sd * cms
+closed = ts(drv + "\nYCAVITY box r 0 v=2u")
+alpha = vas / 2e-6
+ck.close("closed box alpha", closed["box_alpha"], alpha, rtol=1e-9)
+ck.close("closed box fc", closed["box_fc"], ws / (2 * math.pi) * math.sqrt(1 + alpha), rtol=1e-9)
+ck.close("closed box Qtc", closed["box_qtc"], qts * math.sqrt(1 + alpha), rtol=1e-9)
+ck.true("closed box: no fb", "box_fb" not in closed)
+vented = ts(drv + "\nYCAVITY box r 0 v=4u\nYPORT duct r 0 r=2m l=10m")
+fb = 343 / (2 * math.pi) * math.sqrt(math.pi * 2e-3 ** 2 / (4e-6 * (10e-3 + 1.46 * 2e-3)))
+ck.close("vented box fb", vented["box_fb"], fb, rtol=1e-9)
+ck.close("vented box h", vented["box_h"], fb / (ws / (2 * math.pi)), rtol=1e-9)
+ck.true("vented box: no fc", "box_fc" not in vented)
+ck.true("free air: no box rows", not any(k.startswith("box_") for k in t16))
 ck.done()
