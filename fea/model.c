@@ -248,6 +248,33 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
         if ((!strcmp(k, "alpha") || !strcmp(k, "beta")) && !have_damp) fm->damp.kind = FEA_DAMP_RAYLEIGH;
         if (!strcmp(k, "zeta") && !card_has(card, "zeta2")) fm->damp.zeta[1] = v;
     }
+    /* The PEI film, its coil and its damping are the microspeaker's defaults
+     * only: another geometry states its material (nu defaults to 0.3) and,
+     * for an impedance, its damping. */
+    if (fm->geometry != FEA_GEO_MICRO) {
+        static const char *const need[] = {"e", "rho", "t"};
+        static const char *const what[] = {"Young's modulus, Pa", "density, kg/m^3", "thickness, m"};
+        char missing[160] = "";
+        for (int q = 0; q < 3; q++) {
+            int given = card_has(card, need[q]);
+            size_t nk = strlen(need[q]);
+            for (int i = 0; i < card->n && !given; i++)
+                given = !strncmp(card->kv[i].key, need[q], nk) && card->kv[i].key[nk] == '.';
+            if (!given) {
+                size_t l = strlen(missing);
+                snprintf(missing + l, sizeof missing - l, "%s%s= (%s)", l ? ", " : "", need[q], what[q]);
+            }
+        }
+        if (missing[0]) {
+            ms_error(d, &card->loc, "model '%s': a %s has no default material: give %s (the PEI film is the default "
+                     "of geometry=microspeaker only)", card->name,
+                     fm->geometry == FEA_GEO_DISC ? "disc" : fm->geometry == FEA_GEO_RECT ? "rectangle" : "mesh", missing);
+            nerr++;
+        }
+        if (!card_has(card, "nu")) fm->mat[0].nu = 0.3;
+        fm->no_damping = !have_damp && !card_has(card, "zeta") && !card_has(card, "zeta2") && !card_has(card, "eta") &&
+                         !card_has(card, "alpha") && !card_has(card, "beta");
+    }
     if (!have_fix) {
         fea_fixspec *fx = fm->fix;
         switch (fm->geometry) {
@@ -484,6 +511,12 @@ int fea_model_impedance(fea_model *fm, const double *f, int nf, int nport, int n
 {
     char path[2200];
     int np2 = nport * nport;
+    if (fm->no_damping) {
+        ms_error(d, &fm->card.loc, "model '%s': an impedance needs damping, and only geometry=microspeaker has a "
+                 "default (its film's zeta 0.16 / 0.07): give zeta= (modal damping ratio), eta= (hysteretic loss "
+                 "factor) or alpha=/beta= (Rayleigh)", fm->card.name);
+        return -1;
+    }
     uint64_t key = cache_key(fm, f, nf);
     key = ms_hash(key, &nport, sizeof nport);
     cache_path(key, path, sizeof path);

@@ -40,6 +40,7 @@ typedef struct fea_model {
     int method, nmodes;
     double modes_factor;        /* modal: modes up to this times the top frequency */
     int port_coil;              /* impedance at the coil's velocity instead of u_mean */
+    int no_damping;             /* a geometry other than the microspeaker without damping keys */
     /* built */
     int built, cm_started;
     cholmod_common cm;
