@@ -123,6 +123,17 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             }
             continue;
         }
+        if (!strncmp(args[i], "angle=", 6)) {
+            const char *trap;
+            double deg;
+            if (!ms_parse_number(args[i] + 6, &deg, &trap) || !(fabs(deg) <= 90)) {
+                ms_error(dg, &argloc[i], "'%s': the listening angle is a number of degrees from -90 to 90", args[i]);
+                return -1;
+            }
+            p->angle = deg * M_PI / 180;
+            p->geom = 1;
+            continue;
+        }
         int ei = ms_design_find_elem(c, args[i]);
         if (ei < 0) {
             no_elem(c, args[i], &argloc[i], dg);
@@ -134,6 +145,10 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             return -1;
         }
         p->elems[p->nelem++] = ei;
+        const ms_delem *de = ms_design_elem(c, ei);
+        if (!strcmp(e->type->prefix, "YRADIATOR"))
+            for (const ms_param *q = e->type->params; q->name; q++)
+                if ((!strcmp(q->name, "x") || !strcmp(q->name, "y")) && de->given[q->id]) p->geom = 1;
     }
     if (p->nelem == 0) {
         ms_error(dg, &p->loc, "'%s' needs at least one radiating element", p->col);
@@ -157,14 +172,38 @@ static double complex flow(int ei, const ms_sol *s)
     return u;
 }
 
-/* Far-field pressure at p->dist: j w rho U exp(-jkr) / (2 pi r) (4 pi r in full space). */
+/* The far-field pressure of the sources at the listening point, each
+ * j w rho U D exp(-jkd) / (2 pi d) (4 pi d in full space): on the axis at
+ * p->dist from the origin, or at p->angle in the x-z plane; d the path from
+ * the source's centre, D the baffled-piston directivity 2 J1(ka s)/(ka s),
+ * s the sine of the angle off the source's own axis (1 for any source but
+ * a YRADIATOR, a point at the origin). Without angle= and positions, the
+ * flows share one path and are summed first. */
 static double complex value_spl(const ms_print *p, const ms_sol *s)
 {
     const ms_medium *o = &s->v->med;
-    double complex u = 0;
-    for (int i = 0; i < p->nelem; i++) u += flow(p->elems[i], s);
-    double k = s->omega / o->c, r = p->dist;
-    return I * s->omega * o->rho * u * cexp(-I * k * r) / ((o->fullspace ? 4 : 2) * M_PI * r);
+    double k = s->omega / o->c, r = p->dist, den = (o->fullspace ? 4 : 2) * M_PI;
+    if (!p->geom) {
+        double complex u = 0;
+        for (int i = 0; i < p->nelem; i++) u += flow(p->elems[i], s);
+        return I * s->omega * o->rho * u * cexp(-I * k * r) / (den * r);
+    }
+    double lx = r * sin(p->angle), lz = r * cos(p->angle);
+    double complex sum = 0;
+    for (int i = 0; i < p->nelem; i++) {
+        const ms_elem *e = inst(s, p->elems[i]);
+        double complex a = 0, x = 0, y = 0;
+        if (!strcmp(e->type->prefix, "YRADIATOR")) {
+            e->type->probe(e, s, "a", &a);
+            e->type->probe(e, s, "x", &x);
+            e->type->probe(e, s, "y", &y);
+        }
+        double dx = lx - creal(x), dy = -creal(y), d = sqrt(dx * dx + dy * dy + lz * lz);
+        double st = sqrt(dx * dx + dy * dy) / d, v = k * creal(a) * st;
+        double dir = v < 1e-8 ? 1 : 2 * j1(v) / v;
+        sum += flow(p->elems[i], s) * dir * cexp(-I * k * d) / d;
+    }
+    return I * s->omega * o->rho * sum / den;
 }
 
 static int bind_mech(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int nargs,

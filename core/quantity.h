@@ -24,6 +24,8 @@ struct ms_print {
     int *elems;                  /* spl(), eta(): the radiators (in the design's arena) */
     int nelem;
     double dist;                 /* spl(): distance, m */
+    double angle;                /* spl(): listening angle from the axis, rad, in the x-z plane */
+    int geom;                    /* spl(): angle= given or a radiator placed: each source's own path */
     const ms_print *inner;       /* gd(): the quantity whose phase is differentiated */
     ms_loc loc;
 };

@@ -7,16 +7,22 @@
  *      M1 = 8 rho/(3 pi^2 a), R1 = 0.4410 rho c/(pi a^2), R2 = rho c/(pi a^2), C1 = 5.94 a^3/(rho c^2)
  *  tube: the same circuit for the end of a long tube (eq. 35-38):
  *      M1 = 0.6133 rho/(pi a), R1 = 0.5045 rho c/(pi a^2), R2 = rho c/(pi a^2), C1 = 0.55 pi^2 a^3/(rho c^2)
- *  exact: the baffled piston, Z = rho c/(pi a^2) [1 - J1(2ka)/(ka) + j H1(2ka)/(ka)]. */
+ *  exact: the baffled piston, Z = rho c/(pi a^2) [1 - J1(2ka)/(ka) + j H1(2ka)/(ka)].
+ * x=, y=: where its centre sits on the baffle, for spl() off axis and for
+ * sources at different places. */
 #include <math.h>
 #include <string.h>
 #include "../core/specfun.h"
 #include "impedance.h"
 
-enum { P_A, P_MODEL };
+enum { P_A, P_MODEL, P_X, P_Y };
 static const ms_param params[] = {
     {"a", P_A, MS_P_REAL, "m", "piston radius", -1, MS_PF_REQ | MS_PF_GT0, 0, .lo = 0.0001, .hi = 1},
     {"model", P_MODEL, MS_P_WORD, "", "baffle (default), tube or exact", -1, 0, 0},
+    {"x", P_X, MS_P_REAL, "m", "position of the centre on the baffle, across the listening plane (default 0)", -1, 0, 0,
+     .lo = 1e-4, .hi = 10},
+    {"y", P_Y, MS_P_REAL, "m", "position of the centre on the baffle, out of the listening plane (default 0)", -1, 0, 0,
+     .lo = 1e-4, .hi = 10},
     {0},
 };
 
@@ -70,8 +76,19 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
+/* i: the radiated volume velocity; a, x, y: the piston's radius and position,
+ * for spl()'s directivity and path lengths. */
+static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+{
+    if (!strcmp(q, "a")) *out = e->p[P_A];
+    else if (!strcmp(q, "x")) *out = e->given[P_X] ? e->p[P_X] : 0;
+    else if (!strcmp(q, "y")) *out = e->given[P_Y] ? e->p[P_Y] : 0;
+    else return el_probe_branch(e, s, q, out);
+    return 0;
+}
+
 const ms_elem_type el_radiator = {
     .name = "radiator", .prefix = "YRADIATOR", .nterm = 2, .nbr = 1, .params = params,
     .help = "radiation impedance of a piston (baffle, tube end, exact)", .check = check,
-    .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch,
+    .setup = el_z_setup, .ac_load = ac_load, .probe = probe,
 };
