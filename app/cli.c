@@ -57,7 +57,12 @@ int ms_load(ms_loaded *L, const char *path, int flags)
     memset(L, 0, sizeof *L);
     ms_diag_init(&L->d);
     L->deck = nl_deck_load(path, &L->d);
-    L->design = ms_elab(L->deck, flags, &L->d);   /* after parse errors too: one run reports every error */
+    /* after parse errors too, so that one run reports every error; but not
+     * when an included file is missing: what it defines would be reported
+     * missing at every use */
+    if (L->deck->nmissing)
+        ms_note(&L->d, NULL, "the deck is not checked further: what the missing file defines would be missing at every use");
+    else L->design = ms_elab(L->deck, flags, &L->d);
     nl_deck_release_cards(L->deck);
     return L->d.nerr ? 2 : 0;
 }

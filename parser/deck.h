@@ -30,6 +30,7 @@ typedef struct nl_deck {
     nl_subckt top;
     ms_vec dots;               /* nl_dotref *: every dot command, in reading order */
     uint64_t digest;           /* of every file's text, in reading order: identifies a deck in run specs */
+    int nmissing;              /* included files that could not be read */
 } nl_deck;
 
 /* Reads the deck at path with its includes. Errors are reported through d;
