@@ -10,7 +10,8 @@ int ms_usage(FILE *f, int rc)
           "       msspice diff A.csv B.csv [--rtol R] [--atol A] [--tol 'COLUMNS=VALUE[%]' ...]\n"
           "       msspice ts DECK.cir [-o FILE]\n"
           "       msspice modes DECK.cir [--model NAME] [-n N] [--vtk FILE.vtu] [--inp FILE.inp] [-o FILE]\n"
-          "       msspice plot A.csv [B.csv ...] [-o OUT.png|OUT.svg] [--title T]\n"
+          "       msspice plot A.csv [B.csv ...] [-o OUT.png|OUT.svg] [--title T] [--yrange PANEL=LO:HI ...]\n"
+          "                    [--script FILE]\n"
           "       msspice elements\n"
           "       msspice --version | --help\n"
           "See msspice(1) and msspice-netlist(5).\n", f);
