@@ -181,16 +181,38 @@ static void ogrid(fea_mesh *m, double a, int nc, int nr, zprof zf, const void *c
     }
 }
 
+/* Angle of point q of n around, starting where the O-grid's first side does. */
+static double around(int q, int n) { return -0.75 * M_PI + q * 2 * M_PI / n; }
+
 static void boundary_nodes(fea_mesh *m, fea_set *s, double r0, double tol)
 {
     for (int i = 0; i < m->nn; i++)
         if (fabs(hypot(m->xyz[3 * i], m->xyz[3 * i + 1]) - r0) < tol) fea_set_push(s, i);
 }
 
-void fea_build_disc(fea_mesh *m, double a, int nc, int nr)
+void fea_build_disc(fea_mesh *m, double a, int nc, int nr, double ring)
 {
     fea_set *all = fea_mesh_add_set(m, "all", FEA_SET_ELEMS);
-    ogrid(m, a, nc, nr, NULL, NULL, 0, all);
+    if (ring > 0) {
+        /* radial divisions shared by area of the two parts, at least one each */
+        int nout = (int)lround(nr * (a - ring) / a), ns = 4 * nc;
+        if (nout < 1) nout = 1;
+        int nin = nr - nout > 1 ? nr - nout : 1;
+        ogrid(m, ring, nc, nin, NULL, NULL, 0, all);
+        int r0 = m->nn;
+        for (int k = 0; k <= nout; k++) {
+            double r = ring + (a - ring) * k / nout;
+            for (int q = 0; q < ns; q++) fea_mesh_add_node(m, r * cos(around(q, ns)), r * sin(around(q, ns)), 0);
+        }
+        for (int k = 0; k < nout; k++)
+            for (int q = 0; q < ns; q++) {
+                int i0 = r0 + k * ns + q, i1 = r0 + k * ns + (q + 1) % ns;
+                fea_set_push(all, fea_mesh_add_elem(m, i0, i0 + ns, i1 + ns, i1, 0));   /* +z normal, as the O-grid's */
+            }
+        fea_set *rs = fea_mesh_add_set(m, "ring", FEA_SET_EDGES);
+        for (int q = 0; q < ns; q++) { fea_set_push(rs, r0 + q); fea_set_push(rs, r0 + (q + 1) % ns); }
+        rs->n /= 2;
+    } else ogrid(m, a, nc, nr, NULL, NULL, 0, all);
     fea_mesh_merge_nodes(m, 1e-9 * a);
     boundary_nodes(m, fea_mesh_add_set(m, "edge", FEA_SET_NODES), a, 1e-9 * a);
 }
@@ -223,8 +245,6 @@ static double dome_z(double r, double th, const void *ctx)
     return sqrt(fmax(0, Rs * Rs - r * r)) - (Rs - g->H);
 }
 
-/* Angle of point q of n around, starting where the O-grid's first side does. */
-static double around(int q, int n) { return -0.75 * M_PI + q * 2 * M_PI / n; }
 
 /* A ring of triangles from n points around at radius r0 to 2n at r1: each
  * coarse segment a-b faces fine points fa, fm, fb as (a fa fm) (a fm b)

@@ -50,7 +50,10 @@ typedef struct fea_microspeaker {
 
 /* Disc of radius a in the plane z = 0, O-grid: a core of nc x nc quads and
  * four mapped blocks of nc x nr quads; sets "edge" (boundary nodes), "all". */
-void fea_build_disc(fea_mesh *m, double a, int nc, int nr);
+/* A flat disc of radius a (O-grid, nc core cells, nr radial divisions);
+ * ring > 0: the O-grid up to that radius, then rings of quads out to a, so
+ * that the circle at r = ring is an edge group "ring" (a voice-coil drive). */
+void fea_build_disc(fea_mesh *m, double a, int nc, int nr, double ring);
 /* Rectangle lx x ly, nx x ny quads; set "edge" (boundary nodes), "all". */
 void fea_build_rect(fea_mesh *m, double lx, double ly, int nx, int ny);
 /* Microspeaker diaphragm (dome + roll, region 0) and voice-coil cylinder

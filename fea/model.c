@@ -40,6 +40,7 @@ static const keydef keys[] = {
     {"a", K_REAL, OFF(a), 0, "disc radius", "m", 0.001, 1},
     {"nr", K_INT, OFF(nr), 0, "disc: radial divisions", ""},
     {"nc", K_INT, OFF(nc), 0, "disc: core cells per side", ""},
+    {"ring", K_REAL, OFF(ring), 0, "disc: radius of an edge group 'ring' (a voice-coil drive)", "m", 0.001, 1},
     {"lx", K_REAL, OFF(lx), 0, "rectangle side x", "m", 0.001, 2},
     {"ly", K_REAL, OFF(ly), 0, "rectangle side y", "m", 0.001, 2},
     {"nx", K_INT, OFF(nx), 0, "rectangle: divisions along x", ""},
@@ -312,6 +313,11 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
         }
     }
     if (fm->geometry == FEA_GEO_DISC && !(fm->a > 0)) { ms_error(d, &card->loc, "model '%s': geometry=disc needs a=", card->name); nerr++; }
+    else if (fm->ring > 0 && (fm->geometry != FEA_GEO_DISC || !(fm->ring < fm->a))) {
+        if (fm->geometry != FEA_GEO_DISC) ms_error(d, &card->loc, "model '%s': ring= is a group of geometry=disc only", card->name);
+        else ms_error(d, &card->loc, "model '%s': ring=%g must be below the disc's radius a=%g", card->name, fm->ring, fm->a);
+        nerr++;
+    }
     if (fm->geometry == FEA_GEO_RECT && !(fm->lx > 0 && fm->ly > 0)) { ms_error(d, &card->loc, "model '%s': geometry=rect needs lx= and ly=", card->name); nerr++; }
     return nerr;
 }
@@ -359,7 +365,7 @@ int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
     char err[512];
     switch (fm->geometry) {
     case FEA_GEO_MICRO: fea_build_microspeaker(&fm->mesh, &fm->g); break;
-    case FEA_GEO_DISC: fea_build_disc(&fm->mesh, fm->a, fm->nc, fm->nr); break;
+    case FEA_GEO_DISC: fea_build_disc(&fm->mesh, fm->a, fm->nc, fm->nr, fm->ring); break;
     case FEA_GEO_RECT: fea_build_rect(&fm->mesh, fm->lx, fm->ly, fm->nx, fm->ny); break;
     default:
         if (fea_gmsh_read(fm->meshfile, &fm->mesh, err, sizeof err)) {

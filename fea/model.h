@@ -10,7 +10,7 @@
 #include "../util/kv.h"
 #include "harmonic.h"
 
-#define FEA_VERSION "msspice-fea-1"
+#define FEA_VERSION "msspice-fea-2"
 
 enum { FEA_GEO_MICRO, FEA_GEO_DISC, FEA_GEO_RECT, FEA_GEO_MESH };
 enum { FEA_MODAL, FEA_DIRECT };
@@ -26,6 +26,7 @@ typedef struct fea_model {
     int geometry;
     fea_microspeaker g;
     double a, lx, ly;
+    double ring;                /* disc: radius of the edge group "ring" (0: none) */
     int nc, nr, nx, ny;
     const char *meshfile;
     fea_material mat[8];        /* 0 diaphragm, 1 coil, 2.. per-group materials (key.GROUP=) */
