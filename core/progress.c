@@ -1,5 +1,6 @@
 #include "progress.h"
 #include <stdio.h>
+#include <time.h>
 #include <unistd.h>
 #include "common.h"
 
@@ -11,11 +12,49 @@ void ms_progress_start(ms_progress *p, int want, long total)
     p->total = total;
     p->done = 0;
     p->fea = 0;
+    p->fea_phase = NULL;
+    p->ticking = 0;
+    pthread_mutex_init(&p->lock, NULL);
+}
+
+static void draw(ms_progress *p);
+
+static void *tick(void *arg)
+{
+    ms_progress *p = arg;
+    for (;;) {
+        struct timespec ts = {0, 200000000};
+        nanosleep(&ts, NULL);
+        pthread_mutex_lock(&p->lock);
+        int go = p->fea_phase != NULL;
+        if (go) draw(p);
+        pthread_mutex_unlock(&p->lock);
+        if (!go) return NULL;
+    }
+}
+
+void ms_progress_fea(ms_progress *p, const char *phase)
+{
+    if (!p->on) return;
+    pthread_mutex_lock(&p->lock);
+    p->fea_phase = phase;
+    p->last = 0;                 /* redraw now (after the first second) */
+    draw(p);
+    pthread_mutex_unlock(&p->lock);
+    if (phase && !p->ticking) p->ticking = !pthread_create(&p->ticker, NULL, tick, p);
+    else if (!phase && p->ticking) { pthread_join(p->ticker, NULL); p->ticking = 0; }
 }
 
 void ms_progress_update(ms_progress *p)
 {
     if (!p->on) return;
+    pthread_mutex_lock(&p->lock);
+    draw(p);
+    pthread_mutex_unlock(&p->lock);
+}
+
+static void draw(ms_progress *p)
+{
     double now = ms_now(), el = now - p->t0;
     if (el < 1.0 || now - p->last < 0.1) return;
     p->last = now;
@@ -25,8 +64,9 @@ void ms_progress_update(ms_progress *p)
         double l = el * (double)(p->total - done) / (double)done;
         snprintf(left, sizeof left, l < 10 ? ", %.1f s left" : ", %.0f s left", l);
     }
-    char fea[48] = "";
-    if (p->fea) snprintf(fea, sizeof fea, ", %ld FEA solve%s", p->fea, p->fea == 1 ? "" : "s");
+    char fea[96] = "";
+    if (p->fea_phase) snprintf(fea, sizeof fea, ", FEA solve %ld: %s", p->fea + 1, p->fea_phase);
+    else if (p->fea) snprintf(fea, sizeof fea, ", %ld FEA solve%s", p->fea, p->fea == 1 ? "" : "s");
     fprintf(stderr, "\rmsspice: %ld/%ld variant%s%s, %.1f s%s\033[K", done, p->total, p->total == 1 ? "" : "s", fea, el, left);
     fflush(stderr);
     p->shown = 1;
@@ -34,6 +74,7 @@ void ms_progress_update(ms_progress *p)
 
 void ms_progress_end(ms_progress *p)
 {
+    if (p->ticking) { ms_progress_fea(p, NULL); }
     if (p->shown) { fputs("\r\033[K", stderr); fflush(stderr); }
     p->shown = 0;
     p->on = 0;

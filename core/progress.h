@@ -4,6 +4,7 @@
  * ends, so nothing of it stays in a log or a pipe. */
 #ifndef MS_PROGRESS_H
 #define MS_PROGRESS_H
+#include <pthread.h>
 
 typedef struct ms_progress {
     int on;                      /* standard error is a terminal and progress was asked for */
@@ -12,6 +13,11 @@ typedef struct ms_progress {
     long total;                  /* variants */
     long done;                   /* variants solved (updated atomically) */
     long fea;                    /* FEA sweeps computed */
+    const char *fea_phase;       /* the phase of the FEA solve under way, NULL if none */
+    /* while an FEA solve runs, a thread redraws the line (its phases take minutes) */
+    pthread_mutex_t lock;
+    pthread_t ticker;
+    int ticking;
 } ms_progress;
 
 void ms_progress_start(ms_progress *p, int want, long total);
@@ -19,5 +25,7 @@ void ms_progress_start(ms_progress *p, int want, long total);
  * from one thread. */
 void ms_progress_update(ms_progress *p);
 void ms_progress_end(ms_progress *p);
+/* The FEA solve under way enters a phase ("modes"; NULL: it ended): shown at once. */
+void ms_progress_fea(ms_progress *p, const char *phase);
 
 #endif

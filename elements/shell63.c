@@ -8,6 +8,7 @@
 #include "shell63.h"
 #include <stdlib.h>
 #include "../core/common.h"
+#include "../core/progress.h"
 #include "../core/store.h"
 #include "../fea/model.h"
 #include "../util/hash.h"
@@ -33,6 +34,9 @@ enum { CLS_MODEL = 1, CLS_Z = 2 };
 
 static void free_model(void *p) { fea_model_free(p); free(p); }
 
+/* the FEA's phases on the run's progress line */
+static void phase(void *ctx, const char *what) { ms_progress_fea(ctx, what); }
+
 const double complex *el_shell63_z(const ms_prep *pp, const char *model, int nport, const ms_loc *loc)
 {
     const ms_modelval *m = ms_prep_model(pp, model);
@@ -52,7 +56,11 @@ const double complex *el_shell63_z(const ms_prep *pp, const char *model, int npo
         ms_store_put(pp->store, CLS_MODEL, mk, built, free_model, MODELS_KEPT);
     }
     z = ms_xmalloc(sizeof *z * (size_t)(sw->n ? sw->n : 1) * (size_t)(nport * nport));
+    built->phase = phase;
+    built->phase_ctx = &pp->cm->prog;
     int r = fea_model_impedance(built, sw->f, sw->n, nport, pp->cm->no_cache, z, pp->d, loc);
+    built->phase = NULL;
+    ms_progress_fea(&pp->cm->prog, NULL);
     if (r < 0) { free(z); return NULL; }
     if (r == 1) { pp->cm->st.fea_solves++; pp->cm->prog.fea++; ms_progress_update(&pp->cm->prog); }
     ms_store_put(pp->store, CLS_Z, zk, z, free, 0);

@@ -528,6 +528,7 @@ int fea_model_impedance(fea_model *fm, const double *f, int nf, int nport, int n
     cache_path(key, path, sizeof path);
     if (!no_cache && !cache_read(path, nf * np2, Z)) return 0;
 
+    if (fm->phase) fm->phase(fm->phase_ctx, "mesh and matrices");
     if (fea_model_build(fm, d, &fm->card.loc)) return -1;   /* mesh problems point at the .model card */
     double fmax = 0;
     for (int i = 0; i < nf; i++) if (f[i] > fmax) fmax = f[i];
@@ -547,17 +548,20 @@ int fea_model_impedance(fea_model *fm, const double *f, int nf, int nport, int n
     char err[256];
     int r = 0;
     if (fm->method == FEA_DIRECT) {
+        if (fm->phase) fm->phase(fm->phase_ctx, "direct response");
         r = fea_response_direct(s, &fm->damp, f, nf, L, nl, W, nw, x, err, sizeof err);
     } else {
         /* the modal basis follows the top frequency; computed afresh for
          * another one, so that Z is the same whatever ran before */
         double want = fm->nmodes ? 0 : fm->modes_factor * fmax;
         if (!fm->modes.n || fm->modes_fmax != want) {
+            if (fm->phase) fm->phase(fm->phase_ctx, "modes");
             if (fea_model_modes(fm, fm->nmodes ? fm->nmodes : 12, want, d, loc)) {
                 free(wc); free(x);
                 return -1;
             }
         }
+        if (fm->phase) fm->phase(fm->phase_ctx, "response");
         r = fea_response_modal(s, &fm->modes, &fm->damp, f, nf, L, nl, W, nw, 1, x, err, sizeof err);
     }
     free(wc);

@@ -42,6 +42,10 @@ typedef struct fea_model {
     double modes_factor;        /* modal: modes up to this times the top frequency */
     int port_coil;              /* impedance at the coil's velocity instead of u_mean */
     int no_damping;             /* a geometry other than the microspeaker without damping keys */
+    /* told at the start of each phase of an impedance (mesh and matrices,
+     * modes, response), for a progress line; NULL: nothing */
+    void (*phase)(void *ctx, const char *what);
+    void *phase_ctx;
     /* built */
     int built, cm_started;
     cholmod_common cm;
