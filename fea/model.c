@@ -12,6 +12,7 @@
 #include "gmsh.h"
 #include "../util/hash.h"
 #include "../util/sivalue.h"
+#include "../util/strdist.h"
 
 /* ---- configuration ------------------------------------------------------ */
 
@@ -226,7 +227,18 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
             continue;
         }
         const keydef *kd = key_of(k);
-        if (!kd) { ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s'", k, card->name); nerr++; continue; }
+        if (!kd) {
+            const char *names[96];
+            int nn = 0;
+            for (const keydef *q = keys; q->key && nn < 90; q++) names[nn++] = q->key;
+            static const char *const words[] = {"geometry", "mesh", "fix", "drive", "radiate", "damping", "method", "port"};
+            for (size_t q = 0; q < sizeof words / sizeof words[0]; q++) names[nn++] = words[q];
+            const char *near = ms_nearest(k, names, nn);
+            if (near) ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s': did you mean '%s'?", k, card->name, near);
+            else ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s'", k, card->name);
+            nerr++;
+            continue;
+        }
         const char *text = strcmp(kv->text, "{...}") ? kv->text : NULL;
         if (text && ms_si_text(d, &kv->vloc, k, text, kd->unit) < 0) { nerr++; continue; }
         if (!kv->isnum) { ms_error(d, &kv->vloc, "'%s' (%s) needs a number, found '%s'", k, kd->help, kv->text); nerr++; continue; }

@@ -1,4 +1,5 @@
 #include "expr.h"
+#include "strdist.h"
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -372,7 +373,17 @@ static int eval_var(const ms_expr *e, const ms_scope *s, const frame *fr, ms_eva
         int r = ev->fallback(ev->fctx, e->name, out, &e->loc, ev->d);
         if (r <= 0) return r;
     }
-    ms_error(ev->d, &e->loc, "undefined parameter '%s'", e->name);
+    /* the nearest name a scope of this evaluation could mean */
+    const char *near = NULL;
+    int nd = 1 << 30;
+    for (int i = 0; i < ev->P->slots.n && strlen(e->name) >= 2; i++) {
+        const char *n = ms_params_name(ev->P, i);
+        if (!ms_strclose(e->name, n) || ms_scope_resolve(s, n) < 0) continue;
+        int dd = ms_strdist(e->name, n);
+        if (dd < nd) nd = dd, near = n;
+    }
+    if (near) ms_error(ev->d, &e->loc, "undefined parameter '%s': did you mean '%s'?", e->name, near);
+    else ms_error(ev->d, &e->loc, "undefined parameter '%s'", e->name);
     return -1;
 }
 
