@@ -54,7 +54,7 @@ int main(void)
     /* 1. clamped circular plate, O-grid 32 x 24: Leissa's lambda^2 for the first six modes */
     {
         fea_mesh m = {0};
-        fea_build_disc(&m, a, 32, 24);
+        fea_build_disc(&m, a, 32, 24, 0);
         fea_fix fx[2] = {{fea_mesh_find_set(&m, "edge"), 077}, {fea_mesh_find_set(&m, "all"), dofs("126")}};
         fea_system s;
         int bad;
