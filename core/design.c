@@ -131,6 +131,39 @@ int ms_design_ncols(const ms_design *d)
 
 static int value(const ms_pvalue *pv, ms_eval *ev, double *out) { return ms_expr_eval(pv->e, pv->s, ev, out); }
 
+/* area(NAME) in an expression: the radiating area of that .model card as
+ * this evaluation gives its values. */
+static int model_call(const void *ctx, ms_eval *ev, const ms_expr *call, double *out)
+{
+    const ms_design *d = ctx;
+    if (strcmp(call->name, "area")) return 1;
+    if (call->nargs != 1 || call->args[0]->k != ME_VAR) {
+        ms_error(ev->d, &call->loc, "area() takes the name of a .model card, as area(dia)");
+        return -1;
+    }
+    int i = ms_design_find_model(d, call->args[0]->name);
+    if (i < 0) {
+        ms_error(ev->d, &call->args[0]->loc, "area(): no .model '%s'", call->args[0]->name);
+        return -1;
+    }
+    const ms_modelcard *mc = d->models.v[i];
+    if (!mc->type->area) {
+        ms_error(ev->d, &call->loc, "area(): a %s model has no radiating area", mc->type->name);
+        return -1;
+    }
+    ms_kv *kv = ms_xcalloc((size_t)mc->n + 1, sizeof *kv);
+    ms_modelval m;
+    int r = ms_eval_model(mc, ev, kv, &m) ? -1 : mc->type->area(&m, ev->d, &call->loc, out);
+    free(kv);
+    return r;
+}
+
+void ms_eval_calls(const ms_design *d, ms_eval *ev)
+{
+    ev->callfb = model_call;
+    ev->cctx = d;
+}
+
 /* Range flags of the parameter table. */
 static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *d)
 {
@@ -252,6 +285,7 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
     v->pstate = ms_xcalloc((size_t)nslot, 1);
     ms_eval ev;
     ms_eval_init(&ev, d->params, v->param, v->pstate, dg);
+    ms_eval_calls(d, &ev);
     for (int i = 0; i < nov; i++) {
         if (ov[i].e) ms_eval_override(&ev, ov[i].slot, ov[i].e, d->global);
         else ms_eval_fix(&ev, ov[i].slot, ov[i].v);
@@ -361,6 +395,7 @@ void ms_values_evaluator(const ms_values *v, ms_eval *ev, ms_diag *d)
     ev->state = v->pstate;
     ev->fallback = ms_medium_lookup;
     ev->fctx = &v->med;
+    ms_eval_calls(v->d, ev);
 }
 
 const ms_sweep *ms_prep_sweep(const ms_prep *pp) { return &pp->v->sweep; }

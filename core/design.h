@@ -142,6 +142,8 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
  * that errors come out in reading order). Each reports through ev->d and
  * returns the number of errors (the sweep: its point count, or -1). */
 void ms_eval_medium(const ms_design *d, ms_eval *ev, ms_medium *m, int *numdgt);
+/* The design's functions of .model cards (area(NAME)) for an evaluator. */
+void ms_eval_calls(const ms_design *d, ms_eval *ev);
 int ms_eval_model(const ms_modelcard *mc, ms_eval *ev, ms_kv *kv /* mc->n */, ms_modelval *out);
 /* e: an instance of de with room for its values (e->p), its references
  * (NULL when unresolved) and its medium: values, ranges, the type's check. */

@@ -38,7 +38,7 @@ static ms_eval *chk(elab *x)
 {
     checker *c = &x->ck;
     int n = ms_params_count(x->d->params);
-    if (!c->ev.P) ms_eval_init(&c->ev, x->d->params, NULL, NULL, x->dg);
+    if (!c->ev.P) { ms_eval_init(&c->ev, x->d->params, NULL, NULL, x->dg); ms_eval_calls(x->d, &c->ev); }
     if (n > c->cap) {
         int cap = n > 2 * c->cap ? n : 2 * c->cap;
         c->val = ms_xrealloc(c->val, (size_t)cap * sizeof *c->val);

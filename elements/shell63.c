@@ -6,6 +6,7 @@
  * that has it. Stepping a box volume beside an unchanged diaphragm never
  * runs the FEA again. */
 #include "shell63.h"
+#include <pthread.h>
 #include <stdlib.h>
 #include "../core/common.h"
 #include "../core/progress.h"
@@ -25,8 +26,42 @@ static int check(const ms_modelval *m, ms_diag *d)
     return r;
 }
 
+/* area(NAME): the mesh's radiating area, remembered per distinct card (a
+ * box stepped beside it evaluates the same card in every variant). */
+#define AREAS_KEPT 64
+static struct { uint64_t key; double area; } areas[AREAS_KEPT];
+static int nareas;
+static pthread_mutex_t areas_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static int area(const ms_modelval *m, ms_diag *d, const ms_loc *where, double *out)
+{
+    fea_model fm;
+    fea_card c = card_of(m);
+    if (fea_model_configure(&fm, &c, d)) { fea_model_free(&fm); return -1; }
+    uint64_t key = fea_model_key(&fm);
+    int found = 0;
+    pthread_mutex_lock(&areas_lock);
+    for (int i = 0; i < nareas && !found; i++)
+        if (areas[i].key == key) { *out = areas[i].area; found = 1; }
+    pthread_mutex_unlock(&areas_lock);
+    int r = 0;
+    if (!found) {
+        r = fea_model_area(&fm, d, &m->loc, out);
+        if (!r) {
+            pthread_mutex_lock(&areas_lock);
+            areas[nareas % AREAS_KEPT].key = key;
+            areas[nareas % AREAS_KEPT].area = *out;
+            nareas++;
+            pthread_mutex_unlock(&areas_lock);
+        }
+    }
+    fea_model_free(&fm);
+    (void)where;
+    return r;
+}
+
 const ms_model_type el_model_shell63 = {
-    .name = "shell63", .help = "shell FEA of a diaphragm and voice-coil assembly", .check = check,
+    .name = "shell63", .help = "shell FEA of a diaphragm and voice-coil assembly", .check = check, .area = area,
 };
 
 enum { CLS_MODEL = 1, CLS_Z = 2 };

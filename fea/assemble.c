@@ -33,6 +33,18 @@ void fea_symv(const cholmod_sparse *A, const double *x, double *y)
         }
 }
 
+double fea_set_area(const fea_mesh *m, const fea_set *set)
+{
+    double A = 0;
+    for (int i = 0; i < set->n; i++) {
+        double x[4][3];
+        int ids[4], nn = elem_nodes(m, set->items[i], x, ids);
+        fea_frame fr;
+        if (!fea_shell_frame((const double (*)[3])x, nn, &fr)) A += fr.area;
+    }
+    return A;
+}
+
 int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea_fix *fix, int nfix,
                  const fea_set *drive, double force, const fea_set *radiate, cholmod_common *cm, fea_system *s,
                  int *bad)
@@ -150,14 +162,13 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
      * consistent nodal weights int N_i dA of the element */
     s->r = xcalloc((size_t)(n ? n : 1), sizeof(double));
     if (radiate) {
-        double A = 0;
+        double A = fea_set_area(m, radiate);
         for (int i = 0; i < radiate->n; i++) {
             double x[4][3], fv[24];
             int ids[4], nn = elem_nodes(m, radiate->items[i], x, ids);
             fea_shell_pressure((const double (*)[3])x, nn, 1.0, fv);   /* int N_i dA * n */
             fea_frame fr;
             if (fea_shell_frame((const double (*)[3])x, nn, &fr)) continue;
-            A += fr.area;
             for (int k = 0; k < nn; k++)
                 for (int d = 0; d < 3; d++) {
                     int q = s->map[6 * ids[k] + d];

@@ -27,6 +27,8 @@ typedef struct fea_fix { const fea_set *set; unsigned dofs; } fea_fix;
 
 /* Returns 0, or a negative code with *bad = the offending element:
  * -1 degenerate, -2 inverted. mat[reg] for each region. */
+/* Sum of the shell areas of an element set (the radiating area). */
+double fea_set_area(const fea_mesh *m, const fea_set *set);
 int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea_fix *fix, int nfix,
                  const fea_set *drive, double force, const fea_set *radiate, cholmod_common *cm, fea_system *s,
                  int *bad);

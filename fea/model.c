@@ -361,19 +361,10 @@ static void blas_single_thread(void)
     if (set) set(1);
 }
 
-int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
+/* The mesh of the card (built once), its orientation checked. */
+static int build_mesh(fea_model *fm, ms_diag *d, const ms_loc *loc)
 {
-    if (fm->built) return 0;
-    blas_single_thread();
-    if (!fm->cm_started) {
-        cholmod_start(&fm->cm);
-        fm->cm_started = 1;
-        /* AMD alone: on shell meshes of this size it orders as well as METIS, far faster */
-        fm->cm.nmethods = 1;
-        fm->cm.method[0].ordering = CHOLMOD_AMD;
-        fm->cm.postorder = 1;
-    }
-    fm->cm.print = 0;
+    if (fm->mesh_built) return 0;
     char err[512];
     switch (fm->geometry) {
     case FEA_GEO_MICRO: fea_build_microspeaker(&fm->mesh, &fm->g); break;
@@ -392,6 +383,38 @@ int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
                  "reverses its pressure and its share of the mean velocity)", fm->card.name, bad + 1);
         return -1;
     }
+    fm->mesh_built = 1;
+    return 0;
+}
+
+int fea_model_area(fea_model *fm, ms_diag *d, const ms_loc *loc, double *area)
+{
+    if (build_mesh(fm, d, loc)) return -1;
+    const fea_set *rad = need_set(fm, fm->radiate, d, loc, "radiate=");
+    if (!rad) return -1;
+    if (rad->kind != FEA_SET_ELEMS) {
+        ms_error(d, loc, "model '%s': radiate=%s must be a surface group", fm->card.name, fm->radiate);
+        return -1;
+    }
+    *area = fea_set_area(&fm->mesh, rad);
+    return 0;
+}
+
+int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
+{
+    if (fm->built) return 0;
+    blas_single_thread();
+    if (!fm->cm_started) {
+        cholmod_start(&fm->cm);
+        fm->cm_started = 1;
+        /* AMD alone: on shell meshes of this size it orders as well as METIS, far faster */
+        fm->cm.nmethods = 1;
+        fm->cm.method[0].ordering = CHOLMOD_AMD;
+        fm->cm.postorder = 1;
+    }
+    fm->cm.print = 0;
+    if (build_mesh(fm, d, loc)) return -1;
+    int bad = 0;
     fea_fix fx[16];
     for (int i = 0; i < fm->nfix; i++) {
         fx[i].set = need_set(fm, fm->fix[i].group, d, &fm->fix[i].loc, "fix=");

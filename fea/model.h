@@ -41,6 +41,7 @@ typedef struct fea_model {
     int method, nmodes;
     double modes_factor;        /* modal: modes up to this times the top frequency */
     int port_coil;              /* impedance at the coil's velocity instead of u_mean */
+    int mesh_built;
     int no_damping;             /* a geometry other than the microspeaker without damping keys */
     /* told at the start of each phase of an impedance (mesh and matrices,
      * modes, response), for a progress line; NULL: nothing */
@@ -57,6 +58,9 @@ typedef struct fea_model {
 
 /* Read the card (errors at its key/value locations). 0 or errors. */
 int fea_model_configure(fea_model *fm, const fea_card *card, ms_diag *d);
+/* The radiating area of a configured model, from its mesh alone (the
+ * matrices are not assembled): the area its Z(f) divides by. 0 or -1. */
+int fea_model_area(fea_model *fm, ms_diag *d, const ms_loc *loc, double *area);
 /* The i-th numeric key of a shell63 card (0 past the last): its name, SI
  * unit, plausible range of |value| (both 0: none) and help. */
 int fea_model_keydef(int i, const char **key, const char **unit, double *plo, double *phi, const char **help);

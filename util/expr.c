@@ -349,6 +349,10 @@ static int eval_call(const ms_expr *e, const ms_scope *s, const frame *fr, ms_ev
         *out = v;
         return 0;
     }
+    if (ev->callfb) {
+        int r = ev->callfb(ev->cctx, ev, e, out);
+        if (r <= 0) return r;
+    }
     ms_error(ev->d, &e->loc, "unknown function '%s'", e->name);
     return -1;
 }

@@ -68,6 +68,7 @@ int ms_scope_nlocal(const ms_scope *s);
 int ms_scope_local(const ms_scope *s, int i);
 
 /* One evaluation of the parameters. */
+struct ms_eval;
 typedef struct ms_eval {
     const ms_params *P;
     double *val;                 /* one per slot */
@@ -83,6 +84,10 @@ typedef struct ms_eval {
      * its own context; NULL: none. */
     int (*fallback)(const void *ctx, const char *name, double *out, const ms_loc *loc, ms_diag *d);
     const void *fctx;
+    /* Functions tried after the user's and the built-in ones (area(model)):
+     * call is the ME_CALL node; 0 found, 1 not one of them, -1 reported. */
+    int (*callfb)(const void *ctx, struct ms_eval *ev, const ms_expr *call, double *out);
+    const void *cctx;
 } ms_eval;
 
 /* val and state hold ms_params_count(P) entries each (may be NULL if 0). */
