@@ -68,6 +68,8 @@ int ms_number_prefix(const char *s, double *val)
         return 0;
     char *end;
     double v = strtod(s, &end);
+    if (end == s) return 0;
+    /* strtod accepts "inf", "nan" and hex; SPICE does not. */
     for (const char *q = s; q < end; q++)
         if (!(isdigit((unsigned char)*q) || *q == '.' || *q == 'e' || *q == 'E' || *q == '+' || *q == '-'))
             return 0;
@@ -78,17 +80,10 @@ int ms_number_prefix(const char *s, double *val)
 int ms_parse_number(const char *s, double *val, const char **trap)
 {
     *trap = NULL;
-    const char *p = s;
-    if (*p == '+' || *p == '-') p++;
-    if (!isdigit((unsigned char)*p) && !(*p == '.' && isdigit((unsigned char)p[1])))
-        return 0;
-    char *end;
-    double v = strtod(s, &end);
-    if (end == s) return 0;
-    /* strtod accepts "inf", "nan" and hex; SPICE does not. */
-    for (const char *q = s; q < end; q++)
-        if (!(isdigit((unsigned char)*q) || *q == '.' || *q == 'e' || *q == 'E' || *q == '+' || *q == '-'))
-            return 0;
+    double v;
+    int n = ms_number_prefix(s, &v);
+    if (!n) return 0;
+    const char *end = s + n;
     for (const char *q = end; *q; q++)
         if (!isalpha((unsigned char)*q) && *q != '_') return 0;
     *val = v * scale_of(end, trap);
