@@ -5,6 +5,7 @@
 #include <strings.h>
 #include "../util/xalloc.h"
 #include "dots.h"
+#include "doe.h"
 #include "meas.h"
 
 #define MAXVARIANTS 10000000
@@ -29,6 +30,7 @@ struct ms_stepplan {
 static void read_step(ms_design *dsn, const nl_card *c, ms_diag *d)
 {
     ms_arena *A = dsn->arena;
+    if (dsn->doe) { ms_error(d, &c->loc, ".step and .doe do not go together: the .doe's runs are the variants"); return; }
     if (!dsn->steps) dsn->steps = ms_alloc(A, sizeof *dsn->steps);
     struct ms_stepplan *sp = dsn->steps;
     int i = 0, kind = K_LIST;
@@ -143,6 +145,7 @@ int ms_step_variants(const ms_design *d, const ms_override *base, int nbase, ms_
     memset(out, 0, sizeof *out);
     out->n = 1;
     const struct ms_stepplan *sp = d->steps;
+    if (d->doe) return ms_doe_variants(d, base, nbase, out, cm) < 0 ? -1 : 0;
     if (!sp || !sp->n) return 0;
     ms_values *bv = ms_design_eval(d, base, nbase, cm);
     if (bv->nerr) { ms_values_free(&bv); return -1; }

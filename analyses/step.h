@@ -14,13 +14,15 @@
 #include "../core/design.h"
 
 #define MS_STEP_MAXLINES 3
+#define MS_VARIANT_MAXCOLS 16    /* a .doe's run number and up to 13 factors */
 
-/* The variants of a design: the product of its .step lines' values. */
+/* The variants of a design: the product of its .step lines' values, or
+ * the runs of its .doe. */
 typedef struct ms_variants {
     int n;                       /* variants (1 if nothing is stepped) */
     int nstep;                   /* stepped parameters: the output's first columns */
-    const char *name[MS_STEP_MAXLINES];
-    int slot[MS_STEP_MAXLINES];
+    const char *name[MS_VARIANT_MAXCOLS];
+    int slot[MS_VARIANT_MAXCOLS];   /* -1: a column that is no parameter (a .doe's run number) */
     double *val;                 /* n x nstep, variant-major */
 } ms_variants;
 

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include "../analyses/doe.h"
 #include "../analyses/meas.h"
 #include "../analyses/step.h"
 #include "../core/batch.h"
@@ -26,6 +27,8 @@ typedef struct runctx {
     ms_common *cm;
     double *mv;
     unsigned char *mok;
+    double *ally;                /* .doe: every run's measures, run-major */
+    unsigned char *allok;
     ms_buf rows[MS_BATCH_CHUNK]; /* each variant's formatted rows, made on any thread */
     double tfmt[MS_BATCH_CHUNK]; /* and the seconds that took (--stats) */
 } runctx;
@@ -79,10 +82,17 @@ static int sink(void *ctx, int i, const ms_values *v, const ms_result *r)
             fwrite(b->s, 1, b->n, x->out);
         }
     }
+    if (x->meas || x->ally) {
+        int nm = ms_meas_count(x->d);
+        ms_meas_eval(x->d, v, r, x->mv, x->mok, x->label ? x->label[i] : NULL, x->cm->d);
+        if (x->ally) {
+            memcpy(x->ally + (size_t)i * nm, x->mv, (size_t)nm * sizeof *x->mv);
+            memcpy(x->allok + (size_t)i * nm, x->mok, (size_t)nm);
+        }
+    }
     if (x->meas) {
         int nm = ms_meas_count(x->d), ns = x->V->nstep;
         if (i == 0) meas_header(x);
-        ms_meas_eval(x->d, v, r, x->mv, x->mok, x->label ? x->label[i] : NULL, x->cm->d);
         for (int j = 0; j < ns; j++) {
             ms_csv_put_number(x->meas, x->V->val[(size_t)i * ns + j], x->digits);
             if (j + 1 < ns || nm) fputc(',', x->meas);
@@ -135,6 +145,52 @@ static char *variant_label(const ms_variants *V, int i)
     return s;
 }
 
+/* A confirmation run's measures: run i confirms measure i. */
+typedef struct confirmctx { const ms_design *d; ms_common *cm; double *y, *mv; unsigned char *ok, *mok; } confirmctx;
+
+static int confirm_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
+{
+    confirmctx *c = ctx;
+    ms_meas_eval(c->d, v, r, c->mv, c->mok, "the confirmation run", c->cm->d);
+    c->y[i] = c->mv[i];
+    c->ok[i] = c->mok[i];
+    return 0;
+}
+
+/* The Taguchi analysis of a .doe's runs, one confirmation run per measure
+ * at its predicted optimum, written to path ("-": standard output). */
+static int doe_report(runctx *x, const ms_override *base, int nbase, const char *path)
+{
+    const ms_design *d = x->d;
+    int nm = ms_meas_count(d), rc = 0;
+    ms_doe_analysis a;
+    ms_doe_analyze(d, x->V, x->ally, x->allok, nm, &a);
+    int nf = a.nf, nov = nbase + nf;
+    ms_override *ovs = ms_xcalloc((size_t)nm * (size_t)nov + 1, sizeof *ovs);
+    ms_run *runs = ms_xcalloc((size_t)nm + 1, sizeof *runs);
+    for (int j = 0; j < nm; j++) {
+        ms_override *o = ovs + (size_t)j * nov;
+        memcpy(o, base, (size_t)nbase * sizeof *o);
+        ms_doe_optimum(d, x->V, &a, j, o + nbase);
+        runs[j] = (ms_run){o, nov, NULL};
+    }
+    confirmctx c = {d, x->cm, ms_xcalloc((size_t)nm + 1, sizeof(double)), ms_xcalloc((size_t)nm + 1, sizeof(double)),
+                    ms_xcalloc((size_t)nm + 1, 1), ms_xcalloc((size_t)nm + 1, 1)};
+    int ok = 1;
+    for (int j = 0; j < nm; j++) ok &= a.best[j * nf] >= 0;
+    if (ok && nm) rc = ms_batch(d, runs, nm, 0, NULL, confirm_sink, &c, x->cm);
+    FILE *f = rc ? NULL : ms_open_out(path);
+    if (f) {
+        ms_doe_write(f, d, x->V, &a, c.y, c.ok, x->digits);
+        if (ms_close_out(f, strcmp(path, "-") ? path : NULL)) rc = 1;
+    } else if (!rc) rc = 2;
+    free(c.y); free(c.mv); free(c.ok); free(c.mok);
+    free(runs);
+    free(ovs);
+    ms_doe_analysis_free(&a);
+    return rc;
+}
+
 static void print_stats(const ms_common *cm)
 {
     const ms_stats *s = &cm->st;
@@ -148,7 +204,7 @@ static void print_stats(const ms_common *cm)
 
 int ms_cmd_run(int argc, char **argv)
 {
-    const char *deck = NULL, *outpath = NULL, *format = "csv", *measpath = NULL;
+    const char *deck = NULL, *outpath = NULL, *format = "csv", *measpath = NULL, *doepath = NULL;
     int digits = 0, no_cache = 0, stats = 0, threads = 0;
     const char **defs = ms_xcalloc((size_t)argc + 1, sizeof *defs);
     int ndefs = 0;
@@ -159,6 +215,7 @@ int ms_cmd_run(int argc, char **argv)
         if (!strcmp(a, "-o") && more) outpath = argv[++i];
         else if (!strcmp(a, "--format") && more) format = argv[++i];
         else if (!strcmp(a, "--meas") && more) measpath = argv[++i];
+        else if (!strcmp(a, "--doe") && more) doepath = argv[++i];
         else if (!strcmp(a, "-D") && more) defs[ndefs++] = argv[++i];
         else if (!strncmp(a, "-D", 2) && a[2]) defs[ndefs++] = a + 2;
         else if (!strcmp(a, "--digits") && more) {
@@ -184,9 +241,10 @@ int ms_cmd_run(int argc, char **argv)
         free(defs);
         return 2;
     }
-    int meas_to_stdout = measpath && !strcmp(measpath, "-");
-    if (meas_to_stdout && outpath && !strcmp(outpath, "-")) {
-        fprintf(stderr, "msspice: error: --meas - and -o - both ask for standard output\n");
+    int meas_to_stdout = measpath && !strcmp(measpath, "-"), doe_to_stdout = doepath && !strcmp(doepath, "-");
+    if ((meas_to_stdout && outpath && !strcmp(outpath, "-")) || (doe_to_stdout && (meas_to_stdout || (outpath && !strcmp(outpath, "-"))))) {
+        fprintf(stderr, "msspice: error: %s ask for standard output: give the others a file (-o FILE, --meas FILE)\n",
+                doe_to_stdout ? "--doe - and the sweep or the measures both" : "--meas - and -o - both");
         free(defs);
         return 2;
     }
@@ -214,6 +272,9 @@ int ms_cmd_run(int argc, char **argv)
     if (ms_step_variants(L.design, base, ndefs, &V, &cm)) { rc = 2; goto done; }
     if (measpath && !ms_meas_count(L.design))
         ms_warning(&L.d, NULL, "--meas: the deck has no .meas lines; the file has the stepped parameters only");
+    if (doepath && !ms_doe_given(L.design)) ms_warning(&L.d, NULL, "--doe: the deck has no .doe line; nothing is written");
+    if (!doepath && ms_doe_given(L.design))
+        ms_note(&L.d, NULL, "the deck's .doe runs are its variants; --doe FILE writes their Taguchi analysis");
     /* every variant's overrides: the command line's, then its stepped values */
     int ns = V.nstep, nov = ndefs + ns;
     runs = ms_xcalloc((size_t)V.n, sizeof *runs);
@@ -222,8 +283,10 @@ int ms_cmd_run(int argc, char **argv)
     for (int i = 0; i < V.n; i++) {
         ms_override *o = ovs + (size_t)i * nov;
         memcpy(o, base, (size_t)ndefs * sizeof *o);
-        for (int j = 0; j < ns; j++) o[ndefs + j] = (ms_override){V.slot[j], NULL, V.val[(size_t)i * ns + j]};
-        runs[i] = (ms_run){o, nov, ns ? (x.label[i] = variant_label(&V, i)) : NULL};
+        int k = ndefs;
+        for (int j = 0; j < ns; j++)
+            if (V.slot[j] >= 0) o[k++] = (ms_override){V.slot[j], NULL, V.val[(size_t)i * ns + j]};
+        runs[i] = (ms_run){o, k, ns ? (x.label[i] = variant_label(&V, i)) : NULL};
     }
     x.d = L.design;
     x.V = &V;
@@ -232,10 +295,15 @@ int ms_cmd_run(int argc, char **argv)
     x.cm = &cm;
     x.mv = ms_xcalloc((size_t)ms_meas_count(L.design) + 1, sizeof *x.mv);
     x.mok = ms_xcalloc((size_t)ms_meas_count(L.design) + 1, 1);
-    x.want_out = !meas_to_stdout || outpath;
+    x.want_out = (!meas_to_stdout && !doe_to_stdout) || outpath;
+    if (doepath && ms_doe_given(L.design)) {
+        x.ally = ms_xcalloc((size_t)V.n * (size_t)ms_meas_count(L.design) + 1, sizeof *x.ally);
+        x.allok = ms_xcalloc((size_t)V.n * (size_t)ms_meas_count(L.design) + 1, 1);
+    }
     x.outpath = outpath;
     x.measpath = measpath;
     rc = ms_batch(L.design, runs, V.n, x.raw, format_rows, sink, &x, &cm);
+    if (!rc && x.ally) rc = doe_report(&x, base, ndefs, doepath);
     if (!rc && x.nfail) rc = 1;
 done:
     if (ms_close_out(x.out, outpath) && !rc) rc = 1;
@@ -246,6 +314,8 @@ done:
     free(x.label);
     free(x.mv);
     free(x.mok);
+    free(x.ally);
+    free(x.allok);
     for (int i = 0; i < MS_BATCH_CHUNK; i++) ms_buf_free(&x.rows[i]);
     free(runs);
     free(ovs);

@@ -85,6 +85,7 @@ typedef struct ms_design {
     ms_vec models;               /* ms_modelcard * */
     /* what analyses add (analyses/step.c, analyses/meas.c) */
     struct ms_stepplan *steps;
+    struct ms_doeplan *doe;      /* .doe (analyses/doe.c) */
     struct ms_measset *meas;
 } ms_design;
 
