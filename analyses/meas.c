@@ -294,22 +294,43 @@ static void visit_name(const ms_expr *var, void *ctx)
         ms_error(nm->dg, &var->loc, "undefined parameter '%s' (not a measure, not a top-level .param)", var->name);
 }
 
+/* Every expression of a measure (NULL where absent): NEXPR of them. */
+#define NEXPR 15
+static void exprs_of(const measure *m, const ms_expr **all)
+{
+    const ms_expr *e[NEXPR] = {m->at, m->from, m->to, m->param, m->w.val, m->w.from, m->w.to, m->trig.val,
+                               m->trig.at, m->trig.from, m->trig.to, m->targ.val, m->targ.at, m->targ.from, m->targ.to};
+    memcpy(all, e, sizeof e);
+}
+
 static void visit_exprs(const measure *m, names *nm)
 {
-    const ms_expr *all[] = {m->at, m->from, m->to, m->param, m->w.val, m->w.from, m->w.to, m->trig.val,
-                            m->trig.at, m->trig.from, m->trig.to, m->targ.val, m->targ.at, m->targ.from, m->targ.to};
-    for (size_t i = 0; i < sizeof all / sizeof all[0]; i++)
+    const ms_expr *all[NEXPR];
+    exprs_of(m, all);
+    for (int i = 0; i < NEXPR; i++)
         if (all[i]) ms_expr_vars(all[i], visit_name, nm);
 }
 
 int ms_meas_reads(const ms_design *d, int slot)
 {
     for (int i = 0; i < ms_meas_count(d); i++) {
-        const measure *m = d->meas->m.v[i];
-        const ms_expr *all[] = {m->at, m->from, m->to, m->param, m->w.val, m->w.from, m->w.to, m->trig.val,
-                                m->trig.at, m->trig.from, m->trig.to, m->targ.val, m->targ.at, m->targ.from, m->targ.to};
-        for (size_t k = 0; k < sizeof all / sizeof all[0]; k++)
+        const ms_expr *all[NEXPR];
+        exprs_of(d->meas->m.v[i], all);
+        for (int k = 0; k < NEXPR; k++)
             if (all[k] && ms_expr_reads(all[k], d->global, slot)) return 1;
+    }
+    return 0;
+}
+
+static int uses_ref(const ms_expr *e);
+
+int ms_meas_uses_ref(const ms_design *d)
+{
+    for (int i = 0; i < ms_meas_count(d); i++) {
+        const ms_expr *all[NEXPR];
+        exprs_of(d->meas->m.v[i], all);
+        for (int k = 0; k < NEXPR; k++)
+            if (uses_ref(all[k])) return 1;
     }
     return 0;
 }
@@ -383,6 +404,9 @@ typedef struct mctx {
     const double *f;
     int n;
     const char *missing;         /* the measure without a value that the last expression read */
+    const double *ref;           /* the reference design's measures (NULL: this run is the reference) */
+    int (*prev_call)(const void *, struct ms_eval *, const ms_expr *, double *);   /* the evaluator's own functions */
+    const void *prev_ctx;
 } mctx;
 
 static void measure_one(mctx *x, int i);
@@ -404,6 +428,40 @@ static int lookup(void *ctx, const char *name, double *out)
             return 0;
         }
     return 1;
+}
+
+/* ref(NAME): measure NAME of the reference design, the deck's own values
+ * run once; in that run itself, the measure's own value. */
+static int meas_call(const void *ctx, ms_eval *ev, const ms_expr *call, double *out)
+{
+    (void)ctx;
+    mctx *x = ev->ctx;          /* the evaluator of ms_meas_eval: its context is the measuring run */
+    if (strcmp(call->name, "ref")) return x->prev_call ? x->prev_call(x->prev_ctx, ev, call, out) : 1;
+    const ms_measset *S = x->d->meas;
+    if (call->nargs != 1 || call->args[0]->k != ME_VAR) {
+        ms_error(x->dg, &call->loc, "ref() takes the name of a measure, as ref(f0)");
+        return -1;
+    }
+    for (int i = 0; i < S->m.n; i++)
+        if (!strcmp(((const measure *)S->m.v[i])->name, call->args[0]->name)) {
+            if (!x->ref) return lookup(x, call->args[0]->name, out);
+            if (isnan(x->ref[i])) {
+                x->missing = call->args[0]->name;
+                return -1;
+            }
+            *out = x->ref[i];
+            return 0;
+        }
+    ms_error(x->dg, &call->args[0]->loc, "ref(): no measure '%s'", call->args[0]->name);
+    return -1;
+}
+
+static int uses_ref(const ms_expr *e)
+{
+    if (!e) return 0;
+    if (e->k == ME_CALL && !strcmp(e->name, "ref")) return 1;
+    for (int i = 0; e->k == ME_CALL && i < e->nargs; i++) if (uses_ref(e->args[i])) return 1;
+    return uses_ref(e->a) || uses_ref(e->b) || uses_ref(e->c);
 }
 
 /* The value of the quantity's column at point k. */
@@ -645,7 +703,7 @@ static void measure_one(mctx *x, int i)
 }
 
 void ms_meas_eval(const ms_design *d, const ms_values *v, const ms_result *r, double *out, unsigned char *ok,
-                  const char *label, ms_diag *dg)
+                  const char *label, const double *ref, ms_diag *dg)
 {
     int n = ms_meas_count(d);
     if (!n) return;
@@ -653,6 +711,11 @@ void ms_meas_eval(const ms_design *d, const ms_values *v, const ms_result *r, do
     ms_values_evaluator(v, &x.ev, dg);
     x.ev.lookup = lookup;
     x.ev.ctx = &x;
+    x.ref = ref;
+    x.prev_call = x.ev.callfb;
+    x.prev_ctx = x.ev.cctx;
+    x.ev.callfb = meas_call;
+    x.ev.cctx = &x;
     x.out = out;
     x.state = ms_xcalloc((size_t)n, 1);
     x.f = v->sweep.f;

@@ -11,6 +11,10 @@ const char *ms_meas_name(const ms_design *d, int i);
 /* The measures of one solved variant into out[] (ok[i] = 0: not found, a
  * warning naming the measure and the variant was given; out[i] is NaN). */
 void ms_meas_eval(const ms_design *d, const ms_values *v, const ms_result *r, double *out, unsigned char *ok,
-                  const char *label, ms_diag *dg);
+                  const char *label, const double *ref, ms_diag *dg);
+/* ref(NAME) in a measure's expressions is measure NAME of the reference
+ * design (the deck's own values, run once: ref[i], NaN if it was not
+ * found; ref NULL in that run itself). The deck's measures use ref(). */
+int ms_meas_uses_ref(const ms_design *d);
 
 #endif

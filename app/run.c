@@ -27,6 +27,7 @@ typedef struct runctx {
     ms_common *cm;
     double *mv;
     unsigned char *mok;
+    double *ref;                 /* the reference design's measures, for ref() (NULL: none used) */
     double *ally;                /* .doe: every run's measures, run-major */
     unsigned char *allok;
     ms_buf rows[MS_BATCH_CHUNK]; /* each variant's formatted rows, made on any thread */
@@ -84,7 +85,7 @@ static int sink(void *ctx, int i, const ms_values *v, const ms_result *r)
     }
     if (x->meas || x->ally) {
         int nm = ms_meas_count(x->d);
-        ms_meas_eval(x->d, v, r, x->mv, x->mok, x->label ? x->label[i] : NULL, x->cm->d);
+        ms_meas_eval(x->d, v, r, x->mv, x->mok, x->label ? x->label[i] : NULL, x->ref, x->cm->d);
         if (x->ally) {
             memcpy(x->ally + (size_t)i * nm, x->mv, (size_t)nm * sizeof *x->mv);
             memcpy(x->allok + (size_t)i * nm, x->mok, (size_t)nm);
@@ -146,14 +147,28 @@ static char *variant_label(const ms_variants *V, int i)
 }
 
 /* A confirmation run's measures: run i confirms measure i. */
-typedef struct confirmctx { const ms_design *d; ms_common *cm; double *y, *mv; unsigned char *ok, *mok; } confirmctx;
+typedef struct confirmctx {
+    const ms_design *d;
+    ms_common *cm;
+    const double *ref;
+    double *y, *mv;
+    unsigned char *ok, *mok;
+} confirmctx;
 
 static int confirm_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
 {
     confirmctx *c = ctx;
-    ms_meas_eval(c->d, v, r, c->mv, c->mok, "the confirmation run", c->cm->d);
+    ms_meas_eval(c->d, v, r, c->mv, c->mok, "the confirmation run", c->ref, c->cm->d);
     c->y[i] = c->mv[i];
     c->ok[i] = c->mok[i];
+    return 0;
+}
+
+/* The reference design's measures (ref() in them): its own run, all of them. */
+static int ref_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
+{
+    confirmctx *c = ctx;
+    ms_meas_eval(c->d, v, r, c->y, c->ok, "the reference design", NULL, c->cm->d);
     return 0;
 }
 
@@ -174,7 +189,7 @@ static int doe_report(runctx *x, const ms_override *base, int nbase, const char 
         ms_doe_optimum(d, x->V, &a, j, o + nbase);
         runs[j] = (ms_run){o, nov, NULL};
     }
-    confirmctx c = {d, x->cm, ms_xcalloc((size_t)nm + 1, sizeof(double)), ms_xcalloc((size_t)nm + 1, sizeof(double)),
+    confirmctx c = {d, x->cm, x->ref, ms_xcalloc((size_t)nm + 1, sizeof(double)), ms_xcalloc((size_t)nm + 1, sizeof(double)),
                     ms_xcalloc((size_t)nm + 1, 1), ms_xcalloc((size_t)nm + 1, 1)};
     int ok = 1;
     for (int j = 0; j < nm; j++) ok &= a.best[j * nf] >= 0;
@@ -302,6 +317,16 @@ int ms_cmd_run(int argc, char **argv)
     }
     x.outpath = outpath;
     x.measpath = measpath;
+    if (ms_meas_uses_ref(L.design)) {   /* ref(): the deck's own values, run once first */
+        int nm = ms_meas_count(L.design);
+        ms_run rr = {base, ndefs, NULL};
+        confirmctx c = {L.design, &cm, NULL, ms_xcalloc((size_t)nm + 1, sizeof(double)), NULL,
+                        ms_xcalloc((size_t)nm + 1, 1), NULL};
+        rc = ms_batch(L.design, &rr, 1, 0, NULL, ref_sink, &c, &cm);
+        x.ref = c.y;
+        free(c.ok);
+        if (rc) goto done;
+    }
     rc = ms_batch(L.design, runs, V.n, x.raw, format_rows, sink, &x, &cm);
     if (!rc && x.ally) rc = doe_report(&x, base, ndefs, doepath);
     if (!rc && x.nfail) rc = 1;
@@ -316,6 +341,7 @@ done:
     free(x.mok);
     free(x.ally);
     free(x.allok);
+    free(x.ref);
     for (int i = 0; i < MS_BATCH_CHUNK; i++) ms_buf_free(&x.rows[i]);
     free(runs);
     free(ovs);
