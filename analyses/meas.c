@@ -322,7 +322,7 @@ int ms_meas_reads(const ms_design *d, int slot)
     return 0;
 }
 
-static int uses_ref(const ms_expr *e);
+static int uses_ref(const ms_expr *e, const ms_scope *s, int depth);
 
 int ms_meas_uses_ref(const ms_design *d)
 {
@@ -330,7 +330,7 @@ int ms_meas_uses_ref(const ms_design *d)
         const ms_expr *all[NEXPR];
         exprs_of(d->meas->m.v[i], all);
         for (int k = 0; k < NEXPR; k++)
-            if (uses_ref(all[k])) return 1;
+            if (uses_ref(all[k], d->global, 0)) return 1;
     }
     return 0;
 }
@@ -456,12 +456,16 @@ static int meas_call(const void *ctx, ms_eval *ev, const ms_expr *call, double *
     return -1;
 }
 
-static int uses_ref(const ms_expr *e)
+/* ref() in e, or in the body of a user function e calls */
+static int uses_ref(const ms_expr *e, const ms_scope *s, int depth)
 {
-    if (!e) return 0;
-    if (e->k == ME_CALL && !strcmp(e->name, "ref")) return 1;
-    for (int i = 0; e->k == ME_CALL && i < e->nargs; i++) if (uses_ref(e->args[i])) return 1;
-    return uses_ref(e->a) || uses_ref(e->b) || uses_ref(e->c);
+    if (!e || depth > 64) return 0;
+    if (e->k == ME_CALL) {
+        if (!strcmp(e->name, "ref")) return 1;
+        if (uses_ref(ms_scope_func_body(s, e->name), s, depth + 1)) return 1;
+        for (int i = 0; i < e->nargs; i++) if (uses_ref(e->args[i], s, depth)) return 1;
+    }
+    return uses_ref(e->a, s, depth) || uses_ref(e->b, s, depth) || uses_ref(e->c, s, depth);
 }
 
 /* The value of the quantity's column at point k. */

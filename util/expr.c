@@ -186,6 +186,12 @@ static const fdef *find_func(const ms_scope *s, const char *name)
     return NULL;
 }
 
+const ms_expr *ms_scope_func_body(const ms_scope *s, const char *name)
+{
+    const fdef *f = find_func(s, name);
+    return f ? f->body : NULL;
+}
+
 /* ---- dependencies ---- */
 
 /* args: the names that are function arguments here (not parameters). */

@@ -58,6 +58,8 @@ void ms_scope_func(ms_scope *s, const char *name, int nargs, const char **argn, 
 int ms_scope_find_local(const ms_scope *s, const char *name);
 /* Slot that `name` means in s (s, then its parents), or -1. */
 int ms_scope_resolve(const ms_scope *s, const char *name);
+/* The body of the user function NAME visible from s, NULL if none. */
+const ms_expr *ms_scope_func_body(const ms_scope *s, const char *name);
 /* e reads `slot` (its names resolved from scope s; function arguments and
  * the functions it calls are followed). */
 int ms_expr_reads(const ms_expr *e, const ms_scope *s, int slot);

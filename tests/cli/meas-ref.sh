@@ -31,6 +31,18 @@ $MSSPICE run "$t/cost.cir" --meas "$t/m.csv" -o /dev/null --digits 17
 check 2e-6
 $MSSPICE run "$t/cost.cir" -D vb=4u --meas "$t/m.csv" -o /dev/null --digits 17 2> /dev/null
 check 4e-6
+# ref() inside a .func that a measure calls
+sed 's/^\.end$/.func cf(w) {(fc - ref(fc))\/ref(fc)*w}\n.meas ac cf5 PARAM={cf(0.5)}\n.end/' netlists/closed-box-step.cir > "$t/func.cir"
+$MSSPICE run "$t/func.cir" --meas "$t/f.csv" -o /dev/null --digits 17 2> /dev/null
+python3 - "$t/f.csv" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+fc0 = [float(r["fc"]) for r in rows if float(r["vb"]) == 2e-6][0]
+for r in rows:
+    want = (float(r["fc"]) - fc0) / fc0 * 0.5
+    assert abs(float(r["cf5"]) - want) <= 1e-12 * max(1, abs(want)), (r["vb"], r["cf5"], want)
+assert any(float(r["cf5"]) != 0 for r in rows)
+PY
 # without .step: the run is its own reference
 grep -v '^\.step' "$t/cost.cir" > "$t/one.cir"
 $MSSPICE run "$t/one.cir" --meas "$t/one.csv" -o /dev/null
