@@ -75,10 +75,33 @@ struct ms_doeplan {
     const ms_expr **lev[MAXFACTORS];
     ms_loc nameloc[MAXFACTORS];
     int *level;                  /* nrun x nf, 1-based */
-    int sense;                   /* 0 larger, 1 smaller, 2 nominal */
+    int sense;                   /* 0 larger, 1 smaller, 2 nominal: of every response ... */
     double target;
+    int nsn;                     /* ... but those named by sn.NAME= */
+    const char *snname[32];
+    int snsense[32];
+    double sntarget[32];
+    ms_loc snloc[32];
     ms_loc loc;
 };
+
+/* "larger", "smaller", "nominal:T": 0 or -1 (reported) */
+static int parse_sense(const nl_item *w, int *sense, double *target, ms_diag *d)
+{
+    const char *s = w->text ? w->text : "";
+    char *end;
+    if (!strcasecmp(s, "larger")) *sense = 0;
+    else if (!strcasecmp(s, "smaller")) *sense = 1;
+    else if (!strncasecmp(s, "nominal:", 8) && s[8] && (*target = strtod(s + 8, &end), !*end)) *sense = 2;
+    else if (!strncasecmp(s, "nominal:", 8)) {
+        ms_error(d, &w->loc, "sn=nominal:TARGET needs a number, found '%s'", s + 8);
+        return -1;
+    } else {
+        ms_error(d, &w->loc, "sn must be larger, smaller or nominal:TARGET, found '%s'", s);
+        return -1;
+    }
+    return 0;
+}
 
 int ms_doe_given(const ms_design *d) { return d->doe != NULL; }
 
@@ -118,16 +141,16 @@ static void read_doe(ms_design *dsn, const nl_card *c, ms_diag *d)
         const char *name = ms_strlower(A, key->text);
         i += 2;
         if (!strcmp(name, "sn")) {
-            const nl_item *w = c->it[i++];
-            const char *s = w->text ? w->text : "";
-            if (!strcasecmp(s, "larger")) p->sense = 0;
-            else if (!strcasecmp(s, "smaller")) p->sense = 1;
-            else if (!strncasecmp(s, "nominal:", 8) && s[8]) {
-                char *end;
-                p->sense = 2;
-                p->target = strtod(s + 8, &end);
-                if (*end) { ms_error(d, &w->loc, "sn=nominal:TARGET needs a number, found '%s'", s + 8); bad = 1; }
-            } else { ms_error(d, &w->loc, "sn must be larger, smaller or nominal:TARGET, found '%s'", s); bad = 1; }
+            if (parse_sense(c->it[i++], &p->sense, &p->target, d)) bad = 1;
+            continue;
+        }
+        if (!strncmp(name, "sn.", 3) && name[3]) {   /* one response's own sense */
+            if (p->nsn == 32) { ms_error(d, &key->loc, "at most 32 sn.NAME= keys"); bad = 1; break; }
+            int k = p->nsn;
+            if (parse_sense(c->it[i++], &p->snsense[k], &p->sntarget[k], d)) { bad = 1; break; }
+            p->snname[k] = name + 3;
+            p->snloc[k] = key->loc;
+            p->nsn++;
             continue;
         }
         if (p->nf == (full ? MAXFACTORS : ncol)) {
@@ -197,6 +220,11 @@ static void finish_doe(ms_design *dsn, ms_diag *d)
             ms_warning(d, &p->nameloc[f], "factor '%s' is read by nothing in the deck: its levels change nothing", p->name[f]);
     if (p && !ms_meas_count(dsn))
         ms_warning(d, &p->loc, ".doe without .meas lines: there is no response to analyse");
+    for (int k = 0; p && k < p->nsn; k++) {
+        int found = 0;
+        for (int j = 0; j < ms_meas_count(dsn); j++) found |= !strcmp(ms_meas_name(dsn, j), p->snname[k]);
+        if (!found) ms_error(d, &p->snloc[k], "sn.%s: the deck has no measure '%s'", p->snname[k], p->snname[k]);
+    }
 }
 
 const ms_dot ms_dot_doe = {".doe", MS_DOT_AFTER_ELEMENTS, 2, 0, read_doe, finish_doe};
@@ -262,7 +290,14 @@ int ms_doe_analyze(const ms_design *d, const ms_variants *V, const double *y, co
     memset(a, 0, sizeof *a);
     int nf = p->nf, N = p->nrun, L = 0;
     for (int f = 0; f < nf; f++) if (p->nlev[f] > L) L = p->nlev[f];
-    a->nm = nm, a->nf = nf, a->nrun = N, a->maxlev = L, a->sense = p->sense, a->target = p->target;
+    a->nm = nm, a->nf = nf, a->nrun = N, a->maxlev = L;
+    a->sense = ms_xcalloc((size_t)nm + 1, sizeof *a->sense);
+    a->target = ms_xcalloc((size_t)nm + 1, sizeof *a->target);
+    for (int j = 0; j < nm; j++) {
+        a->sense[j] = p->sense, a->target[j] = p->target;
+        for (int k = 0; k < p->nsn; k++)
+            if (!strcmp(p->snname[k], ms_meas_name(d, j))) a->sense[j] = p->snsense[k], a->target[j] = p->sntarget[k];
+    }
     a->best = ms_xcalloc((size_t)nm * nf, sizeof *a->best);
     a->rank = ms_xcalloc((size_t)nm * nf, sizeof *a->rank);
     a->predicted = ms_xcalloc((size_t)nm, sizeof *a->predicted);
@@ -271,11 +306,13 @@ int ms_doe_analyze(const ms_design *d, const ms_variants *V, const double *y, co
     a->sn = ms_xcalloc((size_t)nm * nf * L, sizeof *a->sn);
     a->delta = ms_xcalloc((size_t)nm * nf, sizeof *a->delta);
     for (int j = 0; j < nm; j++) {
+        const int sense = a->sense[j];
+        const double target = a->target[j];
         double gm = 0, gs = 0;
         int missing = 0, snok = 1;
         for (int r = 0; r < N; r++) {
             if (!ok[(size_t)r * nm + j]) missing = 1;
-            double s = sn_of(y[(size_t)r * nm + j], p->sense, p->target);
+            double s = sn_of(y[(size_t)r * nm + j], sense, target);
             if (isnan(s)) snok = 0;
             gm += y[(size_t)r * nm + j];
             gs += s;
@@ -295,7 +332,7 @@ int ms_doe_analyze(const ms_design *d, const ms_variants *V, const double *y, co
             for (int r = 0; r < N; r++) {
                 int l = p->level[r * nf + f] - 1;
                 m[l] += y[(size_t)r * nm + j];
-                s[l] += sn_of(y[(size_t)r * nm + j], p->sense, p->target);
+                s[l] += sn_of(y[(size_t)r * nm + j], sense, target);
                 cnt[l]++;
             }
             int b = 0;
@@ -303,8 +340,8 @@ int ms_doe_analyze(const ms_design *d, const ms_variants *V, const double *y, co
             for (int l = 0; l < p->nlev[f]; l++) {
                 m[l] /= cnt[l], s[l] /= cnt[l];
                 /* the best level by S/N where it is defined, else by the mean in the sense asked for */
-                double key = snok ? s[l] : p->sense == 0 ? m[l] : p->sense == 1 ? -m[l] : -fabs(m[l] - p->target);
-                double bkey = snok ? s[b] : p->sense == 0 ? m[b] : p->sense == 1 ? -m[b] : -fabs(m[b] - p->target);
+                double key = snok ? s[l] : sense == 0 ? m[l] : sense == 1 ? -m[l] : -fabs(m[l] - target);
+                double bkey = snok ? s[b] : sense == 0 ? m[b] : sense == 1 ? -m[b] : -fabs(m[b] - target);
                 if (key > bkey) b = l;
                 double v = snok ? s[l] : m[l];
                 if (v < lo) lo = v;
@@ -351,9 +388,15 @@ void ms_doe_write(FILE *f, const ms_design *d, const ms_variants *V, const ms_do
     const struct ms_doeplan *p = d->doe;
     static const char *const sense[] = {"larger-the-better", "smaller-the-better", "nominal-the-best"};
     int nf = p->nf, L = a->maxlev;
-    fprintf(f, "# main effects: the mean of each response and of its S/N ratio (dB, %s", sense[p->sense]);
-    if (p->sense == 2) { fputs(", target ", f); put(f, p->target, digits); }
-    fputs(") at each level of each factor\nresponse,factor,level,value,mean,sn\n", f);
+    fputs("# the responses' S/N ratios (dB, larger the better in every sense)\nresponse,sense,target\n", f);
+    for (int j = 0; j < a->nm; j++) {
+        ms_csv_put_field(f, ms_meas_name(d, j));
+        fprintf(f, ",%s,", sense[a->sense[j]]);
+        if (a->sense[j] == 2) put(f, a->target[j], digits);
+        fputc('\n', f);
+    }
+    fputs("\n# main effects: the mean of each response and of its S/N ratio at each level of each factor\n"
+          "response,factor,level,value,mean,sn\n", f);
     for (int j = 0; j < a->nm; j++)
         for (int k = 0; k < nf; k++)
             for (int l = 0; l < p->nlev[k]; l++) {
@@ -404,6 +447,6 @@ void ms_doe_write(FILE *f, const ms_design *d, const ms_variants *V, const ms_do
 void ms_doe_analysis_free(ms_doe_analysis *a)
 {
     free(a->best); free(a->rank); free(a->predicted); free(a->predicted_sn);
-    free(a->mean); free(a->sn); free(a->delta);
+    free(a->mean); free(a->sn); free(a->delta); free(a->sense); free(a->target);
     memset(a, 0, sizeof *a);
 }

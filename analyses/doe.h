@@ -33,8 +33,8 @@ typedef struct ms_doe_analysis {
     double *mean, *sn, *delta;   /* level means (nm x nf x maxlev), S/N level means, ranges (nm x nf) */
     int *rank;                   /* nm x nf: 1 = the largest effect */
     int maxlev;
-    int sense;                   /* 0 larger, 1 smaller, 2 nominal */
-    double target;
+    int *sense;                  /* nm: 0 larger, 1 smaller, 2 nominal */
+    double *target;              /* nm */
 } ms_doe_analysis;
 
 int ms_doe_analyze(const ms_design *d, const ms_variants *V, const double *y, const unsigned char *ok, int nm,

@@ -19,7 +19,7 @@ R1 1 0 {a}
 .doe taguchi L9 a=1,2,3 b=0.5,1,1.5 c=1,2,3 e=2,1,0.5 SNSENSE
 .end
 EOD
-for sense in larger smaller nominal:4; do
+for sense in larger smaller nominal:4 "larger sn.z=smaller"; do
     sed "s/SNSENSE/sn=$sense/" "$t/l9.cir" > "$t/d.cir"
     OMP_NUM_THREADS=1 $MSSPICE run "$t/d.cir" --meas "$t/runs.csv" --doe "$t/doe.csv" -o /dev/null --digits 16
     OMP_NUM_THREADS=2 $MSSPICE run "$t/d.cir" --doe "$t/doe2.csv" -o /dev/null --digits 16
@@ -27,7 +27,10 @@ for sense in larger smaller nominal:4; do
     python3 - "$t/runs.csv" "$t/doe.csv" "$sense" <<'PY'
 import csv, math, sys
 runs = list(csv.DictReader(open(sys.argv[1])))
-sense = sys.argv[3]
+spec = sys.argv[3].split()
+senses = {"y": spec[0], "z": spec[0]}
+for s in spec[1:]:
+    senses[s[3:s.index("=")]] = s[s.index("=") + 1:]
 L9 = [[1,1,1,1],[1,2,2,2],[1,3,3,3],[2,1,2,3],[2,2,3,1],[2,3,1,2],[3,1,3,2],[3,2,1,3],[3,3,2,1]]
 levels = {"a": [1, 2, 3], "b": [0.5, 1, 1.5], "c": [1, 2, 3], "e": [2, 1, 0.5]}
 facs = ["a", "b", "c", "e"]
@@ -40,14 +43,22 @@ def sn(y):
     if sense == "larger": return 20 * math.log10(y)
     if sense == "smaller": return -20 * math.log10(abs(y))
     return -20 * math.log10(abs(y - 4))
-text = open(sys.argv[2]).read().split("\n\n")
-me = list(csv.DictReader(l for l in text[0].splitlines() if not l.startswith("#")))
-rk = list(csv.DictReader(l for l in text[1].splitlines() if not l.startswith("#")))
-op = list(csv.DictReader(l for l in text[2].splitlines() if not l.startswith("#")))
+sections = {}
+for part in open(sys.argv[2]).read().split("\n\n"):
+    lines = [l for l in part.splitlines() if not l.startswith("#")]
+    sections[lines[0]] = list(csv.DictReader(lines))
+se = sections["response,sense,target"]
+me = sections["response,factor,level,value,mean,sn"]
+rk = sections["response,factor,range,rank,best_level"]
+op = [v for k, v in sections.items() if k.startswith("response,a,b,c,e,")][0]
+names = {"larger": "larger-the-better", "smaller": "smaller-the-better", "nominal:4": "nominal-the-best"}
+for r in se:
+    assert r["sense"] == names[senses[r["response"]]], (r, senses)
 def close(a, b, what):
     if not abs(a - b) <= 1e-12 * max(1, abs(b)):
         sys.exit("%s (%s): %.17g vs hand %.17g" % (what, sense, a, b))
 for resp in ("y", "z"):
+    sense = senses[resp]
     y = [float(row[resp]) for row in runs]
     grand, gsn = sum(y) / 9, sum(sn(v) for v in y) / 9
     pred = grand
@@ -77,7 +88,7 @@ for resp in ("y", "z"):
         close(float(o[f]), levels[f][best[f]], "%s optimum %s" % (resp, f))
     conf = 5 + a + 2 * b * b + c * e if resp == "y" else 3 - 0.5 * a + b / c
     close(float(o["confirmed"]), conf, "%s confirmation run" % resp)
-print("L9 analysis (%s) equals the hand calculation" % sense)
+print("L9 analysis (%s) equals the hand calculation" % sys.argv[3])
 PY
 done
 # a full factorial: every combination, the first factor slowest
@@ -96,6 +107,7 @@ bad '.doe taguchi L4 a=1,2 b=1,2 c=1,2 e=1,2' "L4 has 3 columns: factor 'e' has 
 bad '.doe taguchi L9 a=1,2,3 sn=best' 'sn must be larger, smaller or nominal:TARGET'
 bad '.doe fractional a=1,2' "unknown .doe kind 'fractional'"
 bad '.doe full a=1' "factor 'a' needs at least two levels"
+bad '.doe full a=1,2 sn.w=smaller' "sn.w: the deck has no measure 'w'"
 sed -e 's/^\.doe .*/.doe full a=1,2\n.step param b list 1 2/' "$t/l9.cir" > "$t/both.cir"
 st=0; $MSSPICE run "$t/both.cir" -o /dev/null 2> "$t/err" || st=$?
 [ $st -eq 2 ] && grep -q '.step and .doe do not go together' "$t/err"
