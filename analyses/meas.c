@@ -187,6 +187,24 @@ static int is_ident(const char *s)
     return 1;
 }
 
+int ms_meas_add_param(ms_design *dsn, const char *name, const ms_expr *e, ms_loc loc, ms_diag *d)
+{
+    ms_arena *A = dsn->arena;
+    if (!dsn->meas) dsn->meas = ms_alloc(A, sizeof *dsn->meas);
+    for (int i = 0; i < dsn->meas->m.n; i++)
+        if (!strcmp(((measure *)dsn->meas->m.v[i])->name, name)) {
+            ms_error(d, &loc, "measure '%s' is defined twice", name);
+            return -1;
+        }
+    measure *m = ms_alloc(A, sizeof *m);
+    m->name = ms_strdup(A, name);
+    m->loc = loc;
+    m->k = K_PARAM;
+    m->param = e;
+    ms_vec_push(A, &dsn->meas->m, m);
+    return dsn->meas->m.n - 1;
+}
+
 static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *d)
 {
     ms_arena *A = dsn->arena;

@@ -16,5 +16,8 @@ void ms_meas_eval(const ms_design *d, const ms_values *v, const ms_result *r, do
  * design (the deck's own values, run once: ref[i], NaN if it was not
  * found; ref NULL in that run itself). The deck's measures use ref(). */
 int ms_meas_uses_ref(const ms_design *d);
+/* A measure NAME = e (PARAM=) made by another dot command (.optimize's
+ * objective and constraints): its index, or -1 after reporting. */
+int ms_meas_add_param(ms_design *dsn, const char *name, const ms_expr *e, ms_loc loc, ms_diag *d);
 
 #endif

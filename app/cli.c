@@ -5,8 +5,8 @@
 
 int ms_usage(FILE *f, int rc)
 {
-    fputs("usage: msspice run DECK.cir [-o FILE] [--format csv|raw] [--meas FILE|-] [--doe FILE|-] [-D NAME=VALUE ...]\n"
-          "                   [--digits N] [-j THREADS] [--no-cache] [--stats]\n"
+    fputs("usage: msspice run DECK.cir [-o FILE] [--format csv|raw] [--meas FILE|-] [--doe FILE|-] [--opt FILE|-]\n"
+          "                   [-D NAME=VALUE ...] [--digits N] [-j THREADS] [--no-cache] [--stats]\n"
           "       msspice diff A.csv B.csv [--rtol R] [--atol A] [--tol 'COLUMNS=VALUE[%]' ...]\n"
           "       msspice ts DECK.cir [-o FILE]\n"
           "       msspice modes DECK.cir [--model NAME] [-n N] [--vtk FILE.vtu] [--inp FILE.inp] [-o FILE]\n"

@@ -7,6 +7,7 @@
 #include <string.h>
 #include "../analyses/doe.h"
 #include "../analyses/meas.h"
+#include "../analyses/optimize.h"
 #include "../analyses/step.h"
 #include "../core/batch.h"
 #include "../parser/card.h"
@@ -219,7 +220,7 @@ static void print_stats(const ms_common *cm)
 
 int ms_cmd_run(int argc, char **argv)
 {
-    const char *deck = NULL, *outpath = NULL, *format = "csv", *measpath = NULL, *doepath = NULL;
+    const char *deck = NULL, *outpath = NULL, *format = "csv", *measpath = NULL, *doepath = NULL, *optpath = NULL;
     int digits = 0, no_cache = 0, stats = 0, threads = 0;
     const char **defs = ms_xcalloc((size_t)argc + 1, sizeof *defs);
     int ndefs = 0;
@@ -231,6 +232,7 @@ int ms_cmd_run(int argc, char **argv)
         else if (!strcmp(a, "--format") && more) format = argv[++i];
         else if (!strcmp(a, "--meas") && more) measpath = argv[++i];
         else if (!strcmp(a, "--doe") && more) doepath = argv[++i];
+        else if (!strcmp(a, "--opt") && more) optpath = argv[++i];
         else if (!strcmp(a, "-D") && more) defs[ndefs++] = argv[++i];
         else if (!strncmp(a, "-D", 2) && a[2]) defs[ndefs++] = a + 2;
         else if (!strcmp(a, "--digits") && more) {
@@ -327,6 +329,34 @@ int ms_cmd_run(int argc, char **argv)
         free(c.ok);
         if (rc) goto done;
     }
+    if (ms_optimize_given(L.design)) {
+        /* the search, then its start and its optimum as the two variants of the output */
+        FILE *h = optpath ? ms_open_out(optpath) : NULL;
+        if (optpath && !h) { rc = 2; goto done; }
+        ms_variants O;
+        int orc = ms_optimize_run(L.design, base, ndefs, x.ref, h, &O, &cm);
+        if (h && ms_close_out(h, strcmp(optpath, "-") ? optpath : NULL) && !orc) orc = 1;
+        if (orc) { rc = orc < 0 ? 2 : orc; goto done; }
+        if (x.label) for (int i = 0; i < V.n; i++) free(x.label[i]);
+        free(x.label);
+        x.label = NULL;
+        ms_variants_free(&V);
+        V = O;
+        free(runs);
+        free(ovs);
+        ns = V.nstep, nov = ndefs + ns;
+        runs = ms_xcalloc((size_t)V.n, sizeof *runs);
+        ovs = ms_xcalloc((size_t)V.n * (size_t)nov, sizeof *ovs);
+        x.label = ms_xcalloc((size_t)V.n, sizeof *x.label);
+        for (int i = 0; i < V.n; i++) {
+            ms_override *o = ovs + (size_t)i * nov;
+            memcpy(o, base, (size_t)ndefs * sizeof *o);
+            int k = ndefs;
+            for (int j = 0; j < ns; j++)
+                if (V.slot[j] >= 0) o[k++] = (ms_override){V.slot[j], NULL, V.val[(size_t)i * ns + j]};
+            runs[i] = (ms_run){o, k, (x.label[i] = variant_label(&V, i))};
+        }
+    } else if (optpath) ms_warning(&L.d, NULL, "--opt: the deck has no .optimize line; nothing is written");
     rc = ms_batch(L.design, runs, V.n, x.raw, format_rows, sink, &x, &cm);
     if (!rc && x.ally) rc = doe_report(&x, base, ndefs, doepath);
     if (!rc && x.nfail) rc = 1;

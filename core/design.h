@@ -86,6 +86,7 @@ typedef struct ms_design {
     /* what analyses add (analyses/step.c, analyses/meas.c) */
     struct ms_stepplan *steps;
     struct ms_doeplan *doe;      /* .doe (analyses/doe.c) */
+    struct ms_optplan *opt;      /* .optimize (analyses/optimize.c) */
     struct ms_measset *meas;
 } ms_design;
 

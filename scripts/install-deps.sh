@@ -2,7 +2,7 @@
 # Installs the Debian packages msspice needs to build and test.
 #   --check-or-install   quiet when everything is present (used by make)
 set -e
-PKGS="gcc make flex bison libsuitesparse-dev libarpack2-dev liblapack-dev ngspice gnuplot-nox calculix-ccx man-db groff-base python3"
+PKGS="gcc make flex bison libsuitesparse-dev libarpack2-dev liblapack-dev libnlopt-dev ngspice gnuplot-nox calculix-ccx man-db groff-base python3"
 missing=""
 have() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 for p in $PKGS; do have "$p" || missing="$missing $p"; done

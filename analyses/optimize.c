@@ -1,0 +1,396 @@
+#include "optimize.h"
+#include <math.h>
+#include <nlopt.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include "../core/batch.h"
+#include "../util/csv.h"
+#include "../util/xalloc.h"
+#include "dots.h"
+#include "meas.h"
+
+#define MAXVARS 15               /* the variants' columns: design and the variables */
+#define MAXCONS 32
+
+enum { C_LE, C_EQ };
+
+typedef struct optcons { int meas; int kind; double tol; ms_loc loc; } optcons;
+
+struct ms_optplan {
+    int method, maximize, nv, objmeas;
+    const char *name[MAXVARS];
+    int slot[MAXVARS];
+    const ms_expr *start[MAXVARS], *lo[MAXVARS], *hi[MAXVARS];
+    double xtol, ftol, maxtime, step;
+    int maxeval;
+    unsigned long seed;
+    int nc;
+    optcons c[MAXCONS];
+    ms_loc loc;
+};
+
+static const struct { const char *name; nlopt_algorithm alg; int grad, cons, global; } methods[] = {
+    {"sqp", NLOPT_LD_SLSQP, 1, 1, 0},        {"cobyla", NLOPT_LN_COBYLA, 0, 1, 0},
+    {"bobyqa", NLOPT_LN_BOBYQA, 0, 0, 0},    {"neldermead", NLOPT_LN_NELDERMEAD, 0, 0, 0},
+    {"direct", NLOPT_GN_DIRECT_L, 0, 0, 1},  {"crs", NLOPT_GN_CRS2_LM, 0, 0, 1},
+    {"isres", NLOPT_GN_ISRES, 0, 1, 1},      {"mlsl", NLOPT_G_MLSL_LDS, 1, 0, 1},
+};
+
+int ms_optimize_given(const ms_design *d) { return d->opt != NULL; }
+
+static int number(const nl_item *it, double *v, ms_diag *d)
+{
+    char *end;
+    *v = it->text ? strtod(it->text, &end) : 0;
+    if (!it->text || end == it->text || *end) {
+        ms_error(d, &it->loc, "expected a number, found '%s'", nl_item_text(it));
+        return -1;
+    }
+    return 0;
+}
+
+static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
+{
+    ms_arena *A = dsn->arena;
+    if (dsn->opt) { ms_error(d, &c->loc, "one .optimize line a deck"); return; }
+    if (dsn->steps || dsn->doe) { ms_error(d, &c->loc, ".optimize does not go with .step or .doe: its evaluations are the variants"); return; }
+    struct ms_optplan *p = ms_alloc(A, sizeof *p);
+    p->loc = c->loc;
+    p->xtol = 1e-6, p->ftol = 1e-10, p->step = 1e-4, p->maxeval = 500, p->seed = 1, p->method = -1;
+    int i = 0;
+    if (i < c->nit && nl_is_word(c->it[i]))
+        for (size_t m = 0; m < sizeof methods / sizeof methods[0]; m++)
+            if (!strcasecmp(c->it[i]->text, methods[m].name)) p->method = (int)m;
+    if (p->method < 0) {
+        ms_error(d, i < c->nit ? &c->it[i]->loc : &c->loc,
+                 ".optimize needs a method: sqp, cobyla, bobyqa, neldermead, direct, crs, isres or mlsl");
+        return;
+    }
+    i++;
+    if (i >= c->nit || !nl_is_word(c->it[i]) || (strcasecmp(c->it[i]->text, "max") && strcasecmp(c->it[i]->text, "min"))) {
+        ms_error(d, i < c->nit ? &c->it[i]->loc : &c->loc, ".optimize %s needs max or min, then the objective",
+                 methods[p->method].name);
+        return;
+    }
+    p->maximize = !strcasecmp(c->it[i++]->text, "max");
+    if (i >= c->nit || nl_is_key(c, i)) { ms_error(d, &c->loc, ".optimize needs an objective: a measure or {expression}"); return; }
+    const ms_expr *obj = nl_item_expr(c->it[i], A, d);
+    ms_loc objloc = c->it[i++]->loc;
+    if (!obj) return;
+    while (i < c->nit) {
+        if (!nl_is_key(c, i) || i + 2 >= c->nit) {
+            ms_error(d, &c->it[i]->loc, ".optimize variables are NAME=START,LO,HI, options KEY=VALUE; found '%s'",
+                     nl_item_text(c->it[i]));
+            return;
+        }
+        const nl_item *key = c->it[i];
+        const char *name = ms_strlower(A, key->text);
+        i += 2;
+        double v;
+        if (!strcmp(name, "xtol") || !strcmp(name, "ftol") || !strcmp(name, "maxtime") || !strcmp(name, "step") ||
+            !strcmp(name, "maxeval") || !strcmp(name, "seed")) {
+            if (number(c->it[i], &v, d)) return;
+            if (!(v >= 0) || (!strcmp(name, "step") && !(v > 0 && v < 0.1)) ||
+                ((!strcmp(name, "maxeval") || !strcmp(name, "seed")) && v != floor(v))) {
+                ms_error(d, &c->it[i]->loc, "%s=%g is out of its range (%s)", name, v,
+                         !strcmp(name, "step") ? "0 < step < 0.1" : !strcmp(name, "maxeval") || !strcmp(name, "seed")
+                                                                      ? "a whole number, not negative" : "not negative");
+                return;
+            }
+            if (!strcmp(name, "xtol")) p->xtol = v;
+            else if (!strcmp(name, "ftol")) p->ftol = v;
+            else if (!strcmp(name, "maxtime")) p->maxtime = v;
+            else if (!strcmp(name, "step")) p->step = v;
+            else if (!strcmp(name, "maxeval")) p->maxeval = (int)v;
+            else p->seed = (unsigned long)v;
+            i++;
+            continue;
+        }
+        if (p->nv == MAXVARS - 1) { ms_error(d, &key->loc, "at most %d variables", MAXVARS - 1); return; }
+        const ms_expr *e[3];
+        int n = 0;
+        while (i < c->nit && !nl_is_key(c, i) && n < 4) {
+            if (c->it[i]->k == NL_I_COMMA) { i++; continue; }
+            if (!nl_is_value(c->it[i])) break;
+            if (n == 3) { n = 4; break; }
+            if (!(e[n++] = nl_item_expr(c->it[i], A, d))) return;
+            i++;
+        }
+        if (n != 3) { ms_error(d, &key->loc, "variable '%s' needs START,LO,HI", name); return; }
+        int slot = ms_scope_find_local(dsn->global, name);
+        if (slot < 0) slot = ms_scope_param(dsn->global, name, e[0], dsn->global, key->loc);
+        int k = p->nv++;
+        p->name[k] = name, p->slot[k] = slot, p->start[k] = e[0], p->lo[k] = e[1], p->hi[k] = e[2];
+    }
+    if (!p->nv) { ms_error(d, &c->loc, ".optimize needs at least one variable NAME=START,LO,HI"); return; }
+    if ((p->objmeas = ms_meas_add_param(dsn, "opt_objective", obj, objloc, d)) < 0) return;
+    dsn->opt = p;
+}
+
+/* .constraint {EXPR} <= {EXPR} | >= | == [tol=T] */
+static void read_constraint(ms_design *dsn, const nl_card *c, ms_diag *d)
+{
+    ms_arena *A = dsn->arena;
+    struct ms_optplan *p = dsn->opt;
+    if (!p) { ms_error(d, &c->loc, ".constraint needs an .optimize line before it"); return; }
+    if (p->nc == MAXCONS) { ms_error(d, &c->loc, "at most %d constraints", MAXCONS); return; }
+    /* the relation: a word "<", ">" or "=" followed by '=' */
+    int i = 1, rel = -1;
+    if (c->nit >= 4 && nl_is_word(c->it[1]) && c->it[2]->k == NL_I_EQ) {
+        const char *w = c->it[1]->text;
+        rel = !strcmp(w, "<") ? 0 : !strcmp(w, ">") ? 1 : !strcmp(w, "=") ? 2 : -1;
+        i = 3;
+    } else if (c->nit >= 4 && c->it[1]->k == NL_I_EQ && c->it[2]->k == NL_I_EQ) { rel = 2; i = 3; }
+    if (c->nit < 3 || rel < 0) {
+        ms_error(d, &c->loc, ".constraint is written {EXPR} <= {EXPR}, >= or ==");
+        return;
+    }
+    const ms_expr *lhs = nl_item_expr(c->it[0], A, d), *rhs = i < c->nit ? nl_item_expr(c->it[i], A, d) : NULL;
+    if (!lhs || !rhs) { if (i >= c->nit) ms_error(d, &c->loc, ".constraint needs a right-hand side"); return; }
+    double tol = 0;
+    if (i + 3 < c->nit + 0 && nl_is_key(c, i + 1) && !strcasecmp(c->it[i + 1]->text, "tol")) {
+        if (number(c->it[i + 3], &tol, d)) return;
+    }
+    /* g = lhs - rhs <= 0, rhs - lhs for >=, h = lhs - rhs = 0 */
+    const ms_expr *g = rel == 1 ? ms_expr_bin(A, MB_SUB, rhs, lhs, c->loc) : ms_expr_bin(A, MB_SUB, lhs, rhs, c->loc);
+    char name[32];
+    snprintf(name, sizeof name, "opt_c%d", p->nc + 1);
+    int m = ms_meas_add_param(dsn, name, g, c->loc, d);
+    if (m < 0) return;
+    p->c[p->nc++] = (optcons){m, rel == 2 ? C_EQ : C_LE, tol, c->loc};
+}
+
+static void finish_optimize(ms_design *dsn, ms_diag *d)
+{
+    const struct ms_optplan *p = dsn->opt;
+    if (p && p->nc && !methods[p->method].cons)
+        ms_error(d, &p->loc, "method %s takes no constraints (sqp, cobyla and isres do)", methods[p->method].name);
+}
+
+const ms_dot ms_dot_optimize = {".optimize", MS_DOT_AFTER_ELEMENTS, 4, 0, read_optimize, finish_optimize};
+const ms_dot ms_dot_constraint = {".constraint", MS_DOT_AFTER_ELEMENTS, 5, 0, read_constraint, NULL};
+
+/* ---- the run ---------------------------------------------------------- */
+
+typedef struct optrun {
+    const ms_design *d;
+    const struct ms_optplan *p;
+    ms_common *cm;
+    const ms_override *base;
+    int nbase, nm;
+    const double *ref;
+    double lo[MAXVARS], hi[MAXVARS];
+    FILE *hist;
+    int digits, neval, failed;
+    /* the last point asked for, with its values and (SLSQP) gradients */
+    double x[MAXVARS], f, g[MAXCONS], df[MAXVARS], dg[MAXCONS][MAXVARS];
+    int have, have_grad;
+    double *mv;                  /* a batch's measures, run-major */
+    unsigned char *mok;
+    double best_f, best_x[MAXVARS];
+    int have_best;
+} optrun;
+
+static int collect(void *ctx, int i, const ms_values *v, const ms_result *r)
+{
+    optrun *o = ctx;
+    ms_meas_eval(o->d, v, r, o->mv + (size_t)i * o->nm, o->mok + (size_t)i * o->nm, "an optimisation step", o->ref,
+                 o->cm->d);
+    return 0;
+}
+
+static void history(optrun *o, const double *x, const double *mv, const unsigned char *mok, const char *kind)
+{
+    const struct ms_optplan *p = o->p;
+    double f = mok[p->objmeas] ? mv[p->objmeas] : NAN;
+    int feasible = mok[p->objmeas];
+    for (int k = 0; k < p->nc; k++) {
+        double g = mok[p->c[k].meas] ? mv[p->c[k].meas] : NAN;
+        double tol = p->c[k].kind == C_EQ && !(p->c[k].tol > 0) ? 1e-8 : p->c[k].tol;
+        if (!(p->c[k].kind == C_LE ? g <= tol : fabs(g) <= tol)) feasible = 0;
+    }
+    if (!strcmp(kind, "point") && feasible && (!o->have_best || (p->maximize ? f > o->best_f : f < o->best_f))) {
+        o->best_f = f;
+        memcpy(o->best_x, x, sizeof(double) * (size_t)p->nv);
+        o->have_best = 1;
+    }
+    if (!o->hist) return;
+    fprintf(o->hist, "%d,%s", ++o->neval, kind);
+    for (int j = 0; j < p->nv; j++) { fputc(',', o->hist); ms_csv_put_number(o->hist, x[j], o->digits); }
+    fputc(',', o->hist);
+    if (mok[p->objmeas]) ms_csv_put_number(o->hist, f, o->digits);
+    for (int k = 0; k < p->nc; k++) {
+        fputc(',', o->hist);
+        if (mok[p->c[k].meas]) ms_csv_put_number(o->hist, mv[p->c[k].meas], o->digits);
+    }
+    fprintf(o->hist, ",%d\n", feasible);
+}
+
+/* The point x, and with grad its central-difference stencil, in one batch. */
+static int evaluate(optrun *o, const double *x, int grad)
+{
+    const struct ms_optplan *p = o->p;
+    int nv = p->nv, npts = grad ? 1 + 2 * nv : 1, nov = o->nbase + nv;
+    double h[MAXVARS];
+    ms_override *ovs = ms_xcalloc((size_t)npts * (size_t)nov, sizeof *ovs);
+    ms_run *runs = ms_xcalloc((size_t)npts, sizeof *runs);
+    double *pts = ms_xcalloc((size_t)npts * (size_t)nv, sizeof *pts);
+    for (int q = 0; q < npts; q++) {
+        double *xq = pts + (size_t)q * nv;
+        memcpy(xq, x, sizeof(double) * (size_t)nv);
+        if (q > 0) {
+            int j = (q - 1) / 2;
+            /* the step: relative to the variable's range, kept inside the bounds */
+            h[j] = p->step * (o->hi[j] - o->lo[j]);
+            xq[j] += (q % 2 ? 1 : -1) * h[j];
+        }
+        ms_override *ov = ovs + (size_t)q * nov;
+        memcpy(ov, o->base, sizeof *ov * (size_t)o->nbase);
+        for (int j = 0; j < nv; j++) ov[o->nbase + j] = (ms_override){p->slot[j], NULL, xq[j]};
+        runs[q] = (ms_run){ov, nov, NULL};
+    }
+    o->mv = ms_xcalloc((size_t)npts * (size_t)o->nm + 1, sizeof *o->mv);
+    o->mok = ms_xcalloc((size_t)npts * (size_t)o->nm + 1, 1);
+    int rc = ms_batch(o->d, runs, npts, 0, NULL, collect, o, o->cm);
+    if (!rc)
+        for (int q = 0; q < npts; q++)
+            history(o, pts + (size_t)q * nv, o->mv + (size_t)q * o->nm, o->mok + (size_t)q * o->nm, q ? "gradient" : "point");
+    if (!rc) {
+        const double *m0 = o->mv;
+        const unsigned char *k0 = o->mok;
+        int ok = k0[p->objmeas];
+        for (int k = 0; k < p->nc; k++) ok &= k0[p->c[k].meas];
+        if (!ok) {
+            ms_error(o->cm->d, &p->loc, ".optimize: the objective or a constraint has no value at a point of the search");
+            rc = -1;
+        } else {
+            memcpy(o->x, x, sizeof(double) * (size_t)nv);
+            o->f = m0[p->objmeas];
+            for (int k = 0; k < p->nc; k++) o->g[k] = m0[p->c[k].meas];
+            o->have = 1;
+            o->have_grad = grad;
+            for (int j = 0; grad && j < nv; j++) {
+                const double *mp = o->mv + (size_t)(1 + 2 * j) * o->nm, *mm = o->mv + (size_t)(2 + 2 * j) * o->nm;
+                o->df[j] = (mp[p->objmeas] - mm[p->objmeas]) / (2 * h[j]);
+                for (int k = 0; k < p->nc; k++) o->dg[k][j] = (mp[p->c[k].meas] - mm[p->c[k].meas]) / (2 * h[j]);
+            }
+        }
+    }
+    free(o->mv); free(o->mok);
+    o->mv = NULL, o->mok = NULL;
+    free(ovs); free(runs); free(pts);
+    return rc;
+}
+
+static int at(optrun *o, const double *x, int grad)
+{
+    if (o->failed) return -1;
+    if (o->have && !memcmp(o->x, x, sizeof(double) * (size_t)o->p->nv) && (o->have_grad || !grad)) return 0;
+    if (evaluate(o, x, grad)) { o->failed = 1; return -1; }
+    return 0;
+}
+
+static double objective(unsigned n, const double *x, double *grad, void *data)
+{
+    optrun *o = data;
+    if (at(o, x, grad != NULL)) return NAN;
+    for (unsigned j = 0; grad && j < n; j++) grad[j] = o->df[j];
+    return o->f;
+}
+
+typedef struct consref { optrun *o; int k; } consref;
+
+static double constraint(unsigned n, const double *x, double *grad, void *data)
+{
+    consref *c = data;
+    if (at(c->o, x, grad != NULL)) return NAN;
+    for (unsigned j = 0; grad && j < n; j++) grad[j] = c->o->dg[c->k][j];
+    return c->o->g[c->k];
+}
+
+int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, const double *ref, FILE *hist,
+                    ms_variants *out, ms_common *cm)
+{
+    const struct ms_optplan *p = d->opt;
+    optrun o = {d, p, cm, base, nbase, ms_meas_count(d), ref};
+    o.hist = hist;
+    o.digits = 10;
+    double x0[MAXVARS];
+    ms_values *bv = ms_design_eval(d, base, nbase, cm);
+    if (bv->nerr) { ms_values_free(&bv); return -1; }
+    ms_eval ev;
+    ms_values_evaluator(bv, &ev, cm->d);
+    int rc = 0;
+    for (int j = 0; j < p->nv && !rc; j++)
+        if (ms_expr_eval(p->start[j], d->global, &ev, &x0[j]) || ms_expr_eval(p->lo[j], d->global, &ev, &o.lo[j]) ||
+            ms_expr_eval(p->hi[j], d->global, &ev, &o.hi[j]))
+            rc = -1;
+        else if (!(o.lo[j] < o.hi[j]) || x0[j] < o.lo[j] || x0[j] > o.hi[j]) {
+            ms_error(cm->d, &p->loc, ".optimize: variable '%s' needs LO < HI and its start between them (%g, %g, %g)",
+                     p->name[j], x0[j], o.lo[j], o.hi[j]);
+            rc = -1;
+        }
+    o.digits = 16;               /* the history is a record: every digit */
+    ms_values_free(&bv);
+    if (rc) return -1;
+    if (hist) {
+        fputs("eval,kind", hist);
+        for (int j = 0; j < p->nv; j++) { fputc(',', hist); ms_csv_put_field(hist, p->name[j]); }
+        fputs(",objective", hist);
+        for (int k = 0; k < p->nc; k++) fprintf(hist, ",c%d", k + 1);
+        fputs(",feasible\n", hist);
+    }
+    nlopt_srand(p->seed);
+    nlopt_opt opt = nlopt_create(methods[p->method].alg, (unsigned)p->nv), local = NULL;
+    nlopt_set_lower_bounds(opt, o.lo);
+    nlopt_set_upper_bounds(opt, o.hi);
+    if (p->maximize) nlopt_set_max_objective(opt, objective, &o);
+    else nlopt_set_min_objective(opt, objective, &o);
+    consref cr[MAXCONS];
+    for (int k = 0; k < p->nc; k++) {
+        cr[k] = (consref){&o, k};
+        double tol = p->c[k].tol > 0 ? p->c[k].tol : 1e-8;
+        if (p->c[k].kind == C_LE) nlopt_add_inequality_constraint(opt, constraint, &cr[k], p->c[k].tol);
+        else nlopt_add_equality_constraint(opt, constraint, &cr[k], tol);
+    }
+    nlopt_set_xtol_rel(opt, p->xtol);
+    nlopt_set_ftol_rel(opt, p->ftol);
+    nlopt_set_maxeval(opt, p->maxeval);
+    if (p->maxtime > 0) nlopt_set_maxtime(opt, p->maxtime);
+    if (methods[p->method].alg == NLOPT_G_MLSL_LDS) {
+        local = nlopt_create(NLOPT_LD_SLSQP, (unsigned)p->nv);
+        nlopt_set_xtol_rel(local, p->xtol);
+        nlopt_set_ftol_rel(local, p->ftol);
+        nlopt_set_local_optimizer(opt, local);
+    }
+    double x[MAXVARS], f = 0;
+    memcpy(x, x0, sizeof x0);
+    nlopt_result r = nlopt_optimize(opt, x, &f);
+    nlopt_destroy(opt);
+    if (local) nlopt_destroy(local);
+    if (o.failed) return -1;
+    if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED) {
+        ms_error(cm->d, &p->loc, ".optimize %s stopped without a result (NLopt status %d)", methods[p->method].name, (int)r);
+        return -1;
+    }
+    /* the optimum: the best feasible point evaluated (the one NLopt returns
+     * for local methods; global ones may end on another) */
+    if (o.have_best) memcpy(x, o.best_x, sizeof(double) * (size_t)p->nv);
+    else ms_warning(cm->d, &p->loc, ".optimize: no evaluated point satisfies every constraint; the last one is reported");
+    const char *why = r == NLOPT_FTOL_REACHED ? "ftol reached" : r == NLOPT_XTOL_REACHED ? "xtol reached"
+                    : r == NLOPT_MAXEVAL_REACHED ? "maxeval reached" : r == NLOPT_MAXTIME_REACHED ? "maxtime reached"
+                    : r == NLOPT_ROUNDOFF_LIMITED ? "limited by roundoff" : "converged";
+    ms_note(cm->d, &p->loc, ".optimize %s: %d evaluations, %s", methods[p->method].name, o.neval, why);
+    memset(out, 0, sizeof *out);
+    out->n = 2;
+    out->nstep = p->nv + 1;
+    out->name[0] = "design";
+    out->slot[0] = -1;
+    for (int j = 0; j < p->nv; j++) { out->name[j + 1] = p->name[j]; out->slot[j + 1] = p->slot[j]; }
+    out->val = ms_xmalloc(2 * (size_t)out->nstep * sizeof *out->val);
+    out->val[0] = 0;
+    out->val[out->nstep] = 1;
+    for (int j = 0; j < p->nv; j++) { out->val[1 + j] = x0[j]; out->val[out->nstep + 1 + j] = x[j]; }
+    return 0;
+}

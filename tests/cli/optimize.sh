@@ -1,0 +1,82 @@
+#!/bin/sh
+# .optimize on NLopt: an analytic objective -(a-2)^2 - (b-3)^2 under
+# a + b <= 4 has its optimum at (1.5, 2.5) (the projection of (2, 3) on the
+# constraint): sqp and cobyla reach it, the constraint's margin is zero
+# there; an equality constraint a = 2b is met; the history has one row per
+# evaluation with the constraint values and feasibility; the output is the
+# start and the optimum as two variants; the same bytes for 1 and 2
+# threads; a stochastic method repeats itself with its seed; bad lines are
+# errors.
+set -eu
+MSSPICE=${MSSPICE:-build/msspice}
+t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
+cat > "$t/q.cir" <<'EOD'
+analytic optimum
+.param a=0.5 b=0.5
+V1 1 0 AC 1
+R1 1 0 {1+a}
+.ac lin 1 100 100
+.print ac vm(1)
+.meas ac q PARAM={-(a-2)^2 - (b-3)^2}
+.optimize METHOD max q a=0.5,0,5 b=0.5,0,5
+.constraint {a + b} <= 4
+.end
+EOD
+for m in sqp cobyla; do
+    sed "s/METHOD/$m/" "$t/q.cir" > "$t/m.cir"
+    OMP_NUM_THREADS=1 $MSSPICE run "$t/m.cir" --meas "$t/m1.csv" --opt "$t/h1.csv" -o "$t/s1.csv" --digits 16 2> "$t/err"
+    OMP_NUM_THREADS=2 $MSSPICE run "$t/m.cir" --meas "$t/m2.csv" --opt "$t/h2.csv" -o "$t/s2.csv" --digits 16 2> /dev/null
+    cmp "$t/m1.csv" "$t/m2.csv" && cmp "$t/h1.csv" "$t/h2.csv" && cmp "$t/s1.csv" "$t/s2.csv"
+    grep -q "note: .optimize $m: [0-9]* evaluations" "$t/err"
+    python3 - "$t/m1.csv" "$t/h1.csv" "$m" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert [float(r["design"]) for r in rows] == [0, 1], rows
+start, opt = rows
+assert float(start["a"]) == 0.5 and float(start["b"]) == 0.5
+tol = 1e-6 if sys.argv[3] == "sqp" else 1e-3
+a, b = float(opt["a"]), float(opt["b"])
+assert abs(a - 1.5) < tol and abs(b - 2.5) < tol, (a, b)
+assert float(opt["opt_c1"]) <= 1e-9 and abs(float(opt["opt_c1"])) < tol, opt["opt_c1"]
+assert abs(float(opt["q"]) + 0.5) < 2 * tol
+hist = list(csv.DictReader(open(sys.argv[2])))
+assert list(hist[0].keys()) == ["eval", "kind", "a", "b", "objective", "c1", "feasible"], hist[0].keys()
+for i, h in enumerate(hist):
+    assert int(h["eval"]) == i + 1
+    assert abs(float(h["c1"]) - (float(h["a"]) + float(h["b"]) - 4)) < 1e-9
+    assert h["feasible"] == ("1" if float(h["c1"]) <= 0 else "0")
+    assert abs(float(h["objective"]) + (float(h["a"]) - 2) ** 2 + (float(h["b"]) - 3) ** 2) < 1e-9
+assert any(h["kind"] == "gradient" for h in hist) == (sys.argv[3] == "sqp")
+print("%s: optimum (%.9f, %.9f) after %d evaluations" % (sys.argv[3], a, b, len(hist)))
+PY
+done
+# an equality in place of the inequality: on a = 2 b the optimum is (2.8, 1.4)
+sed -e "s/METHOD/sqp/" -e 's/^\.constraint .*/.constraint {a} == {2*b}/' "$t/q.cir" > "$t/eq.cir"
+$MSSPICE run "$t/eq.cir" --meas "$t/eq.csv" -o /dev/null --digits 16 2> /dev/null
+python3 - "$t/eq.csv" <<'PY'
+import csv, sys
+opt = list(csv.DictReader(open(sys.argv[1])))[1]
+a, b = float(opt["a"]), float(opt["b"])
+# max -(a-2)^2 - (b-3)^2 on a = 2b: d/db of -(2b-2)^2 - (b-3)^2 = 0 => 5b = 7 => b = 1.4, a = 2.8
+assert abs(a - 2.8) < 1e-6 and abs(b - 1.4) < 1e-6, (a, b)
+PY
+# a stochastic global method: the same seed, the same bytes
+sed -e "s/METHOD/isres/" -e 's/b=0.5,0,5$/b=0.5,0,5 maxeval=300 seed=7/' "$t/q.cir" > "$t/g.cir"
+$MSSPICE run "$t/g.cir" --opt "$t/g1.csv" -o /dev/null 2> /dev/null
+$MSSPICE run "$t/g.cir" --opt "$t/g2.csv" -o /dev/null 2> /dev/null
+cmp "$t/g1.csv" "$t/g2.csv"
+[ "$(wc -l < "$t/g1.csv")" -eq 301 ]
+# bad lines
+bad() {   # $1: sed expression, $2: the message
+    sed -e "s/METHOD/sqp/" -e "$1" "$t/q.cir" > "$t/bad.cir"
+    st=0; $MSSPICE run "$t/bad.cir" -o /dev/null 2> "$t/err" || st=$?
+    [ $st -eq 2 ] && grep -q "$2" "$t/err" || { echo "'$1': no '$2'"; cat "$t/err"; exit 1; }
+}
+bad 's/optimize sqp/optimize newton/' '.optimize needs a method: sqp, cobyla'
+bad 's/ max q / q /' 'needs max or min, then the objective'
+bad 's/a=0.5,0,5/a=0.5,0/' "variable 'a' needs START,LO,HI"
+bad 's/a=0.5,0,5/a=6,0,5/' "variable 'a' needs LO < HI and its start between them"
+bad 's/optimize sqp/optimize bobyqa/' 'method bobyqa takes no constraints'
+bad 's/^\.constraint {a + b} <= 4/.constraint {a + b} 4/' '.constraint is written {EXPR} <= {EXPR}'
+bad 's/b=0.5,0,5$/b=0.5,0,5 step=0.5/' 'step=0.5 is out of its range'
+echo pass
