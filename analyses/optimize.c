@@ -57,7 +57,7 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
     if (dsn->steps || dsn->doe) { ms_error(d, &c->loc, ".optimize does not go with .step or .doe: its evaluations are the variants"); return; }
     struct ms_optplan *p = ms_alloc(A, sizeof *p);
     p->loc = c->loc;
-    p->xtol = 1e-6, p->ftol = 1e-10, p->step = 1e-4, p->maxeval = 500, p->seed = 1, p->method = -1;
+    p->xtol = 1e-6, p->ftol = 1e-10, p->step = 1e-5, p->maxeval = 500, p->seed = 1, p->method = -1;
     int i = 0;
     if (i < c->nit && nl_is_word(c->it[i]))
         for (size_t m = 0; m < sizeof methods / sizeof methods[0]; m++)
@@ -190,6 +190,7 @@ typedef struct optrun {
     unsigned char *mok;
     double best_f, best_x[MAXVARS];
     int have_best;
+    double gscale[MAXCONS];      /* each constraint's size at the start: its roundoff tolerance */
 } optrun;
 
 static int collect(void *ctx, int i, const ms_values *v, const ms_result *r)
@@ -207,7 +208,9 @@ static void history(optrun *o, const double *x, const double *mv, const unsigned
     int feasible = mok[p->objmeas];
     for (int k = 0; k < p->nc; k++) {
         double g = mok[p->c[k].meas] ? mv[p->c[k].meas] : NAN;
-        double tol = p->c[k].kind == C_EQ && !(p->c[k].tol > 0) ? 1e-8 : p->c[k].tol;
+        if (!o->neval) o->gscale[k] = fabs(g) > 0 ? fabs(g) : 1;   /* the first evaluation: the start */
+        /* feasible within tol=, or within roundoff (1e-9 of the constraint's size at the start) */
+        double tol = p->c[k].tol > 0 ? p->c[k].tol : 1e-9 * o->gscale[k];
         if (!(p->c[k].kind == C_LE ? g <= tol : fabs(g) <= tol)) feasible = 0;
     }
     if (!strcmp(kind, "point") && feasible && (!o->have_best || (p->maximize ? f > o->best_f : f < o->best_f))) {
@@ -215,8 +218,9 @@ static void history(optrun *o, const double *x, const double *mv, const unsigned
         memcpy(o->best_x, x, sizeof(double) * (size_t)p->nv);
         o->have_best = 1;
     }
+    o->neval++;
     if (!o->hist) return;
-    fprintf(o->hist, "%d,%s", ++o->neval, kind);
+    fprintf(o->hist, "%d,%s", o->neval, kind);
     for (int j = 0; j < p->nv; j++) { fputc(',', o->hist); ms_csv_put_number(o->hist, x[j], o->digits); }
     fputc(',', o->hist);
     if (mok[p->objmeas]) ms_csv_put_number(o->hist, f, o->digits);
@@ -241,8 +245,8 @@ static int evaluate(optrun *o, const double *x, int grad)
         memcpy(xq, x, sizeof(double) * (size_t)nv);
         if (q > 0) {
             int j = (q - 1) / 2;
-            /* the step: relative to the variable's range, kept inside the bounds */
-            h[j] = p->step * (o->hi[j] - o->lo[j]);
+            /* the step: relative to the variable (to its range near zero) */
+            h[j] = p->step * fmax(fabs(x[j]), 1e-3 * (o->hi[j] - o->lo[j]));
             xq[j] += (q % 2 ? 1 : -1) * h[j];
         }
         ms_override *ov = ovs + (size_t)q * nov;
@@ -291,21 +295,33 @@ static int at(optrun *o, const double *x, int grad)
     return 0;
 }
 
-static double objective(unsigned n, const double *x, double *grad, void *data)
+/* NLopt works on u in [0, 1]^n, x = lo + u (hi - lo): variables of very
+ * different sizes (a volume in m^3 beside a length in m) are then equally
+ * scaled for its steps and tolerances. */
+static void to_x(const optrun *o, const double *u, double *x)
+{
+    for (int j = 0; j < o->p->nv; j++) x[j] = o->lo[j] + u[j] * (o->hi[j] - o->lo[j]);
+}
+
+static double objective(unsigned n, const double *u, double *grad, void *data)
 {
     optrun *o = data;
+    double x[MAXVARS];
+    to_x(o, u, x);
     if (at(o, x, grad != NULL)) return NAN;
-    for (unsigned j = 0; grad && j < n; j++) grad[j] = o->df[j];
+    for (unsigned j = 0; grad && j < n; j++) grad[j] = o->df[j] * (o->hi[j] - o->lo[j]);
     return o->f;
 }
 
 typedef struct consref { optrun *o; int k; } consref;
 
-static double constraint(unsigned n, const double *x, double *grad, void *data)
+static double constraint(unsigned n, const double *u, double *grad, void *data)
 {
     consref *c = data;
+    double x[MAXVARS];
+    to_x(c->o, u, x);
     if (at(c->o, x, grad != NULL)) return NAN;
-    for (unsigned j = 0; grad && j < n; j++) grad[j] = c->o->dg[c->k][j];
+    for (unsigned j = 0; grad && j < n; j++) grad[j] = c->o->dg[c->k][j] * (c->o->hi[j] - c->o->lo[j]);
     return c->o->g[c->k];
 }
 
@@ -343,8 +359,8 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
     }
     nlopt_srand(p->seed);
     nlopt_opt opt = nlopt_create(methods[p->method].alg, (unsigned)p->nv), local = NULL;
-    nlopt_set_lower_bounds(opt, o.lo);
-    nlopt_set_upper_bounds(opt, o.hi);
+    nlopt_set_lower_bounds1(opt, 0);
+    nlopt_set_upper_bounds1(opt, 1);
     if (p->maximize) nlopt_set_max_objective(opt, objective, &o);
     else nlopt_set_min_objective(opt, objective, &o);
     consref cr[MAXCONS];
@@ -364,9 +380,10 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
         nlopt_set_ftol_rel(local, p->ftol);
         nlopt_set_local_optimizer(opt, local);
     }
-    double x[MAXVARS], f = 0;
-    memcpy(x, x0, sizeof x0);
-    nlopt_result r = nlopt_optimize(opt, x, &f);
+    double x[MAXVARS], u[MAXVARS], f = 0;
+    for (int j = 0; j < p->nv; j++) u[j] = (x0[j] - o.lo[j]) / (o.hi[j] - o.lo[j]);
+    nlopt_result r = nlopt_optimize(opt, u, &f);
+    to_x(&o, u, x);
     nlopt_destroy(opt);
     if (local) nlopt_destroy(local);
     if (o.failed) return -1;

@@ -4,7 +4,7 @@
  * Each variable is a top-level parameter NAME=START,LO,HI; the objective
  * is a measure or an expression of measures and parameters (in braces),
  * constraints likewise. Methods: sqp (SLSQP, central finite differences of
- * relative step `step`), cobyla, bobyqa, neldermead; global direct, crs,
+ * relative step `step`, 1e-5), cobyla, bobyqa, neldermead; global direct, crs,
  * isres, mlsl (multistart of SLSQP). Every evaluation is a variant of the
  * design; the finite-difference points of one gradient run in parallel. */
 #ifndef MS_OPTIMIZE_H

@@ -37,14 +37,15 @@ assert float(start["a"]) == 0.5 and float(start["b"]) == 0.5
 tol = 1e-6 if sys.argv[3] == "sqp" else 1e-3
 a, b = float(opt["a"]), float(opt["b"])
 assert abs(a - 1.5) < tol and abs(b - 2.5) < tol, (a, b)
-assert float(opt["opt_c1"]) <= 1e-9 and abs(float(opt["opt_c1"])) < tol, opt["opt_c1"]
+assert float(opt["opt_c1"]) <= 3e-9 and abs(float(opt["opt_c1"])) < tol, opt["opt_c1"]
 assert abs(float(opt["q"]) + 0.5) < 2 * tol
 hist = list(csv.DictReader(open(sys.argv[2])))
 assert list(hist[0].keys()) == ["eval", "kind", "a", "b", "objective", "c1", "feasible"], hist[0].keys()
 for i, h in enumerate(hist):
     assert int(h["eval"]) == i + 1
     assert abs(float(h["c1"]) - (float(h["a"]) + float(h["b"]) - 4)) < 1e-9
-    assert h["feasible"] == ("1" if float(h["c1"]) <= 0 else "0")
+    # feasible within roundoff: 1e-9 of the constraint's size at the start (3)
+    assert h["feasible"] == ("1" if float(h["c1"]) <= 3e-9 else "0"), h
     assert abs(float(h["objective"]) + (float(h["a"]) - 2) ** 2 + (float(h["b"]) - 3) ** 2) < 1e-9
 assert any(h["kind"] == "gradient" for h in hist) == (sys.argv[3] == "sqp")
 print("%s: optimum (%.9f, %.9f) after %d evaluations" % (sys.argv[3], a, b, len(hist)))
@@ -66,6 +67,20 @@ $MSSPICE run "$t/g.cir" --opt "$t/g1.csv" -o /dev/null 2> /dev/null
 $MSSPICE run "$t/g.cir" --opt "$t/g2.csv" -o /dev/null 2> /dev/null
 cmp "$t/g1.csv" "$t/g2.csv"
 [ "$(wc -l < "$t/g1.csv")" -eq 301 ]
+# thesis Table 8 (netlists/microspeaker-vented-opt.cir, lumped): the reported
+# optimum meets the volume constraint and the bounds, and raises the SPL at 400 Hz
+$MSSPICE run netlists/microspeaker-vented-opt.cir --meas "$t/t8.csv" -o /dev/null --digits 16 2> /dev/null
+python3 - "$t/t8.csv" <<'PY'
+import csv, math, sys
+start, opt = list(csv.DictReader(open(sys.argv[1])))
+ap, lp, vb = float(opt["ap"]), float(opt["lp"]), float(opt["vb"])
+assert 1e-3 <= ap <= 0.2 and 1e-3 <= lp <= 0.06 and 1e-6 <= vb <= 5e-6, (ap, lp, vb)
+margin = 5e-6 - (vb + math.pi * ap * ap * lp)
+assert margin >= -1e-9 * 1.72e-6 and abs(float(opt["opt_c1"]) + margin) < 1e-15, (margin, opt["opt_c1"])
+gain = float(opt["spl400"]) - float(start["spl400"])
+assert gain > 3, gain
+print("Table 8, lumped: %+.2f dB at 400 Hz, volume margin %.3g m^3" % (gain, margin))
+PY
 # bad lines
 bad() {   # $1: sed expression, $2: the message
     sed -e "s/METHOD/sqp/" -e "$1" "$t/q.cir" > "$t/bad.cir"
