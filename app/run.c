@@ -207,6 +207,33 @@ static int doe_report(runctx *x, const ms_override *base, int nbase, const char 
     return rc;
 }
 
+/* Every variant's run: the command line's overrides, then its stepped
+ * values (columns that are no parameter, as a .doe's run number, skipped),
+ * and a label naming it where there are variants. */
+static void make_runs(const ms_variants *V, const ms_override *base, int nbase, ms_run **runs, ms_override **ovs,
+                      char ***label)
+{
+    int ns = V->nstep, nov = nbase + ns;
+    *runs = ms_xcalloc((size_t)V->n, sizeof **runs);
+    *ovs = ms_xcalloc((size_t)V->n * (size_t)(nov ? nov : 1), sizeof **ovs);
+    *label = ns ? ms_xcalloc((size_t)V->n, sizeof **label) : NULL;
+    for (int i = 0; i < V->n; i++) {
+        ms_override *o = *ovs + (size_t)i * nov;
+        memcpy(o, base, (size_t)nbase * sizeof *o);
+        int k = nbase;
+        for (int j = 0; j < ns; j++)
+            if (V->slot[j] >= 0) o[k++] = (ms_override){V->slot[j], NULL, V->val[(size_t)i * ns + j]};
+        (*runs)[i] = (ms_run){o, k, ns ? ((*label)[i] = variant_label(V, i)) : NULL};
+    }
+}
+
+static void free_labels(char **label, int n)
+{
+    if (label)
+        for (int i = 0; i < n; i++) free(label[i]);
+    free(label);
+}
+
 static void print_stats(const ms_common *cm)
 {
     const ms_stats *s = &cm->st;
@@ -292,19 +319,7 @@ int ms_cmd_run(int argc, char **argv)
     if (doepath && !ms_doe_given(L.design)) ms_warning(&L.d, NULL, "--doe: the deck has no .doe line; nothing is written");
     if (!doepath && ms_doe_given(L.design))
         ms_note(&L.d, NULL, "the deck's .doe runs are its variants; --doe FILE writes their Taguchi analysis");
-    /* every variant's overrides: the command line's, then its stepped values */
-    int ns = V.nstep, nov = ndefs + ns;
-    runs = ms_xcalloc((size_t)V.n, sizeof *runs);
-    ovs = ms_xcalloc((size_t)V.n * (size_t)(nov ? nov : 1), sizeof *ovs);
-    if (ns) x.label = ms_xcalloc((size_t)V.n, sizeof *x.label);
-    for (int i = 0; i < V.n; i++) {
-        ms_override *o = ovs + (size_t)i * nov;
-        memcpy(o, base, (size_t)ndefs * sizeof *o);
-        int k = ndefs;
-        for (int j = 0; j < ns; j++)
-            if (V.slot[j] >= 0) o[k++] = (ms_override){V.slot[j], NULL, V.val[(size_t)i * ns + j]};
-        runs[i] = (ms_run){o, k, ns ? (x.label[i] = variant_label(&V, i)) : NULL};
-    }
+    make_runs(&V, base, ndefs, &runs, &ovs, &x.label);
     x.d = L.design;
     x.V = &V;
     x.raw = !strcmp(format, "raw");
@@ -337,25 +352,12 @@ int ms_cmd_run(int argc, char **argv)
         int orc = ms_optimize_run(L.design, base, ndefs, x.ref, h, &O, &cm);
         if (h && ms_close_out(h, strcmp(optpath, "-") ? optpath : NULL) && !orc) orc = 1;
         if (orc) { rc = orc < 0 ? 2 : orc; goto done; }
-        if (x.label) for (int i = 0; i < V.n; i++) free(x.label[i]);
-        free(x.label);
-        x.label = NULL;
+        free_labels(x.label, V.n);
         ms_variants_free(&V);
         V = O;
         free(runs);
         free(ovs);
-        ns = V.nstep, nov = ndefs + ns;
-        runs = ms_xcalloc((size_t)V.n, sizeof *runs);
-        ovs = ms_xcalloc((size_t)V.n * (size_t)nov, sizeof *ovs);
-        x.label = ms_xcalloc((size_t)V.n, sizeof *x.label);
-        for (int i = 0; i < V.n; i++) {
-            ms_override *o = ovs + (size_t)i * nov;
-            memcpy(o, base, (size_t)ndefs * sizeof *o);
-            int k = ndefs;
-            for (int j = 0; j < ns; j++)
-                if (V.slot[j] >= 0) o[k++] = (ms_override){V.slot[j], NULL, V.val[(size_t)i * ns + j]};
-            runs[i] = (ms_run){o, k, (x.label[i] = variant_label(&V, i))};
-        }
+        make_runs(&V, base, ndefs, &runs, &ovs, &x.label);
     } else if (optpath) ms_warning(&L.d, NULL, "--opt: the deck has no .optimize line; nothing is written");
     rc = ms_batch(L.design, runs, V.n, x.raw, format_rows, sink, &x, &cm);
     if (!rc && x.ally) rc = doe_report(&x, base, ndefs, doepath);
@@ -364,9 +366,7 @@ done:
     if (ms_close_out(x.out, outpath) && !rc) rc = 1;
     if (ms_close_out(x.meas, meas_to_stdout ? NULL : measpath) && !rc) rc = 1;
     if (stats) print_stats(&cm);
-    if (x.label)
-        for (int i = 0; i < V.n; i++) free(x.label[i]);
-    free(x.label);
+    free_labels(x.label, V.n);
     free(x.mv);
     free(x.mok);
     free(x.ally);
