@@ -27,7 +27,7 @@ typedef struct ms_dot {
 extern const ms_dot ms_dot_options, ms_dot_option, ms_dot_opt;      /* options.c */
 extern const ms_dot ms_dot_model;                                   /* model.c */
 extern const ms_dot ms_dot_ac;                                      /* ac.c */
-extern const ms_dot ms_dot_print;                                   /* print.c */
+extern const ms_dot ms_dot_print, ms_dot_plot;                      /* print.c */
 extern const ms_dot ms_dot_step;                                    /* step.c */
 extern const ms_dot ms_dot_doe;                                     /* doe.c */
 extern const ms_dot ms_dot_optimize, ms_dot_constraint;             /* optimize.c */

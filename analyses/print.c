@@ -67,14 +67,24 @@ ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *d
     return ms_print_bind(dsn, name, args, argloc, na, &f->loc, d);
 }
 
+/* .print [ac] q(args) [,] q(args) ...; .plot the same (a table here too).
+ * Without an analysis type the quantities are AC's (ngspice prints them
+ * for the analysis run); a line for another analysis is ignored. */
 static void read_print(ms_design *dsn, const nl_card *c, ms_diag *d)
 {
-    if (c->nit < 1 || !nl_is_word(c->it[0]) || strcasecmp(c->it[0]->text, "ac")) {
-        ms_error(d, c->nit ? &c->it[0]->loc : &c->loc, "only '.print ac' is supported");
-        return;
+    static const char *const other[] = {"tran", "dc", "op", "noise", "disto", "tf", "pz", "sens", NULL};
+    int i = 0;
+    if (c->nit >= 1 && nl_is_word(c->it[0]) && !(i + 1 < c->nit && c->it[1]->k == NL_I_LPAREN)) {
+        for (int k = 0; other[k]; k++)
+            if (!strcasecmp(c->it[0]->text, other[k])) {
+                ms_warning(d, &c->it[0]->loc, "'%s %s' is ignored: msspice runs AC analysis only", c->dot, c->it[0]->text);
+                return;
+            }
+        if (!strcasecmp(c->it[0]->text, "ac")) i = 1;
     }
-    int i = 1;
+    if (i >= c->nit) { ms_error(d, &c->loc, "'%s' needs at least one output quantity, as v(out)", c->dot); return; }
     while (i < c->nit) {
+        if (c->it[i]->k == NL_I_COMMA) { i++; continue; }   /* ngspice accepts commas between items */
         ms_print *p = ms_read_quantity(dsn, c, &i, d);
         if (i < 0) return;
         if (p) ms_print_add(dsn, p, 1);
@@ -82,3 +92,4 @@ static void read_print(ms_design *dsn, const nl_card *c, ms_diag *d)
 }
 
 const ms_dot ms_dot_print = {".print", MS_DOT_AFTER_ELEMENTS, 1, 0, read_print};
+const ms_dot ms_dot_plot = {".plot", MS_DOT_AFTER_ELEMENTS, 1, 0, read_print};

@@ -251,7 +251,8 @@ static void bind_elem(elab *x, const nl_card *c, inst *in)
             if (p && (p->flags & MS_PF_ARGS)) {
                 int got = 0;
                 i++;
-                while (got < p->nvals && i < c->nit && nl_is_value(c->it[i]) && !nl_is_key(c, i)) {
+                while (got < p->nvals && i < c->nit && nl_is_value(c->it[i]) && !nl_is_key(c, i) &&
+                       !(i + 1 < c->nit && c->it[i + 1]->k == NL_I_LPAREN)) {   /* SIN(...) ends "AC 1" */
                     const ms_param *kw = nl_is_word(c->it[i]) ? find_param(t, ms_strlower(x->t, c->it[i]->text)) : NULL;
                     if (kw && (kw->flags & MS_PF_ARGS)) break;
                     bad |= set_param(x, &b, p, p->id + got, c->it[i], in, NULL);
@@ -264,10 +265,9 @@ static void bind_elem(elab *x, const nl_card *c, inst *in)
                 static const char *const tran[] = {"sin", "pulse", "exp", "pwl", "sffm", "am", "trnoise", "trrandom", NULL};
                 int is_tran = 0;
                 for (int q = 0; tran[q]; q++) is_tran |= !strcasecmp(it->text, tran[q]);
-                if (is_tran)
-                    ms_error(x->dg, &it->loc, "transient source function '%s(...)' is not supported (AC analysis only)",
-                             it->text);
-                else {
+                if (is_tran) {
+                    /* a transient function has no AC effect (ngspice): skipped */
+                } else {
                     const char *txt = "";
                     int depth = 0;
                     for (int q = i; q < c->nit; q++) {

@@ -1,5 +1,5 @@
 /* Reentrant SPICE netlist scanner. Line structure (title, '*' comments,
- * ';' inline comments, '+' continuation) is resolved here, so the grammar
+ * ';' and ngspice's ' $' inline comments, '+' continuation) is resolved here, so the grammar
  * sees one logical line per card ending in EOL. */
 %{
 #include <ctype.h>
@@ -84,6 +84,8 @@ IDENT     [a-zA-Z_][a-zA-Z0-9_]*
 <INITIAL,LINE,EXPR,QEXPR,PLINE>\n { BEGIN(INITIAL); return EOL; }
 <INITIAL,LINE,EXPR,QEXPR,PLINE>{WS}+ { }
 <INITIAL,LINE,PLINE>;[^\n]*  { }
+ /* ngspice's end-of-line comment: a '$' after white space (within a word it is a name's character) */
+<LINE,PLINE>{WS}+"$"[^\n]*  { }
 <INITIAL,LINE,EXPR,QEXPR,PLINE>\0|{BADCH} {
     ms_loc loc = mkloc(yyextra, yylloc);
     ms_error(yyextra->p->diag, &loc, "invalid character 0x%02x", (unsigned char)yytext[0]);

@@ -127,7 +127,7 @@ def split_tokens(text, where):
             depth -= 1
             if depth < 0:
                 raise DeckError("%s: unbalanced ')'" % where)
-        if ch in " \t" :
+        if ch in " \t" or (ch == "," and depth == 0):   # commas between items, as ngspice
             if depth == 0:
                 if cur:
                     tokens.append("".join(cur))
@@ -183,15 +183,19 @@ def print_columns(path):
                             % (path, num))
         if word == ".ac":
             saw_ac = True
-        if word != ".print":
+        if word not in (".print", ".plot"):
             continue
         parts = text.split(None, 2)
         where = "%s:%d" % (path, num)
-        if len(parts) < 2 or parts[1].lower() != "ac":
-            raise DeckError("%s: only '.print ac' lines are supported" % where)
-        if len(parts) < 3:
-            raise DeckError("%s: '.print ac' without quantities" % where)
-        for tok in split_tokens(parts[2], where):
+        if len(parts) < 2:
+            raise DeckError("%s: '%s' without quantities" % (where, word))
+        kind = parts[1].lower()
+        if kind in ("tran", "dc", "op", "noise", "disto", "tf", "pz", "sens"):
+            continue                      # another analysis's output: msspice ignores it too
+        rest = (parts[2] if len(parts) > 2 else "") if kind == "ac" else text.split(None, 1)[1]
+        if not rest.strip():
+            raise DeckError("%s: '%s ac' without quantities" % (where, word))
+        for tok in split_tokens(rest, where):
             columns.extend(parse_quantity(tok, where))
     if not saw_ac:
         raise DeckError("%s: no .ac line" % path)
