@@ -1,12 +1,14 @@
 /* L: linear inductor, with a branch current so that K can couple it.
- * Lname n+ n- value [ic=i]
+ * Lname n+ n- value [ic=i] [m=n] [scale=s]: L = value scale / m (ngspice)
  * Branch row: v(n+) - v(n-) - jwL i - sum jwM i_other = 0 (K adds the M terms). */
 #include "registry.h"
 
-enum { P_L, P_IC };
+enum { P_L, P_IC, P_M, P_SCALE };
 static const ms_param params[] = {
     {"l", P_L, MS_P_REAL, "H", "inductance", 0, MS_PF_REQ | MS_PF_NZ, 0},
     {"ic", P_IC, MS_P_REAL, "A", "initial condition (transient only; no effect in AC)", -1, MS_PF_IGNORED, 0},
+    {"m", P_M, MS_P_REAL, "", "parallel multiplier", -1, MS_PF_GT0, 0},
+    {"scale", P_SCALE, MS_P_REAL, "", "scale factor", -1, MS_PF_GT0, 0},
     {0},
 };
 
@@ -20,7 +22,7 @@ static int setup(ms_elem *e, ms_stamp *s)
 static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     el_load_branch(s, e->slot);
-    ms_stamp_add(s, e->slot[4], -I * omega * e->p[P_L]);
+    ms_stamp_add(s, e->slot[4], -I * omega * el_inductance(e));
     return 0;
 }
 
@@ -29,4 +31,7 @@ const ms_elem_type el_inductor = {
     .help = "linear inductor", .setup = setup, .ac_load = ac_load, .probe = el_probe_branch,
 };
 
-double el_inductance(const ms_elem *e) { return e->p[P_L]; }
+double el_inductance(const ms_elem *e)
+{
+    return e->p[P_L] * (e->given[P_SCALE] ? e->p[P_SCALE] : 1) / (e->given[P_M] ? e->p[P_M] : 1);
+}
