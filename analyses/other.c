@@ -1,12 +1,20 @@
 /* Dot commands with no meaning in AC analysis: accepted and ignored as
- * ngspice's AC would (.title .save .probe .width .nodeset .ic .temp), or an
- * error for the analyses msspice does not run. */
+ * ngspice's AC would (.title .save .probe .width .nodeset .ic .temp); the
+ * other analyses of a deck written for ngspice (.op .tran .dc .noise ...)
+ * ignored with a warning each, since msspice runs the deck's .ac; .control
+ * blocks (ngspice's scripts) are an error. */
 #include "dots.h"
 
 static void unsupported(ms_design *dsn, const nl_card *c, ms_diag *d)
 {
     (void)dsn;
     ms_error(d, &c->loc, "'%s' is not supported: msspice runs AC analysis only", c->dot);
+}
+
+static void other_analysis(ms_design *dsn, const nl_card *c, ms_diag *d)
+{
+    (void)dsn;
+    ms_warning(d, &c->loc, "'%s' is ignored: msspice runs the deck's .ac analysis only", c->dot);
 }
 
 #define IGNORED(v, n) const ms_dot v = {n, MS_DOT_AFTER_ELEMENTS, 0, 1, NULL}
@@ -18,14 +26,15 @@ IGNORED(ms_dot_width, ".width");
 IGNORED(ms_dot_nodeset, ".nodeset");
 IGNORED(ms_dot_ic, ".ic");
 IGNORED(ms_dot_temp, ".temp");
-UNSUPPORTED(ms_dot_op, ".op");
-UNSUPPORTED(ms_dot_tran, ".tran");
-UNSUPPORTED(ms_dot_dc, ".dc");
-UNSUPPORTED(ms_dot_noise, ".noise");
-UNSUPPORTED(ms_dot_tf, ".tf");
-UNSUPPORTED(ms_dot_disto, ".disto");
-UNSUPPORTED(ms_dot_pz, ".pz");
-UNSUPPORTED(ms_dot_sens, ".sens");
-UNSUPPORTED(ms_dot_four, ".four");
+#define OTHER(v, n) const ms_dot v = {n, MS_DOT_FIRST, 0, 1, other_analysis}
+OTHER(ms_dot_op, ".op");
+OTHER(ms_dot_tran, ".tran");
+OTHER(ms_dot_dc, ".dc");
+OTHER(ms_dot_noise, ".noise");
+OTHER(ms_dot_tf, ".tf");
+OTHER(ms_dot_disto, ".disto");
+OTHER(ms_dot_pz, ".pz");
+OTHER(ms_dot_sens, ".sens");
+OTHER(ms_dot_four, ".four");
 UNSUPPORTED(ms_dot_control, ".control");
 UNSUPPORTED(ms_dot_endc, ".endc");
