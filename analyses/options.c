@@ -74,7 +74,17 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
             int known = 0;   /* ngspice options without effect in AC are accepted */
             for (int j = 0; ignored[j]; j++)
                 if (!strcmp(key, ignored[j])) known = 1;
-            if (!known) ms_error(d, &it->loc, "unknown option '%s'", key);
+            /* HSPICE and Xyce options about output and run control: no effect on the
+             * AC solution, ignored with a warning (options that would change it stay errors) */
+            static const char *const foreign[] = {"post", "probe", "ingold", "brief", "captab", "measout", "measdgt",
+                                                  "accurate", "runlvl", "dccap", "co", "symb", "dcon", "converge",
+                                                  "autostop", "statfl", NULL};
+            int other = 0;
+            for (int j = 0; !known && foreign[j]; j++)
+                if (!strcmp(key, foreign[j])) other = 1;
+            if (other) ms_warning(d, &it->loc, "option '%s' is ignored: it controls another simulator's output or run, "
+                                  "not the AC solution", key);
+            else if (!known) ms_error(d, &it->loc, "unknown option '%s'", key);
         }
         if (has_val) i += 2;
     }
