@@ -283,8 +283,7 @@ static double sn_of(double y, int sense, double target)
     return e != 0 ? -20 * log10(fabs(e)) : NAN;                   /* -10 log10((y - T)^2) */
 }
 
-int ms_doe_analyze(const ms_design *d, const ms_variants *V, const double *y, const unsigned char *ok, int nm,
-                   ms_doe_analysis *a)
+int ms_doe_analyze(const ms_design *d, const double *y, const unsigned char *ok, int nm, ms_doe_analysis *a)
 {
     const struct ms_doeplan *p = d->doe;
     memset(a, 0, sizeof *a);
@@ -363,7 +362,6 @@ int ms_doe_analyze(const ms_design *d, const ms_variants *V, const double *y, co
             a->rank[j * nf + f] = rk;
         }
     }
-    (void)V;
     return 0;
 }
 

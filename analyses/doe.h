@@ -37,8 +37,7 @@ typedef struct ms_doe_analysis {
     double *target;              /* nm */
 } ms_doe_analysis;
 
-int ms_doe_analyze(const ms_design *d, const ms_variants *V, const double *y, const unsigned char *ok, int nm,
-                   ms_doe_analysis *a);
+int ms_doe_analyze(const ms_design *d, const double *y, const unsigned char *ok, int nm, ms_doe_analysis *a);
 /* The overrides of measure j's optimum (nf of them, to a run of its own). */
 void ms_doe_optimum(const ms_design *d, const ms_variants *V, const ms_doe_analysis *a, int j, ms_override *ov);
 /* The analysis as CSV tables; confirmed[j] (cok[j]) the confirmation run's value of measure j. */

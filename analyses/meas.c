@@ -452,8 +452,7 @@ static int lookup(void *ctx, const char *name, double *out)
  * run once; in that run itself, the measure's own value. */
 static int meas_call(const void *ctx, ms_eval *ev, const ms_expr *call, double *out)
 {
-    (void)ctx;
-    mctx *x = ev->ctx;          /* the evaluator of ms_meas_eval: its context is the measuring run */
+    mctx *x = (mctx *)ctx;      /* the measuring run (cctx of ms_meas_eval's evaluator) */
     if (strcmp(call->name, "ref")) return x->prev_call ? x->prev_call(x->prev_ctx, ev, call, out) : 1;
     const ms_measset *S = x->d->meas;
     if (call->nargs != 1 || call->args[0]->k != ME_VAR) {

@@ -180,7 +180,7 @@ static int doe_report(runctx *x, const ms_override *base, int nbase, const char 
     const ms_design *d = x->d;
     int nm = ms_meas_count(d), rc = 0;
     ms_doe_analysis a;
-    ms_doe_analyze(d, x->V, x->ally, x->allok, nm, &a);
+    ms_doe_analyze(d, x->ally, x->allok, nm, &a);
     int nf = a.nf, nov = nbase + nf;
     ms_override *ovs = ms_xcalloc((size_t)nm * (size_t)nov + 1, sizeof *ovs);
     ms_run *runs = ms_xcalloc((size_t)nm + 1, sizeof *runs);

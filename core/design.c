@@ -153,7 +153,7 @@ static int model_call(const void *ctx, ms_eval *ev, const ms_expr *call, double 
     }
     ms_kv *kv = ms_xcalloc((size_t)mc->n + 1, sizeof *kv);
     ms_modelval m;
-    int r = ms_eval_model(mc, ev, kv, &m) ? -1 : mc->type->area(&m, ev->d, &call->loc, out);
+    int r = ms_eval_model(mc, ev, kv, &m) ? -1 : mc->type->area(&m, ev->d, out);
     free(kv);
     return r;
 }
@@ -176,7 +176,7 @@ static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *d)
         else if ((p->flags & MS_PF_GE0) && !(v >= 0)) bad = "must not be negative";
         else if ((p->flags & MS_PF_NZ) && v == 0) bad = "must not be zero";
         if (bad) { ms_error(d, &e->ploc[p->id], "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
-        else if (p->lo || p->hi) {
+        else if (ms_si_implausible(v, p->lo, p->hi)) {   /* every variant checks: format only when due */
             char owner[160];
             snprintf(owner, sizeof owner, "%s '%s'", e->type->name, e->name);
             ms_si_plausible(d, &e->ploc[p->id], p->name, owner, texts ? texts[p->id].text : NULL, v, p->unit, p->lo, p->hi);
@@ -340,12 +340,19 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
  * frequency outside each of its ranges of validity. */
 static void check_validity(const ms_values *v, ms_diag *dg)
 {
+    /* the sweep's span once: a condition it lies within needs no scan of the points */
+    double fmin = INFINITY, fmax = -INFINITY;
+    for (int k = 0; k < v->sweep.n; k++) {
+        if (v->sweep.f[k] < fmin) fmin = v->sweep.f[k];
+        if (v->sweep.f[k] > fmax) fmax = v->sweep.f[k];
+    }
     for (int i = 0; i < v->d->elems.n; i++) {
         const ms_elem *e = &v->el[i];
         if (!e->type->validity || v->d->validity == 2) continue;
         ms_validity c[MS_MAXVALID];
         int n = e->type->validity(e, c);
         for (int j = 0; j < n; j++) {
+            if (fmin >= c[j].flo && fmax <= c[j].fhi) continue;
             int k = 0;
             while (k < v->sweep.n && v->sweep.f[k] >= c[j].flo && v->sweep.f[k] <= c[j].fhi) k++;
             if (k == v->sweep.n) continue;

@@ -158,7 +158,7 @@ typedef struct ms_model_type {
     /* Validate one variant's card; report at the keys' locations, return errors. */
     int (*check)(const ms_modelval *, ms_diag *);
     /* The radiating area of one variant's card (area(NAME) in expressions): 0 or -1 (reported). */
-    int (*area)(const ms_modelval *, ms_diag *, const ms_loc *where, double *out);
+    int (*area)(const ms_modelval *, ms_diag *, double *out);
 } ms_model_type;
 
 static inline int ms_unk(int node) { return node - 1; }             /* ground -> -1 */

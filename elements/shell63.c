@@ -33,7 +33,7 @@ static struct { uint64_t key; double area; } areas[AREAS_KEPT];
 static int nareas;
 static pthread_mutex_t areas_lock = PTHREAD_MUTEX_INITIALIZER;
 
-static int area(const ms_modelval *m, ms_diag *d, const ms_loc *where, double *out)
+static int area(const ms_modelval *m, ms_diag *d, double *out)
 {
     fea_model fm;
     fea_card c = card_of(m);
@@ -56,7 +56,6 @@ static int area(const ms_modelval *m, ms_diag *d, const ms_loc *where, double *o
         }
     }
     fea_model_free(&fm);
-    (void)where;
     return r;
 }
 

@@ -80,6 +80,7 @@ static const keydef *key_of(const char *k)
 
 static void plausible(ms_diag *d, const ms_kv *kv, const char *k, const char *model, const keydef *kd)
 {
+    if (!ms_si_implausible(kv->num, kd->plo, kd->phi)) return;
     char owner[96];
     snprintf(owner, sizeof owner, "model '%s'", model);
     ms_si_plausible(d, &kv->vloc, k, owner, strcmp(kv->text, "{...}") ? kv->text : NULL, kv->num, kd->unit, kd->plo, kd->phi);

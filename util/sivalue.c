@@ -122,11 +122,17 @@ int ms_si_text(ms_diag *d, const ms_loc *loc, const char *pname, const char *tex
     return -1;
 }
 
+int ms_si_implausible(double v, double lo, double hi)
+{
+    double a = fabs(v);
+    return !((lo == 0 && hi == 0) || v == 0 || !isfinite(v) || (a >= lo && (hi == 0 || a <= hi)));
+}
+
 void ms_si_plausible(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text, double v,
                      const char *unit, double lo, double hi)
 {
+    if (!ms_si_implausible(v, lo, hi)) return;
     double a = fabs(v);
-    if ((lo == 0 && hi == 0) || v == 0 || !isfinite(v) || (a >= lo && (hi == 0 || a <= hi))) return;
     const char *u = unit && *unit ? unit : "";
     const char *sp = *u ? " " : "";
     char as[160], range[96], hint[128] = "";

@@ -15,6 +15,9 @@
  * a length). Texts that are not numbers, or are plain SPICE numbers, pass. */
 int ms_si_text(ms_diag *d, const ms_loc *loc, const char *pname, const char *text, const char *unit);
 
+/* v lies outside [lo, hi] as ms_si_plausible judges it (a warning is due). */
+int ms_si_implausible(double v, double lo, double hi);
+
 /* Parameter pname of owner ("driver 'drv'") has value v, written as text
  * (NULL for an expression): outside [lo, hi] (on |v|; lo and hi both 0:
  * no range; 0 itself is not checked) a warning with the value as read, the
