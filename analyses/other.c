@@ -1,14 +1,21 @@
 /* Dot commands with no meaning in AC analysis: accepted and ignored as
  * ngspice's AC would (.title .save .probe .width .nodeset .ic .temp); the
  * other analyses of a deck written for ngspice (.op .tran .dc .noise ...)
- * ignored with a warning each, since msspice runs the deck's .ac; .control
- * blocks (ngspice's scripts) are an error. */
+ * ignored with a warning each, since msspice runs the deck's .ac; a
+ * .control block (ngspice's script, skipped by the scanner up to .endc)
+ * likewise. */
 #include "dots.h"
 
-static void unsupported(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void control(ms_design *dsn, const nl_card *c, ms_diag *d)
 {
     (void)dsn;
-    ms_error(d, &c->loc, "'%s' is not supported: msspice runs AC analysis only", c->dot);
+    ms_warning(d, &c->loc, "the '.control' block is ignored: msspice runs the deck's .ac analysis, not ngspice's scripts");
+}
+
+static void endc(ms_design *dsn, const nl_card *c, ms_diag *d)
+{
+    (void)dsn;
+    ms_error(d, &c->loc, "'.endc' without '.control'");
 }
 
 static void other_analysis(ms_design *dsn, const nl_card *c, ms_diag *d)
@@ -18,7 +25,6 @@ static void other_analysis(ms_design *dsn, const nl_card *c, ms_diag *d)
 }
 
 #define IGNORED(v, n) const ms_dot v = {n, MS_DOT_AFTER_ELEMENTS, 0, 1, NULL}
-#define UNSUPPORTED(v, n) const ms_dot v = {n, MS_DOT_FIRST, 0, 1, unsupported}
 IGNORED(ms_dot_title, ".title");
 IGNORED(ms_dot_save, ".save");
 IGNORED(ms_dot_probe, ".probe");
@@ -36,5 +42,5 @@ OTHER(ms_dot_disto, ".disto");
 OTHER(ms_dot_pz, ".pz");
 OTHER(ms_dot_sens, ".sens");
 OTHER(ms_dot_four, ".four");
-UNSUPPORTED(ms_dot_control, ".control");
-UNSUPPORTED(ms_dot_endc, ".endc");
+const ms_dot ms_dot_control = {".control", MS_DOT_FIRST, 0, 1, control};
+const ms_dot ms_dot_endc = {".endc", MS_DOT_FIRST, 0, 1, endc};

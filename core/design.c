@@ -21,6 +21,7 @@ ms_design *ms_design_new(void)
     ms_strmap_init(&d->nodemap);
     ms_strmap_init(&d->elemmap);
     ms_strmap_init(&d->failed);
+    ms_strmap_init(&d->globals);
     ms_vec_push(a, &d->nodes, "0");
     ms_vec_push(a, &d->nodelocs, ms_alloc(a, sizeof(ms_loc)));
     d->nnodes = 1;
@@ -34,6 +35,7 @@ void ms_design_free(ms_design **d)
     ms_strmap_free(&(*d)->nodemap);
     ms_strmap_free(&(*d)->elemmap);
     ms_strmap_free(&(*d)->failed);
+    ms_strmap_free(&(*d)->globals);
     ms_arena *a = (*d)->arena;
     *d = NULL;
     ms_arena_free(&a);
@@ -326,6 +328,14 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
         const ms_evalstep *st = d->order.v[i];
         if (st->scope >= 0) ms_eval_scope(&ev, d->scopes.v[st->scope]);
         else ms_eval_elem(d->elems.v[st->elem], &v->el[st->elem], &ev);
+    }
+    for (int i = 0; i < d->ifconds.n; i++) {
+        const ms_ifcond *ic = d->ifconds.v[i];
+        double c;
+        if (ms_expr_eval(ic->e, ic->s, &ev, &c) == 0 && (c != 0) != ic->value)
+            ms_error(dg, &ic->loc, "this variant's parameters make the condition %s: the elements a .if chooses are "
+                     "decided once, by the deck's own values (write the variants as separate decks or elements)",
+                     c != 0 ? "true" : "false");
     }
     if (d->sweep.given) {
         int n = ms_eval_sweep(&d->sweep, &ev, &v->f);

@@ -69,6 +69,7 @@ typedef struct ms_design {
     ms_vec elems;                /* ms_delem * */
     ms_strmap elemmap;
     ms_strmap failed;            /* elements whose cards had errors: references to them stay silent */
+    ms_strmap globals;           /* .global node names (lower case) */
     /* .options */
     ms_optvalue opt_temp, opt_pressure, opt_rho, opt_c, opt_numdgt;
     int fullspace;
@@ -88,7 +89,11 @@ typedef struct ms_design {
     struct ms_doeplan *doe;      /* .doe (analyses/doe.c) */
     struct ms_optplan *opt;      /* .optimize (analyses/optimize.c) */
     struct ms_measset *meas;
+    /* .if conditions as elaboration decided them: a variant must decide the same */
+    ms_vec ifconds;              /* ms_ifcond * */
 } ms_design;
+
+typedef struct ms_ifcond { const ms_expr *e; const ms_scope *s; int value; ms_loc loc; } ms_ifcond;
 
 ms_design *ms_design_new(void);
 void ms_design_free(ms_design **d);

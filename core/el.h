@@ -49,7 +49,8 @@ enum {
     MS_PF_GE0  = 1u << 2,   /* >= 0 */
     MS_PF_NZ   = 1u << 3,   /* != 0 */
     MS_PF_ARGS = 1u << 4,   /* keyword followed by up to nvals values: "ac 1 30" */
-    MS_PF_IGNORED = 1u << 5 /* accepted for SPICE compatibility, no effect in AC */
+    MS_PF_IGNORED = 1u << 5, /* accepted for SPICE compatibility, no effect in AC */
+    MS_PF_WARN = 1u << 6    /* IGNORED, with a warning (it would matter in another analysis) */
 };
 typedef struct ms_param {
     const char *name;       /* keyword, lower case */

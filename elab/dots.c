@@ -2,7 +2,7 @@
 #include <strings.h>
 
 static const ms_dot *const registry[] = {
-    &ms_dot_options, &ms_dot_option, &ms_dot_opt, &ms_dot_model,
+    &ms_dot_options, &ms_dot_option, &ms_dot_opt, &ms_dot_model, &ms_dot_global,
     &ms_dot_ac, &ms_dot_print, &ms_dot_plot, &ms_dot_step, &ms_dot_doe, &ms_dot_optimize, &ms_dot_constraint, &ms_dot_meas, &ms_dot_measure,
     &ms_dot_title, &ms_dot_save, &ms_dot_probe, &ms_dot_width, &ms_dot_nodeset, &ms_dot_ic, &ms_dot_temp,
     &ms_dot_op, &ms_dot_tran, &ms_dot_dc, &ms_dot_noise, &ms_dot_tf, &ms_dot_disto, &ms_dot_pz, &ms_dot_sens,
@@ -17,13 +17,17 @@ static const ms_dot *lookup(const char *name)
     return NULL;
 }
 
-void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d)
+void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d, int (*active)(void *, const nl_card *),
+                  void *ctx)
 {
     if (phase == MS_DOT_BEFORE_ELEMENTS)
         for (int i = 0; i < k->dots.n; i++) {
             const nl_dotref *r = k->dots.v[i];
             const ms_dot *e = lookup(r->c->dot);
             if (!e) ms_error(d, &r->c->loc, "unknown dot command '%s'", r->c->dot);
+            else if (r->c->ifb && r->in != &k->top)
+                ms_error(d, &r->c->loc, "'%s' inside a .if block of a subcircuit is not supported", r->c->dot);
+            else if (!active(ctx, r->c)) continue;
             else if (e->phase == MS_DOT_FIRST) { if (e->read) e->read(dsn, r->c, d); }
             else if (r->in != &k->top && !e->in_subckt)
                 ms_error(d, &r->c->loc, "'%s' is not allowed inside .subckt", r->c->dot);
@@ -35,7 +39,8 @@ void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d)
         for (int i = 0; i < k->dots.n; i++) {
             const nl_dotref *r = k->dots.v[i];
             const ms_dot *e = lookup(r->c->dot);
-            if (e && e->phase == phase && e->order == order && e->read && (r->in == &k->top || e->in_subckt))
+            if (e && e->phase == phase && e->order == order && e->read && (r->in == &k->top || e->in_subckt) &&
+                !(r->c->ifb && r->in != &k->top) && active(ctx, r->c))
                 e->read(dsn, r->c, d);
         }
     for (int i = 0; registry[i]; i++) {

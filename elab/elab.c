@@ -1,5 +1,6 @@
 #include "elab.h"
 #include <ctype.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -10,6 +11,7 @@
 #include "../util/strdist.h"
 #include "../util/xalloc.h"
 #include "dots.h"
+#include "lower.h"
 
 #define MAX_DEPTH 50
 
@@ -82,6 +84,7 @@ static void check_models(elab *x)
 /* An instance of a subcircuit being expanded; the top level is one. */
 typedef struct inst {
     const char *prefix;          /* "" at top level, "x1." inside x1 */
+    ms_vec taken;                /* the .if blocks decided in this instance: block, branch + 1 pairs */
     const nl_subckt *def;
     ms_strmap ports;             /* port name -> circuit node */
     ms_scope *scope;
@@ -113,10 +116,43 @@ static int map_node(elab *x, const inst *in, const nl_item *it)
     if (!strcmp(name, "0") || !strcmp(name, "gnd")) return 0;
     int n = ms_strmap_get(&in->ports, name);
     if (n >= 0) return n;
+    if (ms_strmap_get(&x->d->globals, name) >= 0) return ms_design_node(x->d, name, &it->loc);
     return ms_design_node(x->d, in->prefix[0] ? ms_sprintf(x->t, "%s%s", in->prefix, name) : name, &it->loc);
 }
 
 static void expand(elab *x, inst *in, int depth);
+
+/* The branch of block b that this instance takes (-1: none), its conditions
+ * evaluated in the instance's scope once and recorded for the variants. */
+static int if_taken(elab *x, inst *in, const nl_ifblock *b)
+{
+    for (int i = 0; i + 1 < in->taken.n; i += 2)
+        if (in->taken.v[i] == b) return (int)(intptr_t)in->taken.v[i + 1] - 1;
+    int r = -1;
+    for (int j = 0; j < b->cond.n && r < 0; j++) {
+        const ms_expr *e = b->cond.v[j];
+        if (!e) { r = j; break; }
+        double v = 0;
+        if (ms_expr_eval(e, in->scope, chk(x), &v) < 0) continue;
+        ms_ifcond *ic = ms_alloc(x->d->arena, sizeof *ic);
+        *ic = (ms_ifcond){e, in->scope, v != 0, *(const ms_loc *)b->condloc.v[j]};
+        ms_vec_push(x->d->arena, &x->d->ifconds, ic);
+        if (v != 0) r = j;
+    }
+    ms_vec_push(x->t, &in->taken, (void *)b);
+    ms_vec_push(x->t, &in->taken, (void *)(intptr_t)(r + 1));
+    return r;
+}
+
+/* A card inside .if blocks is read when every block around it takes its branch. */
+static int card_active(elab *x, inst *in, const nl_card *c)
+{
+    const nl_ifblock *b = c->ifb;
+    int br = c->ifbranch;
+    for (; b; br = b->parent_branch, b = b->parent)
+        if (if_taken(x, in, b) != br) return 0;
+    return 1;
+}
 
 static const ms_param *find_param(const ms_elem_type *t, const char *name)
 {
@@ -175,11 +211,10 @@ static int set_param(elab *x, binding *b, const ms_param *p, int id, const nl_it
 
 /* Element card: <name> <nodes...> <values...> [key=value...], or for
  * extended types Y<TYPE> <name> <nodes...> key=value... */
-static void bind_elem(elab *x, const nl_card *c, inst *in)
+static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type *t)
 {
     ms_arena *A = x->d->arena;
     const nl_item *first = c->it[0];
-    const ms_elem_type *t = el_lookup(first->text);
     if (!t) {
         if (tolower((unsigned char)first->text[0]) == 'y')
         {
@@ -258,7 +293,9 @@ static void bind_elem(elab *x, const nl_card *c, inst *in)
                     bad |= set_param(x, &b, p, p->id + got, c->it[i], in, NULL);
                     got++, i++;
                 }
-                if (!got) ms_error(x->dg, &it->loc, "'%s' needs a value", p->name);
+                if (p->flags & MS_PF_WARN)   /* values optional (DISTOF1 [mag [phase]]) */
+                    ms_warning(x->dg, &it->loc, "'%s' of '%s' is ignored: msspice runs AC analysis only", p->name, fullname);
+                else if (!got) ms_error(x->dg, &it->loc, "'%s' needs a value", p->name);
                 continue;
             }
             if (i + 1 < c->nit && c->it[i + 1]->k == NL_I_LPAREN) {
@@ -310,6 +347,36 @@ static void bind_elem(elab *x, const nl_card *c, inst *in)
     memcpy(de->ploc, b.ploc, npa * sizeof *b.ploc);
     memcpy(de->sval, b.sval, npa * sizeof *b.sval);
     push_step(x, -1, de->e.index);
+}
+
+typedef struct coefctx { elab *x; inst *in; } coefctx;
+
+static int coef_nonzero(void *ctx, const nl_item *it)
+{
+    coefctx *cc = ctx;
+    const ms_expr *e = nl_item_expr(it, cc->x->d->arena, cc->x->dg);
+    double v;
+    if (!e || ms_expr_eval(e, cc->in->scope, chk(cc->x), &v) < 0) return -1;
+    return v != 0;
+}
+
+static void bind_elem(elab *x, const nl_card *c, inst *in)
+{
+    ms_lowered *low;
+    int n;
+    coefctx cc = {x, in};
+    int r = ms_lower_source(c, x->d->arena, x->dg, coef_nonzero, &cc, &low, &n);
+    if (r < 0) {
+        const char *full = ms_strlower(x->t, c->it[0]->text);
+        ms_strmap_put(&x->d->failed, in->prefix[0] ? ms_sprintf(x->d->arena, "%s%s", in->prefix, full)
+                                                     : ms_strdup(x->d->arena, full), 1);
+        return;
+    }
+    if (r == 0) { bind_elem_as(x, c, in, el_lookup(c->it[0]->text)); return; }
+    for (int i = 0; i < n; i++) {
+        char letter[2] = {low[i].letter, 0};
+        bind_elem_as(x, low[i].card, in, el_lookup(letter));
+    }
 }
 
 static void define_params(elab *x, const nl_card *c, ms_scope *s)
@@ -415,7 +482,7 @@ static void expand(elab *x, inst *in, int depth)
     }
     for (int i = 0; i < def->body.n; i++) {
         const nl_card *c = def->body.v[i];
-        if (c->k != NL_C_ELEM) continue;
+        if (c->k != NL_C_ELEM || !card_active(x, in, c)) continue;
         if (tolower((unsigned char)c->it[0]->text[0]) == 'x') bind_instance(x, c, in, depth);
         else bind_elem(x, c, in);
     }
@@ -468,6 +535,14 @@ static void resolve_refs(elab *x)
 
 /* ------------------------------------------------------------- driver */
 
+typedef struct topctx { elab *x; inst *top; } topctx;
+
+static int top_active(void *ctx, const nl_card *c)
+{
+    topctx *t = ctx;
+    return card_active(t->x, t->top, c);
+}
+
 ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
 {
     elab x = {.k = k, .d = ms_design_new(), .dg = dg, .t = ms_arena_new()};
@@ -479,14 +554,15 @@ ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
         const nl_card *c = k->top.body.v[i];
         if (c->k == NL_C_PARAM || c->k == NL_C_FUNC) define_params(&x, c, d->global);
     }
-    ms_dots_read(k, d, MS_DOT_BEFORE_ELEMENTS, dg);
-    check_models(&x);
     inst top = {.prefix = "", .def = &k->top, .scope = d->global, .scope_index = 0};
     ms_strmap_init(&top.ports);
+    topctx tc = {&x, &top};
+    ms_dots_read(k, d, MS_DOT_BEFORE_ELEMENTS, dg, top_active, &tc);
+    check_models(&x);
     expand(&x, &top, 0);
     ms_strmap_free(&top.ports);
     resolve_refs(&x);
-    ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg);
+    ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
     if (d->sweep.given) {
         double *f;
         ms_eval_sweep(&d->sweep, chk(&x), &f);

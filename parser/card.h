@@ -19,8 +19,19 @@ typedef struct nl_item {
  * the dot-command registry (elab/dots.c). */
 typedef enum {
     NL_C_ELEM, NL_C_PARAM, NL_C_FUNC, NL_C_SUBCKT, NL_C_ENDS, NL_C_INCLUDE, NL_C_LIB,
-    NL_C_ENDL, NL_C_END, NL_C_DOT
+    NL_C_ENDL, NL_C_END, NL_C_DOT, NL_C_IF, NL_C_ELSEIF, NL_C_ELSE, NL_C_ENDIF
 } nl_ckind;
+
+/* A .if / .elseif / .else / .endif block: its conditions in order (NULL
+ * for .else); a card inside belongs to one branch of its innermost block. */
+typedef struct nl_ifblock {
+    ms_loc loc;
+    const struct nl_ifblock *parent;
+    int parent_branch;
+    ms_vec cond;            /* const ms_expr *, one per branch */
+    ms_vec condloc;         /* ms_loc * */
+    int has_else;
+} nl_ifblock;
 
 typedef struct nl_assign {   /* name=expr, or name(a,b)=expr in .param / .func */
     const char *name;       /* lower case */
@@ -38,6 +49,9 @@ typedef struct nl_card {
     int nit;
     nl_assign **as;         /* .param / .func */
     int nas;
+    const ms_expr *cond;    /* .if / .elseif */
+    const nl_ifblock *ifb;  /* the innermost .if block around the card (NULL: none) */
+    int ifbranch;           /* its branch the card is in */
     struct nl_card *next;
 } nl_card;
 

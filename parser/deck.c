@@ -16,6 +16,8 @@ typedef struct loader {
     nl_deck *k;
     ms_diag *d;
     int ended;                 /* .end seen in the top file */
+    nl_ifblock *ifb;           /* the innermost open .if block, and the branch being read */
+    int ifbr;
 } loader;
 
 /* ---------------------------------------------------------------- files */
@@ -160,13 +162,61 @@ static void collect_subckt(loader *L, nl_card *c, nl_subckt **cur)
     *cur = s;
 }
 
+/* .if / .elseif / .else / .endif: the blocks are kept on the cards, and
+ * elaboration decides the branches (the conditions read parameters). */
+static void collect_if(loader *L, nl_card *c)
+{
+    ms_arena *a = L->k->arena;
+    ms_loc *where = ms_alloc(a, sizeof *where);
+    *where = c->loc;
+    if (c->k == NL_C_IF) {
+        nl_ifblock *b = ms_alloc(a, sizeof *b);
+        b->loc = c->loc;
+        b->parent = L->ifb;
+        b->parent_branch = L->ifbr;
+        ms_vec_push(a, &b->cond, (void *)c->cond);
+        ms_vec_push(a, &b->condloc, where);
+        L->ifb = b;
+        L->ifbr = 0;
+        return;
+    }
+    if (!L->ifb) {
+        ms_error(L->d, &c->loc, "'%s' without '.if'", c->dot);
+        return;
+    }
+    if (c->k == NL_C_ENDIF) {
+        L->ifbr = L->ifb->parent_branch;
+        L->ifb = (nl_ifblock *)L->ifb->parent;
+        return;
+    }
+    if (L->ifb->has_else) {
+        ms_error(L->d, &c->loc, "'%s' after '.else'", c->dot);
+        return;
+    }
+    L->ifb->has_else = c->k == NL_C_ELSE;
+    ms_vec_push(a, &L->ifb->cond, (void *)c->cond);
+    ms_vec_push(a, &L->ifb->condloc, where);
+    L->ifbr = L->ifb->cond.n - 1;
+}
+
+static int in_if(loader *L, const nl_card *c, const char *what)
+{
+    if (!L->ifb) return 0;
+    ms_error(L->d, &c->loc, "'%s' inside a .if block is not supported: elements, subcircuit instances and dot commands "
+             "can be conditional", what);
+    ms_note(L->d, &L->ifb->loc, "the .if block starts here");
+    return 1;
+}
+
 static void collect(loader *L, nl_card *c, nl_subckt **cur, int depth)
 {
     nl_deck *k = L->k;
     int in_sub = *cur != &k->top;
     switch (c->k) {
-    case NL_C_SUBCKT: collect_subckt(L, c, cur); return;
+    case NL_C_IF: case NL_C_ELSEIF: case NL_C_ELSE: case NL_C_ENDIF: collect_if(L, c); return;
+    case NL_C_SUBCKT: if (!in_if(L, c, ".subckt")) collect_subckt(L, c, cur); return;
     case NL_C_ENDS:
+        if (in_if(L, c, ".ends")) return;
         if (!in_sub) { ms_error(L->d, &c->loc, ".ends without .subckt"); return; }
         if (c->nit >= 1 && nl_is_word(c->it[0]) && strcasecmp(c->it[0]->text, (*cur)->name))
             ms_error(L->d, &c->it[0]->loc, ".ends '%s' closes subcircuit '%s'", c->it[0]->text, (*cur)->name);
@@ -196,6 +246,8 @@ static void collect(loader *L, nl_card *c, nl_subckt **cur, int depth)
         if (c->loc.file->parent == NULL) L->ended = 1;
         return;
     case NL_C_DOT: {   /* in the reading-order list and in its definition's body */
+        c->ifb = L->ifb;
+        c->ifbranch = L->ifbr;
         nl_dotref *r = ms_alloc(k->arena, sizeof *r);
         r->c = c;
         r->in = *cur;
@@ -205,13 +257,21 @@ static void collect(loader *L, nl_card *c, nl_subckt **cur, int depth)
     }
     case NL_C_PARAM:
     case NL_C_FUNC:
-    case NL_C_ELEM: ms_vec_push(k->arena, &(*cur)->body, c); return;
+        if (in_if(L, c, c->dot)) return;
+        ms_vec_push(k->arena, &(*cur)->body, c);
+        return;
+    case NL_C_ELEM:
+        c->ifb = L->ifb;
+        c->ifbranch = L->ifbr;
+        ms_vec_push(k->arena, &(*cur)->body, c);
+        return;
     }
 }
 
 static void check_open(loader *L, const nl_subckt *cur)
 {
     if (cur != &L->k->top) ms_error(L->d, &cur->loc, "subcircuit '%s' has no .ends", cur->name);
+    for (const nl_ifblock *b = L->ifb; b; b = b->parent) ms_error(L->d, &b->loc, "'.if' without '.endif'");
 }
 
 static nl_deck *deck_new(void)
@@ -228,7 +288,7 @@ static nl_deck *deck_new(void)
 
 nl_deck *nl_deck_load(const char *path, ms_diag *d)
 {
-    loader L = {deck_new(), d, 0};
+    loader L = {deck_new(), d, 0, NULL, 0};
     nl_subckt *cur = &L.k->top;
     load_file(&L, path, NULL, &cur, 0, NULL, NULL, NL_MODE_TOP);
     check_open(&L, cur);
@@ -237,7 +297,7 @@ nl_deck *nl_deck_load(const char *path, ms_diag *d)
 
 nl_deck *nl_deck_load_string(const char *name, const char *text, ms_diag *d)
 {
-    loader L = {deck_new(), d, 0};
+    loader L = {deck_new(), d, 0, NULL, 0};
     nl_subckt *cur = &L.k->top;
     ms_srcfile *sf = ms_alloc(L.k->keep, sizeof *sf);
     sf->path = ms_strdup(L.k->keep, name);

@@ -15,7 +15,7 @@ int nl_yylex(NL_YYSTYPE *lval, NL_YYLTYPE *lloc, yyscan_t scanner);
 static void nl_yyerror(NL_YYLTYPE *l, yyscan_t sc, nl_parse *p, const char *msg);
 static ms_loc L(nl_parse *p, NL_YYLTYPE l) { ms_loc r = { p->file, l.first_line, l.first_column }; return r; }
 static nl_item *item(nl_parse *p, nl_ikind k, const char *text, const ms_expr *e, NL_YYLTYPE l);
-static void card(nl_parse *p, nl_ckind k, const char *dot, ms_vec *items, ms_vec *as, NL_YYLTYPE l);
+static nl_card *card(nl_parse *p, nl_ckind k, const char *dot, ms_vec *items, ms_vec *as, NL_YYLTYPE l);
 static nl_assign *assign(nl_parse *p, const char *name, ms_vec *args, const ms_expr *e, NL_YYLTYPE l);
 #define A (p->arena)
 #define X (p->keep ? p->keep : p->arena)   /* what outlives the cards */
@@ -45,6 +45,7 @@ static nl_assign *assign(nl_parse *p, const char *name, ms_vec *args, const ms_e
 %token QUOTE "'"
 %token <s> DOT_PARAM ".param" DOT_FUNC ".func" DOT_SUBCKT ".subckt" DOT_ENDS ".ends"
 %token <s> DOT_INCLUDE ".include" DOT_LIB ".lib" DOT_ENDL ".endl" DOT_END ".end" DOT_OTHER "dot command"
+%token <s> DOT_IF ".if" DOT_ELSEIF ".elseif" DOT_ELSE ".else" DOT_ENDIF ".endif"
 %token POW "**" LE "<=" GE ">=" EQ "==" NE "!=" AND "&&" OR "||"
 
 %type <v> items elem_items assigns args idlist idlist_opt
@@ -94,6 +95,10 @@ line
     | DOT_ENDL items EOL        { card(p, NL_C_ENDL, $1, $2, NULL, @1); }
     | DOT_END items EOL         { card(p, NL_C_END, $1, $2, NULL, @1); }
     | generic_dot items EOL     { card(p, NL_C_DOT, $1, $2, NULL, @1); }
+    | DOT_IF expr EOL           { card(p, NL_C_IF, $1, NULL, NULL, @1)->cond = $2; }
+    | DOT_ELSEIF expr EOL       { card(p, NL_C_ELSEIF, $1, NULL, NULL, @1)->cond = $2; }
+    | DOT_ELSE items EOL        { card(p, NL_C_ELSE, $1, $2, NULL, @1); }
+    | DOT_ENDIF items EOL       { card(p, NL_C_ENDIF, $1, $2, NULL, @1); }
     | error EOL                 { yyerrok; }
     ;
 
@@ -191,7 +196,7 @@ static nl_item *item(nl_parse *p, nl_ikind k, const char *text, const ms_expr *e
     return it;
 }
 
-static void card(nl_parse *p, nl_ckind k, const char *dot, ms_vec *items, ms_vec *as, NL_YYLTYPE l)
+static nl_card *card(nl_parse *p, nl_ckind k, const char *dot, ms_vec *items, ms_vec *as, NL_YYLTYPE l)
 {
     nl_card *c = ms_alloc(A, sizeof *c);
     c->k = k;
@@ -201,6 +206,7 @@ static void card(nl_parse *p, nl_ckind k, const char *dot, ms_vec *items, ms_vec
     if (as) { c->as = (nl_assign **)as->v; c->nas = as->n; }
     *p->tail = c;
     p->tail = &c->next;
+    return c;
 }
 
 static nl_assign *assign(nl_parse *p, const char *name, ms_vec *args, const ms_expr *e, NL_YYLTYPE l)

@@ -12,7 +12,9 @@
 #define YYLTYPE NL_YYLTYPE
 
 #define YY_EXTRA_TYPE struct lexctx *
-struct lexctx { nl_parse *p; int line, col; int first; };
+/* control: 1 after '.control' on this line, 2 inside its block (ngspice's
+ * script, skipped to '.endc': its commands are not netlist cards) */
+struct lexctx { nl_parse *p; int line, col; int first; int control; ms_loc control_at; };
 
 /* Advance the location over yytext; tokens start where the last one ended. */
 #define YY_USER_ACTION step(yyextra, yylloc, yytext, yyleng);
@@ -39,7 +41,7 @@ static int dot_token(const char *s);
 %option prefix="nl_yy"
 %option warn
 
-%x TITLE LINE EXPR QEXPR PLINE
+%x TITLE LINE EXPR QEXPR PLINE CONTROL
 
 WS        [ \t\r]
 CONT      \n(({WS}*(\*[^\n]*)?)\n)*{WS}*\+
@@ -72,7 +74,8 @@ IDENT     [a-zA-Z_][a-zA-Z0-9_]*
 <INITIAL>\.[a-zA-Z_]+ {
     int t = dot_token(yytext);
     yylval->s = ms_strdup(yyextra->p->arena, yytext);
-    BEGIN((t == DOT_PARAM || t == DOT_FUNC) ? PLINE : LINE);
+    if (!strcasecmp(yytext, ".control")) { yyextra->control = 1; yyextra->control_at = mkloc(yyextra, yylloc); }
+    BEGIN((t == DOT_PARAM || t == DOT_FUNC || t == DOT_IF || t == DOT_ELSEIF) ? PLINE : LINE);
     return t;
 }
 <INITIAL>{WORDCH}+ {
@@ -81,7 +84,16 @@ IDENT     [a-zA-Z_][a-zA-Z0-9_]*
     return WORD;
 }
 <INITIAL,LINE,EXPR,QEXPR,PLINE>{CONT} { }
-<INITIAL,LINE,EXPR,QEXPR,PLINE>\n { BEGIN(INITIAL); return EOL; }
+<INITIAL,LINE,EXPR,QEXPR,PLINE>\n {
+    if (yyextra->control == 1) { yyextra->control = 2; BEGIN(CONTROL); } else BEGIN(INITIAL);
+    return EOL;
+}
+<CONTROL>{WS}*\.[eE][nN][dD][cC]([ \t\r][^\n]*)?\n? { yyextra->control = 0; BEGIN(INITIAL); }
+<CONTROL>[^\n]*\n?  { }
+<CONTROL><<EOF>> {
+    ms_error(yyextra->p->diag, &yyextra->control_at, "'.control' block without '.endc'");
+    yyterminate();
+}
 <INITIAL,LINE,EXPR,QEXPR,PLINE>{WS}+ { }
 <INITIAL,LINE,PLINE>;[^\n]*  { }
  /* ngspice's end-of-line comment: a '$' after white space (within a word it is a name's character) */
@@ -150,7 +162,7 @@ IDENT     [a-zA-Z_][a-zA-Z0-9_]*
 static const struct { const char *name; int tok; } dots[] = {
     {".param", DOT_PARAM}, {".func", DOT_FUNC}, {".subckt", DOT_SUBCKT}, {".ends", DOT_ENDS},
     {".include", DOT_INCLUDE}, {".inc", DOT_INCLUDE}, {".lib", DOT_LIB}, {".endl", DOT_ENDL},
-    {".end", DOT_END},
+    {".end", DOT_END}, {".if", DOT_IF}, {".elseif", DOT_ELSEIF}, {".else", DOT_ELSE}, {".endif", DOT_ENDIF},
 };
 
 static int dot_token(const char *s)

@@ -89,6 +89,34 @@ ms_expr *ms_expr_call(ms_arena *a, const char *name, ms_vec *args, ms_loc loc)
     return e;
 }
 
+const char *ms_expr_format(ms_arena *a, const ms_expr *e)
+{
+    static const char *const ops[] = {"+", "-", "*", "/", "**", "<", ">", "<=", ">=", "==", "!=", "&&", "||"};
+    switch (e->k) {
+    case ME_NUM: return ms_sprintf(a, "%.15g", e->num);
+    case ME_VAR: return e->name;
+    case ME_NEG: return ms_sprintf(a, "-%s", ms_expr_format(a, e->a));
+    case ME_NOT: return ms_sprintf(a, "!%s", ms_expr_format(a, e->a));
+    case ME_COND:
+        return ms_sprintf(a, "(%s ? %s : %s)", ms_expr_format(a, e->a), ms_expr_format(a, e->b), ms_expr_format(a, e->c));
+    case ME_BIN: {
+        /* operands that are themselves operators get parentheses */
+        const char *l = ms_expr_format(a, e->a), *r = ms_expr_format(a, e->b);
+        int pl = e->a->k == ME_BIN || e->a->k == ME_COND, pr = e->b->k == ME_BIN || e->b->k == ME_COND;
+        if (e->op == MB_ADD || e->op == MB_OR || e->op == MB_AND) pl = pr = 0;
+        else if (e->op == MB_SUB) pl = 0;
+        return ms_sprintf(a, "%s%s%s %s %s%s%s", pl ? "(" : "", l, pl ? ")" : "", ops[e->op], pr ? "(" : "", r,
+                          pr ? ")" : "");
+    }
+    case ME_CALL: {
+        const char *s = ms_sprintf(a, "%s(", e->name);
+        for (int i = 0; i < e->nargs; i++) s = ms_sprintf(a, "%s%s%s", s, i ? ", " : "", ms_expr_format(a, e->args[i]));
+        return ms_sprintf(a, "%s)", s);
+    }
+    }
+    return "?";
+}
+
 void ms_expr_vars(const ms_expr *e, void (*visit)(const ms_expr *var, void *ctx), void *ctx)
 {
     while (e) {

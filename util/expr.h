@@ -36,6 +36,9 @@ ms_expr *ms_expr_bin(ms_arena *a, int op, const ms_expr *x, const ms_expr *y, ms
 ms_expr *ms_expr_cond(ms_arena *a, const ms_expr *c, const ms_expr *x, const ms_expr *y, ms_loc loc);
 ms_expr *ms_expr_call(ms_arena *a, const char *name, ms_vec *args, ms_loc loc);
 
+/* The expression as text (fully parenthesised where it matters), for messages. */
+const char *ms_expr_format(ms_arena *a, const ms_expr *e);
+
 /* Calls visit(var, ctx) for every variable node of the expression (those in
  * function arguments included). */
 void ms_expr_vars(const ms_expr *e, void (*visit)(const ms_expr *var, void *ctx), void *ctx);

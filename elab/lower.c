@@ -1,0 +1,335 @@
+/* Controlled sources written in forms that are not one primitive element:
+ *   E|G n+ n- POLY(n) nc1+ nc1- ... p0 p1 ...   F|H n+ n- POLY(n) v1 ... p0 p1 ...
+ *   E n+ n- VALUE={expr} | vol={expr}           G n+ n- VALUE={expr} | cur={expr}
+ *   B n+ n- V={expr} | I={expr}                 (expressions in v(a), v(a,b), i(vx))
+ * In AC only their linear part acts: output = sum of gain_k * control_k
+ * (a constant is a DC offset, without AC effect). Each such card becomes
+ * primitive cards, one per term: a voltage output is a chain of E/H in
+ * series through internal nodes "name:k" (the first link keeps the name, so
+ * i(name) is the source's current); a current output is G/F in parallel
+ * ("name", "name:2", ...). Nonlinear terms are an error that names the term. */
+#include "lower.h"
+#include <ctype.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+typedef struct term {
+    int cc;                      /* 0: v(a,b), 1: i(a) */
+    const char *a, *b;
+    const nl_item *gain;
+} term;
+
+typedef struct lower {
+    const nl_card *c;
+    const char *name;            /* as written */
+    ms_arena *a;                 /* what the design keeps (expressions) */
+    ms_diag *d;
+    ms_vec terms;                /* term * */
+    const char *what;            /* the form, for messages */
+} lower;
+
+static nl_item *mkitem(lower *L, nl_ikind k, const char *text, const ms_expr *e, ms_loc loc)
+{
+    nl_item *it = ms_alloc(L->a, sizeof *it);
+    it->k = k; it->text = text; it->expr = e; it->loc = loc;
+    return it;
+}
+
+static void add_term(lower *L, int cc, const char *a, const char *b, const nl_item *gain)
+{
+    term *t = ms_alloc(L->a, sizeof *t);
+    t->cc = cc; t->a = a; t->b = b; t->gain = gain;
+    ms_vec_push(L->a, &L->terms, t);
+}
+
+/* ---- linear forms of expressions ---- */
+
+typedef struct lterm { int cc; const char *a, *b; const ms_expr *coef; } lterm;
+typedef struct lform { ms_vec t; } lform;   /* lterm *; the constant part is dropped */
+
+static const char *node_arg(lower *L, const ms_expr *e)
+{
+    if (e->k == ME_VAR) return e->name;
+    if (e->k == ME_NUM && e->num >= 0 && e->num == (double)(long)e->num) return ms_sprintf(L->a, "%ld", (long)e->num);
+    return NULL;
+}
+
+static int is_control(const ms_expr *e)
+{
+    return e->k == ME_CALL && (!strcmp(e->name, "v") || !strcmp(e->name, "i"));
+}
+
+static int has_control(const ms_expr *e)
+{
+    if (!e) return 0;
+    if (is_control(e)) return 1;
+    if (e->k == ME_VAR) return !strcmp(e->name, "time");
+    if (e->k == ME_CALL) {
+        for (int i = 0; i < e->nargs; i++)
+            if (has_control(e->args[i])) return 1;
+        return 0;
+    }
+    return has_control(e->a) || has_control(e->b) || has_control(e->c);
+}
+
+static int nonlinear(lower *L, const ms_expr *whole, const ms_expr *e, const char *why)
+{
+    ms_error(L->d, &e->loc, "%s of '%s' is not linear in node voltages and currents: '%s' %s (msspice's AC analysis "
+             "takes the linear sources only)", L->what, L->name, ms_expr_format(L->a, e), why);
+    (void)whole;
+    return -1;
+}
+
+static void scale(lower *L, lform *f, const ms_expr *k, int op)
+{
+    for (int i = 0; i < f->t.n; i++) {
+        lterm *t = f->t.v[i];
+        t->coef = ms_expr_bin(L->a, op, t->coef, k, k->loc);
+    }
+}
+
+static int linform(lower *L, const ms_expr *whole, const ms_expr *e, lform *out)
+{
+    if (!has_control(e)) return 0;   /* a constant: no AC part */
+    switch (e->k) {
+    case ME_VAR: return nonlinear(L, whole, e, "depends on time");
+    case ME_CALL:
+        if (is_control(e)) {
+            int cc = e->name[0] == 'i';
+            const char *a = e->nargs >= 1 ? node_arg(L, e->args[0]) : NULL;
+            const char *b = e->nargs == 2 ? node_arg(L, e->args[1]) : "0";
+            if (!a || !b || e->nargs > 2 || (cc && e->nargs != 1)) {
+                ms_error(L->d, &e->loc, "'%s' in %s of '%s': expected %s", ms_expr_format(L->a, e), L->what, L->name,
+                         cc ? "i(vsource)" : "v(node) or v(node1, node2)");
+                return -1;
+            }
+            lterm *t = ms_alloc(L->a, sizeof *t);
+            *t = (lterm){cc, a, b, ms_expr_num(L->a, 1.0, e->loc)};
+            ms_vec_push(L->a, &out->t, t);
+            return 0;
+        }
+        return nonlinear(L, whole, e, "is a function of a node voltage or current");
+    case ME_NEG: {
+        lform f = {0};
+        if (linform(L, whole, e->a, &f) < 0) return -1;
+        scale(L, &f, ms_expr_num(L->a, -1.0, e->loc), MB_MUL);
+        for (int i = 0; i < f.t.n; i++) ms_vec_push(L->a, &out->t, f.t.v[i]);
+        return 0;
+    }
+    case ME_BIN:
+        switch (e->op) {
+        case MB_ADD:
+        case MB_SUB: {
+            lform f = {0};
+            if (linform(L, whole, e->a, out) < 0 || linform(L, whole, e->b, &f) < 0) return -1;
+            if (e->op == MB_SUB) scale(L, &f, ms_expr_num(L->a, -1.0, e->loc), MB_MUL);
+            for (int i = 0; i < f.t.n; i++) ms_vec_push(L->a, &out->t, f.t.v[i]);
+            return 0;
+        }
+        case MB_MUL:
+            if (has_control(e->a) && has_control(e->b)) return nonlinear(L, whole, e, "is a product of two of them");
+            /* fall through */
+        case MB_DIV: {
+            if (e->op == MB_DIV && has_control(e->b)) return nonlinear(L, whole, e, "divides by one of them");
+            const ms_expr *var = has_control(e->a) ? e->a : e->b, *k = var == e->a ? e->b : e->a;
+            lform f = {0};
+            if (linform(L, whole, var, &f) < 0) return -1;
+            scale(L, &f, k, e->op);
+            for (int i = 0; i < f.t.n; i++) ms_vec_push(L->a, &out->t, f.t.v[i]);
+            return 0;
+        }
+        default: return nonlinear(L, whole, e, e->op == MB_POW ? "raises one of them to a power" : "compares them");
+        }
+    default: return nonlinear(L, whole, e, "chooses or negates by a condition");
+    }
+}
+
+static int from_expr(lower *L, const ms_expr *e)
+{
+    lform f = {0};
+    if (linform(L, e, e, &f) < 0) return -1;
+    for (int i = 0; i < f.t.n; i++) {
+        const lterm *t = f.t.v[i];
+        add_term(L, t->cc, t->a, t->b, mkitem(L, NL_I_EXPR, NULL, t->coef, t->coef->loc));
+    }
+    return 0;
+}
+
+/* ---- POLY(n) ---- */
+
+/* The k-th coefficient's monomial (k > n: the nonlinear ones, SPICE's order:
+ * by degree, then index tuples i1 <= i2 <= ... in lexicographic order). */
+static const char *monomial(lower *L, int n, int k, const char *const *ctl)
+{
+    int idx[16];
+    for (int d = 2, pos = n + 1; d < 16; d++) {
+        for (int i = 0; i < d; i++) idx[i] = 0;
+        for (;;) {
+            if (pos == k) {
+                const char *s = "";
+                for (int i = 0; i < d; i++) s = ms_sprintf(L->a, "%s%s%s", s, i ? "*" : "", ctl[idx[i]]);
+                return s;
+            }
+            pos++;
+            int j = d - 1;
+            while (j >= 0 && idx[j] == n - 1) j--;
+            if (j < 0) break;
+            idx[j]++;
+            for (int i = j + 1; i < d; i++) idx[i] = idx[j];
+        }
+    }
+    return "a term of high degree";
+}
+
+static int from_poly(lower *L, int at, int cc, int (*nonzero)(void *, const nl_item *), void *ctx)
+{
+    const nl_card *c = L->c;
+    if (at + 3 >= c->nit || c->it[at + 1]->k != NL_I_LPAREN || !nl_is_word(c->it[at + 2]) ||
+        c->it[at + 3]->k != NL_I_RPAREN) {
+        ms_error(L->d, &c->it[at]->loc, "POLY needs the number of controls in parentheses, as POLY(2)");
+        return -1;
+    }
+    const char *ns = c->it[at + 2]->text;
+    char *end;
+    long n = strtol(ns, &end, 10);
+    if (*end || n < 1 || n > 64) {
+        ms_error(L->d, &c->it[at + 2]->loc, "POLY(%s): the number of controls must be an integer from 1 to 64", ns);
+        return -1;
+    }
+    int i = at + 4, per = cc ? 1 : 2;
+    const char **ctl = ms_alloc(L->a, (size_t)n * sizeof *ctl);
+    const char **na = ms_alloc(L->a, (size_t)n * sizeof *na), **nb = ms_alloc(L->a, (size_t)n * sizeof *nb);
+    for (int k = 0; k < n; k++) {
+        for (int q = 0; q < per; q++)
+            if (i + q >= c->nit || !nl_is_word(c->it[i + q])) {
+                ms_error(L->d, i + q < c->nit ? &c->it[i + q]->loc : &c->it[c->nit - 1]->loc,
+                         "POLY(%ld) of '%s' needs %ld %s", n, L->name, n * per, cc ? "controlling sources" : "control nodes");
+                return -1;
+            }
+        na[k] = ms_strlower(L->a, c->it[i]->text);
+        nb[k] = cc ? NULL : ms_strlower(L->a, c->it[i + 1]->text);
+        ctl[k] = cc ? ms_sprintf(L->a, "i(%s)", na[k]) : ms_sprintf(L->a, "v(%s,%s)", na[k], nb[k]);
+        i += per;
+    }
+    /* p0 (DC only), p1..pn the gains, then the nonlinear coefficients, which must be 0 */
+    int k = 0;
+    for (; i < c->nit; i++, k++) {
+        const nl_item *it = c->it[i];
+        if (!nl_is_value(it) || nl_is_key(c, i)) {
+            ms_error(L->d, &it->loc, "unexpected '%s' among the POLY coefficients of '%s'", nl_item_text(it), L->name);
+            return -1;
+        }
+        if (k >= 1 && k <= n) add_term(L, cc, na[k - 1], cc ? NULL : nb[k - 1], it);
+        else if (k > n) {
+            int nz = nonzero(ctx, it);
+            if (nz < 0) return -1;
+            if (nz) {
+                ms_error(L->d, &it->loc, "POLY coefficient %d of '%s' multiplies %s, which is not linear (msspice's AC "
+                         "analysis takes the linear sources only)", k, L->name, monomial(L, (int)n, k, ctl));
+                return -1;
+            }
+        }
+    }
+    /* controls without a coefficient still name their nodes or sources (checked as any other) */
+    for (; k <= n; k++)
+        if (k >= 1) add_term(L, cc, na[k - 1], cc ? NULL : nb[k - 1], mkitem(L, NL_I_WORD, "0", NULL, c->it[c->nit - 1]->loc));
+    return 0;
+}
+
+/* ---- the cards ---- */
+
+static const char *sub_name(lower *L, int k) { return k ? ms_sprintf(L->a, "%s:%d", L->name, k + 1) : L->name; }
+
+/* The primitive cards of the terms: V output in series, I output in parallel. */
+static void emit(lower *L, int vout, ms_lowered **out, int *nout)
+{
+    const nl_card *c = L->c;
+    ms_loc loc = c->it[0]->loc;
+    int nt = L->terms.n;
+    static const term none = {0, "0", "0", NULL};
+    nl_item *zero = mkitem(L, NL_I_WORD, "0", NULL, loc);
+    *nout = nt ? nt : 1;
+    *out = ms_alloc(L->a, (size_t)*nout * sizeof **out);
+    const char *prev = c->it[1]->text;
+    for (int k = 0; k < *nout; k++) {
+        const term *t = nt ? L->terms.v[k] : &none;
+        const char *lo = !vout || k == *nout - 1 ? c->it[2]->text : ms_sprintf(L->a, "%s:%d", L->name, k + 1);
+        const char *hi = vout ? prev : c->it[1]->text;
+        char letter = vout ? (t->cc ? 'h' : 'e') : (t->cc ? 'f' : 'g');
+        nl_card *p = ms_alloc(L->a, sizeof *p);
+        p->k = NL_C_ELEM;
+        p->loc = c->loc;
+        p->nit = t->cc ? 5 : 6;
+        p->it = ms_alloc(L->a, (size_t)p->nit * sizeof *p->it);
+        p->it[0] = mkitem(L, NL_I_WORD, sub_name(L, k), NULL, loc);
+        p->it[1] = mkitem(L, NL_I_WORD, hi, NULL, c->it[1]->loc);
+        p->it[2] = mkitem(L, NL_I_WORD, lo, NULL, c->it[2]->loc);
+        p->it[3] = mkitem(L, NL_I_WORD, t->a, NULL, t->gain ? t->gain->loc : loc);
+        if (!t->cc) p->it[4] = mkitem(L, NL_I_WORD, t->b, NULL, t->gain ? t->gain->loc : loc);
+        p->it[p->nit - 1] = t->gain ? (nl_item *)t->gain : zero;
+        (*out)[k] = (ms_lowered){p, letter};
+        prev = lo;
+    }
+}
+
+int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(void *, const nl_item *), void *ctx,
+                    ms_lowered **out, int *nout)
+{
+    char letter = (char)tolower((unsigned char)c->it[0]->text[0]);
+    if (!strchr("efghb", letter)) return 0;
+    lower L = {c, ms_strlower(a, c->it[0]->text), a, d, {0}, ""};
+    int form = -1;   /* item index of POLY / VALUE / vol / cur / V / I */
+    for (int i = 3; i < c->nit && form < 0; i++) {
+        const nl_item *it = c->it[i];
+        if (!nl_is_word(it)) continue;
+        if (!strcasecmp(it->text, "poly") && i == 3) form = i;
+        else if (strchr("eg", letter) && (!strcasecmp(it->text, "value") || !strcasecmp(it->text, "vol") ||
+                                          !strcasecmp(it->text, "cur"))) form = i;
+        else if (letter == 'b' && (!strcasecmp(it->text, "v") || !strcasecmp(it->text, "i"))) form = i;
+        else if (strchr("eg", letter) && !strcasecmp(it->text, "laplace")) {
+            ms_error(d, &it->loc, "LAPLACE on '%s' is not supported", L.name);
+            return -1;
+        }
+    }
+    if (form < 0) {
+        if (letter != 'b') return 0;
+        ms_error(d, &c->it[0]->loc, "B source '%s' needs V={expression} or I={expression}", L.name);
+        return -1;
+    }
+    if (c->nit < 3 || !nl_is_word(c->it[1]) || !nl_is_word(c->it[2]) || form != 3) {
+        ms_error(d, &c->it[0]->loc, "'%s' needs two nodes before '%s'", L.name, c->it[form]->text);
+        return -1;
+    }
+    const char *kw = ms_strlower(a, c->it[form]->text);
+    int vout;
+    if (!strcmp(kw, "poly")) {
+        L.what = "POLY";
+        vout = letter == 'e' || letter == 'h';
+        if (from_poly(&L, form, letter == 'f' || letter == 'h', nonzero, ctx) < 0) return -1;
+    } else {
+        /* VALUE={e}, VALUE {e}, vol='e', V=e (a B source's expression may be bare words) */
+        vout = letter == 'e' || (letter == 'b' && kw[0] == 'v');
+        if ((!strcmp(kw, "vol") && letter != 'e') || (!strcmp(kw, "cur") && letter != 'g')) {
+            ms_error(d, &c->it[form]->loc, "'%s=' is for %s sources", kw, kw[0] == 'v' ? "E" : "G");
+            return -1;
+        }
+        L.what = letter == 'b' ? "the expression" : !strcmp(kw, "value") ? "VALUE" : ms_sprintf(a, "%s=", kw);
+        int i = form + 1;
+        if (i < c->nit && c->it[i]->k == NL_I_EQ) i++;
+        const ms_expr *e = NULL;
+        if (i + 1 == c->nit && c->it[i]->k == NL_I_EXPR) e = c->it[i]->expr;
+        else if (i < c->nit) {
+            const char *txt = "";
+            for (int q = i; q < c->nit; q++) txt = ms_sprintf(a, "%s%s", txt, nl_item_text(c->it[q]));
+            e = nl_parse_expr_string(a, d, txt, c->it[i]->loc);
+            if (!e) return -1;
+        } else {
+            ms_error(d, &c->it[form]->loc, "'%s' of '%s' needs an expression", c->it[form]->text, L.name);
+            return -1;
+        }
+        if (from_expr(&L, e) < 0) return -1;
+    }
+    emit(&L, vout, out, nout);
+    return 1;
+}
