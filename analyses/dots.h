@@ -24,7 +24,7 @@ typedef struct ms_dot {
     void (*finish)(ms_design *dsn, ms_diag *d);
 } ms_dot;
 
-extern const ms_dot ms_dot_options, ms_dot_option, ms_dot_opt;      /* options.c */
+extern const ms_dot ms_dot_options, ms_dot_option, ms_dot_opt, ms_dot_temp;   /* options.c */
 extern const ms_dot ms_dot_model;                                   /* model.c */
 extern const ms_dot ms_dot_ac;                                      /* ac.c */
 extern const ms_dot ms_dot_print, ms_dot_plot;                      /* print.c */
@@ -34,7 +34,7 @@ extern const ms_dot ms_dot_optimize, ms_dot_constraint;             /* optimize.
 extern const ms_dot ms_dot_meas, ms_dot_measure;                    /* meas.c */
 extern const ms_dot ms_dot_global;                                  /* global.c */
 /* other.c: accepted without effect in AC, and analyses msspice does not run */
-extern const ms_dot ms_dot_title, ms_dot_save, ms_dot_probe, ms_dot_width, ms_dot_nodeset, ms_dot_ic, ms_dot_temp;
+extern const ms_dot ms_dot_title, ms_dot_save, ms_dot_probe, ms_dot_width, ms_dot_nodeset, ms_dot_ic;
 extern const ms_dot ms_dot_op, ms_dot_tran, ms_dot_dc, ms_dot_noise, ms_dot_tf, ms_dot_disto, ms_dot_pz,
     ms_dot_sens, ms_dot_four, ms_dot_control, ms_dot_endc;
 

@@ -20,7 +20,7 @@ static void set(ms_design *dsn, ms_optvalue *o, const char *key, const char *uni
 
 static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
 {
-    static const char *const ignored[] = {"reltol", "abstol", "vntol", "chgtol", "gmin", "tnom", "itl1", "itl2",
+    static const char *const ignored[] = {"reltol", "abstol", "vntol", "chgtol", "gmin", "itl1", "itl2",
                                           "itl4", "method", "trtol", "noacct", "acct", "nopage", "nomod", "list",
                                           "node", "opts", "keepopinfo", "savecurrents", NULL};
     for (int i = 0; i < c->nit; i++) {
@@ -65,6 +65,7 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
         if (has_val) {
             if (!strcmp(key, "numdgt")) o = &dsn->opt_numdgt;
             else if (!strcmp(key, "temp")) o = &dsn->opt_temp, unit = "C";
+            else if (!strcmp(key, "tnom")) o = &dsn->opt_tnom, unit = "C";
             else if (!strcmp(key, "pressure")) o = &dsn->opt_pressure, unit = "Pa";
             else if (!strcmp(key, "rho")) o = &dsn->opt_rho, unit = "kg/m^3";
             else if (!strcmp(key, "c")) o = &dsn->opt_c, unit = "m/s";
@@ -89,6 +90,23 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
         if (has_val) i += 2;
     }
 }
+
+/* .temp T: the electrical circuit's temperature (ngspice), for R, C and L
+ * temperature coefficients; the medium's stays .options temp. */
+static void read_temp(ms_design *dsn, const nl_card *c, ms_diag *d)
+{
+    if (c->nit != 1) {
+        ms_error(d, &c->loc, ".temp takes one temperature, in C");
+        return;
+    }
+    if (dsn->opt_ctemp.v.e) {
+        ms_error(d, &c->loc, "more than one .temp");
+        return;
+    }
+    set(dsn, &dsn->opt_ctemp, "temp", "C", c, 0, d);
+}
+
+const ms_dot ms_dot_temp = {".temp", MS_DOT_BEFORE_ELEMENTS, 0, 0, read_temp};
 
 const ms_dot ms_dot_options = {".options", MS_DOT_BEFORE_ELEMENTS, 0, 0, read_options};
 const ms_dot ms_dot_option = {".option", MS_DOT_BEFORE_ELEMENTS, 0, 0, read_options};

@@ -1,5 +1,5 @@
 /* Dot commands with no meaning in AC analysis: accepted and ignored as
- * ngspice's AC would (.title .save .probe .width .nodeset .ic .temp); the
+ * ngspice's AC would (.title .save .probe .width .nodeset .ic); the
  * other analyses of a deck written for ngspice (.op .tran .dc .noise ...)
  * ignored with a warning each, since msspice runs the deck's .ac; a
  * .control block (ngspice's script, skipped by the scanner up to .endc)
@@ -31,7 +31,6 @@ IGNORED(ms_dot_probe, ".probe");
 IGNORED(ms_dot_width, ".width");
 IGNORED(ms_dot_nodeset, ".nodeset");
 IGNORED(ms_dot_ic, ".ic");
-IGNORED(ms_dot_temp, ".temp");
 #define OTHER(v, n) const ms_dot v = {n, MS_DOT_FIRST, 0, 1, other_analysis}
 OTHER(ms_dot_op, ".op");
 OTHER(ms_dot_tran, ".tran");

@@ -206,6 +206,17 @@ void ms_eval_medium(const ms_design *d, ms_eval *ev, ms_medium *m, int *numdgt)
         if (x <= -273.15) ms_error(dg, &d->opt_temp.loc, "temp must be above -273.15 C (got %g)", x);
         else m->temp = x;
     }
+    /* the circuit's temperatures (R, C, L models): ngspice's .temp, else its .options temp */
+    m->ctemp = m->tnom = 27.0;
+    if (d->opt_temp.v.e) m->ctemp = m->temp;
+    if (d->opt_ctemp.v.e && !value(&d->opt_ctemp.v, ev, &x)) {
+        if (x <= -273.15) ms_error(dg, &d->opt_ctemp.loc, ".temp must be above -273.15 C (got %g)", x);
+        else m->ctemp = x;
+    }
+    if (d->opt_tnom.v.e && !value(&d->opt_tnom.v, ev, &x)) {
+        if (x <= -273.15) ms_error(dg, &d->opt_tnom.loc, "tnom must be above -273.15 C (got %g)", x);
+        else m->tnom = x;
+    }
     if (d->opt_pressure.v.e && !value(&d->opt_pressure.v, ev, &x)) {
         if (x <= 0) ms_error(dg, &d->opt_pressure.loc, "pressure must be positive (got %g)", x);
         else {

@@ -72,6 +72,7 @@ typedef struct ms_design {
     ms_strmap globals;           /* .global node names (lower case) */
     /* .options */
     ms_optvalue opt_temp, opt_pressure, opt_rho, opt_c, opt_numdgt;
+    ms_optvalue opt_ctemp, opt_tnom;  /* .temp, .options tnom: of the electrical circuit */
     int fullspace;
     int validity;                /* .options validity=warn (0), note (1), off (2) */
     /* .ac */

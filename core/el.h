@@ -26,6 +26,9 @@ typedef struct ms_medium {
     double eta;                  /* shear viscosity, Pa s */
     double nu;                   /* kinematic viscosity, m^2/s */
     int fullspace;               /* .options space=full: radiation into 4 pi */
+    /* the electrical circuit's temperature (.temp, else .options temp, else 27)
+     * and the nominal one of R, C and L models (.options tnom, else 27), C */
+    double ctemp, tnom;
 } ms_medium;
 
 /* The frequencies of one variant's sweep. */

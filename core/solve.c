@@ -92,13 +92,22 @@ void ms_ac_work_stats(const ms_ac_work *w, ms_common *cm)
     s->t_quant += a->t_quant;
 }
 
-static void load(const ms_values *v, ms_stamp *st, double omega, int k)
+/* Loads every element; returns -1, or at 0 Hz the first element whose
+ * values there are not finite (an impedance singular at DC). */
+static int load(const ms_values *v, ms_stamp *st, double omega, int k)
 {
     ms_stamp_clear(st);
     for (int i = 0; i < v->d->elems.n; i++) {
         const ms_elem *e = &v->el[i];
         if (e->type->ac_load) e->type->ac_load(e, st, omega, k);
+        if (omega != 0) continue;
+        for (int q = 0; q < MS_MAXSLOT; q++) {
+            int s = e->slot[q];
+            if (s >= 0 && !(isfinite(creal(st->Ax[st->pat->pos[s]])) && isfinite(cimag(st->Ax[st->pat->pos[s]]))))
+                return i;
+        }
     }
+    return -1;
 }
 
 /* max_i |(Ax - b)_i| / (|A||x| + |b|)_i: the componentwise backward error,
@@ -178,9 +187,10 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
     for (int k = k0; k < k1; k++) {
         double omega = 2 * M_PI * v->sweep.f[k];
         if (w->timing) t0 = ms_now();
-        load(v, &w->st, omega, k);
+        int dcbad = load(v, &w->st, omega, k);
         if (w->timing) { t1 = ms_now(); sa->t_load += t1 - t0; }
         sa->points++;
+        if (dcbad >= 0) { r->flag[k] |= MS_PT_SINGULAR | MS_PT_DC; r->where[k] = dcbad; continue; }
         int fresh = 0, row = -1;
         if (num) {
             if (klu_z_refactor(p->Ap, p->Ai, Ax, t->sym, num, kc)) sa->refactor++;
@@ -277,7 +287,11 @@ void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, m
     int nfail = 0, nnear = 0, ninacc = 0;
     for (int k = 0; k < r->npts; k++) {
         double f = v->sweep.f[k];
-        if ((r->flag[k] & MS_PT_SINGULAR) && ++nfail <= 5)
+        if ((r->flag[k] & MS_PT_DC) && ++nfail <= 5) {
+            const ms_elem *e = &v->el[r->where[k]];
+            ms_error(d, &e->loc, "%s '%s' has no finite value at 0 Hz%s%s: its impedance is singular at DC (start the "
+                     "sweep above 0 Hz)", e->type->name, e->name, in, vn);
+        } else if ((r->flag[k] & MS_PT_SINGULAR) && ++nfail <= 5)
             ms_error(d, loc, "singular matrix at %.6g Hz%s%s: no solution printed for this point", f, in, vn);
         char at[160];
         if ((r->flag[k] & MS_PT_NEARSING) && ++nnear <= 5) {

@@ -9,7 +9,7 @@
 
 #define MS_AC_BLOCK 32           /* points per full factorization */
 
-enum { MS_PT_SINGULAR = 1, MS_PT_NEARSING = 2, MS_PT_INACCURATE = 4 };
+enum { MS_PT_SINGULAR = 1, MS_PT_NEARSING = 2, MS_PT_INACCURATE = 4, MS_PT_DC = 8 /* where: the element */ };
 
 /* The solved sweep of one variant: every output column at every point. */
 typedef struct ms_result {

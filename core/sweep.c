@@ -20,7 +20,10 @@ int ms_sweep_points(const ms_sweepspec *sp, const double *v, double **f, ms_diag
     *f = NULL;
     if (sp->kind == MS_SW_LIST) {
         for (int i = 0; i < sp->nv; i++)
-            if (!(v[i] > 0)) { ms_error(d, &sp->vloc[i], "frequency must be positive (got %g)", v[i]); return -1; }
+            if (!(v[i] >= 0) || !isfinite(v[i])) {
+                ms_error(d, &sp->vloc[i], "frequency must be 0 or positive (got %g)", v[i]);
+                return -1;
+            }
         *f = ms_xmalloc((size_t)sp->nv * sizeof(double));
         for (int i = 0; i < sp->nv; i++) (*f)[i] = v[i];
         return sp->nv;
@@ -28,7 +31,11 @@ int ms_sweep_points(const ms_sweepspec *sp, const double *v, double **f, ms_diag
     int np;
     if (int_value(d, &sp->vloc[0], v[0], 1, MAXPTS, "the number of points", &np)) return -1;
     double f1 = v[1], f2 = v[2];
-    if (!(f1 > 0)) { ms_error(d, &sp->vloc[1], "start frequency must be positive (got %g)", f1); return -1; }
+    /* lin may start at 0 Hz (DC as the AC point omega = 0, as ngspice); dec and oct cannot */
+    if (sp->kind == MS_SW_LIN ? !(f1 >= 0) : !(f1 > 0)) {
+        ms_error(d, &sp->vloc[1], "start frequency must be %s (got %g)", sp->kind == MS_SW_LIN ? "0 or positive" : "positive", f1);
+        return -1;
+    }
     if (!(f2 >= f1)) { ms_error(d, &sp->vloc[2], "stop frequency %g is below the start frequency %g", f2, f1); return -1; }
     int n;
     double step;
@@ -36,7 +43,7 @@ int ms_sweep_points(const ms_sweepspec *sp, const double *v, double **f, ms_diag
      * floor(N log10(f2/f1)) equal steps ending on f2; oct keeps the ratio
      * 2^(1/N) and stops at or below f2. */
     if (sp->kind == MS_SW_LIN) {
-        n = np;
+        n = f2 > f1 ? np : 1;   /* ngspice: lin N f f is one point */
         step = n > 1 ? (f2 - f1) / (n - 1) : 0;
     } else if (sp->kind == MS_SW_DEC) {
         double ds = floor(np * log10(f2 / f1) + 1e-9);

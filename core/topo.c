@@ -47,7 +47,18 @@ static void loop_names(const ms_design *c, const int *vlist, int nv, const ms_ed
 
 /* A node that one element alone touches is almost always a misspelt name
  * ("raer" for "rear", the letter O for ground): a warning naming it, its
- * element and the nearest node name. */
+ * element and the nearest node name. Not for the output of a source that
+ * defines its voltage (an E, H or V probed alone): that voltage is defined,
+ * and a misspelling there leaves the intended node with one connection. */
+static int defines_voltage(const ms_elem *e, int node)
+{
+    ms_edge ed[MS_MAXEDGE];
+    int ne = e->type->edges ? e->type->edges(e, ed) : 0;
+    for (int i = 0; i < ne; i++)
+        if (ed[i].kind == MS_E_VDEF && (ed[i].a == node || ed[i].b == node)) return 1;
+    return 0;
+}
+
 static void check_dangling(const ms_design *c, ms_diag *dg)
 {
     int n = c->nnodes;
@@ -64,6 +75,7 @@ static void check_dangling(const ms_design *c, ms_diag *dg)
         if (count[k] != 1) continue;
         const char *name = c->nodes.v[k];
         const ms_elem *e = &ms_design_elem(c, last[k])->e;
+        if (defines_voltage(e, k)) continue;
         char hint[160] = "";
         if (!strcasecmp(name, "o")) snprintf(hint, sizeof hint, ": did you mean '0' (ground)?");
         else if (strlen(name) >= 3 && strpbrk(name, "abcdefghijklmnopqrstuvwxyz_")) {

@@ -14,6 +14,9 @@
 #include "lower.h"
 
 #define MAX_DEPTH 50
+/* The multiplier of an instance (its m= times its parents'), a parameter of
+ * its scope under a name no netlist can write. */
+#define MVAR "<m>"
 
 /* The deck's own values, evaluated piece by piece as the design grows, so
  * that a bad value is reported where the netlist reads it. */
@@ -85,6 +88,7 @@ static void check_models(elab *x)
 typedef struct inst {
     const char *prefix;          /* "" at top level, "x1." inside x1 */
     ms_vec taken;                /* the .if blocks decided in this instance: block, branch + 1 pairs */
+    int mult;                    /* a multiplier (X ... m=) applies: the scope's MVAR */
     const nl_subckt *def;
     ms_strmap ports;             /* port name -> circuit node */
     ms_scope *scope;
@@ -320,6 +324,18 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
                 continue;
             }
         }
+        /* a word that names a .model of the type's model kind is its model (R1 a b 1k rmod, C1 a b cmod 1n) */
+        if (nl_is_word(it)) {
+            const ms_param *mp = NULL;
+            for (const ms_param *q = t->params; q && q->name; q++)
+                if (q->type == MS_P_MODEL && q->pos < 0 && q->model_type) mp = q;
+            int mi = mp ? ms_design_find_model(x->d, ms_strlower(x->t, it->text)) : -1;
+            if (mi >= 0 && ((const ms_modelcard *)x->d->models.v[mi])->type == mp->model_type) {
+                bad |= set_param(x, &b, mp, mp->id, it, in, NULL);
+                i++;
+                continue;
+            }
+        }
         const ms_param *p = find_pos(t, pos);
         if (!p) {
             ms_error(x->dg, &it->loc, "unexpected '%s' for %s '%s'", nl_item_text(it), t->name, lname);
@@ -332,6 +348,22 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
     if (x->dg->nerr != nerr0 || bad) {
         ms_strmap_put(&x->d->failed, ms_strdup(x->d->arena, fullname), 1);
         return;
+    }
+    const ms_param *mp = find_param(t, "m");
+    if (in->prefix[0] && mp && b.given[mp->id])
+        ms_warning(x->dg, &b.ploc[mp->id], "m= of '%s' inside a subcircuit: msspice applies it, times the multipliers around "
+                   "it (ngspice 39 applies a top-level instance's m= only)", fullname);
+    if (in->mult) {
+        /* X ... m=N: parallel copies of what carries current (ngspice: R C L G F I); a voltage
+         * output (E H V) keeps its voltage */
+        const ms_expr *mv = ms_expr_var(A, MVAR, nameit->loc);
+        if (mp && strlen(t->prefix) == 1 && strchr("RCLGFI", t->prefix[0])) {
+            if (b.given[mp->id]) b.pv[mp->id].e = ms_expr_bin(A, MB_MUL, b.pv[mp->id].e, mv, nameit->loc);
+            else { b.pv[mp->id] = (ms_pvalue){mv, in->scope, NULL}; b.given[mp->id] = 1; b.ploc[mp->id] = nameit->loc; }
+        } else if (strlen(t->prefix) > 1 || !strchr("EHVK", t->prefix[0])) {
+            ms_error(x->dg, &nameit->loc, "the instance multiplier m= cannot multiply %s '%s'", t->name, fullname);
+            return;
+        }
     }
     for (const ms_param *p = t->params; p && p->name; p++)
         if (!b.given[p->id] && (p->flags & MS_PF_REQ))
@@ -449,6 +481,8 @@ static void bind_instance(elab *x, const nl_card *c, inst *in, int depth)
         if (!e) { ok = 0; break; }
         ms_scope_param(sub.scope, ms_strlower(x->t, kit->text), e, sub.scope, kit->loc);
     }
+    const ms_expr *mexpr = NULL;
+    ms_loc mloc = c->it[0]->loc;
     for (int i = j; ok && i < c->nit; i += 3) {
         const nl_item *kit = c->it[i];
         if (!nl_is_word(kit) || i + 2 >= c->nit || c->it[i + 1]->k != NL_I_EQ) {
@@ -456,12 +490,26 @@ static void bind_instance(elab *x, const nl_card *c, inst *in, int depth)
             break;
         }
         const char *pn = ms_strlower(x->t, kit->text);
+        if (!strcmp(pn, "m") && ms_scope_find_local(sub.scope, pn) < 0) {   /* the multiplier (unless a parameter) */
+            mexpr = nl_item_expr(c->it[i + 2], x->d->arena, x->dg);
+            mloc = kit->loc;
+            continue;
+        }
         if (ms_scope_find_local(sub.scope, pn) < 0) {
             ms_error(x->dg, &kit->loc, "subcircuit '%s' has no parameter '%s'", sname, pn);
             continue;
         }
         const ms_expr *e = nl_item_expr(c->it[i + 2], x->d->arena, x->dg);
         if (e) ms_scope_param(sub.scope, pn, e, in->scope, kit->loc);
+    }
+    if (mexpr || in->mult) {
+        const ms_expr *pe = in->mult ? ms_expr_var(x->d->arena, MVAR, mloc) : NULL;
+        if (mexpr && in->prefix[0])
+            ms_warning(x->dg, &mloc, "m= of '%s' inside a subcircuit: msspice applies it, times the multipliers around it "
+                       "(ngspice 39 applies a top-level instance's m= only)", ms_sprintf(x->t, "%s%s", in->prefix, xname));
+        ms_scope_param(sub.scope, MVAR, mexpr && pe ? ms_expr_bin(x->d->arena, MB_MUL, pe, mexpr, mloc) : mexpr ? mexpr : pe,
+                       in->scope, mloc);
+        sub.mult = 1;
     }
     if (ok) expand(x, &sub, depth + 1);
     ms_strmap_free(&sub.ports);

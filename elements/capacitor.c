@@ -1,19 +1,82 @@
-/* C: linear capacitor.  Cname n+ n- value [ic=v] [m=n] [scale=s]: C = value scale m (ngspice) */
-#include "registry.h"
+/* C: linear capacitor.
+ *   Cname n+ n- value [ic=v] [m=n] [scale=s] [tc1= tc2=] [temp= | dtemp=]
+ *   Cname n+ n- model [value] [l=len w=width] ...
+ * C = value factor(T) scale m (ngspice). A .model NAME C (...) gives the
+ * capacitance when the instance has none: its cap=, else the geometry
+ * cj (l - short)(w - narrow) + 2 cjsw ((l - short) + (w - narrow)), with cj
+ * from di eps0 / thick when not given (di: 3.9, silicon dioxide); and the
+ * temperature coefficients (elements/passive_model.h). */
+#include "passive_model.h"
+#include <math.h>
 #include <string.h>
 
-enum { P_C, P_IC, P_M, P_SCALE };
+enum { P_C, P_IC, P_M, P_SCALE, P_MODEL, P_L, P_W, P_TC1, P_TC2, P_TEMP, P_DTEMP };
 static const ms_param params[] = {
-    {"c", P_C, MS_P_REAL, "F", "capacitance", 0, MS_PF_REQ, 0},
+    {"c", P_C, MS_P_REAL, "F", "capacitance", 0, 0, 0},
     {"ic", P_IC, MS_P_REAL, "V", "initial condition (transient only; no effect in AC)", -1, MS_PF_IGNORED, 0},
     {"m", P_M, MS_P_REAL, "", "parallel multiplier", -1, MS_PF_GT0, 0},
     {"scale", P_SCALE, MS_P_REAL, "", "scale factor", -1, MS_PF_GT0, 0},
+    {"model", P_MODEL, MS_P_MODEL, "", "a .model NAME C card (written by name after the nodes)", -1, 0, 0,
+     .model_type = &el_model_c},
+    {"l", P_L, MS_P_REAL, "m", "length (with the model's cj, cjsw)", -1, MS_PF_GT0, 0},
+    {"w", P_W, MS_P_REAL, "m", "width (with the model's cj, cjsw; default its defw, 10u)", -1, MS_PF_GT0, 0},
+    {"tc1", P_TC1, MS_P_REAL, "1/C", "first-order temperature coefficient", -1, 0, 0},
+    {"tc2", P_TC2, MS_P_REAL, "1/C^2", "second-order temperature coefficient", -1, 0, 0},
+    {"temp", P_TEMP, MS_P_REAL, "C", "instance temperature", -1, 0, 0},
+    {"dtemp", P_DTEMP, MS_P_REAL, "C", "instance temperature above the circuit's", -1, 0, 0},
     {0},
 };
+static const el_tempids tids = {P_TC1, P_TC2, -1, P_TEMP, P_DTEMP};
 
 static double capacitance(const ms_elem *e)
 {
+    const double *v = el_passive_value(e);
+    if (v) return *v;
     return e->p[P_C] * (e->given[P_SCALE] ? e->p[P_SCALE] : 1) * (e->given[P_M] ? e->p[P_M] : 1);
+}
+
+static int check(const ms_elem *e, ms_diag *d)
+{
+    if (e->given[P_C] || e->given[P_MODEL]) return 0;
+    ms_error(d, &e->loc, "capacitor '%s' needs a capacitance: a value or a .model of type C", e->name);
+    return 1;
+}
+
+static int derive(ms_elem *e, const ms_prep *pp)
+{
+    const ms_modelval *m = e->given[P_MODEL] ? ms_prep_model(pp, e->sval[P_MODEL]) : NULL;
+    int temp = 0;
+    for (int id = P_TC1; id <= P_DTEMP; id++) temp |= e->given[id];
+    if (!m && !temp) return 0;
+    double c;
+    if (e->given[P_C]) c = e->p[P_C];
+    else if (el_model_num(m, "cap", &c)) {
+        if (!e->given[P_L]) {
+            ms_error(pp->d, &e->loc, "capacitor '%s' has no capacitance: give a value, the model's cap=, or l= (and w=) "
+                     "with its cj or cjsw", e->name);
+            return -1;
+        }
+        double cj = 0, cjsw = 0, narrow = 0, shrt = 0, w = 10e-6, thick = 0, di = 3.9;
+        const double eps0 = 8.854187817620389e-12;   /* ngspice's, 1/(mu0 c^2) with mu0 = 4 pi 1e-7 */
+        el_model_num(m, "cjsw", &cjsw);
+        el_model_num(m, "narrow", &narrow);
+        el_model_num(m, "short", &shrt);
+        el_model_num(m, "defw", &w);
+        if (el_model_num(m, "cj", &cj) && !el_model_num(m, "thick", &thick) && thick > 0) {
+            el_model_num(m, "di", &di);
+            cj = di * eps0 / thick;
+        }
+        if (e->given[P_W]) w = e->p[P_W];
+        double le = e->p[P_L] - shrt, we = w - narrow;
+        c = cj * le * we + 2 * cjsw * (le + we);
+    }
+    c *= el_temp_factor(e, m, tids);
+    c *= (e->given[P_SCALE] ? e->p[P_SCALE] : 1) * (e->given[P_M] ? e->p[P_M] : 1);
+    if (!isfinite(c)) {
+        ms_error(pp->d, &e->loc, "capacitor '%s' has capacitance %g at its temperature", e->name, c);
+        return -1;
+    }
+    return el_passive_store(e, c);
 }
 
 static int setup(ms_elem *e, ms_stamp *s)
@@ -37,5 +100,18 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 
 const ms_elem_type el_capacitor = {
     .name = "capacitor", .prefix = "C", .nterm = 2, .params = params,
-    .help = "linear capacitor", .setup = setup, .ac_load = ac_load, .probe = probe,
+    .help = "linear capacitor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .probe = probe,
+    .destroy = el_passive_destroy,
+};
+
+static int model_check(const ms_modelval *m, ms_diag *d)
+{
+    static const char *const keys[] = {"cap", "cj", "cjsw", "narrow", "short", "defw", "di", "thick", "tc1", "tc2",
+                                       "tnom", "bv_max", NULL};
+    return el_model_check_keys(m, keys, d);
+}
+
+const ms_model_type el_model_c = {
+    .name = "C", .help = "capacitor model (ngspice): cap, cj, cjsw, narrow, short, defw, di, thick, tc1, tc2, tnom",
+    .check = model_check,
 };

@@ -1,14 +1,17 @@
-/* F: current-controlled current source.  Fname n+ n- vname gain
- * Current gain * i(vname) flows from n+ through the source to n-. */
+/* F: current-controlled current source.  Fname n+ n- vname gain [m=n]
+ * Current m gain i(vname) flows from n+ through the source to n-. */
 #include "registry.h"
 #include <string.h>
 
-enum { P_V, P_GAIN };
+enum { P_V, P_GAIN, P_M };
 static const ms_param params[] = {
     {"vname", P_V, MS_P_ELEM, "", "controlling voltage source", 0, MS_PF_REQ, 0, &el_vsource, "controlling source"},
     {"gain", P_GAIN, MS_P_REAL, "A/A", "current gain", 1, MS_PF_REQ, 0},
+    {"m", P_M, MS_P_REAL, "", "parallel multiplier", -1, MS_PF_GT0, 0},
     {0},
 };
+
+static double gain(const ms_elem *e) { return e->p[P_GAIN] * (e->given[P_M] ? e->p[P_M] : 1); }
 
 static int setup(ms_elem *e, ms_stamp *s)
 {
@@ -20,15 +23,15 @@ static int setup(ms_elem *e, ms_stamp *s)
 
 static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
-    ms_stamp_add(s, e->slot[0], e->p[P_GAIN]);
-    ms_stamp_add(s, e->slot[1], -e->p[P_GAIN]);
+    ms_stamp_add(s, e->slot[0], gain(e));
+    ms_stamp_add(s, e->slot[1], -gain(e));
     return 0;
 }
 
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {
     if (strcmp(q, "i")) return -1;
-    *out = e->p[P_GAIN] * s->x[e->ref[P_V]->br[0]];
+    *out = gain(e) * s->x[e->ref[P_V]->br[0]];
     return 0;
 }
 

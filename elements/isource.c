@@ -1,14 +1,21 @@
-/* I: independent current source.  Iname n+ n- [[dc] v] [ac mag [phase]]
- * The current flows from n+ through the source to n- (SPICE). */
+/* I: independent current source.  Iname n+ n- [[dc] v] [ac mag [phase]] [m=n]
+ * The current (m times the value) flows from n+ through the source to n- (SPICE). */
 #include "registry.h"
 #include "source_ac.h"
 #include <string.h>
 
-static const ms_param params[] = { EL_SOURCE_PARAMS("A"), {0} };
+enum { P_M = SRC_END };
+static const ms_param params[] = {
+    EL_SOURCE_PARAMS("A"),
+    {"m", P_M, MS_P_REAL, "", "parallel multiplier", -1, MS_PF_GT0, 0},
+    {0},
+};
+
+static double complex current(const ms_elem *e) { return el_source_ac(e) * (e->given[P_M] ? e->p[P_M] : 1); }
 
 static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
-    double complex i = el_source_ac(e);
+    double complex i = current(e);
     ms_stamp_rhs(s, ms_unk(e->node[0]), -i);
     ms_stamp_rhs(s, ms_unk(e->node[1]), i);
     return 0;
@@ -17,7 +24,7 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {
     if (strcmp(q, "i")) return -1;
-    *out = el_source_ac(e);
+    *out = current(e);
     return 0;
 }
 

@@ -8,7 +8,7 @@ const ms_elem_type *const el_types[] = {
     &el_tube, &el_slit, &el_perforate, &el_screen, &el_radiator, &el_waveguide, &el_driver, &el_zfea, &el_zfea2, NULL,
 };
 
-const ms_model_type *const el_model_types[] = {&el_model_shell63, NULL};
+const ms_model_type *const el_model_types[] = {&el_model_shell63, &el_model_r, &el_model_c, &el_model_l, NULL};
 
 const ms_model_type *el_model_lookup(const char *name)
 {

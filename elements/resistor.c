@@ -1,24 +1,85 @@
-/* R: linear resistor.  Rname n+ n- value  |  r=value  [ac=value] [m=n] [scale=s]
+/* R: linear resistor.
+ *   Rname n+ n- value [model] | Rname n+ n- model [r=value | l=len w=width]
+ *   [ac=value] [m=n] [scale=s] [tc1= tc2= tce=] [temp= | dtemp=]
  * ngspice's meanings: ac= the resistance in AC analysis (in place of the
- * value), m= parallel copies, scale= a factor: R = (ac or r) scale / m. */
-#include "registry.h"
+ * value), m= parallel copies, scale= a factor; a .model NAME R (...) gives
+ * the resistance when the instance has none (rsh (l - 2 short) / (w - 2 narrow)
+ * when rsh, l and w are all nonzero, else its r=) and the temperature
+ * coefficients (elements/passive_model.h):
+ *   R = (ac or value) factor(T) scale / m. */
+#include "passive_model.h"
+#include <math.h>
 #include <string.h>
 
-enum { P_R, P_AC, P_M, P_SCALE };
+enum { P_R, P_AC, P_M, P_SCALE, P_MODEL, P_L, P_W, P_TC1, P_TC2, P_TCE, P_TEMP, P_DTEMP, P_NOISY };
 static const ms_param params[] = {
-    {"r", P_R, MS_P_REAL, "ohm", "resistance", 0, MS_PF_REQ | MS_PF_NZ, 0},
+    {"r", P_R, MS_P_REAL, "ohm", "resistance", 0, MS_PF_NZ, 0},
     {"ac", P_AC, MS_P_REAL, "ohm", "resistance in AC analysis, in place of the value", -1, MS_PF_NZ, 0},
     {"m", P_M, MS_P_REAL, "", "parallel multiplier", -1, MS_PF_GT0, 0},
     {"scale", P_SCALE, MS_P_REAL, "", "scale factor", -1, MS_PF_GT0, 0},
+    {"model", P_MODEL, MS_P_MODEL, "", "a .model NAME R card (written by name after the nodes or the value)", -1, 0, 0,
+     .model_type = &el_model_r},
+    {"l", P_L, MS_P_REAL, "m", "length (with the model's rsh)", -1, MS_PF_GT0, 0},
+    {"w", P_W, MS_P_REAL, "m", "width (with the model's rsh; default its defw, 10u)", -1, MS_PF_GT0, 0},
+    {"tc1", P_TC1, MS_P_REAL, "1/C", "first-order temperature coefficient", -1, 0, 0},
+    {"tc2", P_TC2, MS_P_REAL, "1/C^2", "second-order temperature coefficient", -1, 0, 0},
+    {"tce", P_TCE, MS_P_REAL, "%/C", "exponential temperature coefficient", -1, 0, 0},
+    {"temp", P_TEMP, MS_P_REAL, "C", "instance temperature", -1, 0, 0},
+    {"dtemp", P_DTEMP, MS_P_REAL, "C", "instance temperature above the circuit's", -1, 0, 0},
+    {"noisy", P_NOISY, MS_P_REAL, "", "noise switch (no effect in AC)", -1, MS_PF_IGNORED, 0},
     {0},
 };
+static const el_tempids tids = {P_TC1, P_TC2, P_TCE, P_TEMP, P_DTEMP};
 
 static double resistance(const ms_elem *e)
 {
+    const double *v = el_passive_value(e);
+    if (v) return *v;
     double r = e->given[P_AC] ? e->p[P_AC] : e->p[P_R];
     if (e->given[P_SCALE]) r *= e->p[P_SCALE];
     if (e->given[P_M]) r /= e->p[P_M];
     return r;
+}
+
+static int check(const ms_elem *e, ms_diag *d)
+{
+    if (e->given[P_R] || e->given[P_AC] || e->given[P_MODEL]) return 0;
+    ms_error(d, &e->loc, "resistor '%s' needs a resistance: a value, r=, or a .model of type R", e->name);
+    return 1;
+}
+
+/* With a model or temperature values: the resistance of this variant. */
+static int derive(ms_elem *e, const ms_prep *pp)
+{
+    const ms_modelval *m = e->given[P_MODEL] ? ms_prep_model(pp, e->sval[P_MODEL]) : NULL;
+    int temp = 0;
+    for (int id = P_TC1; id <= P_DTEMP; id++) temp |= e->given[id];
+    if (!m && !temp) return 0;
+    double r;
+    if (e->given[P_AC]) r = e->p[P_AC];
+    else if (e->given[P_R]) r = e->p[P_R];
+    else {
+        double rsh = 0, narrow = 0, shrt = 0, w = 10e-6, l = e->given[P_L] ? e->p[P_L] : 0;
+        el_model_num(m, "rsh", &rsh);
+        el_model_num(m, "narrow", &narrow);
+        el_model_num(m, "short", &shrt);
+        el_model_num(m, "defw", &w);
+        if (e->given[P_W]) w = e->p[P_W];
+        if (rsh * l * w > 0) r = rsh * (l - 2 * shrt) / (w - 2 * narrow);   /* ngspice 39: both ends, both sides */
+        else if (el_model_num(m, "r", &r) && el_model_num(m, "res", &r)) {
+            ms_error(pp->d, &e->loc, "resistor '%s' has no resistance: give a value, r=, or l= and w= with the model's rsh",
+                     e->name);
+            return -1;
+        }
+    }
+    r *= el_temp_factor(e, m, tids);
+    if (e->given[P_SCALE]) r *= e->p[P_SCALE];
+    if (e->given[P_M]) r /= e->p[P_M];
+    if (!(r != 0) || !isfinite(r)) {
+        ms_error(pp->d, &e->loc, "resistor '%s' has resistance %g at its temperature", e->name, r);
+        return -1;
+    }
+    return el_passive_store(e, r);
 }
 
 static int setup(ms_elem *e, ms_stamp *s)
@@ -42,5 +103,17 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 
 const ms_elem_type el_resistor = {
     .name = "resistor", .prefix = "R", .nterm = 2, .params = params,
-    .help = "linear resistor", .setup = setup, .ac_load = ac_load, .probe = probe,
+    .help = "linear resistor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .probe = probe,
+    .destroy = el_passive_destroy,
+};
+
+static int model_check(const ms_modelval *m, ms_diag *d)
+{
+    static const char *const keys[] = {"r", "res", "rsh", "narrow", "short", "defw", "tc1", "tc2", "tce", "tnom",
+                                       "kf", "af", "lf", "wf", "ef", "bv_max", NULL};
+    return el_model_check_keys(m, keys, d);
+}
+
+const ms_model_type el_model_r = {
+    .name = "R", .help = "resistor model (ngspice): r, rsh, narrow, short, defw, tc1, tc2, tce, tnom", .check = model_check,
 };

@@ -4,7 +4,7 @@
 #include "registry.h"
 #include <math.h>
 
-enum { SRC_DC, SRC_ACMAG, SRC_ACPHASE, SRC_DISTOF1, SRC_DISTOF2 = SRC_DISTOF1 + 2 };
+enum { SRC_DC, SRC_ACMAG, SRC_ACPHASE, SRC_DISTOF1, SRC_DISTOF2 = SRC_DISTOF1 + 2, SRC_END = SRC_DISTOF2 + 2 };
 #define EL_SOURCE_PARAMS(unit)                                                                   \
     {"dc", SRC_DC, MS_P_REAL, unit, "DC value (no effect in AC analysis)", 0, MS_PF_ARGS | MS_PF_IGNORED, 1}, \
     {"ac", SRC_ACMAG, MS_P_REAL, unit, "AC magnitude (RMS for power and SPL), then phase in degrees", -1, MS_PF_ARGS, 2}, \

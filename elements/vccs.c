@@ -1,13 +1,16 @@
-/* G: voltage-controlled current source.  Gname n+ n- nc+ nc- gm
- * Current gm (v(nc+) - v(nc-)) flows from n+ through the source to n-. */
+/* G: voltage-controlled current source.  Gname n+ n- nc+ nc- gm [m=n]
+ * Current m gm (v(nc+) - v(nc-)) flows from n+ through the source to n-. */
 #include "registry.h"
 #include <string.h>
 
-enum { P_GM };
+enum { P_GM, P_M };
 static const ms_param params[] = {
     {"gm", P_GM, MS_P_REAL, "S", "transconductance", 0, MS_PF_REQ, 0},
+    {"m", P_M, MS_P_REAL, "", "parallel multiplier", -1, MS_PF_GT0, 0},
     {0},
 };
+
+static double gm(const ms_elem *e) { return e->p[P_GM] * (e->given[P_M] ? e->p[P_M] : 1); }
 
 static int setup(ms_elem *e, ms_stamp *s)
 {
@@ -18,14 +21,14 @@ static int setup(ms_elem *e, ms_stamp *s)
 
 static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
-    ms_stamp_y4(s, e->slot, e->p[P_GM]);
+    ms_stamp_y4(s, e->slot, gm(e));
     return 0;
 }
 
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {
     if (strcmp(q, "i")) return -1;
-    *out = e->p[P_GM] * (ms_sol_v(s, e->node[2]) - ms_sol_v(s, e->node[3]));
+    *out = gm(e) * (ms_sol_v(s, e->node[2]) - ms_sol_v(s, e->node[3]));
     return 0;
 }
 

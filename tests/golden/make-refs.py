@@ -12,7 +12,9 @@ command line) this script
      is meaningful),
   3. reads the deck's own '.print ac' lines (with '+' continuation lines,
      '*' comment lines and ';' / '$' inline comments, any letter case) and
-     evaluates every listed quantity from the raw vectors,
+     evaluates every listed quantity from the raw vectors (lines inside
+     a '.control' ... '.endc' block are ngspice commands and are skipped;
+     ngspice -b -r still runs the deck's .ac line and writes the raw file),
   4. writes tests/golden/NNN-name.ref.csv next to the deck.
 
 Usage:
@@ -173,14 +175,25 @@ def parse_quantity(token, where):
 def print_columns(path):
     columns = []
     saw_ac = False
+    in_control = False
     for num, text in logical_lines(path):
         low = text.lower()
         word = low.split()[0]
+        # a .control ... .endc block holds ngspice commands, not netlist
+        # lines: its 'print'/'let'/'run' lines are not '.print ac' output
+        # lines; ngspice -b -r still runs the deck's own .ac analysis and
+        # writes its raw file
+        if in_control:
+            if word == ".endc":
+                in_control = False
+            continue
+        if word == ".control":
+            in_control = True
+            continue
+        if word == ".endc":
+            raise DeckError("%s:%d: .endc without .control" % (path, num))
         if word == ".end":
             break
-        if word in (".control", ".endc"):
-            raise DeckError("%s:%d: .control blocks are not supported"
-                            % (path, num))
         if word == ".ac":
             saw_ac = True
         if word not in (".print", ".plot"):
@@ -197,6 +210,8 @@ def print_columns(path):
             raise DeckError("%s: '%s ac' without quantities" % (where, word))
         for tok in split_tokens(rest, where):
             columns.extend(parse_quantity(tok, where))
+    if in_control:
+        raise DeckError("%s: .control without .endc" % path)
     if not saw_ac:
         raise DeckError("%s: no .ac line" % path)
     if not columns:

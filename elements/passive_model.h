@@ -1,0 +1,26 @@
+/* What R, C and L share with their ngspice .model cards (.model NAME R|C|L
+ * (...)): the model's numbers, and the temperature rule
+ *   value(T) = value(Tnom) (1 + tc1 dT + tc2 dT^2),  dT = T - Tnom
+ * (R with tce: 1.01^(tce dT)), where T is the instance's temp=, else the
+ * circuit's temperature (.temp) plus dtemp=; Tnom the model's tnom=, else
+ * .options tnom (27 C); tc1, tc2 of the instance over the model's. */
+#ifndef EL_PASSIVE_MODEL_H
+#define EL_PASSIVE_MODEL_H
+#include "registry.h"
+
+/* Parameter ids of the instance's temperature values (-1: the type has none). */
+typedef struct el_tempids { int tc1, tc2, tce, temp, dtemp; } el_tempids;
+
+/* A number of the model card (0 and *out set), or 1 if the card does not give it. */
+int el_model_num(const ms_modelval *m, const char *key, double *out);
+/* The factor value(T) / value(Tnom) of element e with model m (NULL: none). */
+double el_temp_factor(const ms_elem *e, const ms_modelval *m, el_tempids ids);
+/* A model card's keys against the type's list (NULL-terminated); errors at the keys. */
+int el_model_check_keys(const ms_modelval *m, const char *const *keys, ms_diag *d);
+/* The derived value of an R, C or L with a model or temperature values
+ * (derive stores it in e->priv), else NULL. */
+static inline const double *el_passive_value(const ms_elem *e) { return e->priv; }
+int el_passive_store(ms_elem *e, double value);
+void el_passive_destroy(ms_elem *e);
+
+#endif
