@@ -394,7 +394,7 @@ static int coef_nonzero(void *ctx, const nl_item *it)
 
 static void bind_elem(elab *x, const nl_card *c, inst *in)
 {
-    ms_lowered *low;
+    ms_lowered **low;
     int n;
     coefctx cc = {x, in};
     int r = ms_lower_source(c, x->d->arena, x->dg, coef_nonzero, &cc, &low, &n);
@@ -405,10 +405,7 @@ static void bind_elem(elab *x, const nl_card *c, inst *in)
         return;
     }
     if (r == 0) { bind_elem_as(x, c, in, el_lookup(c->it[0]->text)); return; }
-    for (int i = 0; i < n; i++) {
-        char letter[2] = {low[i].letter, 0};
-        bind_elem_as(x, low[i].card, in, el_lookup(letter));
-    }
+    for (int i = 0; i < n; i++) bind_elem_as(x, low[i]->card, in, low[i]->type);
 }
 
 static void define_params(elab *x, const nl_card *c, ms_scope *s)

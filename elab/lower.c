@@ -9,6 +9,7 @@
  * i(name) is the source's current); a current output is G/F in parallel
  * ("name", "name:2", ...). Nonlinear terms are an error that names the term. */
 #include "lower.h"
+#include "../elements/registry.h"
 #include <ctype.h>
 #include <stdlib.h>
 #include <string.h>
@@ -237,44 +238,193 @@ static int from_poly(lower *L, int at, int cc, int (*nonzero)(void *, const nl_i
     return 0;
 }
 
+/* ---- LAPLACE: H(s) as a ratio of polynomials in s ---- */
+
+#define MAXDEG 20
+typedef struct poly { int deg; const ms_expr *c[MAXDEG + 1]; } poly;   /* c[k] NULL: 0 */
+typedef struct ratl { poly n, d; } ratl;
+
+static int has_s(const ms_expr *e)
+{
+    if (!e) return 0;
+    if (e->k == ME_VAR) return !strcmp(e->name, "s");
+    if (e->k == ME_CALL) {
+        for (int i = 0; i < e->nargs; i++)
+            if (has_s(e->args[i])) return 1;
+        return 0;
+    }
+    return has_s(e->a) || has_s(e->b) || has_s(e->c);
+}
+
+static const ms_expr *cadd(lower *L, const ms_expr *a, const ms_expr *b, int sub, ms_loc loc)
+{
+    if (!b) return a;
+    if (!a) return sub ? ms_expr_un(L->a, ME_NEG, b, loc) : b;
+    return ms_expr_bin(L->a, sub ? MB_SUB : MB_ADD, a, b, loc);
+}
+
+static int padd(lower *L, const poly *a, const poly *b, int sub, poly *out, ms_loc loc)
+{
+    poly r = {a->deg > b->deg ? a->deg : b->deg, {0}};
+    for (int k = 0; k <= r.deg; k++)
+        r.c[k] = cadd(L, k <= a->deg ? a->c[k] : NULL, k <= b->deg ? b->c[k] : NULL, sub, loc);
+    *out = r;
+    return 0;
+}
+
+static int pmul(lower *L, const poly *a, const poly *b, poly *out, const ms_expr *at)
+{
+    if (a->deg + b->deg > MAXDEG) {
+        ms_error(L->d, &at->loc, "LAPLACE of '%s': the transfer function is of degree above %d in s", L->name, MAXDEG);
+        return -1;
+    }
+    poly r = {a->deg + b->deg, {0}};
+    for (int i = 0; i <= a->deg; i++)
+        for (int j = 0; j <= b->deg; j++)
+            if (a->c[i] && b->c[j])
+                r.c[i + j] = cadd(L, r.c[i + j], ms_expr_bin(L->a, MB_MUL, a->c[i], b->c[j], at->loc), 0, at->loc);
+    *out = r;
+    return 0;
+}
+
+static int rmul(lower *L, const ratl *a, const ratl *b, int div, ratl *out, const ms_expr *at)
+{
+    ratl r;
+    if (pmul(L, &a->n, div ? &b->d : &b->n, &r.n, at) || pmul(L, &a->d, div ? &b->n : &b->d, &r.d, at)) return -1;
+    *out = r;
+    return 0;
+}
+
+static int rational(lower *L, const ms_expr *e, ratl *out)
+{
+    memset(out, 0, sizeof *out);
+    out->d.c[0] = ms_expr_num(L->a, 1.0, e->loc);
+    if (!has_s(e)) { out->n.c[0] = e; return 0; }
+    ratl a, b;
+    switch (e->k) {
+    case ME_VAR: out->n.deg = 1; out->n.c[1] = ms_expr_num(L->a, 1.0, e->loc); return 0;
+    case ME_NEG:
+        if (rational(L, e->a, out)) return -1;
+        for (int k = 0; k <= out->n.deg; k++)
+            if (out->n.c[k]) out->n.c[k] = ms_expr_un(L->a, ME_NEG, out->n.c[k], e->loc);
+        return 0;
+    case ME_BIN:
+        if (e->op == MB_POW) {
+            const ms_expr *x = e->b;
+            int neg = x->k == ME_NEG;
+            if (neg) x = x->a;
+            if (x->k != ME_NUM || x->num != (double)(int)x->num || x->num > MAXDEG) break;
+            if (rational(L, e->a, &a)) return -1;
+            out->n.c[0] = ms_expr_num(L->a, 1.0, e->loc);
+            for (int k = 0; k < (int)x->num; k++)
+                if (rmul(L, out, &a, 0, out, e)) return -1;
+            if (neg) { poly t = out->n; out->n = out->d; out->d = t; }
+            return 0;
+        }
+        if (e->op > MB_POW) break;
+        if (rational(L, e->a, &a) || rational(L, e->b, &b)) return -1;
+        if (e->op == MB_MUL || e->op == MB_DIV) return rmul(L, &a, &b, e->op == MB_DIV, out, e);
+        {   /* a/b +- c/d = (a d +- c b) / (b d) */
+            poly ad, cb;
+            if (pmul(L, &a.n, &b.d, &ad, e) || pmul(L, &b.n, &a.d, &cb, e) || pmul(L, &a.d, &b.d, &out->d, e)) return -1;
+            return padd(L, &ad, &cb, e->op == MB_SUB, &out->n, e->loc);
+        }
+    default: break;
+    }
+    ms_error(L->d, &e->loc, "LAPLACE of '%s': '%s' is not a rational function of s", L->name, ms_expr_format(L->a, e));
+    return -1;
+}
+
 /* ---- the cards ---- */
 
-static const char *sub_name(lower *L, int k) { return k ? ms_sprintf(L->a, "%s:%d", L->name, k + 1) : L->name; }
-
-/* The primitive cards of the terms: V output in series, I output in parallel. */
-static void emit(lower *L, int vout, ms_lowered **out, int *nout)
+static nl_card *card(lower *L, int nit)
 {
-    const nl_card *c = L->c;
-    ms_loc loc = c->it[0]->loc;
+    nl_card *p = ms_alloc(L->a, sizeof *p);
+    p->k = NL_C_ELEM;
+    p->loc = L->c->loc;
+    p->nit = nit;
+    p->it = ms_alloc(L->a, (size_t)nit * sizeof *p->it);
+    return p;
+}
+
+static void push(lower *L, ms_vec *out, nl_card *p, const ms_elem_type *t)
+{
+    ms_lowered *l = ms_alloc(L->a, sizeof *l);
+    *l = (ms_lowered){p, t};
+    ms_vec_push(L->a, out, l);
+}
+
+/* The primitive cards of the terms between nodes hi and lo, the first named
+ * `name`: a voltage output in series (internal nodes name:k), a current
+ * output in parallel. */
+static void emit(lower *L, const char *name, const char *hi, const char *lo, int vout, ms_vec *out)
+{
+    ms_loc loc = L->c->it[0]->loc;
     int nt = L->terms.n;
     static const term none = {0, "0", "0", NULL};
     nl_item *zero = mkitem(L, NL_I_WORD, "0", NULL, loc);
-    *nout = nt ? nt : 1;
-    *out = ms_alloc(L->a, (size_t)*nout * sizeof **out);
-    const char *prev = c->it[1]->text;
-    for (int k = 0; k < *nout; k++) {
+    int n = nt ? nt : 1;
+    const char *prev = hi;
+    for (int k = 0; k < n; k++) {
         const term *t = nt ? L->terms.v[k] : &none;
-        const char *lo = !vout || k == *nout - 1 ? c->it[2]->text : ms_sprintf(L->a, "%s:%d", L->name, k + 1);
-        const char *hi = vout ? prev : c->it[1]->text;
-        char letter = vout ? (t->cc ? 'h' : 'e') : (t->cc ? 'f' : 'g');
-        nl_card *p = ms_alloc(L->a, sizeof *p);
-        p->k = NL_C_ELEM;
-        p->loc = c->loc;
-        p->nit = t->cc ? 5 : 6;
-        p->it = ms_alloc(L->a, (size_t)p->nit * sizeof *p->it);
-        p->it[0] = mkitem(L, NL_I_WORD, sub_name(L, k), NULL, loc);
-        p->it[1] = mkitem(L, NL_I_WORD, hi, NULL, c->it[1]->loc);
-        p->it[2] = mkitem(L, NL_I_WORD, lo, NULL, c->it[2]->loc);
+        const char *to = !vout || k == n - 1 ? lo : ms_sprintf(L->a, "%s:%d", name, k + 1);
+        const char *from = vout ? prev : hi;
+        const char *letter = vout ? (t->cc ? "h" : "e") : (t->cc ? "f" : "g");
+        nl_card *p = card(L, t->cc ? 5 : 6);
+        p->it[0] = mkitem(L, NL_I_WORD, k ? ms_sprintf(L->a, "%s:%d", name, k + 1) : name, NULL, loc);
+        p->it[1] = mkitem(L, NL_I_WORD, from, NULL, L->c->it[1]->loc);
+        p->it[2] = mkitem(L, NL_I_WORD, to, NULL, L->c->it[2]->loc);
         p->it[3] = mkitem(L, NL_I_WORD, t->a, NULL, t->gain ? t->gain->loc : loc);
         if (!t->cc) p->it[4] = mkitem(L, NL_I_WORD, t->b, NULL, t->gain ? t->gain->loc : loc);
         p->it[p->nit - 1] = t->gain ? (nl_item *)t->gain : zero;
-        (*out)[k] = (ms_lowered){p, letter};
-        prev = lo;
+        push(L, out, p, el_lookup(letter));
+        prev = to;
     }
 }
 
+/* E|G n+ n- LAPLACE {control} [=] {H(s)}: a control of one v(a,b) term
+ * drives the transfer element directly; any other is first summed into the
+ * internal node name:ctl by a chain of E/H. */
+static int from_laplace(lower *L, int at, int vout, ms_vec *out)
+{
+    const nl_card *c = L->c;
+    int i = at + 1, j = at + 2;
+    if (j < c->nit && c->it[j]->k == NL_I_EQ) j++;
+    if (i >= c->nit || c->it[i]->k != NL_I_EXPR || j != c->nit - 1 || c->it[j]->k != NL_I_EXPR) {
+        ms_error(L->d, &c->it[at]->loc, "LAPLACE of '%s' needs {control expression} {transfer function of s}", L->name);
+        return -1;
+    }
+    if (from_expr(L, c->it[i]->expr) < 0) return -1;
+    ratl h;
+    if (rational(L, c->it[j]->expr, &h) < 0) return -1;
+    const char *ca = "0", *cb = "0";
+    const term *t = L->terms.n == 1 ? L->terms.v[0] : NULL;
+    if (t && !t->cc) {
+        ca = t->a;
+        cb = t->b;
+        for (int k = 0; k <= h.n.deg; k++)
+            if (h.n.c[k]) h.n.c[k] = ms_expr_bin(L->a, MB_MUL, h.n.c[k], t->gain->expr, t->gain->loc);
+    } else if (L->terms.n) {
+        ca = ms_sprintf(L->a, "%s:ctl", L->name);
+        emit(L, ca, ca, "0", 1, out);
+    }
+    nl_card *p = card(L, 5 + 2 + (h.n.deg + 1) + (h.d.deg + 1));
+    ms_loc loc = c->it[j]->loc;
+    const char *w[5] = {L->name, c->it[1]->text, c->it[2]->text, ca, cb};
+    for (int k = 0; k < 5; k++) p->it[k] = mkitem(L, NL_I_WORD, w[k], NULL, k < 3 ? c->it[k]->loc : c->it[i]->loc);
+    int q = 5;
+    p->it[q++] = mkitem(L, NL_I_WORD, "num", NULL, loc);
+    for (int k = 0; k <= h.n.deg; k++)
+        p->it[q++] = h.n.c[k] ? mkitem(L, NL_I_EXPR, NULL, h.n.c[k], loc) : mkitem(L, NL_I_WORD, "0", NULL, loc);
+    p->it[q++] = mkitem(L, NL_I_WORD, "den", NULL, loc);
+    for (int k = 0; k <= h.d.deg; k++)
+        p->it[q++] = h.d.c[k] ? mkitem(L, NL_I_EXPR, NULL, h.d.c[k], loc) : mkitem(L, NL_I_WORD, "0", NULL, loc);
+    push(L, out, p, vout ? &el_laplace_v : &el_laplace_i);
+    return 0;
+}
+
 int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(void *, const nl_item *), void *ctx,
-                    ms_lowered **out, int *nout)
+                    ms_lowered ***out, int *nout)
 {
     char letter = (char)tolower((unsigned char)c->it[0]->text[0]);
     if (!strchr("efghb", letter)) return 0;
@@ -287,10 +437,7 @@ int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(vo
         else if (strchr("eg", letter) && (!strcasecmp(it->text, "value") || !strcasecmp(it->text, "vol") ||
                                           !strcasecmp(it->text, "cur"))) form = i;
         else if (letter == 'b' && (!strcasecmp(it->text, "v") || !strcasecmp(it->text, "i"))) form = i;
-        else if (strchr("eg", letter) && !strcasecmp(it->text, "laplace")) {
-            ms_error(d, &it->loc, "LAPLACE on '%s' is not supported", L.name);
-            return -1;
-        }
+        else if (strchr("eg", letter) && !strcasecmp(it->text, "laplace")) form = i;
     }
     if (form < 0) {
         if (letter != 'b') return 0;
@@ -303,6 +450,14 @@ int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(vo
     }
     const char *kw = ms_strlower(a, c->it[form]->text);
     int vout;
+    ms_vec cards = {0};
+    if (!strcmp(kw, "laplace")) {
+        L.what = "the LAPLACE control";
+        if (from_laplace(&L, form, letter == 'e', &cards) < 0) return -1;
+        *out = (ms_lowered **)cards.v;
+        *nout = cards.n;
+        return 1;
+    }
     if (!strcmp(kw, "poly")) {
         L.what = "POLY";
         vout = letter == 'e' || letter == 'h';
@@ -330,6 +485,8 @@ int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(vo
         }
         if (from_expr(&L, e) < 0) return -1;
     }
-    emit(&L, vout, out, nout);
+    emit(&L, L.name, c->it[1]->text, c->it[2]->text, vout, &cards);
+    *out = (ms_lowered **)cards.v;
+    *nout = cards.n;
     return 1;
 }
