@@ -360,7 +360,11 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
         if (mp && strlen(t->prefix) == 1 && strchr("RCLGFI", t->prefix[0])) {
             if (b.given[mp->id]) b.pv[mp->id].e = ms_expr_bin(A, MB_MUL, b.pv[mp->id].e, mv, nameit->loc);
             else { b.pv[mp->id] = (ms_pvalue){mv, in->scope, NULL}; b.given[mp->id] = 1; b.ploc[mp->id] = nameit->loc; }
-        } else if (strlen(t->prefix) > 1 || !strchr("EHVK", t->prefix[0])) {
+        } else if (t->prefix[0] == 'K' && !t->prefix[1]) {
+            ms_warning(x->dg, &nameit->loc, "'%s' couples inductors of a multiplied instance: msspice couples the "
+                       "divided inductances with the same k (ngspice 39 keeps the mutual inductance of the undivided ones)",
+                       fullname);
+        } else if (strlen(t->prefix) > 1 || !strchr("EHV", t->prefix[0])) {
             ms_error(x->dg, &nameit->loc, "the instance multiplier m= cannot multiply %s '%s'", t->name, fullname);
             return;
         }

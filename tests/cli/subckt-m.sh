@@ -67,6 +67,7 @@ EOD
 $MSSPICE run "$t/m.cir" --digits 15 -o "$t/m.csv" 2> "$t/err" || { cat "$t/err"; exit 1; }
 grep -q "m= of 'x1.x1' inside a subcircuit: msspice applies it" "$t/err" || { cat "$t/err"; exit 1; }
 grep -q "m= of 'x2.r1' inside a subcircuit" "$t/err" || { cat "$t/err"; exit 1; }
+grep -q "warning: 'x4.k1' couples inductors of a multiplied instance" "$t/err" || { cat "$t/err"; exit 1; }
 $MSSPICE run "$t/plain.cir" --digits 15 -o "$t/p.csv" || exit 1
 $MSSPICE diff "$t/m.csv" "$t/p.csv" --rtol 1e-12 --atol 1e-15 || exit 1
 # an element that m= cannot multiply is an error
