@@ -16,7 +16,7 @@ typedef struct ms_dot {
     const char *name;            /* ".ac"; aliases are entries of their own */
     int phase;                   /* MS_DOT_* */
     int order;                   /* within a phase: lower first, then as written */
-    int in_subckt;               /* allowed inside .subckt */
+    int in_subckt;               /* allowed inside .subckt (MS_DOT_PER_INSTANCE: and read there by elaboration) */
     /* Reads one card into the design; errors through d. */
     void (*read)(ms_design *dsn, const nl_card *c, ms_diag *d);
     /* After every card of the phase is read (once, also for aliases): checks
@@ -26,6 +26,10 @@ typedef struct ms_dot {
 
 extern const ms_dot ms_dot_options, ms_dot_option, ms_dot_opt, ms_dot_temp;   /* options.c */
 extern const ms_dot ms_dot_model;                                   /* model.c */
+enum { MS_DOT_PER_INSTANCE = 2 };
+/* A .model card into the design, its values in scope, its name prefixed
+ * ("x1." inside instance x1; "" at top level). NULL after an error. */
+ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *scope, const char *prefix, ms_diag *d);
 extern const ms_dot ms_dot_ac;                                      /* ac.c */
 extern const ms_dot ms_dot_print, ms_dot_plot;                      /* print.c */
 extern const ms_dot ms_dot_step;                                    /* step.c */

@@ -7,12 +7,12 @@
 #include "../util/units.h"
 #include "dots.h"
 
-static void read_model(ms_design *dsn, const nl_card *c, ms_diag *d)
+ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *scope, const char *prefix, ms_diag *d)
 {
     ms_arena *A = dsn->arena;
     if (c->nit < 2 || !nl_is_word(c->it[0]) || !nl_is_word(c->it[1])) {
         ms_error(d, &c->loc, ".model needs a name and a type");
-        return;
+        return NULL;
     }
     const ms_model_type *t = el_model_lookup(c->it[1]->text);
     if (!t) {
@@ -20,15 +20,15 @@ static void read_model(ms_design *dsn, const nl_card *c, ms_diag *d)
         for (int i = 0; el_model_types[i]; i++)
             snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", i ? ", " : "", el_model_types[i]->name);
         ms_error(d, &c->it[1]->loc, "unknown model type '%s' (%s)", c->it[1]->text, names);
-        return;
+        return NULL;
     }
     ms_modelcard *m = ms_alloc(A, sizeof *m);
-    m->name = ms_strlower(A, c->it[0]->text);
+    m->name = ms_sprintf(A, "%s%s", prefix, ms_strlower(A, c->it[0]->text));
     m->type = t;
     m->loc = c->it[0]->loc;
     if (ms_design_find_model(dsn, m->name) >= 0) {
         ms_error(d, &c->it[0]->loc, "model '%s' is defined twice", m->name);
-        return;
+        return NULL;
     }
     int i = 2, close = 0;
     if (i < c->nit && c->it[i]->k == NL_I_LPAREN) { i++; close = 1; }
@@ -40,7 +40,7 @@ static void read_model(ms_design *dsn, const nl_card *c, ms_diag *d)
         if (close && it->k == NL_I_RPAREN) { close = 0; i++; break; }
         if (!nl_is_word(it) || i + 2 >= c->nit || c->it[i + 1]->k != NL_I_EQ || !nl_is_value(c->it[i + 2])) {
             ms_error(d, &it->loc, "model parameters must be written key=value, found '%s'", nl_item_text(it));
-            return;
+            return NULL;
         }
         ms_kv *kv = &m->kv[m->n];
         ms_pvalue *pv = &m->pv[m->n];
@@ -51,20 +51,24 @@ static void read_model(ms_design *dsn, const nl_card *c, ms_diag *d)
         kv->vloc = v->loc;
         kv->text = v->k == NL_I_WORD ? ms_strdup(A, v->text) : "{...}";
         /* a number or an expression; any other word ("rim:123456", a file name) stays a word */
-        if (v->k == NL_I_EXPR) *pv = (ms_pvalue){v->expr, dsn->global};
+        if (v->k == NL_I_EXPR) *pv = (ms_pvalue){v->expr, scope};
         else {
             double x;
             const char *trap;
             if (ms_parse_number_range(v->text, &x, &trap) == 1) {
                 if (trap) ms_warning(d, &v->loc, "'%s': %s", v->text, trap);
-                *pv = (ms_pvalue){ms_expr_num(A, x, v->loc), dsn->global};
+                *pv = (ms_pvalue){ms_expr_num(A, x, v->loc), scope};
             }
         }
         i += 3;
     }
-    if (close) { ms_error(d, &c->loc, "missing ')' in .model '%s'", m->name); return; }
-    if (i < c->nit) { ms_error(d, &c->it[i]->loc, "unexpected '%s' after ')'", nl_item_text(c->it[i])); return; }
+    if (close) { ms_error(d, &c->loc, "missing ')' in .model '%s'", m->name); return NULL; }
+    if (i < c->nit) { ms_error(d, &c->it[i]->loc, "unexpected '%s' after ')'", nl_item_text(c->it[i])); return NULL; }
     ms_vec_push(A, &dsn->models, m);
+    return m;
 }
 
-const ms_dot ms_dot_model = {".model", MS_DOT_BEFORE_ELEMENTS, 1, 0, read_model};
+static void read_model(ms_design *dsn, const nl_card *c, ms_diag *d) { ms_model_read(dsn, c, dsn->global, "", d); }
+
+/* in a subcircuit body: read by elaboration for each instance (MS_DOT_PER_INSTANCE) */
+const ms_dot ms_dot_model = {".model", MS_DOT_BEFORE_ELEMENTS, 1, MS_DOT_PER_INSTANCE, read_model};

@@ -24,12 +24,13 @@ void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d, int (
         for (int i = 0; i < k->dots.n; i++) {
             const nl_dotref *r = k->dots.v[i];
             const ms_dot *e = lookup(r->c->dot);
+            int top = r->in == &k->top;   /* the .if blocks of a subcircuit body are the instances' to decide */
             if (!e) ms_error(d, &r->c->loc, "unknown dot command '%s'", r->c->dot);
-            else if (r->c->ifb && r->in != &k->top)
+            else if (!top && r->c->ifb && e->in_subckt != MS_DOT_PER_INSTANCE)
                 ms_error(d, &r->c->loc, "'%s' inside a .if block of a subcircuit is not supported", r->c->dot);
-            else if (!active(ctx, r->c)) continue;
+            else if (top && !active(ctx, r->c)) continue;
             else if (e->phase == MS_DOT_FIRST) { if (e->read) e->read(dsn, r->c, d); }
-            else if (r->in != &k->top && !e->in_subckt)
+            else if (!top && !e->in_subckt)
                 ms_error(d, &r->c->loc, "'%s' is not allowed inside .subckt", r->c->dot);
         }
     int maxorder = 0;
@@ -39,8 +40,8 @@ void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d, int (
         for (int i = 0; i < k->dots.n; i++) {
             const nl_dotref *r = k->dots.v[i];
             const ms_dot *e = lookup(r->c->dot);
-            if (e && e->phase == phase && e->order == order && e->read && (r->in == &k->top || e->in_subckt) &&
-                !(r->c->ifb && r->in != &k->top) && active(ctx, r->c))
+            if (e && e->phase == phase && e->order == order && e->read && (r->in == &k->top || e->in_subckt == 1) &&
+                (r->in != &k->top || active(ctx, r->c)))
                 e->read(dsn, r->c, d);
         }
     for (int i = 0; registry[i]; i++) {

@@ -172,6 +172,26 @@ static const ms_param *find_pos(const ms_elem_type *t, int pos)
     return NULL;
 }
 
+/* The .model a name means inside an instance: its own (subcircuit-local,
+ * "x1.name"), an enclosing instance's, else the top level's. */
+static const char *model_name(elab *x, const inst *in, const char *name)
+{
+    for (const inst *up = in; up && up->prefix[0]; up = up->parent) {
+        const char *local = ms_sprintf(x->t, "%s%s", up->prefix, name);
+        if (ms_design_find_model(x->d, local) >= 0) return ms_strdup(x->d->arena, local);
+    }
+    return name;
+}
+
+/* A transient function of a source, without AC effect (ngspice). */
+static int is_tran(const char *w)
+{
+    static const char *const tran[] = {"sin", "pulse", "exp", "pwl", "sffm", "am", "trnoise", "trrandom", NULL};
+    for (int q = 0; tran[q]; q++)
+        if (!strcasecmp(w, tran[q])) return 1;
+    return 0;
+}
+
 /* One parameter of an element being bound. */
 typedef struct binding {
     const ms_elem_type *t;
@@ -208,6 +228,7 @@ static int set_param(elab *x, binding *b, const ms_param *p, int id, const nl_it
         }
         const char *v = ms_strlower(x->d->arena, it->text);
         b->sval[id] = p->type == MS_P_ELEM && in->prefix[0] ? ms_sprintf(x->d->arena, "%s%s", in->prefix, v) : v;
+        if (p->type == MS_P_MODEL) b->sval[id] = model_name(x, in, v);
     }
     b->given[id] = 1;
     return 0;
@@ -302,11 +323,19 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
                 else if (!got) ms_error(x->dg, &it->loc, "'%s' needs a value", p->name);
                 continue;
             }
+            if (is_tran(it->text) && !(i + 1 < c->nit && c->it[i + 1]->k == NL_I_LPAREN) && find_param(t, "ac")) {
+                /* SIN 0 1 1k without parentheses (ngspice): its values up to the next keyword */
+                i++;
+                while (i < c->nit && nl_is_value(c->it[i]) && !nl_is_key(c, i)) {
+                    const char *w = nl_is_word(c->it[i]) ? ms_strlower(x->t, c->it[i]->text) : NULL;
+                    const ms_param *kw = w ? find_param(t, w) : NULL;
+                    if ((kw && (kw->flags & MS_PF_ARGS)) || (w && is_tran(w))) break;
+                    i++;
+                }
+                continue;
+            }
             if (i + 1 < c->nit && c->it[i + 1]->k == NL_I_LPAREN) {
-                static const char *const tran[] = {"sin", "pulse", "exp", "pwl", "sffm", "am", "trnoise", "trrandom", NULL};
-                int is_tran = 0;
-                for (int q = 0; tran[q]; q++) is_tran |= !strcasecmp(it->text, tran[q]);
-                if (is_tran) {
+                if (is_tran(it->text)) {
                     /* a transient function has no AC effect (ngspice): skipped */
                 } else {
                     const char *txt = "";
@@ -329,7 +358,7 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
             const ms_param *mp = NULL;
             for (const ms_param *q = t->params; q && q->name; q++)
                 if (q->type == MS_P_MODEL && q->pos < 0 && q->model_type) mp = q;
-            int mi = mp ? ms_design_find_model(x->d, ms_strlower(x->t, it->text)) : -1;
+            int mi = mp ? ms_design_find_model(x->d, model_name(x, in, ms_strlower(x->t, it->text))) : -1;
             if (mi >= 0 && ((const ms_modelcard *)x->d->models.v[mi])->type == mp->model_type) {
                 bad |= set_param(x, &b, mp, mp->id, it, in, NULL);
                 i++;
@@ -525,6 +554,17 @@ static void expand(elab *x, inst *in, int depth)
         if (c->k == NL_C_PARAM || c->k == NL_C_FUNC) define_params(x, c, in->scope);
     }
     push_step(x, in->scope_index, -1);   /* failed parameters stay silent where used */
+    /* a subcircuit's own .model cards, one set per instance ("x1.name"), in its scope */
+    for (int i = 0; in->prefix[0] && i < def->body.n; i++) {
+        const nl_card *c = def->body.v[i];
+        if (c->k != NL_C_DOT || strcasecmp(c->dot, ".model") || !card_active(x, in, c)) continue;
+        ms_modelcard *mc = ms_model_read(x->d, c, in->scope, in->prefix, x->dg);
+        if (!mc) continue;
+        ms_kv *kv = ms_xcalloc((size_t)mc->n + 1, sizeof *kv);
+        ms_modelval m;
+        ms_eval_model(mc, chk(x), kv, &m);
+        free(kv);
+    }
     if (x->expansions > 1000000) {
         if (x->expansions == 1000001) ms_error(x->dg, &def->loc, "more than a million subcircuit instances");
         return;
