@@ -9,7 +9,8 @@ command line) this script
      environment variable to use another binary),
   2. parses the ASCII raw file (header, 'Variables:', 'Values:'; complex
      values written as 're,im'; only the real part of the frequency vector
-     is meaningful),
+     is meaningful; when .op/.tran/.dc/.noise lines make ngspice write
+     several plots, only the single 'AC Analysis' plot is read),
   3. reads the deck's own '.print ac' lines (with '+' continuation lines,
      '*' comment lines and ';' / '$' inline comments, any letter case) and
      evaluates every listed quantity from the raw vectors (lines inside
@@ -234,8 +235,27 @@ def parse_value(tok, where):
 
 
 def parse_raw(path):
+    """Return the vectors of the raw file's single 'AC Analysis' plot.
+    A deck with .op/.tran/.dc/.noise lines beside its .ac line makes
+    ngspice write one plot per analysis; only the AC plot is read."""
     with open(path, encoding="latin-1") as f:
         lines = f.read().split("\n")
+    starts = [k for k, l in enumerate(lines) if l.startswith("Title:")]
+    if len(starts) <= 1:
+        return parse_plot(lines, path)
+    bounds = zip(starts, starts[1:] + [len(lines)])
+    sections = [lines[a:b] for a, b in bounds]
+    ac = [sec for sec in sections
+          if any(l.startswith("Plotname:") and
+                 l.split(":", 1)[1].strip().lower() == "ac analysis"
+                 for l in sec)]
+    if len(ac) != 1:
+        raise DeckError("%s: %d 'AC Analysis' plots in raw file (of %d plots)"
+                        % (path, len(ac), len(sections)))
+    return parse_plot(ac[0], path)
+
+
+def parse_plot(lines, path):
     header = {}
     i = 0
     plots = 0
