@@ -320,7 +320,10 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
                 }
                 if (p->flags & MS_PF_WARN)   /* values optional (DISTOF1 [mag [phase]]) */
                     ms_warning(x->dg, &it->loc, "'%s' of '%s' is ignored: msspice runs AC analysis only", p->name, fullname);
-                else if (!got) ms_error(x->dg, &it->loc, "'%s' needs a value", p->name);
+                else if (!got && !strcmp(p->name, "ac")) {   /* ngspice: AC alone is magnitude 1 */
+                    nl_item one = {NL_I_WORD, "1", NULL, it->loc};
+                    bad |= set_param(x, &b, p, p->id, &one, in, NULL);
+                } else if (!got) ms_error(x->dg, &it->loc, "'%s' needs a value", p->name);
                 continue;
             }
             if (is_tran(it->text) && !(i + 1 < c->nit && c->it[i + 1]->k == NL_I_LPAREN) && find_param(t, "ac")) {
@@ -348,8 +351,13 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
                     }
                     ms_error(x->dg, &it->loc, "expression '%s' must be written in braces, as {%s}", txt, txt);
                 }
+                int pwl = !strcasecmp(it->text, "pwl");
                 while (i < c->nit && c->it[i]->k != NL_I_RPAREN) i++;
                 i++;
+                /* PWL(...) r=t td=t: its repeat and delay (ngspice) */
+                while (pwl && i + 2 < c->nit && nl_is_key(c, i) &&
+                       (!strcasecmp(c->it[i]->text, "r") || !strcasecmp(c->it[i]->text, "td")))
+                    i += 3;
                 continue;
             }
         }
@@ -386,6 +394,10 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
         /* X ... m=N: parallel copies of what carries current (ngspice: R C L G F I); a voltage
          * output (E H V) keeps its voltage */
         const ms_expr *mv = ms_expr_var(A, MVAR, nameit->loc);
+        if (strlen(t->prefix) == 1 && strchr("FH", t->prefix[0]))
+            ms_warning(x->dg, &nameit->loc, "'%s' in a multiplied instance senses a source of the instance, which carries "
+                       "the current of all the copies: as in ngspice 39, its output is m times that of separate copies",
+                       fullname);
         if (mp && strlen(t->prefix) == 1 && strchr("RCLGFI", t->prefix[0])) {
             if (b.given[mp->id]) b.pv[mp->id].e = ms_expr_bin(A, MB_MUL, b.pv[mp->id].e, mv, nameit->loc);
             else { b.pv[mp->id] = (ms_pvalue){mv, in->scope, NULL}; b.given[mp->id] = 1; b.ploc[mp->id] = nameit->loc; }
@@ -495,8 +507,19 @@ static void bind_instance(elab *x, const nl_card *c, inst *in, int depth)
     sub.def = def;
     sub.parent = in;
     ms_strmap_init(&sub.ports);
-    for (int i = 0; i < nnodes; i++)
-        ms_strmap_put(&sub.ports, ms_strlower(x->t, def->port[i]->text), map_node(x, in, c->it[i + 1]));
+    for (int i = 0; i < nnodes; i++) {
+        const char *pn = ms_strlower(x->t, def->port[i]->text);
+        int node = map_node(x, in, c->it[i + 1]);
+        /* a port named gnd is ground inside, whatever the instance connects there (ngspice) */
+        if (!strcmp(pn, "gnd")) {
+            if (node != 0)
+                ms_warning(x->dg, &c->it[i + 1]->loc, "port '%s' of '%s' is the ground node: '%s' connected there is not "
+                           "connected to anything inside '%s' (as in ngspice)", def->port[i]->text, sname,
+                           c->it[i + 1]->text, xname);
+            continue;
+        }
+        ms_strmap_put(&sub.ports, pn, node);
+    }
     /* Defaults are evaluated in the instance's own scope, overrides in the caller's. */
     sub.scope_index = new_scope(x, def->parent == &x->k->top ? x->d->global : in->scope, &sub.scope);
     int ok = 1;

@@ -147,9 +147,9 @@ static void collect_subckt(loader *L, nl_card *c, nl_subckt **cur)
     s->port = c->it + 1;
     while (i < c->nit && nl_is_word(c->it[i]) && strcasecmp(c->it[i]->text, "params:") && !nl_is_key(c, i)) i++;
     s->nport = i - 1;
-    for (int j = 1; j < i; j++)
-        if (!strcmp(c->it[j]->text, "0") || !strcasecmp(c->it[j]->text, "gnd"))
-            ms_error(L->d, &c->it[j]->loc, "ground node '%s' cannot be a subcircuit port", c->it[j]->text);
+    for (int j = 1; j < i; j++)   /* gnd may be a port (ground inside, as ngspice); 0 may not (ngspice rejects it) */
+        if (!strcmp(c->it[j]->text, "0"))
+            ms_error(L->d, &c->it[j]->loc, "ground node '0' cannot be a subcircuit port");
     if (i < c->nit && nl_is_word(c->it[i]) && !strcasecmp(c->it[i]->text, "params:")) i++;
     s->pitem = c->it + i;
     s->npitem = c->nit - i;
