@@ -4,7 +4,7 @@
 # across thread counts; then the same
 # again with an AddressSanitizer + UndefinedBehaviorSanitizer build.
 # Ends with the summary line "N passed, N failed".
-# Usage: sh tests/run.sh [--no-san]
+# Usage: sh tests/run.sh [--no-san | --only BUILDDIR]   (--only: that build's suite alone)
 set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
@@ -84,6 +84,12 @@ suite() {   # $1 = binary dir, $2 = label
     done
 }
 
+if [ "${1:-}" = "--only" ]; then
+    suite "$2" ""
+    echo "$pass passed, $fail failed"
+    [ $fail -eq 0 ]
+    exit
+fi
 suite build ""
 if [ "${1:-}" != "--no-san" ]; then
     echo "sanitizer build (ASan + UBSan)..."

@@ -1,7 +1,8 @@
 #!/bin/sh
 # 0 Hz as an AC point (.ac lin from 0, .ac list 0): C open, L short, the
 # source phase kept; an element whose impedance is singular at DC is an
-# error naming it, and so is a node that only capacitors hold.
+# error naming it, and so is a node that only capacitors hold. And the
+# one-point sweeps: .ac dec 1 1k 1k is one row (ngspice 39 writes none).
 set -u
 MSSPICE=${MSSPICE:-build/msspice}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
@@ -50,4 +51,9 @@ C2 a 0 1u
 EOD
 $MSSPICE run "$t/float.cir" -o /dev/null 2> "$t/err"; [ $? -ne 0 ] || { echo "floating node at 0 Hz ran"; exit 1; }
 grep -q "error: singular matrix at 0 Hz" "$t/err" || { cat "$t/err"; exit 1; }
+for sw in "dec 1 1k 1k" "oct 3 1k 1k" "lin 5 1k 1k"; do
+    sed "s/^\.ac .*/.ac $sw/" "$t/rlc.cir" > "$t/one.cir"
+    $MSSPICE run "$t/one.cir" -o "$t/one.csv" || exit 1
+    [ "$(sed 1d "$t/one.csv" | cut -d, -f1)" = "1.000000000e+03" ] || { echo ".ac $sw:"; cat "$t/one.csv"; exit 1; }
+done
 echo ok
