@@ -67,7 +67,7 @@ install: all
 	install -m 644 man/msspice-netlist.5 $(DESTDIR)$(PREFIX)/share/man/man5/
 
 clean:
-	rm -rf build build-san
+	rm -rf build build-san build-cov
 
 .PHONY: all deps-check demo check bench install clean
 
