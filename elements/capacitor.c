@@ -7,7 +7,6 @@
  * from di eps0 / thick when not given (di: 3.9, silicon dioxide); and the
  * temperature coefficients (elements/passive_model.h). */
 #include "passive_model.h"
-#include <math.h>
 #include <string.h>
 
 enum { P_C, P_IC, P_M, P_SCALE, P_MODEL, P_L, P_W, P_TC1, P_TC2, P_TEMP, P_DTEMP };
@@ -44,10 +43,8 @@ static int check(const ms_elem *e, ms_diag *d)
 
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    const ms_modelval *m = e->given[P_MODEL] ? ms_prep_model(pp, e->sval[P_MODEL]) : NULL;
-    int temp = 0;
-    for (int id = P_TC1; id <= P_DTEMP; id++) temp |= e->given[id];
-    if (!m && !temp) return 0;
+    const ms_modelval *m;
+    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return 0;
     double c;
     if (e->given[P_C]) c = e->p[P_C];
     else if (el_model_num(m, "cap", &c)) {
@@ -70,13 +67,8 @@ static int derive(ms_elem *e, const ms_prep *pp)
         double le = e->p[P_L] - shrt, we = w - narrow;
         c = cj * le * we + 2 * cjsw * (le + we);
     }
-    c *= el_temp_factor(e, m, tids);
-    c *= (e->given[P_SCALE] ? e->p[P_SCALE] : 1) * (e->given[P_M] ? e->p[P_M] : 1);
-    if (!isfinite(c)) {
-        ms_error(pp->d, &e->loc, "capacitor '%s' has capacitance %g at its temperature", e->name, c);
-        return -1;
-    }
-    return el_passive_store(e, c);
+    double mult = (e->given[P_SCALE] ? e->p[P_SCALE] : 1) * (e->given[P_M] ? e->p[P_M] : 1);
+    return el_passive_store(e, pp, m, tids, c, mult, "capacitance", 1);
 }
 
 static int setup(ms_elem *e, ms_stamp *s)

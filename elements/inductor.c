@@ -5,7 +5,6 @@
  * coefficients (elements/passive_model.h).
  * Branch row: v(n+) - v(n-) - jwL i - sum jwM i_other = 0 (K adds the M terms). */
 #include "passive_model.h"
-#include <math.h>
 
 enum { P_L, P_IC, P_M, P_SCALE, P_MODEL, P_TC1, P_TC2, P_TEMP, P_DTEMP };
 static const ms_param params[] = {
@@ -32,22 +31,16 @@ static int check(const ms_elem *e, ms_diag *d)
 
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    const ms_modelval *m = e->given[P_MODEL] ? ms_prep_model(pp, e->sval[P_MODEL]) : NULL;
-    int temp = 0;
-    for (int id = P_TC1; id <= P_DTEMP; id++) temp |= e->given[id];
-    if (!m && !temp) return 0;
+    const ms_modelval *m;
+    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return 0;
     double l;
     if (e->given[P_L]) l = e->p[P_L];
     else if (el_model_num(m, "ind", &l) && el_model_num(m, "l", &l)) {
         ms_error(pp->d, &e->loc, "inductor '%s' has no inductance: give a value or the model's ind=", e->name);
         return -1;
     }
-    l *= el_temp_factor(e, m, tids) * (e->given[P_SCALE] ? e->p[P_SCALE] : 1) / (e->given[P_M] ? e->p[P_M] : 1);
-    if (!(l != 0) || !isfinite(l)) {
-        ms_error(pp->d, &e->loc, "inductor '%s' has inductance %g at its temperature", e->name, l);
-        return -1;
-    }
-    return el_passive_store(e, l);
+    double mult = (e->given[P_SCALE] ? e->p[P_SCALE] : 1) / (e->given[P_M] ? e->p[P_M] : 1);
+    return el_passive_store(e, pp, m, tids, l, mult, "inductance", 0);
 }
 
 static int setup(ms_elem *e, ms_stamp *s)

@@ -53,10 +53,25 @@ int el_model_check_keys(const ms_modelval *m, const char *const *keys, ms_diag *
     return nerr;
 }
 
-int el_passive_store(ms_elem *e, double value)
+int el_passive_wanted(const ms_elem *e, const ms_prep *pp, int model_id, el_tempids ids, const ms_modelval **m)
 {
+    *m = e->given[model_id] ? ms_prep_model(pp, e->sval[model_id]) : NULL;
+    const int id[] = {ids.tc1, ids.tc2, ids.tce, ids.temp, ids.dtemp};
+    int temp = 0;
+    for (int i = 0; i < 5; i++) temp |= id[i] >= 0 && e->given[id[i]];
+    return *m || temp;
+}
+
+int el_passive_store(ms_elem *e, const ms_prep *pp, const ms_modelval *m, el_tempids ids, double v0, double mult,
+                     const char *what, int zero_ok)
+{
+    double v = v0 * el_temp_factor(e, m, ids) * mult;
+    if (!isfinite(v) || (!zero_ok && v == 0)) {
+        ms_error(pp->d, &e->loc, "%s '%s' has %s %g at its temperature", e->type->name, e->name, what, v);
+        return -1;
+    }
     double *p = ms_xmalloc(sizeof *p);
-    *p = value;
+    *p = v;
     e->priv = p;
     return 0;
 }

@@ -18,9 +18,16 @@ double el_temp_factor(const ms_elem *e, const ms_modelval *m, el_tempids ids);
 /* A model card's keys against the type's list (NULL-terminated); errors at the keys. */
 int el_model_check_keys(const ms_modelval *m, const char *const *keys, ms_diag *d);
 /* The derived value of an R, C or L with a model or temperature values
- * (derive stores it in e->priv), else NULL. */
+ * (derive stores it in e->priv), else NULL: ac_load then reads e->p. */
 static inline const double *el_passive_value(const ms_elem *e) { return e->priv; }
-int el_passive_store(ms_elem *e, double value);
+/* Whether the value is derived at all (a model or a temperature value
+ * given); *m the element's model card (NULL: none). */
+int el_passive_wanted(const ms_elem *e, const ms_prep *pp, int model_id, el_tempids ids, const ms_modelval **m);
+/* Stores v0 (the value at Tnom) times the temperature factor times mult
+ * (scale, m): 0, or -1 after an error naming the element when the result
+ * is not finite (or zero, unless zero_ok). what: "resistance", ... */
+int el_passive_store(ms_elem *e, const ms_prep *pp, const ms_modelval *m, el_tempids ids, double v0, double mult,
+                     const char *what, int zero_ok);
 void el_passive_destroy(ms_elem *e);
 
 #endif

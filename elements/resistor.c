@@ -8,7 +8,6 @@
  * coefficients (elements/passive_model.h):
  *   R = (ac or value) factor(T) scale / m. */
 #include "passive_model.h"
-#include <math.h>
 #include <string.h>
 
 enum { P_R, P_AC, P_M, P_SCALE, P_MODEL, P_L, P_W, P_TC1, P_TC2, P_TCE, P_TEMP, P_DTEMP, P_NOISY };
@@ -52,10 +51,8 @@ static int check(const ms_elem *e, ms_diag *d)
 /* With a model or temperature values: the resistance of this variant. */
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    const ms_modelval *m = e->given[P_MODEL] ? ms_prep_model(pp, e->sval[P_MODEL]) : NULL;
-    int temp = 0;
-    for (int id = P_TC1; id <= P_DTEMP; id++) temp |= e->given[id];
-    if (!m && !temp) return 0;
+    const ms_modelval *m;
+    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return 0;
     double r;
     if (e->given[P_AC]) r = e->p[P_AC];
     else if (e->given[P_R]) r = e->p[P_R];
@@ -73,14 +70,8 @@ static int derive(ms_elem *e, const ms_prep *pp)
             return -1;
         }
     }
-    r *= el_temp_factor(e, m, tids);
-    if (e->given[P_SCALE]) r *= e->p[P_SCALE];
-    if (e->given[P_M]) r /= e->p[P_M];
-    if (!(r != 0) || !isfinite(r)) {
-        ms_error(pp->d, &e->loc, "resistor '%s' has resistance %g at its temperature", e->name, r);
-        return -1;
-    }
-    return el_passive_store(e, r);
+    double mult = (e->given[P_SCALE] ? e->p[P_SCALE] : 1) / (e->given[P_M] ? e->p[P_M] : 1);
+    return el_passive_store(e, pp, m, tids, r, mult, "resistance", 0);
 }
 
 static int setup(ms_elem *e, ms_stamp *s)
