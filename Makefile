@@ -60,6 +60,12 @@ check: all unit-tests
 bench: all
 	@sh bench/run.sh
 
+# libFuzzer (clang) on the netlist reader and elaboration, the CSV reader
+# and the Gmsh reader, FUZZ_SECONDS each (tests/fuzz/run.sh).
+FUZZ_SECONDS ?= 60
+fuzz:
+	@sh tests/fuzz/run.sh $(FUZZ_SECONDS)
+
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 $(DESTDIR)$(PREFIX)/share/man/man5
 	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/msspice
@@ -67,9 +73,9 @@ install: all
 	install -m 644 man/msspice-netlist.5 $(DESTDIR)$(PREFIX)/share/man/man5/
 
 clean:
-	rm -rf build build-san build-cov
+	rm -rf build build-san build-cov build-fuzz
 
-.PHONY: all deps-check demo check bench install clean
+.PHONY: all deps-check demo check bench fuzz install clean
 
 UNIT_SRC = $(wildcard tests/unit/*.c)
 UNIT_BIN = $(patsubst tests/unit/%.c,$(BUILD)/tests/unit/%,$(UNIT_SRC))

@@ -4,11 +4,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-typedef struct rd { FILE *f; int line; char buf[4096]; const char *path; char *err; size_t errlen; } rd;
+/* Lines of any length (getline); every count and name is as long as the
+ * file makes it. */
+typedef struct rd { FILE *f; int line; char *buf; size_t cap; const char *path; char *err; size_t errlen; } rd;
 
 static int next(rd *r)
 {
-    if (!fgets(r->buf, sizeof r->buf, r->f)) return -1;
+    if (getline(&r->buf, &r->cap, r->f) < 0) return -1;
     r->line++;
     return 0;
 }
@@ -19,7 +21,14 @@ static int fail(rd *r, const char *what)
     return -1;
 }
 
-typedef struct phys { int dim, tag; char name[48]; } phys;
+static void *grow(void *p, size_t n)
+{
+    p = realloc(p, n ? n : 1);
+    if (!p) abort();
+    return p;
+}
+
+typedef struct phys { int dim, tag; char *name; } phys;
 
 /* Node tags can be sparse: map tag -> index. */
 typedef struct tagmap { int *idx; int max; } tagmap;
@@ -27,8 +36,7 @@ static void tag_set(tagmap *t, int tag, int idx)
 {
     if (tag >= t->max) {
         int nm = tag * 2 + 16;
-        t->idx = realloc(t->idx, sizeof(int) * (size_t)nm);
-        if (!t->idx) abort();
+        t->idx = grow(t->idx, sizeof(int) * (size_t)nm);
         for (int i = t->max; i < nm; i++) t->idx[i] = -1;
         t->max = nm;
     }
@@ -36,7 +44,22 @@ static void tag_set(tagmap *t, int tag, int idx)
 }
 static int tag_get(const tagmap *t, int tag) { return tag >= 0 && tag < t->max ? t->idx[tag] : -1; }
 
-static fea_set *group(fea_mesh *m, phys *ph, int nph, int dim, int tag)
+/* MSH 4 entities: per dimension, entity tag -> its physical tags. */
+typedef struct entity { int n; int *phys; } entity;
+typedef struct entities { entity *e; int max; } entities;
+
+static entity *entity_at(entities *es, int tag)
+{
+    if (tag >= es->max) {
+        int nm = tag * 2 + 16;
+        es->e = grow(es->e, sizeof *es->e * (size_t)nm);
+        memset(es->e + es->max, 0, sizeof *es->e * (size_t)(nm - es->max));
+        es->max = nm;
+    }
+    return &es->e[tag];
+}
+
+static fea_set *group(fea_mesh *m, const phys *ph, int nph, int dim, int tag)
 {
     for (int i = 0; i < nph; i++)
         if (ph[i].dim == dim && ph[i].tag == tag) {
@@ -47,8 +70,8 @@ static fea_set *group(fea_mesh *m, phys *ph, int nph, int dim, int tag)
     return NULL;
 }
 
-/* Add one element of gmsh type t with nodes v, in physical group(s) g. */
-static int add(fea_mesh *m, int type, const int *v, fea_set **g, int ng)
+/* Add one element of gmsh type t with nodes v, in the physical groups g. */
+static void add(fea_mesh *m, int type, const int *v, fea_set *const *g, int ng)
 {
     int e = -1;
     int is_coil = 0;
@@ -61,21 +84,54 @@ static int add(fea_mesh *m, int type, const int *v, fea_set **g, int ng)
         else if ((type == 2 || type == 3) && g[i]->kind == FEA_SET_ELEMS) fea_set_push(g[i], e);
         else if (type == 15 && g[i]->kind == FEA_SET_NODES) fea_set_push(g[i], v[0]);
     }
-    return 0;
 }
 
 static int nodes_of(int type) { return type == 1 ? 2 : type == 2 ? 3 : type == 3 ? 4 : type == 15 ? 1 : -1; }
 
+/* $PhysicalNames line: dim tag "name" (the name may hold spaces, any length). */
+static int physical_name(rd *r, phys *p)
+{
+    char *s = r->buf, *q;
+    p->dim = (int)strtol(s, &q, 10);
+    if (q == s) return -1;
+    s = q;
+    p->tag = (int)strtol(s, &q, 10);
+    if (q == s) return -1;
+    char *open = strchr(q, '"'), *close = open ? strchr(open + 1, '"') : NULL;
+    if (!close || close == open + 1) return -1;
+    size_t n = (size_t)(close - open - 1);
+    p->name = memcpy(grow(NULL, n + 1), open + 1, n);
+    p->name[n] = 0;
+    return 0;
+}
+
+/* All the integers of the current line. */
+static int ints(rd *r, long **f, int *cap)
+{
+    char *p = r->buf, *q;
+    int n = 0;
+    for (;;) {
+        long v = strtol(p, &q, 10);
+        if (q == p) break;
+        if (n == *cap) { *cap = *cap ? 2 * *cap : 16; *f = grow(*f, sizeof **f * (size_t)*cap); }
+        (*f)[n++] = v;
+        p = q;
+    }
+    return n;
+}
+
 int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
 {
-    rd r = {fopen(path, "r"), 0, "", path, err, errlen};
+    rd r = {fopen(path, "r"), 0, NULL, 0, path, err, errlen};
     if (!r.f) { snprintf(err, errlen, "cannot open mesh '%s': %s", path, strerror(errno)); return -1; }
-    phys ph[64];
+    phys *ph = NULL;
     int nph = 0, rc = 0;
     double ver = 0;
     tagmap nodes = {NULL, 0};
-    /* MSH 4: entity tag -> physical tags, per dimension */
-    int *ent_phys[4] = {NULL, NULL, NULL, NULL}, ent_max[4] = {0, 0, 0, 0};
+    entities ent[4] = {{0}};
+    long *fld = NULL;
+    int capf = 0;
+    fea_set **g = NULL;   /* the groups of the element block being read */
     while (!rc && !next(&r)) {
         if (!strncmp(r.buf, "$MeshFormat", 11)) {
             int ft, ds;
@@ -84,12 +140,11 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
             if (!(ver >= 2 && ver < 3) && !(ver >= 4 && ver < 5)) { rc = fail(&r, "unsupported .msh version (2.2 and 4.1 are)"); break; }
         } else if (!strncmp(r.buf, "$PhysicalNames", 14)) {
             int n;
-            if (next(&r) || sscanf(r.buf, "%d", &n) != 1) { rc = fail(&r, "bad $PhysicalNames"); break; }
+            if (next(&r) || sscanf(r.buf, "%d", &n) != 1 || n < 0) { rc = fail(&r, "bad $PhysicalNames"); break; }
+            ph = grow(ph, sizeof *ph * (size_t)(nph + n));
             for (int i = 0; i < n && !rc; i++) {
-                char name[64];
-                if (next(&r) || nph == 64 || sscanf(r.buf, "%d %d \"%47[^\"]\"", &ph[nph].dim, &ph[nph].tag, name) != 3)
-                    rc = fail(&r, "bad physical name");
-                else { snprintf(ph[nph].name, sizeof ph[nph].name, "%.47s", name); nph++; }
+                if (next(&r) || physical_name(&r, &ph[nph])) rc = fail(&r, "bad physical name");
+                else nph++;
             }
         } else if (!strncmp(r.buf, "$Entities", 9)) {
             long cnt[4];
@@ -97,22 +152,23 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
             for (int dim = 0; dim < 4 && !rc; dim++)
                 for (long i = 0; i < cnt[dim] && !rc; i++) {
                     if (next(&r)) { rc = fail(&r, "truncated $Entities"); break; }
-                    /* tag, bounding box (3 numbers for points, 6 otherwise), numPhysical, tags... */
+                    /* tag, bounding box (3 numbers for points, 6 otherwise), numPhysicalTags, tags, ... */
                     char *p = r.buf, *q;
-                    int tag = (int)strtol(p, &q, 10);
+                    long tag = strtol(p, &q, 10);
                     p = q;
                     for (int k = 0; k < (dim == 0 ? 3 : 6); k++) { strtod(p, &q); p = q; }
-                    int np = (int)strtol(p, &q, 10);
+                    long np = strtol(p, &q, 10);
                     p = q;
-                    int pt = np > 0 ? (int)strtol(p, &q, 10) : 0;
-                    if (tag < 0 || tag > 10000000) { rc = fail(&r, "bad entity tag"); break; }
-                    if (tag >= ent_max[dim]) {
-                        int nm = tag * 2 + 16;
-                        ent_phys[dim] = realloc(ent_phys[dim], sizeof(int) * (size_t)nm);
-                        for (int k = ent_max[dim]; k < nm; k++) ent_phys[dim][k] = 0;
-                        ent_max[dim] = nm;
+                    if (tag < 0 || tag > 10000000 || np < 0 || np > 1000000) { rc = fail(&r, "bad entity"); break; }
+                    entity *e = entity_at(&ent[dim], (int)tag);
+                    e->phys = grow(e->phys, sizeof *e->phys * (size_t)np);
+                    e->n = 0;
+                    for (long k = 0; k < np; k++) {
+                        long t = strtol(p, &q, 10);
+                        if (q == p) { rc = fail(&r, "bad entity: fewer physical tags than it counts"); break; }
+                        e->phys[e->n++] = (int)(t < 0 ? -t : t);   /* a negative tag: the group with reversed orientation */
+                        p = q;
                     }
-                    ent_phys[dim][tag] = pt;
                 }
         } else if (!strncmp(r.buf, "$Nodes", 6)) {
             if (ver < 3) {
@@ -131,7 +187,7 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                 for (long b = 0; b < nb && !rc; b++) {
                     int ed, et, par, cnt;
                     if (next(&r) || sscanf(r.buf, "%d %d %d %d", &ed, &et, &par, &cnt) != 4 || cnt < 0) { rc = fail(&r, "bad node block"); break; }
-                    int *tags = malloc(sizeof(int) * (size_t)(cnt ? cnt : 1));
+                    int *tags = grow(NULL, sizeof(int) * (size_t)(cnt ? cnt : 1));
                     for (int i = 0; i < cnt && !rc; i++)
                         if (next(&r) || sscanf(r.buf, "%d", &tags[i]) != 1 || tags[i] < 0 || tags[i] > 100000000) rc = fail(&r, "bad node tag");
                     for (int i = 0; i < cnt && !rc; i++) {
@@ -148,20 +204,18 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                 if (next(&r) || sscanf(r.buf, "%d", &n) != 1 || n < 0) { rc = fail(&r, "bad $Elements"); break; }
                 for (int i = 0; i < n && !rc; i++) {
                     if (next(&r)) { rc = fail(&r, "truncated $Elements"); break; }
-                    char *p = r.buf, *q;
-                    long f[16];
-                    int nfld = 0;
-                    while (nfld < 16) { long v = strtol(p, &q, 10); if (q == p) break; f[nfld++] = v; p = q; }
-                    if (nfld < 3) { rc = fail(&r, "bad element line"); break; }
-                    int type = (int)f[1], ntag = (int)f[2], nv = nodes_of(type);
+                    /* number type ntags tags... nodes...: the first tag is the physical group */
+                    int nfld = ints(&r, &fld, &capf);
+                    if (nfld < 3 || fld[2] < 0) { rc = fail(&r, "bad element line"); break; }
+                    int type = (int)fld[1], ntag = (int)fld[2], nv = nodes_of(type);
                     if (nv < 0) continue;   /* other element types are not shells */
-                    if (nfld != 3 + ntag + nv) { rc = fail(&r, "bad element line"); break; }
+                    if (nfld != 3 + ntag + nv) { rc = fail(&r, "bad element line: its node count does not match its type"); break; }
                     int v[4];
                     for (int k = 0; k < nv; k++)
-                        if ((v[k] = tag_get(&nodes, (int)f[3 + ntag + k])) < 0) { rc = fail(&r, "element refers to an unknown node"); break; }
+                        if ((v[k] = tag_get(&nodes, (int)fld[3 + ntag + k])) < 0) { rc = fail(&r, "element refers to an unknown node"); break; }
                     if (rc) break;
-                    fea_set *g = ntag > 0 ? group(m, ph, nph, type == 1 ? 1 : type == 15 ? 0 : 2, (int)f[3]) : NULL;
-                    add(m, type, v, &g, 1);
+                    fea_set *g1 = ntag > 0 ? group(m, ph, nph, type == 1 ? 1 : type == 15 ? 0 : 2, (int)fld[3]) : NULL;
+                    add(m, type, v, &g1, 1);
                 }
             } else {
                 long nb, ne, mn, mx;
@@ -169,8 +223,11 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                 for (long b = 0; b < nb && !rc; b++) {
                     int ed, et, type, cnt;
                     if (next(&r) || sscanf(r.buf, "%d %d %d %d", &ed, &et, &type, &cnt) != 4 || ed < 0 || ed > 3 || cnt < 0) { rc = fail(&r, "bad element block"); break; }
-                    int pt = et >= 0 && et < ent_max[ed] ? ent_phys[ed][et] : 0;
-                    fea_set *g = pt ? group(m, ph, nph, ed, pt) : NULL;
+                    /* every physical group of the block's entity */
+                    const entity *e = et >= 0 && et < ent[ed].max ? &ent[ed].e[et] : NULL;
+                    int ng = e ? e->n : 0;
+                    g = grow(g, sizeof *g * (size_t)(ng ? ng : 1));
+                    for (int k = 0; k < ng; k++) g[k] = group(m, ph, nph, ed, e->phys[k]);
                     int nv = nodes_of(type);
                     for (int i = 0; i < cnt && !rc; i++) {
                         if (next(&r)) { rc = fail(&r, "truncated element block"); break; }
@@ -184,7 +241,7 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                             if (q == p || (v[k] = tag_get(&nodes, (int)t)) < 0) rc = fail(&r, "element refers to an unknown node");
                             p = q;
                         }
-                        if (!rc) add(m, type, v, &g, 1);
+                        if (!rc) add(m, type, v, g, ng);
                     }
                 }
             }
@@ -193,9 +250,17 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
     if (!rc && ver == 0) rc = fail(&r, "not a Gmsh mesh (no $MeshFormat)");
     if (!rc && m->ne == 0) rc = fail(&r, "no triangles or quadrangles in the mesh");
     for (int d = 0; d < m->nset && !rc; d++)
-        if (m->set[d].kind == FEA_SET_EDGES) m->set[d].n /= 2;
+        if (m->set[d]->kind == FEA_SET_EDGES) m->set[d]->n /= 2;
     fclose(r.f);
+    free(r.buf);
     free(nodes.idx);
-    for (int d = 0; d < 4; d++) free(ent_phys[d]);
+    free(fld);
+    free(g);
+    for (int i = 0; i < nph; i++) free(ph[i].name);
+    free(ph);
+    for (int d = 0; d < 4; d++) {
+        for (int i = 0; i < ent[d].max; i++) free(ent[d].e[i].phys);
+        free(ent[d].e);
+    }
     return rc;
 }

@@ -13,7 +13,12 @@ static void *xrealloc(void *p, size_t n)
 void fea_mesh_free(fea_mesh *m)
 {
     free(m->xyz); free(m->conn); free(m->reg);
-    for (int i = 0; i < m->nset; i++) free(m->set[i].items);
+    for (int i = 0; i < m->nset; i++) {
+        free(m->set[i]->items);
+        free(m->set[i]->name);
+        free(m->set[i]);
+    }
+    free(m->set);
     memset(m, 0, sizeof *m);
 }
 
@@ -42,11 +47,16 @@ int fea_mesh_add_elem(fea_mesh *m, int a, int b, int c, int d, int reg)
 
 fea_set *fea_mesh_add_set(fea_mesh *m, const char *name, int kind)
 {
-    if (m->nset == 32) return NULL;
-    fea_set *s = &m->set[m->nset++];
+    if (m->nset == m->cap_set) {
+        m->cap_set = m->cap_set ? 2 * m->cap_set : 8;
+        m->set = xrealloc(m->set, sizeof *m->set * (size_t)m->cap_set);
+    }
+    fea_set *s = xrealloc(NULL, sizeof *s);
     memset(s, 0, sizeof *s);
-    strncpy(s->name, name, sizeof s->name - 1);
+    size_t n = strlen(name) + 1;
+    s->name = memcpy(xrealloc(NULL, n), name, n);
     s->kind = kind;
+    m->set[m->nset++] = s;
     return s;
 }
 
@@ -59,7 +69,7 @@ void fea_set_push(fea_set *s, int v)
 const fea_set *fea_mesh_find_set(const fea_mesh *m, const char *name)
 {
     for (int i = 0; i < m->nset; i++)
-        if (!strcmp(m->set[i].name, name)) return &m->set[i];
+        if (!strcmp(m->set[i]->name, name)) return m->set[i];
     return NULL;
 }
 
@@ -123,9 +133,9 @@ void fea_mesh_merge_nodes(fea_mesh *m, double tol)
         for (int q = 0; q < 4; q++)
             if (m->conn[4 * e + q] >= 0) m->conn[4 * e + q] = to[m->conn[4 * e + q]];
     for (int s = 0; s < m->nset; s++)
-        if (m->set[s].kind != FEA_SET_ELEMS)
-            for (int i = 0; i < (m->set[s].kind == FEA_SET_EDGES ? 2 : 1) * m->set[s].n; i++)
-                m->set[s].items[i] = to[m->set[s].items[i]];
+        if (m->set[s]->kind != FEA_SET_ELEMS)
+            for (int i = 0; i < (m->set[s]->kind == FEA_SET_EDGES ? 2 : 1) * m->set[s]->n; i++)
+                m->set[s]->items[i] = to[m->set[s]->items[i]];
     free(ord); free(to); free(newid);
 }
 

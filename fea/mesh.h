@@ -8,7 +8,7 @@
 enum { FEA_SET_NODES, FEA_SET_ELEMS, FEA_SET_EDGES };
 
 typedef struct fea_set {
-    char name[48];
+    char *name;
     int kind;               /* FEA_SET_* */
     int n;                  /* items: nodes, elements, or node pairs (2n ints) */
     int *items;
@@ -20,8 +20,8 @@ typedef struct fea_mesh {
     int ne;
     int *conn;              /* 4 ne; a triangle has conn[3] = -1 */
     int *reg;               /* region (material index) per element */
-    int nset;
-    fea_set set[32];
+    int nset, cap_set;
+    fea_set **set;          /* each allocated alone: a set stays where it is as others are added */
     int cap_n, cap_e;
 } fea_mesh;
 

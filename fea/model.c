@@ -72,6 +72,16 @@ int fea_model_keydef(int i, const char **key, const char **unit, double *plo, do
     return 1;
 }
 
+/* A copy of n bytes of s as a string (group names: as long as the card writes them). */
+static char *dupn(const char *s, size_t n)
+{
+    char *p = malloc(n + 1);
+    if (!p) abort();
+    memcpy(p, s, n);
+    p[n] = 0;
+    return p;
+}
+
 static const keydef *key_of(const char *k)
 {
     for (const keydef *q = keys; q->key; q++) if (!strcmp(q->key, k)) return q;
@@ -170,12 +180,12 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
                 }
                 if (fm->nfix == 16) { ms_error(d, &kv->loc, "at most 16 fix= entries"); nerr++; continue; }
                 fea_fixspec *fx = &fm->fix[fm->nfix++];
-                snprintf(fx->group, sizeof fx->group, "%.*s", (int)(colon - v), v);
+                fx->group = dupn(v, (size_t)(colon - v));
                 fx->dofs = dofs;
                 fx->loc = kv->vloc;
                 have_fix = 1;
-            } else if (!strcmp(k, "drive")) snprintf(fm->drive, sizeof fm->drive, "%s", v);
-            else if (!strcmp(k, "radiate")) snprintf(fm->radiate, sizeof fm->radiate, "%s", v);
+            } else if (!strcmp(k, "drive")) { free(fm->drive); fm->drive = dupn(v, strlen(v)); }
+            else if (!strcmp(k, "radiate")) { free(fm->radiate); fm->radiate = dupn(v, strlen(v)); }
             else if (!strcmp(k, "damping")) {
                 have_damp = 1;
                 if (!strcasecmp(v, "band")) fm->damp.kind = FEA_DAMP_BAND;
@@ -217,7 +227,7 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
             while (g < fm->ngmat && strcmp(fm->gmat[g].group, dot + 1)) g++;
             if (g == fm->ngmat) {
                 if (g == 6) { ms_error(d, &kv->loc, "at most 6 groups with their own material"); nerr++; continue; }
-                snprintf(fm->gmat[g].group, sizeof fm->gmat[g].group, "%s", dot + 1);
+                fm->gmat[g].group = dupn(dot + 1, strlen(dot + 1));
                 fm->gmat[g].reg = 2 + g;
                 fm->gmat[g].loc = kv->loc;
                 fm->mat[2 + g] = fm->mat[0];   /* unset properties: the diaphragm's */
@@ -293,21 +303,21 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
         fea_fixspec *fx = fm->fix;
         switch (fm->geometry) {
         case FEA_GEO_MICRO:   /* the thesis: rim clamped, the coil's X and Y fixed */
-            snprintf(fx[0].group, 48, "rim"); fx[0].dofs = 077;
-            snprintf(fx[1].group, 48, "coil"); fx[1].dofs = 03;
+            fx[0].group = dupn("rim", 3); fx[0].dofs = 077;
+            fx[1].group = dupn("coil", 4); fx[1].dofs = 03;
             fm->nfix = 2;
             break;
         case FEA_GEO_DISC:
         case FEA_GEO_RECT:
-            snprintf(fx[0].group, 48, "edge"); fx[0].dofs = 077;
+            fx[0].group = dupn("edge", 4); fx[0].dofs = 077;
             fm->nfix = 1;
             break;
         default: break;
         }
         for (int i = 0; i < fm->nfix; i++) fx[i].loc = card->loc;
     }
-    if (!fm->drive[0]) snprintf(fm->drive, sizeof fm->drive, "%s", fm->geometry == FEA_GEO_MICRO ? "drive" : "all");
-    if (!fm->radiate[0]) snprintf(fm->radiate, sizeof fm->radiate, "%s", fm->geometry == FEA_GEO_MICRO ? "diaphragm" : "all");
+    if (!fm->drive) fm->drive = dupn(fm->geometry == FEA_GEO_MICRO ? "drive" : "all", strlen(fm->geometry == FEA_GEO_MICRO ? "drive" : "all"));
+    if (!fm->radiate) fm->radiate = dupn(fm->geometry == FEA_GEO_MICRO ? "diaphragm" : "all", strlen(fm->geometry == FEA_GEO_MICRO ? "diaphragm" : "all"));
     if (fm->geometry == FEA_GEO_MICRO && !(fm->g.R > (fm->g.rc > 0 ? fm->g.rc : fm->g.R - fm->g.d))) {
         ms_error(d, &card->loc, "model '%s': the coil radius must be below the outer radius", card->name);
         nerr++;
@@ -344,7 +354,7 @@ static const fea_set *need_set(fea_model *fm, const char *name, ms_diag *d, cons
         char have[400] = "";
         for (int i = 0; i < fm->mesh.nset; i++) {
             size_t l = strlen(have);
-            snprintf(have + l, sizeof have - l, "%s%s", i ? ", " : "", fm->mesh.set[i].name);
+            snprintf(have + l, sizeof have - l, "%s%s", i ? ", " : "", fm->mesh.set[i]->name);
         }
         ms_error(d, loc, "model '%s': no group '%s' for %s in the mesh (groups: %s)", fm->card.name, name, what,
                  have[0] ? have : "none");
@@ -450,6 +460,8 @@ int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
     return 0;
 }
 
+#define MAX_MODES 1500   /* the modal basis: beyond it the direct method is the cheaper one */
+
 int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc *loc)
 {
     char err[256];
@@ -461,7 +473,14 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc 
             return -1;
         }
         double top = fm->modes.n ? sqrt(fabs(fm->modes.lambda[fm->modes.n - 1])) / (2 * M_PI) : 0;
-        if (fmax <= 0 || top >= fmax || n >= fm->sys.n - 1 || n >= 1500) break;
+        if (fmax <= 0 || top >= fmax || n >= fm->sys.n - 1) break;
+        if (n >= MAX_MODES) {   /* a sum cut short would be silently wrong near the top of the sweep */
+            ms_error(d, loc, "model '%s': %d modes reach %.6g Hz only, below the %.6g Hz the modal sum needs, and more "
+                     "than %d modes are not computed: use method=direct, or a coarser mesh", fm->card.name, fm->modes.n,
+                     top, fmax, MAX_MODES);
+            fea_modes_free(&fm->modes);
+            return -1;
+        }
         /* size the next (normally last) run from the modes found so far; a
          * curved shell's mode count grows faster than linearly with frequency,
          * so extrapolate quadratically (an overshoot costs less than a rerun) */
@@ -469,6 +488,7 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc 
         int want = (int)ceil(1.1 * n * ratio * ratio) + 8;
         if (want <= n) want = n + 8;
         n = want > fm->sys.n - 1 ? fm->sys.n - 1 : want;
+        if (n > MAX_MODES) n = MAX_MODES;
         fea_modes_free(&fm->modes);
     }
     fm->modes_fmax = fmax;
@@ -627,6 +647,10 @@ void fea_model_free(fea_model *fm)
     fea_mesh_free(&fm->mesh);
     free((void *)fm->meshfile);
     free((void *)fm->card.kv);
+    for (int i = 0; i < fm->nfix; i++) free(fm->fix[i].group);
+    for (int i = 0; i < fm->ngmat; i++) free(fm->gmat[i].group);
+    free(fm->drive);
+    free(fm->radiate);
     memset(fm, 0, sizeof *fm);
 }
 

@@ -15,7 +15,7 @@
 enum { FEA_GEO_MICRO, FEA_GEO_DISC, FEA_GEO_RECT, FEA_GEO_MESH };
 enum { FEA_MODAL, FEA_DIRECT };
 
-typedef struct fea_fixspec { char group[48]; unsigned dofs; ms_loc loc; } fea_fixspec;
+typedef struct fea_fixspec { char *group; unsigned dofs; ms_loc loc; } fea_fixspec;   /* group: owned */
 
 /* The configuration as written: a name for messages, the card's location
  * (a relative mesh= path is relative to its file) and the key/values. */
@@ -31,11 +31,11 @@ typedef struct fea_model {
     const char *meshfile;
     fea_material mat[8];        /* 0 diaphragm, 1 coil, 2.. per-group materials (key.GROUP=) */
     int nmat;
-    struct { char group[48]; int reg; ms_loc loc; } gmat[6];
+    struct { char *group; int reg; ms_loc loc; } gmat[6];   /* group names: owned, any length */
     int ngmat;
     fea_fixspec fix[16];
     int nfix;
-    char drive[48], radiate[48];
+    char *drive, *radiate;      /* owned */
     double force;
     fea_damping damp;
     int method, nmodes;

@@ -1,0 +1,35 @@
+#!/bin/sh
+# Builds the libFuzzer harnesses (clang, ASan + UBSan) in build-fuzz/ and
+# runs each for a bounded time on a seed corpus from tests/ (netlists,
+# CSV tables, Gmsh meshes). Prints executions and coverage per harness and
+# fails if any run finds a crash (the input is kept in build-fuzz/crashes/).
+# Usage: sh tests/fuzz/run.sh [SECONDS]   (default 60 each)
+set -eu
+cd "$(dirname "$0")/../.."
+secs=${1:-60}
+b=build-fuzz
+san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all"
+make -s BUILD=$b CC=clang CFLAGS="-O1 -g" SAN="$san" $b/libmsspice.a
+libs="-lnlopt -lklu -lumfpack -lcholmod -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack -llapack -lblas -ldl -lm -fopenmp"
+mkdir -p $b/crashes
+status=0
+for h in netlist csv gmsh; do
+    clang -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fopenmp -I/usr/include/suitesparse \
+        -o $b/fuzz_$h tests/fuzz/fuzz_$h.c $b/libmsspice.a $libs
+    c=$b/corpus/$h
+    mkdir -p "$c"
+    case $h in
+    netlist) cp tests/golden/*.cir tests/errors/*.cir netlists/*.cir tests/meas/*.cir "$c"/ 2>/dev/null || true; dict=-dict=tests/fuzz/netlist.dict ;;
+    csv) cp tests/golden/*.ref.csv "$c"/; dict= ;;
+    gmsh) cp tests/errors/inc/*.msh "$c"/; dict= ;;
+    esac
+    # -rss_limit_mb: a netlist may ask for a large sweep; that is a limit of the run, not a crash
+    if ASAN_OPTIONS=detect_leaks=1 $b/fuzz_$h -seed=1 -max_total_time="$secs" -max_len=65536 -rss_limit_mb=4096 -timeout=20 \
+            -artifact_prefix=$b/crashes/$h- $dict "$c" > $b/fuzz_$h.log 2>&1; then
+        echo "fuzz $h: $(grep '^Done' $b/fuzz_$h.log | tail -1), $(grep -o 'cov: [0-9]* ft: [0-9]*' $b/fuzz_$h.log | tail -1), no crash"
+    else
+        status=1
+        echo "fuzz $h: FAILED"; grep -E 'ERROR|SUMMARY|artifact' $b/fuzz_$h.log | head -10
+    fi
+done
+exit $status
