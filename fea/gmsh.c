@@ -166,6 +166,7 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                     for (long k = 0; k < np; k++) {
                         long t = strtol(p, &q, 10);
                         if (q == p) { rc = fail(&r, "bad entity: fewer physical tags than it counts"); break; }
+                        if (t < -100000000 || t > 100000000) { rc = fail(&r, "bad entity: physical tag out of range"); break; }
                         e->phys[e->n++] = (int)(t < 0 ? -t : t);   /* a negative tag: the group with reversed orientation */
                         p = q;
                     }
