@@ -141,8 +141,9 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
         } else if (!strncmp(r.buf, "$PhysicalNames", 14)) {
             int n;
             if (next(&r) || sscanf(r.buf, "%d", &n) != 1 || n < 0) { rc = fail(&r, "bad $PhysicalNames"); break; }
-            ph = grow(ph, sizeof *ph * (size_t)(nph + n));
+            /* storage grows with the lines read, not with the count a file claims */
             for (int i = 0; i < n && !rc; i++) {
+                if ((nph & (nph - 1)) == 0) ph = grow(ph, sizeof *ph * (size_t)(nph ? 2 * nph : 1));
                 if (next(&r) || physical_name(&r, &ph[nph])) rc = fail(&r, "bad physical name");
                 else nph++;
             }
@@ -161,9 +162,9 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                     p = q;
                     if (tag < 0 || tag > 10000000 || np < 0 || np > 1000000) { rc = fail(&r, "bad entity"); break; }
                     entity *e = entity_at(&ent[dim], (int)tag);
-                    e->phys = grow(e->phys, sizeof *e->phys * (size_t)np);
                     e->n = 0;
                     for (long k = 0; k < np; k++) {
+                        if ((k & (k - 1)) == 0) e->phys = grow(e->phys, sizeof *e->phys * (size_t)(k ? 2 * k : 1));
                         long t = strtol(p, &q, 10);
                         if (q == p) { rc = fail(&r, "bad entity: fewer physical tags than it counts"); break; }
                         if (t < -100000000 || t > 100000000) { rc = fail(&r, "bad entity: physical tag out of range"); break; }
@@ -188,9 +189,11 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                 for (long b = 0; b < nb && !rc; b++) {
                     int ed, et, par, cnt;
                     if (next(&r) || sscanf(r.buf, "%d %d %d %d", &ed, &et, &par, &cnt) != 4 || cnt < 0) { rc = fail(&r, "bad node block"); break; }
-                    int *tags = grow(NULL, sizeof(int) * (size_t)(cnt ? cnt : 1));
-                    for (int i = 0; i < cnt && !rc; i++)
+                    int *tags = NULL;
+                    for (int i = 0; i < cnt && !rc; i++) {
+                        if ((i & (i - 1)) == 0) tags = grow(tags, sizeof(int) * (size_t)(i ? 2 * i : 1));
                         if (next(&r) || sscanf(r.buf, "%d", &tags[i]) != 1 || tags[i] < 0 || tags[i] > 100000000) rc = fail(&r, "bad node tag");
+                    }
                     for (int i = 0; i < cnt && !rc; i++) {
                         double x, y, z;
                         if (next(&r) || sscanf(r.buf, "%lf %lf %lf", &x, &y, &z) != 3) rc = fail(&r, "bad node coordinates");
