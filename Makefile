@@ -18,8 +18,12 @@ BIN = $(BUILD)/msspice
 
 all: deps-check $(BIN)
 
-# Missing Debian packages are installed by scripts/install-deps.sh.
+# A plain make (and make install) only checks for the Debian packages; the
+# README's commands (make demo, make check) and .ci/run install what is
+# missing, through scripts/install-deps.sh.
 deps-check:
+	@sh scripts/install-deps.sh --check
+deps-install:
 	@sh scripts/install-deps.sh --check-or-install
 
 # one bison run makes both (a grouped target: make -j runs it once)
@@ -32,11 +36,13 @@ $(BUILD)/gen/lexer.c: parser/lexer.l $(BUILD)/gen/grammar.h | deps-check
 	flex -o $@ $<
 
 $(BUILD)/gen/%.o: $(BUILD)/gen/%.c
-	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -Iparser -I$(BUILD)/gen -Wno-sign-compare -c -o $@ $<
+	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -MMD -MP -Iparser -I$(BUILD)/gen -Wno-sign-compare -c -o $@ $<
 
-$(BUILD)/%.o: %.c $(wildcard */*.h) $(BUILD)/gen/grammar.h
+# header dependencies from the compiler (-MMD -MP: a .d file beside each object)
+$(BUILD)/%.o: %.c $(BUILD)/gen/grammar.h
 	@mkdir -p $(dir $@)
-	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -I$(BUILD)/gen -c -o $@ $<
+	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -MMD -MP -I$(BUILD)/gen -c -o $@ $<
+-include $(OBJ:.o=.d) $(BUILD)/app/main.d
 
 $(BUILD)/libmsspice.a: $(OBJ)
 	ar rcs $@ $^
@@ -46,7 +52,8 @@ $(BIN): $(BUILD)/app/main.o $(BUILD)/libmsspice.a
 
 # The main job: the thesis's microspeaker in its vented box (Table 8,
 # original and optimised), simulated and plotted.
-demo: all
+demo: deps-install
+	@$(MAKE) --no-print-directory all
 	$(BIN) run netlists/microspeaker-vented.cir -o $(BUILD)/microspeaker-vented.csv
 	$(BIN) plot $(BUILD)/microspeaker-vented.csv -o $(BUILD)/microspeaker-vented.png \
 	    --title "microspeaker, vented box: Table 8 original vs optimal"
@@ -54,7 +61,8 @@ demo: all
 
 # Every test: unit, golden (vs ngspice references), error corpus, and the
 # same again under AddressSanitizer + UndefinedBehaviorSanitizer.
-check: all unit-tests
+check: deps-install
+	@$(MAKE) --no-print-directory all unit-tests
 	@sh tests/run.sh
 
 bench: all
@@ -73,16 +81,17 @@ install: all
 	install -m 644 man/msspice-netlist.5 $(DESTDIR)$(PREFIX)/share/man/man5/
 
 clean:
-	rm -rf build build-san build-cov build-fuzz
+	rm -rf $(BUILD) build-san build-cov build-fuzz
 
-.PHONY: all deps-check demo check bench fuzz install clean
+.PHONY: all deps-check deps-install demo check bench fuzz install clean
 
 UNIT_SRC = $(wildcard tests/unit/*.c)
 UNIT_BIN = $(patsubst tests/unit/%.c,$(BUILD)/tests/unit/%,$(UNIT_SRC))
 
-$(BUILD)/tests/unit/%: tests/unit/%.c tests/unit/unit.h $(BUILD)/libmsspice.a
+$(BUILD)/tests/unit/%: tests/unit/%.c $(BUILD)/libmsspice.a
 	@mkdir -p $(dir $@)
-	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -I$(BUILD)/gen -I/usr/include/suitesparse -o $@ $< $(BUILD)/libmsspice.a $(LDLIBS)
+	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -MMD -MP -MF $@.d -I$(BUILD)/gen -I/usr/include/suitesparse -o $@ $< $(BUILD)/libmsspice.a $(LDLIBS)
+-include $(UNIT_BIN:=.d)
 
 unit-tests: $(UNIT_BIN)
 

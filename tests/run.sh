@@ -90,13 +90,39 @@ if [ "${1:-}" = "--only" ]; then
     [ $fail -eq 0 ]
     exit
 fi
-suite build ""
-if [ "${1:-}" != "--no-san" ]; then
+# A suite in the background, with scratch files and an FEA cache of its
+# own: its output in $1.out, its counts in $1.count.
+background() {   # $1 = name, then the suite's arguments
+    name=$1; shift
+    (
+        tmp="$tmp/$name"; mkdir -p "$tmp"; export MSSPICE_CACHE="$tmp/cache"
+        pass=0; fail=0
+        suite "$@" > "$tmp.out" 2>&1
+        echo "$pass $fail" > "$tmp.count"
+    ) &
+}
+collect() {   # $1 = name
+    cat "$tmp/$1.out"
+    read -r p f < "$tmp/$1.count" || { p=0; f=1; echo "FAIL: the $1 suite did not finish"; }
+    pass=$((pass + p)); fail=$((fail + f))
+}
+
+if [ "${1:-}" = "--no-san" ]; then
+    suite build ""
+else
+    # the sanitizer build first, then both suites side by side: on two cores
+    # the normal one runs while the slower sanitized one does
     echo "sanitizer build (ASan + UBSan)..."
-    if make -s BUILD=build-san CFLAGS="-O1 -g -fno-omit-frame-pointer" \
+    if make -s -j2 BUILD=build-san CFLAGS="-O1 -g -fno-omit-frame-pointer" \
             SAN="-fsanitize=address,undefined -fno-sanitize-recover=all" build-san/msspice unit-tests > "$tmp/make" 2>&1; then
-        ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1 suite build-san "[san]"
+        export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1   # no effect on the normal build
+        background normal build ""
+        background san build-san "[san]"
+        wait
+        collect normal
+        collect san
     else
+        suite build ""
         bad "sanitizer build"; tail -20 "$tmp/make"
     fi
 fi

@@ -3,17 +3,19 @@
 # runs each for a bounded time on a seed corpus from tests/ (netlists,
 # CSV tables, Gmsh meshes). Prints executions and coverage per harness and
 # fails if any run finds a crash (the input is kept in build-fuzz/crashes/).
-# Usage: sh tests/fuzz/run.sh [SECONDS]   (default 60 each)
+# Usage: sh tests/fuzz/run.sh [SECONDS [HARNESS...]]   (default 60 each; netlist csv gmsh)
 set -eu
 cd "$(dirname "$0")/../.."
 secs=${1:-60}
+[ $# -gt 0 ] && shift
+harnesses=${*:-netlist csv gmsh}
 b=build-fuzz
 san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all"
 make -s BUILD=$b CC=clang CFLAGS="-O1 -g" SAN="$san" $b/libmsspice.a
 libs="-lnlopt -lklu -lumfpack -lcholmod -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack -llapack -lblas -ldl -lm -fopenmp"
 mkdir -p $b/crashes
 status=0
-for h in netlist csv gmsh; do
+for h in $harnesses; do
     clang -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fopenmp -I/usr/include/suitesparse \
         -o $b/fuzz_$h tests/fuzz/fuzz_$h.c $b/libmsspice.a $libs
     c=$b/corpus/$h

@@ -85,7 +85,7 @@ int main(void)
          *    W_n = J0(l r/a) - J0(l)/I0(l) I0(l r/a) */
         fea_set *all = (fea_set *)fea_mesh_find_set(&m, "all");
         fea_system s2;
-        fea_assemble(&m, mat, 1, fx, 2, NULL, 0, all, &cm, &s2, &bad);
+        CHECK("fea.disc.assemble_radiate", !fea_assemble(&m, mat, 1, fx, 2, NULL, 0, all, &cm, &s2, &bad), "assembly failed");
         pressure_vector(&m, &s2, 1.0, s2.f);
         fea_damping dmp = {.kind = FEA_DAMP_HYST, .eta = 0.05};
         double lam[10], guess[10] = {3.196, 6.306, 9.439, 12.577, 15.716, 18.857, 21.997, 25.138, 28.279, 31.420};
@@ -146,7 +146,7 @@ int main(void)
         fea_fix fx[2] = {{fea_mesh_find_set(&m, "edge"), dofs("3")}, {fea_mesh_find_set(&m, "all"), dofs("126")}};
         fea_system s;
         int bad;
-        fea_assemble(&m, mat, 1, fx, 2, NULL, 0, NULL, &cm, &s, &bad);
+        CHECK("fea.rect.assemble", !fea_assemble(&m, mat, 1, fx, 2, NULL, 0, NULL, &cm, &s, &bad), "assembly failed");
         fea_modes md;
         int r = fea_eigen(&s, 8, -1.0, &md, err, sizeof err);
         CHECK("fea.ss.eigen", r == 0 && md.n >= 6, "%s", err);
@@ -171,7 +171,7 @@ int main(void)
         fea_build_rect(&m, L, L, 24, 24);
         fea_system s;
         int bad;
-        fea_assemble(&m, mat, 1, NULL, 0, NULL, 0, NULL, &cm, &s, &bad);
+        CHECK("fea.free.assemble", !fea_assemble(&m, mat, 1, NULL, 0, NULL, 0, NULL, &cm, &s, &bad), "assembly failed");
         fea_modes md;
         int r = fea_eigen(&s, 8, -pow(2 * M_PI * 1.0, 2), &md, err, sizeof err);
         CHECK("fea.free.eigen", r == 0 && md.n >= 7, "%s", err);
@@ -214,7 +214,7 @@ int main(void)
         fea_fix fx[2] = {{ends, dofs("23")}, {pin, dofs("1")}};
         fea_system s;
         int bad;
-        fea_assemble(&m, sl, 1, fx, 2, NULL, 0, NULL, &cm, &s, &bad);
+        CHECK("fea.slab.assemble", !fea_assemble(&m, sl, 1, fx, 2, NULL, 0, NULL, &cm, &s, &bad), "assembly failed");
         double *f = calloc((size_t)s.n, sizeof(double)), *x = malloc(sizeof(double) * (size_t)s.n);
         for (int e = 0; e < m.ne; e++) {
             double xe[4][3], fv[24];
@@ -245,7 +245,7 @@ int main(void)
         fea_fix fx[2] = {{fea_mesh_find_set(&m, "rim"), 077}, {fea_mesh_find_set(&m, "coil"), dofs("12")}};
         fea_system s;
         int bad;
-        fea_assemble(&m, mm, 2, fx, 2, fea_mesh_find_set(&m, "drive"), 0.13, fea_mesh_find_set(&m, "diaphragm"), &cm, &s, &bad);
+        CHECK("fea.micro.assemble", !fea_assemble(&m, mm, 2, fx, 2, fea_mesh_find_set(&m, "drive"), 0.13, fea_mesh_find_set(&m, "diaphragm"), &cm, &s, &bad), "assembly failed");
         fea_modes md;
         int r = fea_eigen(&s, 120, -1.0, &md, err, sizeof err);
         CHECK("fea.micro.eigen", r == 0 && sqrt(md.lambda[md.n - 1]) / (2 * M_PI) > 30000, "%s", err);
@@ -280,7 +280,7 @@ int main(void)
             fea_material mm[2] = {{3.35e9, 0.36, 1270, 29e-6}, {40e9, 0.3, 6000, 0.15e-3}};
             fea_fix fx[2] = {{fea_mesh_find_set(&m, "rim"), 077}, {fea_mesh_find_set(&m, "coil"), dofs("12")}};
             fea_system s;
-            fea_assemble(&m, mm, 2, fx, 2, fea_mesh_find_set(&m, "drive"), 0.13, fea_mesh_find_set(&m, "diaphragm"), &cm, &s, &bad);
+            CHECK("fea.ncirc.assemble", !fea_assemble(&m, mm, 2, fx, 2, fea_mesh_find_set(&m, "drive"), 0.13, fea_mesh_find_set(&m, "diaphragm"), &cm, &s, &bad), "assembly failed");
             fea_modes md;
             int r = fea_eigen(&s, 1, -1.0, &md, err, sizeof err);
             f1[k] = r == 0 ? sqrt(md.lambda[0]) / (2 * M_PI) : NAN;
