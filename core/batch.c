@@ -94,7 +94,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
     ms_topo *t = ms_topo_build(d, cm);
     if (!t) return 2;
     if (cm->timing) cm->st.t_eval += ms_now() - t0;
-    int nt = nthreads(cm), rc = 0;
+    int nt = nthreads(cm), rc = 0, bs = ms_ac_block_size();
     ms_ac_work **work = ms_xcalloc((size_t)nt, sizeof *work);
     for (int i = 0; i < nt; i++) work[i] = ms_ac_work_new(t, cm);
     ms_store *store = ms_store_new();
@@ -127,15 +127,15 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
             if (cm->timing) cm->st.t_prep += ms_now() - tb;
             ms_topo_attach(t, vals[j]);
             ms_result_init(&res[j], d, t, vals[j], want_x);
-            npiece += (vals[j]->sweep.n + MS_AC_BLOCK - 1) / MS_AC_BLOCK;
+            npiece += (vals[j]->sweep.n + bs - 1) / bs;
             ms_progress_update(&cm->prog);
         }
         if (!rc) {
             piece *pc = ms_xmalloc((size_t)(npiece ? npiece : 1) * sizeof *pc);
             int q = 0;
             for (int j = 0; j < nc; j++)
-                for (int k0 = 0; k0 < vals[j]->sweep.n; k0 += MS_AC_BLOCK) {
-                    int k1 = k0 + MS_AC_BLOCK;
+                for (int k0 = 0; k0 < vals[j]->sweep.n; k0 += bs) {
+                    int k1 = k0 + bs;
                     pc[q++] = (piece){j, k0, k1 < vals[j]->sweep.n ? k1 : vals[j]->sweep.n};
                 }
             long done = 0;

@@ -8,6 +8,10 @@
 #include "topo.h"
 
 #define MS_AC_BLOCK 32           /* points per full factorization */
+/* The points of a block: MS_AC_BLOCK, or $MSSPICE_BLOCK (1 to 1024), which
+ * the tests set small so that a short sweep is several blocks and its
+ * thread-count determinism is tested on more than one thread. */
+int ms_ac_block_size(void);
 
 enum { MS_PT_SINGULAR = 1, MS_PT_NEARSING = 2, MS_PT_INACCURATE = 4, MS_PT_DC = 8 /* where: the element */ };
 

@@ -60,12 +60,13 @@ suite() {   # $1 = binary dir, $2 = label
     done
     # output identical for any thread count (a study deck that takes minutes
     # says so in a comment line "* determinism test: skip"; tests/cli/step.sh
-    # covers stepped FEA decks)
+    # covers stepped FEA decks); blocks of 4 points, so that a short sweep
+    # is several blocks and the second thread has work
     for deck in netlists/*.cir tests/golden/0[0-9]*.cir; do
         [ -f "$deck" ] || continue
         grep -q '^\* determinism test: skip' "$deck" && continue
-        OMP_NUM_THREADS=1 "$bin" run "$deck" --no-cache > "$tmp/t1" 2> "$tmp/e1"
-        OMP_NUM_THREADS=2 "$bin" run "$deck" --no-cache > "$tmp/t2" 2>/dev/null
+        OMP_NUM_THREADS=1 MSSPICE_BLOCK=4 "$bin" run "$deck" --no-cache > "$tmp/t1" 2> "$tmp/e1"
+        OMP_NUM_THREADS=2 MSSPICE_BLOCK=4 "$bin" run "$deck" --no-cache > "$tmp/t2" 2>/dev/null
         if cmp -s "$tmp/t1" "$tmp/t2" && [ -s "$tmp/t1" ]; then ok; else bad "$label determinism $deck"; fi
         # a correct deck runs without warnings (unless it tests them: "* warnings: expected")
         if grep -q ': warning: ' "$tmp/e1" && ! grep -q '^\* warnings: expected' "$deck"; then
