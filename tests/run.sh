@@ -76,7 +76,19 @@ suite() {   # $1 = binary dir, $2 = label
     # physics: elements and loudspeaker figures against closed forms and published tables
     for t in tests/physics/[a-z]*.py; do
         [ "$(basename "$t")" = msrun.py ] && continue
-        if MSSPICE="$bin" python3 "$t" > "$tmp/phys" 2>&1; then ok; else bad "$label $t"; sed 's/^/    /' "$tmp/phys" | tail -20; fi
+        # each check counts (a script's last line "N checks, M failed", tests/physics/msrun.py)
+        MSSPICE="$bin" python3 "$t" > "$tmp/phys" 2>&1
+        st=$?
+        counts=$(tail -1 "$tmp/phys" | sed -n 's/^\([0-9][0-9]*\) checks, \([0-9][0-9]*\) failed$/\1 \2/p')
+        if [ -n "$counts" ]; then
+            nchk=${counts% *}; nbad=${counts#* }
+            pass=$((pass + nchk - nbad)); fail=$((fail + nbad))
+            if [ "$nbad" -gt 0 ] || [ $st -ne 0 ]; then
+                [ "$nbad" -gt 0 ] || fail=$((fail + 1))
+                echo "FAIL: $label $t ($nbad of $nchk checks)"; grep '^FAIL' "$tmp/phys" | sed 's/^/    /' | head -20
+            fi
+        elif [ $st -eq 0 ]; then ok
+        else bad "$label $t"; sed 's/^/    /' "$tmp/phys" | tail -20; fi
     done
     # scripted checks (diff tool, raw output, closed forms through the CLI)
     for t in tests/cli/*.sh; do
