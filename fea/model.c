@@ -524,17 +524,17 @@ static uint64_t cache_key(const fea_model *fm, const double *f, int nf)
     return ms_hash(h, f, sizeof(double) * (size_t)nf);
 }
 
-static void cache_path(uint64_t key, char *buf, size_t n)
+/* The entry's path, of any length (malloc'ed). */
+static char *cache_path(uint64_t key)
 {
-    const char *dir = getenv("MSSPICE_CACHE");
-    char tmp[2048];
-    if (!dir || !*dir) {
-        const char *x = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
-        if (x && *x) snprintf(tmp, sizeof tmp, "%s/msspice", x);
-        else snprintf(tmp, sizeof tmp, "%s/.cache/msspice", home && *home ? home : "/tmp");
-        dir = tmp;
-    }
-    snprintf(buf, n, "%s/%016llx.zfea", dir, (unsigned long long)key);
+    const char *dir = getenv("MSSPICE_CACHE"), *x = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
+    char *p;
+    int r;
+    if (dir && *dir) r = asprintf(&p, "%s/%016llx.zfea", dir, (unsigned long long)key);
+    else if (x && *x) r = asprintf(&p, "%s/msspice/%016llx.zfea", x, (unsigned long long)key);
+    else r = asprintf(&p, "%s/.cache/msspice/%016llx.zfea", home && *home ? home : "/tmp", (unsigned long long)key);
+    if (r < 0) abort();
+    return p;
 }
 
 static int cache_read(const char *path, int nf, double complex *Z)
@@ -550,29 +550,32 @@ static int cache_read(const char *path, int nf, double complex *Z)
 
 static void mkdirs(const char *path)
 {
-    char p[2300];
-    snprintf(p, sizeof p, "%s", path);
+    char *p = dupn(path, strlen(path));
     for (char *q = p + 1; *q; q++)
         if (*q == '/') { *q = 0; mkdir(p, 0755); *q = '/'; }
+    free(p);
 }
 
 static void cache_write(const char *path, int nf, const double complex *Z)
 {
     mkdirs(path);
-    char tmp[2300];
-    snprintf(tmp, sizeof tmp, "%s.%d.tmp", path, (int)getpid());
+    char *tmp;
+    if (asprintf(&tmp, "%s.%d.tmp", path, (int)getpid()) < 0) abort();
     FILE *fp = fopen(tmp, "wb");
-    if (!fp) return;   /* a cache that cannot be written is no error */
-    int ok = fwrite("MSSPICE-ZFEA-1\n", 1, 16, fp) == 16 && fwrite(&nf, sizeof nf, 1, fp) == 1 &&
-             fwrite(Z, sizeof *Z, (size_t)nf, fp) == (size_t)nf;
-    if (fclose(fp) || !ok || rename(tmp, path)) remove(tmp);
+    if (fp) {   /* a cache that cannot be written is no error */
+        int ok = fwrite("MSSPICE-ZFEA-1\n", 1, 16, fp) == 16 && fwrite(&nf, sizeof nf, 1, fp) == 1 &&
+                 fwrite(Z, sizeof *Z, (size_t)nf, fp) == (size_t)nf;
+        if (fclose(fp) || !ok || rename(tmp, path)) remove(tmp);
+    }
+    free(tmp);
 }
+
+static int impedance(fea_model *fm, const double *f, int nf, int nport, int no_cache, const char *path,
+                     double complex *Z, ms_diag *d, const ms_loc *loc);
 
 int fea_model_impedance(fea_model *fm, const double *f, int nf, int nport, int no_cache, double complex *Z,
                         ms_diag *d, const ms_loc *loc)
 {
-    char path[2200];
-    int np2 = nport * nport;
     if (fm->no_damping) {
         ms_error(d, &fm->card.loc, "model '%s': an impedance needs damping, and only geometry=microspeaker has a "
                  "default (its film's zeta 0.16 / 0.07): give zeta= (modal damping ratio), eta= (hysteretic loss "
@@ -581,7 +584,17 @@ int fea_model_impedance(fea_model *fm, const double *f, int nf, int nport, int n
     }
     uint64_t key = cache_key(fm, f, nf);
     key = ms_hash(key, &nport, sizeof nport);
-    cache_path(key, path, sizeof path);
+    char *path = cache_path(key);
+    int r = impedance(fm, f, nf, nport, no_cache, path, Z, d, loc);
+    free(path);
+    return r;
+}
+
+/* fea_model_impedance with the cache entry's path. */
+static int impedance(fea_model *fm, const double *f, int nf, int nport, int no_cache, const char *path,
+                     double complex *Z, ms_diag *d, const ms_loc *loc)
+{
+    int np2 = nport * nport;
     if (!no_cache && !cache_read(path, nf * np2, Z)) return 0;
 
     if (fm->phase) fm->phase(fm->phase_ctx, "mesh and matrices");
