@@ -71,6 +71,7 @@ int ms_load(ms_loaded *L, const char *path, int flags)
 void ms_loaded_free(ms_loaded *L)
 {
     ms_diag_finish(&L->d);
+    ms_diag_free(&L->d);
     ms_design_free(&L->design);
     nl_deck_free(&L->deck);
 }

@@ -45,6 +45,7 @@ static ms_values *eval_quiet(const ms_design *d, const ms_run *ru, const ms_comm
     ms_values *v = ms_design_eval(d, ru->ov, ru->nov, &c);
     if (q.nerr) ms_values_free(&v);
     if (nwarn) *nwarn = q.nwarn;
+    ms_diag_free(&q);
     return v;
 }
 

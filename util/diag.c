@@ -1,5 +1,6 @@
 #include "diag.h"
 #include <stdarg.h>
+#include <stdlib.h>
 #include <string.h>
 #include "hash.h"
 
@@ -7,25 +8,55 @@ void ms_diag_init(ms_diag *d)
 {
     d->out = stderr;
     d->nerr = d->nwarn = d->suppressed = d->nseen = d->quiet = 0;
+    d->seen = NULL;
+    d->capseen = 0;
     d->max_errors = 50;
 }
 
-/* FNV-1a of the location and the formatted message; 1 if already reported. */
+void ms_diag_free(ms_diag *d)
+{
+    free(d->seen);
+    d->seen = NULL;
+    d->nseen = d->capseen = 0;
+}
+
+/* Adds h (never 0) to the open-addressing set; 1 if it was there. */
+static int seen_add(ms_diag *d, unsigned long long h)
+{
+    if (2 * (d->nseen + 1) > d->capseen) {
+        int cap = d->capseen ? 2 * d->capseen : 256;
+        unsigned long long *s = calloc((size_t)cap, sizeof *s);
+        if (!s) return 0;   /* out of memory: report it again rather than fail */
+        for (int i = 0; i < d->capseen; i++)
+            if (d->seen[i])
+                for (unsigned long long j = d->seen[i];; j++)
+                    if (!s[j & (unsigned long long)(cap - 1)]) { s[j & (unsigned long long)(cap - 1)] = d->seen[i]; break; }
+        free(d->seen);
+        d->seen = s;
+        d->capseen = cap;
+    }
+    unsigned long long mask = (unsigned long long)(d->capseen - 1);
+    for (unsigned long long j = h;; j++) {
+        if (d->seen[j & mask] == h) return 1;
+        if (!d->seen[j & mask]) { d->seen[j & mask] = h; d->nseen++; return 0; }
+    }
+}
+
+/* FNV-1a of the location and the whole formatted message; 1 if already reported. */
 static int repeated(ms_diag *d, const ms_loc *loc, const char *kind, const char *fmt, va_list ap)
 {
-    char buf[1024];
+    char *buf;
     va_list aq;
     va_copy(aq, ap);
-    vsnprintf(buf, sizeof buf, fmt, aq);
+    int n = vasprintf(&buf, fmt, aq);
     va_end(aq);
-    char head[600];
-    snprintf(head, sizeof head, "%s:%d:%d:%s:", loc && loc->file ? loc->file->path : "", loc ? loc->line : 0,
-             loc ? loc->col : 0, kind);
-    unsigned long long h = ms_hash(ms_hash(MS_HASH_INIT, head, strlen(head)), buf, strlen(buf));
-    for (int i = 0; i < d->nseen; i++)
-        if (d->seen[i] == h) return 1;
-    if (d->nseen < (int)(sizeof d->seen / sizeof d->seen[0])) d->seen[d->nseen++] = h;
-    return 0;
+    if (n < 0) return 0;
+    const char *path = loc && loc->file ? loc->file->path : "";
+    int pos[2] = {loc ? loc->line : 0, loc ? loc->col : 0};
+    unsigned long long h = ms_hash(ms_hash_str(MS_HASH_INIT, path), pos, sizeof pos);
+    h = ms_hash(ms_hash_str(h, kind), buf, (size_t)n);
+    free(buf);
+    return seen_add(d, h ? h : 1);
 }
 
 static void emit(ms_diag *d, const ms_loc *loc, const char *kind, const char *fmt, va_list ap)

@@ -23,12 +23,15 @@ typedef struct ms_diag {
     int suppressed;       /* errors counted but not printed */
     int quiet;            /* count, print nothing (a trial evaluation on a worker thread) */
     /* The same message at the same place is reported once (a subcircuit
-     * body line is expanded once per instance). */
-    unsigned long long seen[256];
-    int nseen;
+     * body line is expanded once per instance): a hash set of the reported
+     * messages' hashes, of any size. */
+    unsigned long long *seen;
+    int nseen, capseen;
 } ms_diag;
 
 void ms_diag_init(ms_diag *d);
+/* Releases the set of reported messages (the counts stay). */
+void ms_diag_free(ms_diag *d);
 void ms_error(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 void ms_warning(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 void ms_note(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));

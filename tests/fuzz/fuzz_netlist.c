@@ -27,6 +27,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         ms_design_free(&dsn);
         nl_deck_free(&k);
     }
+    ms_diag_free(&d);
     free(text);
     return 0;
 }

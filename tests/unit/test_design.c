@@ -29,6 +29,7 @@ static void unload(loaded *L)
     ms_design_free(&L->dsn);
     nl_deck_free(&L->k);
     fclose(L->d.out);
+    ms_diag_free(&L->d);
     free(L);
 }
 

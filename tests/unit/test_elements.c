@@ -38,6 +38,7 @@ static void done(run *s)
     ms_values_free(&s->v);
     ms_design_free(&s->dsn);
     nl_deck_free(&s->k);
+    ms_diag_free(s->d);
     free(s->d);
 }
 

@@ -31,6 +31,7 @@ static int eval_str(const char *s, const ms_params *P, const ms_scope *sc, doubl
     free(val);
     free(state);
     fclose(d.out);
+    ms_diag_free(&d);
     ms_arena_free(&a);
     return r;
 }
