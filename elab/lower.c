@@ -74,11 +74,10 @@ static int has_control(const ms_expr *e)
     return has_control(e->a) || has_control(e->b) || has_control(e->c);
 }
 
-static int nonlinear(lower *L, const ms_expr *whole, const ms_expr *e, const char *why)
+static int nonlinear(lower *L, const ms_expr *e, const char *why)
 {
     ms_error(L->d, &e->loc, "%s of '%s' is not linear in node voltages and currents: '%s' %s (msspice's AC analysis "
              "takes the linear sources only)", L->what, L->name, ms_expr_format(L->a, e), why);
-    (void)whole;
     return -1;
 }
 
@@ -90,11 +89,11 @@ static void scale(lower *L, lform *f, const ms_expr *k, int op)
     }
 }
 
-static int linform(lower *L, const ms_expr *whole, const ms_expr *e, lform *out)
+static int linform(lower *L, const ms_expr *e, lform *out)
 {
     if (!has_control(e)) return 0;   /* a constant: no AC part */
     switch (e->k) {
-    case ME_VAR: return nonlinear(L, whole, e, "depends on time");
+    case ME_VAR: return nonlinear(L, e, "depends on time");
     case ME_CALL:
         if (is_control(e)) {
             int cc = e->name[0] == 'i';
@@ -110,10 +109,10 @@ static int linform(lower *L, const ms_expr *whole, const ms_expr *e, lform *out)
             ms_vec_push(L->a, &out->t, t);
             return 0;
         }
-        return nonlinear(L, whole, e, "is a function of a node voltage or current");
+        return nonlinear(L, e, "is a function of a node voltage or current");
     case ME_NEG: {
         lform f = {0};
-        if (linform(L, whole, e->a, &f) < 0) return -1;
+        if (linform(L, e->a, &f) < 0) return -1;
         scale(L, &f, ms_expr_num(L->a, -1.0, e->loc), MB_MUL);
         for (int i = 0; i < f.t.n; i++) ms_vec_push(L->a, &out->t, f.t.v[i]);
         return 0;
@@ -123,33 +122,33 @@ static int linform(lower *L, const ms_expr *whole, const ms_expr *e, lform *out)
         case MB_ADD:
         case MB_SUB: {
             lform f = {0};
-            if (linform(L, whole, e->a, out) < 0 || linform(L, whole, e->b, &f) < 0) return -1;
+            if (linform(L, e->a, out) < 0 || linform(L, e->b, &f) < 0) return -1;
             if (e->op == MB_SUB) scale(L, &f, ms_expr_num(L->a, -1.0, e->loc), MB_MUL);
             for (int i = 0; i < f.t.n; i++) ms_vec_push(L->a, &out->t, f.t.v[i]);
             return 0;
         }
         case MB_MUL:
-            if (has_control(e->a) && has_control(e->b)) return nonlinear(L, whole, e, "is a product of two of them");
+            if (has_control(e->a) && has_control(e->b)) return nonlinear(L, e, "is a product of two of them");
             /* fall through */
         case MB_DIV: {
-            if (e->op == MB_DIV && has_control(e->b)) return nonlinear(L, whole, e, "divides by one of them");
+            if (e->op == MB_DIV && has_control(e->b)) return nonlinear(L, e, "divides by one of them");
             const ms_expr *var = has_control(e->a) ? e->a : e->b, *k = var == e->a ? e->b : e->a;
             lform f = {0};
-            if (linform(L, whole, var, &f) < 0) return -1;
+            if (linform(L, var, &f) < 0) return -1;
             scale(L, &f, k, e->op);
             for (int i = 0; i < f.t.n; i++) ms_vec_push(L->a, &out->t, f.t.v[i]);
             return 0;
         }
-        default: return nonlinear(L, whole, e, e->op == MB_POW ? "raises one of them to a power" : "compares them");
+        default: return nonlinear(L, e, e->op == MB_POW ? "raises one of them to a power" : "compares them");
         }
-    default: return nonlinear(L, whole, e, "chooses or negates by a condition");
+    default: return nonlinear(L, e, "chooses or negates by a condition");
     }
 }
 
 static int from_expr(lower *L, const ms_expr *e)
 {
     lform f = {0};
-    if (linform(L, e, e, &f) < 0) return -1;
+    if (linform(L, e, &f) < 0) return -1;
     for (int i = 0; i < f.t.n; i++) {
         const lterm *t = f.t.v[i];
         add_term(L, t->cc, t->a, t->b, mkitem(L, NL_I_EXPR, NULL, t->coef, t->coef->loc));

@@ -14,10 +14,7 @@ static const ms_param params[] = {
     {"scale", P_SCALE, MS_P_REAL, "", "scale factor", -1, MS_PF_GT0, 0},
     {"model", P_MODEL, MS_P_MODEL, "", "a .model NAME L card (written by name after the nodes)", -1, 0, 0,
      .model_type = &el_model_l},
-    {"tc1", P_TC1, MS_P_REAL, "1/C", "first-order temperature coefficient", -1, 0, 0},
-    {"tc2", P_TC2, MS_P_REAL, "1/C^2", "second-order temperature coefficient", -1, 0, 0},
-    {"temp", P_TEMP, MS_P_REAL, "C", "instance temperature", -1, 0, 0},
-    {"dtemp", P_DTEMP, MS_P_REAL, "C", "instance temperature above the circuit's", -1, 0, 0},
+    EL_TEMP_PARAMS(P_TC1, P_TC2, P_TEMP, P_DTEMP),
     {0},
 };
 static const el_tempids tids = {P_TC1, P_TC2, -1, P_TEMP, P_DTEMP};

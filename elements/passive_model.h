@@ -8,6 +8,13 @@
 #define EL_PASSIVE_MODEL_H
 #include "registry.h"
 
+/* The parameter rows of the instance's temperature values, ids given. */
+#define EL_TEMP_PARAMS(tc1, tc2, temp, dtemp)                                                     \
+    {"tc1", tc1, MS_P_REAL, "1/C", "first-order temperature coefficient", -1, 0, 0},               \
+    {"tc2", tc2, MS_P_REAL, "1/C^2", "second-order temperature coefficient", -1, 0, 0},            \
+    {"temp", temp, MS_P_REAL, "C", "instance temperature", -1, 0, 0},                             \
+    {"dtemp", dtemp, MS_P_REAL, "C", "instance temperature above the circuit's", -1, 0, 0}
+
 /* Parameter ids of the instance's temperature values (-1: the type has none). */
 typedef struct el_tempids { int tc1, tc2, tce, temp, dtemp; } el_tempids;
 

@@ -20,12 +20,9 @@ static const ms_param params[] = {
      .model_type = &el_model_r},
     {"l", P_L, MS_P_REAL, "m", "length (with the model's rsh)", -1, MS_PF_GT0, 0},
     {"w", P_W, MS_P_REAL, "m", "width (with the model's rsh; default its defw, 10u)", -1, MS_PF_GT0, 0},
-    {"tc1", P_TC1, MS_P_REAL, "1/C", "first-order temperature coefficient", -1, 0, 0},
+    EL_TEMP_PARAMS(P_TC1, P_TC2, P_TEMP, P_DTEMP),
     {"tc", P_TC1, MS_P_REAL, "1/C", "tc1 (ngspice's other name)", -1, 0, 0},
-    {"tc2", P_TC2, MS_P_REAL, "1/C^2", "second-order temperature coefficient", -1, 0, 0},
     {"tce", P_TCE, MS_P_REAL, "%/C", "exponential temperature coefficient", -1, 0, 0},
-    {"temp", P_TEMP, MS_P_REAL, "C", "instance temperature", -1, 0, 0},
-    {"dtemp", P_DTEMP, MS_P_REAL, "C", "instance temperature above the circuit's", -1, 0, 0},
     {"noisy", P_NOISY, MS_P_REAL, "", "noise switch (no effect in AC)", -1, MS_PF_IGNORED, 0},
     {0},
 };

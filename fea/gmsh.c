@@ -1,4 +1,5 @@
 #include "gmsh.h"
+#include "../util/xalloc.h"
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,13 +22,6 @@ static int fail(rd *r, const char *what)
     return -1;
 }
 
-static void *grow(void *p, size_t n)
-{
-    p = realloc(p, n ? n : 1);
-    if (!p) abort();
-    return p;
-}
-
 typedef struct phys { int dim, tag; char *name; } phys;
 
 /* Node tags can be sparse: map tag -> index. */
@@ -36,7 +30,7 @@ static void tag_set(tagmap *t, int tag, int idx)
 {
     if (tag >= t->max) {
         int nm = tag * 2 + 16;
-        t->idx = grow(t->idx, sizeof(int) * (size_t)nm);
+        t->idx = ms_xrealloc(t->idx, sizeof(int) * (size_t)nm);
         for (int i = t->max; i < nm; i++) t->idx[i] = -1;
         t->max = nm;
     }
@@ -52,7 +46,7 @@ static entity *entity_at(entities *es, int tag)
 {
     if (tag >= es->max) {
         int nm = tag * 2 + 16;
-        es->e = grow(es->e, sizeof *es->e * (size_t)nm);
+        es->e = ms_xrealloc(es->e, sizeof *es->e * (size_t)nm);
         memset(es->e + es->max, 0, sizeof *es->e * (size_t)(nm - es->max));
         es->max = nm;
     }
@@ -100,7 +94,7 @@ static int physical_name(rd *r, phys *p)
     char *open = strchr(q, '"'), *close = open ? strchr(open + 1, '"') : NULL;
     if (!close || close == open + 1) return -1;
     size_t n = (size_t)(close - open - 1);
-    p->name = memcpy(grow(NULL, n + 1), open + 1, n);
+    p->name = memcpy(ms_xrealloc(NULL, n + 1), open + 1, n);
     p->name[n] = 0;
     return 0;
 }
@@ -113,7 +107,7 @@ static int ints(rd *r, long **f, int *cap)
     for (;;) {
         long v = strtol(p, &q, 10);
         if (q == p) break;
-        if (n == *cap) { *cap = *cap ? 2 * *cap : 16; *f = grow(*f, sizeof **f * (size_t)*cap); }
+        if (n == *cap) { *cap = *cap ? 2 * *cap : 16; *f = ms_xrealloc(*f, sizeof **f * (size_t)*cap); }
         (*f)[n++] = v;
         p = q;
     }
@@ -143,7 +137,7 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
             if (next(&r) || sscanf(r.buf, "%d", &n) != 1 || n < 0) { rc = fail(&r, "bad $PhysicalNames"); break; }
             /* storage grows with the lines read, not with the count a file claims */
             for (int i = 0; i < n && !rc; i++) {
-                if ((nph & (nph - 1)) == 0) ph = grow(ph, sizeof *ph * (size_t)(nph ? 2 * nph : 1));
+                if ((nph & (nph - 1)) == 0) ph = ms_xrealloc(ph, sizeof *ph * (size_t)(nph ? 2 * nph : 1));
                 if (next(&r) || physical_name(&r, &ph[nph])) rc = fail(&r, "bad physical name");
                 else nph++;
             }
@@ -164,7 +158,7 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                     entity *e = entity_at(&ent[dim], (int)tag);
                     e->n = 0;
                     for (long k = 0; k < np; k++) {
-                        if ((k & (k - 1)) == 0) e->phys = grow(e->phys, sizeof *e->phys * (size_t)(k ? 2 * k : 1));
+                        if ((k & (k - 1)) == 0) e->phys = ms_xrealloc(e->phys, sizeof *e->phys * (size_t)(k ? 2 * k : 1));
                         long t = strtol(p, &q, 10);
                         if (q == p) { rc = fail(&r, "bad entity: fewer physical tags than it counts"); break; }
                         if (t < -100000000 || t > 100000000) { rc = fail(&r, "bad entity: physical tag out of range"); break; }
@@ -191,7 +185,7 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                     if (next(&r) || sscanf(r.buf, "%d %d %d %d", &ed, &et, &par, &cnt) != 4 || cnt < 0) { rc = fail(&r, "bad node block"); break; }
                     int *tags = NULL;
                     for (int i = 0; i < cnt && !rc; i++) {
-                        if ((i & (i - 1)) == 0) tags = grow(tags, sizeof(int) * (size_t)(i ? 2 * i : 1));
+                        if ((i & (i - 1)) == 0) tags = ms_xrealloc(tags, sizeof(int) * (size_t)(i ? 2 * i : 1));
                         if (next(&r) || sscanf(r.buf, "%d", &tags[i]) != 1 || tags[i] < 0 || tags[i] > 100000000) rc = fail(&r, "bad node tag");
                     }
                     for (int i = 0; i < cnt && !rc; i++) {
@@ -230,7 +224,7 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                     /* every physical group of the block's entity */
                     const entity *e = et >= 0 && et < ent[ed].max ? &ent[ed].e[et] : NULL;
                     int ng = e ? e->n : 0;
-                    g = grow(g, sizeof *g * (size_t)(ng ? ng : 1));
+                    g = ms_xrealloc(g, sizeof *g * (size_t)(ng ? ng : 1));
                     for (int k = 0; k < ng; k++) g[k] = group(m, ph, nph, ed, e->phys[k]);
                     int nv = nodes_of(type);
                     for (int i = 0; i < cnt && !rc; i++) {

@@ -11,6 +11,7 @@
 #include <dlfcn.h>
 #include "gmsh.h"
 #include "../util/hash.h"
+#include "../util/xalloc.h"
 #include "../util/sivalue.h"
 #include "../util/strdist.h"
 
@@ -75,8 +76,7 @@ int fea_model_keydef(int i, const char **key, const char **unit, double *plo, do
 /* A copy of n bytes of s as a string (group names: as long as the card writes them). */
 static char *dupn(const char *s, size_t n)
 {
-    char *p = malloc(n + 1);
-    if (!p) abort();
+    char *p = ms_xmalloc(n + 1);
     memcpy(p, s, n);
     p[n] = 0;
     return p;
@@ -184,8 +184,8 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
                 fx->dofs = dofs;
                 fx->loc = kv->vloc;
                 have_fix = 1;
-            } else if (!strcmp(k, "drive")) { free(fm->drive); fm->drive = dupn(v, strlen(v)); }
-            else if (!strcmp(k, "radiate")) { free(fm->radiate); fm->radiate = dupn(v, strlen(v)); }
+            } else if (!strcmp(k, "drive")) { free(fm->drive); fm->drive = ms_xstrdup(v); }
+            else if (!strcmp(k, "radiate")) { free(fm->radiate); fm->radiate = ms_xstrdup(v); }
             else if (!strcmp(k, "damping")) {
                 have_damp = 1;
                 if (!strcasecmp(v, "band")) fm->damp.kind = FEA_DAMP_BAND;
@@ -227,7 +227,7 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
             while (g < fm->ngmat && strcmp(fm->gmat[g].group, dot + 1)) g++;
             if (g == fm->ngmat) {
                 if (g == 6) { ms_error(d, &kv->loc, "at most 6 groups with their own material"); nerr++; continue; }
-                fm->gmat[g].group = dupn(dot + 1, strlen(dot + 1));
+                fm->gmat[g].group = ms_xstrdup(dot + 1);
                 fm->gmat[g].reg = 2 + g;
                 fm->gmat[g].loc = kv->loc;
                 fm->mat[2 + g] = fm->mat[0];   /* unset properties: the diaphragm's */
@@ -303,21 +303,21 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
         fea_fixspec *fx = fm->fix;
         switch (fm->geometry) {
         case FEA_GEO_MICRO:   /* the thesis: rim clamped, the coil's X and Y fixed */
-            fx[0].group = dupn("rim", 3); fx[0].dofs = 077;
-            fx[1].group = dupn("coil", 4); fx[1].dofs = 03;
+            fx[0].group = ms_xstrdup("rim"); fx[0].dofs = 077;
+            fx[1].group = ms_xstrdup("coil"); fx[1].dofs = 03;
             fm->nfix = 2;
             break;
         case FEA_GEO_DISC:
         case FEA_GEO_RECT:
-            fx[0].group = dupn("edge", 4); fx[0].dofs = 077;
+            fx[0].group = ms_xstrdup("edge"); fx[0].dofs = 077;
             fm->nfix = 1;
             break;
         default: break;
         }
         for (int i = 0; i < fm->nfix; i++) fx[i].loc = card->loc;
     }
-    if (!fm->drive) fm->drive = dupn(fm->geometry == FEA_GEO_MICRO ? "drive" : "all", strlen(fm->geometry == FEA_GEO_MICRO ? "drive" : "all"));
-    if (!fm->radiate) fm->radiate = dupn(fm->geometry == FEA_GEO_MICRO ? "diaphragm" : "all", strlen(fm->geometry == FEA_GEO_MICRO ? "diaphragm" : "all"));
+    if (!fm->drive) fm->drive = ms_xstrdup(fm->geometry == FEA_GEO_MICRO ? "drive" : "all");
+    if (!fm->radiate) fm->radiate = ms_xstrdup(fm->geometry == FEA_GEO_MICRO ? "diaphragm" : "all");
     if (fm->geometry == FEA_GEO_MICRO && !(fm->g.R > (fm->g.rc > 0 ? fm->g.rc : fm->g.R - fm->g.d))) {
         ms_error(d, &card->loc, "model '%s': the coil radius must be below the outer radius", card->name);
         nerr++;
@@ -550,7 +550,7 @@ static int cache_read(const char *path, int nf, double complex *Z)
 
 static void mkdirs(const char *path)
 {
-    char *p = dupn(path, strlen(path));
+    char *p = ms_xstrdup(path);
     for (char *q = p + 1; *q; q++)
         if (*q == '/') { *q = 0; mkdir(p, 0755); *q = '/'; }
     free(p);

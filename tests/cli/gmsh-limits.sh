@@ -7,15 +7,12 @@
 set -eu
 MSSPICE=${MSSPICE:-build/msspice}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
-python3 - "$t" <<'PY'
+python3 - "$t" "$(dirname "$0")" <<'PY'
 import sys
 d, n, L = sys.argv[1], 16, 0.2
-nodes = [(j * (n + 1) + i + 1, L * i / n, L * j / n) for j in range(n + 1) for i in range(n + 1)]
-quads = [(j * (n + 1) + i + 1, j * (n + 1) + i + 2, (j + 1) * (n + 1) + i + 2, (j + 1) * (n + 1) + i + 1)
-         for j in range(n) for i in range(n)]
-ring = [j * (n + 1) + i + 1 for j, i in [(0, k) for k in range(n)] + [(k, n) for k in range(n)]
-        + [(n, n - k) for k in range(n)] + [(n - k, 0) for k in range(n)]]
-lines = [(ring[k], ring[(k + 1) % len(ring)]) for k in range(len(ring))]
+sys.path.insert(0, sys.argv[2])
+from square_plate import plate
+nodes, quads, lines = plate(n, L)
 long_a = "g" * 50 + "_edge"      # the whole boundary
 long_b = "g" * 50 + "_bottom"    # the bottom side only: same first 47 characters
 huge = "h" * 5000                # a physical name longer than any fixed line buffer

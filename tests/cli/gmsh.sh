@@ -3,15 +3,12 @@
 # the first one is Leissa's clamped square plate, lambda^2 = 35.985, within 1%.
 set -e
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
-python3 - "$t" <<'PY'
+python3 - "$t" "$(dirname "$0")" <<'PY'
 import sys
 d, n, L = sys.argv[1], 24, 0.2
-nodes = [(j * (n + 1) + i + 1, L * i / n, L * j / n) for j in range(n + 1) for i in range(n + 1)]
-quads = [(j * (n + 1) + i + 1, j * (n + 1) + i + 2, (j + 1) * (n + 1) + i + 2, (j + 1) * (n + 1) + i + 1)
-         for j in range(n) for i in range(n)]
-ring = [j * (n + 1) + i + 1 for j, i in [(0, k) for k in range(n)] + [(k, n) for k in range(n)]
-        + [(n, n - k) for k in range(n)] + [(n - k, 0) for k in range(n)]]
-lines = [(ring[k], ring[(k + 1) % len(ring)]) for k in range(len(ring))]
+sys.path.insert(0, sys.argv[2])
+from square_plate import plate
+nodes, quads, lines = plate(n, L)
 with open(d + "/p22.msh", "w") as f:
     f.write('$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n2\n1 1 "edge"\n2 2 "plate"\n$EndPhysicalNames\n')
     f.write("$Nodes\n%d\n" % len(nodes) + "".join("%d %.17g %.17g 0\n" % p for p in nodes) + "$EndNodes\n")
