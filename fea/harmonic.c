@@ -96,6 +96,7 @@ int fea_response_modal(const fea_system *s, const fea_modes *md, const fea_dampi
             double complex den;
             switch (d->kind) {
             case FEA_DAMP_HYST: den = lam * (1 + I * d->eta) - w2; break;
+            case FEA_DAMP_STRUCT: den = lam * (1 + 2 * I * zeta) - w2; break;
             case FEA_DAMP_RAYLEIGH: den = lam - w2 + I * w * (d->alpha + d->beta * lam); break;
             default: den = lam - w2 + 2 * I * zeta * wi * w; break;
             }
@@ -103,9 +104,11 @@ int fea_response_modal(const fea_system *s, const fea_modes *md, const fea_dampi
             const double *pm = p + (size_t)m * npair;
             for (int q = 0; q < npair; q++) o[q] += pm[q] * r;
         }
-        /* the left-out modes respond statically (their stiffness, damped as K is) */
+        /* the left-out modes respond statically, their stiffness damped as
+         * the kept modes' is (see harmonic.h) */
         double complex rk = d->kind == FEA_DAMP_HYST ? 1 / (1 + I * d->eta)
-                          : d->kind == FEA_DAMP_BAND ? 1 / (1 + 2 * I * zeta) : 1;
+                          : d->kind == FEA_DAMP_STRUCT ? 1 / (1 + 2 * I * zeta)
+                          : d->kind == FEA_DAMP_RAYLEIGH ? 1 / (1 + I * w * d->beta) : 1;
         for (int q = 0; q < npair; q++) o[q] += res[q] * rk;
     }
     free(p); free(wd); free(stat); free(res);

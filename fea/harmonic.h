@@ -5,20 +5,26 @@
  *  modal:  sum over modes of (r.phi)(phi.f) / D_i(w), plus the static
  *          residual r.K^-1 f - sum (r.phi)(phi.f)/lambda_i for the modes
  *          left out.
- * Damping (fea_damping):
+ * Damping (fea_damping), each the same for the kept modes and the residual:
  *  band:       a modal ratio zeta per frequency band (the thesis: 0.16 below
- *              4 kHz, 0.07 above). Modal: D = lambda - w^2 + 2 j zeta w_i w
- *              (ANSYS mode-superposition with DMPRAT); direct: K (1 + 2 j zeta),
- *              i.e. C = (2 zeta / w) K (ANSYS full harmonic with DMPRAT).
- *              The two agree at each resonance, not in between.
+ *              4 kHz, 0.07 above), viscous: D = lambda - w^2 + 2 j zeta w_i w
+ *              (ANSYS mode superposition with DMPRAT). The left-out modes lie
+ *              above the cut, where that damping is small against lambda_i
+ *              (2 zeta w / w_i): their residual is undamped. A sparse direct
+ *              solve cannot hold viscous modal damping (its C is dense); the
+ *              direct method applies the bands as structural does (ANSYS full
+ *              harmonic with DMPRAT: C = (2 zeta / w) K).
+ *  structural: the band ratios as a complex stiffness K (1 + 2 j zeta(f)),
+ *              in both methods alike (the residual too).
  *  hysteretic: complex stiffness K (1 + j eta), in both methods alike.
- *  rayleigh:   C = alpha M + beta K, in both methods alike. */
+ *  rayleigh:   C = alpha M + beta K, in both methods alike; the left-out
+ *              modes (lambda >> w alpha) respond as K (1 + j w beta). */
 #ifndef FEA_HARMONIC_H
 #define FEA_HARMONIC_H
 #include <complex.h>
 #include "eigen.h"
 
-enum { FEA_DAMP_BAND, FEA_DAMP_HYST, FEA_DAMP_RAYLEIGH };
+enum { FEA_DAMP_BAND, FEA_DAMP_STRUCT, FEA_DAMP_HYST, FEA_DAMP_RAYLEIGH };
 typedef struct fea_damping {
     int kind;
     int nband;

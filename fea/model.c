@@ -185,9 +185,10 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
             else if (!strcmp(k, "damping")) {
                 have_damp = 1;
                 if (!strcasecmp(v, "band")) fm->damp.kind = FEA_DAMP_BAND;
+                else if (!strcasecmp(v, "structural")) fm->damp.kind = FEA_DAMP_STRUCT;
                 else if (!strcasecmp(v, "hysteretic")) fm->damp.kind = FEA_DAMP_HYST;
                 else if (!strcasecmp(v, "rayleigh")) fm->damp.kind = FEA_DAMP_RAYLEIGH;
-                else { ms_error(d, &kv->vloc, "unknown damping '%s' (band, hysteretic, rayleigh)", v); nerr++; }
+                else { ms_error(d, &kv->vloc, "unknown damping '%s' (band, structural, hysteretic, rayleigh)", v); nerr++; }
             } else if (!strcmp(k, "method")) {
                 if (!strcasecmp(v, "modal")) fm->method = FEA_MODAL;
                 else if (!strcasecmp(v, "direct")) fm->method = FEA_DIRECT;

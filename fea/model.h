@@ -10,7 +10,7 @@
 #include "../util/kv.h"
 #include "harmonic.h"
 
-#define FEA_VERSION "msspice-fea-3"   /* 3: the modal basis from ftop, not the sweep */
+#define FEA_VERSION "msspice-fea-4"   /* 4: the modal residual damped as the kept modes */
 
 enum { FEA_GEO_MICRO, FEA_GEO_DISC, FEA_GEO_RECT, FEA_GEO_MESH };
 enum { FEA_MODAL, FEA_DIRECT };
