@@ -4,7 +4,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <umfpack.h>
+#include <errno.h>
+#include <omp.h>
+#include <stdatomic.h>
+#include <stdint.h>
+#include <sys/mman.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <zmumps_c.h>
 
 double fea_damping_zeta(const fea_damping *d, double f)
 {
@@ -122,87 +129,223 @@ int fea_harmonic_modal(const fea_system *s, const fea_modes *md, const fea_dampi
     return fea_response_modal(s, md, d, f, nf, L, 1, W, 1, residual, umean, err, errlen);
 }
 
-/* An UMFPACK status: out of memory (after UMFPACK's own retries with less)
- * ends the run as any allocation does; others are returned. */
-static int umfpack_check(int status)
-{
-    if (status == UMFPACK_ERROR_out_of_memory) ms_oom();
-    return status;
-}
+/* The direct method: A(w) = K (1 + j a_k) - w^2 M + j a_m M is complex
+ * symmetric (not Hermitian), so MUMPS's symmetric LDL' (SYM=2) on its upper
+ * triangle: half the storage and work of a general LU. The analysis (the
+ * ordering, on the pattern alone) is done once per solver and reused at
+ * every frequency.
+ *
+ * The solvers run in child processes, each taking the next frequency from a
+ * shared counter and writing its result to shared memory, because MUMPS 5.5
+ * as Debian builds it (without OpenMP, its local arrays static) is not
+ * reentrant: two instances factorizing at once in one process fail with
+ * INFOG(1) = -13. A process of its own also contains the library's failures
+ * when an allocation fails (its memory-size bookkeeping writes through a null
+ * pointer): the parent reports them as errors. Results do not depend on
+ * which process solved a frequency. */
+#define ICNTL(i) icntl[(i) - 1]
+#define INFOG(i) infog[(i) - 1]
 
-/* Full (both triangles) copy of a stype-1 matrix on the union pattern of K and M. */
-static cholmod_sparse *full(cholmod_sparse *A, cholmod_common *cm) { return cholmod_copy(A, 0, 1, cm); }
+typedef struct upper {   /* the union pattern of K and M, upper triangle, 1-based */
+    int n;
+    int64_t nz;
+    MUMPS_INT *irn, *jcn;
+    double *kx, *mx;
+} upper;
 
-int fea_response_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, const double *const *L,
-                        int nl, const double *const *W, int nw, double complex *out, char *err, size_t errlen)
+static int upper_pattern(const fea_system *s, upper *u, char *err, size_t errlen)
 {
     cholmod_common *cm = s->cm;
-    int n = s->n;
-    cholmod_sparse *Kf = full(s->K, cm), *Mf = full(s->M, cm);
     double one[2] = {1, 0}, zero[2] = {0, 0};
-    cholmod_sparse *Ku = cholmod_add(Kf, Mf, one, zero, 1, 1, cm), *Mu = cholmod_add(Kf, Mf, zero, one, 1, 1, cm);
-    cholmod_free_sparse(&Kf, cm);
-    cholmod_free_sparse(&Mf, cm);
-    int nz = (int)((int *)Ku->p)[n];
-    if (nz != ((int *)Mu->p)[n] || memcmp(Ku->i, Mu->i, sizeof(int) * (size_t)nz)) {
-        snprintf(err, errlen, "internal error: K and M patterns differ");
+    /* the same sum twice, once keeping K's values and once M's: the same pattern */
+    cholmod_sparse *Ku = cholmod_add(s->K, s->M, one, zero, 1, 1, cm), *Mu = cholmod_add(s->K, s->M, zero, one, 1, 1, cm);
+    if (!Ku || !Mu || Ku->stype <= 0 || ((int *)Ku->p)[s->n] != ((int *)Mu->p)[s->n]) {
+        snprintf(err, errlen, "internal error: K and M are not upper-triangular symmetric matrices of one pattern");
         cholmod_free_sparse(&Ku, cm); cholmod_free_sparse(&Mu, cm);
         return -1;
     }
     const int *Ap = Ku->p, *Ai = Ku->i;
-    const double *kx = Ku->x, *mx = Mu->x;
-    double *Ax = ms_xmalloc(sizeof(double) * (size_t)nz), *Az = ms_xmalloc(sizeof(double) * (size_t)nz);
-    for (int k = 0; k < nz; k++) { Ax[k] = kx[k]; Az[k] = 0; }
-    void *sym = NULL;
-    int st = umfpack_check(umfpack_zi_symbolic(n, n, Ap, Ai, Ax, Az, &sym, NULL, NULL));
-    free(Ax); free(Az);
-    if (st != UMFPACK_OK) {
-        snprintf(err, errlen, "UMFPACK symbolic analysis failed (%d)", st);
-        cholmod_free_sparse(&Ku, cm); cholmod_free_sparse(&Mu, cm);
-        return -1;
-    }
-    int failed = 0;
-#pragma omp parallel
-    {
-        double *ax = ms_xmalloc(sizeof(double) * (size_t)nz), *az = ms_xmalloc(sizeof(double) * (size_t)nz);
-        double *xr = ms_xmalloc(sizeof(double) * (size_t)n), *xi = ms_xmalloc(sizeof(double) * (size_t)n);
-        double *bz = ms_xcalloc((size_t)n, sizeof(double));
-        double ctl[UMFPACK_CONTROL];
-        umfpack_zi_defaults(ctl);
-#pragma omp for schedule(dynamic, 1)
-        for (int q = 0; q < nf; q++) {
-            double w = 2 * M_PI * f[q];
-            double ak, am;
-            switch (d->kind) {
-            case FEA_DAMP_HYST: ak = d->eta; am = 0; break;
-            case FEA_DAMP_RAYLEIGH: ak = w * d->beta; am = w * d->alpha; break;
-            default: ak = 2 * fea_damping_zeta(d, f[q]); am = 0; break;
-            }
-            for (int k = 0; k < nz; k++) {
-                ax[k] = kx[k] - w * w * mx[k];
-                az[k] = ak * kx[k] + am * mx[k];
-            }
-            void *num = NULL;
-            int r = umfpack_check(umfpack_zi_numeric(Ap, Ai, ax, az, sym, &num, ctl, NULL));
-            for (int j = 0; j < nl && r == UMFPACK_OK; j++) {
-                r = umfpack_check(umfpack_zi_solve(UMFPACK_A, Ap, Ai, ax, az, xr, xi, L[j], bz, num, ctl, NULL));
-                for (int i = 0; i < nw && r == UMFPACK_OK; i++)
-                    out[((size_t)q * nw + i) * nl + j] = dotv(W[i], xr, n) + I * dotv(W[i], xi, n);
-            }
-            if (num) umfpack_zi_free_numeric(&num);
-            if (r != UMFPACK_OK) {
-#pragma omp atomic write
-                failed = 1;
-                for (int i = 0; i < nw * nl; i++) out[(size_t)q * nw * nl + i] = NAN;
-                continue;
-            }
+    u->n = s->n;
+    u->nz = Ap[s->n];
+    u->irn = ms_xmalloc(sizeof *u->irn * (size_t)u->nz);
+    u->jcn = ms_xmalloc(sizeof *u->jcn * (size_t)u->nz);
+    u->kx = ms_xmalloc(sizeof(double) * (size_t)u->nz);
+    u->mx = ms_xmalloc(sizeof(double) * (size_t)u->nz);
+    for (int j = 0; j < s->n; j++)
+        for (int k = Ap[j]; k < Ap[j + 1]; k++) {
+            u->irn[k] = Ai[k] + 1;
+            u->jcn[k] = j + 1;
         }
-        free(ax); free(az); free(xr); free(xi); free(bz);
-    }
-    umfpack_zi_free_symbolic(&sym);
+    memcpy(u->kx, Ku->x, sizeof(double) * (size_t)u->nz);
+    memcpy(u->mx, Mu->x, sizeof(double) * (size_t)u->nz);
     cholmod_free_sparse(&Ku, cm);
     cholmod_free_sparse(&Mu, cm);
-    if (failed) { snprintf(err, errlen, "singular dynamic stiffness at some frequency (undamped resonance?)"); return -1; }
+    return 0;
+}
+
+static void upper_free(upper *u) { free(u->irn); free(u->jcn); free(u->kx); free(u->mx); }
+
+/* A job; workspace estimates too small (-8, -9) are retried with more. */
+static int mumps_call(ZMUMPS_STRUC_C *id, int job)
+{
+    id->job = job;
+    zmumps_c(id);
+    for (int tries = 0; (id->INFOG(1) == -8 || id->INFOG(1) == -9) && tries < 4; tries++) {
+        id->ICNTL(14) = id->ICNTL(14) * 2 + 20;   /* the workspace margin, percent */
+        zmumps_c(id);
+    }
+    return id->INFOG(1);
+}
+
+/* What the solver processes share: the next frequency, the first one's
+ * memory estimate, each frequency's MUMPS status and its results. */
+typedef struct shared {
+    atomic_int next;
+    int est_mb;
+    int code;   /* the analysis's error, INFOG(1) */
+    int status[];
+} shared;
+
+enum { CHILD_OOM = 3, CHILD_FAIL = 4 };
+
+/* One solver process: never returns; exits 0, CHILD_OOM or CHILD_FAIL. */
+static void solver(const upper *u, const fea_damping *d, const double *f, int nf, const double *const *L, int nl,
+                   const double *const *W, int nw, shared *sh, double complex *out, int report_fd)
+{
+    int n = u->n;
+    double complex *a = malloc(sizeof *a * (size_t)u->nz), *x = malloc(sizeof *x * (size_t)n * (size_t)nl);
+    if (!a || !x) _exit(CHILD_OOM);
+    ZMUMPS_STRUC_C id;
+    memset(&id, 0, sizeof id);
+    id.sym = 2;      /* general symmetric: LDL' with 1x1 and 2x2 pivots */
+    id.par = 1;
+    id.comm_fortran = -987654;   /* MUMPS's USE_COMM_WORLD: the sequential library ignores it */
+    id.job = -1;
+    zmumps_c(&id);
+    id.ICNTL(1) = id.ICNTL(2) = id.ICNTL(3) = -1;   /* no printing: errors come back as codes */
+    id.ICNTL(4) = 0;
+    id.ICNTL(7) = 4;    /* PORD: the least fill on the shell meshes tried, and deterministic (SCOTCH 7,
+                           the automatic choice, threads its ordering: digits changed run to run) */
+    id.ICNTL(12) = 1;   /* the ordering from the pattern alone: the same for every frequency */
+    id.n = n;
+    id.nnz = u->nz;
+    id.irn = u->irn;
+    id.jcn = u->jcn;
+    int st = id.INFOG(1) < 0 ? id.INFOG(1) : mumps_call(&id, 1);
+    if (report_fd >= 0) {   /* the first solver tells the parent the memory a solver needs */
+        sh->est_mb = st < 0 ? 0 : id.INFOG(17);
+        if (write(report_fd, "", 1) != 1) _exit(CHILD_FAIL);
+        close(report_fd);
+    }
+    if (st == -13) _exit(CHILD_OOM);
+    if (st < 0) { sh->code = st; _exit(CHILD_FAIL); }
+    for (int q; (q = atomic_fetch_add(&sh->next, 1)) < nf;) {
+        double w = 2 * M_PI * f[q];
+        double ak, am;
+        switch (d->kind) {
+        case FEA_DAMP_HYST: ak = d->eta; am = 0; break;
+        case FEA_DAMP_RAYLEIGH: ak = w * d->beta; am = w * d->alpha; break;
+        default: ak = 2 * fea_damping_zeta(d, f[q]); am = 0; break;
+        }
+        for (int64_t k = 0; k < u->nz; k++) a[k] = u->kx[k] - w * w * u->mx[k] + I * (ak * u->kx[k] + am * u->mx[k]);
+        id.a = (ZMUMPS_COMPLEX *)a;
+        int r = mumps_call(&id, 2);
+        if (r >= 0) {
+            for (int j = 0; j < nl; j++)
+                for (int i = 0; i < n; i++) x[(size_t)j * n + i] = L[j][i];
+            id.rhs = (ZMUMPS_COMPLEX *)x;
+            id.nrhs = nl;
+            id.lrhs = n;
+            r = mumps_call(&id, 3);
+        }
+        if (r == -13) _exit(CHILD_OOM);
+        sh->status[q] = r < 0 ? r : 1;
+        for (int j = 0; j < nl && r >= 0; j++)
+            for (int i = 0; i < nw; i++) {
+                const double complex *xj = x + (size_t)j * n;
+                double complex acc = 0;
+                for (int k = 0; k < n; k++) acc += W[i][k] * xj[k];
+                out[((size_t)q * nw + i) * nl + j] = acc;
+            }
+    }
+    _exit(0);   /* the factor goes with the process: no MUMPS termination, no stdio */
+}
+
+static long avail_mb(void)
+{
+    long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+    return pages > 0 && size > 0 ? (long)((double)pages * size / 1048576) : 0;
+}
+
+int fea_response_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, const double *const *L,
+                        int nl, const double *const *W, int nw, double complex *out, char *err, size_t errlen)
+{
+    if (nf <= 0) return 0;
+    upper u;
+    if (upper_pattern(s, &u, err, errlen)) return -1;
+    size_t nout = (size_t)nf * nw * nl, head = (sizeof(shared) + sizeof(int) * (size_t)nf + 15) / 16 * 16;
+    size_t bytes = head + sizeof(double complex) * nout;
+    void *map = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (map == MAP_FAILED) ms_oom();
+    shared *sh = map;
+    double complex *res = (double complex *)((char *)map + head);
+    atomic_init(&sh->next, 0);
+    int want = omp_get_max_threads() < nf ? omp_get_max_threads() : nf, nchild = 0, pfd[2];
+    pid_t pid[64];
+    if (want > 64) want = 64;
+    if (pipe(pfd)) ms_oom();
+    fflush(NULL);   /* nothing buffered is written twice */
+    for (int c = 0; c < want; c++) {
+        pid_t p = fork();
+        if (p < 0) {
+            if (!nchild) ms_oom();
+            break;
+        }
+        if (p == 0) {
+            close(pfd[0]);
+            if (c) close(pfd[1]);
+            solver(&u, d, f, nf, L, nl, W, nw, sh, res, c ? -1 : pfd[1]);
+        }
+        pid[nchild++] = p;
+        if (c == 0) {   /* more solvers only as the memory the first one needs allows */
+            close(pfd[1]);
+            char b;
+            ssize_t got = read(pfd[0], &b, 1);
+            close(pfd[0]);
+            long fits = sh->est_mb > 0 ? avail_mb() / (2L * sh->est_mb) : 0;
+            if (got != 1 || fits < want) want = got != 1 ? 1 : (int)(fits > 1 ? fits : 1);
+        }
+    }
+    int oom = 0, fail = 0, sig = 0, status = 0;
+    for (int c = 0; c < nchild; c++) {
+        int ws;
+        while (waitpid(pid[c], &ws, 0) < 0)
+            if (errno != EINTR) { fail = 1; break; }
+        if (WIFSIGNALED(ws)) sig = WTERMSIG(ws);
+        else if (WEXITSTATUS(ws) == CHILD_OOM) oom = 1;
+        else if (WEXITSTATUS(ws)) fail = 1, status = WEXITSTATUS(ws);
+    }
+    upper_free(&u);
+    int singular = 0;
+    for (int q = 0; q < nf; q++) {
+        if (sh->status[q] == 0) fail = 1;   /* never solved: a solver ended early */
+        if (sh->status[q] < 0) singular = 1;
+    }
+    for (size_t i = 0; i < nout; i++) out[i] = res[i];
+    int sh_code = sh->code;
+    munmap(map, bytes);
+    if (oom) ms_oom();
+    if (sig) {
+        snprintf(err, errlen, "the direct solver (MUMPS) ended by signal %d, as it does when an allocation fails", sig);
+        return -1;
+    }
+    if (fail && sh_code) { snprintf(err, errlen, "the direct solver's analysis (MUMPS) failed: INFOG(1) = %d", sh_code); return -1; }
+    if (fail && status != CHILD_FAIL && status) {
+        snprintf(err, errlen, "the direct solver (MUMPS) ended with status %d", status);
+        return -1;
+    }
+    if (fail) { snprintf(err, errlen, "the direct solver (MUMPS) failed"); return -1; }
+    if (singular) { snprintf(err, errlen, "singular dynamic stiffness at some frequency (undamped resonance?)"); return -1; }
     return 0;
 }
 

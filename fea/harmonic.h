@@ -1,7 +1,8 @@
 /* Harmonic response of the drive force, reduced to the mean displacement
  * of the radiating surface u_mean(f) = r . x(f):
- *  direct: (K (1 + j a_k) + M (-w^2 + j a_m)) x = f, one complex sparse
- *          solve (UMFPACK) per frequency on a symbolic analysis done once;
+ *  direct: (K (1 + j a_k) + M (-w^2 + j a_m)) x = f, complex symmetric:
+ *          one LDL' factorization (MUMPS) per frequency on an analysis done
+ *          once;
  *  modal:  sum over modes of (r.phi)(phi.f) / D_i(w), plus the static
  *          residual r.K^-1 f - sum (r.phi)(phi.f)/lambda_i for the modes
  *          left out.

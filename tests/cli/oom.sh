@@ -41,9 +41,10 @@ sweep() {
     rm -rf "$t/cache"
     "$MSSPICE" run "$deck" "$@" -o "$t/ref.csv" 2> /dev/null
     rm -rf "$t/cache"
+    rm -f "$t/n"
     FAILMALLOC_COUNT="$t/n" LD_PRELOAD="$t/fm.so" "$MSSPICE" run "$deck" "$@" -o "$t/o.csv" 2> /dev/null
     cmp -s "$t/o.csv" "$t/ref.csv" || { echo "FAIL: $deck differs under the shim without a failure"; fails=1; }
-    total=$(cat "$t/n")
+    total=$(sort -n "$t/n" | tail -1)   # the furthest any process counted
     n=$first clean=0 oom=0 tolerated=0 runtime=0
     while [ $n -le $total ]; do
         rm -rf "$t/cache" "$t/o.csv"

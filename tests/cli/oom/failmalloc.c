@@ -1,12 +1,16 @@
 /* LD_PRELOAD shim for tests/cli/oom.sh: the FAILMALLOC_AT-th call (from 1)
  * of malloc, calloc and realloc together returns NULL with ENOMEM, as KLU's
  * own tests fail their Nth allocation; with FAILMALLOC_COUNT=FILE the number
- * of calls is written there at exit. glibc's own entry points do the work,
- * so the shim itself never allocates. */
+ * of calls is appended there at exit, a line per process (a forked child
+ * counts on from its parent's count and ends with _exit). glibc's own entry
+ * points do the work, so the shim itself never allocates. */
 #define _GNU_SOURCE
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 extern void *__libc_malloc(size_t);
 extern void *__libc_calloc(size_t, size_t);
@@ -32,6 +36,17 @@ void *realloc(void *p, size_t n) { return fail() ? NULL : __libc_realloc(p, n); 
 __attribute__((destructor)) static void report(void)
 {
     const char *f = getenv("FAILMALLOC_COUNT");
-    FILE *fp = f ? fopen(f, "w") : NULL;
-    if (fp) { fprintf(fp, "%ld\n", calls); fclose(fp); }
+    int fd = f ? open(f, O_WRONLY | O_APPEND | O_CREAT, 0644) : -1;
+    if (fd < 0) return;
+    char b[24];
+    int len = snprintf(b, sizeof b, "%ld\n", calls);
+    if (write(fd, b, (size_t)len) != len) { /* a short count only narrows the test */ }
+    close(fd);
+}
+
+void _exit(int status)
+{
+    report();
+    syscall(SYS_exit_group, status);
+    for (;;) {}
 }
