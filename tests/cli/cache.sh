@@ -3,9 +3,12 @@
 # --no-cache recomputes the same numbers and writes nothing; a cache
 # directory with a path of 2,500 characters holds its entry (paths were cut
 # at 2,200) and the second run reads it; an entry with one byte flipped,
-# cut short, with another key (as one copied under another name) or with
+# cut short, with another key, copied under another entry's name or with
 # bytes past its end is reported as damaged, computed again (the same
-# numbers) and replaced.
+# numbers) and replaced; a bit flipped in any field (the magic, the key, the
+# count, the first, a middle and the last value, the checksum) is caught;
+# two runs writing the same entry at once both give the uncached numbers
+# and leave one whole entry that a third run reads without a warning.
 set -e
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 export MSSPICE_CACHE="$t/cache"
@@ -42,6 +45,44 @@ damage "b[:1000] + bytes([b[1000] ^ 1]) + b[1001:]" "its checksum does not match
 damage "b[:len(b) // 2]" "it is cut short"
 damage "b[:16] + bytes([b[16] ^ 0xff]) + b[17:]" "it was made for another model or sweep"
 damage "b + b'x'" "it runs past its end"
+# a bit flipped in each field: whichever check sees it, the entry is not read
+rm -rf "$t/cache"
+$MSSPICE run $deck -o /dev/null 2> /dev/null
+e=$(ls "$t/cache"/*.zfea)
+cp "$e" "$t/good"
+size=$(wc -c < "$t/good")
+for at in 0 15 16 23 24 27 28 43 $((size / 2)) $((size - 9)) $((size - 8)) $((size - 1)); do
+    python3 -c "import sys; b = bytearray(open(sys.argv[1], 'rb').read()); b[int(sys.argv[3])] ^= 0x10; open(sys.argv[2], 'wb').write(b)" \
+        "$t/good" "$e" "$at"
+    $MSSPICE run $deck -o "$t/h.csv" 2> "$t/err"
+    cmp "$t/a.csv" "$t/h.csv" || { echo "a bit flipped at byte $at of $size changed the output"; exit 1; }
+    grep -q "warning: model 'dia': the FEA cache entry $e is damaged (" "$t/err" ||
+        { echo "no warning for a bit flipped at byte $at of $size"; cat "$t/err"; exit 1; }
+done
+# an entry copied under another model's name
+rm -rf "$t/cache"
+$MSSPICE run $deck -o /dev/null 2> /dev/null
+$MSSPICE run "$t/dome.cir" -o /dev/null 2> /dev/null
+[ "$(ls "$t/cache" | wc -l)" -eq 2 ]
+first=$(ls "$t/cache"/*.zfea | head -1) second=$(ls "$t/cache"/*.zfea | tail -1)
+cp "$first" "$t/first"; cp "$t/first" "$second"; cp "$t/first" "$t/copied"
+$MSSPICE run $deck -o "$t/h.csv" 2> "$t/err"; $MSSPICE run "$t/dome.cir" -o "$t/i.csv" 2>> "$t/err"
+cmp "$t/a.csv" "$t/h.csv" && cmp "$t/d.csv" "$t/i.csv"
+[ "$(grep -c "is damaged (it was made for another model or sweep): computed again and replaced" "$t/err")" -eq 1 ] ||
+    { echo "no warning for an entry under another's name"; cat "$t/err"; exit 1; }
+# two runs writing one entry at once, three times over
+for round in 1 2 3; do
+    rm -rf "$t/cache"
+    $MSSPICE run $deck -o "$t/p1.csv" 2> "$t/e1" & p1=$!
+    $MSSPICE run $deck -o "$t/p2.csv" 2> "$t/e2" & p2=$!
+    wait $p1; wait $p2
+    cmp "$t/a.csv" "$t/p1.csv" && cmp "$t/a.csv" "$t/p2.csv"
+    [ "$(ls -A "$t/cache" | wc -l)" -eq 1 ] || { echo "two writers left: $(ls -A "$t/cache")"; exit 1; }
+    $MSSPICE run $deck -o "$t/p3.csv" --stats 2> "$t/e3"
+    cmp "$t/a.csv" "$t/p3.csv"
+    ! grep -q "damaged\|warning" "$t/e1" "$t/e2" "$t/e3" && grep -q ' 0 FEA solves;' "$t/e3" ||
+        { cat "$t/e1" "$t/e2" "$t/e3"; exit 1; }
+done
 long="$t/$(printf 'd%.0s' $(seq 200))"
 for i in 1 2 3 4 5 6 7 8 9 10 11; do long="$long/$(printf 'c%.0s' $(seq 220))"; done
 [ ${#long} -gt 2500 ]
