@@ -122,7 +122,8 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
         s->mass += mt->rho * mt->t * fr.area;
     }
     /* drive: total force F along +z, spread by length over an edge set,
-     * by area over an element set, equally over a node set */
+     * by area over an element set (each node's consistent share int N_i dA,
+     * as the radiating set below), equally over a node set */
     s->f = ms_xcalloc((size_t)(n ? n : 1), sizeof(double));
     s->F = force;
     if (drive) {
@@ -138,11 +139,12 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
             for (int i = 0; i < drive->n; i++) {
                 double x[4][3], fv[24];
                 int ids[4], nn = elem_nodes(m, drive->items[i], x, ids);
-                fea_shell_pressure((const double (*)[3])x, nn, 1.0, fv);
-                fea_frame fr;
-                fea_shell_frame((const double (*)[3])x, nn, &fr);
-                for (int k = 0; k < nn; k++) { w[ids[k]] += fr.area / nn; }
-                tot += fr.area;
+                fea_shell_pressure((const double (*)[3])x, nn, 1.0, fv);   /* int N_i dA times the unit normal */
+                for (int k = 0; k < nn; k++) {
+                    double wk = sqrt(fv[6 * k] * fv[6 * k] + fv[6 * k + 1] * fv[6 * k + 1] + fv[6 * k + 2] * fv[6 * k + 2]);
+                    w[ids[k]] += wk;
+                    tot += wk;
+                }
             }
         else
             for (int i = 0; i < drive->n; i++) { w[drive->items[i]] += 1; tot += 1; }

@@ -10,7 +10,7 @@
 #include "../util/kv.h"
 #include "harmonic.h"
 
-#define FEA_VERSION "msspice-fea-4"   /* 4: the modal residual damped as the kept modes */
+#define FEA_VERSION "msspice-fea-5"   /* 5: a surface drive by consistent nodal shares */
 
 enum { FEA_GEO_MICRO, FEA_GEO_DISC, FEA_GEO_RECT, FEA_GEO_MESH };
 enum { FEA_MODAL, FEA_DIRECT };

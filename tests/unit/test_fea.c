@@ -87,6 +87,21 @@ int main(void)
         fea_system s2;
         CHECK("fea.disc.assemble_radiate", !fea_assemble(&m, mat, 1, fx, 2, NULL, 0, all, &cm, &s2, &bad), "assembly failed");
         pressure_vector(&m, &s2, 1.0, s2.f);
+        {   /* a force driving a surface is that of a uniform pressure F/A: the consistent nodal
+             * shares int N_i dA, not A_e/4 per corner (they differ on the O-grid's skewed quads) */
+            fea_system s3;
+            double F = 0.13, A = fea_set_area(&m, all), worst = 0, big = 0;
+            CHECK("fea.disc.assemble_drive", !fea_assemble(&m, mat, 1, fx, 2, all, F, all, &cm, &s3, &bad), "assembly failed");
+            double *fp = calloc((size_t)s3.n, sizeof(double));
+            pressure_vector(&m, &s3, F / A, fp);
+            for (int i = 0; i < s3.n; i++) {
+                worst = fmax(worst, fabs(s3.f[i] - fp[i]));
+                big = fmax(big, fabs(fp[i]));
+            }
+            CHECK("fea.disc.drive_consistent", worst <= 1e-12 * big, "drive differs from the pressure's loads by %g of %g", worst, big);
+            free(fp);
+            fea_system_free(&s3);
+        }
         fea_damping dmp = {.kind = FEA_DAMP_HYST, .eta = 0.05};
         double lam[10], guess[10] = {3.196, 6.306, 9.439, 12.577, 15.716, 18.857, 21.997, 25.138, 28.279, 31.420};
         for (int k = 0; k < 10; k++) {   /* bisection on the characteristic equation */
