@@ -71,13 +71,17 @@ int ms_cmd_modes(int argc, char **argv)
     }
     fea_card fc = {card->name, card->loc, card->n, card->kv};
     configured = 1;
-    if (fea_model_configure(&fm, &fc, &L.d) || fea_model_build(&fm, &L.d, &card->loc) ||
+    int bad = fea_model_configure(&fm, &fc, &L.d);
+    fm.modes_only = 1;
+    if (bad || fea_model_build(&fm, &L.d, &card->loc) ||
         fea_model_modes(&fm, n, 0, &L.d, &card->loc)) { rc = 2; goto done; }
     double fcut = fm.modes_factor * fm.ftop;   /* the default modal basis's cut, for a sweep within ftop */
     int below = fea_count_below(&fm.sys, pow(2 * M_PI * fcut, 2));
-    ms_note(&L.d, &card->loc, "model '%s': %d nodes, %d elements, %d free DOF, radiating area %.5e m^2, mass %.5e kg; "
+    char area[64] = "no radiating set";
+    if (fm.sys.area > 0) snprintf(area, sizeof area, "radiating area %.5e m^2", fm.sys.area);
+    ms_note(&L.d, &card->loc, "model '%s': %d nodes, %d elements, %d free DOF, %s, mass %.5e kg; "
             "%d modes below %.6g Hz (modesfactor x ftop: the modal basis of a sweep within ftop)", card->name,
-            fm.mesh.nn, fm.mesh.ne, fm.sys.n, fm.sys.area, fm.sys.mass, below, fcut);
+            fm.mesh.nn, fm.mesh.ne, fm.sys.n, area, fm.sys.mass, below, fcut);
     FILE *out = ms_open_out(outpath);
     if (!out) { rc = 2; goto done; }
     write_modes(out, &fm, n, v->numdgt);

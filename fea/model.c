@@ -439,10 +439,14 @@ int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
         fx[i].dofs = fm->fix[i].dofs;
         if (!fx[i].set) return -1;
     }
-    const fea_set *drive = need_set(fm, fm->drive, d, loc, "drive=");
-    const fea_set *rad = need_set(fm, fm->radiate, d, loc, "radiate=");
-    if (!drive || !rad) return -1;
-    if (rad->kind != FEA_SET_ELEMS) {
+    /* modes alone need neither a drive nor a radiating set: a default group
+     * the mesh lacks is left out then; a group the card names must exist */
+    int skip_drive = fm->modes_only && !card_has(&fm->card, "drive") && !fea_mesh_find_set(&fm->mesh, fm->drive);
+    int skip_rad = fm->modes_only && !card_has(&fm->card, "radiate") && !fea_mesh_find_set(&fm->mesh, fm->radiate);
+    const fea_set *drive = skip_drive ? NULL : need_set(fm, fm->drive, d, loc, "drive=");
+    const fea_set *rad = skip_rad ? NULL : need_set(fm, fm->radiate, d, loc, "radiate=");
+    if ((!drive && !skip_drive) || (!rad && !skip_rad)) return -1;
+    if (rad && rad->kind != FEA_SET_ELEMS) {
         ms_error(d, loc, "model '%s': radiate=%s must be a surface group", fm->card.name, fm->radiate);
         return -1;
     }

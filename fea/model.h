@@ -42,6 +42,8 @@ typedef struct fea_model {
     double modes_factor;        /* modal: modes up to this times the top frequency */
     double ftop;                /* modal: the top frequency the basis is for, unless the sweep goes higher */
     int port_coil;              /* impedance at the coil's velocity instead of u_mean */
+    int modes_only;             /* set before the build: no impedance, so drive and radiate groups are
+                                   optional where the card does not name them */
     int mesh_built;
     int no_damping;             /* a geometry other than the microspeaker without damping keys */
     /* told at the start of each phase of an impedance (mesh and matrices,
