@@ -64,7 +64,7 @@ ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *sc
     }
     if (close) { ms_error(d, &c->loc, "missing ')' in .model '%s'", m->name); return NULL; }
     if (i < c->nit) { ms_error(d, &c->it[i]->loc, "unexpected '%s' after ')'", nl_item_text(c->it[i])); return NULL; }
-    ms_vec_push(A, &dsn->models, m);
+    ms_design_add_model(dsn, m);
     return m;
 }
 

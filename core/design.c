@@ -20,6 +20,7 @@ ms_design *ms_design_new(void)
     ms_vec_push(a, &d->scopes, d->global);
     ms_strmap_init(&d->nodemap);
     ms_strmap_init(&d->elemmap);
+    ms_strmap_init(&d->modelmap);
     ms_strmap_init(&d->failed);
     ms_strmap_init(&d->globals);
     ms_vec_push(a, &d->nodes, "0");
@@ -34,6 +35,7 @@ void ms_design_free(ms_design **d)
     if (!d || !*d) return;
     ms_strmap_free(&(*d)->nodemap);
     ms_strmap_free(&(*d)->elemmap);
+    ms_strmap_free(&(*d)->modelmap);
     ms_strmap_free(&(*d)->failed);
     ms_strmap_free(&(*d)->globals);
     ms_arena *a = (*d)->arena;
@@ -65,11 +67,14 @@ int ms_design_node(ms_design *d, const char *name, const ms_loc *loc)
 int ms_design_find_elem(const ms_design *d, const char *name) { return ms_strmap_get(&d->elemmap, name); }
 int ms_design_failed_elem(const ms_design *d, const char *name) { return ms_strmap_get(&d->failed, name) >= 0; }
 
-int ms_design_find_model(const ms_design *d, const char *name)
+/* a map, not a scan: every instance of a subcircuit adds its own models,
+ * and every element of every instance looks its model up */
+int ms_design_find_model(const ms_design *d, const char *name) { return ms_strmap_get(&d->modelmap, name); }
+
+void ms_design_add_model(ms_design *d, ms_modelcard *m)
 {
-    for (int i = 0; i < d->models.n; i++)
-        if (!strcmp(((ms_modelcard *)d->models.v[i])->name, name)) return i;
-    return -1;
+    if (ms_strmap_get(&d->modelmap, m->name) < 0) ms_strmap_put(&d->modelmap, m->name, d->models.n);
+    ms_vec_push(d->arena, &d->models, m);
 }
 
 ms_delem *ms_design_add_elem(ms_design *d, const ms_elem_type *t, const char *name, ms_loc loc, int *node)

@@ -84,7 +84,8 @@ typedef struct ms_design {
     double vport;                /* .options vport: that warning's level, m/s peak (0: none) */
     int nprint;                  /* of them printed */
     /* .model cards */
-    ms_vec models;               /* ms_modelcard * */
+    ms_vec models;               /* ms_modelcard *, added by ms_design_add_model */
+    ms_strmap modelmap;          /* name -> index of its first card */
     /* what analyses add (analyses/step.c, analyses/meas.c) */
     struct ms_stepplan *steps;
     struct ms_doeplan *doe;      /* .doe (analyses/doe.c) */
@@ -104,6 +105,7 @@ int  ms_design_find_elem(const ms_design *d, const char *name);           /* ind
 /* An element written in the deck whose card was rejected (its error told). */
 int  ms_design_failed_elem(const ms_design *d, const char *name);
 int  ms_design_find_model(const ms_design *d, const char *name);          /* index or -1 */
+void ms_design_add_model(ms_design *d, ms_modelcard *m);
 static inline ms_delem *ms_design_elem(const ms_design *d, int i) { return d->elems.v[i]; }
 static inline int ms_design_nelems(const ms_design *d) { return d->elems.n; }
 /* A new element of type t named name (lower case, hierarchical); its arrays

@@ -14,8 +14,9 @@
 #include "dots.h"
 #include "lower.h"
 
+long ms_elab_max_expanded = 1000000;
+
 #define MAX_DEPTH 50
-#define MAX_EXPANDED 1000000     /* elements and instances of an expanded deck */
 /* The multiplier of an instance (its m= times its parents'), a parameter of
  * its scope under a name no netlist can write. */
 #define MVAR "<m>"
@@ -718,14 +719,14 @@ ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
     check_models(&x);
     ms_vec memo = {0};
     double size = expansion_size(&k->top, 0, &memo, x.t);
-    if (size > MAX_EXPANDED)
-        ms_error(dg, NULL, "the deck expands to %.4g elements and subcircuit instances, more than %d: subcircuits "
-                 "holding several instances of others multiply them level by level", size, MAX_EXPANDED);
+    if (size > ms_elab_max_expanded)
+        ms_error(dg, NULL, "the deck expands to %.4g elements and subcircuit instances, more than %ld: subcircuits "
+                 "holding several instances of others multiply them level by level", size, ms_elab_max_expanded);
     else expand(&x, &top, 0);
     ms_strmap_free(&top.ports);
     resolve_refs(&x);
     /* not expanded: the output lines would only report that the circuit has nothing */
-    if (size <= MAX_EXPANDED) ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
+    if (size <= ms_elab_max_expanded) ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
     if (d->sweep.given) {
         double *f;
         ms_eval_sweep(&d->sweep, chk(&x), &f);

@@ -17,6 +17,9 @@ enum { MS_ELAB_NO_ANALYSIS = 1 };   /* reports on elements only (ts, modes): .ac
  * deck without elements or without .ac, are made only when d has no
  * errors). The deck must outlive the design (its expressions are the
  * deck's). */
+/* The most elements and subcircuit instances a deck may expand to (a deck
+ * above it is an error before any expansion); 1,000,000 unless changed. */
+extern long ms_elab_max_expanded;
 ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *d);
 
 #endif

@@ -13,6 +13,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
+    /* robustness, not scale: a million elements take over the time limit under the sanitizers */
+    ms_elab_max_expanded = 20000;
     char *text = malloc(size + 1);
     if (!text) return 0;
     memcpy(text, data, size);
