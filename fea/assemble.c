@@ -137,13 +137,12 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
             }
         else if (drive->kind == FEA_SET_ELEMS)
             for (int i = 0; i < drive->n; i++) {
-                double x[4][3], fv[24];
+                double x[4][3], wk[4];
                 int ids[4], nn = elem_nodes(m, drive->items[i], x, ids);
-                fea_shell_pressure((const double (*)[3])x, nn, 1.0, fv);   /* int N_i dA times the unit normal */
+                fea_shell_weights((const double (*)[3])x, nn, wk);
                 for (int k = 0; k < nn; k++) {
-                    double wk = sqrt(fv[6 * k] * fv[6 * k] + fv[6 * k + 1] * fv[6 * k + 1] + fv[6 * k + 2] * fv[6 * k + 2]);
-                    w[ids[k]] += wk;
-                    tot += wk;
+                    w[ids[k]] += wk[k];
+                    tot += wk[k];
                 }
             }
         else

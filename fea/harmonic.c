@@ -1,13 +1,13 @@
 #include "harmonic.h"
 #include "../util/xalloc.h"
-#include <math.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
 #include <errno.h>
+#include <math.h>
 #include <omp.h>
 #include <stdatomic.h>
 #include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <sys/mman.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -318,9 +318,9 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
     }
     int oom = 0, fail = 0, sig = 0, status = 0;
     for (int c = 0; c < nchild; c++) {
-        int ws;
-        while (waitpid(pid[c], &ws, 0) < 0)
-            if (errno != EINTR) { fail = 1; break; }
+        int ws, r;
+        while ((r = waitpid(pid[c], &ws, 0)) < 0 && errno == EINTR) {}
+        if (r < 0) { fail = 1; continue; }
         if (WIFSIGNALED(ws)) sig = WTERMSIG(ws);
         else if (WEXITSTATUS(ws) == CHILD_OOM) oom = 1;
         else if (WEXITSTATUS(ws)) fail = 1, status = WEXITSTATUS(ws);

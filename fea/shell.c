@@ -374,16 +374,24 @@ int fea_shell_matrices(const double (*x)[3], int nn, const fea_material *m, doub
     return 0;
 }
 
+int fea_shell_weights(const double (*x)[3], int nn, double *w)
+{
+    fea_frame f;
+    for (int i = 0; i < nn; i++) w[i] = 0;
+    if (fea_shell_frame(x, nn, &f)) return -1;
+    double mij[4][4];
+    mass_integrals(&f, nn, mij);
+    for (int i = 0; i < nn; i++)
+        for (int j = 0; j < nn; j++) w[i] += mij[i][j];   /* int N_i N_j summed over j: int N_i dA */
+    return 0;
+}
+
 void fea_shell_pressure(const double (*x)[3], int nn, double p, double *fv)
 {
     fea_frame f;
+    double w[4];
     memset(fv, 0, sizeof(double) * 6 * (size_t)nn);
-    if (fea_shell_frame(x, nn, &f)) return;
-    double mij[4][4];
-    mass_integrals(&f, nn, mij);
-    for (int i = 0; i < nn; i++) {
-        double w = 0;
-        for (int j = 0; j < nn; j++) w += mij[i][j];   /* int N_i dA */
-        for (int k = 0; k < 3; k++) fv[6 * i + k] = p * w * f.e[2][k];
-    }
+    if (fea_shell_weights(x, nn, w) || fea_shell_frame(x, nn, &f)) return;
+    for (int i = 0; i < nn; i++)
+        for (int k = 0; k < 3; k++) fv[6 * i + k] = p * w[i] * f.e[2][k];
 }

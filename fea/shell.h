@@ -28,6 +28,9 @@ typedef struct fea_frame {
 int fea_shell_frame(const double (*x)[3], int nn, fea_frame *f);
 /* Global stiffness and mass, (6 nn)^2, row-major. */
 int fea_shell_matrices(const double (*x)[3], int nn, const fea_material *m, double *K, double *M);
+/* Each node's share of the element's area, w[i] = int N_i dA (they sum to
+ * the area): 0, or -1 for a degenerate element (w all 0). */
+int fea_shell_weights(const double (*x)[3], int nn, double *w);
 /* Consistent nodal forces of a uniform pressure p on the element, along +e3
  * (global, 6 nn). */
 void fea_shell_pressure(const double (*x)[3], int nn, double p, double *f);

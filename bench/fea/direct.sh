@@ -20,12 +20,11 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 RUNS=${RUNS:-5}
 TIME=/usr/bin/time
-die() { echo "bench/fea/direct.sh: $*" >&2; exit 2; }
+. "$top/bench/lib.sh"
 case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
 [ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
 [ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-if [ -n "${KEEP:-}" ]; then mkdir -p "$KEEP" || exit 2; tmp=$(cd "$KEEP" && pwd)
-else tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT; trap 'exit 130' INT TERM; fi
+scratch
 # private copies: a rebuild meanwhile does not change what is timed
 cp "$MSSPICE" "$tmp/now" || exit 2
 builds=now
@@ -62,10 +61,6 @@ while [ "$i" -le "$RUNS" ]; do
     done
     i=$((i + 1))
 done
-med() { # $1 = timing stem, $2 = column (1 wall s, 2 peak RSS kB)
-    cat "$tmp"/t."$1".* | awk -v c="$2" '{print $c}' | sort -g |
-        awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'
-}
 echo
 echo "| build | threads | 1 frequency, s | 8 frequencies, s | per frequency, s | peak RSS, MB |"
 echo "|---|---:|---:|---:|---:|---:|"

@@ -45,20 +45,13 @@ RUNS=${RUNS:-5}
 TIME=/usr/bin/time
 meshes="cap disc"
 
-die() { echo "bench/fea/gmsh.sh: $*" >&2; exit 2; }
+. "$top/bench/lib.sh"
 case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
 [ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
 command -v "$CCX" > /dev/null 2>&1 || die "ccx not found (apt-get install calculix-ccx)"
 [ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
 
-if [ -n "${KEEP:-}" ]; then
-    mkdir -p "$KEEP" || exit 2
-    tmp=$(cd "$KEEP" && pwd)
-else
-    tmp=$(mktemp -d)
-    trap 'rm -rf "$tmp"' EXIT
-    trap 'exit 130' INT TERM
-fi
+scratch
 # a private copy of the binary: a rebuild meanwhile does not change what is timed
 cp "$MSSPICE" "$tmp/msspice" || exit 2
 msspice_src=$MSSPICE
@@ -230,10 +223,6 @@ for g in $meshes; do
 done
 echo
 
-med() { # $1 = mesh.label, $2 = column (1 wall s, 2 peak RSS kB): the median over the runs
-    cat "$tmp"/t."$1".* | awk -v c="$2" '{print $c}' | sort -g |
-        awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'
-}
 all() { i=1; s=""; while [ "$i" -le "$RUNS" ]; do s="$s $(cut -d' ' -f1 "$tmp/t.$1.$i")"; i=$((i + 1)); done; echo "$s"; }
 row() { printf '| %s | %.2f | %.0f |%s |\n' "$1" "$(med "$2" 1)" "$(awk -v k="$(med "$2" 2)" 'BEGIN {print k / 1024}')" "$(all "$2")"; }
 for g in $meshes; do

@@ -34,20 +34,13 @@ RUNS=${RUNS:-5}
 CCX_THREADS=${CCX_THREADS:-1}
 TIME=/usr/bin/time
 
-die() { echo "bench/fea/run.sh: $*" >&2; exit 2; }
+. "$top/bench/lib.sh"
 case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
 [ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
 command -v "$CCX" > /dev/null 2>&1 || die "ccx not found (apt-get install calculix-ccx)"
 [ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
 
-if [ -n "${KEEP:-}" ]; then
-    mkdir -p "$KEEP" || exit 2
-    tmp=$(cd "$KEEP" && pwd)
-else
-    tmp=$(mktemp -d)
-    trap 'rm -rf "$tmp"' EXIT
-    trap 'exit 130' INT TERM
-fi
+scratch
 # a private copy of the binary: a rebuild meanwhile does not change what is timed
 cp "$MSSPICE" "$tmp/msspice" || exit 2
 msspice_src=$MSSPICE
@@ -155,10 +148,6 @@ cmp -s "$tmp/z.a.csv" "$tmp/z.b.csv" || die "cached and uncached Z(f) outputs di
 ccx_points=$(grep '^ *100CL' "$tmp/ccx/zf.frd" | awk '{print $3}' | sort -gu | wc -l)
 frd_mb=$(du -m "$tmp/ccx/zf.frd" | cut -f1)
 
-med() { # $1 = label, $2 = column (1 wall s, 2 peak RSS kB): the median over the runs
-    cat "$tmp"/t."$1".* | awk -v c="$2" '{print $c}' | sort -g |
-        awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'
-}
 all() { i=1; s=""; while [ "$i" -le "$RUNS" ]; do s="$s $(cut -d' ' -f1 "$tmp/t.$1.$i")"; i=$((i + 1)); done; echo "$s"; }
 wa=$(med a 1); wb=$(med b 1); wc=$(med c 1); w0=$(med c0 1)
 ra=$(med a 2); rb=$(med b 2); rc=$(med c 2); r0=$(med c0 2)

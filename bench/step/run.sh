@@ -33,21 +33,14 @@ RUNS=${RUNS:-5}
 TIME=/usr/bin/time
 N=1000                                  # variants, as in vented-step.cir's .step line
 
-die() { echo "bench/step/run.sh: $*" >&2; exit 2; }
+. "$top/bench/lib.sh"
 case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
 [ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
 command -v "$NGSPICE" >/dev/null 2>&1 || die "ngspice not found (apt-get install ngspice)"
 [ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
 command -v python3 >/dev/null 2>&1 || die "python3 not found"
 
-if [ -n "${KEEP:-}" ]; then
-    mkdir -p "$KEEP" || exit 2
-    tmp=$(cd "$KEEP" && pwd)
-else
-    tmp=$(mktemp -d)
-    trap 'rm -rf "$tmp"' EXIT
-    trap 'exit 130' INT TERM
-fi
+scratch
 
 # a private copy of the binary: a rebuild while the benchmark runs does not change what is timed
 cp "$MSSPICE" "$tmp/msspice" || exit 2

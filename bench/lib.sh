@@ -1,0 +1,24 @@
+# What the benchmark scripts share; sourced after $top (the repository) is
+# set, as: . "$top/bench/lib.sh"
+
+# die MESSAGE: the script's name, the message, exit 2
+die() { echo "${0#"$top"/}: $*" >&2; exit 2; }
+
+# scratch: $tmp is KEEP=DIR (kept) or a fresh directory removed at exit
+scratch() {
+    if [ -n "${KEEP:-}" ]; then
+        mkdir -p "$KEEP" || exit 2
+        tmp=$(cd "$KEEP" && pwd)
+    else
+        tmp=$(mktemp -d)
+        trap 'rm -rf "$tmp"' EXIT
+        trap 'exit 130' INT TERM
+    fi
+}
+
+# med LABEL COLUMN: the median over the rounds' timing files $tmp/t.LABEL.*
+# of a column of /usr/bin/time -f '%e %M' (1 wall s, 2 peak RSS kB)
+med() {
+    cat "$tmp"/t."$1".* | awk -v c="$2" '{print $c}' | sort -g |
+        awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'
+}
