@@ -481,12 +481,19 @@ static fld_sol *bem_solve(const fld_model *mb, double f, char *err, size_t errle
     sy.c = ms_xcalloc((size_t)(M > 0 ? M : 1) * (size_t)ns, sizeof *sy.c);
     assemble(m, b, k, omega, cp, &sy);
     double complex *p = ms_xmalloc(sizeof *p * (size_t)n * (size_t)ns);
-    int rc = solve_lu(&sy, p);
+    /* The frequencies run on several threads (fld_sweep), but the serial OpenBLAS that provides
+     * LAPACK keeps its work buffers in one unlocked table: two threads inside it at once may share a
+     * buffer and return wrong factors, now and then. Its calls are one at a time; the assembly,
+     * the larger part of a solve, still runs on every thread. */
+    int rc;
+#pragma omp critical(ms_lapack)
+    rc = solve_lu(&sy, p);
     if (rc && M > 0) {
         /* A is near-singular here (an interior resonance of the plain equation): the QR route */
         memset(sy.b, 0, sizeof *sy.b * (size_t)n * (size_t)ns);
         memset(sy.c, 0, sizeof *sy.c * (size_t)M * (size_t)ns);
         assemble(m, b, k, omega, cp, &sy);
+#pragma omp critical(ms_lapack)
         rc = solve_qr(&sy, p);
     }
     free(cp);
