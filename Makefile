@@ -4,7 +4,10 @@ CFLAGS  ?= -O2 -g
 # Flags the build needs whatever CFLAGS the command line sets:
 MS_CFLAGS = -std=c11 -D_GNU_SOURCE -Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers -fopenmp -I/usr/include/suitesparse
 MUMPS   = -lzmumps_seq -ldmumps_seq
-LDLIBS  += -lnlopt -lgsl -lklu -lcholmod -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack $(MUMPS) -llapack -lblas -ldl -lm -fopenmp
+LDLIBS  += -lpagmo -lnlopt -lgsl -lklu -lcholmod -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack $(MUMPS) -llapack -lblas -ldl -lm -lstdc++ -fopenmp
+# the one C++ file, the shim to pagmo (analyses/pagmo.cpp), with the C compiler's C++ sibling
+CXX     = $(if $(findstring clang,$(CC)),clang++,g++)
+MS_CXXFLAGS = -std=c++17 -Wall -Wextra -Wno-unused-parameter -I/usr/include/eigen3
 PREFIX  ?= /usr/local
 # make MPI=1: the build with Open MPI (mpicc; mpirun -n N msspice run spreads variants over ranks), in build-mpi
 ifeq ($(MPI),1)
@@ -21,8 +24,9 @@ PARSER_GEN = $(BUILD)/gen/grammar.c $(BUILD)/gen/lexer.c
 # Folders depend one way: util <- parser, core, fea, io, field; core, fea, io, field <- elements;
 # parser, core, elements <- analyses <- elab; everything <- app.
 SRC = $(foreach d,util io parser core fea field elements analyses elab app,$(wildcard $(d)/*.c))
+CXXSRC = $(foreach d,analyses,$(wildcard $(d)/*.cpp))
 LIBSRC = $(filter-out app/main.c,$(SRC))
-OBJ = $(patsubst %.c,$(BUILD)/%.o,$(LIBSRC)) $(BUILD)/gen/grammar.o $(BUILD)/gen/lexer.o
+OBJ = $(patsubst %.c,$(BUILD)/%.o,$(LIBSRC)) $(patsubst %.cpp,$(BUILD)/%.o,$(CXXSRC)) $(BUILD)/gen/grammar.o $(BUILD)/gen/lexer.o
 BIN = $(BUILD)/msspice
 
 all: deps-check $(BIN)
@@ -51,6 +55,9 @@ $(BUILD)/gen/%.o: $(BUILD)/gen/%.c
 $(BUILD)/%.o: %.c $(BUILD)/gen/grammar.h
 	@mkdir -p $(dir $@)
 	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -MMD -MP -I$(BUILD)/gen -c -o $@ $<
+$(BUILD)/%.o: %.cpp
+	@mkdir -p $(dir $@)
+	$(CXX) $(MS_CXXFLAGS) $(CFLAGS) $(SAN) -MMD -MP -c -o $@ $<
 -include $(OBJ:.o=.d) $(BUILD)/app/main.d
 
 $(BUILD)/libmsspice.a: $(OBJ)

@@ -9,12 +9,14 @@
 #include "../util/eseries.h"
 #include "../util/mpi.h"
 #include "../util/xalloc.h"
+#include "pagmo.h"
 #include "dots.h"
 #include "meas.h"
 #include "step.h"
 
 #define MAXVARS 15               /* the variants' columns: design and the variables */
 #define MAXCONS 32
+#define MAXOBJ 8                 /* the objectives of a pareto search */
 
 enum { C_LE, C_EQ };
 
@@ -24,6 +26,9 @@ typedef struct optcons { int meas; int kind; double tol; ms_loc loc; const ms_ex
 
 struct ms_optplan {
     int method, maximize, nv, objmeas;
+    int nobj, objm[MAXOBJ], omax[MAXOBJ];   /* the objectives (nobj 1: objm[0] is objmeas), and their senses */
+    const char *oname[MAXOBJ];
+    int pop, gen;                /* a population method's size and generations */
     const char *name[MAXVARS];
     int slot[MAXVARS];
     const ms_expr *start[MAXVARS], *lo[MAXVARS], *hi[MAXVARS];
@@ -36,12 +41,17 @@ struct ms_optplan {
     ms_loc loc;
 };
 
-static const struct { const char *name; nlopt_algorithm alg; int grad, cons, global; } methods[] = {
+/* pg: pagmo's population method (0: NLopt's alg); multi: several objectives; pop, gen: the defaults */
+static const struct { const char *name; nlopt_algorithm alg; int grad, cons, global, pg, multi, pop, gen; } methods[] = {
     {"sqp", NLOPT_LD_SLSQP, 1, 1, 0},        {"cobyla", NLOPT_LN_COBYLA, 0, 1, 0},
     {"bobyqa", NLOPT_LN_BOBYQA, 0, 0, 0},    {"neldermead", NLOPT_LN_NELDERMEAD, 0, 0, 0},
     {"direct", NLOPT_GN_DIRECT_L, 0, 0, 1},  {"crs", NLOPT_GN_CRS2_LM, 0, 0, 1},
     {"isres", NLOPT_GN_ISRES, 0, 1, 1},      {"mlsl", NLOPT_G_MLSL_LDS, 1, 0, 1},
+    {"de", 0, 0, 1, 1, MS_PG_DE, 0, 20, 100},          {"sade", 0, 0, 1, 1, MS_PG_SADE, 0, 20, 100},
+    {"cmaes", 0, 0, 1, 1, MS_PG_CMAES, 0, 20, 100},    {"pso", 0, 0, 1, 1, MS_PG_PSO, 0, 20, 100},
+    {"pareto", 0, 0, 1, 1, MS_PG_NSGA2, 1, 40, 100},   {"nsga2", 0, 0, 1, 1, MS_PG_NSGA2, 1, 40, 100},
 };
+#define NMETHODS (int)(sizeof methods / sizeof methods[0])
 
 int ms_optimize_given(const ms_design *d) { return d->opt != NULL; }
 
@@ -66,14 +76,50 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
     p->xtol = 1e-6, p->ftol = 1e-10, p->step = 1e-5, p->maxeval = 500, p->seed = 1, p->method = -1;
     int i = 0, series_all = 0;
     if (i < c->nit && nl_is_word(c->it[i]))
-        for (size_t m = 0; m < sizeof methods / sizeof methods[0]; m++)
+        for (int m = 0; m < NMETHODS; m++)
             if (!strcasecmp(c->it[i]->text, methods[m].name)) p->method = (int)m;
     if (p->method < 0) {
         ms_error(d, i < c->nit ? &c->it[i]->loc : &c->loc,
-                 ".optimize needs a method: sqp, cobyla, bobyqa, neldermead, direct, crs, isres or mlsl");
+                 ".optimize needs a method: sqp, cobyla, bobyqa, neldermead, direct, crs, isres, mlsl; de, sade, "
+                 "cmaes, pso; or pareto (nsga2) with several objectives");
         return;
     }
     i++;
+    const int pg = methods[p->method].pg;
+    p->pop = methods[p->method].pop, p->gen = methods[p->method].gen;
+    const ms_expr *obj = NULL;
+    ms_loc objloc = c->loc;
+    if (methods[p->method].multi) {
+        /* the objectives, each after its sense (min where none is given; a sense holds for those after it) */
+        int mx = 0;
+        while (i < c->nit && !nl_is_key(c, i)) {
+            const nl_item *it = c->it[i];
+            if (nl_is_word(it) && (!strcasecmp(it->text, "max") || !strcasecmp(it->text, "min"))) {
+                mx = !strcasecmp(it->text, "max");
+                i++;
+                continue;
+            }
+            if (p->nobj == MAXOBJ) { ms_error(d, &it->loc, "a pareto search takes at most %d objectives", MAXOBJ); return; }
+            const ms_expr *e = nl_item_expr(it, A, d);
+            if (!e) return;
+            char nm[32];
+            snprintf(nm, sizeof nm, "opt_o%d", p->nobj + 1);
+            int m = ms_meas_add_param(dsn, ms_strdup(A, nm), e, it->loc, d);
+            if (m < 0) return;
+            p->oname[p->nobj] = nl_is_word(it) ? ms_strlower(A, it->text) : ms_strdup(A, nm);
+            p->omax[p->nobj] = mx;
+            p->objm[p->nobj++] = m;
+            i++;
+        }
+        if (p->nobj < 2) {
+            ms_error(d, p->nobj ? &c->it[i - 1]->loc : &c->loc,
+                     ".optimize %s needs two objectives or more (measures or {expressions}, each after min or max); "
+                     "one objective is searched by de, sade, cmaes or pso", methods[p->method].name);
+            return;
+        }
+        p->objmeas = p->objm[0];
+        goto options;
+    }
     if (i >= c->nit || !nl_is_word(c->it[i]) || (strcasecmp(c->it[i]->text, "max") && strcasecmp(c->it[i]->text, "min"))) {
         ms_error(d, i < c->nit ? &c->it[i]->loc : &c->loc, ".optimize %s needs max or min, then the objective",
                  methods[p->method].name);
@@ -81,9 +127,14 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
     }
     p->maximize = !strcasecmp(c->it[i++]->text, "max");
     if (i >= c->nit || nl_is_key(c, i)) { ms_error(d, &c->loc, ".optimize needs an objective: a measure or {expression}"); return; }
-    const ms_expr *obj = nl_item_expr(c->it[i], A, d);
-    ms_loc objloc = c->it[i++]->loc;
+    obj = nl_item_expr(c->it[i], A, d);
+    objloc = c->it[i++]->loc;
     if (!obj) return;
+    if (i < c->nit && !nl_is_key(c, i)) {
+        ms_error(d, &c->it[i]->loc, ".optimize %s takes one objective; .optimize pareto searches several", methods[p->method].name);
+        return;
+    }
+options:
     while (i < c->nit) {
         if (!nl_is_key(c, i) || i + 2 >= c->nit) {
             ms_error(d, &c->it[i]->loc, ".optimize variables are NAME=START,LO,HI, options KEY=VALUE; found '%s'",
@@ -101,8 +152,46 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
             i++;
             continue;
         }
-        if (!strcmp(name, "xtol") || !strcmp(name, "ftol") || !strcmp(name, "maxtime") || !strcmp(name, "step") ||
-            !strcmp(name, "maxeval") || !strcmp(name, "seed")) {
+        if (!strcmp(name, "method")) {   /* pareto's method: NSGA-II is the one for several objectives */
+            const nl_item *v = c->it[i];
+            int m = -1;
+            for (int k = 0; nl_is_word(v) && k < NMETHODS; k++)
+                if (!strcasecmp(v->text, methods[k].name)) m = k;
+            if (!methods[p->method].multi) {
+                ms_error(d, &key->loc, "method= chooses the method of a pareto search; .optimize %s is one", methods[p->method].name);
+                return;
+            }
+            if (m < 0 || !methods[m].multi || !strcmp(methods[m].name, "pareto")) {
+                ms_error(d, &v->loc, "a pareto search's method is nsga2; '%s' is %s", nl_item_text(v),
+                         m >= 0 ? "a single-objective method" : "no method");
+                return;
+            }
+            i++;
+            continue;
+        }
+        int nlopt_only = !strcmp(name, "xtol") || !strcmp(name, "ftol") || !strcmp(name, "maxtime") ||
+                         !strcmp(name, "step") || !strcmp(name, "maxeval");
+        int pg_only = !strcmp(name, "pop") || !strcmp(name, "gen");
+        if ((nlopt_only && pg) || (pg_only && !pg)) {
+            ms_error(d, &key->loc, "%s= is no option of .optimize %s (%s)", name, methods[p->method].name,
+                     pg ? "a population method takes pop=, gen= and seed=" : "pop= and gen= are the population methods'");
+            return;
+        }
+        if (pg_only) {
+            if (number(c->it[i], &v, d)) return;
+            int ispop = !strcmp(name, "pop"), multi = methods[p->method].multi;
+            if (v != floor(v) || (ispop ? v < 8 || v > 100000 || (multi && fmod(v, 4) != 0) : v < 1 || v > 100000)) {
+                ms_error(d, &c->it[i]->loc, "%s=%g is out of its range (%s)", name, v,
+                         !ispop ? "a whole number from 1 to 100000" : multi ? "a multiple of 4 from 8 to 100000"
+                                                                        : "a whole number from 8 to 100000");
+                return;
+            }
+            if (ispop) p->pop = (int)v;
+            else p->gen = (int)v;
+            i++;
+            continue;
+        }
+        if (nlopt_only || !strcmp(name, "seed")) {
             if (number(c->it[i], &v, d)) return;
             if (!(v >= 0) || (!strcmp(name, "step") && !(v > 0 && v < 0.1)) ||
                 ((!strcmp(name, "maxeval") || !strcmp(name, "seed")) && v != floor(v))) {
@@ -141,7 +230,11 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
     for (int k = 0; k < p->nv; k++)
         if (p->series[k] < 0) p->series[k] = series_all;
     if (!p->nv) { ms_error(d, &c->loc, ".optimize needs at least one variable NAME=START,LO,HI"); return; }
-    if ((p->objmeas = ms_meas_add_param(dsn, "opt_objective", obj, objloc, d)) < 0) return;
+    if (!p->nobj) {
+        if ((p->objmeas = ms_meas_add_param(dsn, "opt_objective", obj, objloc, d)) < 0) return;
+        p->nobj = 1, p->objm[0] = p->objmeas, p->omax[0] = p->maximize, p->oname[0] = "objective";
+    }
+    if (pg && p->seed > 0xffffffffUL) { ms_error(d, &c->loc, "seed=%lu is out of its range (below 2^32)", p->seed); return; }
     dsn->opt = p;
 }
 
@@ -182,13 +275,14 @@ static void finish_optimize(ms_design *dsn, ms_diag *d)
 {
     const struct ms_optplan *p = dsn->opt;
     if (p && p->nc && !methods[p->method].cons)
-        ms_error(d, &p->loc, "method %s takes no constraints (sqp, cobyla and isres do)", methods[p->method].name);
+        ms_error(d, &p->loc, "method %s takes no constraints (sqp, cobyla, isres and the population methods do)",
+                 methods[p->method].name);
 }
 
 /* .optimize ... NAME=START,LO,HI: each variable NAME that no .param defines */
 static void define_optimize(ms_design *dsn, const nl_card *c)
 {
-    static const char *const skip[] = {"xtol", "ftol", "maxeval", "maxtime", "seed", "step", "series", NULL};
+    static const char *const skip[] = {"xtol", "ftol", "maxeval", "maxtime", "seed", "step", "series", "pop", "gen", "method", NULL};
     ms_define_keys(dsn, c, skip);
 }
 
@@ -223,6 +317,12 @@ typedef struct optrun {
     int in_series;               /* the series post-step's point */
     double series_f;
     int series_feasible;
+    /* a population search's record of every point: variables, objectives, constraints (NAN: no
+     * value), feasibility and total relative violation; the worst objectives so far (minimised) */
+    int na, cap;
+    double *ax, *aobj, *acon, *aviol;
+    unsigned char *afeas;
+    double worst[MAXOBJ];
 } optrun;
 
 static int collect(void *ctx, int i, const ms_values *v, const ms_result *r)
@@ -252,18 +352,19 @@ static double allowance(const optcons *c, double xtol, double size) { return c->
  * (steps in h); the same on every rank for the same x. */
 typedef struct stencil { int npts; ms_override *ovs; ms_run *runs; double *pts, h[MAXVARS]; } stencil;
 
-static void make_stencil(const optrun *o, const double *x, int grad, stencil *s)
+/* The runs of the npts points pts (npts x nv), or with pts NULL of x and its stencil. */
+static void make_runs_of(const optrun *o, const double *x, int grad, const double *pts, int npts, stencil *s)
 {
     const struct ms_optplan *p = o->p;
     int nv = p->nv, nov = o->nbase + nv;
-    s->npts = grad ? 1 + 2 * nv : 1;
+    s->npts = pts ? npts : grad ? 1 + 2 * nv : 1;
     s->ovs = ms_xcalloc((size_t)s->npts * (size_t)nov, sizeof *s->ovs);
     s->runs = ms_xcalloc((size_t)s->npts, sizeof *s->runs);
     s->pts = ms_xcalloc((size_t)s->npts * (size_t)nv, sizeof *s->pts);
     for (int q = 0; q < s->npts; q++) {
         double *xq = s->pts + (size_t)q * nv;
-        memcpy(xq, x, sizeof(double) * (size_t)nv);
-        if (q > 0) {
+        memcpy(xq, pts ? pts + (size_t)q * nv : x, sizeof(double) * (size_t)nv);
+        if (q > 0 && !pts) {
             int j = (q - 1) / 2;
             /* the step: relative to the variable (to its range near zero) */
             s->h[j] = p->step * fmax(fabs(x[j]), 1e-3 * (o->hi[j] - o->lo[j]));
@@ -275,6 +376,8 @@ static void make_stencil(const optrun *o, const double *x, int grad, stencil *s)
         s->runs[q] = (ms_run){ov, nov, NULL};
     }
 }
+
+static void make_stencil(const optrun *o, const double *x, int grad, stencil *s) { make_runs_of(o, x, grad, NULL, 0, s); }
 
 static void free_stencil(stencil *s) { free(s->ovs); free(s->runs); free(s->pts); }
 
@@ -339,7 +442,8 @@ static int solve_stencil_as(optrun *o, const stencil *s)
 }
 
 /* What rank 0 tells the others before each batch: a point to solve (with
- * its stencil or not), or that the search is over. */
+ * its stencil or not; go 1), a population (go 2: its size in grad, its
+ * points in a broadcast of their own), or that the search is over (go 0). */
 typedef struct order { int go, grad; double x[MAXVARS]; } order;
 
 /* MPI ranks but 0: solve their shares of rank 0's batches until it stops. */
@@ -350,12 +454,46 @@ static void serve(optrun *o)
         ms_mpi_bcast(&w, sizeof w);
         if (!w.go) return;
         stencil s;
-        make_stencil(o, w.x, w.grad, &s);
+        double *pts = NULL;
+        if (w.go == 2) {
+            pts = ms_xmalloc((size_t)w.grad * (size_t)o->p->nv * sizeof *pts);
+            ms_mpi_bcast(pts, (size_t)w.grad * (size_t)o->p->nv * sizeof *pts);
+        }
+        make_runs_of(o, w.x, w.go == 1 && w.grad, pts, w.grad, &s);
+        free(pts);
         solve_stencil(o, &s);
         free(o->mv), free(o->mok), free(o->sz);
         o->mv = NULL, o->mok = NULL, o->sz = NULL;
         free_stencil(&s);
     }
+}
+
+/* One row of the history: obj (nobj values), con (nc values; NAN: none), rank (< 0: no column). */
+static void write_row(const optrun *o, int eval, const char *kind, const double *x, const double *obj, const double *con,
+                      int feasible, int rank)
+{
+    const struct ms_optplan *p = o->p;
+    fprintf(o->hist, "%d,%s", eval, kind);
+    for (int j = 0; j < p->nv; j++) { fputc(',', o->hist); ms_csv_put_number(o->hist, x[j], o->digits); }
+    for (int k = 0; k < p->nobj; k++) {
+        fputc(',', o->hist);
+        if (!isnan(obj[k])) ms_csv_put_number(o->hist, obj[k], o->digits);
+    }
+    for (int k = 0; k < p->nc; k++) {
+        fputc(',', o->hist);
+        if (!isnan(con[k])) ms_csv_put_number(o->hist, con[k], o->digits);
+    }
+    fprintf(o->hist, ",%d", feasible);
+    if (rank > 0) fprintf(o->hist, ",%d", rank);
+    else if (rank == 0) fputc(',', o->hist);
+    fputc('\n', o->hist);
+}
+
+/* A constraint's violation relative to its size: 0 where feasible. */
+static double violation(const optcons *c, double g, double tol, double size)
+{
+    double v = c->kind == C_LE ? g - tol : fabs(g) - tol;
+    return isnan(g) ? INFINITY : v > 0 ? v / (size > 0 && isfinite(size) ? size : 1) : 0;
 }
 
 static void history(optrun *o, const double *x, const double *mv, const unsigned char *mok, const double *sz,
@@ -364,9 +502,31 @@ static void history(optrun *o, const double *x, const double *mv, const unsigned
     const struct ms_optplan *p = o->p;
     double f = mok[p->objmeas] ? mv[p->objmeas] : NAN;
     int feasible = mok[p->objmeas];
+    double obj[MAXOBJ], con[MAXCONS], viol = 0;
+    for (int k = 0; k < p->nobj; k++) {
+        obj[k] = mok[p->objm[k]] ? mv[p->objm[k]] : NAN;
+        feasible &= mok[p->objm[k]];
+    }
     for (int k = 0; k < p->nc; k++) {
         double g = mok[p->c[k].meas] ? mv[p->c[k].meas] : NAN, tol = allowance(&p->c[k], p->xtol, sz[k]);
+        con[k] = g;
         if (!(p->c[k].kind == C_LE ? g <= tol : fabs(g) <= tol)) feasible = 0;
+        viol += violation(&p->c[k], g, tol, sz[k]);
+    }
+    if (methods[p->method].pg) {   /* the population's record */
+        if (o->na == o->cap) {
+            o->cap = o->cap ? 2 * o->cap : 256;
+            o->ax = ms_xrealloc(o->ax, (size_t)o->cap * (size_t)p->nv * sizeof *o->ax);
+            o->aobj = ms_xrealloc(o->aobj, (size_t)o->cap * (size_t)p->nobj * sizeof *o->aobj);
+            o->acon = ms_xrealloc(o->acon, ((size_t)o->cap * (size_t)p->nc + 1) * sizeof *o->acon);
+            o->aviol = ms_xrealloc(o->aviol, (size_t)o->cap * sizeof *o->aviol);
+            o->afeas = ms_xrealloc(o->afeas, (size_t)o->cap);
+        }
+        memcpy(o->ax + (size_t)o->na * p->nv, x, sizeof(double) * (size_t)p->nv);
+        memcpy(o->aobj + (size_t)o->na * p->nobj, obj, sizeof(double) * (size_t)p->nobj);
+        if (p->nc) memcpy(o->acon + (size_t)o->na * p->nc, con, sizeof(double) * (size_t)p->nc);
+        o->aviol[o->na] = viol;
+        o->afeas[o->na++] = (unsigned char)feasible;
     }
     if (o->in_series) {
         kind = "series";
@@ -383,16 +543,8 @@ static void history(optrun *o, const double *x, const double *mv, const unsigned
         o->have_best = 1;
     }
     o->neval++;
-    if (!o->hist) return;
-    fprintf(o->hist, "%d,%s", o->neval, kind);
-    for (int j = 0; j < p->nv; j++) { fputc(',', o->hist); ms_csv_put_number(o->hist, x[j], o->digits); }
-    fputc(',', o->hist);
-    if (mok[p->objmeas]) ms_csv_put_number(o->hist, f, o->digits);
-    for (int k = 0; k < p->nc; k++) {
-        fputc(',', o->hist);
-        if (mok[p->c[k].meas]) ms_csv_put_number(o->hist, mv[p->c[k].meas], o->digits);
-    }
-    fprintf(o->hist, ",%d\n", feasible);
+    /* a pareto search's rows wait for their ranks */
+    if (o->hist && !methods[p->method].multi) write_row(o, o->neval, kind, x, obj, con, feasible, -1);
 }
 
 /* The point x, and with grad its central-difference stencil, in one batch. */
@@ -480,6 +632,159 @@ static double constraint(unsigned n, const double *u, double *grad, void *data)
     return c->o->g[c->k];
 }
 
+/* ---- the population methods (pagmo) ---------------------------------- */
+
+/* A generation's points (u in [0, 1]^nv) as one batch; each objective to
+ * be minimised. An infeasible point scores, in each objective, the worst
+ * value of that objective among the points evaluated so far (its own batch
+ * included) plus its total relative violation times (1 + |that worst|):
+ * worse than every feasible point evaluated before it, and the less it
+ * violates the better (the feasibility-first rule of Deb's penalty-free
+ * constraint handling, as a fitness pagmo's methods can rank). */
+static int pg_batch(void *ctx, int n, const double *u, double *f)
+{
+    optrun *o = ctx;
+    const struct ms_optplan *p = o->p;
+    int nv = p->nv, no = p->nobj;
+    double *pts = ms_xmalloc((size_t)n * (size_t)nv * sizeof *pts);
+    for (int q = 0; q < n; q++) to_x(o, u + (size_t)q * nv, pts + (size_t)q * nv);
+    if (ms_mpi_size() > 1) {
+        order w = {2, n, {0}};
+        ms_mpi_bcast(&w, sizeof w);
+        ms_mpi_bcast(pts, (size_t)n * (size_t)nv * sizeof *pts);
+    }
+    stencil s;
+    make_runs_of(o, NULL, 0, pts, n, &s);
+    int rc = solve_stencil(o, &s), a0 = o->na;
+    for (int q = 0; q < n && !rc; q++)
+        history(o, pts + (size_t)q * nv, o->mv + (size_t)q * o->nm, o->mok + (size_t)q * o->nm, o->sz + (size_t)q * MAXCONS,
+                "point");
+    for (int a = a0; a < o->na && !rc; a++) {
+        int ok = 1;
+        for (int k = 0; k < no; k++) ok &= !isnan(o->aobj[(size_t)a * no + k]);
+        for (int k = 0; k < p->nc; k++) ok &= !isnan(o->acon[(size_t)a * p->nc + k]);
+        if (!ok) {
+            ms_error(o->cm->d, &p->loc, ".optimize: the objective or a constraint has no value at a point of the search");
+            rc = -1;
+        }
+        for (int k = 0; k < no && ok; k++) {
+            double v = o->aobj[(size_t)a * no + k];
+            o->worst[k] = fmax(o->worst[k], p->omax[k] ? -v : v);
+        }
+    }
+    for (int a = a0; a < o->na && !rc; a++)
+        for (int k = 0; k < no; k++) {
+            double v = o->aobj[(size_t)a * no + k];
+            f[(size_t)(a - a0) * no + k] = o->afeas[a] ? (p->omax[k] ? -v : v)
+                                                       : o->worst[k] + o->aviol[a] * (1 + fabs(o->worst[k]));
+        }
+    free(o->mv); free(o->mok); free(o->sz);
+    o->mv = NULL, o->mok = NULL, o->sz = NULL;
+    free_stencil(&s);
+    free(pts);
+    if (rc) o->failed = 1;
+    return rc ? -1 : 0;
+}
+
+static int pg_search(optrun *o, const double *x0)
+{
+    const struct ms_optplan *p = o->p;
+    double u0[MAXVARS], ulo[MAXVARS], uhi[MAXVARS];
+    for (int j = 0; j < p->nv; j++) {
+        u0[j] = (x0[j] - o->lo[j]) / (o->hi[j] - o->lo[j]);
+        ulo[j] = 0, uhi[j] = 1;
+    }
+    for (int k = 0; k < p->nobj; k++) o->worst[k] = -INFINITY;
+    char err[512] = "";
+    int rc = ms_pagmo_run(methods[p->method].pg, p->nv, ulo, uhi, u0, p->nobj, p->pop, p->gen, (unsigned)p->seed, pg_batch,
+                          o, err, sizeof err);
+    if (rc == -2) ms_error(o->cm->d, &p->loc, ".optimize %s: pagmo: %s", methods[p->method].name, err);
+    return rc;
+}
+
+static int by_first(const void *a, const void *b, void *ctx)
+{
+    const optrun *o = ctx;
+    int i = *(const int *)a, j = *(const int *)b, no = o->p->nobj;
+    for (int k = 0; k < no; k++) {
+        double x = o->aobj[(size_t)i * no + k] * (o->p->omax[k] ? -1 : 1), y = o->aobj[(size_t)j * no + k] * (o->p->omax[k] ? -1 : 1);
+        if (x != y) return x < y ? -1 : 1;
+    }
+    return i - j;
+}
+
+/* The pareto search's end: each feasible point's non-domination rank among
+ * the feasible points, the history with the ranks, and the output: the
+ * start (design 0), then the front's distinct points in order of the first
+ * objective (designs 1, 2, ...). */
+static int pareto_result(optrun *o, const double *x0, ms_variants *out)
+{
+    const struct ms_optplan *p = o->p;
+    int no = p->nobj, nf = 0;
+    int *idx = ms_xmalloc(((size_t)o->na + 1) * sizeof *idx), *rank = ms_xcalloc((size_t)o->na + 1, sizeof *rank);
+    double *fm = ms_xmalloc(((size_t)o->na * no + 1) * sizeof *fm);
+    int *fr = ms_xmalloc(((size_t)o->na + 1) * sizeof *fr);
+    for (int a = 0; a < o->na; a++)
+        if (o->afeas[a]) {
+            for (int k = 0; k < no; k++) fm[(size_t)nf * no + k] = o->aobj[(size_t)a * no + k] * (p->omax[k] ? -1 : 1);
+            idx[nf++] = a;
+        }
+    int rc = nf ? ms_pagmo_ranks(nf, no, fm, fr) : 0;
+    for (int q = 0; q < nf && !rc; q++) rank[idx[q]] = fr[q];
+    if (rc) ms_error(o->cm->d, &p->loc, ".optimize %s: the non-dominated sorting failed", methods[p->method].name);
+    for (int a = 0; a < o->na && o->hist && !rc; a++)
+        write_row(o, a + 1, "point", o->ax + (size_t)a * p->nv, o->aobj + (size_t)a * no, o->acon + (size_t)a * p->nc,
+                  o->afeas[a], rank[a]);
+    /* the front: rank 1, one of each set of equal objectives, and of more than pop= points the pop
+     * that NSGA-II's own rule keeps (the most crowded go) */
+    int n1 = 0;
+    for (int a = 0; a < o->na; a++)
+        if (rank[a] == 1) idx[n1++] = a;
+    qsort_r(idx, (size_t)n1, sizeof *idx, by_first, o);
+    int nd = 0;
+    for (int q = 0; q < n1; q++)
+        if (!nd || memcmp(o->aobj + (size_t)idx[q] * no, o->aobj + (size_t)idx[nd - 1] * no, sizeof(double) * (size_t)no))
+            idx[nd++] = idx[q];
+    int nfront = nd;
+    if (nd > p->pop && !rc) {
+        for (int q = 0; q < nd; q++)
+            for (int k = 0; k < no; k++) fm[(size_t)q * no + k] = o->aobj[(size_t)idx[q] * no + k] * (p->omax[k] ? -1 : 1);
+        int ns = ms_pagmo_select(nd, no, fm, p->pop, fr);
+        if (ns < 0) rc = -1, ms_error(o->cm->d, &p->loc, ".optimize %s: the crowding selection failed", methods[p->method].name);
+        for (int q = 0; q < ns; q++) fr[q] = idx[fr[q]];
+        memcpy(idx, fr, sizeof *idx * (size_t)(ns > 0 ? ns : 0));
+        nd = ns > 0 ? ns : 0;
+        qsort_r(idx, (size_t)nd, sizeof *idx, by_first, o);
+    }
+    if (!rc && !nf) {
+        ms_error(o->cm->d, &p->loc, ".optimize %s: no evaluated point satisfies every constraint: there is no front",
+                 methods[p->method].name);
+        rc = -1;
+    }
+    if (!rc) {
+        char buf[80];
+        snprintf(buf, sizeof buf, " (%d of them, spread by crowding distance, are the output)", nd);
+        ms_note(o->cm->d, &p->loc, ".optimize %s: %d evaluations (%d generations of %d), %d points on the front%s",
+                methods[p->method].name, o->neval, p->gen, p->pop, nfront, nfront > nd ? buf : "");
+        memset(out, 0, sizeof *out);
+        out->n = 1 + nd;
+        out->nstep = p->nv + 1;
+        out->name[0] = "design";
+        out->slot[0] = -1;
+        for (int j = 0; j < p->nv; j++) { out->name[j + 1] = p->name[j]; out->slot[j + 1] = p->slot[j]; }
+        out->val = ms_xmalloc((size_t)out->n * (size_t)out->nstep * sizeof *out->val);
+        for (int v = 0; v < out->n; v++) {
+            out->val[(size_t)v * out->nstep] = v;
+            for (int j = 0; j < p->nv; j++)
+                out->val[(size_t)v * out->nstep + 1 + j] = v ? o->ax[(size_t)idx[v - 1] * p->nv + j] : x0[j];
+        }
+    }
+    free(idx), free(rank), free(fm), free(fr);
+    return rc ? -1 : 0;
+}
+
+static void free_record(optrun *o) { free(o->ax), free(o->aobj), free(o->acon), free(o->aviol), free(o->afeas); }
+
 int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, const double *ref, FILE *hist,
                     ms_variants *out, ms_common *cm)
 {
@@ -508,21 +813,36 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
     if (hist) {
         fputs("eval,kind", hist);
         for (int j = 0; j < p->nv; j++) { fputc(',', hist); ms_csv_put_field(hist, p->name[j]); }
-        fputs(",objective", hist);
+        for (int k = 0; k < p->nobj; k++) { fputc(',', hist); ms_csv_put_field(hist, p->oname[k]); }
         for (int k = 0; k < p->nc; k++) fprintf(hist, ",c%d", k + 1);
-        fputs(",feasible\n", hist);
+        fputs(methods[p->method].multi ? ",feasible,rank\n" : ",feasible\n", hist);
     }
     if (ms_mpi_rank()) {   /* MPI: the search is rank 0's; the others solve its batches */
         serve(&o);
         return 1;
     }
+    if (methods[p->method].multi) {
+        int prc = pg_search(&o, x0);
+        if (ms_mpi_size() > 1) { order stop = {0, 0, {0}}; ms_mpi_bcast(&stop, sizeof stop); }
+        if (!prc) prc = pareto_result(&o, x0, out);
+        free_record(&o);
+        return prc ? -1 : 0;
+    }
+    double x[MAXVARS], u[MAXVARS], f = 0;
+    nlopt_opt opt = NULL, local = NULL;
+    nlopt_result r = NLOPT_SUCCESS;
+    if (methods[p->method].pg) {   /* a population method: the best feasible point of its generations */
+        if (pg_search(&o, x0)) o.failed = 1;
+        free_record(&o);
+        memcpy(x, o.last_x, sizeof x);
+        goto optimum;
+    }
     nlopt_srand(p->seed);
-    nlopt_opt opt = nlopt_create(methods[p->method].alg, (unsigned)p->nv), local = NULL;
+    opt = nlopt_create(methods[p->method].alg, (unsigned)p->nv);
     nlopt_set_lower_bounds1(opt, 0);
     nlopt_set_upper_bounds1(opt, 1);
     if (p->maximize) nlopt_set_max_objective(opt, objective, &o);
     else nlopt_set_min_objective(opt, objective, &o);
-    double x[MAXVARS], u[MAXVARS], f = 0;
     for (int j = 0; j < p->nv; j++) u[j] = (x0[j] - o.lo[j]) / (o.hi[j] - o.lo[j]);
     /* the start first (with its gradient where the method takes one, as its first call asks): its
      * constraints' sizes give NLopt the same allowance that judges the points feasible */
@@ -549,8 +869,9 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
         nlopt_set_ftol_rel(local, p->ftol);
         nlopt_set_local_optimizer(opt, local);
     }
-    nlopt_result r = nlopt_optimize(opt, u, &f);
+    r = nlopt_optimize(opt, u, &f);
     to_x(&o, u, x);
+optimum:;
     /* the optimum: for a local method the point it converged to (its last
      * iterate) where that satisfies the constraints, else (and for a global
      * method, which ends where its search ends) the best feasible point
@@ -577,7 +898,7 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
         sfeasible = o.series_feasible;
     }
     if (ms_mpi_size() > 1) { order stop = {0, 0, {0}}; ms_mpi_bcast(&stop, sizeof stop); }
-    nlopt_destroy(opt);
+    if (opt) nlopt_destroy(opt);
     if (local) nlopt_destroy(local);
     if (o.failed) return -1;
     if (r < 0 && r != NLOPT_ROUNDOFF_LIMITED) {
@@ -585,7 +906,9 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
         return -1;
     }
     if (!have_opt) ms_warning(cm->d, &p->loc, ".optimize: no evaluated point satisfies every constraint; the last one is reported");
-    const char *why = r == NLOPT_FTOL_REACHED ? "ftol reached" : r == NLOPT_XTOL_REACHED ? "xtol reached"
+    char gens[64];
+    snprintf(gens, sizeof gens, "%d generations of %d", p->gen, p->pop);
+    const char *why = methods[p->method].pg ? gens : r == NLOPT_FTOL_REACHED ? "ftol reached" : r == NLOPT_XTOL_REACHED ? "xtol reached"
                     : r == NLOPT_MAXEVAL_REACHED ? "maxeval reached" : r == NLOPT_MAXTIME_REACHED ? "maxtime reached"
                     : r == NLOPT_ROUNDOFF_LIMITED ? "limited by roundoff" : "converged";
     ms_note(cm->d, &p->loc, ".optimize %s: %d evaluations, %s", methods[p->method].name, o.neval, why);

@@ -3,7 +3,7 @@
 #   --check-or-install   quiet when everything is present (make demo, make check, .ci/run)
 #   --check              only says what is missing, and fails (a plain make, make install)
 set -e
-PKGS="gcc make flex bison libsuitesparse-dev libarpack2-dev liblapack-dev libopenblas0-serial libnlopt-dev libgsl-dev libmumps-seq-dev libopenmpi-dev openmpi-bin ngspice gnuplot-nox calculix-ccx man-db groff-base python3 clang libclang-rt-14-dev libomp-dev"
+PKGS="gcc make flex bison libsuitesparse-dev libarpack2-dev liblapack-dev libopenblas0-serial libnlopt-dev libpagmo-dev libgsl-dev libmumps-seq-dev libopenmpi-dev openmpi-bin ngspice gnuplot-nox calculix-ccx man-db groff-base python3 clang libclang-rt-14-dev libomp-dev"
 missing=""
 have() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 for p in $PKGS; do have "$p" || missing="$missing $p"; done

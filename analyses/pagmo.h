@@ -1,0 +1,39 @@
+/* The population methods of pagmo (a C++ library) behind a C interface:
+ * differential evolution (de, sade), CMA-ES, particle swarm (pso_gen) and
+ * NSGA-II. Every generation's points go to the caller as one batch, so
+ * that they are solved side by side as the variants of a .step are. */
+#ifndef MS_PAGMO_H
+#define MS_PAGMO_H
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+enum { MS_PG_DE = 1, MS_PG_SADE, MS_PG_CMAES, MS_PG_PSO, MS_PG_NSGA2 };
+
+/* Evaluates the n points x (n * nv, row-major) into f (n * nobj, each
+ * objective to be minimised). Nonzero: stop the search (the caller has
+ * reported why). */
+typedef int (*ms_pg_batch)(void *ctx, int n, const double *x, double *f);
+
+/* Runs gen generations of a population of pop points within [lo, hi],
+ * drawn from seed; x0 (may be NULL) is one of the first population.
+ * Returns 0, -1 when the batch stopped it, or -2 with a message in
+ * err (size errlen) when pagmo refused (its own checks of pop, bounds). */
+int ms_pagmo_run(int method, int nv, const double *lo, const double *hi, const double *x0, int nobj, int pop, int gen,
+                 unsigned seed, ms_pg_batch batch, void *ctx, char *err, int errlen);
+
+/* The non-domination rank (1: the front) of each of the n points whose
+ * objectives (minimised) are f (n * nobj), by pagmo's fast non-dominated
+ * sorting. Returns 0, -1 on failure. */
+int ms_pagmo_ranks(int n, int nobj, const double *f, int *rank);
+
+/* The keep best of the n points f (n * nobj) by non-domination and then
+ * crowding distance (NSGA-II's rule, pagmo's select_best_N_mo): their
+ * indices into pick, in no particular order. Returns the count, -1 on
+ * failure. */
+int ms_pagmo_select(int n, int nobj, const double *f, int keep, int *pick);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
