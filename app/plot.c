@@ -19,6 +19,7 @@
 #include "../util/curve.h"
 #include "../util/xalloc.h"
 #include "cli.h"
+#include "frontplot.h"
 #include "polarmap.h"
 #include "../util/units.h"
 #include "../core/design.h"
@@ -670,6 +671,15 @@ int ms_cmd_plot(int argc, char **argv)
         if (dot && !strchr(dot, '/')) *dot = 0;
         strcat(def, ".png");
         out = def;
+    }
+    if (ms_is_front_file(files[0])) {   /* a pareto search's history (msspice run --opt FILE) */
+        int rc = nf == 1 && !vw.diff && !polar && !deck
+                     ? ms_plot_front(files[0], vw.cols, vw.ncols, out, title, script)
+                     : (fprintf(stderr, "msspice: error: a pareto history is drawn alone (with -o, --title, --columns, --script)\n"), 2);
+        if (deck) nodes_free(&nd);
+        free(cols);
+        free(def);
+        return rc;
     }
     input in[MAXFILES] = {{0}};
     int rc = 0;
