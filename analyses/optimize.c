@@ -158,7 +158,8 @@ options:
             for (int k = 0; nl_is_word(v) && k < NMETHODS; k++)
                 if (!strcasecmp(v->text, methods[k].name)) m = k;
             if (!methods[p->method].multi) {
-                ms_error(d, &key->loc, "method= chooses the method of a pareto search; .optimize %s is one", methods[p->method].name);
+                ms_error(d, &key->loc, "method= chooses a pareto search's method; .optimize %s searches one objective",
+                         methods[p->method].name);
                 return;
             }
             if (m < 0 || !methods[m].multi || !strcmp(methods[m].name, "pareto")) {
@@ -230,6 +231,12 @@ options:
     for (int k = 0; k < p->nv; k++)
         if (p->series[k] < 0) p->series[k] = series_all;
     if (!p->nv) { ms_error(d, &c->loc, ".optimize needs at least one variable NAME=START,LO,HI"); return; }
+    for (int k = 0; k < p->nv && methods[p->method].multi; k++)
+        if (p->series[k]) {
+            ms_error(d, &c->loc, ".optimize %s: a series post-step rounds one optimum, and a front has many (round the "
+                     "design chosen from it with -D)", methods[p->method].name);
+            return;
+        }
     if (!p->nobj) {
         if ((p->objmeas = ms_meas_add_param(dsn, "opt_objective", obj, objloc, d)) < 0) return;
         p->nobj = 1, p->objm[0] = p->objmeas, p->omax[0] = p->maximize, p->oname[0] = "objective";
@@ -686,7 +693,8 @@ static int pg_batch(void *ctx, int n, const double *u, double *f)
     return rc ? -1 : 0;
 }
 
-static int pg_search(optrun *o, const double *x0)
+/* The search; the last population's points (pop x nv) into last, if not NULL. */
+static int pg_search(optrun *o, const double *x0, double *last)
 {
     const struct ms_optplan *p = o->p;
     double u0[MAXVARS], ulo[MAXVARS], uhi[MAXVARS];
@@ -697,7 +705,8 @@ static int pg_search(optrun *o, const double *x0)
     for (int k = 0; k < p->nobj; k++) o->worst[k] = -INFINITY;
     char err[512] = "";
     int rc = ms_pagmo_run(methods[p->method].pg, p->nv, ulo, uhi, u0, p->nobj, p->pop, p->gen, (unsigned)p->seed, pg_batch,
-                          o, err, sizeof err);
+                          o, last, err, sizeof err);
+    for (int q = 0; last && !rc && q < p->pop; q++) to_x(o, last + (size_t)q * p->nv, last + (size_t)q * p->nv);
     if (rc == -2) ms_error(o->cm->d, &p->loc, ".optimize %s: pagmo: %s", methods[p->method].name, err);
     return rc;
 }
@@ -716,8 +725,10 @@ static int by_first(const void *a, const void *b, void *ctx)
 /* The pareto search's end: each feasible point's non-domination rank among
  * the feasible points, the history with the ranks, and the output: the
  * start (design 0), then the front's distinct points in order of the first
- * objective (designs 1, 2, ...). */
-static int pareto_result(optrun *o, const double *x0, ms_variants *out)
+ * objective (designs 1, 2, ...): those of the last population (NSGA-II's
+ * answer: converged and spread by its crowding rule) that no evaluation
+ * dominates. */
+static int pareto_result(optrun *o, const double *x0, const double *last, ms_variants *out)
 {
     const struct ms_optplan *p = o->p;
     int no = p->nobj, nf = 0;
@@ -735,37 +746,29 @@ static int pareto_result(optrun *o, const double *x0, ms_variants *out)
     for (int a = 0; a < o->na && o->hist && !rc; a++)
         write_row(o, a + 1, "point", o->ax + (size_t)a * p->nv, o->aobj + (size_t)a * no, o->acon + (size_t)a * p->nc,
                   o->afeas[a], rank[a]);
-    /* the front: rank 1, one of each set of equal objectives, and of more than pop= points the pop
-     * that NSGA-II's own rule keeps (the most crowded go) */
-    int n1 = 0;
-    for (int a = 0; a < o->na; a++)
-        if (rank[a] == 1) idx[n1++] = a;
+    /* the front: rank 1 of the last population, one of each set of equal objectives */
+    int n1 = 0, nfront = 0;
+    for (int a = 0; a < o->na; a++) {
+        nfront += rank[a] == 1;
+        int in_last = 0;
+        for (int q = 0; q < p->pop && !in_last && rank[a] == 1; q++)
+            in_last = !memcmp(o->ax + (size_t)a * p->nv, last + (size_t)q * p->nv, sizeof(double) * (size_t)p->nv);
+        if (in_last) idx[n1++] = a;
+    }
     qsort_r(idx, (size_t)n1, sizeof *idx, by_first, o);
     int nd = 0;
     for (int q = 0; q < n1; q++)
         if (!nd || memcmp(o->aobj + (size_t)idx[q] * no, o->aobj + (size_t)idx[nd - 1] * no, sizeof(double) * (size_t)no))
             idx[nd++] = idx[q];
-    int nfront = nd;
-    if (nd > p->pop && !rc) {
-        for (int q = 0; q < nd; q++)
-            for (int k = 0; k < no; k++) fm[(size_t)q * no + k] = o->aobj[(size_t)idx[q] * no + k] * (p->omax[k] ? -1 : 1);
-        int ns = ms_pagmo_select(nd, no, fm, p->pop, fr);
-        if (ns < 0) rc = -1, ms_error(o->cm->d, &p->loc, ".optimize %s: the crowding selection failed", methods[p->method].name);
-        for (int q = 0; q < ns; q++) fr[q] = idx[fr[q]];
-        memcpy(idx, fr, sizeof *idx * (size_t)(ns > 0 ? ns : 0));
-        nd = ns > 0 ? ns : 0;
-        qsort_r(idx, (size_t)nd, sizeof *idx, by_first, o);
-    }
+
     if (!rc && !nf) {
         ms_error(o->cm->d, &p->loc, ".optimize %s: no evaluated point satisfies every constraint: there is no front",
                  methods[p->method].name);
         rc = -1;
     }
     if (!rc) {
-        char buf[80];
-        snprintf(buf, sizeof buf, " (%d of them, spread by crowding distance, are the output)", nd);
-        ms_note(o->cm->d, &p->loc, ".optimize %s: %d evaluations (%d generations of %d), %d points on the front%s",
-                methods[p->method].name, o->neval, p->gen, p->pop, nfront, nfront > nd ? buf : "");
+        ms_note(o->cm->d, &p->loc, ".optimize %s: %d evaluations (%d generations of %d), %d of them non-dominated; "
+                "the front: %d points of the last population", methods[p->method].name, o->neval, p->gen, p->pop, nfront, nd);
         memset(out, 0, sizeof *out);
         out->n = 1 + nd;
         out->nstep = p->nv + 1;
@@ -822,9 +825,11 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
         return 1;
     }
     if (methods[p->method].multi) {
-        int prc = pg_search(&o, x0);
+        double *last = ms_xcalloc((size_t)p->pop * (size_t)p->nv, sizeof *last);
+        int prc = pg_search(&o, x0, last);
         if (ms_mpi_size() > 1) { order stop = {0, 0, {0}}; ms_mpi_bcast(&stop, sizeof stop); }
-        if (!prc) prc = pareto_result(&o, x0, out);
+        if (!prc) prc = pareto_result(&o, x0, last, out);
+        free(last);
         free_record(&o);
         return prc ? -1 : 0;
     }
@@ -832,7 +837,7 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
     nlopt_opt opt = NULL, local = NULL;
     nlopt_result r = NLOPT_SUCCESS;
     if (methods[p->method].pg) {   /* a population method: the best feasible point of its generations */
-        if (pg_search(&o, x0)) o.failed = 1;
+        if (pg_search(&o, x0, NULL)) o.failed = 1;
         free_record(&o);
         memcpy(x, o.last_x, sizeof x);
         goto optimum;

@@ -71,7 +71,7 @@ struct udbfe {
 } // namespace
 
 extern "C" int ms_pagmo_run(int method, int nv, const double *lo, const double *hi, const double *x0, int nobj, int pop,
-                            int gen, unsigned seed, ms_pg_batch batch, void *ctx, char *err, int errlen)
+                            int gen, unsigned seed, ms_pg_batch batch, void *ctx, double *last, char *err, int errlen)
 {
     evaluator ev;
     ev.nv = nv, ev.nobj = nobj, ev.batch = batch, ev.ctx = ctx;
@@ -127,6 +127,8 @@ extern "C" int ms_pagmo_run(int method, int nv, const double *lo, const double *
                 P = a.evolve(P);
             }
         }
+        for (size_t i = 0; last && i < P.size() && i < (size_t)pop; i++)
+            std::memcpy(last + i * (size_t)nv, P.get_x()[i].data(), sizeof(double) * (size_t)nv);
     } catch (const stopped &) {
         return -1;
     } catch (const std::exception &e) {
@@ -141,21 +143,6 @@ static std::vector<pagmo::vector_double> points(int n, int nobj, const double *f
     std::vector<pagmo::vector_double> pts;
     for (int i = 0; i < n; i++) pts.emplace_back(f + (size_t)i * nobj, f + (size_t)(i + 1) * nobj);
     return pts;
-}
-
-extern "C" int ms_pagmo_select(int n, int nobj, const double *f, int keep, int *pick)
-{
-    try {
-        if (n <= keep) {
-            for (int i = 0; i < n; i++) pick[i] = i;
-            return n;
-        }
-        auto best = pagmo::select_best_N_mo(points(n, nobj, f), (pagmo::pop_size_t)keep);
-        for (size_t i = 0; i < best.size(); i++) pick[i] = (int)best[i];
-        return (int)best.size();
-    } catch (const std::exception &) {
-        return -1;
-    }
 }
 
 extern "C" int ms_pagmo_ranks(int n, int nobj, const double *f, int *rank)

@@ -17,21 +17,16 @@ typedef int (*ms_pg_batch)(void *ctx, int n, const double *x, double *f);
 
 /* Runs gen generations of a population of pop points within [lo, hi],
  * drawn from seed; x0 (may be NULL) is one of the first population.
+ * The last population's points go to last (pop * nv; may be NULL).
  * Returns 0, -1 when the batch stopped it, or -2 with a message in
  * err (size errlen) when pagmo refused (its own checks of pop, bounds). */
 int ms_pagmo_run(int method, int nv, const double *lo, const double *hi, const double *x0, int nobj, int pop, int gen,
-                 unsigned seed, ms_pg_batch batch, void *ctx, char *err, int errlen);
+                 unsigned seed, ms_pg_batch batch, void *ctx, double *last, char *err, int errlen);
 
 /* The non-domination rank (1: the front) of each of the n points whose
  * objectives (minimised) are f (n * nobj), by pagmo's fast non-dominated
  * sorting. Returns 0, -1 on failure. */
 int ms_pagmo_ranks(int n, int nobj, const double *f, int *rank);
-
-/* The keep best of the n points f (n * nobj) by non-domination and then
- * crowding distance (NSGA-II's rule, pagmo's select_best_N_mo): their
- * indices into pick, in no particular order. Returns the count, -1 on
- * failure. */
-int ms_pagmo_select(int n, int nobj, const double *f, int keep, int *pick);
 
 #ifdef __cplusplus
 }
