@@ -5,7 +5,8 @@
 # ranks finish), a .doe L9 with a coarse FEA model (9 FEA solves spread,
 # one cache shared) and an .optimize deck (rank 0's search, each batch of
 # evaluations shared: the --opt history too is the serial one, and rank 0
-# solves fewer variants than the serial run).
+# solves fewer variants than the serial run), and a pareto search likewise
+# (each generation's population shared).
 set -eu
 MSSPICE=${MSSPICE:-build/msspice}
 MPI_BIN=${MSSPICE_MPI:-build-mpi/msspice}
@@ -28,7 +29,8 @@ R2 2 0 {1 + (a - 1.5)^2 + (b - 2.5)^2}
 .optimize sqp min q a=0.5,0,5 b=0.5,0,5
 .end
 EOD
-for deck in rc doe opt; do
+sed 's/^\.optimize .*/.meas ac r PARAM={(a-1)^2 + b}\n.optimize pareto min q r a=0.5,0,5 b=0.5,0,5 pop=12 gen=4/' "$t/opt.cir" > "$t/par.cir"
+for deck in rc doe opt par; do
     $MSSPICE run "$t/$deck.cir" -o "$t/$deck.csv" --meas "$t/$deck.meas" --opt "$t/$deck.hist" --stats 2> "$t/serr"
     serial=$(sed -n 's/^msspice: \([0-9]*\) variants.*/\1/p' "$t/serr")
     for n in 1 2 3; do
@@ -36,7 +38,7 @@ for deck in rc doe opt; do
         mpirun --oversubscribe -n $n "$MPI_BIN" run "$t/$deck.cir" -o "$t/m.csv" --meas "$t/m.meas" --opt "$t/m.hist" \
             --stats 2> "$t/err" > /dev/null || { echo "FAIL: mpirun -n $n $deck"; tail -5 "$t/err"; exit 1; }
         cmp "$t/m.csv" "$t/$deck.csv" && cmp "$t/m.meas" "$t/$deck.meas" || { echo "FAIL: $deck on $n ranks differs"; exit 1; }
-        [ "$deck" != opt ] || cmp "$t/m.hist" "$t/$deck.hist" || { echo "FAIL: the search's history on $n ranks differs"; exit 1; }
+        [ "$deck" != opt ] && [ "$deck" != par ] || cmp "$t/m.hist" "$t/$deck.hist" || { echo "FAIL: the search's history on $n ranks differs"; exit 1; }
         mine=$(sed -n 's/^msspice: \([0-9]*\) variants.*/\1/p' "$t/err")
         [ $n -eq 1 ] || [ "$mine" -lt "$serial" ] || { echo "FAIL: $deck: rank 0 solved $mine of $serial variants on $n ranks"; exit 1; }
     done
