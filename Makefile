@@ -7,7 +7,9 @@ MUMPS   = -lzmumps_seq -ldmumps_seq
 LDLIBS  += -lpagmo -lnlopt -lgsl -lklu -lcholmod -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack $(MUMPS) -llapack -lblas -ldl -lm -lstdc++ -fopenmp
 # the one C++ file, the shim to pagmo (analyses/pagmo.cpp), with the C compiler's C++ sibling
 CXX     = $(if $(findstring clang,$(CC)),clang++,g++)
-MS_CXXFLAGS = -std=c++17 -Wall -Wextra -Wno-unused-parameter -I/usr/include/eigen3
+# pagmo's headers free Eigen storage its library allocated: Eigen must take malloc as aligned, as the
+# library does (glibc's 16 bytes), also under AddressSanitizer, where it would not by default
+MS_CXXFLAGS = -std=c++17 -Wall -Wextra -Wno-unused-parameter -I/usr/include/eigen3 -DEIGEN_MALLOC_ALREADY_ALIGNED=1
 PREFIX  ?= /usr/local
 # make MPI=1: the build with Open MPI (mpicc; mpirun -n N msspice run spreads variants over ranks), in build-mpi
 ifeq ($(MPI),1)
