@@ -194,6 +194,10 @@ options:
         }
         if (nlopt_only || !strcmp(name, "seed")) {
             if (number(c->it[i], &v, d)) return;
+            if (pg && !strcmp(name, "seed") && v > 4294967295.0) {   /* pagmo's seeds are unsigned 32-bit */
+                ms_error(d, &c->it[i]->loc, "seed=%g is out of its range (below 2^32 for a population method)", v);
+                return;
+            }
             if (!(v >= 0) || (!strcmp(name, "step") && !(v > 0 && v < 0.1)) ||
                 ((!strcmp(name, "maxeval") || !strcmp(name, "seed")) && v != floor(v))) {
                 ms_error(d, &c->it[i]->loc, "%s=%g is out of its range (%s)", name, v,
@@ -241,7 +245,6 @@ options:
         if ((p->objmeas = ms_meas_add_param(dsn, "opt_objective", obj, objloc, d)) < 0) return;
         p->nobj = 1, p->objm[0] = p->objmeas, p->omax[0] = p->maximize, p->oname[0] = "objective";
     }
-    if (pg && p->seed > 0xffffffffUL) { ms_error(d, &c->loc, "seed=%lu is out of its range (below 2^32)", p->seed); return; }
     dsn->opt = p;
 }
 

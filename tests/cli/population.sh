@@ -11,7 +11,8 @@
 # (checked here, not from the ranks), and the ranks are those of an
 # independent non-dominated sort; max of -f2 is min of f2; a constraint
 # x >= 1 cuts the front to 1 <= x <= 2. Seeded runs give the same bytes on
-# 1 and 2 threads, another seed other points. msspice plot draws the front.
+# 1 and 2 threads (an FEA deck's too), another seed other points. msspice
+# plot draws the front.
 set -eu
 MSSPICE=${MSSPICE:-build/msspice}
 PY=/usr/bin/python3
@@ -140,6 +141,15 @@ assert [(r["x"], r["y"]) for r in hg] == [(r["x"], r["y"]) for r in h]   # max -
 rc, hc, dc = front_check(t + "/pcm.csv", t + "/pch.csv", 1)
 print("pareto: %d points within %.2g of the analytic front (%d, %.2g with x >= 1), none dominated" % (len(rows) - 1, dmax, len(rc) - 1, dc))
 PY
+# an FEA deck's population (the coarse diaphragm of tests/cli/shard.sh): the same bytes on 1 and 2 threads
+sed -n '/^cat > "$t\/doe.cir"/,/^EOD/p' tests/cli/shard.sh | sed '1d;$d' |
+    sed 's/^\.doe .*/.meas ac sm MEAN spl(rad) FROM=300 TO=5k\n.optimize pareto min f0 max sm hd=0.5m,0.3m,0.7m tt=29u,27u,31u pop=8 gen=1/' > "$t/fea.cir"
+grep -q '^\.optimize pareto' "$t/fea.cir"
+for j in 1 2; do
+    MSSPICE_CACHE="$t/cache$j" OMP_NUM_THREADS=$j $MSSPICE run "$t/fea.cir" --meas "$t/fm$j.csv" --opt "$t/fh$j.csv" -o "$t/fs$j.csv" 2> /dev/null
+done
+cmp "$t/fm1.csv" "$t/fm2.csv" && cmp "$t/fh1.csv" "$t/fh2.csv" && cmp "$t/fs1.csv" "$t/fs2.csv"
+[ "$(wc -l < "$t/fh1.csv")" -eq 17 ]
 # the plot: the front over every feasible evaluation (the script's data: the evaluations, then the front)
 $MSSPICE plot "$t/ph1.csv" -o "$t/front.png"
 [ -s "$t/front.png" ]
