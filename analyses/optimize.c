@@ -642,6 +642,22 @@ static double constraint(unsigned n, const double *u, double *grad, void *data)
     return c->o->g[c->k];
 }
 
+/* The output's variants: designs 0 .. n-1, the variables' values pts (n x nv). */
+static void designs(const struct ms_optplan *p, int n, const double *pts, ms_variants *out)
+{
+    memset(out, 0, sizeof *out);
+    out->n = n;
+    out->nstep = p->nv + 1;
+    out->name[0] = "design";
+    out->slot[0] = -1;
+    for (int j = 0; j < p->nv; j++) { out->name[j + 1] = p->name[j]; out->slot[j + 1] = p->slot[j]; }
+    out->val = ms_xmalloc((size_t)n * (size_t)out->nstep * sizeof *out->val);
+    for (int v = 0; v < n; v++) {
+        out->val[(size_t)v * out->nstep] = v;
+        memcpy(out->val + (size_t)v * out->nstep + 1, pts + (size_t)v * p->nv, sizeof(double) * (size_t)p->nv);
+    }
+}
+
 /* ---- the population methods (pagmo) ---------------------------------- */
 
 /* A generation's points (u in [0, 1]^nv) as one batch; each objective to
@@ -772,18 +788,11 @@ static int pareto_result(optrun *o, const double *x0, const double *last, ms_var
     if (!rc) {
         ms_note(o->cm->d, &p->loc, ".optimize %s: %d evaluations (%d generations of %d), %d of them non-dominated; "
                 "the front: %d points of the last population", methods[p->method].name, o->neval, p->gen, p->pop, nfront, nd);
-        memset(out, 0, sizeof *out);
-        out->n = 1 + nd;
-        out->nstep = p->nv + 1;
-        out->name[0] = "design";
-        out->slot[0] = -1;
-        for (int j = 0; j < p->nv; j++) { out->name[j + 1] = p->name[j]; out->slot[j + 1] = p->slot[j]; }
-        out->val = ms_xmalloc((size_t)out->n * (size_t)out->nstep * sizeof *out->val);
-        for (int v = 0; v < out->n; v++) {
-            out->val[(size_t)v * out->nstep] = v;
-            for (int j = 0; j < p->nv; j++)
-                out->val[(size_t)v * out->nstep + 1 + j] = v ? o->ax[(size_t)idx[v - 1] * p->nv + j] : x0[j];
-        }
+        double *pts = ms_xmalloc((size_t)(1 + nd) * (size_t)p->nv * sizeof *pts);
+        memcpy(pts, x0, sizeof(double) * (size_t)p->nv);
+        for (int v = 0; v < nd; v++) memcpy(pts + (size_t)(v + 1) * p->nv, o->ax + (size_t)idx[v] * p->nv, sizeof(double) * (size_t)p->nv);
+        designs(p, 1 + nd, pts, out);
+        free(pts);
     }
     free(idx), free(rank), free(fm), free(fr);
     return rc ? -1 : 0;
@@ -936,16 +945,10 @@ optimum:;
                 o.series_f, fbest, sfeasible ? "" : "; they violate a constraint");
         free(msg);
     }
-    memset(out, 0, sizeof *out);
-    out->n = nseries ? 3 : 2;
-    out->nstep = p->nv + 1;
-    out->name[0] = "design";
-    out->slot[0] = -1;
-    for (int j = 0; j < p->nv; j++) { out->name[j + 1] = p->name[j]; out->slot[j + 1] = p->slot[j]; }
-    out->val = ms_xmalloc((size_t)out->n * (size_t)out->nstep * sizeof *out->val);
-    for (int v = 0; v < out->n; v++) {
-        out->val[(size_t)v * out->nstep] = v;
-        for (int j = 0; j < p->nv; j++) out->val[(size_t)v * out->nstep + 1 + j] = v == 0 ? x0[j] : v == 1 ? x[j] : xs[j];
-    }
+    double pts[3 * MAXVARS];
+    memcpy(pts, x0, sizeof(double) * (size_t)p->nv);
+    memcpy(pts + p->nv, x, sizeof(double) * (size_t)p->nv);
+    memcpy(pts + 2 * p->nv, xs, sizeof(double) * (size_t)p->nv);
+    designs(p, nseries ? 3 : 2, pts, out);
     return 0;
 }
