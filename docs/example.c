@@ -41,12 +41,17 @@ int main(int argc, char **argv)
     msspice_result *r = msspice_run(deck, n, names, values, &status);
     if (!r) { fprintf(stderr, "%s\n", msspice_status_string(status)); return 3; }
     fputs(msspice_result_diagnostics(r), stderr);
-    if (status != MSSPICE_OK && status != MSSPICE_ERR_SOLVE) {
+    FILE *m = NULL;
+    if (status != MSSPICE_OK && status != MSSPICE_ERR_SOLVE)
         fprintf(stderr, "msspice_run: %s\n", msspice_status_string(status));
+    else if (!(m = fopen(argv[2], "w"))) perror(argv[2]);
+    if (!m) {
+        msspice_result_free(r);
+        msspice_deck_free(deck);
+        free(names);
+        free(values);
         return 1;
     }
-    FILE *m = fopen(argv[2], "w");
-    if (!m) { perror(argv[2]); return 1; }
     int np = msspice_result_params(r), nc = msspice_result_columns(r), nm = msspice_result_measures(r);
     for (int j = 0; j < np; j++) {
         printf("%s,", msspice_result_param_name(r, j));

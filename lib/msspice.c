@@ -187,7 +187,7 @@ static void tables(msspice_result *r, const ms_design *D, const ms_variants *V)
     r->col = ms_xcalloc((size_t)r->nvar * (size_t)ncol + 1, sizeof *r->col);
     r->meas = ms_xcalloc((size_t)r->nvar * (size_t)r->nmeas + 1, sizeof *r->meas);
     r->par = ms_xcalloc((size_t)r->nvar * (size_t)r->npar + 1, sizeof *r->par);
-    memcpy(r->par, V->val, (size_t)r->nvar * (size_t)r->npar * sizeof *r->par);
+    if (r->npar) memcpy(r->par, V->val, (size_t)r->nvar * (size_t)r->npar * sizeof *r->par);
 }
 
 static void tables_free(msspice_result *r)
@@ -214,7 +214,7 @@ static int keep(void *ctx, int i, const ms_values *v, const ms_result *res)
     int np = res->npts;
     r->npts[i] = np;
     r->freq[i] = ms_xmalloc(sizeof(double) * (size_t)(np ? np : 1));
-    memcpy(r->freq[i], v->sweep.f, sizeof(double) * (size_t)np);
+    if (np) memcpy(r->freq[i], v->sweep.f, sizeof(double) * (size_t)np);
     for (int j = 0; j < r->ncol; j++) {
         double *y = r->col[(size_t)i * r->ncol + j] = ms_xmalloc(sizeof(double) * (size_t)(np ? np : 1));
         for (int k = 0; k < np; k++) y[k] = res->val[(size_t)k * (size_t)res->ncols + j];

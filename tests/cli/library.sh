@@ -68,7 +68,7 @@ if [ -n "$san" ]; then
     st=0
     ASAN_OPTIONS=allocator_may_return_null=1:max_allocation_size_mb=1:detect_leaks=1 \
         "$t/host" netlists/microspeaker-fea.cir "$t/o" 0 > "$t/hout" 2> "$t/err" || st=$?
-    grep -q '^open 0 run 3$' "$t/hout" || { echo "FAIL: sanitized: a call out of memory"; cat "$t/hout"; tail "$t/err"; exit 1; }
+    [ $st -eq 0 ] && grep -q "^open 0 run 3$" "$t/hout" || { echo "FAIL: sanitized: a call out of memory"; cat "$t/hout"; tail "$t/err"; exit 1; }
     echo pass
     exit 0
 fi
