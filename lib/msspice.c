@@ -9,6 +9,7 @@
 #include <math.h>
 #include <pthread.h>
 #include <setjmp.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -79,6 +80,26 @@ static void set(int *status, int s)
 
 static const char oom_text[] = "msspice: error: out of memory\n";
 
+/* A deck or result object (size bytes, zeroed) with its diagnostics'
+ * stream into its char * at offset text_at; NULL (*status set) if either
+ * cannot be made. *len must live until the stream is closed. */
+static void *object_new(size_t size, size_t text_at, size_t *len, FILE **out, int *status)
+{
+    char *o = calloc(1, size);
+    *out = o ? open_memstream((char **)(void *)(o + text_at), len) : NULL;
+    if (!*out) {
+        free(o);
+        set(status, MSSPICE_ERR_NOMEM);
+    }
+    return *out ? o : NULL;
+}
+
+/* The stream closed: status, or out of memory if its text did not fit. */
+static int text_close(FILE *out, int status)
+{
+    return fclose(out) && status == MSSPICE_OK ? MSSPICE_ERR_NOMEM : status;
+}
+
 /* ---- decks ---- */
 
 typedef struct loadcall {
@@ -99,21 +120,17 @@ static void load(void *arg)
 
 static msspice_deck *deck_load(const char *name, const char *text, int *status)
 {
-    msspice_deck *d = calloc(1, sizeof *d);
     size_t len = 0;
-    FILE *out = d ? open_memstream(&d->diag, &len) : NULL;
-    if (!out) {
-        free(d);
-        set(status, MSSPICE_ERR_NOMEM);
-        return NULL;
-    }
+    FILE *out;
+    msspice_deck *d = object_new(sizeof *d, offsetof(msspice_deck, diag), &len, &out, status);
+    if (!d) return NULL;
     loadcall c = {d, name, text, out};
     if (guarded(load, &c)) {
         memset(&d->L, 0, sizeof d->L);   /* released by the unwinding */
         d->status = MSSPICE_ERR_NOMEM;
         fputs(oom_text, out);
     }
-    if (fclose(out) && d->status == MSSPICE_OK) d->status = MSSPICE_ERR_NOMEM;   /* its text did not fit */
+    d->status = text_close(out, d->status);
     d->L.d.out = NULL;
     set(status, d->status);
     return d;
@@ -299,14 +316,10 @@ VISIBLE msspice_result *msspice_run(const msspice_deck *d, int n, const char *co
                                     int *status)
 {
     if (!d) { set(status, MSSPICE_ERR_ARGUMENT); return NULL; }
-    msspice_result *r = calloc(1, sizeof *r);
     size_t len = 0;
-    FILE *out = r ? open_memstream(&r->diag, &len) : NULL;
-    if (!out) {
-        free(r);
-        set(status, MSSPICE_ERR_NOMEM);
-        return NULL;
-    }
+    FILE *out;
+    msspice_result *r = object_new(sizeof *r, offsetof(msspice_result, diag), &len, &out, status);
+    if (!r) return NULL;
     if (d->status != MSSPICE_OK) r->status = d->status;
     else if (n < 0 || (n > 0 && (!names || !values))) r->status = MSSPICE_ERR_ARGUMENT;
     else {
@@ -319,7 +332,7 @@ VISIBLE msspice_result *msspice_run(const msspice_deck *d, int n, const char *co
             fputs(oom_text, out);
         }
     }
-    if (fclose(out) && r->status == MSSPICE_OK) r->status = MSSPICE_ERR_NOMEM;
+    r->status = text_close(out, r->status);
     set(status, r->status);
     return r;
 }
