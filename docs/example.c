@@ -13,6 +13,18 @@
 #include <string.h>
 #include <msspice.h>
 
+/* A CSV field: quoted where it holds a comma or a quote, as msspice writes it. */
+static void put_name(const char *s, FILE *f)
+{
+    if (!strpbrk(s, ",\"")) { fputs(s, f); return; }
+    fputc('"', f);
+    for (; *s; s++) {
+        if (*s == '"') fputc('"', f);
+        fputc(*s, f);
+    }
+    fputc('"', f);
+}
+
 static void row_start(const msspice_result *r, int v, FILE *f)
 {
     for (int j = 0; j < msspice_result_params(r); j++) fprintf(f, "%.17g,", msspice_result_param(r, v, j));
@@ -54,13 +66,21 @@ int main(int argc, char **argv)
     }
     int np = msspice_result_params(r), nc = msspice_result_columns(r), nm = msspice_result_measures(r);
     for (int j = 0; j < np; j++) {
-        printf("%s,", msspice_result_param_name(r, j));
-        fprintf(m, "%s%s", msspice_result_param_name(r, j), j + 1 < np || nm ? "," : "\n");
+        put_name(msspice_result_param_name(r, j), stdout);
+        putchar(',');
+        put_name(msspice_result_param_name(r, j), m);
+        fputs(j + 1 < np || nm ? "," : "\n", m);
     }
     printf("freq");
-    for (int c = 0; c < nc; c++) printf(",%s", msspice_result_column_name(r, c));
+    for (int c = 0; c < nc; c++) {
+        putchar(',');
+        put_name(msspice_result_column_name(r, c), stdout);
+    }
     printf("\n");
-    for (int k = 0; k < nm; k++) fprintf(m, "%s%s", msspice_result_measure_name(r, k), k + 1 < nm ? "," : "\n");
+    for (int k = 0; k < nm; k++) {
+        put_name(msspice_result_measure_name(r, k), m);
+        fputs(k + 1 < nm ? "," : "\n", m);
+    }
     for (int v = 0; v < msspice_result_variants(r); v++) {
         const double *f = msspice_result_freq(r, v);
         for (int k = 0; k < msspice_result_points(r, v); k++) {

@@ -25,6 +25,7 @@ The module loads the shared library it was installed with (libmsspice.so.0
 of the same prefix); $MSSPICE_LIBRARY names another.
 """
 import ctypes as _c
+import operator as _operator
 import os as _os
 
 import numpy as _np
@@ -198,7 +199,11 @@ class Result:
         self.param_names = [_text(L.msspice_result_param_name(h, j)) for j in range(L.msspice_result_params(h))]
 
     def _variant(self, variant):
-        if not isinstance(variant, int) or not 0 <= variant < self.variants:
+        try:
+            variant = _operator.index(variant)   # an int, or a numpy integer
+        except TypeError:
+            raise TypeError("variant must be an integer, got %r" % (variant,)) from None
+        if not 0 <= variant < self.variants:
             raise IndexError("variant %r: the run has variants 0 to %d" % (variant, self.variants - 1))
         return variant
 

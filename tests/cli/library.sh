@@ -4,7 +4,7 @@
 # libmsspice.a and msspice.pc. docs/example.c, built through pkg-config
 # against it, gives the doubles of msspice run --digits 17 (sweep and
 # measures) on a stepped lumped deck with .meas lines, a .meas deck, an
-# FEA deck and an override; a bad deck gives msspice run's messages and a
+# FEA deck, an .optimize deck (its start and optimum) and overrides; a bad deck gives msspice run's messages and a
 # status. library/host.c runs one deck on four threads at once (the same
 # bits as one thread) and, under the failing-malloc shim (oom/failmalloc.c),
 # goes on after a call that ran out of memory: the call returns its status
@@ -46,6 +46,7 @@ compare netlists/closed-box-step.cir
 compare netlists/closed-box-step.cir mms=1.5e-4 RE=6.5
 compare tests/meas/003-two-peaks.cir
 compare "$d/oom/fea.cir"
+compare netlists/microspeaker-vented-opt.cir
 
 # a bad deck: msspice run's messages, a status, and the example's own line
 printf 'bad\nR1 1 0 {1/0}\nV1 1 0 AC 1\n.ac dec 2 1 10\n.end\n' > "$t/bad.cir"

@@ -69,6 +69,8 @@ check("netlists/closed-box-step.cir")
 check("netlists/closed-box-step.cir", mms=1.5e-4, RE=6.5)
 check("tests/meas/003-two-peaks.cir")
 check(os.path.join(oom, "fea.cir"))
+check("netlists/microspeaker-vented-opt.cir")     # .optimize: its start and optimum
+check("netlists/microspeaker-taguchi.cir")        # .doe: its runs, FEA
 
 # from_text: the same numbers as the file, the name in the messages
 text = open("netlists/closed-box-step.cir").read()
