@@ -19,10 +19,10 @@ SAN     ?=
 VERSION = $(shell sed -n 's/^#define MSSPICE_VERSION "\(.*\)"/\1/p' lib/msspice.h)
 
 PARSER_GEN = $(BUILD)/gen/grammar.c $(BUILD)/gen/lexer.c
-# Folders depend one way: util <- parser, core, fea; core <- elements;
+# Folders depend one way: util <- parser, core, fea, io, field; core, io <- elements;
 # parser, core, elements <- analyses <- elab <- lib (the C library's API);
 # everything <- app.
-SRC = $(foreach d,util parser core fea elements analyses elab lib app,$(wildcard $(d)/*.c))
+SRC = $(foreach d,util io parser core fea field elements analyses elab lib app,$(wildcard $(d)/*.c))
 LIBSRC = $(filter-out app/main.c,$(SRC))
 OBJ = $(patsubst %.c,$(BUILD)/%.o,$(LIBSRC)) $(BUILD)/gen/grammar.o $(BUILD)/gen/lexer.o
 BIN = $(BUILD)/msspice

@@ -27,6 +27,10 @@ typedef struct ms_common {
     int timing;                  /* fill the t_ figures of the statistics */
     int block;                   /* points per full factorization (0: MS_AC_BLOCK) */
     char *cache_dir;             /* the FEA disk cache's directory (malloc'ed; NULL: no disk cache) */
+    /* --impulse: 1 the impulse grid (util/impulse.h) replaces each
+     * variant's sweep, 2 its 0 Hz point does; measured curves continue
+     * beyond their files */
+    int impulse;
     ms_diag *d;                  /* the run's diagnostics */
     /* the run's memo of FEA models and tables (core/store.h), shared by all
      * its batches (an optimiser's iterations); made by the first batch */
