@@ -155,20 +155,35 @@ static int by_f_desc(const void *a, const void *b, void *ctx)
 int fld_sweep(const fld_model *m, const double *f, int nf, int threads,
               void (*each)(const fld_sol *s, int k, void *ctx), void *ctx, char *err, size_t errlen)
 {
+    return fld_sweep_keep(m, f, nf, threads, each, ctx, NULL, err, errlen);
+}
+
+/* Frequency k of a sweep: solved, handed to each, kept or freed. */
+static void sweep_one(const fld_model *m, const double *f, int k, void (*each)(const fld_sol *, int, void *), void *ctx,
+                      fld_sol **keep, int *bad, char (*msg)[256])
+{
+    fld_sol *s = fld_solve(m, f[k], msg[k], sizeof msg[k]);
+    if (!s) { bad[k] = 1; return; }
+    if (each) each(s, k, ctx);
+    if (keep) keep[k] = s;
+    else fld_sol_free(s);
+}
+
+int fld_sweep_keep(const fld_model *m, const double *f, int nf, int threads,
+                   void (*each)(const fld_sol *s, int k, void *ctx), void *ctx, fld_sol **keep, char *err,
+                   size_t errlen)
+{
     if (nf <= 0) return 0;
     int *order = ms_xmalloc(sizeof(int) * (size_t)nf), *bad = ms_xcalloc((size_t)nf, sizeof(int));
     char (*msg)[256] = ms_xcalloc((size_t)nf, sizeof *msg);
     for (int k = 0; k < nf; k++) order[k] = k;
     /* the highest frequencies (the finest meshes) first: the threads end together */
     qsort_r(order, (size_t)nf, sizeof(int), by_f_desc, (void *)f);
-    if (threads < 1) threads = 1;
+    if (threads <= 1)   /* no OpenMP region: a library call's out of memory unwinds through its frames only */
+        for (int i = 0; i < nf; i++) sweep_one(m, f, order[i], each, ctx, keep, bad, msg);
+    else {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int i = 0; i < nf; i++) {
-        int k = order[i];
-        fld_sol *s = fld_solve(m, f[k], msg[k], sizeof msg[k]);
-        if (!s) { bad[k] = 1; continue; }
-        each(s, k, ctx);
-        fld_sol_free(s);
+        for (int i = 0; i < nf; i++) sweep_one(m, f, order[i], each, ctx, keep, bad, msg);
     }
     int rc = 0;
     for (int k = 0; k < nf; k++)
