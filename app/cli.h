@@ -28,6 +28,14 @@ int ms_close_out(FILE *f, const char *path);
 /* Reports an unknown option the same way in every command; returns 2. */
 int ms_bad_option(const char *opt);
 
+/* -D NAME=VALUE: an override of the design's top-level .param NAME, the
+ * value an expression of the deck's parameters (kept in a). 0, or -1 after
+ * reporting. */
+int ms_parse_define(const char *arg, const ms_design *d, ms_arena *a, ms_diag *dg, ms_override *ov);
+
+/* s as a gnuplot single-quoted string (' doubled). */
+void ms_gnuplot_quoted(FILE *g, const char *s);
+
 int ms_cmd_run(int argc, char **argv);
 int ms_cmd_diff(int argc, char **argv);
 int ms_cmd_plot(int argc, char **argv);

@@ -183,16 +183,7 @@ static const char *volt_label(const nodes *nd, char **hdr, int ncols, const int 
     return all_driven ? imp[seen] : what[seen];
 }
 
-/* gnuplot single-quoted string: ' doubles. */
-static void quoted(FILE *g, const char *s)
-{
-    fputc('\'', g);
-    for (; *s; s++) {
-        if (*s == '\'') fputc('\'', g);
-        fputc(*s, g);
-    }
-    fputc('\'', g);
-}
+static void quoted(FILE *g, const char *s) { ms_gnuplot_quoted(g, s); }
 
 static const char *base(const char *p) { const char *s = strrchr(p, '/'); return s ? s + 1 : p; }
 

@@ -39,6 +39,47 @@ double fea_set_area(const fea_mesh *m, const fea_set *set)
     return A;
 }
 
+void fea_drive_vector(const fea_mesh *m, const fea_set *drive, double force, double asym, double angle, fea_system *s)
+{
+    /* total force F along +z, spread by length over an edge set, by area over
+     * an element set (each node's consistent share int N_i dA, as the
+     * radiating set's), equally over a node set; asym: the share round the
+     * set's centroid times 1 + asym cos(phi - angle), scaled back to F */
+    memset(s->f, 0, sizeof(double) * (size_t)(s->n ? s->n : 1));
+    s->F = force;
+    if (!drive) return;
+    double *w = ms_xcalloc((size_t)m->nn, sizeof(double)), tot = 0;
+    if (drive->kind == FEA_SET_EDGES)
+        for (int i = 0; i < drive->n; i++) {
+            int a = drive->items[2 * i], b = drive->items[2 * i + 1];
+            double l = sqrt(pow(m->xyz[3 * a] - m->xyz[3 * b], 2) + pow(m->xyz[3 * a + 1] - m->xyz[3 * b + 1], 2) +
+                            pow(m->xyz[3 * a + 2] - m->xyz[3 * b + 2], 2));
+            w[a] += l / 2; w[b] += l / 2;
+        }
+    else if (drive->kind == FEA_SET_ELEMS)
+        for (int i = 0; i < drive->n; i++) {
+            double x[4][3], wk[4];
+            int ids[4], nn = elem_nodes(m, drive->items[i], x, ids);
+            fea_shell_weights((const double (*)[3])x, nn, wk);
+            for (int k = 0; k < nn; k++) w[ids[k]] += wk[k];
+        }
+    else
+        for (int i = 0; i < drive->n; i++) w[drive->items[i]] += 1;
+    if (asym != 0) {
+        double cx = 0, cy = 0, sw = 0;
+        for (int i = 0; i < m->nn; i++) { cx += w[i] * m->xyz[3 * i]; cy += w[i] * m->xyz[3 * i + 1]; sw += w[i]; }
+        if (sw > 0) cx /= sw, cy /= sw;
+        for (int i = 0; i < m->nn; i++)
+            if (w[i] > 0) w[i] *= 1 + asym * cos(atan2(m->xyz[3 * i + 1] - cy, m->xyz[3 * i] - cx) - angle);
+    }
+    for (int i = 0; i < m->nn; i++) tot += w[i];
+    for (int i = 0; i < m->nn; i++) {
+        int d = s->map[6 * i + 2];
+        if (d >= 0 && tot > 0) s->f[d] += force * w[i] / tot;
+    }
+    ms_free(w);
+}
+
 int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea_fix *fix, int nfix,
                  const fea_set *drive, double force, const fea_set *radiate, cholmod_common *cm, fea_system *s,
                  int *bad)
@@ -63,12 +104,18 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
     for (int i = 0; i < nd; i++) s->map[i] = (s->map[i] < 0 || !used[i / 6]) ? -1 : n++;
     ms_free(used);
     s->n = n;
+    /* a viscoelastic film among elastic parts: its stiffness apart too */
+    int nvisco = 0;
+    for (int e = 0; e < m->ne; e++) nvisco += mat[m->reg[e] < nmat ? m->reg[e] : 0].visco != 0;
+    s->visco_all = nvisco == m->ne;
+    int split = nvisco > 0 && nvisco < m->ne;
     /* element matrices into triplets (upper triangle) */
     size_t cap = (size_t)m->ne * 300;
     cholmod_triplet *tk = cholmod_allocate_triplet((size_t)n, (size_t)n, cap, 1, CHOLMOD_REAL, cm);
     cholmod_triplet *tm = cholmod_allocate_triplet((size_t)n, (size_t)n, cap, 1, CHOLMOD_REAL, cm);
+    cholmod_triplet *tv = split ? cholmod_allocate_triplet((size_t)n, (size_t)n, cap, 1, CHOLMOD_REAL, cm) : NULL;
     int *tki = tk->i, *tkj = tk->j, *tmi = tm->i, *tmj = tm->j;
-    double *tkx = tk->x, *tmx = tm->x;
+    double *tkx = tk->x, *tmx = tm->x, *tvx = tv ? tv->x : NULL;
     size_t nz = 0;
     for (int e = 0; e < m->ne; e++) {
         double x[4][3], K[24 * 24], M[24 * 24];
@@ -79,9 +126,11 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
             *bad = e;
             cholmod_free_triplet(&tk, cm);
             cholmod_free_triplet(&tm, cm);
+            cholmod_free_triplet(&tv, cm);
             fea_system_free(s);
             return r;
         }
+        int isv = mat[reg].visco != 0;
         fea_frame fr;
         fea_shell_frame((const double (*)[3])x, nn, &fr);
         if (fr.warp > 0.05) s->nwarp++;
@@ -98,11 +147,13 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
                     cholmod_reallocate_triplet(cap, tk, cm);
                     cholmod_reallocate_triplet(cap, tm, cm);
                     tki = tk->i; tkj = tk->j; tmi = tm->i; tmj = tm->j; tkx = tk->x; tmx = tm->x;
+                    if (tv) { cholmod_reallocate_triplet(cap, tv, cm); tvx = tv->x; }
                 }
                 tki[nz] = tmi[nz] = dof[a];
                 tkj[nz] = tmj[nz] = dof[b];
                 tkx[nz] = K[a * ndof + b];
                 tmx[nz] = M[a * ndof + b];
+                if (tv) tvx[nz] = isv ? K[a * ndof + b] : 0;   /* K's pattern, the film's values */
                 nz++;
             }
         }
@@ -110,49 +161,27 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
     tk->nnz = tm->nnz = nz;
     s->K = cholmod_triplet_to_sparse(tk, nz, cm);
     s->M = cholmod_triplet_to_sparse(tm, nz, cm);
+    if (tv) {
+        memcpy(tv->i, tk->i, sizeof(int) * nz);
+        memcpy(tv->j, tk->j, sizeof(int) * nz);
+        tv->nnz = nz;
+        s->Kv = cholmod_triplet_to_sparse(tv, nz, cm);
+    }
     cholmod_free_triplet(&tk, cm);
     cholmod_free_triplet(&tm, cm);
+    cholmod_free_triplet(&tv, cm);
     /* total mass: rigid z translation through the full (unconstrained) mass */
     for (int e = 0; e < m->ne; e++) {
         double x[4][3];
         int ids[4], nn = elem_nodes(m, e, x, ids);
         fea_frame fr;
         if (fea_shell_frame((const double (*)[3])x, nn, &fr)) continue;
-        const fea_material *mt = &mat[m->reg[e] < nmat ? m->reg[e] : 0];
-        s->mass += mt->rho * mt->t * fr.area;
+        fea_section sc;
+        fea_section_of(&mat[m->reg[e] < nmat ? m->reg[e] : 0], 0, &sc);
+        s->mass += sc.I0 * fr.area;
     }
-    /* drive: total force F along +z, spread by length over an edge set,
-     * by area over an element set (each node's consistent share int N_i dA,
-     * as the radiating set below), equally over a node set */
     s->f = ms_xcalloc((size_t)(n ? n : 1), sizeof(double));
-    s->F = force;
-    if (drive) {
-        double *w = ms_xcalloc((size_t)m->nn, sizeof(double)), tot = 0;
-        if (drive->kind == FEA_SET_EDGES)
-            for (int i = 0; i < drive->n; i++) {
-                int a = drive->items[2 * i], b = drive->items[2 * i + 1];
-                double l = sqrt(pow(m->xyz[3 * a] - m->xyz[3 * b], 2) + pow(m->xyz[3 * a + 1] - m->xyz[3 * b + 1], 2) +
-                                pow(m->xyz[3 * a + 2] - m->xyz[3 * b + 2], 2));
-                w[a] += l / 2; w[b] += l / 2; tot += l;
-            }
-        else if (drive->kind == FEA_SET_ELEMS)
-            for (int i = 0; i < drive->n; i++) {
-                double x[4][3], wk[4];
-                int ids[4], nn = elem_nodes(m, drive->items[i], x, ids);
-                fea_shell_weights((const double (*)[3])x, nn, wk);
-                for (int k = 0; k < nn; k++) {
-                    w[ids[k]] += wk[k];
-                    tot += wk[k];
-                }
-            }
-        else
-            for (int i = 0; i < drive->n; i++) { w[drive->items[i]] += 1; tot += 1; }
-        for (int i = 0; i < m->nn; i++) {
-            int d = s->map[6 * i + 2];
-            if (d >= 0 && tot > 0) s->f[d] += force * w[i] / tot;
-        }
-        ms_free(w);
-    }
+    fea_drive_vector(m, drive, force, 0, 0, s);
     /* radiating set: u_mean = sum_e A_e (n_e . u_e) / sum_e A_e, u_e from the
      * consistent nodal weights int N_i dA of the element */
     s->r = ms_xcalloc((size_t)(n ? n : 1), sizeof(double));
@@ -181,6 +210,7 @@ void fea_system_free(fea_system *s)
     if (s->cm) {
         cholmod_free_sparse(&s->K, s->cm);
         cholmod_free_sparse(&s->M, s->cm);
+        cholmod_free_sparse(&s->Kv, s->cm);
         cholmod_free_factor(&s->Ls, s->cm);
     }
     ms_free(s->map); ms_free(s->f); ms_free(s->r);

@@ -60,12 +60,74 @@ static double dotv(const double *a, const double *b, int n)
     return s;
 }
 
+/* A mode's dynamic stiffness per unit modal mass at w: lambda kappa less
+ * w^2, with the damping of d (harmonic.h). */
+static double complex modal_den(const fea_damping *d, double lam0, double complex kap, double zeta, double w)
+{
+    double w2 = w * w, wi = sqrt(fabs(lam0) * cabs(kap));
+    double complex lam = lam0 * kap;
+    switch (d->kind) {
+    case FEA_DAMP_HYST: return lam * (1 + I * d->eta) - w2;
+    case FEA_DAMP_STRUCT: return lam * (1 + 2 * I * zeta) - w2;
+    case FEA_DAMP_RAYLEIGH: return lam - w2 + I * w * (d->alpha + d->beta * lam0);
+    default: return lam - w2 + 2 * I * zeta * wi * w;
+    }
+}
+
+/* The left-out modes respond statically, their stiffness damped as the kept
+ * modes' is (see harmonic.h): the static residual times this. */
+static double complex residual_factor(const fea_damping *d, double complex kap, double zeta, double w)
+{
+    double complex rk = d->kind == FEA_DAMP_HYST ? 1 / (1 + I * d->eta)
+                      : d->kind == FEA_DAMP_STRUCT ? 1 / (1 + 2 * I * zeta)
+                      : d->kind == FEA_DAMP_RAYLEIGH ? 1 / (1 + I * w * d->beta) : 1;
+    return rk / kap;
+}
+
+int fea_response_shape(const fea_system *s, const fea_modes *md, const fea_damping *d, double f, const double *l,
+                       double complex *x, char *err, size_t errlen)
+{
+    int n = s->n;
+    if (d->visco && !s->visco_all) {
+        snprintf(err, errlen, "the modal shape cannot hold a viscoelastic film beside elastic parts");
+        return -1;
+    }
+    double shift = s->Ls ? s->sigma : 0, w = 2 * M_PI * f, zeta = fea_damping_zeta(d, f);
+    double complex kap = d->visco ? fea_visco_kappa(d->visco, f) : 1;
+    double *st = ms_xmalloc(sizeof(double) * (size_t)(n ? n : 1));
+    if (shifted_static(s, l, st)) {
+        snprintf(err, errlen, "static residual needs a constrained structure (K is singular)");
+        ms_free(st);
+        return -1;
+    }
+    /* the residual's vector: the static response less the kept modes' share of it */
+    for (int m = 0; m < md->n; m++) {
+        const double *ph = md->phi + (size_t)m * n;
+        double g = dotv(ph, l, n), lam = md->lambda[m] - shift;
+        if (lam > 0) for (int i = 0; i < n; i++) st[i] -= ph[i] * g / lam;
+    }
+    double complex rk = residual_factor(d, kap, zeta, w);
+    for (int i = 0; i < n; i++) x[i] = rk * st[i];
+    for (int m = 0; m < md->n; m++) {
+        const double *ph = md->phi + (size_t)m * n;
+        double complex c = dotv(ph, l, n) / modal_den(d, md->lambda[m], kap, zeta, w);
+        for (int i = 0; i < n; i++) x[i] += c * ph[i];
+    }
+    ms_free(st);
+    return 0;
+}
+
 int fea_response_modal(const fea_system *s, const fea_modes *md, const fea_damping *d, const double *f, int nf,
                        const double *const *L, int nl, const double *const *W, int nw, int residual,
                        double complex *out, char *err, size_t errlen)
 {
     int n = s->n, nm = md->n, npair = nl * nw;
     double shift = s->Ls ? s->sigma : 0;
+    if (d->visco && !s->visco_all) {
+        snprintf(err, errlen, "the modal method cannot hold a viscoelastic film beside elastic parts (the stiffness is "
+                 "not one matrix times kappa(f)): use method=direct");
+        return -1;
+    }
     /* p[m][i][j] = (w_i . phi_m)(phi_m . l_j) */
     double *p = ms_xmalloc(sizeof(double) * (size_t)(nm ? nm : 1) * (size_t)npair), *wd = ms_xmalloc(sizeof(double) * (size_t)(nw + nl));
     double *stat = ms_xcalloc((size_t)npair, sizeof(double)), *res = ms_xcalloc((size_t)npair, sizeof(double));
@@ -94,28 +156,17 @@ int fea_response_modal(const fea_system *s, const fea_modes *md, const fea_dampi
         ms_free(x);
     }
     for (int k = 0; k < nf; k++) {
-        double w = 2 * M_PI * f[k], w2 = w * w;
+        double w = 2 * M_PI * f[k];
         double zeta = fea_damping_zeta(d, f[k]);
+        double complex kap = d->visco ? fea_visco_kappa(d->visco, f[k]) : 1;   /* every mode's stiffness scales */
         double complex *o = out + (size_t)k * npair;
         for (int q = 0; q < npair; q++) o[q] = 0;
         for (int m = 0; m < nm; m++) {
-            double lam = md->lambda[m], wi = sqrt(fabs(lam));
-            double complex den;
-            switch (d->kind) {
-            case FEA_DAMP_HYST: den = lam * (1 + I * d->eta) - w2; break;
-            case FEA_DAMP_STRUCT: den = lam * (1 + 2 * I * zeta) - w2; break;
-            case FEA_DAMP_RAYLEIGH: den = lam - w2 + I * w * (d->alpha + d->beta * lam); break;
-            default: den = lam - w2 + 2 * I * zeta * wi * w; break;
-            }
-            double complex r = 1.0 / den;
+            double complex r = 1.0 / modal_den(d, md->lambda[m], kap, zeta, w);
             const double *pm = p + (size_t)m * npair;
             for (int q = 0; q < npair; q++) o[q] += pm[q] * r;
         }
-        /* the left-out modes respond statically, their stiffness damped as
-         * the kept modes' is (see harmonic.h) */
-        double complex rk = d->kind == FEA_DAMP_HYST ? 1 / (1 + I * d->eta)
-                          : d->kind == FEA_DAMP_STRUCT ? 1 / (1 + 2 * I * zeta)
-                          : d->kind == FEA_DAMP_RAYLEIGH ? 1 / (1 + I * w * d->beta) : 1;
+        double complex rk = residual_factor(d, kap, zeta, w);
         for (int q = 0; q < npair; q++) o[q] += res[q] * rk;
     }
     ms_free(p); ms_free(wd); ms_free(stat); ms_free(res);
@@ -151,6 +202,8 @@ typedef struct upper {   /* the union pattern of K and M, upper triangle, 1-base
     int64_t nz;
     MUMPS_INT *irn, *jcn;
     double *kx, *mx;
+    double *vx;          /* Kv's values on it (NULL: none) */
+    int visco_all;
 } upper;
 
 static int upper_pattern(const fea_system *s, upper *u, char *err, size_t errlen)
@@ -178,12 +231,26 @@ static int upper_pattern(const fea_system *s, upper *u, char *err, size_t errlen
         }
     memcpy(u->kx, Ku->x, sizeof(double) * (size_t)u->nz);
     memcpy(u->mx, Mu->x, sizeof(double) * (size_t)u->nz);
+    u->vx = NULL;
+    u->visco_all = s->visco_all;
+    if (s->Kv) {   /* Kv has K's pattern, within the union: its values there */
+        cholmod_sparse *Vu = cholmod_add(Ku, s->Kv, zero, one, 1, 1, cm);
+        if (!Vu || ((int *)Vu->p)[s->n] != ((int *)Ku->p)[s->n]) {
+            snprintf(err, errlen, "internal error: the viscoelastic stiffness lies outside K's pattern");
+            cholmod_free_sparse(&Vu, cm); cholmod_free_sparse(&Ku, cm); cholmod_free_sparse(&Mu, cm);
+            ms_free(u->irn); ms_free(u->jcn); ms_free(u->kx); ms_free(u->mx);
+            return -1;
+        }
+        u->vx = ms_xmalloc(sizeof(double) * (size_t)u->nz);
+        memcpy(u->vx, Vu->x, sizeof(double) * (size_t)u->nz);
+        cholmod_free_sparse(&Vu, cm);
+    }
     cholmod_free_sparse(&Ku, cm);
     cholmod_free_sparse(&Mu, cm);
     return 0;
 }
 
-static void upper_free(upper *u) { ms_free(u->irn); ms_free(u->jcn); ms_free(u->kx); ms_free(u->mx); }
+static void upper_free(upper *u) { ms_free(u->irn); ms_free(u->jcn); ms_free(u->kx); ms_free(u->mx); ms_free(u->vx); }
 
 /* A job; workspace estimates too small (-8, -9) are retried with more. */
 static int mumps_call(ZMUMPS_STRUC_C *id, int job)
@@ -247,7 +314,12 @@ static void solver(const upper *u, const fea_damping *d, const double *f, int nf
         case FEA_DAMP_RAYLEIGH: ak = w * d->beta; am = w * d->alpha; break;
         default: ak = 2 * fea_damping_zeta(d, f[q]); am = 0; break;
         }
-        for (int64_t k = 0; k < u->nz; k++) a[k] = u->kx[k] - w * w * u->mx[k] + I * (ak * u->kx[k] + am * u->mx[k]);
+        /* a viscoelastic film: K(f) = K_e + kappa Kv, or kappa K when it is all of it */
+        double complex kap = d->visco ? fea_visco_kappa(d->visco, f[q]) : 1;
+        for (int64_t k = 0; k < u->nz; k++) {
+            double complex kk = u->vx ? u->kx[k] + (kap - 1) * u->vx[k] : d->visco && u->visco_all ? kap * u->kx[k] : u->kx[k];
+            a[k] = kk * (1 + I * ak) - w * w * u->mx[k] + I * am * u->mx[k];
+        }
         id.a = (ZMUMPS_COMPLEX *)a;
         int r = mumps_call(&id, 2);
         if (r >= 0) {

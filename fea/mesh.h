@@ -23,6 +23,11 @@ typedef struct fea_mesh {
     int nset, cap_set;
     fea_set **set;          /* each allocated alone: a set stays where it is as others are added */
     int cap_n, cap_e;
+    /* read from a file: physical groups without a name (dimension, tag, items
+     * in it), which no key can name, and the higher-order elements read by
+     * their corner nodes */
+    struct { int dim, tag, n; } unnamed[16];
+    int nunnamed, nhigh;
 } fea_mesh;
 
 void fea_mesh_free(fea_mesh *m);
@@ -35,6 +40,14 @@ const fea_set *fea_mesh_find_set(const fea_mesh *m, const char *name);
 void fea_mesh_merge_nodes(fea_mesh *m, double tol);
 /* Nodes of any set kind, sorted and unique; returns the count (*out malloc'ed). */
 int  fea_set_nodes(const fea_mesh *m, const fea_set *s, int **out);
+
+/* A voice coil's wall hanging from the closed line (px, py) at z = 0, ns
+ * points round, hvc high in ncoil divisions (region 1, outward normals;
+ * its elements into wall when not NULL), and the sets drive (the edges of
+ * its free edge), coil (its nodes), gap (its free edge's nodes). */
+void fea_mesh_coil(fea_mesh *m, const double *px, const double *py, int ns, double hvc, int ncoil, fea_set *wall);
+/* The box of the nodes the elements use. */
+void fea_mesh_bbox(const fea_mesh *m, double lo[3], double hi[3]);
 
 /* Neighbouring normals agree (see mesh.c). 0, or -1 with *bad set. */
 int  fea_mesh_check_orientation(const fea_mesh *m, int *bad);
@@ -57,11 +70,25 @@ void fea_build_disc(fea_mesh *m, double a, int nc, int nr, double ring);
 /* Rectangle lx x ly, nx x ny quads; set "edge" (boundary nodes), "all". */
 void fea_build_rect(fea_mesh *m, double lx, double ly, int nx, int ny);
 /* Microspeaker diaphragm (dome + roll, region 0) and voice-coil cylinder
- * (region 1); sets "rim", "coil" (nodes), "drive" (edges of the coil's free
- * edge), "diaphragm" (elements). With ncirc > 4 nc the dome's outer rings
+ * (region 1); sets "rim", "coil" (nodes), "gap" (the nodes of the coil's
+ * free edge), "drive" (edges of the coil's free edge), "diaphragm"
+ * (elements). With ncirc > 4 nc the dome's outer rings
  * double the points around, one ring of triangles at a time, so that a
  * corrugated roll can have many points around without a core of ncirc^2
  * cells. */
 void fea_build_microspeaker(fea_mesh *m, const fea_microspeaker *g);
+
+/* Rectangular and racetrack microspeakers (fea/racetrack.c): the rim a
+ * rectangle lx x ly with corners rounded to rcorner (a racetrack:
+ * rcorner = ly/2), the coil line it offset inwards by d (rcorner > d); a
+ * dome of height H (0: a flat plate) inside the coil line, a surround of
+ * height h across d, a coil wall of height hvc; ncirc points round, ndome,
+ * nroll and ncoil divisions. Sets as the microspeaker's (rim, coil, gap,
+ * drive, diaphragm) and the surfaces dome, surround, coilwall. */
+typedef struct fea_rectspeaker {
+    double lx, ly, rcorner, d, H, h, hvc;
+    int ncirc, ndome, nroll, ncoil;
+} fea_rectspeaker;
+void fea_build_rectspeaker(fea_mesh *m, const fea_rectspeaker *g);
 
 #endif

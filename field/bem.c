@@ -452,7 +452,7 @@ static fld_sol *bem_solve(const fld_model *mb, double f, char *err, size_t errle
         sy.M = chief_points(b, want, cp);
     }
     int n = sy.n, M = sy.M, ns = sy.ns;
-    sy.A = malloc(sizeof *sy.A * (size_t)n * (size_t)n);
+    sy.A = ms_tracked_malloc(sizeof *sy.A * (size_t)n * (size_t)n);   /* NULL: reported, not out of memory */
     if (!sy.A) {
         ms_free(cp);
         snprintf(err, errlen, "%.6g Hz: no memory for the %d x %d bsystem", f, n, n);
