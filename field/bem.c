@@ -2,6 +2,7 @@
 #include "bem.h"
 #include "vec.h"
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -45,6 +46,8 @@ typedef struct bem {
     fld_cap *cap;
     double h0;
     bmesh *lev[NLEVEL];     /* level meshes, built when first needed (a fixed mesh: lev[0]) */
+    pthread_mutex_t lock;   /* over lev: the model's own, so that an out-of-memory unwinding that
+                             * leaves it held frees it with the model (an OpenMP critical would stay held) */
 } bem;
 
 typedef struct bsol {
@@ -122,12 +125,12 @@ static int body_mesh(const bem *m, double h, fld_mesh *out, char *err, size_t er
 /* the level of a body model for frequency f */
 static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
 {
-    bem *m = (bem *)mc;     /* the levels are a cache: built once, under a lock */
+    bem *m = (bem *)mc;     /* the levels are a cache: built once, under the model's lock */
     if (!m->body) return m->lev[0];
     double need = m->base.med.c / (m->o.per_lambda * f);
     const bmesh *found = NULL;
     int rc = 0;
-#pragma omp critical(fld_bem_levels)
+    pthread_mutex_lock(&m->lock);
     {
         for (int L = 0; L < NLEVEL && !found && !rc; L++) {
             if (!m->lev[L]) {
@@ -153,6 +156,7 @@ static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
         }
         if (!found && !rc) snprintf(err, errlen, "%.6g Hz: no mesh fine enough within %d levels", f, NLEVEL);
     }
+    pthread_mutex_unlock(&m->lock);
     return found;
 }
 
@@ -489,6 +493,7 @@ static void bem_free(fld_model *mb)
 {
     bem *m = (bem *)mb;
     for (int L = 0; L < NLEVEL; L++) bmesh_free(m->lev[L]);
+    pthread_mutex_destroy(&m->lock);
     ms_free(m->patch);
     ms_free(m->cap);
     ms_free(m);
@@ -499,6 +504,7 @@ static const fld_model_ops model_ops = {bem_solve, bem_free};
 static bem *bem_alloc(fld_medium med, const fld_bem_opts *o, int ns)
 {
     bem *m = ms_xcalloc(1, sizeof *m);
+    pthread_mutex_init(&m->lock, NULL);
     m->base.ops = &model_ops;
     m->base.med = med;
     m->base.nsrc = ns;
