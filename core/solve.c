@@ -212,48 +212,75 @@ static int derivative(const ms_topo *t, const ms_values *v, klu_numeric *num, do
     return solve(t, num, w->dx, &w->kc) ? 0 : -1;
 }
 
-void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_work *w, ms_result *r)
+/* Point k loaded, factored and solved (into w->x) with the pivot order
+ * *num carried from the segment's earlier points: refactored with it; a
+ * point it fails (singular, or a backward error above RESID_TOL) factors
+ * afresh, and its pivots go on to the next points. 0 solved (*berr and
+ * *row set), 1 a DC point an element cannot load (*row: the element), -1
+ * singular. */
+static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, double *berr, int *row)
 {
     const ms_pattern *p = &t->pat;
-    int n = t->n, ncols = r->ncols;
     klu_common *kc = &w->kc;
     ms_stats *sa = &w->st_;
     double *Ax = (double *)w->st.Ax;
-    double complex *x = w->x;
-    klu_numeric *num = NULL;
-    double t0 = 0, t1 = 0;
-    for (int k = k0; k < k1; k++) {
-        double omega = 2 * M_PI * v->sweep.f[k];
-        if (w->timing) t0 = ms_now();
-        int dcbad = load(v, &w->st, omega, k);
-        if (w->timing) { t1 = ms_now(); sa->t_load += t1 - t0; }
-        sa->points++;
-        if (dcbad >= 0) { r->flag[k] |= MS_PT_SINGULAR | MS_PT_DC; r->where[k] = dcbad; continue; }
-        int fresh = 0, row = -1;
-        if (num) {
-            if (klu_z_refactor(p->Ap, p->Ai, Ax, t->sym, num, kc)) sa->refactor++;
-            else { ms_klu_check(kc); klu_z_free_numeric(&num, kc); }
+    int fresh = 0;
+    for (int tries = 0; tries < 2; tries++) {
+        if (*num) {
+            if (klu_z_refactor(p->Ap, p->Ai, Ax, t->sym, *num, kc)) sa->refactor++;
+            else { ms_klu_check(kc); klu_z_free_numeric(num, kc); }
         }
-        if (!num) {
-            num = factor(p, Ax, t->sym, kc);
+        if (!*num) {
+            *num = factor(p, Ax, t->sym, kc);
             sa->factor++;
+            sa->repivot += tries;
             fresh = 1;
         }
-        if (!num) { r->flag[k] |= MS_PT_SINGULAR; continue; }
-        memcpy(x, w->st.b, (size_t)n * sizeof *x);
-        if (!solve(t, num, x, kc)) { r->flag[k] |= MS_PT_SINGULAR; continue; }
-        double berr = backward_error(p, Ax, (const double *)x, (const double *)w->st.b, (double *)w->r, w->den, &row);
-        if (!(berr <= RESID_TOL) && !fresh) {
-            /* stale pivots: factor this point afresh */
-            klu_z_free_numeric(&num, kc);
-            num = factor(p, Ax, t->sym, kc);
-            sa->factor++;
-            sa->repivot++;
-            if (!num) { r->flag[k] |= MS_PT_SINGULAR; continue; }
-            memcpy(x, w->st.b, (size_t)n * sizeof *x);
-            if (!solve(t, num, x, kc)) { r->flag[k] |= MS_PT_SINGULAR; continue; }
-            berr = backward_error(p, Ax, (const double *)x, (const double *)w->st.b, (double *)w->r, w->den, &row);
-        }
+        if (!*num) return -1;
+        memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
+        if (!solve(t, *num, w->x, kc)) return -1;
+        *berr = backward_error(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
+        if (*berr <= RESID_TOL || fresh) break;
+        klu_z_free_numeric(num, kc);   /* stale pivots: factor this point afresh */
+    }
+    return 0;
+}
+
+static int point(const ms_topo *t, const ms_values *v, int k, ms_ac_work *w, klu_numeric **num, double *berr, int *row)
+{
+    ms_stats *sa = &w->st_;
+    double t0 = w->timing ? ms_now() : 0;
+    int dcbad = load(v, &w->st, 2 * M_PI * v->sweep.f[k], k);
+    double t1 = w->timing ? ms_now() : 0;
+    sa->t_load += t1 - t0;
+    sa->points++;
+    if (dcbad >= 0) { *row = dcbad; return 1; }
+    int rc = factor_solve(t, w, num, berr, row);
+    if (w->timing) sa->t_factor += ms_now() - t1;
+    return rc;
+}
+
+void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_work *w, ms_result *r)
+{
+    int n = t->n, ncols = r->ncols;
+    klu_common *kc = &w->kc;
+    ms_stats *sa = &w->st_;
+    double complex *x = w->x;
+    klu_numeric *num = NULL;
+    double t0 = 0, t1 = 0, berr = 0;
+    int row = -1;
+    /* a block that starts inside a segment takes the pivots that the
+     * segment's earlier points leave, so that its points' results are
+     * those of any other blocking */
+    for (int k = k0 - k0 % MS_AC_SEGMENT; k < k0; k++) point(t, v, k, w, &num, &berr, &row);
+    for (int k = k0; k < k1; k++) {
+        if (k % MS_AC_SEGMENT == 0 && num) klu_z_free_numeric(&num, kc);
+        double omega = 2 * M_PI * v->sweep.f[k];
+        row = -1;
+        int st = point(t, v, k, w, &num, &berr, &row);
+        if (st == 1) { r->flag[k] |= MS_PT_SINGULAR | MS_PT_DC; r->where[k] = row; continue; }
+        if (st < 0) { r->flag[k] |= MS_PT_SINGULAR; continue; }
+        if (w->timing) t1 = ms_now();
         if (!klu_z_rcond(t->sym, num, kc)) kc->rcond = 0;
         r->rcond[k] = kc->rcond;
         r->berr[k] = berr;

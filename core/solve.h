@@ -1,13 +1,18 @@
-/* AC solve of one variant: complex MNA over the topology's fixed pattern,
- * a full KLU factorization at the first point of each block of BLOCK
- * frequencies and refactorizations after it. Blocks are independent, so
- * they run on any thread in any order with the same arithmetic: the result
- * does not depend on the thread count, nor on which variants run beside. */
+/* AC solve of one variant: complex MNA over the topology's fixed pattern.
+ * The points are taken in segments of MS_AC_SEGMENT counted from the
+ * sweep's first: a full KLU factorization at a segment's first point
+ * chooses the pivot order, its other points refactor with it (a point
+ * those pivots fail factors afresh for itself). The points are solved in
+ * blocks, each on any thread in any order; a block that starts inside a
+ * segment factors the segment's first point first, so a point's result
+ * depends on neither the block size nor the thread count, nor on which
+ * variants run beside. */
 #ifndef MS_SOLVE_H
 #define MS_SOLVE_H
 #include "topo.h"
 
-#define MS_AC_BLOCK 32           /* points per full factorization */
+#define MS_AC_SEGMENT 32         /* points of one pivot order */
+#define MS_AC_BLOCK 32           /* points a thread takes at a time: a segment */
 /* The points of a block: MS_AC_BLOCK, or the run's setting (1 to 1024,
  * $MSSPICE_BLOCK of the command), which the tests set small so that a short
  * sweep is several blocks and its thread-count determinism is tested on
