@@ -198,7 +198,7 @@ static int ints(rd *r, long **f, int *cap)
 
 int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
 {
-    rd r = {fopen(path, "r"), 0, NULL, 0, path, err, errlen};
+    rd r = {ms_xfopen(path, "r"), 0, NULL, 0, path, err, errlen};
     if (!r.f) { snprintf(err, errlen, "cannot open mesh '%s': %s", path, strerror(errno)); return -1; }
     phys *ph = NULL;
     int nph = 0, rc = 0;

@@ -782,7 +782,7 @@ static uint64_t entry_sum(uint64_t key, const canon *ck, int nf, int nwarp, cons
 static int cache_read(const char *path, uint64_t key, const canon *ck, int nf, double complex *Z, int *nwarp,
                       const char **why)
 {
-    FILE *fp = fopen(path, "rb");
+    FILE *fp = ms_xfopen(path, "rb");
     if (!fp) return -1;
     char m[16] = {0};
     uint64_t k = 0, sum = 0;

@@ -28,14 +28,15 @@ static char *read_file(const char *path, size_t *len, int *err)
 {
     struct stat st;
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) { *err = EISDIR; return NULL; }
-    FILE *f = fopen(path, "rb");
+    FILE *f = ms_xfopen(path, "rb");
     if (!f) { *err = errno; return NULL; }
     size_t cap = 65536, n = 0;
-    char *buf = ms_xmalloc(cap);
+    char *buf = NULL;
     for (;;) {
-        if (n == cap) {
-            cap *= 2;
-            buf = ms_xrealloc(buf, cap);
+        if (!buf || n == cap) {   /* the file closed before an out-of-memory unwinding */
+            char *b = ms_tracked_realloc(buf, buf ? cap *= 2 : cap);
+            if (!b) { fclose(f); ms_oom(); }
+            buf = b;
         }
         size_t r = fread(buf + n, 1, cap - n, f);
         n += r;

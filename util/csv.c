@@ -125,7 +125,7 @@ int ms_table_read(ms_table *t, const char *path, FILE *err)
 {
     memset(t, 0, sizeof *t);
     t->path = path;
-    FILE *f = fopen(path, "r");
+    FILE *f = ms_xfopen(path, "r");
     if (!f) { fprintf(err, "%s: error: cannot open: %s\n", path, strerror(errno)); return -1; }
     char *line = get_line(f);
     if (!line || !line[0]) {

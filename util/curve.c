@@ -59,7 +59,7 @@ static int fields(const char *line, double *v, int *bad)
 
 static int read_text(ms_curve *c, const char *path, ms_diag *d, const ms_srcfile *src)
 {
-    FILE *f = fopen(path, "r");
+    FILE *f = ms_xfopen(path, "r");
     if (!f) {
         ms_loc at = {src->parent, src->parent_line, src->parent_col};
         ms_error(d, src->parent ? &at : NULL, "cannot open '%s': %s", path, strerror(errno));

@@ -102,7 +102,7 @@ int df_require(const ms_driverfile *df, const df_text *t, int line, const df_fie
 /* The file as lines; the text must not hold a NUL byte. */
 static int read_lines(df_text *t, const char *path, ms_diag *d, const ms_loc *from)
 {
-    FILE *f = fopen(path, "rb");
+    FILE *f = ms_xfopen(path, "rb");
     if (!f) {
         ms_error(d, from, "cannot open driver file '%s': %s", path, strerror(errno));
         return -1;

@@ -16,7 +16,7 @@ char *ms_path_beside(const char *base, const char *name)
 
 uint64_t ms_file_hash(uint64_t h, const char *path, int *ok)
 {
-    FILE *f = fopen(path, "rb");
+    FILE *f = ms_xfopen(path, "rb");
     if (ok) *ok = f != NULL;
     if (!f) return h;
     char buf[65536];

@@ -136,6 +136,13 @@ ssize_t ms_xgetline(char **line, size_t *cap, FILE *f)
     return n;
 }
 
+FILE *ms_xfopen(const char *path, const char *mode)
+{
+    FILE *f = fopen(path, mode);
+    if (!f && errno == ENOMEM) ms_oom();
+    return f;
+}
+
 ms_guard *ms_guard_new(void)
 {
     ms_guard *g = calloc(1, sizeof *g);

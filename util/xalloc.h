@@ -19,6 +19,9 @@ void ms_free(void *p);
 #include <stdio.h>
 #include <sys/types.h>
 ssize_t ms_xgetline(char **line, size_t *cap, FILE *f);
+/* fopen, whose failed allocation (ENOMEM) is out of memory as above: NULL
+ * only for the file's own reasons (errno set). */
+FILE *ms_xfopen(const char *path, const char *mode);
 /* Out of memory: unwinds to the current guard's jump target, or writes
  * "msspice: error: out of memory" on stderr and ends the process with exit
  * status 3 (without allocating, from any thread). */
