@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include "../util/xalloc.h"
 #include "bemint.h"
 #include "quad.h"
@@ -456,10 +457,15 @@ static fld_sol *bem_solve(const fld_model *mb, double f, char *err, size_t errle
         sy.M = chief_points(b, want, cp);
     }
     int n = sy.n, M = sy.M, ns = sy.ns;
-    sy.A = ms_tracked_malloc(sizeof *sy.A * (size_t)n * (size_t)n);   /* NULL: reported, not out of memory */
+    /* a matrix larger than the machine's memory is the model's error (its
+     * size said); any other failing allocation is out of memory */
+    size_t bytes = sizeof *sy.A * (size_t)n * (size_t)n;
+    double phys = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGESIZE);
+    sy.A = phys > 0 && (double)bytes > phys ? NULL : ms_xmalloc(bytes);
     if (!sy.A) {
         ms_free(cp);
-        snprintf(err, errlen, "%.6g Hz: no memory for the %d x %d bsystem", f, n, n);
+        snprintf(err, errlen, "%.6g Hz: the %d x %d system needs %.3g GB, more than this machine's %.3g GB", f, n, n,
+                 bytes / 1e9, phys / 1e9);
         return NULL;
     }
     sy.C = ms_xcalloc((size_t)(M > 0 ? M : 1) * (size_t)n, sizeof *sy.C);
