@@ -19,6 +19,8 @@ typedef struct ms_stats {
     double t_eval, t_prep, t_load, t_factor, t_quant, t_output;
 } ms_stats;
 
+#define MS_MAX_EXPANDED 1000000L
+
 typedef struct ms_common {
     /* settings */
     int threads;                 /* 0: OpenMP's default */
@@ -27,6 +29,8 @@ typedef struct ms_common {
     int timing;                  /* fill the t_ figures of the statistics */
     int block;                   /* points per full factorization (0: MS_AC_BLOCK) */
     char *cache_dir;             /* the FEA disk cache's directory (malloc'ed; NULL: no disk cache) */
+    long max_expanded;           /* the most elements and subcircuit instances a deck may expand to
+                                  * (0: MS_MAX_EXPANDED); read by the deck's elaboration */
     /* --impulse: 1 the impulse grid (util/impulse.h) replaces each
      * variant's sweep, 2 its 0 Hz point does; measured curves continue
      * beyond their files */

@@ -18,7 +18,6 @@
 #include "dots.h"
 #include "lower.h"
 
-long ms_elab_max_expanded = 1000000;
 
 #define MAX_DEPTH 50
 /* The multiplier of an instance (its m= times its parents'), a parameter of
@@ -1061,7 +1060,7 @@ static int top_active(void *ctx, const nl_card *c)
     return card_active(t->x, t->top, c);
 }
 
-ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
+ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *dg)
 {
     elab x = {.k = k, .d = ms_design_new(), .dg = dg, .t = ms_arena_new()};
     ms_strmap_init(&x.digested);
@@ -1081,9 +1080,10 @@ ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
     check_models(&x);
     ms_vec memo = {0};
     double size = expansion_size(&k->top, 0, &memo, x.t);
-    if (size > ms_elab_max_expanded)
+    long most = cm && cm->max_expanded > 0 ? cm->max_expanded : MS_MAX_EXPANDED;
+    if (size > most)
         ms_error(dg, NULL, "the deck expands to %.4g elements and subcircuit instances, more than %ld: subcircuits "
-                 "holding several instances of others multiply them level by level", size, ms_elab_max_expanded);
+                 "holding several instances of others multiply them level by level", size, most);
     else {
         expand(&x, &top, 0);
         add_shunts(&x);
@@ -1092,7 +1092,7 @@ ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
     resolve_refs(&x);
     if (!dg->nerr) add_couplings(&x);
     /* not expanded: the output lines would only report that the circuit has nothing */
-    if (size <= ms_elab_max_expanded) ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
+    if (size <= most) ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
     for (int k = 0; k < ms_design_nsweeps(d); k++) {
         double *f;
         ms_eval_sweep(ms_design_sweep(d, k), chk(&x), &f);

@@ -6,6 +6,7 @@
  * parser, the core and the registries together. */
 #ifndef MS_ELAB_H
 #define MS_ELAB_H
+#include "../core/common.h"
 #include "../core/design.h"
 #include "../parser/deck.h"
 
@@ -17,9 +18,9 @@ enum { MS_ELAB_NO_ANALYSIS = 1 };   /* reports on elements only (ts, modes): .ac
  * deck without elements or without .ac, are made only when d has no
  * errors). The deck must outlive the design (its expressions are the
  * deck's). */
-/* The most elements and subcircuit instances a deck may expand to (a deck
- * above it is an error before any expansion); 1,000,000 unless changed. */
-extern long ms_elab_max_expanded;
-ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *d);
+/* The settings it reads: cm->max_expanded, the most elements and
+ * subcircuit instances the deck may expand to (a deck above it is an error
+ * before any expansion); cm NULL: the defaults. */
+ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *d);
 
 #endif

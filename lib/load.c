@@ -4,14 +4,15 @@
 #include <string.h>
 #include "../util/xalloc.h"
 
-int ms_load(ms_loaded *L, const char *path, int flags) { return ms_load_into(L, path, NULL, flags, 0, NULL); }
+int ms_load(ms_loaded *L, const char *path, int flags) { return ms_load_into(L, path, NULL, flags, 0, NULL, NULL); }
 
 int ms_load_text(ms_loaded *L, const char *name, const char *text, int flags, int quiet)
 {
-    return ms_load_into(L, name, text, flags, quiet, NULL);
+    return ms_load_into(L, name, text, flags, quiet, NULL, NULL);
 }
 
-int ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, int quiet, FILE *out)
+int ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, int quiet, FILE *out,
+                 const ms_common *cm)
 {
     memset(L, 0, sizeof *L);
     ms_diag_init(&L->d);
@@ -23,7 +24,7 @@ int ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, in
      * missing at every use */
     if (L->deck->nmissing)
         ms_note(&L->d, NULL, "the deck is not checked further: what the missing file defines would be missing at every use");
-    else L->design = ms_elab(L->deck, flags, &L->d);
+    else L->design = ms_elab(L->deck, flags, cm, &L->d);
     nl_deck_release_cards(L->deck);
     return L->d.nerr ? 2 : 0;
 }

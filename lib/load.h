@@ -17,8 +17,10 @@ int ms_load(ms_loaded *L, const char *path, int flags);
 /* The same from text (NULL: read the file name), reporting nothing if quiet
  * (counts only). */
 int ms_load_text(ms_loaded *L, const char *name, const char *text, int flags, int quiet);
-/* The same, reporting to out (NULL: standard error). */
-int ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, int quiet, FILE *out);
+/* The same, reporting to out (NULL: standard error), with the settings of
+ * cm that elaboration reads (NULL: the defaults). */
+int ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, int quiet, FILE *out,
+                 const ms_common *cm);
 void ms_loaded_free(ms_loaded *L);
 
 /* The settings the environment gives a run: $MSSPICE_BLOCK (points per

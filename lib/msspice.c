@@ -112,7 +112,7 @@ static void load(void *arg)
 {
     loadcall *c = arg;
     msspice_deck *d = c->d;
-    ms_load_into(&d->L, c->name, c->text, 0, 0, c->out);
+    ms_load_into(&d->L, c->name, c->text, 0, 0, c->out, NULL);
     ms_diag_finish(&d->L.d);
     d->status = d->L.deck && d->L.deck->nunread ? MSSPICE_ERR_IO : d->L.d.nerr ? MSSPICE_ERR_INPUT
               : d->L.design ? MSSPICE_OK : MSSPICE_ERR_INTERNAL;

@@ -13,8 +13,6 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-    /* robustness, not scale: a million elements take over the time limit under the sanitizers */
-    ms_elab_max_expanded = 20000;
     char *text = malloc(size + 1);
     if (!text) return 0;
     memcpy(text, data, size);
@@ -25,7 +23,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     d.max_errors = 0;
     nl_deck *k = nl_deck_load_string("fuzz.cir", text, &d);
     if (k) {
-        ms_design *dsn = ms_elab(k, 0, &d);
+        /* robustness, not scale: a million elements take over the time limit under the sanitizers */
+        ms_common cm;
+        ms_common_init(&cm, &d);
+        cm.max_expanded = 20000;
+        ms_design *dsn = ms_elab(k, 0, &cm, &d);
+        ms_common_free(&cm);
         ms_design_free(&dsn);
         nl_deck_free(&k);
     }

@@ -20,7 +20,7 @@ static loaded *load(const char *text)
     ms_diag_init(&L->d);
     L->d.out = fopen("/dev/null", "w");
     L->k = nl_deck_load_string("unit.cir", text, &L->d);
-    L->dsn = ms_elab(L->k, 0, &L->d);
+    L->dsn = ms_elab(L->k, 0, NULL, &L->d);
     return L;
 }
 

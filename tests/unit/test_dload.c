@@ -59,7 +59,7 @@ int main(void)
     ms_diag d;
     ms_diag_init(&d);
     nl_deck *k = nl_deck_load_string("unit.cir", deck, &d);
-    ms_design *dsn = ms_elab(k, 0, &d);
+    ms_design *dsn = ms_elab(k, 0, NULL, &d);
     CHECK("dload.deck", !d.nerr, "the deck has errors");
     if (d.nerr) return 1;
     ms_common cm;

@@ -19,7 +19,7 @@ static run simulate(const char *deck)
     s.d = calloc(1, sizeof *s.d);
     ms_diag_init(s.d);
     s.k = nl_deck_load_string("unit.cir", deck, s.d);
-    s.dsn = ms_elab(s.k, 0, s.d);
+    s.dsn = ms_elab(s.k, 0, NULL, s.d);
     if (s.d->nerr) return s;
     ms_common cm;
     ms_common_init(&cm, s.d);
