@@ -14,16 +14,6 @@
 typedef struct piece { int v, k0, k1; } piece;
 
 /* The run's thread count: its own setting, else OpenMP's default. */
-static int nthreads(const ms_common *cm)
-{
-#ifdef _OPENMP
-    return cm->threads > 0 ? cm->threads : omp_get_max_threads();
-#else
-    (void)cm;
-    return 1;
-#endif
-}
-
 static int thread_num(void)
 {
 #ifdef _OPENMP
@@ -75,11 +65,11 @@ static void check_one(const ms_design *d, const ms_run *runs, int i, const ms_co
 static int check_all(const ms_design *d, const ms_run *runs, int n, ms_common *cm)
 {
     int first_bad = n, first_warn = n, nwarned = 0;
-    if (nthreads(cm) == 1)
+    if (ms_common_threads(cm) == 1)
         for (int i = 0; i < n; i++) check_one(d, runs, i, cm, &first_bad, &first_warn, &nwarned);
     else {
 #pragma omp parallel for schedule(dynamic, 16) reduction(min : first_bad, first_warn) reduction(+ : nwarned) \
-    num_threads(nthreads(cm))
+    num_threads(ms_common_threads(cm))
         for (int i = 0; i < n; i++) check_one(d, runs, i, cm, &first_bad, &first_warn, &nwarned);
     }
     if (first_bad < n) return report_bad(d, &runs[first_bad], cm);
@@ -106,7 +96,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
     ms_topo *t = ms_topo_build(d, cm);
     if (!t) return 2;
     if (cm->timing) cm->st.t_eval += ms_now() - t0;
-    int nt = nthreads(cm), rc = 0, bs = ms_ac_block_size(cm);
+    int nt = ms_common_threads(cm), rc = 0, bs = ms_ac_block_size(cm);
     ms_ac_work **work = ms_xcalloc((size_t)nt, sizeof *work);
     for (int i = 0; i < nt; i++) work[i] = ms_ac_work_new(t, cm);
     ms_store *store = cm->store;

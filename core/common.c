@@ -4,12 +4,24 @@
 #include "../util/xalloc.h"
 #include <string.h>
 #include <time.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 void ms_common_init(ms_common *cm, ms_diag *d)
 {
     memset(cm, 0, sizeof *cm);
     cm->d = d;
     cm->st.rcond_min = 1;
+}
+
+int ms_common_threads(const ms_common *cm)
+{
+#ifdef _OPENMP
+    return cm->threads > 0 ? cm->threads : omp_get_max_threads();
+#else
+    return cm->threads > 0 ? cm->threads : 1;
+#endif
 }
 
 void ms_common_free(ms_common *cm)

@@ -49,6 +49,9 @@ typedef struct ms_common {
 } ms_common;
 
 void ms_common_init(ms_common *cm, ms_diag *d);
+/* The run's thread count: its setting, or OpenMP's default (1 without
+ * OpenMP); what its threads and its FEA solver processes number. */
+int ms_common_threads(const ms_common *cm);
 /* Releases the store and the cache directory's name. */
 void ms_common_free(ms_common *cm);
 /* Wall-clock seconds (monotonic), for timings and progress. */

@@ -399,7 +399,7 @@ int ms_ac_solve(const ms_topo *t, ms_values *v, ms_result *r, int want_x, ms_com
     memset(r, 0, sizeof *r);
     ms_result_init(r, v->d, t, v, want_x);
     int bs = ms_ac_block_size(cm), npts = v->sweep.n, nblocks = (npts + bs - 1) / bs;
-#pragma omp parallel num_threads(cm->threads > 0 ? cm->threads : omp_get_max_threads())
+#pragma omp parallel num_threads(ms_common_threads(cm))
     {
         ms_ac_work *w = ms_ac_work_new(t, cm);
 #pragma omp for schedule(dynamic, 1)

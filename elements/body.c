@@ -20,7 +20,6 @@
  * radius is a=; on a mesh face= names its physical surface. */
 #include "body.h"
 #include <math.h>
-#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -564,7 +563,7 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
     if (c.solver == V_EDGE) b->W = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * (size_t)(n * n), sizeof *b->W);
     char err[512];
     if (c.shape == S_MESH && read_mesh(m, &c, s, n, &b->mesh, pp->d)) { body_free(b); return NULL; }
-    int threads = pp->cm->threads > 0 ? pp->cm->threads : omp_get_max_threads();
+    int threads = ms_common_threads(pp->cm);
     if (!(b->m = build(&c, s, n, med, &b->mesh, err, sizeof err))) {
         ms_error(pp->d, &m->loc, "enclosure '%s': %s", m->name, err);
         body_free(b);

@@ -91,6 +91,7 @@ const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const
     t->free_body = built->nfix == 0;
     built->phase = phase;
     built->phase_ctx = &pp->cm->prog;
+    built->procs = ms_common_threads(pp->cm);
     int r = fea_model_mobility(built, sw->f, sw->n, pp->cm->no_cache ? NULL : pp->cm->cache_dir, &t->ports, pp->d, loc);
     built->phase = NULL;
     ms_progress_fea(&pp->cm->prog, NULL);

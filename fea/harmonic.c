@@ -2,7 +2,6 @@
 #include "../util/xalloc.h"
 #include <errno.h>
 #include <math.h>
-#include <omp.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -350,7 +349,8 @@ static long avail_mb(void)
 }
 
 int fea_response_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, const double *const *L,
-                        int nl, const double *const *W, int nw, double complex *out, char *err, size_t errlen)
+                        int nl, const double *const *W, int nw, int procs, double complex *out, char *err,
+                        size_t errlen)
 {
     if (nf <= 0) return 0;
     upper u;
@@ -362,7 +362,7 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
     shared *sh = map;
     double complex *res = (double complex *)((char *)map + head);
     atomic_init(&sh->next, 0);
-    int want = omp_get_max_threads() < nf ? omp_get_max_threads() : nf, nchild = 0, pfd[2];
+    int want = procs < 1 ? 1 : procs < nf ? procs : nf, nchild = 0, pfd[2];
     pid_t pid[64];
     if (want > 64) want = 64;
     if (pipe(pfd)) ms_oom();
@@ -422,9 +422,9 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
     return 0;
 }
 
-int fea_harmonic_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, double complex *umean,
-                        char *err, size_t errlen)
+int fea_harmonic_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, int procs,
+                        double complex *umean, char *err, size_t errlen)
 {
     const double *L[1] = {s->f}, *W[1] = {s->r};
-    return fea_response_direct(s, d, f, nf, L, 1, W, 1, umean, err, errlen);
+    return fea_response_direct(s, d, f, nf, L, 1, W, 1, procs, umean, err, errlen);
 }

@@ -45,7 +45,7 @@ typedef struct fea_damping {
 } fea_damping;
 
 double fea_damping_zeta(const fea_damping *d, double f);
-int fea_harmonic_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, double complex *umean,
+int fea_harmonic_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, int procs, double complex *umean,
                         char *err, size_t errlen);
 /* residual: 1 to add the static correction (needs K positive definite). */
 int fea_harmonic_modal(const fea_system *s, const fea_modes *md, const fea_damping *d, const double *f, int nf,
@@ -55,8 +55,11 @@ int fea_harmonic_modal(const fea_system *s, const fea_modes *md, const fea_dampi
 int fea_response_modal(const fea_system *s, const fea_modes *md, const fea_damping *d, const double *f, int nf,
                        const double *const *L, int nl, const double *const *W, int nw, int residual,
                        double complex *out, char *err, size_t errlen);
+/* The direct method on up to procs solver processes (at least one; fewer
+ * where the memory the first needs says so). */
 int fea_response_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, const double *const *L,
-                        int nl, const double *const *W, int nw, double complex *out, char *err, size_t errlen);
+                        int nl, const double *const *W, int nw, int procs, double complex *out, char *err,
+                        size_t errlen);
 /* The displacement of every free DOF at f under the load l (an operating
  * deflection shape): the modal sum and the static residual's vector, as
  * fea_response_modal takes them. 0, or -1 (message in err). */

@@ -949,7 +949,7 @@ static int mobility(fea_model *fm, const double *f, int nf, const char *path, ui
     int r = 0;
     if (method == FEA_DIRECT) {
         if (fm->phase) fm->phase(fm->phase_ctx, "direct response");
-        r = fea_response_direct(s, &dmp, f, nf, L, 2, L, 2, x, err, sizeof err);
+        r = fea_response_direct(s, &dmp, f, nf, L, 2, L, 2, fm->procs, x, err, sizeof err);
     } else {
         /* the modal basis covers modesfactor x ftop, the same for every sweep
          * within ftop, so that a frequency's Z does not depend on the others

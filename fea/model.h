@@ -64,6 +64,7 @@ typedef struct fea_model {
      * modes, response), for a progress line; NULL: nothing */
     void (*phase)(void *ctx, const char *what);
     void *phase_ctx;
+    int procs;                  /* solver processes of the direct method: the run's threads (0: one) */
     /* built */
     int built, cm_started;
     cholmod_common cm;

@@ -117,7 +117,7 @@ int main(void)
         fr[0] = 0.5 * w1 / (2 * M_PI); fr[1] = w1 / (2 * M_PI); fr[2] = 2 * w1 / (2 * M_PI);
         fr[3] = w2 / (2 * M_PI); fr[4] = 1.3 * w2 / (2 * M_PI);
         double complex um[5];
-        r = fea_harmonic_direct(&s2, &dmp, fr, 5, um, err, sizeof err);
+        r = fea_harmonic_direct(&s2, &dmp, fr, 5, 2, um, err, sizeof err);
         CHECK("fea.harmonic.direct", r == 0, "%s", err);
         for (int q = 0; r == 0 && q < 5; q++) {
             double w = 2 * M_PI * fr[q];
@@ -278,7 +278,7 @@ int main(void)
         double fr[5] = {200, 800, 5000, 12000, 15000};
         double complex ud[5], um[5];
         fea_damping dmp = {.kind = FEA_DAMP_HYST, .eta = 0.1};
-        CHECK("fea.micro.direct", !fea_harmonic_direct(&s, &dmp, fr, 5, ud, err, sizeof err), "%s", err);
+        CHECK("fea.micro.direct", !fea_harmonic_direct(&s, &dmp, fr, 5, 2, ud, err, sizeof err), "%s", err);
         CHECK("fea.micro.modal", !fea_harmonic_modal(&s, &md, &dmp, fr, 5, 1, um, err, sizeof err), "%s", err);
         for (int q = 0; q < 5; q++) {
             char id[40];
