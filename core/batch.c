@@ -160,10 +160,11 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
 #pragma omp for schedule(dynamic, 1)
                     for (int p = 0; p < npiece; p++) {
                         ms_ac_block(t, vals[pc[p].v], pc[p].k0, pc[p].k1, w, &res[pc[p].v]);
-#pragma omp atomic
-                        done++;
+                        long now;
+#pragma omp atomic capture
+                        now = ++done;
                         if (thread_num() == 0) {
-                            cm->prog.done = c0 + (long)((double)done / npiece * nc);
+                            cm->prog.done = c0 + (long)((double)now / npiece * nc);
                             ms_progress_update(&cm->prog);
                         }
                     }

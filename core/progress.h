@@ -11,8 +11,9 @@ typedef struct ms_progress {
     int shown;                   /* a line is on the screen */
     double t0, last;             /* start, last redraw */
     long total;                  /* variants */
-    long done;                   /* variants solved (updated atomically) */
-    long fea;                    /* FEA sweeps computed */
+    /* atomic: written by the run's threads, read by the line's ticker */
+    _Atomic long done;           /* variants solved */
+    _Atomic long fea;            /* FEA sweeps computed */
     long prepared;               /* variants prepared (their FEA tables made) */
     double tprep, prep_t0;       /* time spent preparing them; the current one's start */
     const char *fea_phase;       /* the phase of the FEA solve under way, NULL if none */
