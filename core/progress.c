@@ -60,14 +60,14 @@ static void draw(ms_progress *p)
     double now = ms_now(), el = now - p->t0;
     if (el < 1.0 || now - p->last < 0.1) return;
     p->last = now;
-    long done = p->done;
+    long done = p->done, nfea = p->fea;   /* each read once (atomic) */
     char left[48] = "";
     if (done > 0 && done < p->total) {
         double l = el * (double)(p->total - done) / (double)done;
         snprintf(left, sizeof left, l < 10 ? ", %.1f s left" : ", %.0f s left", l);
     }
     char fea[96] = "";
-    if (p->fea_phase || (p->fea && p->prepared < p->total && !done)) {
+    if (p->fea_phase || (nfea && p->prepared < p->total && !done)) {
         /* the FEA phase: the variant whose tables are being made, and the
          * time left at the mean of those made so far (an upper bound: a later
          * variant may find its tables made) */
@@ -77,13 +77,13 @@ static void draw(ms_progress *p)
             snprintf(left, sizeof left, ", at most %.0f s left", l > 0 ? l : 0);
         }
         char solve[64] = "";
-        if (p->fea_phase) snprintf(solve, sizeof solve, " (solve %ld: %s)", p->fea + 1, p->fea_phase);
+        if (p->fea_phase) snprintf(solve, sizeof solve, " (solve %ld: %s)", nfea + 1, p->fea_phase);
         fprintf(stderr, "\rmsspice: FEA of variant %ld/%ld%s, %.1f s%s\033[K", p->prepared + 1, p->total, solve, el, left);
         fflush(stderr);
         p->shown = 1;
         return;
     }
-    if (p->fea) snprintf(fea, sizeof fea, ", %ld FEA solve%s", p->fea, p->fea == 1 ? "" : "s");
+    if (nfea) snprintf(fea, sizeof fea, ", %ld FEA solve%s", nfea, nfea == 1 ? "" : "s");
     fprintf(stderr, "\rmsspice: %ld/%ld variant%s%s, %.1f s%s\033[K", done, p->total, p->total == 1 ? "" : "s", fea, el, left);
     fflush(stderr);
     p->shown = 1;
