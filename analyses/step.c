@@ -82,8 +82,7 @@ static int step_target(ms_design *dsn, const nl_card *c, int *pi, const char **n
         return slot;
     }
     int e = ms_design_find_elem(dsn, lw);
-    const char *pre = e >= 0 ? ms_design_elem(dsn, e)->e.type->prefix : "";
-    if (e >= 0 && (!strcmp(pre, "V") || !strcmp(pre, "I"))) {
+    if (e >= 0 && (ms_design_elem(dsn, e)->e.type->flags & (MS_EF_VSOURCE | MS_EF_ISOURCE))) {
         *pi = i + 1;
         *name = lw;
         ms_warning(d, &w->loc, "'.step %s' steps the DC value of %s, which changes nothing in an AC analysis: every "

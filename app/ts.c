@@ -35,7 +35,7 @@ static int report_fea(FILE *f, const ms_values *v, int digits, ms_diag *d)
     signed char *done = ms_xcalloc((size_t)(nm ? nm : 1), 1);
     for (int i = 0; i < v->d->elems.n && n >= 0; i++) {
         const ms_elem *e = &v->el[i];
-        if (strcmp(e->type->prefix, "YZFEA") && strcmp(e->type->prefix, "YZFEA2")) continue;
+        if (!(e->type->flags & MS_EF_FEA)) continue;
         int m = ms_design_find_model(v->d, e->sval[0]);   /* model= is the first parameter of both */
         if (m < 0) continue;
         if (!done[m]) done[m] = ms_twin_of_card(&v->model[m], d, &tw[m]) ? -1 : 1;

@@ -494,7 +494,7 @@ int ms_prep_in_circuit(const ms_prep *pp, const ms_elem *e)
     const ms_values *v = pp->v;
     for (int i = 0; i < v->d->elems.n; i++) {
         const ms_elem *o = &v->el[i];
-        if (o->index == e->index || !strcmp(o->type->prefix, "V") || !strcmp(o->type->prefix, "I")) continue;
+        if (o->index == e->index || (o->type->flags & (MS_EF_VSOURCE | MS_EF_ISOURCE))) continue;
         for (int a = 0; a < o->nnode; a++)
             for (int b = 0; b < e->nnode; b++)
                 if (o->node[a] && o->node[a] == e->node[b]) return 1;

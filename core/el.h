@@ -150,9 +150,28 @@ typedef struct ms_validity {
  * in series between the nodes a and b (either 0: none of it). */
 typedef struct ms_lumped { int a, b; double mass, compl; } ms_lumped;
 
+/* What a type is to the rules outside its file (ms_elem_type's flags), so
+ * that nothing compares type names. */
+enum {
+    MS_EF_VSOURCE = 1u << 0,     /* an independent voltage source (V): its current, v() of a source */
+    MS_EF_ISOURCE = 1u << 1,     /* an independent current source (I) */
+    MS_EF_M_COPIES = 1u << 2,    /* X ... m=N: N parallel copies, its m= multiplied (SPICE's R C L G F I) */
+    MS_EF_M_KEEPS = 1u << 3,     /* X ... m=N: a voltage output, kept (E H V) */
+    MS_EF_SENSES = 1u << 4,      /* senses the current of a source (F H) */
+    MS_EF_COUPLES = 1u << 5,     /* couples inductors (K) */
+    MS_EF_LT_PARASITICS = 1u << 6, /* LTspice's Rser= Lser= RLshunt= Rpar= Cpar= (L C V) */
+    MS_EF_LT_KEYS = 1u << 7,     /* LTspice's component keys, tol= pwr= mfg= ... (R L C V I) */
+    MS_EF_DRIVER = 1u << 8,      /* a driver with its Thiele-Small parameters (YDRIVER): the driver quantities */
+    MS_EF_RADIATOR = 1u << 9,    /* a radiating piston: placed by x= y=, or on a body (enclosure=) */
+    MS_EF_XMAX = 1u << 10,       /* a moving part whose xmax= limits the maximum SPL beside the driver's (YPASSIVE) */
+    MS_EF_PORT = 1u << 11,       /* a vent whose air speed .options vport watches (YPORT) */
+    MS_EF_FEA = 1u << 12         /* an FEA diaphragm, model= (its first parameter) a shell63 card (YZFEA, YZFEA2) */
+};
+
 typedef struct ms_elem_type {
     const char *name;            /* "resistor" */
     const char *prefix;          /* "R" for SPICE letters, "YGYRATOR" for extended types */
+    unsigned flags;              /* MS_EF_* */
     int nterm;                   /* terminals */
     int nbr;                     /* branch unknowns */
     /* How many entries setup, edges and validity write at most: the arrays

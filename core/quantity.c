@@ -99,7 +99,7 @@ static int bind_z(ms_design *c, ms_print *p, const char *const *args, const ms_l
 {
     if (bind_i(c, p, args, argloc, nargs, dg)) return -1;
     const ms_elem *e = &ms_design_elem(c, p->elem)->e;
-    if (strcmp(e->type->prefix, "V")) {
+    if (!(e->type->flags & MS_EF_VSOURCE)) {
         ms_error(dg, &argloc[0], "'%s' needs a voltage source, '%s' is a %s", p->col, args[0], e->type->name);
         return -1;
     }
@@ -133,7 +133,7 @@ static int arg_number(ms_diag *dg, const ms_loc *loc, const char *name, const ch
 static int on_body(const ms_delem *de)
 {
     const ms_elem_type *t = de->e.type;
-    if (!t->field_p || strcmp(t->prefix, "YRADIATOR")) return 0;
+    if (!t->field_p || !(t->flags & MS_EF_RADIATOR)) return 0;
     for (const ms_param *q = t->params; q->name; q++)
         if (!strcmp(q->name, "enclosure")) return de->given[q->id];
     return 0;
@@ -203,7 +203,7 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
         }
         p->elems[p->nelem++] = ei;
         const ms_delem *de = ms_design_elem(c, ei);
-        if (!strcmp(e->type->prefix, "YRADIATOR"))
+        if (e->type->flags & MS_EF_RADIATOR)
             for (const ms_param *q = e->type->params; q->name; q++)
                 if ((!strcmp(q->name, "x") || !strcmp(q->name, "y")) && de->given[q->id]) p->geom = 1;
         if (on_body(de)) p->geom = 1;   /* its field is all around it */
@@ -559,7 +559,7 @@ static int bind_driver(ms_design *c, ms_print *p, const char *const *args, const
     if (nargs < 1) { ms_error(dg, &p->loc, "'%s' takes a YDRIVER", p->col); return -1; }
     if (bind_i(c, p, args, argloc, 1, dg)) return -1;
     const ms_delem *de = ms_design_elem(c, p->elem);
-    if (strcmp(de->e.type->prefix, "YDRIVER")) {
+    if (!(de->e.type->flags & MS_EF_DRIVER)) {
         ms_error(dg, &argloc[0], "'%s' needs a YDRIVER, '%s' is a %s", p->col, args[0], de->e.type->name);
         return -1;
     }
@@ -687,7 +687,7 @@ static double complex value_splmax(const ms_print *p, const ms_sol *s)
     for (int i = 0; i < p->nelem; i++) {
         const ms_elem *r = inst(s, p->elems[i]);
         double rx;
-        if (strcmp(r->type->prefix, "YPASSIVE") || !((rx = dprobe(r, s, "xmax")) > 0)) continue;
+        if (!(r->type->flags & MS_EF_XMAX) || !((rx = dprobe(r, s, "xmax")) > 0)) continue;
         double kr = rx / xpk_of(p->elems[i], s);
         if (kr < k) k = kr;
     }

@@ -586,18 +586,18 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
         /* X ... m=N: parallel copies of what carries current (ngspice: R C L G F I); a voltage
          * output (E H V) keeps its voltage */
         const ms_expr *mv = ms_expr_var(A, MVAR, nameit->loc);
-        if (strlen(t->prefix) == 1 && strchr("FH", t->prefix[0]))
+        if (t->flags & MS_EF_SENSES)
             ms_warning(x->dg, &nameit->loc, "'%s' in a multiplied instance senses a source of the instance, which carries "
                        "the current of all the copies: as in ngspice 39, its output is m times that of separate copies",
                        fullname);
-        if (mp && strlen(t->prefix) == 1 && strchr("RCLGFI", t->prefix[0])) {
+        if (mp && (t->flags & MS_EF_M_COPIES)) {
             if (b.given[mp->id]) b.pv[mp->id].e = ms_expr_bin(A, MB_MUL, b.pv[mp->id].e, mv, nameit->loc);
             else { b.pv[mp->id] = (ms_pvalue){mv, in->scope, NULL}; b.given[mp->id] = 1; b.ploc[mp->id] = nameit->loc; }
-        } else if (t->prefix[0] == 'K' && !t->prefix[1]) {
+        } else if (t->flags & MS_EF_COUPLES) {
             ms_warning(x->dg, &nameit->loc, "'%s' couples inductors of a multiplied instance: msspice couples the "
                        "divided inductances with the same k (ngspice 39 keeps the mutual inductance of the undivided ones)",
                        fullname);
-        } else if (strlen(t->prefix) > 1 || !strchr("EHV", t->prefix[0])) {
+        } else if (!(t->flags & MS_EF_M_KEEPS)) {
             ms_error(x->dg, &nameit->loc, "the instance multiplier m= cannot multiply %s '%s'", t->name, fullname);
             return;
         }
@@ -609,7 +609,7 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
     for (const ms_param *p = t->params; p && p->name; p++)
         if (!b.given[p->id] && (p->flags & MS_PF_REQ))
             ms_error(x->dg, &nameit->loc, "%s '%s' needs parameter '%s' (%s)", t->name, fullname, p->name, p->help);
-    if (!x->parasitics_noted && strlen(t->prefix) == 1 && strchr("LCV", t->prefix[0])) {
+    if (!x->parasitics_noted && (t->flags & MS_EF_LT_PARASITICS)) {
         static const char *const par[] = {"rser", "lser", "rlshunt", "rpar", "cpar"},
                                  *const shown[] = {"Rser", "Lser", "RLshunt", "Rpar", "Cpar"};
         for (int k = 0; k < 5 && !x->parasitics_noted; k++) {
@@ -622,7 +622,7 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
             }
         }
     }
-    if (!x->ltonly_noted && strlen(t->prefix) == 1 && strchr("RLCVI", t->prefix[0])) {
+    if (!x->ltonly_noted && (t->flags & MS_EF_LT_KEYS)) {
         static const char *const lt[] = {"noiseless", "tol", "pwr", "mfg", "pn", "type", "v", "irms", "ipk", "load",
                                          "tripdv", "tripdt", "wavefile", "chan", NULL},
                                  *const shown[] = {"noiseless", "tol=", "pwr=", "mfg=", "pn=", "type=", "V=", "Irms=",
@@ -1118,7 +1118,7 @@ ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *dg
     /* the air speed in every port, watched for the vport warning */
     for (int i = 0; d->vport > 0 && i < d->elems.n; i++) {
         const ms_elem *e = &ms_design_elem(d, i)->e;
-        if (strcmp(e->type->prefix, "YPORT")) continue;
+        if (!(e->type->flags & MS_EF_PORT)) continue;
         const char *args[1] = {e->name};
         ms_print *p = ms_print_bind(d, "u", args, &e->loc, 1, &e->loc, dg);
         if (p) ms_vec_push(d->arena, &d->portwatch, (void *)ms_print_add_measured(d, p));

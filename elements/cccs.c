@@ -36,7 +36,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_cccs = {
-    .name = "current-controlled current source", .prefix = "F", .nterm = 2, .params = params, .nslot = 2, .nedge = 1,
+    .name = "current-controlled current source", .prefix = "F", .flags = MS_EF_M_COPIES | MS_EF_SENSES, .nterm = 2, .params = params, .nslot = 2, .nedge = 1,
     .help = "CCCS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .probe = probe,
     .edges = el_edges_idef,
 };

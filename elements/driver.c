@@ -430,7 +430,7 @@ void el_driver_card(FILE *f, const ms_elem *e, const char *name, const char *nod
 }
 
 const ms_elem_type el_driver = {
-    .name = "driver", .prefix = "YDRIVER", .nterm = 4, .nbr = 2, .params = params, .nslot = 12, .nedge = 2,
+    .name = "driver", .prefix = "YDRIVER", .flags = MS_EF_DRIVER, .nterm = 4, .nbr = 2, .params = params, .nslot = 12, .nedge = 2,
     .help = "moving-coil driver from Thiele-Small parameters", .file_values = file_values, .check = check, .derive = derive,
     .destroy = destroy, .setup = setup,
     .ac_load = ac_load, .ac_dload = ac_dload, .probe = probe, .edges = el_edges_twoport, .lumped = lumped,

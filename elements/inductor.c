@@ -100,7 +100,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_inductor = {
-    .name = "inductor", .prefix = "L", .nterm = 2, .nbr = 1, .params = params, .nslot = 9,
+    .name = "inductor", .prefix = "L", .flags = MS_EF_M_COPIES | MS_EF_LT_PARASITICS | MS_EF_LT_KEYS, .nterm = 2, .nbr = 1, .params = params, .nslot = 9,
     .help = "linear inductor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload,
     .probe = probe, .destroy = el_passive_destroy,
 };

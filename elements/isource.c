@@ -30,7 +30,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_isource = {
-    .name = "current source", .prefix = "I", .nterm = 2, .params = params, .nedge = 1,
+    .name = "current source", .prefix = "I", .flags = MS_EF_ISOURCE | MS_EF_M_COPIES | MS_EF_LT_KEYS, .nterm = 2, .params = params, .nedge = 1,
     .help = "independent current source", .ac_load = ac_load, .ac_dload = el_dload_none, .probe = probe,
     .edges = el_edges_idef,
 };

@@ -61,7 +61,7 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)
 static int edges(const ms_elem *e, ms_edge *out) { (void)e; (void)out; return 0; }
 
 const ms_elem_type el_mutual = {
-    .name = "mutual inductance", .prefix = "K", .nterm = 0, .params = params, .nslot = 2,
+    .name = "mutual inductance", .prefix = "K", .flags = MS_EF_COUPLES, .nterm = 0, .params = params, .nslot = 2,
     .help = "coupling of two inductors", .check = check, .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload,
     .edges = edges,
 };

@@ -113,7 +113,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_passive = {
-    .name = "passive radiator", .prefix = "YPASSIVE", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
+    .name = "passive radiator", .prefix = "YPASSIVE", .flags = MS_EF_XMAX, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "passive radiator: a diaphragm on a suspension, as an acoustic impedance", .check = check,
     .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload, .probe = probe, .lumped = lumped,
 };

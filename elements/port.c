@@ -106,7 +106,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_port = {
-    .name = "port", .prefix = "YPORT", .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 2,
+    .name = "port", .prefix = "YPORT", .flags = MS_EF_PORT, .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 2,
     .help = "vent or duct: acoustic mass with end corrections and viscous resistance",
     .check = check, .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load,
     .ac_dload = ac_dload, .probe = probe, .validity = validity, .lumped = lumped,

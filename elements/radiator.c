@@ -213,7 +213,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_radiator = {
-    .name = "radiator", .prefix = "YRADIATOR", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
+    .name = "radiator", .prefix = "YRADIATOR", .flags = MS_EF_RADIATOR, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "radiation impedance of a piston (baffle, tube end, exact)", .check = check,
     .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload,
     .probe = probe, .field_p = field_p, .field_far = field_far, .field_w = field_w,

@@ -109,7 +109,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_resistor = {
-    .name = "resistor", .prefix = "R", .nterm = 2, .params = params, .nslot = 4,
+    .name = "resistor", .prefix = "R", .flags = MS_EF_M_COPIES | MS_EF_LT_KEYS, .nterm = 2, .params = params, .nslot = 4,
     .help = "linear resistor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .probe = probe,
     .destroy = el_passive_destroy,
 };

@@ -33,6 +33,6 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_vccs = {
-    .name = "voltage-controlled current source", .prefix = "G", .nterm = 4, .params = params, .nslot = 4, .nedge = 1,
+    .name = "voltage-controlled current source", .prefix = "G", .flags = MS_EF_M_COPIES, .nterm = 4, .params = params, .nslot = 4, .nedge = 1,
     .help = "VCCS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .probe = probe, .edges = el_edges_idef,
 };

@@ -61,7 +61,7 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 }
 
 const ms_elem_type el_zfea = {
-    .name = "FEA one-port impedance", .prefix = "YZFEA", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
+    .name = "FEA one-port impedance", .prefix = "YZFEA", .flags = MS_EF_FEA, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "the thesis's one-port of a shell FEA diaphragm: F/u_mean, one velocity for coil and surface",
     .derive = derive, .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch,
 };
