@@ -56,9 +56,9 @@ int fea_count_below(fea_system *s, double lambda)
                 dmumps_c(&id);
             }
             /* INFOG(1) = 0: factored; a warning (> 0) may mean a pivot near zero: no count then;
-             * an error: -3 for memory (-13), -2 for the rest */
+             * an error: -3 for memory (-5, -7: the analysis's workspace; -13), -2 for the rest */
             if (id.infog[0] == 0) count = id.infog[11];
-            else if (id.infog[0] < 0) count = id.infog[0] == -13 ? -3 : -2;
+            else if (id.infog[0] < 0) count = id.infog[0] == -5 || id.infog[0] == -7 || id.infog[0] == -13 ? -3 : -2;
         } else count = id.infog[0] == -13 ? -3 : -2;
         ssize_t w = write(fd[1], &count, sizeof count);
         _exit(w == (ssize_t)sizeof count ? 0 : 1);   /* the factor goes with the process */

@@ -274,6 +274,10 @@ typedef struct shared {
 
 enum { CHILD_OOM = 3, CHILD_FAIL = 4 };
 
+/* MUMPS's codes of a failed allocation: -5 and -7 (real and integer
+ * workspace, analysis), -13 (factorization and solve). */
+static int mumps_nomem(int infog1) { return infog1 == -5 || infog1 == -7 || infog1 == -13; }
+
 /* One solver process: never returns; exits 0, CHILD_OOM or CHILD_FAIL. */
 static void solver(const upper *u, const fea_damping *d, const double *f, int nf, const double *const *L, int nl,
                    const double *const *W, int nw, shared *sh, double complex *out, int report_fd)
@@ -303,7 +307,7 @@ static void solver(const upper *u, const fea_damping *d, const double *f, int nf
         if (write(report_fd, "", 1) != 1) _exit(CHILD_FAIL);
         close(report_fd);
     }
-    if (st == -13) _exit(CHILD_OOM);
+    if (mumps_nomem(st)) _exit(CHILD_OOM);
     if (st < 0) { sh->code = st; _exit(CHILD_FAIL); }
     for (int q; (q = atomic_fetch_add(&sh->next, 1)) < nf;) {
         double w = 2 * M_PI * f[q];
@@ -329,7 +333,7 @@ static void solver(const upper *u, const fea_damping *d, const double *f, int nf
             id.lrhs = n;
             r = mumps_call(&id, 3);
         }
-        if (r == -13) _exit(CHILD_OOM);
+        if (mumps_nomem(r)) _exit(CHILD_OOM);
         sh->status[q] = r < 0 ? r : 1;
         for (int j = 0; j < nl && r >= 0; j++)
             for (int i = 0; i < nw; i++) {
