@@ -8,7 +8,7 @@
 # status. library/host.c runs one deck on four threads at once (the same
 # bits as one thread) and, under the failing-malloc shim (oom/failmalloc.c),
 # goes on after a call that ran out of memory: the call returns its status
-# and the next runs are whole. In the sanitized pass the library is the
+# and the next runs are whole (a lumped stepped deck, and a body's radiators). In the sanitized pass the library is the
 # sanitized build (the shim is ASan's own allocation limit there).
 set -eu
 MSSPICE=${MSSPICE:-build/msspice}
@@ -74,24 +74,31 @@ if [ -n "$san" ]; then
     exit 0
 fi
 cc -O2 -shared -fPIC -o "$t/fm.so" "$d/oom/failmalloc.c"
-"$t/host" "$d/oom/vented.cir" "$t/ref" 1 > /dev/null
-rm -f "$t/n"
-FAILMALLOC_COUNT="$t/n" LD_PRELOAD="$t/fm.so" "$t/host" "$d/oom/vented.cir" "$t/o" 1 > /dev/null
-total=$(sort -n "$t/n" | tail -1)
-n=1 oom=0 other=0 runtime=0
-while [ $n -le "$total" ]; do
-    st=0
-    FAILMALLOC_AT=$n LD_PRELOAD="$t/fm.so" timeout 60 "$t/host" "$d/oom/vented.cir" "$t/o" 1 > "$t/hout" 2> "$t/err" || st=$?
-    if [ $st -eq 0 ] && cmp -s "$t/o" "$t/ref"; then
-        if grep -q ' 3$' "$t/hout"; then oom=$((oom + 1)); else other=$((other + 1)); fi
-    elif [ $st -eq 1 ] && grep -q '^libgomp: Out of memory\|^libgomp: Thread creation failed\|^Operating system error: Cannot allocate memory$' "$t/err"; then
-        runtime=$((runtime + 1))
-    else
-        echo "FAIL: allocation $n of $total failing: exit $st"; cat "$t/hout"; tail -3 "$t/err"; exit 1
-    fi
-    grep -q 'no message' "$t/hout" && { echo "FAIL: allocation $n: out of memory without its message"; exit 1; }
-    n=$((n + 3))
-done
-echo "$total allocations, every third failing: $oom calls out of memory, $other other statuses or tolerated, $runtime ended by a runtime library"
-[ $oom -gt 0 ]
+# $1 deck, $2 the step between failing allocations
+oomloop() {
+    deck=$1 step=$2
+    "$t/host" "$deck" "$t/ref" 1 > /dev/null
+    rm -f "$t/n"
+    FAILMALLOC_COUNT="$t/n" LD_PRELOAD="$t/fm.so" "$t/host" "$deck" "$t/o" 1 > /dev/null
+    total=$(sort -n "$t/n" | tail -1)
+    n=1 oom=0 other=0 runtime=0
+    while [ $n -le "$total" ]; do
+        st=0
+        FAILMALLOC_AT=$n LD_PRELOAD="$t/fm.so" timeout 60 "$t/host" "$deck" "$t/o" 1 > "$t/hout" 2> "$t/err" || st=$?
+        if [ $st -eq 0 ] && cmp -s "$t/o" "$t/ref"; then
+            if grep -q ' 3$' "$t/hout"; then oom=$((oom + 1)); else other=$((other + 1)); fi
+        elif [ $st -eq 1 ] && grep -q '^libgomp: Out of memory\|^libgomp: Thread creation failed\|^Operating system error: Cannot allocate memory$' "$t/err"; then
+            runtime=$((runtime + 1))
+        else
+            echo "FAIL: $deck: allocation $n of $total failing: exit $st"; cat "$t/hout"; tail -3 "$t/err"; exit 1
+        fi
+        grep -q 'no message' "$t/hout" && { echo "FAIL: $deck: allocation $n: out of memory without its message"; exit 1; }
+        n=$((n + step))
+    done
+    echo "$deck: $total allocations, one in $step failing: $oom calls out of memory, $other other statuses or tolerated, $runtime ended by a runtime library"
+    [ $oom -gt 0 ]
+}
+oomloop "$d/oom/vented.cir" 3
+# a body's radiators (the sphere's series, a box by the BEM: its mesh levels under the model's lock)
+oomloop "$d/oom/body.cir" 14
 echo pass
