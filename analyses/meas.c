@@ -514,9 +514,9 @@ static void finish_meas(ms_design *dsn, ms_diag *d)
             ms_error(d, &m->loc, "measure '%s' is defined in terms of itself", m->name);
         }
     }
-    free(color);
-    for (int i = 0; i < n; i++) free(dep[i].deps);
-    free(dep);
+    ms_free(color);
+    for (int i = 0; i < n; i++) ms_free(dep[i].deps);
+    ms_free(dep);
 }
 
 const ms_dot ms_dot_meas = {".meas", MS_DOT_AFTER_ELEMENTS, 3, 0, read_meas, finish_meas};
@@ -782,8 +782,8 @@ static int integral(mctx *x, const measure *m, int ngspice, const char **why, do
                 if (ngspice) {   /* ngspice 39 drops the band's first point: nothing left, 0 */
                     if (!beyond) continue;
                     *out = 0;
-                    free(X);
-                    free(Y);
+                    ms_free(X);
+                    ms_free(Y);
                     return 0;
                 }
             }
@@ -814,8 +814,8 @@ static int integral(mctx *x, const measure *m, int ngspice, const char **why, do
     }
     if (!rc && isnan(sum)) { *why = "the band holds a point without a solution"; rc = -1; }
     if (!rc) *out = rms ? sqrt(sum / (X[n - 1] - X[0])) : sum;
-    free(X);
-    free(Y);
+    ms_free(X);
+    ms_free(Y);
     return rc;
 }
 
@@ -862,8 +862,8 @@ static int deviation_value(mctx *x, const measure *m, const char **why, double *
     if (!rc && n == 1) num = w[0] * t[0] * t[0], den = w[0];
     if (!rc && m->k == K_DEV && !(den > 0)) { *why = "its weights are 0 over the band"; rc = -1; }
     if (!rc) *out = m->k == K_DEV ? sqrt(num / den) : big;
-    free(p);
-    free(f);
+    ms_free(p);
+    ms_free(f);
     return rc;
 }
 
@@ -957,7 +957,7 @@ int ms_meas_expr(const ms_design *d, const ms_values *v, const double *out, cons
     mctx x;
     measuring(&x, d, v, NULL, (double *)out, st, NULL, ref, dg);   /* out is only read: every state is final */
     int r = expr(&x, e, val);
-    free(st);
+    ms_free(st);
     return r;
 }
 
@@ -973,5 +973,5 @@ void ms_meas_eval(const ms_design *d, const ms_values *v, const ms_result *r, do
         ok[i] = x.state[i] == S_DONE;
         if (!ok[i]) out[i] = NAN;
     }
-    free(x.state);
+    ms_free(x.state);
 }

@@ -310,7 +310,7 @@ typedef struct optrun {
     const double *ref;
     double lo[MAXVARS], hi[MAXVARS];
     FILE *hist;
-    int digits, neval, failed;
+    int digits, neval, failed, oom;   /* oom: the batch ran out of memory inside pagmo (pg_batch) */
     /* the last point asked for, with its values and (SLSQP) gradients */
     double x[MAXVARS], f, g[MAXCONS], df[MAXVARS], dg[MAXCONS][MAXVARS];
     int have, have_grad, neval_points;
@@ -389,7 +389,7 @@ static void make_runs_of(const optrun *o, const double *x, int grad, const doubl
 
 static void make_stencil(const optrun *o, const double *x, int grad, stencil *s) { make_runs_of(o, x, grad, NULL, 0, s); }
 
-static void free_stencil(stencil *s) { free(s->ovs); free(s->runs); free(s->pts); }
+static void free_stencil(stencil *s) { ms_free(s->ovs); ms_free(s->runs); ms_free(s->pts); }
 
 /* The stencil's runs into o->mv, o->mok: with MPI ranks, each solves a
  * contiguous share and rank 0 gathers them (the same numbers as one process
@@ -410,7 +410,7 @@ static int solve_stencil(optrun *o, const stencil *s)
     o->cm->d = real;
     ms_diag_free(&q);
     if (rc) {
-        free(o->mv), free(o->mok), free(o->sz);
+        ms_free(o->mv), ms_free(o->mok), ms_free(o->sz);
         rc = solve_stencil_as(o, s);
     }
     return rc;
@@ -446,8 +446,8 @@ static int solve_stencil_as(optrun *o, const stencil *s)
         memcpy(o->mok + (size_t)a0 * nm, b + sizeof(int) + vals * sizeof(double), (size_t)(a1 - a0) * nm);
         memcpy(o->sz + (size_t)a0 * MAXCONS, b + at_sz, (size_t)(a1 - a0) * MAXCONS * sizeof(double));
     }
-    free(mine);
-    free(all);
+    ms_free(mine);
+    ms_free(all);
     return rc;
 }
 
@@ -470,9 +470,9 @@ static void serve(optrun *o)
             ms_mpi_bcast(pts, (size_t)w.grad * (size_t)o->p->nv * sizeof *pts);
         }
         make_runs_of(o, w.x, w.go == 1 && w.grad, pts, w.grad, &s);
-        free(pts);
+        ms_free(pts);
         solve_stencil(o, &s);
-        free(o->mv), free(o->mok), free(o->sz);
+        ms_free(o->mv), ms_free(o->mok), ms_free(o->sz);
         o->mv = NULL, o->mok = NULL, o->sz = NULL;
         free_stencil(&s);
     }
@@ -598,7 +598,7 @@ static int evaluate(optrun *o, const double *x, int grad)
             }
         }
     }
-    free(o->mv); free(o->mok); free(o->sz);
+    ms_free(o->mv); ms_free(o->mok); ms_free(o->sz);
     o->mv = NULL, o->mok = NULL, o->sz = NULL;
     free_stencil(&s);
     return rc;
@@ -667,9 +667,8 @@ static void designs(const struct ms_optplan *p, int n, const double *pts, ms_var
  * worse than every feasible point evaluated before it, and the less it
  * violates the better (the feasibility-first rule of Deb's penalty-free
  * constraint handling, as a fitness pagmo's methods can rank). */
-static int pg_batch(void *ctx, int n, const double *u, double *f)
+static int pg_batch_of(optrun *o, int n, const double *u, double *f)
 {
-    optrun *o = ctx;
     const struct ms_optplan *p = o->p;
     int nv = p->nv, no = p->nobj;
     double *pts = ms_xmalloc((size_t)n * (size_t)nv * sizeof *pts);
@@ -704,12 +703,34 @@ static int pg_batch(void *ctx, int n, const double *u, double *f)
             f[(size_t)(a - a0) * no + k] = o->afeas[a] ? (p->omax[k] ? -v : v)
                                                        : o->worst[k] + o->aviol[a] * (1 + fabs(o->worst[k]));
         }
-    free(o->mv); free(o->mok); free(o->sz);
+    ms_free(o->mv); ms_free(o->mok); ms_free(o->sz);
     o->mv = NULL, o->mok = NULL, o->sz = NULL;
     free_stencil(&s);
-    free(pts);
+    ms_free(pts);
     if (rc) o->failed = 1;
     return rc ? -1 : 0;
+}
+
+/* The batch, called from inside pagmo's C++ frames. In a guarded library
+ * call an out-of-memory unwinding must not cross those frames: it stops
+ * here (the same guard, a jump target of this frame), the search is
+ * stopped through pagmo's own way out, and pg_search goes on unwinding. */
+static int pg_batch(void *ctx, int n, const double *u, double *f)
+{
+    optrun *o = ctx;
+    ms_guard_frame cur = ms_guard_push(NULL, NULL);
+    ms_guard_pop(cur);
+    if (!cur.g) return pg_batch_of(o, n, u, f);   /* the command: out of memory ends the process */
+    jmp_buf jb;
+    ms_guard_frame saved = ms_guard_push(cur.g, &jb);
+    if (setjmp(jb)) {
+        ms_guard_pop(saved);
+        o->oom = 1;
+        return -1;
+    }
+    int rc = pg_batch_of(o, n, u, f);
+    ms_guard_pop(saved);
+    return rc;
 }
 
 /* The search; the last population's points (pop x nv) into last, if not NULL. */
@@ -726,6 +747,7 @@ static int pg_search(optrun *o, const double *x0, double *last)
     int rc = ms_pagmo_run(methods[p->method].pg, p->nv, ulo, uhi, u0, p->nobj, p->pop, p->gen, (unsigned)p->seed, pg_batch,
                           o, last, err, sizeof err);
     for (int q = 0; last && !rc && q < p->pop; q++) to_x(o, last + (size_t)q * p->nv, last + (size_t)q * p->nv);
+    if (rc == -3 || o->oom) ms_oom();   /* on to the guard's own target, past pagmo's frames */
     if (rc == -2) ms_error(o->cm->d, &p->loc, ".optimize %s: pagmo: %s", methods[p->method].name, err);
     return rc;
 }
@@ -792,13 +814,13 @@ static int pareto_result(optrun *o, const double *x0, const double *last, ms_var
         memcpy(pts, x0, sizeof(double) * (size_t)p->nv);
         for (int v = 0; v < nd; v++) memcpy(pts + (size_t)(v + 1) * p->nv, o->ax + (size_t)idx[v] * p->nv, sizeof(double) * (size_t)p->nv);
         designs(p, 1 + nd, pts, out);
-        free(pts);
+        ms_free(pts);
     }
-    free(idx), free(rank), free(fm), free(fr);
+    ms_free(idx), ms_free(rank), ms_free(fm), ms_free(fr);
     return rc ? -1 : 0;
 }
 
-static void free_record(optrun *o) { free(o->ax), free(o->aobj), free(o->acon), free(o->aviol), free(o->afeas); }
+static void free_record(optrun *o) { ms_free(o->ax), ms_free(o->aobj), ms_free(o->acon), ms_free(o->aviol), ms_free(o->afeas); }
 
 int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, const double *ref, FILE *hist,
                     ms_variants *out, ms_common *cm)
@@ -841,7 +863,7 @@ int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, cons
         int prc = pg_search(&o, x0, last);
         if (ms_mpi_size() > 1) { order stop = {0, 0, {0}}; ms_mpi_bcast(&stop, sizeof stop); }
         if (!prc) prc = pareto_result(&o, x0, last, out);
-        free(last);
+        ms_free(last);
         free_record(&o);
         return prc ? -1 : 0;
     }
@@ -943,7 +965,7 @@ optimum:;
         fclose(m);
         ms_note(cm->d, &p->loc, ".optimize: the nearest series values, design 2: %s; objective %.6g (optimum %.6g)%s", msg,
                 o.series_f, fbest, sfeasible ? "" : "; they violate a constraint");
-        free(msg);
+        ms_free(msg);
     }
     double pts[3 * MAXVARS];
     memcpy(pts, x0, sizeof(double) * (size_t)p->nv);

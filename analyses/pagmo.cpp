@@ -1,6 +1,7 @@
 // The shim between msspice's C searches and pagmo's algorithms (see pagmo.h).
 #include "pagmo.h"
 #include <cstring>
+#include <new>
 #include <random>
 #include <stdexcept>
 #include <vector>
@@ -131,6 +132,8 @@ extern "C" int ms_pagmo_run(int method, int nv, const double *lo, const double *
             std::memcpy(last + i * (size_t)nv, P.get_x()[i].data(), sizeof(double) * (size_t)nv);
     } catch (const stopped &) {
         return -1;
+    } catch (const std::bad_alloc &) {
+        return -3;
     } catch (const std::exception &e) {
         snprintf(err, (size_t)errlen, "%s", e.what());
         return -2;

@@ -18,8 +18,9 @@ typedef int (*ms_pg_batch)(void *ctx, int n, const double *x, double *f);
 /* Runs gen generations of a population of pop points within [lo, hi],
  * drawn from seed; x0 (may be NULL) is one of the first population.
  * The last population's points go to last (pop * nv; may be NULL).
- * Returns 0, -1 when the batch stopped it, or -2 with a message in
- * err (size errlen) when pagmo refused (its own checks of pop, bounds). */
+ * Returns 0, -1 when the batch stopped it, -2 with a message in err
+ * (size errlen) when pagmo refused (its own checks of pop, bounds), or -3
+ * when pagmo ran out of memory. */
 int ms_pagmo_run(int method, int nv, const double *lo, const double *hi, const double *x0, int nobj, int pop, int gen,
                  unsigned seed, ms_pg_batch batch, void *ctx, double *last, char *err, int errlen);
 

@@ -82,8 +82,7 @@ static int step_target(ms_design *dsn, const nl_card *c, int *pi, const char **n
         return slot;
     }
     int e = ms_design_find_elem(dsn, lw);
-    const char *pre = e >= 0 ? ms_design_elem(dsn, e)->e.type->prefix : "";
-    if (e >= 0 && (!strcmp(pre, "V") || !strcmp(pre, "I"))) {
+    if (e >= 0 && (ms_design_elem(dsn, e)->e.type->flags & (MS_EF_VSOURCE | MS_EF_ISOURCE))) {
         *pi = i + 1;
         *name = lw;
         ms_warning(d, &w->loc, "'.step %s' steps the DC value of %s, which changes nothing in an AC analysis: every "
@@ -289,7 +288,7 @@ int ms_step_variants(const ms_design *d, const ms_override *base, int nbase, ms_
         for (int q = 0; q < l->nv && !rc; q++)
             if (ms_expr_eval(l->v[q], d->global, &ev, &x[q])) rc = -1;
         if (!rc && (cnt[j] = line_values(l, x, &vals[j], cm->d)) < 0) rc = -1;
-        free(x);
+        ms_free(x);
         if (!rc) total *= cnt[j];
     }
     ms_values_free(&bv);
@@ -315,12 +314,12 @@ int ms_step_variants(const ms_design *d, const ms_override *base, int nbase, ms_
             if (a) out->val[(size_t)v * ns] = rest + 1;
         }
     }
-    for (int j = 0; j < sp->n; j++) free(vals[j]);
+    for (int j = 0; j < sp->n; j++) ms_free(vals[j]);
     return rc;
 }
 
 void ms_variants_free(ms_variants *v)
 {
-    free(v->val);
+    ms_free(v->val);
     memset(v, 0, sizeof *v);
 }

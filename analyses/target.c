@@ -123,7 +123,7 @@ static void read_target(ms_design *dsn, const nl_card *c, ms_diag *d)
         if (i < c->nit) { ms_error(d, &c->it[i]->loc, "unexpected '%s' in .target", nl_item_text(c->it[i])); return; }
         char *path = ms_path_beside(fi->loc.file ? fi->loc.file->path : NULL, fi->text);
         t->path = ms_strdup(A, path);
-        free(path);
+        ms_free(path);
         dsn->digest = ms_path_digest(dsn->digest, t->path);
         ms_curve c;
         if (ms_curve_read(&c, t->path, mag, NULL, d, &fi->loc)) return;

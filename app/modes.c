@@ -183,6 +183,7 @@ int ms_cmd_modes(int argc, char **argv)
     ms_override *ov = ms_xcalloc((size_t)ndefs + 1, sizeof *ov);
     ms_common cm;
     ms_common_init(&cm, &L.d);
+    ms_settings_env(&cm);
     if (rc) goto done;
     for (int i = 0; i < ndefs && !rc; i++)
         if (ms_parse_define(defs[i], L.design, arena, &L.d, &ov[i])) rc = 2;

@@ -1,8 +1,12 @@
 #include "common.h"
 #include <stdlib.h>
 #include "store.h"
+#include "../util/xalloc.h"
 #include <string.h>
 #include <time.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 void ms_common_init(ms_common *cm, ms_diag *d)
 {
@@ -11,11 +15,22 @@ void ms_common_init(ms_common *cm, ms_diag *d)
     cm->st.rcond_min = 1;
 }
 
+int ms_common_threads(const ms_common *cm)
+{
+#ifdef _OPENMP
+    return cm->threads > 0 ? cm->threads : omp_get_max_threads();
+#else
+    return cm->threads > 0 ? cm->threads : 1;
+#endif
+}
+
 void ms_common_free(ms_common *cm)
 {
     ms_store_free(&cm->store);
-    free(cm->validity_told);
+    ms_free(cm->validity_told);
     cm->validity_told = NULL;
+    ms_free(cm->cache_dir);
+    cm->cache_dir = NULL;
 }
 
 double ms_now(void)

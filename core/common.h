@@ -20,12 +20,18 @@ typedef struct ms_stats {
     double t_eval, t_prep, t_load, t_factor, t_quant, t_output;
 } ms_stats;
 
+#define MS_MAX_EXPANDED 1000000L
+
 typedef struct ms_common {
     /* settings */
     int threads;                 /* 0: OpenMP's default */
     int no_cache;                /* recompute FEA and enclosure results */
     int progress;                /* a progress line on standard error, when it is a terminal */
     int timing;                  /* fill the t_ figures of the statistics */
+    int block;                   /* points per full factorization (0: MS_AC_BLOCK) */
+    char *cache_dir;             /* the FEA disk cache's directory (malloc'ed; NULL: no disk cache) */
+    long max_expanded;           /* the most elements and subcircuit instances a deck may expand to
+                                  * (0: MS_MAX_EXPANDED); read by the deck's elaboration */
     /* --impulse: 1 the impulse grid (util/impulse.h) replaces each
      * variant's sweep, 2 its 0 Hz point does; measured curves continue
      * beyond their files */
@@ -44,7 +50,10 @@ typedef struct ms_common {
 } ms_common;
 
 void ms_common_init(ms_common *cm, ms_diag *d);
-/* Releases the store. */
+/* The run's thread count: its setting, or OpenMP's default (1 without
+ * OpenMP); what its threads and its FEA solver processes number. */
+int ms_common_threads(const ms_common *cm);
+/* Releases the store and the cache directory's name. */
 void ms_common_free(ms_common *cm);
 /* Wall-clock seconds (monotonic), for timings and progress. */
 double ms_now(void);

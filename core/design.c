@@ -197,7 +197,7 @@ static int model_call(const void *ctx, ms_eval *ev, const ms_expr *call, double 
     ms_kv *kv = ms_xcalloc((size_t)mc->n + 1, sizeof *kv);
     ms_modelval m;
     int r = ms_eval_model(mc, ev, kv, &m) ? -1 : mc->type->area(&m, ev->d, cs->store, out);
-    free(kv);
+    ms_free(kv);
     return r;
 }
 
@@ -332,7 +332,7 @@ int ms_eval_sweep(const ms_sweepspec *sp, ms_eval *ev, double **f)
     for (int i = 0; i < sp->nv && n >= 0; i++)
         if (ms_expr_eval(sp->v[i], sp->scope, ev, &sv[i])) n = -1;
     if (n >= 0) n = ms_sweep_points(sp, sv, f, ev->d);
-    free(sv);
+    ms_free(sv);
     return n;
 }
 
@@ -406,7 +406,7 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
             v->ac = (int)k - 1;
         int n = ms_eval_sweep(ms_design_sweep(d, v->ac), &ev, &v->f);
         if (n >= 0 && cm->impulse == 2) {   /* the time responses' 0 Hz point */
-            free(v->f);
+            ms_free(v->f);
             v->f = ms_xcalloc(1, sizeof *v->f);
             n = 1;
         } else if (n >= 0 && cm->impulse) {   /* the time responses' grid, from the sweep's band */
@@ -418,7 +418,7 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
             } else {
                 if (r) ms_warning(dg, &ms_design_sweep(d, v->ac)->loc, "--impulse: the band's grid of df = fmin/2 would "
                                   "exceed %d points; df is %g Hz, a window of %g s", MS_IMPULSE_MAXHALF, df, 1 / df);
-                free(v->f);
+                ms_free(v->f);
                 v->f = g;
             }
         }
@@ -431,7 +431,7 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
     v->nerr = dg->nerr - before;
     if (!v->nerr && !cm->impulse) {   /* the impulse grid (--impulse) repeats a variant: no second warning */
         if (!dg->quiet && cm->validity_design != d) {   /* once per element and run (made on the main thread) */
-            free(cm->validity_told);
+            ms_free(cm->validity_told);
             cm->validity_told = ms_xcalloc((size_t)d->elems.n + 1, 1);
             cm->validity_design = d;
         }
@@ -465,9 +465,9 @@ void ms_values_free(ms_values **v)
 {
     if (!v || !*v) return;
     free_priv(*v);
-    free((*v)->param); free((*v)->pstate); free((*v)->f); free((*v)->pv); free((*v)->refs);
-    free((*v)->el); free((*v)->model); free((*v)->kv); free((*v)->listen);
-    free(*v);
+    ms_free((*v)->param); ms_free((*v)->pstate); ms_free((*v)->f); ms_free((*v)->pv); ms_free((*v)->refs);
+    ms_free((*v)->el); ms_free((*v)->model); ms_free((*v)->kv); ms_free((*v)->listen);
+    ms_free(*v);
     *v = NULL;
 }
 
@@ -494,7 +494,7 @@ int ms_prep_in_circuit(const ms_prep *pp, const ms_elem *e)
     const ms_values *v = pp->v;
     for (int i = 0; i < v->d->elems.n; i++) {
         const ms_elem *o = &v->el[i];
-        if (o->index == e->index || !strcmp(o->type->prefix, "V") || !strcmp(o->type->prefix, "I")) continue;
+        if (o->index == e->index || (o->type->flags & (MS_EF_VSOURCE | MS_EF_ISOURCE))) continue;
         for (int a = 0; a < o->nnode; a++)
             for (int b = 0; b < e->nnode; b++)
                 if (o->node[a] && o->node[a] == e->node[b]) return 1;

@@ -18,7 +18,6 @@
 #include "dots.h"
 #include "lower.h"
 
-long ms_elab_max_expanded = 1000000;
 
 #define MAX_DEPTH 50
 /* The multiplier of an instance (its m= times its parents'), a parameter of
@@ -96,8 +95,8 @@ static void check_elem(elab *x, int i)
     e.ref = refs;
     e.med = &x->ck.med;
     ms_eval_elem(de, &e, chk(x));
-    free(p);
-    free(refs);
+    ms_free(p);
+    ms_free(refs);
 }
 
 static void check_models(elab *x)
@@ -111,12 +110,12 @@ static void check_models(elab *x)
                 if (!strcmp(mc->kv[j].key, *fk) && !mc->pv[j].e) {
                     char *path = ms_path_beside(mc->loc.file ? mc->loc.file->path : NULL, mc->kv[j].text);
                     digest_file(x, path);
-                    free(path);
+                    ms_free(path);
                 }
         ms_kv *kv = ms_xcalloc((size_t)mc->n + 1, sizeof *kv);
         ms_modelval m;
         ms_eval_model(mc, ev, kv, &m);
-        free(kv);
+        ms_free(kv);
     }
 }
 
@@ -355,7 +354,7 @@ static int set_param(elab *x, binding *b, const ms_param *p, int id, const nl_it
             else digest_file(x, path);
             globfree(&g);
         } else digest_file(x, path);
-        free(path);
+        ms_free(path);
     } else {
         if (it->k != NL_I_WORD && !(p->type == MS_P_WORD && it->k == NL_I_STRING)) {
             ms_error(x->dg, &it->loc, "'%s' of '%s' must be a name", p->name, b->name);
@@ -587,18 +586,18 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
         /* X ... m=N: parallel copies of what carries current (ngspice: R C L G F I); a voltage
          * output (E H V) keeps its voltage */
         const ms_expr *mv = ms_expr_var(A, MVAR, nameit->loc);
-        if (strlen(t->prefix) == 1 && strchr("FH", t->prefix[0]))
+        if (t->flags & MS_EF_SENSES)
             ms_warning(x->dg, &nameit->loc, "'%s' in a multiplied instance senses a source of the instance, which carries "
                        "the current of all the copies: as in ngspice 39, its output is m times that of separate copies",
                        fullname);
-        if (mp && strlen(t->prefix) == 1 && strchr("RCLGFI", t->prefix[0])) {
+        if (mp && (t->flags & MS_EF_M_COPIES)) {
             if (b.given[mp->id]) b.pv[mp->id].e = ms_expr_bin(A, MB_MUL, b.pv[mp->id].e, mv, nameit->loc);
             else { b.pv[mp->id] = (ms_pvalue){mv, in->scope, NULL}; b.given[mp->id] = 1; b.ploc[mp->id] = nameit->loc; }
-        } else if (t->prefix[0] == 'K' && !t->prefix[1]) {
+        } else if (t->flags & MS_EF_COUPLES) {
             ms_warning(x->dg, &nameit->loc, "'%s' couples inductors of a multiplied instance: msspice couples the "
                        "divided inductances with the same k (ngspice 39 keeps the mutual inductance of the undivided ones)",
                        fullname);
-        } else if (strlen(t->prefix) > 1 || !strchr("EHV", t->prefix[0])) {
+        } else if (!(t->flags & MS_EF_M_KEEPS)) {
             ms_error(x->dg, &nameit->loc, "the instance multiplier m= cannot multiply %s '%s'", t->name, fullname);
             return;
         }
@@ -610,7 +609,7 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
     for (const ms_param *p = t->params; p && p->name; p++)
         if (!b.given[p->id] && (p->flags & MS_PF_REQ))
             ms_error(x->dg, &nameit->loc, "%s '%s' needs parameter '%s' (%s)", t->name, fullname, p->name, p->help);
-    if (!x->parasitics_noted && strlen(t->prefix) == 1 && strchr("LCV", t->prefix[0])) {
+    if (!x->parasitics_noted && (t->flags & MS_EF_LT_PARASITICS)) {
         static const char *const par[] = {"rser", "lser", "rlshunt", "rpar", "cpar"},
                                  *const shown[] = {"Rser", "Lser", "RLshunt", "Rpar", "Cpar"};
         for (int k = 0; k < 5 && !x->parasitics_noted; k++) {
@@ -623,7 +622,7 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
             }
         }
     }
-    if (!x->ltonly_noted && strlen(t->prefix) == 1 && strchr("RLCVI", t->prefix[0])) {
+    if (!x->ltonly_noted && (t->flags & MS_EF_LT_KEYS)) {
         static const char *const lt[] = {"noiseless", "tol", "pwr", "mfg", "pn", "type", "v", "irms", "ipk", "load",
                                          "tripdv", "tripdt", "wavefile", "chan", NULL},
                                  *const shown[] = {"noiseless", "tol=", "pwr=", "mfg=", "pn=", "type=", "V=", "Irms=",
@@ -935,7 +934,7 @@ static void expand(elab *x, inst *in, int depth)
         ms_kv *kv = ms_xcalloc((size_t)mc->n + 1, sizeof *kv);
         ms_modelval m;
         ms_eval_model(mc, chk(x), kv, &m);
-        free(kv);
+        ms_free(kv);
     }
     for (int i = 0; i < def->body.n; i++) {
         const nl_card *c = def->body.v[i];
@@ -1061,7 +1060,7 @@ static int top_active(void *ctx, const nl_card *c)
     return card_active(t->x, t->top, c);
 }
 
-ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
+ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *dg)
 {
     elab x = {.k = k, .d = ms_design_new(), .dg = dg, .t = ms_arena_new()};
     ms_strmap_init(&x.digested);
@@ -1081,9 +1080,10 @@ ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
     check_models(&x);
     ms_vec memo = {0};
     double size = expansion_size(&k->top, 0, &memo, x.t);
-    if (size > ms_elab_max_expanded)
+    long most = cm && cm->max_expanded > 0 ? cm->max_expanded : MS_MAX_EXPANDED;
+    if (size > most)
         ms_error(dg, NULL, "the deck expands to %.4g elements and subcircuit instances, more than %ld: subcircuits "
-                 "holding several instances of others multiply them level by level", size, ms_elab_max_expanded);
+                 "holding several instances of others multiply them level by level", size, most);
     else {
         expand(&x, &top, 0);
         add_shunts(&x);
@@ -1092,17 +1092,17 @@ ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
     resolve_refs(&x);
     if (!dg->nerr) add_couplings(&x);
     /* not expanded: the output lines would only report that the circuit has nothing */
-    if (size <= ms_elab_max_expanded) ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
+    if (size <= most) ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
     for (int k = 0; k < ms_design_nsweeps(d); k++) {
         double *f;
         ms_eval_sweep(ms_design_sweep(d, k), chk(&x), &f);
-        free(f);
+        ms_free(f);
     }
     ms_strmap_free(&x.digested);
     ms_strmap_free(&x.defined);
     ms_arena_free(&x.t);
-    free(x.ck.val);
-    free(x.ck.state);
+    ms_free(x.ck.val);
+    ms_free(x.ck.state);
     ms_store_free(&x.ck.store);
     if (dg->nerr) return d;   /* the final checks only for a deck without errors */
     ms_loc where = {k->topfile, 1, 1};
@@ -1118,7 +1118,7 @@ ms_design *ms_elab(const nl_deck *k, int flags, ms_diag *dg)
     /* the air speed in every port, watched for the vport warning */
     for (int i = 0; d->vport > 0 && i < d->elems.n; i++) {
         const ms_elem *e = &ms_design_elem(d, i)->e;
-        if (strcmp(e->type->prefix, "YPORT")) continue;
+        if (!(e->type->flags & MS_EF_PORT)) continue;
         const char *args[1] = {e->name};
         ms_print *p = ms_print_bind(d, "u", args, &e->loc, 1, &e->loc, dg);
         if (p) ms_vec_push(d->arena, &d->portwatch, (void *)ms_print_add_measured(d, p));

@@ -20,7 +20,6 @@
  * radius is a=; on a mesh face= names its physical surface. */
 #include "body.h"
 #include <math.h>
-#include <omp.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -371,9 +370,9 @@ static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, f
                            sqrt(area / M_PI));
         }
     }
-    free(grp);
+    ms_free(grp);
     fea_mesh_free(&fm);
-    free(path);
+    ms_free(path);
     return rc;
 }
 
@@ -466,11 +465,11 @@ static void body_free(void *p)
     for (int k = 0; k < b->nf; k++) fld_sol_free(b->sol[k]);
     fld_model_free(b->m);
     fld_mesh_free(&b->mesh);
-    free(b->sol);
-    free(b->Z);
-    free(b->W);
-    free(b->elem);
-    free(b);
+    ms_free(b->sol);
+    ms_free(b->Z);
+    ms_free(b->W);
+    ms_free(b->elem);
+    ms_free(b);
 }
 
 typedef struct sweepctx { el_body *b; const int *at; } sweepctx;
@@ -527,7 +526,7 @@ static void body_key(const ms_modelval *m, const card *c, const src *s, int n, f
     if (c->mesh) {
         char *path = ms_path_beside(m->loc.file ? m->loc.file->path : NULL, c->mesh);
         uint64_t h = ms_path_digest(MS_HASH_INIT, path);
-        free(path);
+        ms_free(path);
         ms_bytes_put(k, &h, sizeof h);
     }
     for (int i = 0; i < n; i++) {
@@ -563,7 +562,7 @@ static void cache_write(const el_body *b, const char *path, uint64_t key, const 
         pay.n += n;
     }
     ms_cache_write(path, magic, key, ck, pay.b, pay.n);
-    free(pay.b);
+    ms_free(pay.b);
 }
 
 /* 0 the entry read into b (its Z and solutions); -1 none; 1 damaged (why). */
@@ -594,7 +593,7 @@ static int cache_read(el_body *b, const ms_sweep *sw, const char *path, uint64_t
         *why = "it holds another body's solutions";
         for (int k = 0; k < b->nf; k++) { fld_sol_free(b->sol[k]); b->sol[k] = NULL; }
     }
-    free(pay);
+    ms_free(pay);
     return rc;
 }
 
@@ -621,7 +620,7 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
     body_key(m, &c, s, n, med, sw, &ck);
     uint64_t key = ms_hash(MS_HASH_INIT, ck.b, ck.n);
     el_body *b = ms_store_get(pp->store, MS_STORE_FIELD, key);
-    if (b) { free(ck.b); return b; }
+    if (b) { ms_free(ck.b); return b; }
     b = ms_xcalloc(1, sizeof *b);
     b->n = n;
     b->nf = sw->n;
@@ -631,17 +630,17 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
     b->sol = ms_xcalloc((size_t)(sw->n ? sw->n : 1), sizeof *b->sol);
     if (c.solver == V_EDGE) b->W = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * (size_t)(n * n), sizeof *b->W);
     char err[512];
-    if (c.shape == S_MESH && read_mesh(m, &c, s, n, &b->mesh, pp->d)) { body_free(b); free(ck.b); return NULL; }
-    int threads = pp->cm->threads > 0 ? pp->cm->threads : omp_get_max_threads();
+    if (c.shape == S_MESH && read_mesh(m, &c, s, n, &b->mesh, pp->d)) { body_free(b); ms_free(ck.b); return NULL; }
+    int threads = ms_common_threads(pp->cm);
     if (!(b->m = build(&c, s, n, med, &b->mesh, err, sizeof err))) {
         ms_error(pp->d, &m->loc, "enclosure '%s': %s", m->name, err);
         body_free(b);
-        free(ck.b);
+        ms_free(ck.b);
         return NULL;
     }
     /* the disk cache: the BEM's solutions (util/diskcache.h), unless --no-cache */
-    int cached = !pp->cm->no_cache && fld_can_save(b->m);
-    char *path = cached ? ms_cache_path(key, "field") : NULL;
+    int cached = !pp->cm->no_cache && pp->cm->cache_dir && fld_can_save(b->m);
+    char *path = cached ? ms_cache_path(pp->cm->cache_dir, key, "field") : NULL;
     const char *why = NULL;
     int cr = cached ? cache_read(b, sw, path, key, &ck, &why) : -1;
     if (cr == 1)
@@ -664,16 +663,16 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
         sweepctx sc = {b, at};
         rc = fld_sweep_keep(b->m, f, np, threads, each, &sc, keep, err, sizeof err);
         for (int q = 0; q < np; q++) b->sol[at[q]] = keep[q];
-        free(keep);
+        ms_free(keep);
         if (!rc) {
             pp->cm->st.field_solves++;
             if (cached) cache_write(b, path, key, &ck);
         }
     }
-    free(at);
-    free(f);
-    free(path);
-    free(ck.b);
+    ms_free(at);
+    ms_free(f);
+    ms_free(path);
+    ms_free(ck.b);
     if (rc) {
         ms_error(pp->d, &m->loc, "enclosure '%s': %s", m->name, err);
         body_free(b);

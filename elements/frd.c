@@ -120,10 +120,10 @@ static void free_set(void *p)
 {
     frdset *s = p;
     for (int q = 0; q < 2; q++) {
-        for (int i = 0; i < s->n[q]; i++) ms_curve_free(&s->c[q][i].c), free(s->c[q][i].path);
-        free(s->c[q]);
+        for (int i = 0; i < s->n[q]; i++) ms_curve_free(&s->c[q][i].c), ms_free(s->c[q][i].path);
+        ms_free(s->c[q]);
     }
-    free(s);
+    ms_free(s);
 }
 
 /* One file: read, its minimum phase made (phase=minimum), unwrapped, its ends. */
@@ -145,7 +145,7 @@ static int read_curve(const ms_elem *e, const ms_prep *pp, const char *path, con
         if (!c->phase) {
             ms_error(pp->d, at, "frd '%s': '%s' has no phase column: phase=minimum derives one from the level", e->name,
                      path);
-            free(lnm);
+            ms_free(lnm);
             return -1;
         }
         fc->slo = ms_end_slope(c->f, lnm, c->n, 0);
@@ -155,7 +155,7 @@ static int read_curve(const ms_elem *e, const ms_prep *pp, const char *path, con
     /* the phase's slope at the top in omega: the fitted d phase / d ln f over omega there */
     for (int i = 0; i < c->n; i++) lnm[i] = c->phase[i] * M_PI / 180;
     fc->dph_hi = ms_end_slope(c->f, lnm, c->n, 1) / (2 * M_PI * c->f[c->n - 1]);
-    free(lnm);
+    ms_free(lnm);
     double ends[2] = {c->f[0], c->f[c->n - 1]};
     ms_curve_eval(c, 0, ends, 2, fc->lev, fc->ph);
     return 0;
@@ -224,9 +224,9 @@ static void destroy(ms_elem *e)
 {
     frdtab *t = e->priv;
     if (!t) return;
-    for (int q = 0; q < 2; q++) free(t->lev[q]), free(t->ph[q]), free(t->dlev[q]), free(t->dph[q]);
-    free(t->f);
-    free(t);
+    for (int q = 0; q < 2; q++) ms_free(t->lev[q]), ms_free(t->ph[q]), ms_free(t->dlev[q]), ms_free(t->dph[q]);
+    ms_free(t->f);
+    ms_free(t);
 }
 
 /* Beyond the file's range (the impulse grid): the level with its end slope
@@ -288,7 +288,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
             }
         }
     }
-    free(f), free(idx), free(lv);
+    ms_free(f), ms_free(idx), ms_free(lv);
     e->priv = t;
     return rc;
 }

@@ -69,7 +69,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
     return 0;
 }
 
-static void destroy(ms_elem *e) { free(e->priv); e->priv = NULL; }
+static void destroy(ms_elem *e) { ms_free(e->priv); e->priv = NULL; }
 
 static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
@@ -113,7 +113,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 }
 
 const ms_elem_type el_passive = {
-    .name = "passive radiator", .prefix = "YPASSIVE", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
+    .name = "passive radiator", .prefix = "YPASSIVE", .flags = MS_EF_XMAX, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "passive radiator: a diaphragm on a suspension, as an acoustic impedance", .check = check,
     .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload, .probe = probe, .lumped = lumped,
 };

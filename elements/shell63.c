@@ -40,7 +40,7 @@ static int area(const ms_modelval *m, ms_diag *d, ms_store *store, double *out)
     else if (!(r = fea_model_area(&fm, d, &m->loc, out)) && store) {
         double *a = ms_xmalloc(sizeof *a);
         *a = *out;
-        ms_store_put(store, MS_STORE_AREA, key, a, free, 0);
+        ms_store_put(store, MS_STORE_AREA, key, a, ms_free, 0);
     }
     fea_model_free(&fm);
     return r;
@@ -55,7 +55,7 @@ const ms_model_type el_model_shell63 = {
 
 #define MODELS_KEPT 2            /* built models (mesh, matrices, modes) kept at once */
 
-static void free_model(void *p) { fea_model_free(p); free(p); }
+static void free_model(void *p) { fea_model_free(p); ms_free(p); }
 
 /* the FEA's phases on the run's progress line */
 static void phase(void *ctx, const char *what) { ms_progress_fea(ctx, what); }
@@ -63,8 +63,8 @@ static void phase(void *ctx, const char *what) { ms_progress_fea(ctx, what); }
 static void free_ports(void *p)
 {
     el_fea_ports *t = p;
-    free(t->ports.y);
-    free(t);
+    ms_free(t->ports.y);
+    ms_free(t);
 }
 
 const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const ms_loc *loc)
@@ -91,7 +91,8 @@ const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const
     t->free_body = built->nfix == 0;
     built->phase = phase;
     built->phase_ctx = &pp->cm->prog;
-    int r = fea_model_mobility(built, sw->f, sw->n, pp->cm->no_cache, &t->ports, pp->d, loc);
+    built->procs = ms_common_threads(pp->cm);
+    int r = fea_model_mobility(built, sw->f, sw->n, pp->cm->no_cache ? NULL : pp->cm->cache_dir, &t->ports, pp->d, loc);
     built->phase = NULL;
     ms_progress_fea(&pp->cm->prog, NULL);
     if (r < 0) { free_ports(t); return NULL; }

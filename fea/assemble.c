@@ -77,7 +77,7 @@ void fea_drive_vector(const fea_mesh *m, const fea_set *drive, double force, dou
         int d = s->map[6 * i + 2];
         if (d >= 0 && tot > 0) s->f[d] += force * w[i] / tot;
     }
-    free(w);
+    ms_free(w);
 }
 
 int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea_fix *fix, int nfix,
@@ -94,7 +94,7 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
         for (int i = 0; i < k; i++)
             for (int d = 0; d < 6; d++)
                 if (fix[f].dofs & (1u << d)) s->map[6 * nodes[i] + d] = -1;
-        free(nodes);
+        ms_free(nodes);
     }
     /* DOFs that no element touches (nodes of no element) are fixed too */
     char *used = ms_xcalloc((size_t)m->nn, 1);
@@ -102,7 +102,7 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
         for (int q = 0; q < 4; q++) if (m->conn[4 * e + q] >= 0) used[m->conn[4 * e + q]] = 1;
     int n = 0;
     for (int i = 0; i < nd; i++) s->map[i] = (s->map[i] < 0 || !used[i / 6]) ? -1 : n++;
-    free(used);
+    ms_free(used);
     s->n = n;
     /* a viscoelastic film among elastic parts: its stiffness apart too */
     int nvisco = 0;
@@ -213,6 +213,6 @@ void fea_system_free(fea_system *s)
         cholmod_free_sparse(&s->Kv, s->cm);
         cholmod_free_factor(&s->Ls, s->cm);
     }
-    free(s->map); free(s->f); free(s->r);
+    ms_free(s->map); ms_free(s->f); ms_free(s->r);
     memset(s, 0, sizeof *s);
 }

@@ -73,7 +73,7 @@ int fea_check_duplicates(const fea_model *fm, ms_diag *d, const ms_loc *loc)
         if (!memcmp(k[i].v, k[i - 1].v, sizeof k[i].v)) {
             if (!ndup++) a = k[i - 1].e, b = k[i].e;
         }
-    free(k);
+    ms_free(k);
     if (ndup) {
         char ga[200], gb[200];
         groups_of(m, a, ga, sizeof ga);
@@ -106,11 +106,11 @@ static int count_held(const fea_model *fm, const fea_set *set, const fea_fix *fx
             size_t l = strlen(who);
             snprintf(who + l, cap - l, "%sfix=%s", l ? ", " : "", fm->fix[f].group);
         }
-        free(fn);
+        ms_free(fn);
     }
     for (int i = 0; i < n; i++) held += mark[nodes[i]] != 0;
-    free(mark);
-    free(nodes);
+    ms_free(mark);
+    ms_free(nodes);
     *total = n;
     return held;
 }
@@ -192,7 +192,7 @@ void fea_check_resolution(const fea_model *fm, double fmax, ms_diag *d, const ms
                    "modes come out %s high (28 %% at 3 a wavelength, 7 %% at 6): refine the mesh, "
                    "or end the sweep lower", fm->card.name, fmax, 1e3 * lam[r], where, 1e3 * hw, worst, high);
     }
-    free(lam);
+    ms_free(lam);
 }
 
 void fea_check_basis(const fea_model *fm, double ftop_modes, double fmax, ms_diag *d, const ms_loc *loc)

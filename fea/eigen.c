@@ -1,4 +1,5 @@
 #include "eigen.h"
+#include "../util/lapack.h"
 #include "../util/xalloc.h"
 #include <arpack/arpack.h>
 #include <dmumps_c.h>
@@ -22,13 +23,14 @@ int fea_count_below(fea_system *s, double lambda)
     int n = (int)A->ncol, fd[2];
     const int *Ap = A->p, *Ai = A->i;
     MUMPS_INT *irn = ms_xmalloc(sizeof *irn * (size_t)Ap[n]), *jcn = ms_xmalloc(sizeof *jcn * (size_t)Ap[n]);
-    if (pipe(fd)) { free(irn); free(jcn); cholmod_free_sparse(&A, cm); return -2; }
+    if (pipe(fd)) { ms_free(irn); ms_free(jcn); cholmod_free_sparse(&A, cm); return -2; }
     for (int j = 0; j < n; j++)
         for (int k = Ap[j]; k < Ap[j + 1]; k++) irn[k] = Ai[k] + 1, jcn[k] = j + 1;
     fflush(NULL);   /* nothing buffered is written twice */
     pid_t pid = fork();
-    if (pid < 0) ms_oom();
+    if (pid < 0) { close(fd[0]); close(fd[1]); ms_oom(); }
     if (pid == 0) {
+        ms_guard_leave();
         close(fd[0]);
         DMUMPS_STRUC_C id;
         memset(&id, 0, sizeof id);
@@ -55,9 +57,9 @@ int fea_count_below(fea_system *s, double lambda)
                 dmumps_c(&id);
             }
             /* INFOG(1) = 0: factored; a warning (> 0) may mean a pivot near zero: no count then;
-             * an error: -3 for memory (-13), -2 for the rest */
+             * an error: -3 for memory (-5, -7: the analysis's workspace; -13), -2 for the rest */
             if (id.infog[0] == 0) count = id.infog[11];
-            else if (id.infog[0] < 0) count = id.infog[0] == -13 ? -3 : -2;
+            else if (id.infog[0] < 0) count = id.infog[0] == -5 || id.infog[0] == -7 || id.infog[0] == -13 ? -3 : -2;
         } else count = id.infog[0] == -13 ? -3 : -2;
         ssize_t w = write(fd[1], &count, sizeof count);
         _exit(w == (ssize_t)sizeof count ? 0 : 1);   /* the factor goes with the process */
@@ -72,8 +74,8 @@ int fea_count_below(fea_system *s, double lambda)
     while ((got = waitpid(pid, &ws, 0)) < 0 && errno == EINTR) {}
     if (got != pid || !WIFEXITED(ws) || WEXITSTATUS(ws)) count = -2;   /* MUMPS ends by a signal when memory fails */
     close(fd[0]);
-    free(irn);
-    free(jcn);
+    ms_free(irn);
+    ms_free(jcn);
     cholmod_free_sparse(&A, cm);
     if (count == -3) ms_oom();
     return count;
@@ -90,8 +92,8 @@ extern void dseupd_(const a_int *rvec, const char *howmny, a_int *select, double
 
 void fea_modes_free(fea_modes *m)
 {
-    free(m->lambda);
-    free(m->phi);
+    ms_free(m->lambda);
+    ms_free(m->phi);
     memset(m, 0, sizeof *m);
 }
 
@@ -157,25 +159,24 @@ static int eigen_dense(fea_system *s, int nev, double sigma, fea_modes *out, cha
 {
     if (shift_factor(s, sigma, err, errlen)) return -1;   /* the modal residual solves with it */
     int n = s->n, info = 0, itype = 1, lwork = -1, liwork = -1, iw = 0;
-    double *A = malloc(sizeof(double) * (size_t)n * (size_t)n), *B = malloc(sizeof(double) * (size_t)n * (size_t)n);
-    double *mu = malloc(sizeof(double) * (size_t)n), wq = 0;
-    if (!A || !B || !mu) ms_oom();
+    double *A = ms_xmalloc(sizeof(double) * (size_t)n * (size_t)n), *B = ms_xmalloc(sizeof(double) * (size_t)n * (size_t)n);
+    double *mu = ms_xmalloc(sizeof(double) * (size_t)n), wq = 0;
     dense_of(s->M, A, n);
     dense_of(s->K, B, n);
     for (size_t k = 0; k < (size_t)n * (size_t)n; k++) B[k] -= sigma * A[k];
-    dsygvd_(&itype, "V", "U", &n, A, &n, B, &n, mu, &wq, &lwork, &iw, &liwork, &info, 1, 1);
+    MS_LAPACK(dsygvd_(&itype, "V", "U", &n, A, &n, B, &n, mu, &wq, &lwork, &iw, &liwork, &info, 1, 1));
     lwork = (int)wq;
     liwork = iw;
     double *work = ms_xmalloc(sizeof(double) * (size_t)(lwork > 1 ? lwork : 1));
     int *iwork = ms_xmalloc(sizeof(int) * (size_t)(liwork > 1 ? liwork : 1));
-    dsygvd_(&itype, "V", "U", &n, A, &n, B, &n, mu, work, &lwork, iwork, &liwork, &info, 1, 1);
-    free(work);
-    free(iwork);
-    free(B);
+    MS_LAPACK(dsygvd_(&itype, "V", "U", &n, A, &n, B, &n, mu, work, &lwork, iwork, &liwork, &info, 1, 1));
+    ms_free(work);
+    ms_free(iwork);
+    ms_free(B);
     if (info) {
         snprintf(err, errlen, "the dense eigensolver (LAPACK dsygvd) failed (info %d)%s", info,
                  info > n ? ": K - sigma M is not positive definite (the structure may be unstable)" : "");
-        free(A); free(mu);
+        ms_free(A); ms_free(mu);
         return -1;
     }
     /* mu ascending: the largest mu are the lowest modes; those with mass only */
@@ -196,8 +197,8 @@ static int eigen_dense(fea_system *s, int nev, double sigma, fea_modes *out, cha
         for (int q = 1; q < n; q++) if (fabs(ph[q]) > fabs(ph[im]) + 1e-12 * fabs(ph[im])) im = q;
         if (ph[im] < 0) for (int q = 0; q < n; q++) ph[q] = -ph[q];
     }
-    free(A);
-    free(mu);
+    ms_free(A);
+    ms_free(mu);
     return 0;
 }
 
@@ -254,7 +255,7 @@ int fea_eigen(fea_system *s, int nev, double sigma, fea_modes *out, char *err, s
         double tol = 1e-10;
         dseupd_(&rvec, "A", sel, d, z, &nn, &sigma, "G", &nn, "LM", &nnev, &tol, resid, &nncv, v, &nn, iparam, ipntr,
                 workd, workl, &nlworkl, &info, 1, 1, 2);
-        if (info != 0) { snprintf(err, errlen, "ARPACK dseupd failed (info %d)", (int)info); rc = -1; free(d); free(z); }
+        if (info != 0) { snprintf(err, errlen, "ARPACK dseupd failed (info %d)", (int)info); rc = -1; ms_free(d); ms_free(z); }
         else {
             int got = (int)iparam[4];
             /* ascending order; ARPACK returns them ascending already for "LM" in shift-invert, but be sure */
@@ -275,10 +276,10 @@ int fea_eigen(fea_system *s, int nev, double sigma, fea_modes *out, char *err, s
                 for (int k = 1; k < n; k++) if (fabs(ph[k]) > fabs(ph[im]) + 1e-12 * fabs(ph[im])) im = k;
                 if (ph[im] < 0) for (int k = 0; k < n; k++) ph[k] = -ph[k];
             }
-            free(ord); free(d); free(z);
+            ms_free(ord); ms_free(d); ms_free(z);
         }
-        free(sel);
+        ms_free(sel);
     }
-    free(resid); free(v); free(workd); free(workl); free(tmp);
+    ms_free(resid); ms_free(v); ms_free(workd); ms_free(workl); ms_free(tmp);
     return rc;
 }

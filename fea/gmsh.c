@@ -139,7 +139,7 @@ static void merge_copies(fea_mesh *m, const int *etag)
             to[k[i].e] = to[k[i - 1].e];
             ncopy++;
         }
-    free(k);
+    ms_free(k);
     if (ncopy) {
         int *newid = ms_xmalloc(sizeof(int) * (size_t)m->ne), n = 0;
         for (int e = 0; e < m->ne; e++) {
@@ -159,9 +159,9 @@ static void merge_copies(fea_mesh *m, const int *etag)
             st->n = u;
         }
         m->ne = n;
-        free(newid);
+        ms_free(newid);
     }
-    free(to);
+    ms_free(to);
 }
 
 /* $PhysicalNames line: dim tag "name" (the name may hold spaces, any length). */
@@ -198,7 +198,7 @@ static int ints(rd *r, long **f, int *cap)
 
 int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
 {
-    rd r = {fopen(path, "r"), 0, NULL, 0, path, err, errlen};
+    rd r = {ms_xfopen(path, "r"), 0, NULL, 0, path, err, errlen};
     if (!r.f) { snprintf(err, errlen, "cannot open mesh '%s': %s", path, strerror(errno)); return -1; }
     phys *ph = NULL;
     int nph = 0, rc = 0;
@@ -276,7 +276,7 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
                         if (next(&r) || sscanf(r.buf, "%lf %lf %lf", &x, &y, &z) != 3) rc = fail(&r, "bad node coordinates");
                         else tag_set(&nodes, tags[i], fea_mesh_add_node(m, x, y, z));
                     }
-                    free(tags);
+                    ms_free(tags);
                 }
             }
         } else if (!strncmp(r.buf, "$Elements", 9)) {
@@ -336,17 +336,17 @@ int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
     for (int d = 0; d < m->nset && !rc; d++)
         if (m->set[d]->kind == FEA_SET_EDGES) m->set[d]->n /= 2;
     if (!rc) merge_copies(m, etag);
-    free(etag);
+    ms_free(etag);
     fclose(r.f);
-    free(r.buf);
-    free(nodes.idx);
-    free(fld);
-    free(g);
-    for (int i = 0; i < nph; i++) free(ph[i].name);
-    free(ph);
+    ms_free(r.buf);
+    ms_free(nodes.idx);
+    ms_free(fld);
+    ms_free(g);
+    for (int i = 0; i < nph; i++) ms_free(ph[i].name);
+    ms_free(ph);
     for (int d = 0; d < 4; d++) {
-        for (int i = 0; i < ent[d].max; i++) free(ent[d].e[i].phys);
-        free(ent[d].e);
+        for (int i = 0; i < ent[d].max; i++) ms_free(ent[d].e[i].phys);
+        ms_free(ent[d].e);
     }
     return rc;
 }

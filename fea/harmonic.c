@@ -2,7 +2,6 @@
 #include "../util/xalloc.h"
 #include <errno.h>
 #include <math.h>
-#include <omp.h>
 #include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -97,7 +96,7 @@ int fea_response_shape(const fea_system *s, const fea_modes *md, const fea_dampi
     double *st = ms_xmalloc(sizeof(double) * (size_t)(n ? n : 1));
     if (shifted_static(s, l, st)) {
         snprintf(err, errlen, "static residual needs a constrained structure (K is singular)");
-        free(st);
+        ms_free(st);
         return -1;
     }
     /* the residual's vector: the static response less the kept modes' share of it */
@@ -113,7 +112,7 @@ int fea_response_shape(const fea_system *s, const fea_modes *md, const fea_dampi
         double complex c = dotv(ph, l, n) / modal_den(d, md->lambda[m], kap, zeta, w);
         for (int i = 0; i < n; i++) x[i] += c * ph[i];
     }
-    free(st);
+    ms_free(st);
     return 0;
 }
 
@@ -148,12 +147,12 @@ int fea_response_modal(const fea_system *s, const fea_modes *md, const fea_dampi
         for (int j = 0; j < nl; j++) {
             if (shifted_static(s, L[j], x)) {
                 snprintf(err, errlen, "static residual needs a constrained structure (K is singular)");
-                free(x); free(p); free(wd); free(stat); free(res);
+                ms_free(x); ms_free(p); ms_free(wd); ms_free(stat); ms_free(res);
                 return -1;
             }
             for (int i = 0; i < nw; i++) res[i * nl + j] = dotv(W[i], x, n) - stat[i * nl + j];
         }
-        free(x);
+        ms_free(x);
     }
     for (int k = 0; k < nf; k++) {
         double w = 2 * M_PI * f[k];
@@ -169,7 +168,7 @@ int fea_response_modal(const fea_system *s, const fea_modes *md, const fea_dampi
         double complex rk = residual_factor(d, kap, zeta, w);
         for (int q = 0; q < npair; q++) o[q] += res[q] * rk;
     }
-    free(p); free(wd); free(stat); free(res);
+    ms_free(p); ms_free(wd); ms_free(stat); ms_free(res);
     return 0;
 }
 
@@ -238,7 +237,7 @@ static int upper_pattern(const fea_system *s, upper *u, char *err, size_t errlen
         if (!Vu || ((int *)Vu->p)[s->n] != ((int *)Ku->p)[s->n]) {
             snprintf(err, errlen, "internal error: the viscoelastic stiffness lies outside K's pattern");
             cholmod_free_sparse(&Vu, cm); cholmod_free_sparse(&Ku, cm); cholmod_free_sparse(&Mu, cm);
-            free(u->irn); free(u->jcn); free(u->kx); free(u->mx);
+            ms_free(u->irn); ms_free(u->jcn); ms_free(u->kx); ms_free(u->mx);
             return -1;
         }
         u->vx = ms_xmalloc(sizeof(double) * (size_t)u->nz);
@@ -250,7 +249,7 @@ static int upper_pattern(const fea_system *s, upper *u, char *err, size_t errlen
     return 0;
 }
 
-static void upper_free(upper *u) { free(u->irn); free(u->jcn); free(u->kx); free(u->mx); free(u->vx); }
+static void upper_free(upper *u) { ms_free(u->irn); ms_free(u->jcn); ms_free(u->kx); ms_free(u->mx); ms_free(u->vx); }
 
 /* A job; workspace estimates too small (-8, -9) are retried with more. */
 static int mumps_call(ZMUMPS_STRUC_C *id, int job)
@@ -274,6 +273,10 @@ typedef struct shared {
 } shared;
 
 enum { CHILD_OOM = 3, CHILD_FAIL = 4 };
+
+/* MUMPS's codes of a failed allocation: -5 and -7 (real and integer
+ * workspace, analysis), -13 (factorization and solve). */
+static int mumps_nomem(int infog1) { return infog1 == -5 || infog1 == -7 || infog1 == -13; }
 
 /* One solver process: never returns; exits 0, CHILD_OOM or CHILD_FAIL. */
 static void solver(const upper *u, const fea_damping *d, const double *f, int nf, const double *const *L, int nl,
@@ -304,7 +307,7 @@ static void solver(const upper *u, const fea_damping *d, const double *f, int nf
         if (write(report_fd, "", 1) != 1) _exit(CHILD_FAIL);
         close(report_fd);
     }
-    if (st == -13) _exit(CHILD_OOM);
+    if (mumps_nomem(st)) _exit(CHILD_OOM);
     if (st < 0) { sh->code = st; _exit(CHILD_FAIL); }
     for (int q; (q = atomic_fetch_add(&sh->next, 1)) < nf;) {
         double w = 2 * M_PI * f[q];
@@ -330,7 +333,7 @@ static void solver(const upper *u, const fea_damping *d, const double *f, int nf
             id.lrhs = n;
             r = mumps_call(&id, 3);
         }
-        if (r == -13) _exit(CHILD_OOM);
+        if (mumps_nomem(r)) _exit(CHILD_OOM);
         sh->status[q] = r < 0 ? r : 1;
         for (int j = 0; j < nl && r >= 0; j++)
             for (int i = 0; i < nw; i++) {
@@ -350,7 +353,8 @@ static long avail_mb(void)
 }
 
 int fea_response_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, const double *const *L,
-                        int nl, const double *const *W, int nw, double complex *out, char *err, size_t errlen)
+                        int nl, const double *const *W, int nw, int procs, double complex *out, char *err,
+                        size_t errlen)
 {
     if (nf <= 0) return 0;
     upper u;
@@ -362,7 +366,7 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
     shared *sh = map;
     double complex *res = (double complex *)((char *)map + head);
     atomic_init(&sh->next, 0);
-    int want = omp_get_max_threads() < nf ? omp_get_max_threads() : nf, nchild = 0, pfd[2];
+    int want = procs < 1 ? 1 : procs < nf ? procs : nf, nchild = 0, pfd[2];
     pid_t pid[64];
     if (want > 64) want = 64;
     if (pipe(pfd)) ms_oom();
@@ -374,6 +378,7 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
             break;
         }
         if (p == 0) {
+            ms_guard_leave();
             close(pfd[0]);
             if (c) close(pfd[1]);
             solver(&u, d, f, nf, L, nl, W, nw, sh, res, c ? -1 : pfd[1]);
@@ -421,9 +426,9 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
     return 0;
 }
 
-int fea_harmonic_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, double complex *umean,
-                        char *err, size_t errlen)
+int fea_harmonic_direct(const fea_system *s, const fea_damping *d, const double *f, int nf, int procs,
+                        double complex *umean, char *err, size_t errlen)
 {
     const double *L[1] = {s->f}, *W[1] = {s->r};
-    return fea_response_direct(s, d, f, nf, L, 1, W, 1, umean, err, errlen);
+    return fea_response_direct(s, d, f, nf, L, 1, W, 1, procs, umean, err, errlen);
 }

@@ -148,7 +148,7 @@ int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
         if (!v->given) v->loc = kv->loc;
         v->given |= 1u << i;
         if (i == V_TABLE) {
-            free(v->file);
+            ms_free(v->file);
             v->file = ms_path_beside(fm->card.loc.file ? fm->card.loc.file->path : NULL, kv->text);
             return 0;
         }
@@ -382,5 +382,5 @@ int fea_material_finish(fea_model *fm, ms_diag *d)
 void fea_material_free(fea_model *fm)
 {
     ms_curve_free(&fm->visco.tab);
-    free(fm->visco.file);
+    ms_free(fm->visco.file);
 }

@@ -252,8 +252,8 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
                 fx->dofs = dofs;
                 fx->loc = kv->vloc;
                 have_fix = 1;
-            } else if (!strcmp(k, "drive")) { free(fm->drive); fm->drive = ms_xstrdup(v); }
-            else if (!strcmp(k, "radiate")) { free(fm->radiate); fm->radiate = ms_xstrdup(v); }
+            } else if (!strcmp(k, "drive")) { ms_free(fm->drive); fm->drive = ms_xstrdup(v); }
+            else if (!strcmp(k, "radiate")) { ms_free(fm->radiate); fm->radiate = ms_xstrdup(v); }
             else if (!strcmp(k, "damping")) {
                 have_damp = 1;
                 if (!strcasecmp(v, "band")) fm->damp.kind = FEA_DAMP_BAND;
@@ -502,7 +502,7 @@ static int group_materials(fea_model *fm, ms_diag *d)
             rc = -1;
         }
     }
-    free(owner);
+    ms_free(owner);
     return rc;
 }
 
@@ -759,7 +759,7 @@ static int cache_read(const char *path, uint64_t key, const ms_bytes *ck, int nf
         memcpy(nwarp, pay + sizeof n, sizeof *nwarp);
         memcpy(Z, pay + 2 * sizeof n, sizeof *Z * (size_t)nf);
     }
-    free(pay);
+    ms_free(pay);
     return rc;
 }
 
@@ -770,10 +770,10 @@ static void cache_write(const char *path, uint64_t key, const ms_bytes *ck, int 
     ms_bytes_put(&pay, &nwarp, sizeof nwarp);
     ms_bytes_put(&pay, Z, sizeof *Z * (size_t)nf);
     ms_cache_write(path, magic, key, ck, pay.b, pay.n);
-    free(pay.b);
+    ms_free(pay.b);
 }
 
-static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const char *path, uint64_t key,
+static int mobility(fea_model *fm, const double *f, int nf, const char *path, uint64_t key,
                     const ms_bytes *ck, fea_ports *out, ms_diag *d, const ms_loc *loc);
 
 /* A structure its constraints do not hold (K singular, so no static
@@ -792,7 +792,7 @@ static void warn_unheld(const fea_model *fm, const double x0[4], ms_diag *d)
                    "more DOFs, or write fix=none where a free body is meant", fm->card.name);
 }
 
-int fea_model_mobility(fea_model *fm, const double *f, int nf, int no_cache, fea_ports *out, ms_diag *d,
+int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache_dir, fea_ports *out, ms_diag *d,
                        const ms_loc *loc)
 {
     if (fm->no_damping) {
@@ -814,19 +814,19 @@ int fea_model_mobility(fea_model *fm, const double *f, int nf, int no_cache, fea
     ms_bytes ck;
     canon_key(fm, f, nf, &ck);
     uint64_t key = ms_hash(MS_HASH_INIT, ck.b, ck.n);
-    char *path = ms_cache_path(key, "zfea");
-    int r = mobility(fm, f, nf, no_cache, path, key, &ck, out, d, loc);
-    free(path);
-    free(ck.b);
+    char *path = cache_dir ? ms_cache_path(cache_dir, key, "zfea") : NULL;
+    int r = mobility(fm, f, nf, path, key, &ck, out, d, loc);
+    ms_free(path);
+    ms_free(ck.b);
     if (r >= 0) warn_unheld(fm, out->x0, d);
     return r;
 }
 
-/* fea_model_mobility with the cache entry's path. The entry holds the 4 nf
- * mobilities, X0 as two complex numbers, and the modal basis's top
- * frequency (for its check on a cached result). */
-static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const char *path, uint64_t key,
-                    const ms_bytes *ck, fea_ports *out, ms_diag *d, const ms_loc *loc)
+/* fea_model_mobility with the cache entry's path (NULL: no cache). The
+ * entry holds the 4 nf mobilities, X0 as two complex numbers, and the modal
+ * basis's top frequency (for its check on a cached result). */
+static int mobility(fea_model *fm, const double *f, int nf, const char *path, uint64_t key, const ms_bytes *ck,
+                    fea_ports *out, ms_diag *d, const ms_loc *loc)
 {
     int nv = 4 * nf + 3;
     double fmax = 0;
@@ -837,14 +837,14 @@ static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const 
     double complex *buf = ms_xmalloc(sizeof *buf * (size_t)nv);
     const char *why = NULL;
     int nwarp = 0;
-    int cr = no_cache ? -1 : cache_read(path, key, ck, nv, buf, &nwarp, &why);
+    int cr = !path ? -1 : cache_read(path, key, ck, nv, buf, &nwarp, &why);
     if (cr == 0) {
         warn_warped(fm, nwarp, d, &fm->card.loc);
         memcpy(out->y, buf, sizeof *buf * (size_t)(4 * nf));
         out->x0[0] = creal(buf[4 * nf]); out->x0[1] = cimag(buf[4 * nf]);
         out->x0[2] = creal(buf[4 * nf + 1]); out->x0[3] = cimag(buf[4 * nf + 1]);
         fea_check_basis(fm, creal(buf[4 * nf + 2]), fmax, d, &fm->card.loc);
-        free(buf);
+        ms_free(buf);
         return 0;
     }
     if (cr == 1)
@@ -852,7 +852,7 @@ static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const 
                    "replaced", fm->card.name, path, why);
 
     if (fm->phase) fm->phase(fm->phase_ctx, "mesh and matrices");
-    if (fea_model_build(fm, d, &fm->card.loc)) { free(buf); return -1; }   /* mesh problems point at the .model card */
+    if (fea_model_build(fm, d, &fm->card.loc)) { ms_free(buf); return -1; }   /* mesh problems point at the .model card */
     const fea_system *s = &fm->sys;
     double basis_top = INFINITY;   /* the direct method: no basis */
     fea_damping dmp = fm->damp;
@@ -864,7 +864,7 @@ static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const 
                 ms_error(d, &fm->card.loc, "model '%s': method=modal cannot hold a viscoelastic film beside elastic "
                          "parts (its stiffness K_e + kappa(f) Kv is not one matrix times a number): leave method= out "
                          "(the direct method is used) or write method=direct", fm->card.name);
-                free(buf);
+                ms_free(buf);
                 return -1;
             }
             method = FEA_DIRECT;
@@ -882,7 +882,7 @@ static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const 
     int r = 0;
     if (method == FEA_DIRECT) {
         if (fm->phase) fm->phase(fm->phase_ctx, "direct response");
-        r = fea_response_direct(s, &dmp, f, nf, L, 2, L, 2, x, err, sizeof err);
+        r = fea_response_direct(s, &dmp, f, nf, L, 2, L, 2, fm->procs, x, err, sizeof err);
     } else {
         /* the modal basis covers modesfactor x ftop, the same for every sweep
          * within ftop, so that a frequency's Z does not depend on the others
@@ -891,7 +891,7 @@ static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const 
         if (!fm->modes.n || fm->modes_fmax != want) {
             if (fm->phase) fm->phase(fm->phase_ctx, "modes");
             if (fea_model_modes(fm, fm->nmodes ? fm->nmodes : 12, want, d, loc)) {
-                free(wc); free(x); free(buf);
+                ms_free(wc); ms_free(x); ms_free(buf);
                 return -1;
             }
         }
@@ -903,24 +903,24 @@ static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const 
     if (!r) fea_static_ports(s, L, out->x0);
     if (!r && fm->nfix == 0)   /* nothing holds it: K is singular, whatever its factorization says to rounding */
         for (int q = 0; q < 4; q++) out->x0[q] = NAN;
-    free(wc);
+    ms_free(wc);
     if (r) {
         ms_error(d, &fm->card.loc, "model '%s': %s", fm->card.name, err);
-        free(x); free(buf);
+        ms_free(x); ms_free(buf);
         return -1;
     }
     for (int k = 0; k < nf; k++) {   /* Y = j w X, X the 2x2 receptance */
         double complex jw = I * 2 * M_PI * f[k];
         for (int q = 0; q < 4; q++) out->y[4 * k + q] = jw * x[4 * k + q];
     }
-    free(x);
-    if (!no_cache) {
+    ms_free(x);
+    if (path) {
         memcpy(buf, out->y, sizeof *buf * (size_t)(4 * nf));
         memcpy(buf + 4 * nf, out->x0, sizeof out->x0);   /* re, im pairs (C11's layout; clang has no CMPLX) */
         buf[4 * nf + 2] = basis_top;
         cache_write(path, key, ck, nv, s->nwarp, buf);
     }
-    free(buf);
+    ms_free(buf);
     return 1;
 }
 
@@ -931,12 +931,12 @@ void fea_model_free(fea_model *fm)
     fea_system_free(&fm->sys);
     if (fm->cm_started) cholmod_finish(&fm->cm);
     fea_mesh_free(&fm->mesh);
-    free((void *)fm->meshfile);
-    free((void *)fm->card.kv);
-    for (int i = 0; i < fm->nfix; i++) free(fm->fix[i].group);
-    for (int i = 0; i < fm->ngmat; i++) free(fm->gmat[i].group);
-    free(fm->drive);
-    free(fm->radiate);
+    ms_free((void *)fm->meshfile);
+    ms_free((void *)fm->card.kv);
+    for (int i = 0; i < fm->nfix; i++) ms_free(fm->fix[i].group);
+    for (int i = 0; i < fm->ngmat; i++) ms_free(fm->gmat[i].group);
+    ms_free(fm->drive);
+    ms_free(fm->radiate);
     memset(fm, 0, sizeof *fm);
 }
 
@@ -953,9 +953,9 @@ int fea_write_vtu(const fea_model *fm, const char *path)
         if (asprintf(&names[k], "mode%d_%.6gHz", k + 1, sqrt(fabs(fm->modes.lambda[k])) / (2 * M_PI)) < 0) ms_oom();
     }
     int r = fea_write_vtu_fields(fm, path, nm, (const double *const *)u, (const char *const *)names);
-    for (int k = 0; k < nm; k++) { free(u[k]); free(names[k]); }
-    free(u);
-    free(names);
+    for (int k = 0; k < nm; k++) { ms_free(u[k]); ms_free(names[k]); }
+    ms_free(u);
+    ms_free(names);
     return r;
 }
 
@@ -1001,7 +1001,7 @@ int fea_write_inp(const fea_model *fm, const char *path, int nmodes)
         for (int k = 0; k < n; k++)
             for (int dof = 0; dof < 6; dof++)
                 if (fm->fix[i].dofs & (1u << dof)) fprintf(fp, "%d, %d, %d\n", nodes[k] + 1, dof + 1, dof + 1);
-        free(nodes);
+        ms_free(nodes);
     }
     fprintf(fp, "*STEP\n*FREQUENCY\n%d\n*END STEP\n", nmodes);
     return fclose(fp) ? -1 : 0;

@@ -64,6 +64,7 @@ typedef struct fea_model {
      * modes, response), for a progress line; NULL: nothing */
     void (*phase)(void *ctx, const char *what);
     void *phase_ctx;
+    int procs;                  /* solver processes of the direct method: the run's threads (0: one) */
     /* built */
     int built, cm_started;
     cholmod_common cm;
@@ -104,9 +105,9 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc 
  * held (a free body). The thesis's impedance (eq. 43) is 1/Y_rc. */
 typedef struct fea_ports { double complex *y; double x0[4]; } fea_ports;
 /* The mobility at each frequency into out->y (4 nf values, allocated by the
- * caller), and x0; uses and fills the cache unless no_cache. Returns 0
- * (from the cache), 1 (computed) or -1 (reported). */
-int fea_model_mobility(fea_model *fm, const double *f, int nf, int no_cache, fea_ports *out, ms_diag *d,
+ * caller), and x0; uses and fills the disk cache in cache_dir (NULL: none).
+ * Returns 0 (from the cache), 1 (computed) or -1 (reported). */
+int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache_dir, fea_ports *out, ms_diag *d,
                        const ms_loc *loc);
 void fea_model_free(fea_model *fm);
 

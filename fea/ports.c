@@ -20,7 +20,7 @@ void fea_static_ports(const fea_system *s, const double *const *L, double X0[4])
             X0[2 * i + j] = bad ? NAN : v;
         }
     }
-    free(x);
+    ms_free(x);
 }
 
 double *fea_mass_z(const fea_system *s)
@@ -28,6 +28,6 @@ double *fea_mass_z(const fea_system *s)
     double *dz = ms_xcalloc((size_t)(s->n ? s->n : 1), sizeof(double)), *mdz = ms_xcalloc((size_t)(s->n ? s->n : 1), sizeof(double));
     for (int i = 0; i < s->nn; i++) if (s->map[6 * i + 2] >= 0) dz[s->map[6 * i + 2]] = 1;
     fea_symv(s->M, dz, mdz);
-    free(dz);
+    ms_free(dz);
     return mdz;
 }

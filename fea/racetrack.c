@@ -127,6 +127,6 @@ void fea_build_rectspeaker(fea_mesh *m, const fea_rectspeaker *g)
     fea_mesh_coil(m, px, py, ns, g->hvc, g->ncoil, fea_mesh_add_set(m, "coilwall", FEA_SET_ELEMS));
     fea_set *rim = fea_mesh_add_set(m, "rim", FEA_SET_NODES);
     for (int i = 0; i < ns; i++) fea_set_push(rim, sur0 + g->nroll * ns + i);
-    free(cx);
+    ms_free(cx);
     fea_mesh_merge_nodes(m, 1e-9 * (g->lx + g->ly));
 }

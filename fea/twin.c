@@ -64,9 +64,9 @@ int fea_model_twin(fea_model *fm, fea_twin *tw, ms_diag *d, const ms_loc *loc)
         tw->participation = lam > 0 ? gc * gc / lam / tw->x0[0] : NAN;
         double *mdz = fea_mass_z(s), g = dotv(ph, mdz, n);
         tw->meff_z = g * g;
-        free(mdz);
+        ms_free(mdz);
         break;
     }
-    free(wc);
+    ms_free(wc);
     return tw->mode ? 0 : 1;
 }

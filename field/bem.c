@@ -3,9 +3,12 @@
 #include "vec.h"
 #include <stdint.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
+#include "../util/lapack.h"
 #include "../util/xalloc.h"
 #include "bemint.h"
 #include "quad.h"
@@ -46,6 +49,8 @@ typedef struct bem {
     fld_cap *cap;
     double h0;
     bmesh *lev[NLEVEL];     /* level meshes, built when first needed (a fixed mesh: lev[0]) */
+    pthread_mutex_t lock;   /* over lev: the model's own, so that an out-of-memory unwinding that
+                             * leaves it held frees it with the model (an OpenMP critical would stay held) */
 } bem;
 
 typedef struct bsol {
@@ -61,13 +66,13 @@ static void bmesh_free(bmesh *b)
 {
     if (!b) return;
     fld_mesh_free(&b->mesh);
-    free(b->f);
-    free(b->q2);
-    free(b->q3);
-    free(b->n2);
-    free(b->n3);
-    free(b->v);
-    free(b);
+    ms_free(b->f);
+    ms_free(b->q2);
+    ms_free(b->q3);
+    ms_free(b->n2);
+    ms_free(b->n3);
+    ms_free(b->v);
+    ms_free(b);
 }
 
 /* facets, Gauss points and the sources' facet velocities (mean of the nodal shape, or 1/S) */
@@ -123,12 +128,12 @@ static int body_mesh(const bem *m, double h, fld_mesh *out, char *err, size_t er
 /* the level of a body model for frequency f */
 static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
 {
-    bem *m = (bem *)mc;     /* the levels are a cache: built once, under a lock */
+    bem *m = (bem *)mc;     /* the levels are a cache: built once, under the model's lock */
     if (!m->body) return m->lev[0];
     double need = m->base.med.c / (m->o.per_lambda * f);
     const bmesh *found = NULL;
     int rc = 0;
-#pragma omp critical(fld_bem_levels)
+    pthread_mutex_lock(&m->lock);
     {
         for (int L = 0; L < NLEVEL && !found && !rc; L++) {
             if (!m->lev[L]) {
@@ -146,7 +151,7 @@ static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
                 fld_source *src = ms_xmalloc(sizeof *src * (size_t)m->base.nsrc);
                 for (int s = 0; s < m->base.nsrc; s++) src[s] = (fld_source){s + 1, NULL};
                 m->lev[L] = bmesh_make(&mesh, src, m->base.nsrc, err, errlen);
-                free(src);
+                ms_free(src);
                 fld_mesh_free(&mesh);
                 if (!m->lev[L]) { rc = -1; break; }
             }
@@ -154,6 +159,7 @@ static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
         }
         if (!found && !rc) snprintf(err, errlen, "%.6g Hz: no mesh fine enough within %d levels", f, NLEVEL);
     }
+    pthread_mutex_unlock(&m->lock);
     return found;
 }
 
@@ -298,8 +304,8 @@ static void bem_far(const fld_sol *s, int nd, const double *dir, double complex 
 static void bem_sol_free(fld_sol *s)
 {
     bsol *r = (bsol *)s;
-    free(r->p);
-    free(r);
+    ms_free(r->p);
+    ms_free(r);
 }
 
 /* the bytes: the mesh level, its facet count, the surface pressures */
@@ -368,7 +374,7 @@ static void assemble(const bem *m, const bmesh *b, double k, double omega, const
         if (bm && i < n)
             for (int s = 0; s < ns; s++) sy->b[(size_t)s * n + i] -= beta * jwr * b->v[(size_t)s * n + i] / 2;
     }
-    free(sf);
+    ms_free(sf);
 }
 
 /* Least squares over [A; C] p = [b; c] through the LU of A: the normal
@@ -380,44 +386,45 @@ static void assemble(const bem *m, const bmesh *b, double k, double omega, const
 static int solve_lu(bsystem *sy, double complex *p)
 {
     int n = sy->n, M = sy->M, ns = sy->ns, info = 0;
-    double anorm = zlange_("1", &n, &n, sy->A, &n, NULL, 1), rcond = 0;
+    double anorm = 0, rcond = 0;
+    MS_LAPACK(anorm = zlange_("1", &n, &n, sy->A, &n, NULL, 1));
     int *ipiv = ms_xmalloc(sizeof(int) * (size_t)n);
-    zgetrf_(&n, &n, sy->A, &n, ipiv, &info);
+    MS_LAPACK(zgetrf_(&n, &n, sy->A, &n, ipiv, &info));
     if (info == 0) {
         double complex *w = ms_xmalloc(sizeof *w * 2 * (size_t)n);
         double *rw = ms_xmalloc(sizeof(double) * 2 * (size_t)n);
-        zgecon_("1", &n, sy->A, &n, &anorm, &rcond, w, rw, &info, 1);
-        free(w);
-        free(rw);
+        MS_LAPACK(zgecon_("1", &n, sy->A, &n, &anorm, &rcond, w, rw, &info, 1));
+        ms_free(w);
+        ms_free(rw);
     }
     if (info != 0 || rcond < (M > 0 ? 1e-9 : 1e-14)) {
-        free(ipiv);
+        ms_free(ipiv);
         return -1;
     }
     memcpy(p, sy->b, sizeof *p * (size_t)n * (size_t)ns);
-    zgetrs_("N", &n, &ns, sy->A, &n, ipiv, p, &n, &info, 1);
+    MS_LAPACK(zgetrs_("N", &n, &ns, sy->A, &n, ipiv, p, &n, &info, 1));
     if (M > 0) {
         double complex *W = ms_xmalloc(sizeof *W * (size_t)n * (size_t)M), *T = ms_xmalloc(sizeof *T * (size_t)M * M);
         double complex *r = ms_xmalloc(sizeof *r * (size_t)M * (size_t)ns), one = 1, zero = 0, mone = -1;
         for (int q = 0; q < M; q++)
             for (int i = 0; i < n; i++) W[(size_t)q * n + i] = conj(sy->C[(size_t)i * M + q]);     /* C^H */
-        zgetrs_("C", &n, &M, sy->A, &n, ipiv, W, &n, &info, 1);
-        zgetrs_("N", &n, &M, sy->A, &n, ipiv, W, &n, &info, 1);
+        MS_LAPACK(zgetrs_("C", &n, &M, sy->A, &n, ipiv, W, &n, &info, 1));
+        MS_LAPACK(zgetrs_("N", &n, &M, sy->A, &n, ipiv, W, &n, &info, 1));
         /* T = I + C W, r = C p0 - c */
-        zgemm_("N", "N", &M, &M, &n, &one, sy->C, &M, W, &n, &zero, T, &M, 1, 1);
+        MS_LAPACK(zgemm_("N", "N", &M, &M, &n, &one, sy->C, &M, W, &n, &zero, T, &M, 1, 1));
         for (int q = 0; q < M; q++) T[(size_t)q * M + q] += 1;
         memcpy(r, sy->c, sizeof *r * (size_t)M * (size_t)ns);
-        zgemm_("N", "N", &M, &ns, &n, &one, sy->C, &M, p, &n, &mone, r, &M, 1, 1);
+        MS_LAPACK(zgemm_("N", "N", &M, &ns, &n, &one, sy->C, &M, p, &n, &mone, r, &M, 1, 1));
         int *ip2 = ms_xmalloc(sizeof(int) * (size_t)M);
-        zgetrf_(&M, &M, T, &M, ip2, &info);
-        if (info == 0) zgetrs_("N", &M, &ns, T, &M, ip2, r, &M, &info, 1);
-        if (info == 0) zgemm_("N", "N", &n, &ns, &M, &mone, W, &n, r, &M, &one, p, &n, 1, 1);
-        free(ip2);
-        free(W);
-        free(T);
-        free(r);
+        MS_LAPACK(zgetrf_(&M, &M, T, &M, ip2, &info));
+        if (info == 0) MS_LAPACK(zgetrs_("N", &M, &ns, T, &M, ip2, r, &M, &info, 1));
+        if (info == 0) MS_LAPACK(zgemm_("N", "N", &n, &ns, &M, &mone, W, &n, r, &M, &one, p, &n, 1, 1));
+        ms_free(ip2);
+        ms_free(W);
+        ms_free(T);
+        ms_free(r);
     }
-    free(ipiv);
+    ms_free(ipiv);
     return info == 0 ? 0 : -1;
 }
 
@@ -434,23 +441,23 @@ static int solve_qr(bsystem *sy, double complex *p)
         memcpy(B + (size_t)s * ld, sy->b + (size_t)s * n, sizeof *B * (size_t)n);
         memcpy(B + (size_t)s * ld + n, sy->c + (size_t)s * M, sizeof *B * (size_t)M);
     }
-    zgels_("N", &ld, &n, &ns, A, &ld, B, &ld, &wq, &lwork, &info, 1);
+    MS_LAPACK(zgels_("N", &ld, &n, &ns, A, &ld, B, &ld, &wq, &lwork, &info, 1));
     lwork = (int)creal(wq);
     double complex *work = ms_xmalloc(sizeof *work * (size_t)(lwork > 1 ? lwork : 1));
-    zgels_("N", &ld, &n, &ns, A, &ld, B, &ld, work, &lwork, &info, 1);
+    MS_LAPACK(zgels_("N", &ld, &n, &ns, A, &ld, B, &ld, work, &lwork, &info, 1));
     for (int s = 0; s < ns; s++) memcpy(p + (size_t)s * n, B + (size_t)s * ld, sizeof *p * (size_t)n);
-    free(work);
-    free(A);
-    free(B);
+    ms_free(work);
+    ms_free(A);
+    ms_free(B);
     return info == 0 ? 0 : -1;
 }
 
 static void system_free(bsystem *sy)
 {
-    free(sy->A);
-    free(sy->C);
-    free(sy->b);
-    free(sy->c);
+    ms_free(sy->A);
+    ms_free(sy->C);
+    ms_free(sy->b);
+    ms_free(sy->c);
 }
 
 static fld_sol *bem_solve(const fld_model *mb, double f, char *err, size_t errlen)
@@ -470,10 +477,15 @@ static fld_sol *bem_solve(const fld_model *mb, double f, char *err, size_t errle
         sy.M = chief_points(b, want, cp);
     }
     int n = sy.n, M = sy.M, ns = sy.ns;
-    sy.A = malloc(sizeof *sy.A * (size_t)n * (size_t)n);
+    /* a matrix larger than the machine's memory is the model's error (its
+     * size said); any other failing allocation is out of memory */
+    size_t bytes = sizeof *sy.A * (size_t)n * (size_t)n;
+    double phys = (double)sysconf(_SC_PHYS_PAGES) * (double)sysconf(_SC_PAGESIZE);
+    sy.A = phys > 0 && (double)bytes > phys ? NULL : ms_xmalloc(bytes);
     if (!sy.A) {
-        free(cp);
-        snprintf(err, errlen, "%.6g Hz: no memory for the %d x %d bsystem", f, n, n);
+        ms_free(cp);
+        snprintf(err, errlen, "%.6g Hz: the %d x %d system needs %.3g GB, more than this machine's %.3g GB", f, n, n,
+                 bytes / 1e9, phys / 1e9);
         return NULL;
     }
     sy.C = ms_xcalloc((size_t)(M > 0 ? M : 1) * (size_t)n, sizeof *sy.C);
@@ -481,25 +493,21 @@ static fld_sol *bem_solve(const fld_model *mb, double f, char *err, size_t errle
     sy.c = ms_xcalloc((size_t)(M > 0 ? M : 1) * (size_t)ns, sizeof *sy.c);
     assemble(m, b, k, omega, cp, &sy);
     double complex *p = ms_xmalloc(sizeof *p * (size_t)n * (size_t)ns);
-    /* The frequencies run on several threads (fld_sweep), but the serial OpenBLAS that provides
-     * LAPACK keeps its work buffers in one unlocked table: two threads inside it at once may share a
-     * buffer and return wrong factors, now and then. Its calls are one at a time; the assembly,
-     * the larger part of a solve, still runs on every thread. */
-    int rc;
-#pragma omp critical(ms_lapack)
-    rc = solve_lu(&sy, p);
+    /* the frequencies run on several threads (fld_sweep): LAPACK's calls in
+     * solve_lu and solve_qr one at a time (util/lapack.h); the assembly,
+     * the larger part of a solve, on every thread */
+    int rc = solve_lu(&sy, p);
     if (rc && M > 0) {
         /* A is near-singular here (an interior resonance of the plain equation): the QR route */
         memset(sy.b, 0, sizeof *sy.b * (size_t)n * (size_t)ns);
         memset(sy.c, 0, sizeof *sy.c * (size_t)M * (size_t)ns);
         assemble(m, b, k, omega, cp, &sy);
-#pragma omp critical(ms_lapack)
         rc = solve_qr(&sy, p);
     }
-    free(cp);
+    ms_free(cp);
     system_free(&sy);
     if (rc) {
-        free(p);
+        ms_free(p);
         snprintf(err, errlen, "%.6g Hz: the BEM bsystem is singular", f);
         return NULL;
     }
@@ -514,9 +522,10 @@ static void bem_free(fld_model *mb)
 {
     bem *m = (bem *)mb;
     for (int L = 0; L < NLEVEL; L++) bmesh_free(m->lev[L]);
-    free(m->patch);
-    free(m->cap);
-    free(m);
+    pthread_mutex_destroy(&m->lock);
+    ms_free(m->patch);
+    ms_free(m->cap);
+    ms_free(m);
 }
 
 /* the frequency's level, built as a solve would build it: the same facets */
@@ -551,6 +560,7 @@ static const fld_model_ops model_ops = {bem_solve, bem_free, bem_load};
 static bem *bem_alloc(fld_medium med, const fld_bem_opts *o, int ns)
 {
     bem *m = ms_xcalloc(1, sizeof *m);
+    pthread_mutex_init(&m->lock, NULL);
     m->base.ops = &model_ops;
     m->base.med = med;
     m->base.nsrc = ns;

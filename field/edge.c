@@ -152,7 +152,7 @@ static int point_p(const fld_sol *s, const double *x, double complex *p, char *e
     double complex *dir = ms_xmalloc(sizeof *dir * (size_t)n);
     int behind = x[2] < 0;
     if (!behind && fld_pressure(es->inf, 1, x, dir, err, errlen)) {
-        free(dir);
+        ms_free(dir);
         return -1;
     }
     for (int j = 0; j < n; j++) {
@@ -167,7 +167,7 @@ static int point_p(const fld_sol *s, const double *x, double complex *p, char *e
         if (half) direct *= 0.5;
         p[j] = direct + A * d;
     }
-    free(dir);
+    ms_free(dir);
     return 0;
 }
 
@@ -204,7 +204,7 @@ static void edge_far(const fld_sol *s, int nd, const double *dir, double complex
 static void edge_sol_free(fld_sol *s)
 {
     fld_sol_free(((esol *)s)->inf);
-    free(s);
+    ms_free(s);
 }
 
 static const fld_sol_ops sol_ops = {edge_z, edge_pressure, edge_far, edge_sol_free};
@@ -224,9 +224,9 @@ static void edge_free(fld_model *mb)
 {
     edgemodel *m = (edgemodel *)mb;
     fld_model_free(m->inf);
-    free(m->p);
-    free(m->ed);
-    free(m);
+    ms_free(m->p);
+    ms_free(m->ed);
+    ms_free(m);
 }
 
 static const fld_model_ops model_ops = {edge_solve, edge_free};

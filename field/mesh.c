@@ -9,9 +9,9 @@
 
 void fld_mesh_free(fld_mesh *m)
 {
-    free(m->xyz);
-    free(m->conn);
-    free(m->group);
+    ms_free(m->xyz);
+    ms_free(m->conn);
+    ms_free(m->group);
     memset(m, 0, sizeof *m);
 }
 
@@ -103,10 +103,10 @@ void fld_mesh_merge_nodes(fld_mesh *m, double tol)
         for (int k = 0; k < 4; k++)
             if (m->conn[4 * e + k] >= 0) m->conn[4 * e + k] = newid[m->conn[4 * e + k]];
     m->nn = nn;
-    free(ord);
-    free(map);
-    free(newid);
-    free(low);
+    ms_free(ord);
+    ms_free(map);
+    ms_free(newid);
+    ms_free(low);
 }
 
 
@@ -242,7 +242,7 @@ int fld_mesh_check_closed(const fld_mesh *m, char *err, size_t errlen)
         }
         i = j;
     }
-    free(E);
+    ms_free(E);
     if (!rc && !(fld_mesh_volume(m) > 0)) {
         snprintf(err, errlen, "the facets' normals point into the body (the enclosed volume is %g m^3)", fld_mesh_volume(m));
         rc = -1;

@@ -55,11 +55,11 @@ static int f2_facet(face2d *F, int a, int b, int c, int d, int grp, int disc)
 
 static void f2_free(face2d *F)
 {
-    free(F->uv);
-    free(F->q);
-    free(F->grp);
-    free(F->dead);
-    free(F->disc);
+    ms_free(F->uv);
+    ms_free(F->q);
+    ms_free(F->grp);
+    ms_free(F->dead);
+    ms_free(F->disc);
 }
 
 static void f2_grid(face2d *F, double w, double h, int nu, int nv)
@@ -105,15 +105,15 @@ static void f2_disc(face2d *F, double cu, double cv, double a, int nc, int nr, i
             cur[k] = f2_node(F, (1 - t) * e[0] + t * au, (1 - t) * e[1] + t * av);
         }
         for (int k = 0; k < nb; k++) f2_facet(F, prev[k], cur[k], cur[(k + 1) % nb], prev[(k + 1) % nb], grp, 1);
-        if (prev != sq) free(prev);
+        if (prev != sq) ms_free(prev);
         prev = cur;
         cur = ms_xmalloc(sizeof(int) * (size_t)nb);
     }
     memcpy(ring, prev, sizeof(int) * (size_t)nb);
-    if (prev != sq) free(prev);
-    free(cur);
-    free(sq);
-    free(core);
+    if (prev != sq) ms_free(prev);
+    ms_free(cur);
+    ms_free(sq);
+    ms_free(core);
 }
 
 /* a patch as the face mesher sees it */
@@ -211,7 +211,7 @@ static int zone_edges(const face2d *F, bedge **out)
         bedge key = {all[i].b, all[i].a, 0};
         if (!bsearch(&key, all, (size_t)n, sizeof *all, bedge_cmp)) res[m++] = all[i];
     }
-    free(all);
+    ms_free(all);
     *out = res;
     return m;
 }
@@ -251,8 +251,8 @@ static int f2_cut(face2d *F, circ *c, int nc, double h, char *err, size_t errlen
         for (int i = 0; i < ne; i++) cnt[E[i].a]++;
         for (int i = 0; i < ne && fix < 0; i++)
             if (cnt[E[i].a] > 1) fix = E[i].a;
-        free(cnt);
-        free(E);
+        ms_free(cnt);
+        ms_free(E);
         if (fix < 0) break;
         for (int e = 0; e < nbg; e++) {
             const int *q = F->q + 4 * (size_t)e;
@@ -287,8 +287,8 @@ static int f2_cut(face2d *F, circ *c, int nc, double h, char *err, size_t errlen
         loop[nloop] = l;
         len[nloop++] = n;
     }
-    free(next);
-    free(E);
+    ms_free(next);
+    ms_free(E);
     for (int o = 0; o < nloop && !rc; o++) {
         if (loop_area(F, loop[o], len[o]) <= 0) continue;      /* an island: a hole of its zone */
         /* this zone's holes: islands and patches inside it */
@@ -342,21 +342,21 @@ static int f2_cut(face2d *F, circ *c, int nc, double h, char *err, size_t errlen
                 const int *v = fld_tri2d_tri(T, t);
                 f2_facet(F, map[v[0]], map[v[1]], map[v[2]], -1, 0, 0);
             }
-            free(map);
+            ms_free(map);
             fld_tri2d_free(T);
         }
-        for (int l = 0; l < nl; l++) free(lid[l]);
-        free(lid);
-        free(gid);
-        free(xy);
-        free(zl);
-        free(zlen);
-        free(zc);
+        for (int l = 0; l < nl; l++) ms_free(lid[l]);
+        ms_free(lid);
+        ms_free(gid);
+        ms_free(xy);
+        ms_free(zl);
+        ms_free(zlen);
+        ms_free(zc);
     }
-    for (int o = 0; o < nloop; o++) free(loop[o]);
-    free(loop);
-    free(len);
-    for (int i = 0; i < nc; i++) free(c[i].ring);
+    for (int o = 0; o < nloop; o++) ms_free(loop[o]);
+    ms_free(loop);
+    ms_free(len);
+    for (int i = 0; i < nc; i++) ms_free(c[i].ring);
     return rc;
 }
 
@@ -392,7 +392,7 @@ static int face_patches(const fld_patch *p, int np, int face, double h, inside_f
         if (p[i].face != face) continue;
         if (!(p[i].a > 0) || !isfinite(p[i].a) || !isfinite(p[i].x) || !isfinite(p[i].y)) {
             snprintf(err, errlen, "patch %d: radius %g m: must be positive", i + 1, p[i].a);
-            free(c);
+            ms_free(c);
             return -1;
         }
         circ_plan(&c[n], p[i].a, h, i + 1);
@@ -401,13 +401,13 @@ static int face_patches(const fld_patch *p, int np, int face, double h, inside_f
         if (!inside(c[n].u, c[n].v, c[n].a * 1.0001, dim)) {
             snprintf(err, errlen, "patch %d (radius %g m at %g, %g m) does not fit on the %s face", i + 1, p[i].a, p[i].x,
                      p[i].y, fname);
-            free(c);
+            ms_free(c);
             return -1;
         }
         for (int j = 0; j < n; j++)
             if (hypot(c[n].u - c[j].u, c[n].v - c[j].v) <= 1.0001 * (c[n].a + c[j].a)) {
                 snprintf(err, errlen, "patches %d and %d overlap on the %s face", c[j].grp, i + 1, fname);
-                free(c);
+                ms_free(c);
                 return -1;
             }
         n++;
@@ -460,7 +460,7 @@ int fld_mesh_box(fld_mesh *m, double w, double hgt, double d, const fld_patch *p
             return -1;
         }
         int rc = nc ? f2_cut(&F, c, nc, h, err, errlen) : 0;
-        free(c);
+        ms_free(c);
         if (rc) {
             f2_free(&F);
             fld_mesh_free(m);
@@ -493,7 +493,7 @@ int fld_mesh_plate(fld_mesh *m, double w, double hgt, const fld_patch *p, int np
     int rc = face_patches(p, np, FLD_FRONT, h, rect_inside, dim, "plate's", &c, &nc, err, errlen);
     if (!rc && nc) rc = f2_cut(&F, c, nc, h, err, errlen);
     if (!rc) f2_emit(&F, m, o, U, V);
-    if (!rc) free(c);
+    if (!rc) ms_free(c);
     f2_free(&F);
     if (!rc) fld_mesh_merge_nodes(m, 1e-9 * fmax(w, hgt));
     return rc;
@@ -517,7 +517,7 @@ int fld_mesh_disc(fld_mesh *m, double a, double h, int group)
     double o[3] = {0, 0, 0}, U[3] = {1, 0, 0}, V[3] = {0, 1, 0};
     f2_emit(&F, m, o, U, V);
     f2_free(&F);
-    free(ring);
+    ms_free(ring);
     return 0;
 }
 
@@ -541,7 +541,7 @@ int fld_mesh_cylinder(fld_mesh *m, double r, double l, const fld_patch *p, int n
         face2d F = {0};
         int *ring = ms_xmalloc(sizeof(int) * (size_t)nb);
         f2_disc(&F, 0, 0, rp, nc, nr < 1 ? 1 : nr, 0, ring);
-        free(ring);
+        ms_free(ring);
         for (int e = 0; e < F.ne; e++) F.disc[e] = 0;      /* the face's own grid: a background */
         circ *c;
         int ncirc;
@@ -552,7 +552,7 @@ int fld_mesh_cylinder(fld_mesh *m, double r, double l, const fld_patch *p, int n
             return -1;
         }
         int rc = ncirc ? f2_cut(&F, c, ncirc, h, err, errlen) : 0;
-        free(c);
+        ms_free(c);
         if (rc) {
             f2_free(&F);
             fld_mesh_free(m);
@@ -673,8 +673,8 @@ int fld_mesh_sphere(fld_mesh *m, double R, const fld_cap *cap, int ncap, double 
             }
         }
     }
-    free(th);
-    free(first);
-    free(count);
+    ms_free(th);
+    ms_free(first);
+    ms_free(count);
     return 0;
 }

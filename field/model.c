@@ -64,7 +64,7 @@ void fld_far(const fld_sol *s, int nd, const double *dir, double complex *p)
         for (int c = 0; c < 3; c++) u[3 * q + c] = n > 0 ? d[c] / n : 0;
     }
     s->ops->far(s, nd, u, p);
-    free(u);
+    ms_free(u);
 }
 
 void fld_point(double r, double theta_deg, double phi_deg, double xyz[3])
@@ -82,7 +82,7 @@ double fld_power(const fld_sol *s, const double complex *a)
     fld_z(s, Z);
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++) acc += conj(a[i]) * Z[(size_t)i * n + j] * a[j];
-    free(Z);
+    ms_free(Z);
     return 0.5 * creal(acc);
 }
 
@@ -138,11 +138,11 @@ double fld_power_far(const fld_sol *s, const double complex *a, int nt)
         for (int j = 0; j < n; j++) v += a[j] * F[(size_t)q * n + j];
         P += wd[q] * (creal(v) * creal(v) + cimag(v) * cimag(v));
     }
-    free(x);
-    free(w);
-    free(dir);
-    free(wd);
-    free(F);
+    ms_free(x);
+    ms_free(w);
+    ms_free(dir);
+    ms_free(wd);
+    ms_free(F);
     return P / (2 * m->med.rho * m->med.c);
 }
 
@@ -152,7 +152,7 @@ double fld_di(const fld_sol *s, const double complex *a, const double dir[3], do
     double complex *F = ms_xmalloc(sizeof *F * (size_t)n), v = 0;
     fld_far(s, 1, dir, F);
     for (int j = 0; j < n; j++) v += a[j] * F[j];
-    free(F);
+    ms_free(F);
     double inten = (creal(v) * creal(v) + cimag(v) * cimag(v)) / (2 * s->model->med.rho * s->model->med.c);
     return 10 * log10(4 * M_PI * inten / P);
 }
@@ -171,6 +171,17 @@ int fld_sweep(const fld_model *m, const double *f, int nf, int threads,
     return fld_sweep_keep(m, f, nf, threads, each, ctx, NULL, err, errlen);
 }
 
+/* Frequency k of a sweep: solved, handed to each, kept or freed. */
+static void sweep_one(const fld_model *m, const double *f, int k, void (*each)(const fld_sol *, int, void *), void *ctx,
+                      fld_sol **keep, int *bad, char (*msg)[256])
+{
+    fld_sol *s = fld_solve(m, f[k], msg[k], sizeof msg[k]);
+    if (!s) { bad[k] = 1; return; }
+    if (each) each(s, k, ctx);
+    if (keep) keep[k] = s;
+    else fld_sol_free(s);
+}
+
 int fld_sweep_keep(const fld_model *m, const double *f, int nf, int threads,
                    void (*each)(const fld_sol *s, int k, void *ctx), void *ctx, fld_sol **keep, char *err,
                    size_t errlen)
@@ -181,15 +192,11 @@ int fld_sweep_keep(const fld_model *m, const double *f, int nf, int threads,
     for (int k = 0; k < nf; k++) order[k] = k;
     /* the highest frequencies (the finest meshes) first: the threads end together */
     qsort_r(order, (size_t)nf, sizeof(int), by_f_desc, (void *)f);
-    if (threads < 1) threads = 1;
+    if (threads <= 1)   /* no OpenMP region: a library call's out of memory unwinds through its frames only */
+        for (int i = 0; i < nf; i++) sweep_one(m, f, order[i], each, ctx, keep, bad, msg);
+    else {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
-    for (int i = 0; i < nf; i++) {
-        int k = order[i];
-        fld_sol *s = fld_solve(m, f[k], msg[k], sizeof msg[k]);
-        if (!s) { bad[k] = 1; continue; }
-        if (each) each(s, k, ctx);
-        if (keep) keep[k] = s;
-        else fld_sol_free(s);
+        for (int i = 0; i < nf; i++) sweep_one(m, f, order[i], each, ctx, keep, bad, msg);
     }
     int rc = 0;
     for (int k = 0; k < nf; k++)
@@ -198,8 +205,8 @@ int fld_sweep_keep(const fld_model *m, const double *f, int nf, int threads,
             rc = -1;
             break;
         }
-    free(order);
-    free(bad);
-    free(msg);
+    ms_free(order);
+    ms_free(bad);
+    ms_free(msg);
     return rc;
 }

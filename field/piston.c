@@ -44,8 +44,8 @@ static void cosmap_make(cosmap *c, double lo, double hi, int n)
 
 static void cosmap_free(cosmap *c)
 {
-    free(c->s);
-    free(c->w);
+    ms_free(c->s);
+    ms_free(c->w);
 }
 
 /* The integral of e^{-jkR}/R over the disc (radius a, centre at distance rho
@@ -194,7 +194,7 @@ static void ps_far(const fld_sol *s, int nd, const double *dir, double complex *
     }
 }
 
-static void ps_sol_free(fld_sol *s) { free(s); }
+static void ps_sol_free(fld_sol *s) { ms_free(s); }
 
 static const fld_sol_ops sol_ops = {ps_z, ps_pressure, ps_far, ps_sol_free};
 
@@ -208,8 +208,8 @@ static fld_sol *ps_solve(const fld_model *mb, double f, char *err, size_t errlen
 static void ps_free(fld_model *mb)
 {
     pistons *m = (pistons *)mb;
-    free(m->p);
-    free(m);
+    ms_free(m->p);
+    ms_free(m);
 }
 
 static const fld_model_ops model_ops = {ps_solve, ps_free};

@@ -265,8 +265,8 @@ static void ray_far(const fld_sol *s, int nd, const double *dir, double complex 
 static void ray_sol_free(fld_sol *s)
 {
     rsol *r = (rsol *)s;
-    free(r->Z);
-    free(r);
+    ms_free(r->Z);
+    ms_free(r);
 }
 
 static const fld_sol_ops sol_ops = {ray_z, ray_pressure, ray_far, ray_sol_free};
@@ -300,16 +300,16 @@ static void compute_z(rsol *s)
             }
         }
     }
-    free(p);
+    ms_free(p);
 }
 
 static void ray_free(fld_model *mb)
 {
     rayleigh *m = (rayleigh *)mb;
-    free(m->fc);
-    free(m->v);
-    free(m->has);
-    free(m);
+    ms_free(m->fc);
+    ms_free(m->v);
+    ms_free(m->has);
+    ms_free(m);
 }
 
 static const fld_model_ops model_ops = {ray_solve, ray_free};
@@ -344,7 +344,7 @@ fld_model *fld_rayleigh_new(const fld_mesh *mesh, const fld_source *src, int n, 
         if (fabs(rf->f.n[2] - 1) > 1e-9 || fabs(rf->f.c[2]) > 1e-9 * rf->f.size) {
             snprintf(err, errlen, "facet %d is not in the baffle plane z = 0 with its normal along +z", idx[i] + 1);
             ray_free(&m->base);
-            free(idx);
+            ms_free(idx);
             return NULL;
         }
         plane_setup(rf);
@@ -359,7 +359,7 @@ fld_model *fld_rayleigh_new(const fld_mesh *mesh, const fld_source *src, int n, 
         if (!(S > 0)) {
             snprintf(err, errlen, "source %d: group %d has no facets", j + 1, src[j].group);
             ray_free(&m->base);
-            free(idx);
+            ms_free(idx);
             return NULL;
         }
         for (int i = 0; i < nf; i++) {
@@ -377,6 +377,6 @@ fld_model *fld_rayleigh_new(const fld_mesh *mesh, const fld_source *src, int n, 
             for (int a = 1; a < m->fc[i].f.nv; a++) m->fc[i].uniform &= v[a] == v[0];
         }
     }
-    free(idx);
+    ms_free(idx);
     return &m->base;
 }

@@ -209,7 +209,7 @@ static void sph_far(const fld_sol *s, int nd, const double *dir, double complex 
     }
 }
 
-static void sph_sol_free(fld_sol *s) { free(s); }
+static void sph_sol_free(fld_sol *s) { ms_free(s); }
 
 static const fld_sol_ops sol_ops = {sph_z, sph_pressure, sph_far, sph_sol_free};
 
@@ -223,10 +223,10 @@ static fld_sol *sph_solve(const fld_model *mb, double f, char *err, size_t errle
 static void sph_free(fld_model *mb)
 {
     sphere *m = (sphere *)mb;
-    free(m->ax);
-    free(m->alpha);
-    free(m->S);
-    free(m);
+    ms_free(m->ax);
+    ms_free(m->alpha);
+    ms_free(m->S);
+    ms_free(m);
 }
 
 static const fld_model_ops model_ops = {sph_solve, sph_free};

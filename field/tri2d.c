@@ -128,7 +128,7 @@ static int bridge(const fld_tri2d *t, int **poly, int *n, const int *h, int nh)
     for (int i = 0; i <= nh; i++) q[k++] = h[(im + i) % nh];
     q[k++] = (*poly)[ipick];
     for (int i = ipick + 1; i < *n; i++) q[k++] = (*poly)[i];
-    free(*poly);
+    ms_free(*poly);
     *poly = q;
     *n = nn;
     return 0;
@@ -166,8 +166,8 @@ static int ear_clip(fld_tri2d *t, int *poly, int n)
         if (orient(P(t, poly[a]), P(t, poly[b]), P(t, poly[c])) > t->eps) add_tri(t, poly[a], poly[b], poly[c]);
         else rc = -1;
     }
-    free(nx);
-    free(pv);
+    ms_free(nx);
+    ms_free(pv);
     return rc;
 }
 
@@ -208,7 +208,7 @@ static void link(fld_tri2d *t)
             i++;
         }
     }
-    free(H);
+    ms_free(H);
 }
 
 static int edge_index(const tri *r, int a, int b)
@@ -294,12 +294,12 @@ fld_tri2d *fld_tri2d_new(const double *xy, int np, const int *const *loop, const
         if (signed_area(t, hl, nh) > 0)
             for (int i = 0; i < nh / 2; i++) { int s = hl[i]; hl[i] = hl[nh - 1 - i]; hl[nh - 1 - i] = s; }
         rc = bridge(t, &poly, &n, hl, nh);
-        free(hl);
+        ms_free(hl);
     }
-    free(order);
-    free(rx);
+    ms_free(order);
+    ms_free(rx);
     if (!rc) rc = ear_clip(t, poly, n);
-    free(poly);
+    ms_free(poly);
     if (rc) {
         fld_tri2d_free(t);
         return NULL;
@@ -391,7 +391,7 @@ void fld_tri2d_refine(fld_tri2d *t, double lmax, double dmin)
         /* insertions renumber nothing: new triangles are appended, old ones reshaped (try them again) */
         if (t->nt != before) memset(tried, 0, (size_t)cap);
     }
-    free(tried);
+    ms_free(tried);
 }
 
 int fld_tri2d_ntri(const fld_tri2d *t) { return t->nt; }
@@ -402,7 +402,7 @@ const double *fld_tri2d_point(const fld_tri2d *t, int id) { return P(t, id); }
 void fld_tri2d_free(fld_tri2d *t)
 {
     if (!t) return;
-    free(t->xy);
-    free(t->t);
-    free(t);
+    ms_free(t->xy);
+    ms_free(t->t);
+    ms_free(t);
 }

@@ -10,8 +10,8 @@
 
 void ms_polar_free(ms_polar_set *set)
 {
-    for (int i = 0; i < set->n; i++) free(set->file[i].path);
-    free(set->file);
+    for (int i = 0; i < set->n; i++) ms_free(set->file[i].path);
+    ms_free(set->file);
     set->n = 0;
     set->file = NULL;
 }
@@ -165,7 +165,7 @@ int ms_polar_find(ms_polar_set *set, const char *pattern, int plane, const char 
     for (int i = 1; i < set->n && !bad; i++)
         if (set->file[i].plane == set->file[i - 1].plane && set->file[i].angle == set->file[i - 1].angle &&
             fabs(set->file[i].written - set->file[i - 1].written) >= 359.5) {   /* one direction, written a turn apart */
-            free(set->file[i].path);
+            ms_free(set->file[i].path);
             memmove(set->file + i, set->file + i + 1, (size_t)(set->n - i - 1) * sizeof *set->file);
             set->n--;
             i--;

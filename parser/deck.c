@@ -28,14 +28,15 @@ static char *read_file(const char *path, size_t *len, int *err)
 {
     struct stat st;
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) { *err = EISDIR; return NULL; }
-    FILE *f = fopen(path, "rb");
+    FILE *f = ms_xfopen(path, "rb");
     if (!f) { *err = errno; return NULL; }
     size_t cap = 65536, n = 0;
-    char *buf = ms_xmalloc(cap);
+    char *buf = NULL;
     for (;;) {
-        if (n == cap) {
-            cap *= 2;
-            buf = ms_xrealloc(buf, cap);
+        if (!buf || n == cap) {   /* the file closed before an out-of-memory unwinding */
+            char *b = ms_tracked_realloc(buf, buf ? cap *= 2 : cap);
+            if (!b) { fclose(f); ms_oom(); }
+            buf = b;
         }
         size_t r = fread(buf + n, 1, cap - n, f);
         n += r;
@@ -43,7 +44,7 @@ static char *read_file(const char *path, size_t *len, int *err)
     }
     int bad = ferror(f);
     fclose(f);
-    if (bad) { free(buf); *err = EIO; return NULL; }
+    if (bad) { ms_free(buf); *err = EIO; return NULL; }
     *len = n;
     return buf;
 }
@@ -103,6 +104,7 @@ static void load_file(loader *L, const char *path, const ms_loc *from, nl_subckt
     char *buf = read_file(path, &len, &err);
     if (!buf) {
         ms_error(L->d, from, "cannot open '%s': %s", path, strerror(err));
+        k->nunread++;
         if (from) k->nmissing++;   /* an included file; the deck itself is reported alone */
         return;
     }
@@ -116,7 +118,7 @@ static void load_file(loader *L, const char *path, const ms_loc *from, nl_subckt
         ms_loc l = {sf, 1, 1};
         ms_error(L->d, &l, "the netlist is UTF-16 text: msspice reads bytes (ASCII, UTF-8 or Latin-1); convert it, "
                  "as with iconv -f UTF-16 -t UTF-8");
-        free(buf);
+        ms_free(buf);
         return;
     }
     /* a UTF-8 byte-order mark is no part of the first line */
@@ -127,7 +129,7 @@ static void load_file(loader *L, const char *path, const ms_loc *from, nl_subckt
         for (const char *q = buf; q < nul; q++) { if (*q == '\n') { line++; col = 1; } else col++; }
         ms_loc l = {sf, line, col};
         ms_error(L->d, &l, "not a text netlist (NUL byte)");
-        free(buf);
+        ms_free(buf);
         return;
     }
     if (mode == NL_MODE_TOP) {
@@ -136,12 +138,12 @@ static void load_file(loader *L, const char *path, const ms_loc *from, nl_subckt
         if (i == len) {
             ms_loc l = {sf, 1, 1};
             ms_error(L->d, &l, "empty netlist");
-            free(buf);
+            ms_free(buf);
             return;
         }
     }
     parse_into(L, sf, buf + skip, len - skip, mode, cur, depth, libsec, secloc, path);
-    free(buf);
+    ms_free(buf);
 }
 
 /* ------------------------------------------------------------- collect */

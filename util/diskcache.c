@@ -19,16 +19,11 @@ void ms_bytes_put(ms_bytes *c, const void *p, size_t n)
 
 void ms_bytes_str(ms_bytes *c, const char *s) { ms_bytes_put(c, s, strlen(s) + 1); }
 
-char *ms_cache_path(uint64_t key, const char *ext)
+char *ms_cache_path(const char *dir, uint64_t key, const char *ext)
 {
-    const char *dir = getenv("MSSPICE_CACHE"), *x = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
-    unsigned long long k = (unsigned long long)key;
-    char *p;
-    int r;
-    if (dir && *dir) r = asprintf(&p, "%s/%016llx.%s", dir, k, ext);
-    else if (x && *x) r = asprintf(&p, "%s/msspice/%016llx.%s", x, k, ext);
-    else r = asprintf(&p, "%s/.cache/msspice/%016llx.%s", home && *home ? home : "/tmp", k, ext);
-    if (r < 0) ms_oom();
+    size_t n = strlen(dir) + strlen(ext) + 20;
+    char *p = ms_xmalloc(n);
+    snprintf(p, n, "%s/%016llx.%s", dir, (unsigned long long)key, ext);
     return p;
 }
 
@@ -49,40 +44,55 @@ static int earlier(const char *m, const char *magic)
     return !memcmp(m, magic, at) && m[at] >= '1' && m[at] < magic[at] && m[at + 1] == '\n';
 }
 
+/* n bytes at *at of the entry's bytes b[0, len), or 0 if it is cut short */
+static int take(const unsigned char *b, size_t len, size_t *at, void *out, size_t n)
+{
+    if (len - *at < n) return 0;
+    memcpy(out, b + *at, n);
+    *at += n;
+    return 1;
+}
+
 int ms_cache_read(const char *path, const char magic[16], uint64_t key, const ms_bytes *ck, unsigned char **pay,
                   size_t *npay, const char **why)
 {
     *pay = NULL;
     *npay = 0;
-    FILE *fp = fopen(path, "rb");
-    if (!fp) return -1;
     struct stat st;
-    long long size = fstat(fileno(fp), &st) ? 0 : (long long)st.st_size;
+    if (stat(path, &st)) return -1;
+    /* the whole entry read at once (one byte more shows one that grew), nothing allocated while it is open */
+    size_t cap = (size_t)(st.st_size > 0 ? st.st_size : 0) + 1, len = 0, at = 0;
+    unsigned char *b = ms_xmalloc(cap);
+    FILE *fp = ms_xfopen(path, "rb");
+    if (!fp) { ms_free(b); return -1; }
+    len = fread(b, 1, cap, fp);
+    fclose(fp);
     char m[16];
     uint64_t k = 0, sum = 0, n = 0;
     uint32_t klen = 0;
     int rc = 0;
-    unsigned char *kb = NULL, *p = NULL;
-    if (fread(m, 1, 16, fp) != 16 || memcmp(m, magic, 16))
-        rc = earlier(m, magic) ? -1 : (*why = "it is not a cache entry", 1);
-    else if (fread(&k, sizeof k, 1, fp) != 1 || fread(&klen, sizeof klen, 1, fp) != 1)
+    if (!take(b, len, &at, m, 16) || memcmp(m, magic, 16))
+        rc = len >= 16 && earlier(m, magic) ? -1 : (*why = "it is not a cache entry", 1);
+    else if (!take(b, len, &at, &k, sizeof k) || !take(b, len, &at, &klen, sizeof klen))
         *why = "it is cut short", rc = 1;
     else if (k != key || klen != ck->n) *why = "it was made for another model or sweep", rc = 1;
-    else if (kb = ms_xmalloc(klen ? klen : 1), fread(kb, 1, klen, fp) != klen) *why = "it is cut short", rc = 1;
-    else if (memcmp(kb, ck->b, klen)) *why = "it was made for another model or sweep", rc = 1;
-    else if (fread(&n, sizeof n, 1, fp) != 1 || n > (uint64_t)(size > 0 ? size : 0))
-        *why = "it is cut short", rc = 1;   /* a length past the file's end is never allocated */
-    else if (p = ms_xmalloc(n ? (size_t)n : 1), fread(p, 1, (size_t)n, fp) != n || fread(&sum, sizeof sum, 1, fp) != 1)
-        *why = "it is cut short", rc = 1;
-    else if (sum != entry_sum(magic, key, ck, p, n)) *why = "its checksum does not match its content", rc = 1;
-    else if (fgetc(fp) != EOF) *why = "it runs past its end", rc = 1;
-    free(kb);
-    fclose(fp);
-    if (rc) free(p);
+    else if (len - at < klen) *why = "it is cut short", rc = 1;
+    else if (memcmp(b + at, ck->b, klen)) *why = "it was made for another model or sweep", rc = 1;
+    else if (at += klen, !take(b, len, &at, &n, sizeof n) || n > len - at) *why = "it is cut short", rc = 1;
+    else if (len - at - (size_t)n < sizeof sum) *why = "it is cut short", rc = 1;
     else {
-        *pay = p;
-        *npay = (size_t)n;
+        const unsigned char *p = b + at;
+        at += (size_t)n;
+        take(b, len, &at, &sum, sizeof sum);
+        if (sum != entry_sum(magic, key, ck, p, n)) *why = "its checksum does not match its content", rc = 1;
+        else if (at != len) *why = "it runs past its end", rc = 1;
+        else {
+            *pay = ms_xmalloc(n ? (size_t)n : 1);
+            memcpy(*pay, p, (size_t)n);
+            *npay = (size_t)n;
+        }
     }
+    ms_free(b);
     return rc;
 }
 
@@ -91,7 +101,7 @@ static void mkdirs(const char *path)
     char *p = ms_xstrdup(path);
     for (char *q = p + 1; *q; q++)
         if (*q == '/') { *q = 0; mkdir(p, 0755); *q = '/'; }
-    free(p);
+    ms_free(p);
 }
 
 void ms_cache_write(const char *path, const char magic[16], uint64_t key, const ms_bytes *ck, const void *pay,
@@ -114,5 +124,5 @@ void ms_cache_write(const char *path, const char magic[16], uint64_t key, const 
                  fwrite(&sum, sizeof sum, 1, fp) == 1;
         if (fclose(fp) || !ok || rename(tmp, path)) remove(tmp);
     }
-    free(tmp);
+    free(tmp);   /* asprintf's */
 }

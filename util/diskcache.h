@@ -1,8 +1,9 @@
 /* The on-disk result cache shared by the solvers whose results are worth
  * keeping between runs (the FEA's impedances, an enclosure's sound field).
  *
- * An entry is one file, named by the hash of its key, in $MSSPICE_CACHE,
- * else $XDG_CACHE_HOME/msspice, else ~/.cache/msspice. It holds a 16-byte
+ * An entry is one file, named by the hash of its key, in the run's cache
+ * directory (ms_common's cache_dir: the command's is $MSSPICE_CACHE, else
+ * $XDG_CACHE_HOME/msspice, else ~/.cache/msspice). It holds a 16-byte
  * magic (the kind and format version, "MSSPICE-KIND-N\n"), the key's hash,
  * the length and bytes of the key itself (what the result stands for, so
  * that two keys whose hashes collide are told apart), the length and bytes
@@ -21,9 +22,9 @@ typedef struct ms_bytes { unsigned char *b; size_t n, cap; } ms_bytes;
 void ms_bytes_put(ms_bytes *c, const void *p, size_t n);
 void ms_bytes_str(ms_bytes *c, const char *s);   /* with its NUL */
 
-/* The entry's path for key, ending in .ext (malloc'ed). */
-char *ms_cache_path(uint64_t key, const char *ext);
-/* 0: the payload read (*pay malloc'ed, *npay bytes); -1: no entry, or one of
+/* The entry's path for key in the cache directory dir, ending in .ext. */
+char *ms_cache_path(const char *dir, uint64_t key, const char *ext);
+/* 0: the payload read (*pay allocated, freed by ms_free; *npay bytes); -1: no entry, or one of
  * an earlier version of this magic (the same kind, a lower digit); 1: an entry
  * that fails its checks, the reason in *why ("it is not a cache entry", "it is
  * cut short", "it was made for another model or sweep", "its checksum does not

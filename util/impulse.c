@@ -61,5 +61,5 @@ void ms_impulse_response(double complex X0, const double complex *X, int npts, d
         h[o] = hj;
         step[o] = s;
     }
-    free(z);
+    ms_free(z);
 }

@@ -97,14 +97,14 @@ int ms_minphase(const double *f, const double *lnmag, int n, const ms_tails *tai
         ph[j] = (a[2 * (j + M - 1)] + s.lo * tail(j * du) + s.hi * tail((M - j) * du)) / M_PI;
     }
     w[M] = u[n - 1];
-    free(a);
-    free(b);
+    ms_free(a);
+    ms_free(b);
     gsl_interp *pp = spline(w, ph, M + 1);
     for (int i = 0; i < n; i++) phase[i] = gsl_interp_eval(pp, w, ph, fmin(fmax(u[i], w[0]), w[M]), acc);
     gsl_interp_free(pp);
     gsl_interp_accel_free(acc);
-    free(w);
-    free(ph);
-    free(u);
+    ms_free(w);
+    ms_free(ph);
+    ms_free(u);
     return 0;
 }
