@@ -2,6 +2,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include "../util/xalloc.h"
+#include "ahead.h"
 #include "common.h"
 #include "store.h"
 #ifdef _OPENMP
@@ -87,6 +88,20 @@ static int check_all(const ms_design *d, const ms_run *runs, int n, ms_common *c
     return 0;
 }
 
+/* The distinct FEA models of a chunk, solved side by side in worker
+ * processes (their solvers are not reentrant), before the variants are
+ * prepared one after another and take the outcomes from the store. One
+ * model alone is solved where its variant is prepared, as in a serial run. */
+static void solve_ahead(ms_values **vals, int nc, int nt, ms_common *cm, ms_store *store)
+{
+    double t0 = cm->timing ? ms_now() : 0;
+    ms_ahead *a = ms_ahead_new();
+    for (int j = 0; j < nc; j++) ms_values_plan(vals[j], cm, store, a);
+    if (ms_ahead_count(a) > 1) ms_ahead_run(a, nt, store, &cm->prog);
+    ms_ahead_free(&a);
+    if (cm->timing) cm->st.t_prep += ms_now() - t0;
+}
+
 int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
              ms_common *cm)
 {
@@ -118,6 +133,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
             if (cm->d->nerr != before) rc = 2;
         }
         if (cm->timing) cm->st.t_eval += ms_now() - ta;
+        if (!rc && nt > 1) solve_ahead(vals, nc, nt, cm, store);
         for (int j = 0; j < nc && !rc; j++) {
             const ms_run *ru = &runs[c0 + j];
             double tb = cm->timing ? ms_now() : 0;

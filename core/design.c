@@ -461,6 +461,13 @@ int ms_values_prepare(ms_values *v, ms_common *cm, ms_store *store)
     return 0;
 }
 
+void ms_values_plan(ms_values *v, ms_common *cm, ms_store *store, ms_ahead *a)
+{
+    ms_prep pp = {v, cm, store, cm->d};
+    for (int i = 0; i < v->d->elems.n; i++)
+        if (v->el[i].type->plan) v->el[i].type->plan(&v->el[i], &pp, a);
+}
+
 void ms_values_free(ms_values **v)
 {
     if (!v || !*v) return;

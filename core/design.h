@@ -194,6 +194,8 @@ int ms_eval_sweep(const ms_sweepspec *sp, ms_eval *ev, double **f /* malloc'ed *
 
 /* Runs each element's derive (FEA tables) for this variant. 0 or -1. */
 int ms_values_prepare(ms_values *v, ms_common *cm, ms_store *store);
+/* Each element's plan: the work its derive can have done in worker processes. */
+void ms_values_plan(ms_values *v, ms_common *cm, ms_store *store, ms_ahead *a);
 void ms_values_free(ms_values **v);
 /* An evaluator over the variant's parameters, to evaluate further
  * expressions in the design's scopes (step values, measures). */

@@ -18,6 +18,7 @@ typedef struct ms_elem ms_elem;
 typedef struct ms_values ms_values;        /* one evaluated variant (core/design.h) */
 typedef struct ms_common ms_common;        /* settings and statistics of a run (core/common.h) */
 typedef struct ms_store ms_store;          /* a run's memo of expensive derived data (core/store.h) */
+typedef struct ms_ahead ms_ahead;          /* work done in worker processes before derive (core/ahead.h) */
 
 /* The medium of the acoustic elements (.options), one per variant. */
 typedef struct ms_medium {
@@ -171,6 +172,10 @@ typedef struct ms_elem_type {
     int (*check)(const ms_elem *, ms_diag *);
     /* Per-variant precomputation into e->priv; 0 or -1 (reported). */
     int (*derive)(ms_elem *, const ms_prep *);
+    /* Before derive, with the other variants of a chunk: the work derive
+     * will do that can be done in a worker process (an FEA solve), added to
+     * the jobs; derive then finds its outcome in the run's store. NULL: none. */
+    void (*plan)(const ms_elem *, const ms_prep *, ms_ahead *);
     /* Reserve matrix slots (the branches e->br are numbered already). */
     int (*setup)(ms_elem *, ms_stamp *);
     /* Add this element's values at angular frequency omega (point k of the sweep). */

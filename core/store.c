@@ -49,6 +49,15 @@ void *ms_store_get(ms_store *s, int cls, uint64_t key)
     return obj;
 }
 
+int ms_store_has(ms_store *s, int cls, uint64_t key)
+{
+    int has = 0;
+    pthread_mutex_lock(&s->lock);
+    for (int i = 0; i < s->n && !has; i++) has = s->e[i].cls == cls && s->e[i].key == key;
+    pthread_mutex_unlock(&s->lock);
+    return has;
+}
+
 void ms_store_put(ms_store *s, int cls, uint64_t key, void *obj, void (*destroy)(void *), int cap)
 {
     pthread_mutex_lock(&s->lock);

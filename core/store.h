@@ -13,12 +13,15 @@
 typedef struct ms_store ms_store;
 /* The classes of stored objects, one per kind of memo. */
 enum { MS_STORE_FEA_MODEL = 1, MS_STORE_FEA_Z, MS_STORE_CURVE, MS_STORE_AREA,
-       MS_STORE_FIELD /* an enclosure's sound field over a sweep (elements/body.c) */ };
+       MS_STORE_FIELD /* an enclosure's sound field over a sweep (elements/body.c) */,
+       MS_STORE_AHEAD /* a job done in a worker process before the variants are prepared (core/ahead.h) */ };
 
 ms_store *ms_store_new(void);
 void ms_store_free(ms_store **s);
 /* The object kept under (cls, key), or NULL. */
 void *ms_store_get(ms_store *s, int cls, uint64_t key);
+/* Whether an object is kept under (cls, key), without counting as a use. */
+int ms_store_has(ms_store *s, int cls, uint64_t key);
 /* Keeps obj under (cls, key); destroy(obj) releases it. cap > 0: at most cap
  * objects of the class (an older one may be released now). */
 void ms_store_put(ms_store *s, int cls, uint64_t key, void *obj, void (*destroy)(void *), int cap);

@@ -7,6 +7,8 @@
  * runs the FEA again. */
 #include "shell63.h"
 #include <stdlib.h>
+#include <string.h>
+#include "../core/ahead.h"
 #include "../core/common.h"
 #include "../core/progress.h"
 #include "../core/store.h"
@@ -67,6 +69,109 @@ static void free_ports(void *p)
     free(t);
 }
 
+/* The keys of a configured model: its matrices' (mk) and its table's over
+ * the sweep (zk). */
+static void keys_of(const fea_model *fm, const ms_sweep *sw, uint64_t *mk, uint64_t *zk)
+{
+    *mk = fea_model_key(fm);
+    *zk = ms_hash(*mk, sw->f, sizeof(double) * (size_t)sw->n);
+    *zk = ms_hash(*zk, &sw->n, sizeof sw->n);
+}
+
+/* A model's solve in a worker process (core/ahead.h). */
+typedef struct solve_job {
+    fea_model *fm;
+    double *f;
+    int nf, no_cache;
+    ms_loc loc;
+    uint64_t zk;
+} solve_job;
+
+/* What the worker sends: the table's key and x0, then y. */
+typedef struct solved { uint64_t zk; double x0[4]; } solved;
+
+static void free_job(void *p)
+{
+    solve_job *j = p;
+    free_model(j->fm);
+    free(j->f);
+    free(j);
+}
+
+static int solve(void *arg, ms_diag *d, void **data, size_t *n)
+{
+    solve_job *j = arg;
+    size_t ny = sizeof(double complex) * 4 * (size_t)j->nf;
+    char *out = ms_xcalloc(1, sizeof(solved) + ny);
+    fea_ports p = {(double complex *)(out + sizeof(solved)), {0}};   /* solved's size keeps y aligned */
+    int r = fea_model_mobility(j->fm, j->f, j->nf, j->no_cache, &p, d, &j->loc);
+    solved h = {j->zk, {p.x0[0], p.x0[1], p.x0[2], p.x0[3]}};
+    memcpy(out, &h, sizeof h);
+    *data = out;
+    *n = sizeof(solved) + ny;
+    return r;
+}
+
+void el_shell63_plan(const ms_prep *pp, const char *model, const ms_loc *loc, ms_ahead *a)
+{
+    const ms_modelval *m = ms_prep_model(pp, model);
+    if (!m) return;
+    const ms_sweep *sw = ms_prep_sweep(pp);
+    fea_model *fm = ms_xcalloc(1, sizeof *fm);
+    fea_card c = card_of(m);
+    ms_diag q;   /* its diagnostics are the variant's own, when it is prepared */
+    ms_diag_init(&q);
+    q.quiet = 1;
+    int bad = fea_model_configure(fm, &c, &q);
+    ms_diag_free(&q);
+    uint64_t mk, zk;
+    if (!bad) keys_of(fm, sw, &mk, &zk);
+    /* nothing to do ahead where the run has the table or the built model (a
+     * serial run's reuse of it stays), or the cache has the table */
+    if (bad || ms_store_has(pp->store, MS_STORE_FEA_Z, zk) || ms_store_has(pp->store, MS_STORE_FEA_MODEL, mk) ||
+        ms_store_has(pp->store, MS_STORE_AHEAD, mk) || (!pp->cm->no_cache && fea_model_cached(fm, sw->f, sw->n))) {
+        free_model(fm);
+        return;
+    }
+    solve_job *j = ms_xmalloc(sizeof *j);
+    *j = (solve_job){fm, ms_xmalloc(sizeof(double) * (size_t)(sw->n ? sw->n : 1)), sw->n, pp->cm->no_cache, *loc, zk};
+    memcpy(j->f, sw->f, sizeof(double) * (size_t)sw->n);
+    /* one job a model: a second sweep of it is the variant's own, as in a serial run */
+    ms_ahead_add(a, mk, solve, j, free_job);
+}
+
+/* The outcome of the model's solve in a worker, for this table (zk): its
+ * diagnostics reported, the table in t; the return code of
+ * fea_model_mobility. 2: no such outcome. */
+static int take_solved(const ms_prep *pp, uint64_t mk, uint64_t zk, fea_model *fm, el_fea_ports *t, int nf)
+{
+    ms_ahead_result *ar = ms_store_get(pp->store, MS_STORE_AHEAD, mk);
+    solved h;
+    if (!ar || ar->used) return 2;
+    if (!ar->died) {
+        memcpy(&h, ar->data, sizeof h);
+        if (h.zk != zk) return 2;
+    }
+    ar->used = 1;
+    ms_diag_replay(pp->d, ar->log, ar->nlog);
+    int r = ar->rc;
+    if (ar->died > 1000)
+        ms_error(pp->d, &fm->card.loc, "model '%s': its FEA solve (in a worker process of the run) ended with status "
+                 "%d and no answer", fm->card.name, ar->died - 1000);
+    else if (ar->died)
+        ms_error(pp->d, &fm->card.loc, "model '%s': its FEA solve (in a worker process of the run) ended by signal "
+                 "%d (%s)", fm->card.name, ar->died, strsignal(ar->died));
+    if (ar->died) r = -1;
+    else {
+        memcpy(t->ports.x0, h.x0, sizeof h.x0);
+        memcpy(t->ports.y, (char *)ar->data + sizeof h, sizeof(double complex) * 4 * (size_t)nf);
+    }
+    free(ar->log);
+    free(ar->data);
+    ar->log = ar->data = NULL;
+    return r;
+}
+
 const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const ms_loc *loc)
 {
     const ms_modelval *m = ms_prep_model(pp, model);
@@ -74,9 +179,8 @@ const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const
     fea_model *fm = ms_xcalloc(1, sizeof *fm);
     fea_card c = card_of(m);
     if (fea_model_configure(fm, &c, pp->d)) { free_model(fm); return NULL; }
-    uint64_t mk = fea_model_key(fm);
-    uint64_t zk = ms_hash(mk, sw->f, sizeof(double) * (size_t)sw->n);
-    zk = ms_hash(zk, &sw->n, sizeof sw->n);
+    uint64_t mk, zk;
+    keys_of(fm, sw, &mk, &zk);
     el_fea_ports *t = ms_store_get(pp->store, MS_STORE_FEA_Z, zk);
     if (t) { free_model(fm); return t; }
     fea_model *built = ms_store_get(pp->store, MS_STORE_FEA_MODEL, mk);
@@ -89,11 +193,15 @@ const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const
     t->ports.y = ms_xmalloc(sizeof *t->ports.y * (size_t)(sw->n ? sw->n : 1) * 4);
     t->port_coil = built->port_coil;
     t->free_body = built->nfix == 0;
-    built->phase = phase;
-    built->phase_ctx = &pp->cm->prog;
-    int r = fea_model_mobility(built, sw->f, sw->n, pp->cm->no_cache, &t->ports, pp->d, loc);
-    built->phase = NULL;
-    ms_progress_fea(&pp->cm->prog, NULL);
+    /* solved in a worker (the store keeps it; the model stays unbuilt), or here */
+    int r = built == fm ? take_solved(pp, mk, zk, fm, t, sw->n) : 2;
+    if (r == 2) {
+        built->phase = phase;
+        built->phase_ctx = &pp->cm->prog;
+        r = fea_model_mobility(built, sw->f, sw->n, pp->cm->no_cache, &t->ports, pp->d, loc);
+        built->phase = NULL;
+        ms_progress_fea(&pp->cm->prog, NULL);
+    }
     if (r < 0) { free_ports(t); return NULL; }
     if (r == 1) { pp->cm->st.fea_solves++; pp->cm->prog.fea++; ms_progress_update(&pp->cm->prog); }
     ms_store_put(pp->store, MS_STORE_FEA_Z, zk, t, free_ports, 0);

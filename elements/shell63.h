@@ -18,4 +18,9 @@ typedef struct el_fea_ports {
  * sweep. NULL after reporting. */
 const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const ms_loc *loc);
 
+/* The model's solve for the variant's sweep added to the jobs done in
+ * worker processes before the variants are prepared, unless the run or
+ * the cache has it (el_shell63_ports then takes the outcome). */
+void el_shell63_plan(const ms_prep *pp, const char *model, const ms_loc *loc, ms_ahead *a);
+
 #endif

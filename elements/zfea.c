@@ -25,6 +25,8 @@ int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id)
     return t ? 0 : -1;
 }
 
+void el_zfea_plan(const ms_elem *e, const ms_prep *pp, ms_ahead *a) { el_shell63_plan(pp, e->sval[0], &e->loc, a); }
+
 /* How far the coil's and the surface's velocities part at low frequency
  * (the static receptances of the two ports: x_c / x_mean for a force on
  * the coil); beyond 2 % the one-port's single velocity is said to be wrong. */
@@ -63,5 +65,5 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 const ms_elem_type el_zfea = {
     .name = "FEA one-port impedance", .prefix = "YZFEA", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "the thesis's one-port of a shell FEA diaphragm: F/u_mean, one velocity for coil and surface",
-    .derive = derive, .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch,
+    .derive = derive, .plan = el_zfea_plan, .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch,
 };

@@ -6,6 +6,8 @@
 
 /* derive: the table of the element's model= card into e->priv. */
 int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id);
+/* plan: the solve of the element's model= card (parameter 0 of both types) ahead. */
+void el_zfea_plan(const ms_elem *e, const ms_prep *pp, ms_ahead *a);
 /* The one-port's warning (once a table): the coil's and the surface's
  * velocities part by more than 2 % at low frequency, and e is in a
  * circuit; n1, n2: the terminals the suggested YZFEA2 line takes (n2 < 0:

@@ -99,5 +99,5 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 const ms_elem_type el_zfea2 = {
     .name = "FEA two-port diaphragm", .prefix = "YZFEA2", .nterm = 4, .params = params, .nslot = 16, .nedge = 2,
     .help = "a shell FEA diaphragm as a two-port: the coil (c+ c-) and the radiating surface (r+ r-)",
-    .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .probe = probe, .edges = el_edges_twoport,
+    .check = check, .derive = derive, .plan = el_zfea_plan, .setup = setup, .ac_load = ac_load, .probe = probe, .edges = el_edges_twoport,
 };

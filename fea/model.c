@@ -844,6 +844,30 @@ static void cache_write(const char *path, uint64_t key, const canon *ck, int nf,
     free(tmp);
 }
 
+/* The cache entry of a model's mobility over f: its key's bytes (*ck, to
+ * free), their hash and the entry's path (malloc'ed). */
+static char *entry_of(const fea_model *fm, const double *f, int nf, canon *ck, uint64_t *key)
+{
+    canon_key(fm, f, nf, ck);
+    *key = ms_hash(MS_HASH_INIT, ck->b, ck->n);
+    return cache_path(*key);
+}
+
+int fea_model_cached(const fea_model *fm, const double *f, int nf)
+{
+    canon ck;
+    uint64_t key;
+    char *path = entry_of(fm, f, nf, &ck, &key);
+    int nv = 4 * nf + 3, nwarp = 0;
+    double complex *buf = ms_xmalloc(sizeof *buf * (size_t)nv);
+    const char *why = NULL;
+    int r = cache_read(path, key, &ck, nv, buf, &nwarp, &why) == 0;
+    free(buf);
+    free(path);
+    free(ck.b);
+    return r;
+}
+
 static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const char *path, uint64_t key,
                     const canon *ck, fea_ports *out, ms_diag *d, const ms_loc *loc);
 
@@ -883,9 +907,8 @@ int fea_model_mobility(fea_model *fm, const double *f, int nf, int no_cache, fea
             }
     }
     canon ck;
-    canon_key(fm, f, nf, &ck);
-    uint64_t key = ms_hash(MS_HASH_INIT, ck.b, ck.n);
-    char *path = cache_path(key);
+    uint64_t key;
+    char *path = entry_of(fm, f, nf, &ck, &key);
     int r = mobility(fm, f, nf, no_cache, path, key, &ck, out, d, loc);
     free(path);
     free(ck.b);

@@ -108,6 +108,9 @@ typedef struct fea_ports { double complex *y; double x0[4]; } fea_ports;
  * (from the cache), 1 (computed) or -1 (reported). */
 int fea_model_mobility(fea_model *fm, const double *f, int nf, int no_cache, fea_ports *out, ms_diag *d,
                        const ms_loc *loc);
+/* 1 if the cache holds a whole entry for the model's mobility over f (so
+ * that fea_model_mobility reads it, computing nothing), else 0. */
+int fea_model_cached(const fea_model *fm, const double *f, int nf);
 void fea_model_free(fea_model *fm);
 
 /* Exports: mode shapes as VTK (.vtu), the mesh and constraints as an

@@ -12,6 +12,15 @@ void ms_diag_init(ms_diag *d)
     d->seen = NULL;
     d->capseen = 0;
     d->max_errors = 50;
+    d->recording = 0;
+    d->log = NULL;
+    d->nlog = d->caplog = 0;
+}
+
+void ms_diag_record(ms_diag *d)
+{
+    ms_diag_init(d);
+    d->recording = 1;
 }
 
 void ms_diag_free(ms_diag *d)
@@ -19,6 +28,55 @@ void ms_diag_free(ms_diag *d)
     free(d->seen);
     d->seen = NULL;
     d->nseen = d->capseen = 0;
+    free(d->log);
+    d->log = NULL;
+    d->nlog = d->caplog = 0;
+}
+
+/* A record: the kind's letter, whether it has a location, the location (its file's address, line and
+ * column), the message's length and text. */
+typedef struct record { char kind, hasloc; const ms_srcfile *file; int line, col; size_t len; } record;
+
+static void log_put(ms_diag *d, const void *p, size_t n)
+{
+    if (d->nlog + n > d->caplog) {
+        d->caplog = 2 * (d->nlog + n) + 256;
+        d->log = ms_xrealloc(d->log, d->caplog);
+    }
+    memcpy(d->log + d->nlog, p, n);
+    d->nlog += n;
+}
+
+static void log_record(ms_diag *d, const ms_loc *loc, char kind, const char *fmt, va_list ap)
+{
+    char *text;
+    int n = vasprintf(&text, fmt, ap);
+    if (n < 0) ms_oom();
+    record r = {kind, loc != NULL, loc ? loc->file : NULL, loc ? loc->line : 0, loc ? loc->col : 0, (size_t)n};
+    log_put(d, &r, sizeof r);
+    log_put(d, text, (size_t)n);
+    free(text);
+    if (kind == 'e') d->nerr++;
+    else if (kind == 'w') d->nwarn++;
+}
+
+void ms_diag_replay(ms_diag *d, const char *log, size_t n)
+{
+    for (size_t at = 0; at + sizeof(record) <= n;) {
+        record r;
+        memcpy(&r, log + at, sizeof r);
+        at += sizeof r;
+        if (r.len > n - at) break;
+        char *text = ms_xmalloc(r.len + 1);
+        memcpy(text, log + at, r.len);
+        text[r.len] = 0;
+        at += r.len;
+        ms_loc loc = {r.file, r.line, r.col}, *lp = r.hasloc ? &loc : NULL;
+        if (r.kind == 'e') ms_error(d, lp, "%s", text);
+        else if (r.kind == 'w') ms_warning(d, lp, "%s", text);
+        else ms_note(d, lp, "%s", text);
+        free(text);
+    }
 }
 
 /* Adds h (never 0) to the open-addressing set; 1 if it was there. */
@@ -79,6 +137,11 @@ void ms_error(ms_diag *d, const ms_loc *loc, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
+    if (d->recording) {
+        log_record(d, loc, 'e', fmt, ap);
+        va_end(ap);
+        return;
+    }
     int rep = repeated(d, loc, "error", fmt, ap);
     va_end(ap);
     d->nerr++;
@@ -93,6 +156,11 @@ void ms_warning(ms_diag *d, const ms_loc *loc, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
+    if (d->recording) {
+        log_record(d, loc, 'w', fmt, ap);
+        va_end(ap);
+        return;
+    }
     int rep = repeated(d, loc, "warning", fmt, ap);
     va_end(ap);
     if (rep) return;
@@ -106,6 +174,11 @@ void ms_note(ms_diag *d, const ms_loc *loc, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
+    if (d->recording) {
+        log_record(d, loc, 'n', fmt, ap);
+        va_end(ap);
+        return;
+    }
     int rep = repeated(d, loc, "note", fmt, ap);
     va_end(ap);
     if (rep) return;

@@ -27,6 +27,11 @@ typedef struct ms_diag {
      * messages' hashes, of any size. */
     unsigned long long *seen;
     int nseen, capseen;
+    /* recording: every message is kept (counted, not printed) as it would
+     * be reported, for ms_diag_replay elsewhere (a worker process's) */
+    int recording;
+    char *log;
+    size_t nlog, caplog;
 } ms_diag;
 
 void ms_diag_init(ms_diag *d);
@@ -35,6 +40,13 @@ void ms_diag_free(ms_diag *d);
 void ms_error(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 void ms_warning(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 void ms_note(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* A recording diagnostics set (ms_diag_free releases its log). */
+void ms_diag_record(ms_diag *d);
+/* The messages of a recording's log (n bytes), reported to d in their
+ * order, as if they were reported to d at first. The log's locations point
+ * into the files of the process that recorded it: a process forked from
+ * this one, whose memory they share. */
+void ms_diag_replay(ms_diag *d, const char *log, size_t n);
 /* Print the "too many errors" tail if errors were suppressed. */
 void ms_diag_finish(ms_diag *d);
 
