@@ -1,6 +1,9 @@
 #include "ahead.h"
 #include <errno.h>
+#include <malloc.h>
 #include <poll.h>
+#include <stdatomic.h>
+#include <sys/mman.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,13 +31,19 @@ struct ms_ahead {
     char phase[96];   /* the progress line's text, while the jobs run */
 };
 
-/* A worker under way: its job, process, pipe and what it sent so far. */
+/* A worker: its process, pipe and what it sent that is not yet read. */
 typedef struct slot {
-    int job, fd;
+    int fd;
     pid_t pid;
     char *buf;
     size_t n, cap;
 } slot;
+
+/* Shared by the workers: the next job to take, and who took each (worker + 1). */
+typedef struct shared {
+    atomic_int next;
+    int owner[];
+} shared;
 
 ms_ahead *ms_ahead_new(void) { return ms_xcalloc(1, sizeof(ms_ahead)); }
 
@@ -86,8 +95,11 @@ static int write_all(int fd, const void *p, size_t n)
     return 0;
 }
 
-/* The worker: the job, then its answer down the pipe; never returns. */
-_Noreturn static void worker(const job *jb, int fd, pid_t parent)
+/* A worker: jobs taken one after another (the serial run's order within
+ * it, and its memory used again) until none is left, each answer down the
+ * pipe as [job, rc, log's length, log, result's length, result]; never
+ * returns. */
+_Noreturn static void worker(ms_ahead *a, shared *sh, int w, int fd, pid_t parent)
 {
     /* it ends with the run, whatever ends that (a signal, a kill) */
     prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -100,130 +112,143 @@ _Noreturn static void worker(const job *jb, int fd, pid_t parent)
     omp_set_max_active_levels(0);
     omp_set_num_threads(1);
 #endif
-    ms_diag d;
-    ms_diag_record(&d);
-    void *data = NULL;
-    size_t ndata = 0;
-    int rc = jb->fn(jb->arg, &d, &data, &ndata);
-    int bad = write_all(fd, &rc, sizeof rc) || write_all(fd, &d.nlog, sizeof d.nlog) ||
+    /* freed memory kept for the next job, not given back and faulted in again */
+    mallopt(M_MMAP_THRESHOLD, 32 << 20);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+    int bad = 0;
+    for (int k; !bad && (k = atomic_fetch_add(&sh->next, 1)) < a->n;) {
+        sh->owner[k] = w + 1;
+        ms_diag d;
+        ms_diag_record(&d);
+        void *data = NULL;
+        size_t ndata = 0;
+        job *jb = &a->j[k];
+        int rc = jb->fn(jb->arg, &d, &data, &ndata);
+        bad = write_all(fd, &k, sizeof k) || write_all(fd, &rc, sizeof rc) || write_all(fd, &d.nlog, sizeof d.nlog) ||
               write_all(fd, d.log, d.nlog) || write_all(fd, &ndata, sizeof ndata) || write_all(fd, data, ndata);
+        free(data);
+        ms_diag_free(&d);
+        if (jb->free_arg) jb->free_arg(jb->arg);   /* this process's copy of it */
+        jb->free_arg = NULL;
+    }
     _exit(bad ? 1 : 0);   /* no stdio, no atexit: the run's buffers and files are the parent's */
 }
 
-static int start(slot *s, int k, const ms_ahead *a, const slot *all, int nslot)
+/* The answers whole in a worker's buffer, into the store; the rest kept. */
+static void take_answers(slot *s, const ms_ahead *a, ms_store *store, unsigned char *answered)
 {
-    int fd[2];
-    if (pipe(fd)) return -1;
-    fflush(NULL);   /* nothing buffered is written twice */
-    pid_t parent = getpid(), p = fork();
-    if (p < 0) {
-        close(fd[0]);
-        close(fd[1]);
-        return -1;
+    size_t at = 0;
+    for (;;) {
+        int k, rc;
+        size_t nlog, ndata, head = sizeof k + sizeof rc + sizeof nlog;
+        if (s->n - at < head) break;
+        memcpy(&k, s->buf + at, sizeof k);
+        memcpy(&rc, s->buf + at + sizeof k, sizeof rc);
+        memcpy(&nlog, s->buf + at + sizeof k + sizeof rc, sizeof nlog);
+        if (s->n - at - head < nlog + sizeof ndata) break;
+        memcpy(&ndata, s->buf + at + head + nlog, sizeof ndata);
+        if (s->n - at - head - nlog - sizeof ndata < ndata) break;
+        ms_ahead_result *r = ms_xcalloc(1, sizeof *r);
+        r->rc = rc;
+        r->log = ms_xmalloc(nlog ? nlog : 1);
+        memcpy(r->log, s->buf + at + head, nlog);
+        r->nlog = nlog;
+        r->data = ms_xmalloc(ndata ? ndata : 1);
+        memcpy(r->data, s->buf + at + head + nlog + sizeof ndata, ndata);
+        r->ndata = ndata;
+        if (k >= 0 && k < a->n && !answered[k]) {
+            answered[k] = 1;
+            ms_store_put(store, MS_STORE_AHEAD, a->j[k].key, r, free_result, 0);
+        } else free_result(r);
+        at += head + nlog + sizeof ndata + ndata;
     }
-    if (p == 0) {
-        close(fd[0]);
-        for (int i = 0; i < nslot; i++)
-            if (all[i].job >= 0) close(all[i].fd);   /* the other workers' pipes */
-        worker(&a->j[k], fd[1], parent);
-    }
-    close(fd[1]);
-    *s = (slot){k, fd[0], p, NULL, 0, 0};
-    return 0;
+    memmove(s->buf, s->buf + at, s->n - at);
+    s->n -= at;
 }
 
-/* A worker's pipe at its end: its outcome parsed into the store. */
-static void finish(slot *s, const ms_ahead *a, ms_store *store)
+/* A worker's pipe at its end: the jobs it took and did not answer (it
+ * died in them) are kept as its way of ending. */
+static void finish(slot *s, int w, const shared *sh, const ms_ahead *a, ms_store *store, unsigned char *answered)
 {
     close(s->fd);
+    s->fd = -1;
     int ws = 0;
     pid_t got;
     while ((got = waitpid(s->pid, &ws, 0)) < 0 && errno == EINTR) {}
-    ms_ahead_result *r = ms_xcalloc(1, sizeof *r);
-    size_t at = 0, len;
-    const char *b = s->buf;
-    int whole = 0;
-    if (s->n >= sizeof r->rc + sizeof len) {
-        memcpy(&r->rc, b, sizeof r->rc);
-        memcpy(&len, b + sizeof r->rc, sizeof len);
-        at = sizeof r->rc + sizeof len;
-        if (len <= s->n - at) {
-            r->log = ms_xmalloc(len ? len : 1);
-            memcpy(r->log, b + at, len);
-            r->nlog = len;
-            at += len;
-            if (s->n - at >= sizeof len) {
-                memcpy(&len, b + at, sizeof len);
-                at += sizeof len;
-                if (len == s->n - at) {
-                    r->data = ms_xmalloc(len ? len : 1);
-                    memcpy(r->data, b + at, len);
-                    r->ndata = len;
-                    whole = 1;
-                }
-            }
+    int died = got != s->pid ? 1000 + 255 : WIFSIGNALED(ws) ? WTERMSIG(ws) : 1000 + WEXITSTATUS(ws);
+    for (int k = 0; k < a->n; k++)
+        if (sh->owner[k] == w + 1 && !answered[k]) {
+            ms_ahead_result *r = ms_xcalloc(1, sizeof *r);
+            r->died = died;
+            answered[k] = 1;
+            ms_store_put(store, MS_STORE_AHEAD, a->j[k].key, r, free_result, 0);
         }
-    }
-    if (got != s->pid) r->died = 1000 + 255;
-    else if (WIFSIGNALED(ws)) r->died = WTERMSIG(ws);
-    else if (WEXITSTATUS(ws) || !whole) r->died = 1000 + WEXITSTATUS(ws);
-    if (r->died) {   /* nothing of a broken answer is used */
-        free(r->log);
-        free(r->data);
-        r->log = r->data = NULL;
-        r->nlog = r->ndata = 0;
-    }
-    ms_store_put(store, MS_STORE_AHEAD, a->j[s->job].key, r, free_result, 0);
     free(s->buf);
     s->buf = NULL;
-    s->job = -1;
 }
 
 void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
 {
-    if (nproc < 1) nproc = 1;
     if (nproc > a->n) nproc = a->n;
-    if (!nproc) return;
-    slot *s = ms_xmalloc((size_t)nproc * sizeof *s);
+    if (nproc < 1) return;
+    size_t bytes = sizeof(shared) + sizeof(int) * (size_t)a->n;
+    shared *sh = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
+    if (sh == MAP_FAILED) ms_oom();
+    atomic_init(&sh->next, 0);
+    slot *s = ms_xcalloc((size_t)nproc, sizeof *s);
     struct pollfd *pf = ms_xmalloc((size_t)nproc * sizeof *pf);
-    for (int i = 0; i < nproc; i++) s[i].job = -1;
-    int next = 0, running = 0, done = 0;
-    for (;;) {
-        for (int i = 0; i < nproc && next < a->n; i++)
-            if (s[i].job < 0) {
-                if (start(&s[i], next, a, s, nproc)) { next++; continue; }   /* left to its variant */
-                next++;
-                running++;
-            }
+    unsigned char *answered = ms_xcalloc((size_t)a->n, 1);
+    int running = 0;
+    fflush(NULL);   /* nothing buffered is written twice */
+    for (int w = 0; w < nproc; w++) {
+        int fd[2];
+        s[w].fd = -1;
+        if (pipe(fd)) break;
+        pid_t parent = getpid(), p = fork();
+        if (p < 0) { close(fd[0]); close(fd[1]); break; }   /* fewer workers; none: the variants do the work */
+        if (p == 0) {
+            close(fd[0]);
+            for (int i = 0; i < w; i++) close(s[i].fd);   /* the other workers' pipes */
+            worker(a, sh, w, fd[1], parent);
+        }
+        close(fd[1]);
+        s[w] = (slot){fd[0], p, NULL, 0, 0};
+        running++;
+    }
+    while (running) {
+        int np = 0, done = 0;
+        for (int k = 0; k < a->n; k++) done += answered[k];
         if (prog) {
-            snprintf(a->phase, sizeof a->phase, "%d of %d models, %d processes", done, a->n, running);
+            snprintf(a->phase, sizeof a->phase, "%d of %d models done, %d processes", done, a->n, running);
             ms_progress_fea(prog, a->phase);
         }
-        if (!running) break;
-        int np = 0;
-        for (int i = 0; i < nproc; i++)
-            if (s[i].job >= 0) pf[np++] = (struct pollfd){s[i].fd, POLLIN, 0};
+        for (int w = 0; w < nproc; w++)
+            if (s[w].fd >= 0) pf[np++] = (struct pollfd){s[w].fd, POLLIN, 0};
         if (poll(pf, (nfds_t)np, -1) < 0) {
             if (errno == EINTR) continue;
             ms_oom();   /* poll fails only for want of memory here */
         }
-        for (int i = 0, q = 0; i < nproc; i++) {
-            if (s[i].job < 0) continue;
-            short ev = pf[q++].revents;
-            if (!ev) continue;
-            if (s[i].n + 65536 > s[i].cap) {
-                s[i].cap = 2 * s[i].cap + 65536;
-                s[i].buf = ms_xrealloc(s[i].buf, s[i].cap);
+        for (int w = 0, q = 0; w < nproc; w++) {
+            if (s[w].fd < 0) continue;
+            if (!pf[q++].revents) continue;
+            if (s[w].n + 65536 > s[w].cap) {
+                s[w].cap = 2 * s[w].cap + 65536;
+                s[w].buf = ms_xrealloc(s[w].buf, s[w].cap);
             }
-            ssize_t got = read(s[i].fd, s[i].buf + s[i].n, s[i].cap - s[i].n);
+            ssize_t got = read(s[w].fd, s[w].buf + s[w].n, s[w].cap - s[w].n);
             if (got < 0 && errno == EINTR) continue;
-            if (got > 0) { s[i].n += (size_t)got; continue; }
-            finish(&s[i], a, store);   /* its end (or a read that fails: the same) */
+            if (got > 0) {
+                s[w].n += (size_t)got;
+                take_answers(&s[w], a, store, answered);
+                continue;
+            }
+            finish(&s[w], w, sh, a, store, answered);   /* its end (or a read that fails: the same) */
             running--;
-            done++;
         }
     }
     if (prog) ms_progress_fea(prog, NULL);
+    munmap(sh, bytes);
+    free(answered);
     free(pf);
     free(s);
 }
