@@ -28,7 +28,7 @@ typedef struct job {
 struct ms_ahead {
     job *j;
     int n, cap;
-    char phase[96];   /* the progress line's text, while the jobs run */
+    char phase[2][64];   /* the progress line's text, while the jobs run: one written, the other shown */
 };
 
 /* A worker: its process, pipe and what it sent that is not yet read. */
@@ -219,8 +219,9 @@ void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
         int np = 0, done = 0;
         for (int k = 0; k < a->n; k++) done += answered[k];
         if (prog) {
-            snprintf(a->phase, sizeof a->phase, "%d of %d models done, %d processes", done, a->n, running);
-            ms_progress_fea(prog, a->phase);
+            char *ph = a->phase[done % 2];
+            snprintf(ph, sizeof a->phase[0], "%d workers, %d of %d models done", running, done, a->n);
+            ms_progress_fea(prog, ph);
         }
         for (int w = 0; w < nproc; w++)
             if (s[w].fd >= 0) pf[np++] = (struct pollfd){s[w].fd, POLLIN, 0};
