@@ -289,6 +289,13 @@ static void print_stats(const ms_common *cm)
             s->t_eval, s->t_prep, s->t_load, s->t_factor, s->t_quant, s->t_output);
 }
 
+/* --shard K/N's slice of n variants: its count, its first in *first (all of them without shards). */
+static int slice(int n, int k, int nshard, int *first)
+{
+    *first = nshard ? (int)((long long)n * (k - 1) / nshard) : 0;
+    return nshard ? (int)((long long)n * k / nshard) - *first : n;
+}
+
 int ms_cmd_run(int argc, char **argv)
 {
     const char *deck = NULL, *outpath = NULL, *format = "csv", *measpath = NULL, *doepath = NULL, *optpath = NULL,
@@ -419,6 +426,15 @@ int ms_cmd_run(int argc, char **argv)
         ms_run rr = {base, ndefs, NULL};
         confirmctx c = {L.design, &cm, NULL, ms_xcalloc((size_t)nm + 1, sizeof(double)), NULL,
                         ms_xcalloc((size_t)nm + 1, 1), NULL};
+        int sfirst, scount = slice(V.n, shard_k, shard_n, &sfirst);
+        if (!opt && !spread) {
+            /* the reference's FEA model beside the first variants', in worker processes */
+            ms_run *both = ms_xmalloc(sizeof *both * (size_t)(scount + 1));
+            both[0] = rr;
+            memcpy(both + 1, runs + sfirst, sizeof *both * (size_t)scount);
+            ms_batch_ahead(L.design, both, 1 + scount, &cm);
+            free(both);
+        }
         rc = ms_batch(L.design, &rr, 1, 0, NULL, ref_sink, &c, &cm);
         x.ref = c.y;
         free(c.ok);
@@ -448,12 +464,10 @@ int ms_cmd_run(int argc, char **argv)
         rc = 2;
         goto done;
     }
-    int first = 0, count = V.n;
+    int first, count = slice(V.n, shard_k, shard_n, &first);
     if (shard_n) {
         /* the K-th of N contiguous slices; each file opens with a record of the deck and the slice (and its
          * last line says it is complete), which msspice merge checks */
-        first = (int)((long long)V.n * (shard_k - 1) / shard_n);
-        count = (int)((long long)V.n * shard_k / shard_n) - first;
         uint64_t h = L.design->digest;   /* the deck's files and the data files it names */
         for (int i = 0; i < ndefs; i++) h = ms_hash_str(h, defs[i]);
         h = ms_hash(h, &digits, sizeof digits);

@@ -28,7 +28,6 @@ typedef struct job {
 struct ms_ahead {
     job *j;
     int n, cap;
-    char phase[2][64];   /* the progress line's text, while the jobs run: one written, the other shown */
 };
 
 /* A worker: its process, pipe and what it sent that is not yet read. */
@@ -218,11 +217,7 @@ void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
     while (running) {
         int np = 0, done = 0;
         for (int k = 0; k < a->n; k++) done += answered[k];
-        if (prog) {
-            char *ph = a->phase[done % 2];
-            snprintf(ph, sizeof a->phase[0], "%d workers, %d of %d models done", running, done, a->n);
-            ms_progress_fea(prog, ph);
-        }
+        if (prog) ms_progress_ahead(prog, done, a->n, running);
         for (int w = 0; w < nproc; w++)
             if (s[w].fd >= 0) pf[np++] = (struct pollfd){s[w].fd, POLLIN, 0};
         if (poll(pf, (nfds_t)np, -1) < 0) {
@@ -247,7 +242,7 @@ void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
             running--;
         }
     }
-    if (prog) ms_progress_fea(prog, NULL);
+    if (prog) ms_progress_ahead(prog, a->n, 0, 0);
     munmap(sh, bytes);
     free(answered);
     free(pf);

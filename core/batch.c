@@ -96,10 +96,27 @@ static void solve_ahead(ms_values **vals, int nc, int nt, ms_common *cm, ms_stor
 {
     double t0 = cm->timing ? ms_now() : 0;
     ms_ahead *a = ms_ahead_new();
-    for (int j = 0; j < nc; j++) ms_values_plan(vals[j], cm, store, a);
+    for (int j = 0; j < nc; j++)
+        if (vals[j]) ms_values_plan(vals[j], cm, store, a);
     if (ms_ahead_count(a) > 1) ms_ahead_run(a, nt, store, &cm->prog);
     ms_ahead_free(&a);
     if (cm->timing) cm->st.t_prep += ms_now() - t0;
+}
+
+void ms_batch_ahead(const ms_design *d, const ms_run *runs, int n, ms_common *cm)
+{
+    int nt = nthreads(cm);
+    if (nt < 2 || n < 1) return;
+    if (n > CHUNK) n = CHUNK;
+    if (!cm->store) cm->store = ms_store_new();
+    ms_values **vals = ms_xcalloc((size_t)n, sizeof *vals);
+#pragma omp parallel for schedule(dynamic, 8) num_threads(nt)
+    for (int j = 0; j < n; j++) vals[j] = eval_quiet(d, &runs[j], cm, NULL);
+    ms_progress_start(&cm->prog, cm->progress, n);
+    solve_ahead(vals, n, nt, cm, cm->store);
+    ms_progress_end(&cm->prog);
+    for (int j = 0; j < n; j++) ms_values_free(&vals[j]);
+    free(vals);
 }
 
 int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,

@@ -29,5 +29,11 @@ typedef int (*ms_sink)(void *ctx, int i, const ms_values *v, const ms_result *r)
  * results (raw output). pre may be NULL. */
 int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
              ms_common *cm);
+/* The FEA models of runs (the first chunk of them), solved ahead in worker
+ * processes into the run's store (cm->store) and reported nothing: for a
+ * batch that will run them after another (the reference design a ref()
+ * measure runs first, alone), so that its models are solved beside the
+ * reference's. A run whose values are bad is left to its batch. */
+void ms_batch_ahead(const ms_design *d, const ms_run *runs, int n, ms_common *cm);
 
 #endif

@@ -15,6 +15,7 @@ void ms_progress_start(ms_progress *p, int want, long total)
     p->prepared = 0;
     p->tprep = p->prep_t0 = 0;
     p->fea_phase = NULL;
+    p->ahead_n = p->ahead_done = p->ahead_workers = 0;
     p->ticking = 0;
     pthread_mutex_init(&p->lock, NULL);
 }
@@ -28,11 +29,19 @@ static void *tick(void *arg)
         struct timespec ts = {0, 200000000};
         nanosleep(&ts, NULL);
         pthread_mutex_lock(&p->lock);
-        int go = p->fea_phase != NULL;
+        int go = p->fea_phase != NULL || p->ahead_n > 0;
         if (go) draw(p);
         pthread_mutex_unlock(&p->lock);
         if (!go) return NULL;
     }
+}
+
+/* The thread that redraws the line while an FEA solve runs: started, or
+ * ended (it ends by itself once nothing runs). */
+static void ticker(ms_progress *p, int on)
+{
+    if (on && !p->ticking) p->ticking = !pthread_create(&p->ticker, NULL, tick, p);
+    else if (!on && p->ticking) { pthread_join(p->ticker, NULL); p->ticking = 0; }
 }
 
 void ms_progress_fea(ms_progress *p, const char *phase)
@@ -43,8 +52,18 @@ void ms_progress_fea(ms_progress *p, const char *phase)
     p->last = 0;                 /* redraw now (after the first second) */
     draw(p);
     pthread_mutex_unlock(&p->lock);
-    if (phase && !p->ticking) p->ticking = !pthread_create(&p->ticker, NULL, tick, p);
-    else if (!phase && p->ticking) { pthread_join(p->ticker, NULL); p->ticking = 0; }
+    ticker(p, phase != NULL);
+}
+
+void ms_progress_ahead(ms_progress *p, int done, int n, int workers)
+{
+    if (!p->on) return;
+    pthread_mutex_lock(&p->lock);
+    p->ahead_n = n, p->ahead_done = done, p->ahead_workers = workers;
+    p->last = 0;
+    draw(p);
+    pthread_mutex_unlock(&p->lock);
+    ticker(p, n > 0);
 }
 
 void ms_progress_update(ms_progress *p)
@@ -67,6 +86,13 @@ static void draw(ms_progress *p)
         snprintf(left, sizeof left, l < 10 ? ", %.1f s left" : ", %.0f s left", l);
     }
     char fea[96] = "";
+    if (p->ahead_n > 0) {
+        fprintf(stderr, "\rmsspice: FEA of %d models in %d worker processes, %d done, %.1f s\033[K", p->ahead_n,
+                p->ahead_workers, p->ahead_done, el);
+        fflush(stderr);
+        p->shown = 1;
+        return;
+    }
     if (p->fea_phase || (p->fea && p->prepared < p->total && !done)) {
         /* the FEA phase: the variant whose tables are being made, and the
          * time left at the mean of those made so far (an upper bound: a later

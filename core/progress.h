@@ -16,6 +16,7 @@ typedef struct ms_progress {
     long prepared;               /* variants prepared (their FEA tables made) */
     double tprep, prep_t0;       /* time spent preparing them; the current one's start */
     const char *fea_phase;       /* the phase of the FEA solve under way, NULL if none */
+    int ahead_n, ahead_done, ahead_workers;   /* FEA models solved ahead in worker processes (0: none now) */
     /* while an FEA solve runs, a thread redraws the line (its phases take minutes) */
     pthread_mutex_t lock;
     pthread_t ticker;
@@ -29,6 +30,9 @@ void ms_progress_update(ms_progress *p);
 void ms_progress_end(ms_progress *p);
 /* The FEA solve under way enters a phase ("modes"; NULL: it ended): shown at once. */
 void ms_progress_fea(ms_progress *p, const char *phase);
+/* FEA models solved ahead in worker processes: done of n, in workers
+ * processes (n 0: they ended). */
+void ms_progress_ahead(ms_progress *p, int done, int n, int workers);
 /* A variant's preparation (its FEA) begins, and ends: the line counts them
  * and estimates the time left from their mean. */
 void ms_progress_prep_begin(ms_progress *p);

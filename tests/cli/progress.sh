@@ -31,10 +31,15 @@ YZFEA zms m 0 model=dia
 .print ac vm(m)
 .end
 EOD
-script -qec "$MSSPICE run $t/fea.cir --no-cache -o /dev/null" "$t/typescript2" > /dev/null 2>&1
+script -qec "$MSSPICE run $t/fea.cir --no-cache -j 1 -o /dev/null" "$t/typescript2" > /dev/null 2>&1
 tr '\r' '\n' < "$t/typescript2" > "$t/lines2"
 grep -Eq '^msspice: FEA of variant [1-4]/4 \(solve [1-4]: (mesh and matrices|modes|response)\), [0-9.]+ s' "$t/lines2" ||
     { echo "no FEA progress line:"; cat -v "$t/typescript2"; exit 1; }
 grep -Eq '^msspice: FEA of variant [2-4]/4 .*, at most [0-9]+ s left' "$t/lines2" ||
     { echo "no time left in the FEA phase:"; cat -v "$t/typescript2"; exit 1; }
+# -j 2: the four models in two worker processes, counted as they end
+script -qec "$MSSPICE run $t/fea.cir --no-cache -j 2 -o /dev/null" "$t/typescript3" > /dev/null 2>&1
+tr '\r' '\n' < "$t/typescript3" > "$t/lines3"
+grep -Eq '^msspice: FEA of 4 models in 2 worker processes, [0-3] done, [0-9.]+ s' "$t/lines3" ||
+    { echo "no workers' progress line:"; cat -v "$t/typescript3"; exit 1; }
 echo pass
