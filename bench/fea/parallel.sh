@@ -2,10 +2,12 @@
 # FEA variants in parallel: studies of distinct diaphragms, cold cache, at
 # -j 1 and -j 2 (-j N solves a chunk's distinct FEA models in N worker
 # processes), side by side:
-#   l9    netlists/microspeaker-taguchi.cir: the thesis's Taguchi L9 (9
-#         array runs and the reference design, 10 distinct models)
+#   l9    netlists/microspeaker-taguchi.cir --doe: the thesis's Taguchi L9
+#         (the reference design, 9 array runs, 8 confirmation runs: 18
+#         variants, 15 distinct models; the reference's and the runs' in one
+#         set of workers, the confirmations' in another)
 #   doe27 the same deck with a full 3x3x3 design over hd, hr and tt in
-#         place of the L9 (27 distinct models)
+#         place of the L9 (the reference and 27 runs: 28 distinct models)
 # Every round runs each (study, -j) once, the order rotating from round to
 # round, each on an empty cache (MSSPICE_CACHE a fresh directory). Figures
 # are medians over RUNS rounds of wall time and CPU time (user + sys of the
@@ -49,11 +51,12 @@ while [ $round -le "$RUNS" ]; do
     for c in "$@"; do
         s=${c%:*}; j=${c#*:}
         rm -rf "$tmp/cache"
-        MSSPICE_CACHE="$tmp/cache" $TIME -f '%e %U %S %M' -o "$tmp/t.$s-$j.$round" "$MSSPICE" run "$tmp/$s.cir" \
+        MSSPICE_CACHE="$tmp/cache" $TIME -f '%e %U %S %M' -o "$tmp/t.$s-$j.$round" "$MSSPICE" run "$tmp/$s.cir" $([ $s = l9 ] && echo --doe "$tmp/$s-$j.doe") \
             -j "$j" --digits 17 --stats -o "$tmp/$s-$j.csv" --meas "$tmp/$s-$j.meas" 2> "$tmp/$s-$j.err" ||
             { cat "$tmp/$s-$j.err"; die "$s at -j $j failed"; }
         if [ $round = 1 ]; then
             cp "$tmp/$s-$j.csv" "$tmp/$s-$j.first.csv"; cp "$tmp/$s-$j.meas" "$tmp/$s-$j.first.meas"
+            if [ -f "$tmp/$s-$j.doe" ]; then cp "$tmp/$s-$j.doe" "$tmp/$s-$j.first.doe"; fi
             grep -v '^msspice: seconds:' "$tmp/$s-$j.err" > "$tmp/$s-$j.first.err"
         fi
     done
@@ -71,8 +74,9 @@ for s in $STUDIES; do
     w1=$(med "$s-1" 1); w2=$(med "$s-2" 1); c1=$(med "$s-1" 2); c2=$(med "$s-2" 2)
     awk -v s="$s" -v w1="$w1" -v w2="$w2" -v c1="$c1" -v c2="$c2" \
         'BEGIN {printf "%s: -j 2 is %.2fx -j 1 in wall time; CPU -j 2 / -j 1 = %.3f\n", s, w1 / w2, c2 / c1}'
-    for x in csv meas err; do
+    for x in csv meas err doe; do
+        [ -f "$tmp/$s-1.first.$x" ] || continue
         cmp -s "$tmp/$s-1.first.$x" "$tmp/$s-2.first.$x" || die "$s: the -j 2 run's .$x differs from -j 1's"
     done
-    echo "$s: -j 2's output, .meas table and standard error are -j 1's bytes"
+    echo "$s: -j 2's output, .meas table, --doe analysis and standard error are -j 1's bytes"
 done
