@@ -123,8 +123,8 @@ _Noreturn static void worker(ms_ahead *a, shared *sh, int w, int fd, pid_t paren
         size_t ndata = 0;
         job *jb = &a->j[k];
         int rc = jb->fn(jb->arg, &d, &data, &ndata);
-        bad = write_all(fd, &k, sizeof k) || write_all(fd, &rc, sizeof rc) || write_all(fd, &d.nlog, sizeof d.nlog) ||
-              write_all(fd, d.log, d.nlog) || write_all(fd, &ndata, sizeof ndata) || write_all(fd, data, ndata);
+        bad = write_all(fd, &k, sizeof k) || write_all(fd, &rc, sizeof rc) || write_all(fd, &d.log.n, sizeof d.log.n) ||
+              write_all(fd, d.log.s, d.log.n) || write_all(fd, &ndata, sizeof ndata) || write_all(fd, data, ndata);
         free(data);
         ms_diag_free(&d);
         if (jb->free_arg) jb->free_arg(jb->arg);   /* this process's copy of it */

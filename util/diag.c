@@ -13,8 +13,7 @@ void ms_diag_init(ms_diag *d)
     d->capseen = 0;
     d->max_errors = 50;
     d->recording = 0;
-    d->log = NULL;
-    d->nlog = d->caplog = 0;
+    d->log = (ms_buf){0};
 }
 
 void ms_diag_record(ms_diag *d)
@@ -28,24 +27,12 @@ void ms_diag_free(ms_diag *d)
     free(d->seen);
     d->seen = NULL;
     d->nseen = d->capseen = 0;
-    free(d->log);
-    d->log = NULL;
-    d->nlog = d->caplog = 0;
+    ms_buf_free(&d->log);
 }
 
 /* A record: the kind's letter, whether it has a location, the location (its file's address, line and
  * column), the message's length and text. */
 typedef struct record { char kind, hasloc; const ms_srcfile *file; int line, col; size_t len; } record;
-
-static void log_put(ms_diag *d, const void *p, size_t n)
-{
-    if (d->nlog + n > d->caplog) {
-        d->caplog = 2 * (d->nlog + n) + 256;
-        d->log = ms_xrealloc(d->log, d->caplog);
-    }
-    memcpy(d->log + d->nlog, p, n);
-    d->nlog += n;
-}
 
 static void log_record(ms_diag *d, const ms_loc *loc, char kind, const char *fmt, va_list ap)
 {
@@ -53,8 +40,8 @@ static void log_record(ms_diag *d, const ms_loc *loc, char kind, const char *fmt
     int n = vasprintf(&text, fmt, ap);
     if (n < 0) ms_oom();
     record r = {kind, loc != NULL, loc ? loc->file : NULL, loc ? loc->line : 0, loc ? loc->col : 0, (size_t)n};
-    log_put(d, &r, sizeof r);
-    log_put(d, text, (size_t)n);
+    ms_buf_put(&d->log, (const char *)&r, sizeof r);
+    ms_buf_put(&d->log, text, (size_t)n);
     free(text);
     if (kind == 'e') d->nerr++;
     else if (kind == 'w') d->nwarn++;

@@ -4,6 +4,7 @@
 #ifndef MS_DIAG_H
 #define MS_DIAG_H
 #include <stdio.h>
+#include "csv.h"
 
 typedef struct ms_srcfile {
     const char *path;                 /* as opened (relative to cwd) */
@@ -30,8 +31,7 @@ typedef struct ms_diag {
     /* recording: every message is kept (counted, not printed) as it would
      * be reported, for ms_diag_replay elsewhere (a worker process's) */
     int recording;
-    char *log;
-    size_t nlog, caplog;
+    ms_buf log;
 } ms_diag;
 
 void ms_diag_init(ms_diag *d);
