@@ -245,6 +245,13 @@ static void print_stats(const ms_common *cm)
             s->t_eval, s->t_prep, s->t_load, s->t_factor, s->t_quant, s->t_output);
 }
 
+/* --shard K/N's slice of n variants: its count, its first in *first (all of them without shards). */
+static int slice(int n, int k, int nshard, int *first)
+{
+    *first = nshard ? (int)((long long)n * (k - 1) / nshard) : 0;
+    return nshard ? (int)((long long)n * k / nshard) - *first : n;
+}
+
 int ms_cmd_run(int argc, char **argv)
 {
     const char *deck = NULL, *outpath = NULL, *format = "csv", *measpath = NULL, *doepath = NULL, *optpath = NULL,
@@ -371,6 +378,15 @@ int ms_cmd_run(int argc, char **argv)
         ms_note(&L.d, NULL, "%s runs on rank 0 alone: MPI ranks share the variants of .step and .doe and the "
                 "evaluations of .optimize", x.ally ? "a run with --doe" : x.raw ? "raw output" : "a shard");
     }
+    if (ms_meas_uses_ref(L.design) && !opt && !spread) {
+        /* the reference's FEA model beside the first variants', in worker processes */
+        int sfirst, scount = slice(V.n, shard_k, shard_n, &sfirst);
+        ms_run *both = ms_xmalloc(sizeof *both * (size_t)(scount + 1));
+        both[0] = (ms_run){base, ndefs, NULL};
+        memcpy(both + 1, P.runs + sfirst, sizeof *both * (size_t)scount);
+        ms_batch_ahead(L.design, both, 1 + scount, &cm);
+        ms_free(both);
+    }
     if ((rc = ms_plan_ref(L.design, base, ndefs, &x.ref, &cm))) goto done;   /* ref(): the deck's own values, once */
     if (opt) {
         /* the search, then its start and its optimum as the two variants of the output */
@@ -395,12 +411,10 @@ int ms_cmd_run(int argc, char **argv)
         rc = 2;
         goto done;
     }
-    int first = 0, count = V.n;
+    int first, count = slice(V.n, shard_k, shard_n, &first);
     if (shard_n) {
         /* the K-th of N contiguous slices; each file opens with a record of the deck and the slice (and its
          * last line says it is complete), which msspice merge checks */
-        first = (int)((long long)V.n * (shard_k - 1) / shard_n);
-        count = (int)((long long)V.n * shard_k / shard_n) - first;
         uint64_t h = L.design->digest;   /* the deck's files and the data files it names */
         for (int i = 0; i < ndefs; i++) h = ms_hash_str(h, defs[i]);
         h = ms_hash(h, &digits, sizeof digits);

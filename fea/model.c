@@ -773,6 +773,32 @@ static void cache_write(const char *path, uint64_t key, const ms_bytes *ck, int 
     ms_free(pay.b);
 }
 
+/* The cache entry of a model's mobility over f: its key's bytes (*ck, to
+ * free), their hash and the entry's path in cache_dir (NULL: no cache). */
+static char *entry_of(const fea_model *fm, const double *f, int nf, const char *cache_dir, ms_bytes *ck,
+                      uint64_t *key)
+{
+    canon_key(fm, f, nf, ck);
+    *key = ms_hash(MS_HASH_INIT, ck->b, ck->n);
+    return cache_dir ? ms_cache_path(cache_dir, *key, "zfea") : NULL;
+}
+
+int fea_model_cached(const fea_model *fm, const double *f, int nf, const char *cache_dir)
+{
+    if (!cache_dir) return 0;
+    ms_bytes ck;
+    uint64_t key;
+    char *path = entry_of(fm, f, nf, cache_dir, &ck, &key);
+    int nv = 4 * nf + 3, nwarp = 0;
+    double complex *buf = ms_xmalloc(sizeof *buf * (size_t)nv);
+    const char *why = NULL;
+    int r = cache_read(path, key, &ck, nv, buf, &nwarp, &why) == 0;
+    ms_free(buf);
+    ms_free(path);
+    ms_free(ck.b);
+    return r;
+}
+
 static int mobility(fea_model *fm, const double *f, int nf, const char *path, uint64_t key,
                     const ms_bytes *ck, fea_ports *out, ms_diag *d, const ms_loc *loc);
 
@@ -812,9 +838,8 @@ int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache
             }
     }
     ms_bytes ck;
-    canon_key(fm, f, nf, &ck);
-    uint64_t key = ms_hash(MS_HASH_INIT, ck.b, ck.n);
-    char *path = cache_dir ? ms_cache_path(cache_dir, key, "zfea") : NULL;
+    uint64_t key;
+    char *path = entry_of(fm, f, nf, cache_dir, &ck, &key);
     int r = mobility(fm, f, nf, path, key, &ck, out, d, loc);
     ms_free(path);
     ms_free(ck.b);
