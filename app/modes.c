@@ -92,8 +92,7 @@ static int ods(fea_model *fm, const double *f, int nf, const char *png, fields *
     }
     double fmax = 0;
     for (int i = 0; i < nf; i++) if (f[i] > fmax) fmax = f[i];
-    double want = fm->nmodes ? 0 : fm->modes_factor * (fmax > fm->ftop ? fmax : fm->ftop);
-    if (fea_model_modes(fm, fm->nmodes ? fm->nmodes : 12, want, d, &fm->card.loc)) return 2;
+    if (fea_model_sweep_modes(fm, fmax, d, &fm->card.loc)) return 2;
     const fea_system *s = &fm->sys;
     double *wc = ms_xmalloc(sizeof(double) * (size_t)(s->n ? s->n : 1));
     fea_coil_weights(s, wc);

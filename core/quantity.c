@@ -145,7 +145,7 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
                       ms_diag *dg)
 {
     p->elems = ms_alloc(c->arena, (size_t)(nargs > 0 ? nargs : 1) * sizeof *p->elems);
-    int flows = 0, behind = -1;
+    int flows = 0, behind = -1, fea = -1, onbody = -1;
     for (int i = from; i < nargs; i++) {
         int which = !strncmp(args[i], "r=", 2) ? 0 : !strncmp(args[i], "angle=", 6) ? 1 : !strncmp(args[i], "phi=", 4) ? 2 : -1;
         if (which >= 0 && strchr(args[i], '=')[1] == '{') {   /* an expression: its value per variant */
@@ -206,8 +206,20 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
         if (!strcmp(e->type->prefix, "YRADIATOR"))
             for (const ms_param *q = e->type->params; q->name; q++)
                 if ((!strcmp(q->name, "x") || !strcmp(q->name, "y")) && de->given[q->id]) p->geom = 1;
-        if (on_body(de)) p->geom = 1;   /* its field is all around it */
-        else flows++;
+        if (on_body(de)) {
+            p->geom = 1;   /* its field is all around it */
+            onbody = i;
+        } else flows++;
+        if (e->type->field_p && strcmp(e->type->prefix, "YRADIATOR")) {
+            p->geom = 1;   /* a diaphragm with its own field (YZFEA), in the baffle */
+            fea = i;
+        }
+    }
+    if (fea >= 0 && onbody >= 0) {
+        ms_error(dg, &argloc[fea], "'%s': %s radiates its own field from an infinite baffle, and '%s' sits on an "
+                 "enclosure: a diaphragm's own field on an enclosure is not supported (radiate it as a piston, a "
+                 "YRADIATOR on the enclosure at its surface port)", p->col, args[fea], args[onbody]);
+        return -1;
     }
     if (p->nelem == 0) {
         ms_error(dg, &p->loc, "'%s' needs at least one radiating element", p->col);

@@ -13,6 +13,7 @@
 #include "../fea/model.h"
 #include "../util/hash.h"
 #include "../util/xalloc.h"
+#include "zfeafield.h"
 
 static fea_card card_of(const ms_modelval *m) { return (fea_card){m->name, m->loc, m->n, m->kv}; }
 
@@ -63,11 +64,16 @@ static void phase(void *ctx, const char *what) { ms_progress_fea(ctx, what); }
 static void free_ports(void *p)
 {
     el_fea_ports *t = p;
+    el_zfea_field_free(t->field);
+    if (t->surface) fea_surface_free(t->surface);
+    free(t->surface);
     free(t->ports.y);
     free(t);
 }
 
-const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const ms_loc *loc)
+/* The store's built model of the variant's card (configured now, kept for
+ * the next), and the key of its table over the variant's sweep. */
+static fea_model *stored_model(const ms_prep *pp, const char *model, uint64_t *zk)
 {
     const ms_modelval *m = ms_prep_model(pp, model);
     const ms_sweep *sw = ms_prep_sweep(pp);
@@ -75,16 +81,41 @@ const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const
     fea_card c = card_of(m);
     if (fea_model_configure(fm, &c, pp->d)) { free_model(fm); return NULL; }
     uint64_t mk = fea_model_key(fm);
-    uint64_t zk = ms_hash(mk, sw->f, sizeof(double) * (size_t)sw->n);
-    zk = ms_hash(zk, &sw->n, sizeof sw->n);
-    el_fea_ports *t = ms_store_get(pp->store, MS_STORE_FEA_Z, zk);
-    if (t) { free_model(fm); return t; }
+    *zk = ms_hash(ms_hash(mk, sw->f, sizeof(double) * (size_t)sw->n), &sw->n, sizeof sw->n);
     fea_model *built = ms_store_get(pp->store, MS_STORE_FEA_MODEL, mk);
     if (built) free_model(fm);
     else {
         built = fm;
         ms_store_put(pp->store, MS_STORE_FEA_MODEL, mk, built, free_model, MODELS_KEPT);
     }
+    return built;
+}
+
+const fea_surface *el_shell63_surface(const ms_prep *pp, const char *model, el_fea_ports *t, const ms_loc *loc)
+{
+    if (t->surface) return t->surface;
+    uint64_t zk;
+    fea_model *built = stored_model(pp, model, &zk);
+    if (!built) return NULL;
+    const ms_sweep *sw = ms_prep_sweep(pp);
+    fea_surface *sf = ms_xcalloc(1, sizeof *sf);
+    built->phase = phase;
+    built->phase_ctx = &pp->cm->prog;
+    int r = fea_model_surface(built, sw->f, sw->n, sf, pp->d, loc);
+    built->phase = NULL;
+    ms_progress_fea(&pp->cm->prog, NULL);
+    if (r) { free(sf); return NULL; }
+    return t->surface = sf;
+}
+
+const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const ms_loc *loc)
+{
+    const ms_sweep *sw = ms_prep_sweep(pp);
+    uint64_t zk;
+    fea_model *built = stored_model(pp, model, &zk);
+    if (!built) return NULL;
+    el_fea_ports *t = ms_store_get(pp->store, MS_STORE_FEA_Z, zk);
+    if (t) return t;
     t = ms_xcalloc(1, sizeof *t);
     t->ports.y = ms_xmalloc(sizeof *t->ports.y * (size_t)(sw->n ? sw->n : 1) * 4);
     t->port_coil = built->port_coil;

@@ -12,10 +12,18 @@ typedef struct el_fea_ports {
     int port_coil;               /* the card's port=coil (the one-port's velocity) */
     int free_body;               /* no constraint */
     int warned, warned_port;     /* the one-port's warning, and port=coil's on a two-port, given (once a table) */
+    /* the radiating surface's motion over the sweep and its sound field,
+     * made when an output radiates the diaphragm (elements/zfeafield.c) */
+    fea_surface *surface;
+    struct el_zfea_field *field;
 } el_fea_ports;
 
 /* The table of the variant's card `model` at every point of the variant's
  * sweep. NULL after reporting. */
 const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const ms_loc *loc);
+
+/* The radiating surface's motion over the variant's sweep (fea_model_surface),
+ * kept with the table t of the same card and sweep. NULL after reporting. */
+const fea_surface *el_shell63_surface(const ms_prep *pp, const char *model, el_fea_ports *t, const ms_loc *loc);
 
 #endif

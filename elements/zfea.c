@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 #include "impedance.h"
+#include "../util/xalloc.h"
 
 enum { P_MODEL };
 static const ms_param params[] = {
@@ -18,11 +19,22 @@ static const ms_param params[] = {
     {0},
 };
 
-int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id)
+int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id,
+                   void (*forces)(const ms_elem *, const ms_sol *, double complex F[2]))
 {
     const el_fea_ports *t = el_shell63_ports(pp, e->sval[model_id], &e->loc);
-    e->priv = (void *)t;         /* the store owns it */
-    return t ? 0 : -1;
+    if (!t) return -1;
+    el_zfea_priv *pv = ms_xcalloc(1, sizeof *pv);
+    pv->t = (el_fea_ports *)t;   /* the store owns it */
+    pv->forces = forces;
+    e->priv = pv;
+    return el_zfea_field_derive(e, pp, model_id);
+}
+
+void el_zfea_destroy(ms_elem *e)
+{
+    free(e->priv);
+    e->priv = NULL;
 }
 
 /* How far the coil's and the surface's velocities part at low frequency
@@ -45,10 +57,26 @@ void el_zfea_warn_one(const ms_elem *e, const ms_prep *pp, el_fea_ports *t, int 
                e->sval[model_id], 1 / x0[0], 1 / x0[2], ratio, fix);
 }
 
+/* the one-port's force on the coil: its velocity (u_mean, or u_c with
+ * port=coil) over that port's mobility; none on the surface */
+static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
+{
+    const double complex *y = el_zfea_at(e, s->k);
+    double complex u = s->x[e->br[0]];
+    F[0] = u / (el_zfea_table(e)->port_coil ? y[0] : y[2]);
+    F[1] = 0;
+}
+
+static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+{
+    if (!el_zfea_field_probe(e, s, q, out)) return 0;
+    return el_probe_branch(e, s, q, out);
+}
+
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    if (el_zfea_derive(e, pp, P_MODEL)) return -1;
-    el_fea_ports *t = e->priv;
+    if (el_zfea_derive(e, pp, P_MODEL, forces)) return -1;
+    el_fea_ports *t = el_zfea_table(e);
     if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, 1);
     return 0;
 }
@@ -56,12 +84,13 @@ static int derive(ms_elem *e, const ms_prep *pp)
 static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     const double complex *y = el_zfea_at(e, pt);
-    el_z_load(e, s, 1.0 / (((const el_fea_ports *)e->priv)->port_coil ? y[0] : y[2]));
+    el_z_load(e, s, 1.0 / (el_zfea_table(e)->port_coil ? y[0] : y[2]));
     return 0;
 }
 
 const ms_elem_type el_zfea = {
     .name = "FEA one-port impedance", .prefix = "YZFEA", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "the thesis's one-port of a shell FEA diaphragm: F/u_mean, one velocity for coil and surface",
-    .derive = derive, .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch,
+    .derive = derive, .destroy = el_zfea_destroy, .setup = el_z_setup, .ac_load = ac_load, .probe = probe,
+    .field_p = el_zfea_field_p, .field_far = el_zfea_field_far, .field_w = el_zfea_field_w,
 };

@@ -2,10 +2,15 @@
  * variant's shell63 model, one entry a sweep point. */
 #ifndef EL_ZFEA_H
 #define EL_ZFEA_H
-#include "shell63.h"
+#include "zfeafield.h"
 
-/* derive: the table of the element's model= card into e->priv. */
-int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id);
+/* derive: the table of the element's model= card (and its field, when an
+ * output radiates the element) into e->priv (el_zfea_priv), forces the
+ * element's reading of its forces from a solution. */
+int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id,
+                   void (*forces)(const ms_elem *, const ms_sol *, double complex F[2]));
+void el_zfea_destroy(ms_elem *e);
+static inline el_fea_ports *el_zfea_table(const ms_elem *e) { return ((const el_zfea_priv *)e->priv)->t; }
 /* The one-port's warning (once a table): the coil's and the surface's
  * velocities part by more than 2 % at low frequency, and e is in a
  * circuit; n1, n2: the terminals the suggested YZFEA2 line takes (n2 < 0:
@@ -14,7 +19,7 @@ void el_zfea_warn_one(const ms_elem *e, const ms_prep *pp, el_fea_ports *t, int 
 /* The port table (4 mobilities) at point k. */
 static inline const double complex *el_zfea_at(const ms_elem *e, int k)
 {
-    return ((const el_fea_ports *)e->priv)->ports.y + (size_t)k * 4;
+    return el_zfea_table(e)->ports.y + (size_t)k * 4;
 }
 
 #endif

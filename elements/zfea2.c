@@ -37,10 +37,25 @@ static int check(const ms_elem *e, ms_diag *d)
     return 0;
 }
 
+/* the forces on the ports: F_c = v(c+,c-), F_r = -v(r+,r-); with oneport=1
+ * the one body's, u_c = u_r = y (F_c + F_r), all of it on the coil */
+static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
+{
+    double complex vc = ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]);
+    double complex vr = ms_sol_v(s, e->node[2]) - ms_sol_v(s, e->node[3]);
+    if (oneport(e)) {
+        F[0] = vc - vr;
+        F[1] = 0;
+        return;
+    }
+    F[0] = vc;
+    F[1] = -vr;
+}
+
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    if (el_zfea_derive(e, pp, P_MODEL)) return -1;
-    el_fea_ports *t = e->priv;
+    if (el_zfea_derive(e, pp, P_MODEL, forces)) return -1;
+    el_fea_ports *t = el_zfea_table(e);
     if (oneport(e)) {
         if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, -1);
     } else if (t->port_coil && !t->warned_port) {
@@ -68,7 +83,7 @@ static void admittance(const ms_elem *e, int k, double complex yc[4])
 {
     const double complex *y = el_zfea_at(e, k);
     if (oneport(e)) {
-        double complex y1 = ((const el_fea_ports *)e->priv)->port_coil ? y[0] : y[2];
+        double complex y1 = el_zfea_table(e)->port_coil ? y[0] : y[2];
         yc[0] = y1; yc[1] = -y1; yc[2] = -y1; yc[3] = y1;
     } else {
         yc[0] = y[0]; yc[1] = -y[1]; yc[2] = -y[2]; yc[3] = y[3];
@@ -87,6 +102,7 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
  * x(NAME) is the coil's excursion. */
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {
+    if (!el_zfea_field_probe(e, s, q, out)) return 0;
     if (strcmp(q, "i") && strcmp(q, "u")) return -1;
     double complex yc[4];
     admittance(e, s->k, yc);
@@ -99,5 +115,6 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 const ms_elem_type el_zfea2 = {
     .name = "FEA two-port diaphragm", .prefix = "YZFEA2", .nterm = 4, .params = params, .nslot = 16, .nedge = 2,
     .help = "a shell FEA diaphragm as a two-port: the coil (c+ c-) and the radiating surface (r+ r-)",
-    .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .probe = probe, .edges = el_edges_twoport,
+    .check = check, .derive = derive, .destroy = el_zfea_destroy, .setup = setup, .ac_load = ac_load, .probe = probe,
+    .edges = el_edges_twoport, .field_p = el_zfea_field_p, .field_far = el_zfea_field_far, .field_w = el_zfea_field_w,
 };

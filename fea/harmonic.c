@@ -117,6 +117,43 @@ int fea_response_shape(const fea_system *s, const fea_modes *md, const fea_dampi
     return 0;
 }
 
+int fea_response_basis(const fea_system *s, const fea_modes *md, const fea_damping *d, const double *f, int nf,
+                       const double *const *L, int nl, double *res, double complex *coef, char *err, size_t errlen)
+{
+    int n = s->n, nm = md->n, nb = nm + nl;
+    double shift = s->Ls ? s->sigma : 0;
+    if (d->visco && !s->visco_all) {
+        snprintf(err, errlen, "the modal basis cannot hold a viscoelastic film beside elastic parts");
+        return -1;
+    }
+    double *g = ms_xmalloc(sizeof(double) * (size_t)(nm ? nm : 1) * (size_t)nl);
+    for (int j = 0; j < nl; j++) {
+        double *x = res + (size_t)j * n;
+        if (shifted_static(s, L[j], x)) {
+            snprintf(err, errlen, "static residual needs a constrained structure (K is singular)");
+            free(g);
+            return -1;
+        }
+        for (int m = 0; m < nm; m++) {
+            const double *ph = md->phi + (size_t)m * n;
+            double gm = dotv(ph, L[j], n), lam = md->lambda[m] - shift;
+            g[(size_t)m * nl + j] = gm;
+            if (lam > 0) for (int i = 0; i < n; i++) x[i] -= ph[i] * gm / lam;
+        }
+    }
+    for (int k = 0; k < nf; k++) {
+        double w = 2 * M_PI * f[k], zeta = fea_damping_zeta(d, f[k]);
+        double complex kap = d->visco ? fea_visco_kappa(d->visco, f[k]) : 1, rk = residual_factor(d, kap, zeta, w);
+        for (int j = 0; j < nl; j++) {
+            double complex *c = coef + ((size_t)k * nl + j) * nb;
+            for (int m = 0; m < nm; m++) c[m] = g[(size_t)m * nl + j] / modal_den(d, md->lambda[m], kap, zeta, w);
+            for (int q = 0; q < nl; q++) c[nm + q] = q == j ? rk : 0;
+        }
+    }
+    free(g);
+    return 0;
+}
+
 int fea_response_modal(const fea_system *s, const fea_modes *md, const fea_damping *d, const double *f, int nf,
                        const double *const *L, int nl, const double *const *W, int nw, int residual,
                        double complex *out, char *err, size_t errlen)

@@ -62,6 +62,15 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
  * fea_response_modal takes them. 0, or -1 (message in err). */
 int fea_response_shape(const fea_system *s, const fea_modes *md, const fea_damping *d, double f, const double *l,
                        double complex *x, char *err, size_t errlen);
+/* The responses to the loads L[j] in a basis of displacement vectors: the
+ * kept modes, then each load's static residual vector (K^-1 l_j less the
+ * kept modes' share of it, into res + j n: nl vectors of n). At f[k],
+ * x_j = sum_m coef[(k nl + j) nb + m] phi_m + coef[(k nl + j) nb + nm + j] res_j,
+ * nb = nm + nl, coef zero elsewhere: fea_response_shape's sum, split so
+ * that a caller can keep the few vectors and the coefficients of a sweep
+ * (the radiating surface's field, the air load's modal matrix). 0 or -1. */
+int fea_response_basis(const fea_system *s, const fea_modes *md, const fea_damping *d, const double *f, int nf,
+                       const double *const *L, int nl, double *res, double complex *coef, char *err, size_t errlen);
 /* x = K^-1 b (static), for tests and the residual; 0 or -1. */
 int fea_static(const fea_system *s, const double *b, double *x);
 

@@ -863,6 +863,96 @@ static void warn_unheld(const fea_model *fm, const double x0[4], ms_diag *d)
                    "more DOFs, or write fix=none where a free body is meant", fm->card.name);
 }
 
+int fea_model_sweep_modes(fea_model *fm, double fmax, ms_diag *d, const ms_loc *loc)
+{
+    double want = fm->nmodes ? 0 : fm->modes_factor * (fmax > fm->ftop ? fmax : fm->ftop);
+    if (fm->modes.n && fm->modes_fmax == want) return 0;
+    if (fm->phase) fm->phase(fm->phase_ctx, "modes");
+    return fea_model_modes(fm, fm->nmodes ? fm->nmodes : 12, want, d, loc);
+}
+
+void fea_surface_free(fea_surface *sf)
+{
+    free(sf->xyz);
+    free(sf->conn);
+    free(sf->uz);
+    free(sf->coef);
+    memset(sf, 0, sizeof *sf);
+}
+
+int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, ms_diag *d, const ms_loc *loc)
+{
+    memset(out, 0, sizeof *out);
+    if (fm->method == FEA_DIRECT || fm->visco.kind) {
+        ms_error(d, loc, "model '%s': the radiating surface's own field needs the modal method and an elastic or "
+                 "hysteretic film (its velocity is kept as a few mode shapes): leave method= and the viscoelastic "
+                 "law out, or radiate the diaphragm as a piston (a YRADIATOR on the surface port)", fm->card.name);
+        return -1;
+    }
+    if (fea_model_build(fm, d, &fm->card.loc)) return -1;
+    double ftop = 0;
+    for (int i = 0; i < nf; i++) if (f[i] > ftop) ftop = f[i];
+    if (fea_model_sweep_modes(fm, ftop, d, loc)) return -1;
+    const fea_set *rad = need_set(fm, fm->radiate, d, loc, "radiate=");
+    if (!rad) return -1;
+    const fea_system *s = &fm->sys;
+    int n = s->n, nm = fm->modes.n, nl = 2, nb = nm + nl;
+    double *wc = ms_xmalloc(sizeof(double) * (size_t)(n ? n : 1));
+    fea_coil_weights(s, wc);
+    const double *L[2] = {wc, s->r};
+    double *res = ms_xmalloc(sizeof(double) * (size_t)(n ? n : 1) * nl);
+    double complex *coef = ms_xmalloc(sizeof *coef * (size_t)(nf ? nf : 1) * nl * nb);
+    char err[256];
+    if (fea_response_basis(s, &fm->modes, &fm->damp, f, nf, L, nl, res, coef, err, sizeof err)) {
+        ms_error(d, loc, "model '%s': %s", fm->card.name, err);
+        free(wc); free(res); free(coef);
+        return -1;
+    }
+    /* the surface's nodes and elements, numbered among themselves */
+    int *nodes, nn = fea_set_nodes(&fm->mesh, rad, &nodes);
+    int *local = ms_xmalloc(sizeof(int) * (size_t)(fm->mesh.nn ? fm->mesh.nn : 1));
+    for (int i = 0; i < fm->mesh.nn; i++) local[i] = -1;
+    for (int i = 0; i < nn; i++) local[nodes[i]] = i;
+    out->nn = nn;
+    out->xyz = ms_xmalloc(sizeof(double) * 3 * (size_t)(nn ? nn : 1));
+    for (int i = 0; i < nn; i++) memcpy(out->xyz + 3 * i, fm->mesh.xyz + 3 * nodes[i], 3 * sizeof(double));
+    out->ne = rad->n;
+    out->conn = ms_xmalloc(sizeof(int) * 4 * (size_t)(rad->n ? rad->n : 1));
+    for (int i = 0; i < rad->n; i++)
+        for (int a = 0; a < 4; a++) {
+            int g = fm->mesh.conn[4 * rad->items[i] + a];
+            out->conn[4 * i + a] = g < 0 ? -1 : local[g];
+        }
+    /* the basis vectors along z at the surface's nodes; modes neither load
+     * moves (those of another symmetry than the drive's) left out */
+    double *vz = ms_xmalloc(sizeof(double) * (size_t)(nn ? nn : 1) * nb);
+    double *amp = ms_xcalloc((size_t)nb, sizeof(double)), top = 0;
+    for (int b = 0; b < nb; b++) {
+        const double *v = b < nm ? fm->modes.phi + (size_t)b * n : res + (size_t)(b - nm) * n;
+        double vmax = 0;
+        for (int i = 0; i < nn; i++) {
+            int q = s->map[6 * nodes[i] + 2];
+            vz[(size_t)b * nn + i] = q >= 0 ? v[q] : 0;
+            vmax = fmax(vmax, fabs(vz[(size_t)b * nn + i]));
+        }
+        for (int k = 0; k < nf * nl; k++) amp[b] = fmax(amp[b], cabs(coef[(size_t)k * nb + b]) * vmax);
+        top = fmax(top, amp[b]);
+    }
+    int *keep = ms_xmalloc(sizeof(int) * (size_t)nb), nk = 0;
+    for (int b = 0; b < nb; b++) if (b >= nm || amp[b] > 1e-10 * top) keep[nk++] = b;
+    out->nb = nk;
+    out->nl = nl;
+    out->uz = ms_xmalloc(sizeof(double) * (size_t)(nn ? nn : 1) * nk);
+    out->coef = ms_xmalloc(sizeof *out->coef * (size_t)(nf ? nf : 1) * nl * nk);
+    for (int c = 0; c < nk; c++) {
+        memcpy(out->uz + (size_t)c * nn, vz + (size_t)keep[c] * nn, sizeof(double) * (size_t)nn);
+        for (int k = 0; k < nf * nl; k++) out->coef[(size_t)k * nk + c] = coef[(size_t)k * nb + keep[c]];
+    }
+    out->area = s->area;
+    free(keep); free(amp); free(vz); free(local); free(nodes); free(wc); free(res); free(coef);
+    return 0;
+}
+
 int fea_model_mobility(fea_model *fm, const double *f, int nf, int no_cache, fea_ports *out, ms_diag *d,
                        const ms_loc *loc)
 {
@@ -958,13 +1048,9 @@ static int mobility(fea_model *fm, const double *f, int nf, int no_cache, const 
         /* the modal basis covers modesfactor x ftop, the same for every sweep
          * within ftop, so that a frequency's Z does not depend on the others
          * in the sweep; a sweep above ftop raises it (and then its Z differs) */
-        double want = fm->nmodes ? 0 : fm->modes_factor * (fmax > fm->ftop ? fmax : fm->ftop);
-        if (!fm->modes.n || fm->modes_fmax != want) {
-            if (fm->phase) fm->phase(fm->phase_ctx, "modes");
-            if (fea_model_modes(fm, fm->nmodes ? fm->nmodes : 12, want, d, loc)) {
-                free(wc); free(x); free(buf);
-                return -1;
-            }
+        if (fea_model_sweep_modes(fm, fmax, d, loc)) {
+            free(wc); free(x); free(buf);
+            return -1;
         }
         basis_top = fm->modes.n ? sqrt(fabs(fm->modes.lambda[fm->modes.n - 1])) / (2 * M_PI) : 0;
         fea_check_basis(fm, basis_top, fmax, d, &fm->card.loc);

@@ -108,6 +108,29 @@ typedef struct fea_ports { double complex *y; double x0[4]; } fea_ports;
  * (from the cache), 1 (computed) or -1 (reported). */
 int fea_model_mobility(fea_model *fm, const double *f, int nf, int no_cache, fea_ports *out, ms_diag *d,
                        const ms_loc *loc);
+/* The modal basis a sweep up to fmax has (modesfactor x the top
+ * frequency, or nmodes=), computed unless the model has it. 0 or -1. */
+int fea_model_sweep_modes(fea_model *fm, double fmax, ms_diag *d, const ms_loc *loc);
+/* The radiating surface's motion over a sweep, in the few vectors it is a
+ * sum of: the displacement along z (the baffle's normal) of each basis
+ * vector (the modes either port's load moves, then the two loads' static
+ * residuals; fea_response_basis) at each node of the radiate= group, and
+ * per frequency and unit load of each port (the coil's force F_c, the
+ * surface's F_r, as fea_ports) its coefficients:
+ *   x_z(node, f_k) = sum_b coef[(k nl + j) nb + b] uz[b nn + node] F_j.
+ * The modal method only (the direct one keeps no basis). 0 or -1 (reported). */
+typedef struct fea_surface {
+    int nn;                      /* nodes of the radiating surface */
+    double *xyz;                 /* 3 nn */
+    int ne;
+    int *conn;                   /* 4 ne, by the surface's own node numbers (-1: a triangle's fourth) */
+    int nb, nl;                  /* basis vectors; loads (2: coil, surface) */
+    double *uz;                  /* nb nn */
+    double complex *coef;        /* nf nl nb */
+    double area;                 /* the radiating area u_mean is the mean over */
+} fea_surface;
+int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, ms_diag *d, const ms_loc *loc);
+void fea_surface_free(fea_surface *sf);
 void fea_model_free(fea_model *fm);
 
 /* Exports: mode shapes as VTK (.vtu), the mesh and constraints as an
