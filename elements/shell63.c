@@ -125,6 +125,7 @@ const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const
     int r = fea_model_mobility(built, sw->f, sw->n, pp->cm->no_cache, &t->ports, pp->d, loc);
     built->phase = NULL;
     ms_progress_fea(&pp->cm->prog, NULL);
+    if (r >= 0 && fea_model_area(built, pp->d, loc, &t->area)) r = -1;
     if (r < 0) { free_ports(t); return NULL; }
     if (r == 1) { pp->cm->st.fea_solves++; pp->cm->prog.fea++; ms_progress_update(&pp->cm->prog); }
     ms_store_put(pp->store, MS_STORE_FEA_Z, zk, t, free_ports, 0);

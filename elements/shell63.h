@@ -10,6 +10,7 @@
 typedef struct el_fea_ports {
     fea_ports ports;             /* y: 4 values a point; x0 */
     int port_coil;               /* the card's port=coil (the one-port's velocity) */
+    double area;                 /* the radiating area (u_mean's; area(NAME)) */
     int free_body;               /* no constraint */
     int warned, warned_port;     /* the one-port's warning, and port=coil's on a two-port, given (once a table) */
     /* the radiating surface's motion over the sweep and its sound field,

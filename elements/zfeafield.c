@@ -25,7 +25,7 @@ typedef struct el_zfea_field {
     fld_model *ray;             /* one source per basis vector */
     const fea_surface *sf;      /* the table's */
     double sign;                /* +1, or -1: the mesh turned half round x */
-    double area, radius;
+    double radius;
 } el_zfea_field;
 
 void el_zfea_field_free(void *p)
@@ -97,7 +97,6 @@ static el_zfea_field *build(const fea_surface *sf, const ms_medium *med, const m
     f->ray = ray;
     f->sf = sf;
     f->sign = sign;
-    f->area = sf->area;
     f->radius = radius;
     return f;
 }
@@ -131,7 +130,7 @@ static double complex *amplitudes(const ms_elem *e, const ms_sol *s, double comp
     double complex F[2];
     pv->forces(e, s, F);
     const double complex *y = pv->t->ports.y + (size_t)s->k * 4;
-    *q = pv->fld->area * (y[2] * F[0] + y[3] * F[1]);
+    *q = pv->t->area * (y[2] * F[0] + y[3] * F[1]);
     double complex *a = ms_xmalloc(sizeof *a * (size_t)(sf->nb ? sf->nb : 1));
     for (int b = 0; b < sf->nb; b++) {
         double complex v = 0;
@@ -144,10 +143,13 @@ static double complex *amplitudes(const ms_elem *e, const ms_sol *s, double comp
 int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {
     const el_zfea_priv *pv = e->priv;
-    if (!pv || !pv->fld) return -1;
-    if (!strcmp(q, "a")) { *out = pv->fld->radius; return 0; }
-    if (strcmp(q, "q")) return -1;
-    free(amplitudes(e, s, out));
+    if (!pv) return -1;
+    if (!strcmp(q, "a") && pv->fld) { *out = pv->fld->radius; return 0; }
+    if (strcmp(q, "q") || !s->x) return -1;
+    double complex F[2];
+    pv->forces(e, s, F);
+    const double complex *y = pv->t->ports.y + (size_t)s->k * 4;
+    *out = pv->t->area * (y[2] * F[0] + y[3] * F[1]);
     return 0;
 }
 

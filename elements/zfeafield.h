@@ -21,8 +21,8 @@ typedef struct el_zfea_priv {
  * the design names e (spl(), swl(), di(), lw(), eta()). 0 or -1 (reported). */
 int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id);
 void el_zfea_field_free(void *fld);
-/* "q": the surface's volume velocity (its area times u_mean); "a": the
- * radius of the surface about the origin. 0, or -1 (no field built). */
+/* "q": the surface's volume velocity (its area times u_mean); "a" (with
+ * the field built): the radius of the surface about the origin. 0 or -1. */
 int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out);
 /* the element-type hooks (core/el.h: per unit volume velocity "q") */
 int el_zfea_field_p(const ms_elem *e, const ms_sol *s, const double at[3], double complex *h);
