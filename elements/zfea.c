@@ -13,13 +13,23 @@
 #include "impedance.h"
 #include "../util/xalloc.h"
 
-enum { P_MODEL };
+enum { P_MODEL, P_AIRLOAD };
 static const ms_param params[] = {
     {"model", P_MODEL, MS_P_MODEL, "", "name of a shell63 .model", -1, MS_PF_REQ, 0, .model_type = &el_model_shell63},
+    {"airload", P_AIRLOAD, MS_P_WORD, "", EL_ZFEA_AIRLOAD_HELP, -1, 0, 0},
     {0},
 };
 
-int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id,
+int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *d)
+{
+    if (!e->given[airload_id] || !strcmp(e->sval[airload_id], "piston") || !strcmp(e->sval[airload_id], "rayleigh"))
+        return 0;
+    ms_error(d, &e->ploc[airload_id], "%s '%s': airload=%s: the air load is piston (the circuit's, the default) or "
+             "rayleigh (the modal radiation matrix)", e->type->prefix, e->name, e->sval[airload_id]);
+    return 1;
+}
+
+int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload_id,
                    void (*forces)(const ms_elem *, const ms_sol *, double complex F[2]))
 {
     const el_fea_ports *t = el_shell63_ports(pp, e->sval[model_id], &e->loc);
@@ -28,7 +38,7 @@ int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id,
     pv->t = (el_fea_ports *)t;   /* the store owns it */
     pv->forces = forces;
     e->priv = pv;
-    return el_zfea_field_derive(e, pp, model_id);
+    return el_zfea_field_derive(e, pp, model_id, e->given[airload_id] && !strcmp(e->sval[airload_id], "rayleigh"));
 }
 
 void el_zfea_destroy(ms_elem *e)
@@ -73,9 +83,11 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
     return el_probe_branch(e, s, q, out);
 }
 
+static int check(const ms_elem *e, ms_diag *d) { return el_zfea_check_airload(e, P_AIRLOAD, d); }
+
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    if (el_zfea_derive(e, pp, P_MODEL, forces)) return -1;
+    if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return -1;
     el_fea_ports *t = el_zfea_table(e);
     if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, 1);
     return 0;
@@ -91,6 +103,6 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 const ms_elem_type el_zfea = {
     .name = "FEA one-port impedance", .prefix = "YZFEA", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "the thesis's one-port of a shell FEA diaphragm: F/u_mean, one velocity for coil and surface",
-    .derive = derive, .destroy = el_zfea_destroy, .setup = el_z_setup, .ac_load = ac_load, .probe = probe,
+    .check = check, .derive = derive, .destroy = el_zfea_destroy, .setup = el_z_setup, .ac_load = ac_load, .probe = probe,
     .field_p = el_zfea_field_p, .field_far = el_zfea_field_far, .field_w = el_zfea_field_w,
 };

@@ -7,8 +7,14 @@
 /* derive: the table of the element's model= card (and its field, when an
  * output radiates the element) into e->priv (el_zfea_priv), forces the
  * element's reading of its forces from a solution. */
-int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id,
+int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload_id,
                    void (*forces)(const ms_elem *, const ms_sol *, double complex F[2]));
+/* check's share: airload= is piston or rayleigh. Errors. */
+int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *d);
+/* the parameter's help, for both types' tables */
+#define EL_ZFEA_AIRLOAD_HELP "the air in front of the surface: piston (default: the circuit's loads on the surface " \
+    "port, acting on its mean velocity) or rayleigh (the half space's modal radiation matrix of the FEA's basis, in " \
+    "the element)"
 void el_zfea_destroy(ms_elem *e);
 static inline el_fea_ports *el_zfea_table(const ms_elem *e) { return ((const el_zfea_priv *)e->priv)->t; }
 /* The one-port's warning (once a table): the coil's and the surface's
@@ -19,7 +25,7 @@ void el_zfea_warn_one(const ms_elem *e, const ms_prep *pp, el_fea_ports *t, int 
 /* The port table (4 mobilities) at point k. */
 static inline const double complex *el_zfea_at(const ms_elem *e, int k)
 {
-    return el_zfea_table(e)->ports.y + (size_t)k * 4;
+    return ((const el_zfea_priv *)e->priv)->y + (size_t)k * 4;
 }
 
 #endif

@@ -18,10 +18,11 @@
 #include "zfea.h"
 #include <string.h>
 
-enum { P_MODEL, P_ONEPORT };
+enum { P_MODEL, P_ONEPORT, P_AIRLOAD };
 static const ms_param params[] = {
     {"model", P_MODEL, MS_P_MODEL, "", "name of a shell63 .model", -1, MS_PF_REQ, 0, .model_type = &el_model_shell63},
     {"oneport", P_ONEPORT, MS_P_REAL, "", "1: the thesis's one-port in the two-port's place (one velocity u_mean), 0: the two-port (default)", -1, 0, 0},
+    {"airload", P_AIRLOAD, MS_P_WORD, "", EL_ZFEA_AIRLOAD_HELP, -1, 0, 0},
     {0},
 };
 
@@ -29,6 +30,7 @@ static int oneport(const ms_elem *e) { return e->given[P_ONEPORT] && e->p[P_ONEP
 
 static int check(const ms_elem *e, ms_diag *d)
 {
+    if (el_zfea_check_airload(e, P_AIRLOAD, d)) return 1;
     if (e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0 && e->p[P_ONEPORT] != 1) {
         ms_error(d, &e->ploc[P_ONEPORT], "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
                  "not %g", e->name, e->p[P_ONEPORT]);
@@ -54,7 +56,7 @@ static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
 
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    if (el_zfea_derive(e, pp, P_MODEL, forces)) return -1;
+    if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return -1;
     el_fea_ports *t = el_zfea_table(e);
     if (oneport(e)) {
         if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, -1);

@@ -20,12 +20,31 @@
 #include "../core/quantity.h"
 #include "../field/rayleigh.h"
 #include "../util/xalloc.h"
+#include "../core/common.h"
+#include <omp.h>
+
+void zgetrf_(const int *m, const int *n, double complex *a, const int *lda, int *ipiv, int *info);
+void zgetrs_(const char *trans, const int *n, const int *nrhs, const double complex *a, const int *lda,
+             const int *ipiv, double complex *b, const int *ldb, int *info, size_t);
+
+/* The air load of one medium: the loaded mobility and coefficients. */
+typedef struct el_zfea_air {
+    double rho, c;
+    double complex *y;          /* nf 4 */
+    double complex *coef;       /* nf nl nb */
+    struct el_zfea_air *next;
+} el_zfea_air;
 
 typedef struct el_zfea_field {
-    fld_model *ray;             /* one source per basis vector */
+    /* one source per basis vector, then a uniform unit velocity (the
+     * surface's resultant force, for the air load) */
+    fld_model *ray;
+    double rho, c;              /* the medium ray was built for */
     const fea_surface *sf;      /* the table's */
     double sign;                /* +1, or -1: the mesh turned half round x */
     double radius;
+    double complex *coef;       /* nf nl nb: h g, the unloaded response */
+    el_zfea_air *air;
 } el_zfea_field;
 
 void el_zfea_field_free(void *p)
@@ -33,6 +52,13 @@ void el_zfea_field_free(void *p)
     el_zfea_field *f = p;
     if (!f) return;
     fld_model_free(f->ray);
+    free(f->coef);
+    for (el_zfea_air *a = f->air, *n; a; a = n) {
+        n = a->next;
+        free(a->y);
+        free(a->coef);
+        free(a);
+    }
     free(f);
 }
 
@@ -78,14 +104,14 @@ static el_zfea_field *build(const fea_surface *sf, const ms_medium *med, const m
         else if (nv == 4) fld_mesh_add_facet(&m, c[3], c[2], c[1], c[0], 1);
         else fld_mesh_add_facet(&m, c[2], c[1], c[0], -1, 1);
     }
-    fld_source *src = ms_xmalloc(sizeof *src * (size_t)(sf->nb ? sf->nb : 1));
-    double complex *vn = ms_xmalloc(sizeof *vn * (size_t)(sf->nb ? sf->nb : 1) * (size_t)(sf->nn ? sf->nn : 1));
-    for (int b = 0; b < sf->nb; b++) {
-        for (int i = 0; i < sf->nn; i++) vn[(size_t)b * sf->nn + i] = sign * sf->uz[(size_t)b * sf->nn + i];
+    fld_source *src = ms_xmalloc(sizeof *src * (size_t)(sf->nb + 1));
+    double complex *vn = ms_xmalloc(sizeof *vn * (size_t)(sf->nb + 1) * (size_t)(sf->nn ? sf->nn : 1));
+    for (int b = 0; b <= sf->nb; b++) {
+        for (int i = 0; i < sf->nn; i++) vn[(size_t)b * sf->nn + i] = b < sf->nb ? sign * sf->uz[(size_t)b * sf->nn + i] : 1;
         src[b] = (fld_source){1, vn + (size_t)b * sf->nn};
     }
     char err[256];
-    fld_model *ray = fld_rayleigh_new(&m, src, sf->nb, (fld_medium){med->rho, med->c}, err, sizeof err);
+    fld_model *ray = fld_rayleigh_new(&m, src, sf->nb + 1, (fld_medium){med->rho, med->c}, err, sizeof err);
     free(src);
     free(vn);
     fld_mesh_free(&m);
@@ -98,26 +124,122 @@ static el_zfea_field *build(const fea_surface *sf, const ms_medium *med, const m
     f->sf = sf;
     f->sign = sign;
     f->radius = radius;
+    f->rho = med->rho;
+    f->c = med->c;
+    int nb = sf->nb, nl = sf->nl;
+    f->coef = ms_xmalloc(sizeof *f->coef * (size_t)(sf->nf ? sf->nf : 1) * nl * nb);
+    for (int k = 0; k < sf->nf; k++)
+        for (int j = 0; j < nl; j++)
+            for (int b = 0; b < nb; b++)
+                f->coef[((size_t)k * nl + j) * nb + b] = sf->h[(size_t)k * nb + b] * sf->g[(size_t)b * nl + j];
     return f;
 }
 
-int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id)
+/* One frequency of the air load: with Z the Rayleigh matrix of the basis
+ * (and of the uniform velocity, row nb: the resultant force), the air's
+ * generalized force on basis vector i is -j w sum_b Z_ib a_b (a the
+ * displacement coefficients); on a mode its own row, on the surface's
+ * residual the resultant (the air's pressure, spread as the uniform
+ * pressure that residual is the response to), none on the coil's. So
+ *   (I + j w diag(h) Zg) a_j = diag(h) g_j,   Y_ij = j w w_i . a_j. */
+typedef struct airctx { const el_zfea_field *f; el_zfea_air *air; int *bad; } airctx;
+
+static void air_point(const fld_sol *so, int k, void *ctx)
+{
+    const airctx *ac = ctx;
+    const fea_surface *sf = ac->f->sf;
+    int nb = sf->nb, nl = sf->nl, ns = nb + 1;
+    double w = so->omega;
+    double complex *Z = ms_xmalloc(sizeof *Z * (size_t)ns * ns), *A = ms_xmalloc(sizeof *A * (size_t)nb * nb);
+    double complex *B = ms_xmalloc(sizeof *B * (size_t)nb * nl);
+    int *ipiv = ms_xmalloc(sizeof(int) * (size_t)nb);
+    fld_z(so, Z);
+    const double complex *h = sf->h + (size_t)k * nb;
+    for (int i = 0; i < nb; i++) {
+        int row = i < nb - nl ? i : i == nb - 1 ? nb : -1;   /* a mode, the surface's residual, the coil's */
+        for (int b = 0; b < nb; b++)   /* column-major for LAPACK */
+            A[(size_t)b * nb + i] = (i == b) + (row >= 0 ? I * w * h[i] * Z[(size_t)row * ns + b] : 0);
+        for (int j = 0; j < nl; j++) B[(size_t)j * nb + i] = h[i] * sf->g[(size_t)i * nl + j];
+    }
+    int info = 0, n = nb, nr = nl;
+    zgetrf_(&n, &n, A, &n, ipiv, &info);
+    if (!info) zgetrs_("N", &n, &nr, A, &n, ipiv, B, &n, &info, 1);
+    if (info) ac->bad[k] = 1;
+    for (int j = 0; j < nl; j++)
+        for (int b = 0; b < nb; b++) ac->air->coef[((size_t)k * nl + j) * nb + b] = B[(size_t)j * nb + b];
+    for (int i = 0; i < nl; i++)
+        for (int j = 0; j < nl; j++) {
+            double complex u = 0;
+            for (int b = 0; b < nb; b++) u += sf->w[(size_t)i * nb + b] * B[(size_t)j * nb + b];
+            ac->air->y[(size_t)k * 4 + 2 * i + j] = I * w * u;
+        }
+    free(Z); free(A); free(B); free(ipiv);
+}
+
+static const el_zfea_air *air_load(el_zfea_field *f, const ms_elem *e, const ms_prep *pp)
+{
+    for (el_zfea_air *a = f->air; a; a = a->next)
+        if (a->rho == e->med->rho && a->c == e->med->c) return a;
+    const fea_surface *sf = f->sf;
+    const ms_sweep *sw = ms_prep_sweep(pp);
+    el_zfea_air *a = ms_xcalloc(1, sizeof *a);
+    a->rho = e->med->rho;
+    a->c = e->med->c;
+    a->y = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * 4, sizeof *a->y);
+    a->coef = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * sf->nl * sf->nb, sizeof *a->coef);
+    int *bad = ms_xcalloc((size_t)(sw->n ? sw->n : 1), sizeof(int));
+    airctx ac = {f, a, bad};
+    char err[256];
+    int threads = pp->cm->threads > 0 ? pp->cm->threads : omp_get_max_threads();
+    int rc = fld_sweep(f->ray, sw->f, sw->n, threads, air_point, &ac, err, sizeof err);
+    for (int k = 0; k < sw->n && !rc; k++)
+        if (bad[k]) {
+            snprintf(err, sizeof err, "the loaded modal system is singular at %g Hz", sw->f[k]);
+            rc = -1;
+        }
+    free(bad);
+    if (rc) {
+        ms_error(pp->d, &e->loc, "%s '%s': airload=rayleigh: %s", e->type->prefix, e->name, err);
+        free(a->y); free(a->coef); free(a);
+        return NULL;
+    }
+    a->next = f->air;
+    f->air = a;
+    return a;
+}
+
+int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload)
 {
     el_zfea_priv *pv = e->priv;
-    if (!radiated(e, pp)) return 0;
+    pv->y = pv->t->ports.y;
+    if (!airload && !radiated(e, pp)) return 0;
     if (e->med->fullspace) {
         ms_error(pp->d, &e->loc, "%s '%s' radiates its own field from an infinite baffle (the Rayleigh integral), "
                  "and .options space=full puts the circuit's radiators in free space: radiate it as a piston (a "
                  "YRADIATOR on its surface port) or leave space=full out", e->type->prefix, e->name);
         return -1;
     }
-    if (!pv->t->field) {
+    el_zfea_field *f = pv->t->field;
+    if (f && (f->rho != e->med->rho || f->c != e->med->c)) {   /* another medium: the field again */
+        ms_error(pp->d, &e->loc, "%s '%s': its field is built for one medium per run, and this variant's (rho %g, "
+                 "c %g) differs from the first's (rho %g, c %g)", e->type->prefix, e->name, e->med->rho, e->med->c,
+                 f->rho, f->c);
+        return -1;
+    }
+    if (!f) {
         const fea_surface *sf = el_shell63_surface(pp, e->sval[model_id], pv->t, &e->loc);
         if (!sf) return -1;
-        pv->t->field = build(sf, e->med, e, pp->d);
-        if (!pv->t->field) return -1;
+        f = pv->t->field = build(sf, e->med, e, pp->d);
+        if (!f) return -1;
     }
-    pv->fld = pv->t->field;
+    pv->fld = f;
+    pv->coef = f->coef;
+    if (airload) {
+        const el_zfea_air *a = air_load(f, e, pp);
+        if (!a) return -1;
+        pv->y = a->y;
+        pv->coef = a->coef;
+    }
     return 0;
 }
 
@@ -129,12 +251,12 @@ static double complex *amplitudes(const ms_elem *e, const ms_sol *s, double comp
     const fea_surface *sf = pv->fld->sf;
     double complex F[2];
     pv->forces(e, s, F);
-    const double complex *y = pv->t->ports.y + (size_t)s->k * 4;
+    const double complex *y = pv->y + (size_t)s->k * 4;
     *q = pv->t->area * (y[2] * F[0] + y[3] * F[1]);
-    double complex *a = ms_xmalloc(sizeof *a * (size_t)(sf->nb ? sf->nb : 1));
+    double complex *a = ms_xcalloc((size_t)sf->nb + 1, sizeof *a);   /* the uniform source at rest */
     for (int b = 0; b < sf->nb; b++) {
         double complex v = 0;
-        for (int j = 0; j < sf->nl; j++) v += sf->coef[((size_t)s->k * sf->nl + j) * sf->nb + b] * F[j];
+        for (int j = 0; j < sf->nl; j++) v += pv->coef[((size_t)s->k * sf->nl + j) * sf->nb + b] * F[j];
         a[b] = I * s->omega * v;
     }
     return a;
@@ -148,7 +270,7 @@ int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, const char *q, double
     if (strcmp(q, "q") || !s->x) return -1;
     double complex F[2];
     pv->forces(e, s, F);
-    const double complex *y = pv->t->ports.y + (size_t)s->k * 4;
+    const double complex *y = pv->y + (size_t)s->k * 4;
     *out = pv->t->area * (y[2] * F[0] + y[3] * F[1]);
     return 0;
 }
@@ -162,7 +284,7 @@ static int field(const ms_elem *e, const ms_sol *s, const double at[3], int far,
     if (at[2] < 0) return 0;   /* behind the baffle */
     const el_zfea_field *f = pv->fld;
     int nb = f->sf->nb;
-    double complex q, *a = amplitudes(e, s, &q), *p = ms_xmalloc(sizeof *p * (size_t)(nb ? nb : 1));
+    double complex q, *a = amplitudes(e, s, &q), *p = ms_xmalloc(sizeof *p * (size_t)(nb + 1));
     char err[256];
     fld_sol *so = fld_solve(f->ray, s->omega / (2 * M_PI), err, sizeof err);
     int r = 0;

@@ -11,15 +11,22 @@
  * element's forces are read from a solution. */
 typedef struct el_zfea_priv {
     el_fea_ports *t;
+    /* the ports' mobility (4 a point) the circuit stamps: the table's, or
+     * with airload=rayleigh the table's loaded by the air in front */
+    const double complex *y;
     const struct el_zfea_field *fld;
+    /* the basis vectors' displacement per unit force of each port (nf nl nb):
+     * the field's, or the loaded one's */
+    const double complex *coef;
     /* the forces on the coil and on the surface (as fea_ports: [u_c; u_r]
      * = Y [F_c; F_r]) that give the element's solved state */
     void (*forces)(const ms_elem *e, const ms_sol *s, double complex F[2]);
 } el_zfea_priv;
 
 /* derive's share: the field over the variant's sweep when an output of
- * the design names e (spl(), swl(), di(), lw(), eta()). 0 or -1 (reported). */
-int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id);
+ * the design names e (spl(), swl(), di(), lw(), eta()) or airload (1:
+ * rayleigh) asks for its air load. 0 or -1 (reported). */
+int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload);
 void el_zfea_field_free(void *fld);
 /* "q": the surface's volume velocity (its area times u_mean); "a" (with
  * the field built): the radius of the surface about the origin. 0 or -1. */

@@ -118,7 +118,8 @@ int fea_response_shape(const fea_system *s, const fea_modes *md, const fea_dampi
 }
 
 int fea_response_basis(const fea_system *s, const fea_modes *md, const fea_damping *d, const double *f, int nf,
-                       const double *const *L, int nl, double *res, double complex *coef, char *err, size_t errlen)
+                       const double *const *L, int nl, double *res, double complex *h, double *g, char *err,
+                       size_t errlen)
 {
     int n = s->n, nm = md->n, nb = nm + nl;
     double shift = s->Ls ? s->sigma : 0;
@@ -126,12 +127,10 @@ int fea_response_basis(const fea_system *s, const fea_modes *md, const fea_dampi
         snprintf(err, errlen, "the modal basis cannot hold a viscoelastic film beside elastic parts");
         return -1;
     }
-    double *g = ms_xmalloc(sizeof(double) * (size_t)(nm ? nm : 1) * (size_t)nl);
     for (int j = 0; j < nl; j++) {
         double *x = res + (size_t)j * n;
         if (shifted_static(s, L[j], x)) {
             snprintf(err, errlen, "static residual needs a constrained structure (K is singular)");
-            free(g);
             return -1;
         }
         for (int m = 0; m < nm; m++) {
@@ -140,17 +139,15 @@ int fea_response_basis(const fea_system *s, const fea_modes *md, const fea_dampi
             g[(size_t)m * nl + j] = gm;
             if (lam > 0) for (int i = 0; i < n; i++) x[i] -= ph[i] * gm / lam;
         }
+        for (int q = 0; q < nl; q++) g[(size_t)(nm + q) * nl + j] = q == j;
     }
     for (int k = 0; k < nf; k++) {
         double w = 2 * M_PI * f[k], zeta = fea_damping_zeta(d, f[k]);
         double complex kap = d->visco ? fea_visco_kappa(d->visco, f[k]) : 1, rk = residual_factor(d, kap, zeta, w);
-        for (int j = 0; j < nl; j++) {
-            double complex *c = coef + ((size_t)k * nl + j) * nb;
-            for (int m = 0; m < nm; m++) c[m] = g[(size_t)m * nl + j] / modal_den(d, md->lambda[m], kap, zeta, w);
-            for (int q = 0; q < nl; q++) c[nm + q] = q == j ? rk : 0;
-        }
+        double complex *hk = h + (size_t)k * nb;
+        for (int m = 0; m < nm; m++) hk[m] = 1 / modal_den(d, md->lambda[m], kap, zeta, w);
+        for (int q = 0; q < nl; q++) hk[nm + q] = rk;
     }
-    free(g);
     return 0;
 }
 

@@ -64,13 +64,18 @@ int fea_response_shape(const fea_system *s, const fea_modes *md, const fea_dampi
                        double complex *x, char *err, size_t errlen);
 /* The responses to the loads L[j] in a basis of displacement vectors: the
  * kept modes, then each load's static residual vector (K^-1 l_j less the
- * kept modes' share of it, into res + j n: nl vectors of n). At f[k],
- * x_j = sum_m coef[(k nl + j) nb + m] phi_m + coef[(k nl + j) nb + nm + j] res_j,
- * nb = nm + nl, coef zero elsewhere: fea_response_shape's sum, split so
- * that a caller can keep the few vectors and the coefficients of a sweep
- * (the radiating surface's field, the air load's modal matrix). 0 or -1. */
+ * kept modes' share of it, into res + j n: nl vectors of n). Basis vector
+ * b (nb = nm + nl of them) responds to a generalized force with its
+ * receptance h[k nb + b] at f[k] (1/D_m for a mode, the residual's damped
+ * factor for a residual), and load j is the generalized force
+ * g[b nl + j] on it (phi_m . l_j for a mode, 1 on its own residual):
+ *   x_j(f_k) = sum_b h[k nb + b] g[b nl + j] psi_b,
+ * fea_response_shape's sum, split so that a caller can keep the few
+ * vectors of a sweep and add loads of its own (the air on the radiating
+ * surface). 0 or -1. */
 int fea_response_basis(const fea_system *s, const fea_modes *md, const fea_damping *d, const double *f, int nf,
-                       const double *const *L, int nl, double *res, double complex *coef, char *err, size_t errlen);
+                       const double *const *L, int nl, double *res, double complex *h, double *g, char *err,
+                       size_t errlen);
 /* x = K^-1 b (static), for tests and the residual; 0 or -1. */
 int fea_static(const fea_system *s, const double *b, double *x);
 

@@ -876,7 +876,9 @@ void fea_surface_free(fea_surface *sf)
     free(sf->xyz);
     free(sf->conn);
     free(sf->uz);
-    free(sf->coef);
+    free(sf->h);
+    free(sf->g);
+    free(sf->w);
     memset(sf, 0, sizeof *sf);
 }
 
@@ -900,12 +902,12 @@ int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, 
     double *wc = ms_xmalloc(sizeof(double) * (size_t)(n ? n : 1));
     fea_coil_weights(s, wc);
     const double *L[2] = {wc, s->r};
-    double *res = ms_xmalloc(sizeof(double) * (size_t)(n ? n : 1) * nl);
-    double complex *coef = ms_xmalloc(sizeof *coef * (size_t)(nf ? nf : 1) * nl * nb);
+    double *res = ms_xmalloc(sizeof(double) * (size_t)(n ? n : 1) * nl), *g = ms_xmalloc(sizeof(double) * nb * nl);
+    double complex *h = ms_xmalloc(sizeof *h * (size_t)(nf ? nf : 1) * nb);
     char err[256];
-    if (fea_response_basis(s, &fm->modes, &fm->damp, f, nf, L, nl, res, coef, err, sizeof err)) {
+    if (fea_response_basis(s, &fm->modes, &fm->damp, f, nf, L, nl, res, h, g, err, sizeof err)) {
         ms_error(d, loc, "model '%s': %s", fm->card.name, err);
-        free(wc); free(res); free(coef);
+        free(wc); free(res); free(g); free(h);
         return -1;
     }
     /* the surface's nodes and elements, numbered among themselves */
@@ -935,21 +937,33 @@ int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, 
             vz[(size_t)b * nn + i] = q >= 0 ? v[q] : 0;
             vmax = fmax(vmax, fabs(vz[(size_t)b * nn + i]));
         }
-        for (int k = 0; k < nf * nl; k++) amp[b] = fmax(amp[b], cabs(coef[(size_t)k * nb + b]) * vmax);
+        double gmax = fmax(fabs(g[(size_t)b * nl]), fabs(g[(size_t)b * nl + 1]));
+        for (int k = 0; k < nf; k++) amp[b] = fmax(amp[b], cabs(h[(size_t)k * nb + b]) * gmax * vmax);
         top = fmax(top, amp[b]);
     }
     int *keep = ms_xmalloc(sizeof(int) * (size_t)nb), nk = 0;
     for (int b = 0; b < nb; b++) if (b >= nm || amp[b] > 1e-10 * top) keep[nk++] = b;
     out->nb = nk;
     out->nl = nl;
+    out->nf = nf;
     out->uz = ms_xmalloc(sizeof(double) * (size_t)(nn ? nn : 1) * nk);
-    out->coef = ms_xmalloc(sizeof *out->coef * (size_t)(nf ? nf : 1) * nl * nk);
+    out->h = ms_xmalloc(sizeof *out->h * (size_t)(nf ? nf : 1) * nk);
+    out->g = ms_xmalloc(sizeof(double) * (size_t)nk * nl);
+    out->w = ms_xmalloc(sizeof(double) * (size_t)nk * nl);
     for (int c = 0; c < nk; c++) {
-        memcpy(out->uz + (size_t)c * nn, vz + (size_t)keep[c] * nn, sizeof(double) * (size_t)nn);
-        for (int k = 0; k < nf * nl; k++) out->coef[(size_t)k * nk + c] = coef[(size_t)k * nb + keep[c]];
+        int b = keep[c];
+        const double *v = b < nm ? fm->modes.phi + (size_t)b * n : res + (size_t)(b - nm) * n;
+        memcpy(out->uz + (size_t)c * nn, vz + (size_t)b * nn, sizeof(double) * (size_t)nn);
+        for (int k = 0; k < nf; k++) out->h[(size_t)k * nk + c] = h[(size_t)k * nb + b];
+        for (int j = 0; j < nl; j++) {
+            out->g[(size_t)c * nl + j] = g[(size_t)b * nl + j];
+            double m = 0;
+            for (int q = 0; q < n; q++) m += L[j][q] * v[q];
+            out->w[(size_t)j * nk + c] = m;
+        }
     }
     out->area = s->area;
-    free(keep); free(amp); free(vz); free(local); free(nodes); free(wc); free(res); free(coef);
+    free(keep); free(amp); free(vz); free(local); free(nodes); free(wc); free(res); free(g); free(h);
     return 0;
 }
 

@@ -113,20 +113,24 @@ int fea_model_mobility(fea_model *fm, const double *f, int nf, int no_cache, fea
 int fea_model_sweep_modes(fea_model *fm, double fmax, ms_diag *d, const ms_loc *loc);
 /* The radiating surface's motion over a sweep, in the few vectors it is a
  * sum of: the displacement along z (the baffle's normal) of each basis
- * vector (the modes either port's load moves, then the two loads' static
- * residuals; fea_response_basis) at each node of the radiate= group, and
- * per frequency and unit load of each port (the coil's force F_c, the
- * surface's F_r, as fea_ports) its coefficients:
- *   x_z(node, f_k) = sum_b coef[(k nl + j) nb + b] uz[b nn + node] F_j.
+ * vector psi_b (the modes either port's load moves, then the two loads'
+ * static residuals; fea_response_basis) at each node of the radiate=
+ * group, with each vector's receptance h at each frequency, the ports'
+ * loads as generalized forces on it (g: the coil's unit force F_c, the
+ * surface's F_r, as fea_ports) and its velocities at the ports (w: the
+ * weights of u_c and u_mean applied to it), so that
+ *   x_z(node, f_k) = sum_b h[k nb + b] sum_j g[b nl + j] F_j uz[b nn + node],
+ *   Y_ij(f_k)      = j w sum_b w[i nb + b] h[k nb + b] g[b nl + j]   (the ports' mobility).
  * The modal method only (the direct one keeps no basis). 0 or -1 (reported). */
 typedef struct fea_surface {
     int nn;                      /* nodes of the radiating surface */
     double *xyz;                 /* 3 nn */
     int ne;
     int *conn;                   /* 4 ne, by the surface's own node numbers (-1: a triangle's fourth) */
-    int nb, nl;                  /* basis vectors; loads (2: coil, surface) */
+    int nb, nl, nf;              /* basis vectors; loads (2: coil, surface); frequencies */
     double *uz;                  /* nb nn */
-    double complex *coef;        /* nf nl nb */
+    double complex *h;           /* nf nb */
+    double *g, *w;               /* nb nl; nl nb */
     double area;                 /* the radiating area u_mean is the mean over */
 } fea_surface;
 int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, ms_diag *d, const ms_loc *loc);
