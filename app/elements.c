@@ -1,5 +1,5 @@
 /* msspice elements: every Y-device's and .model type's numeric parameters
- * with their SI unit and plausible range, the table the manual prints
+ * with their SI unit and plausible range (and the Y-devices' keywords), the table the manual prints
  * (msspice-netlist(5), PLAUSIBLE VALUES) and the checks of util/sivalue.c
  * apply. */
 #include <stdio.h>
@@ -27,7 +27,7 @@ int ms_cmd_elements(int argc, char **argv)
         const ms_elem_type *t = el_types[i];
         if (strlen(t->prefix) < 2) continue;   /* SPICE letters keep SPICE's reading */
         for (const ms_param *p = t->params; p && p->name; p++)
-            if (p->type == MS_P_REAL) row(t->prefix, p->name, p->unit, p->lo, p->hi, p->help);
+            if (p->type == MS_P_REAL || p->type == MS_P_WORD) row(t->prefix, p->name, p->unit, p->lo, p->hi, p->help);
     }
     const char *key, *unit, *help;
     double lo, hi;

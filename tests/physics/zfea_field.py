@@ -147,7 +147,48 @@ for ang in (30, 60, 85):
              got, want, atol=0.01)
     ck.true("the mode's pattern differs from the piston's at %d deg" % ang, abs(want - piston) > 0.5, (want, piston))
 
-# --- 3. misuse ---------------------------------------------------------------
+# --- 3. the Rayleigh air load of a rigid disc: the piston's radiation impedance ----------
+def struve_h1(x):
+    s, k = 0.0, 0
+    while True:
+        t = (-1) ** k * (x / 2) ** (2 * k + 2) / (math.gamma(k + 1.5) * math.gamma(k + 2.5))
+        s += t
+        k += 1
+        if abs(t) < 1e-17 * max(1.0, abs(s)) and k > 3:
+            return s
+
+
+air = """rigid disc, air load
+.options rho=1.21 c=343 validity=off
+.model p shell63 (geometry=disc a=8m e=400g nu=0.3 rho=100 t=0.5m nc=8 nr=8 radiate=all drive=all fix=none zeta=0.01)
+I1 0 m1 AC 1
+YZFEA2 wet m1 0 m2 0 model=p airload=rayleigh
+V0 m2 0 0
+I2 0 n1 AC 1
+YZFEA2 dry n1 0 n2 0 model=p airload=piston
+V2 n2 0 0
+I3 0 k1 AC 1
+YZFEA one k1 0 model=p airload=rayleigh
+.ac lin 4 2k 20k
+.print ac v(m1) v(n1) v(k1)
+.end
+"""
+h, rows = run_deck(air, args=("--no-cache",))
+worst = 0.0
+for i, f in enumerate(column(h, rows, "freq")):
+    k = 2 * math.pi * f / C
+    ka = k * a
+    zcf = RHO * C * S * (1 - j1(2 * ka) / ka + 1j * struve_h1(2 * ka) / ka)
+    zw = complex(column(h, rows, "vr(m1)")[i], column(h, rows, "vi(m1)")[i])
+    zd = complex(column(h, rows, "vr(n1)")[i], column(h, rows, "vi(n1)")[i])
+    z1 = complex(column(h, rows, "vr(k1)")[i], column(h, rows, "vi(k1)")[i])
+    worst = max(worst, abs((zw - zd) - zcf) / abs(zcf))
+    ck.close("YZFEA airload=rayleigh = YZFEA2's at %g Hz" % f, abs(z1 - zw) / abs(zw), 0, atol=1e-6)
+print("rigid disc, airload=rayleigh: Z less the dry Z against the piston's radiation impedance: %.2g" % worst)
+ck.true("rigid disc: the Rayleigh air load is the piston's radiation impedance within 0.1 %% (%.2g)" % worst,
+        worst <= 1e-3)
+
+# --- 4. misuse ---------------------------------------------------------------
 full = rigid.replace(".options rho=1.21", ".options space=full rho=1.21")
 p = run_text(full, args=("--no-cache", "-o", "/dev/null"))
 ck.true("space=full with a diaphragm's own field is an error", p.returncode != 0 and "infinite baffle" in p.stderr,
