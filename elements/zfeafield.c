@@ -62,15 +62,29 @@ void el_zfea_field_free(void *p)
     free(f);
 }
 
+/* a quantity radiates e: its sources, the quantity gd() differentiates,
+ * those of an output expression */
+static int names(const ms_print *p, int index);
+static int names_expr(const ms_oexpr *x, int index)
+{
+    if (!x) return 0;
+    return (x->op == MS_OX_Q && names(x->q, index)) || names_expr(x->a, index) || names_expr(x->b, index);
+}
+
+static int names(const ms_print *p, int index)
+{
+    if (!p) return 0;
+    for (int j = 0; j < p->nelem; j++)
+        if (p->elems[j] == index) return 1;
+    return names(p->inner, index) || names_expr(p->ox, index);
+}
+
 /* an output of the design radiates e */
 static int radiated(const ms_elem *e, const ms_prep *pp)
 {
     const ms_design *d = pp->v->d;
-    for (int i = 0; i < d->prints.n; i++) {
-        const ms_print *p = d->prints.v[i];
-        for (int j = 0; j < p->nelem; j++)
-            if (p->elems[j] == e->index) return 1;
-    }
+    for (int i = 0; i < d->prints.n; i++)
+        if (names(d->prints.v[i], e->index)) return 1;
     return 0;
 }
 
