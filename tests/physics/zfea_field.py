@@ -16,7 +16,7 @@ and YZFEA2) against closed forms written here:
 - swl() from the far field equals the sphere integral at a finite radius.
 """
 import cmath, math
-from msrun import run_deck, run_text, column, Checks, j1
+from msrun import MSSPICE, run_deck, run_text, column, Checks, j1
 
 RHO, C = 1.21, 343.0
 ck = Checks()
@@ -117,7 +117,7 @@ plate = """clamped plate
 I1 0 m AC 1
 YZFEA dia m 0 model=p
 .ac lin 1 {f01} {f01}
-.print ac spl(dia, r=50) spl(dia, r=50, angle=30) spl(dia, r=50, angle=60) spl(dia, r=50, angle=85)
+.print ac spl(dia, r=50) spl(dia, r=50, angle=30) spl(dia, r=50, angle=60) spl(dia, r=50, angle=85) q(dia)
 .end
 """
 modes = run_text(plate.replace("{f01}", "3000"), cmd="modes", args=("-n", "1"))
@@ -137,6 +137,11 @@ def F(th):
         s += wgt * W(r) * jn(0, k * r * math.sin(th)) * r
     return s * hh / 3
 F0 = F(0)
+# far on the axis a baffled surface's pressure is j w rho q/(2 pi r), q its volume velocity, whatever its shape:
+# the field's own volume velocity against the circuit's (the FEA's u_mean times the area)
+qc = column(h, rows, "q(dia)")[0]
+ck.close("clamped plate at its first mode: axis level at 50 m against the circuit's volume velocity",
+         column(h, rows, "spl(dia,r=50)")[0], spl(2 * math.pi * f01 * RHO * qc / (2 * math.pi * 50)), atol=0.01)
 for ang in (30, 60, 85):
     want = 20 * math.log10(abs(F(math.radians(ang)) / F0))
     got = column(h, rows, "spl(dia,r=50,angle=%d)" % ang)[0] - column(h, rows, "spl(dia,r=50)")[0]
@@ -184,6 +189,15 @@ for i, f in enumerate(column(h, rows, "freq")):
     z1 = complex(column(h, rows, "vr(k1)")[i], column(h, rows, "vi(k1)")[i])
     worst = max(worst, abs((zw - zd) - zcf) / abs(zcf))
     ck.close("YZFEA airload=rayleigh = YZFEA2's at %g Hz" % f, abs(z1 - zw) / abs(zw), 0, atol=1e-6)
+# the frequencies of the air load on the threads: the same bytes on one and two
+import os, subprocess, tempfile
+fd, path = tempfile.mkstemp(suffix=".cir")
+with os.fdopen(fd, "w") as fh:
+    fh.write(air)
+outs = [subprocess.run([MSSPICE, "run", path, "--no-cache", "--digits", "16"], capture_output=True, text=True,
+                       env=dict(os.environ, OMP_NUM_THREADS=str(nt))).stdout for nt in (1, 2)]
+os.unlink(path)
+ck.true("airload=rayleigh: the same output on one and two threads", outs[0] == outs[1] and outs[0], outs)
 print("rigid disc, airload=rayleigh: Z less the dry Z against the piston's radiation impedance: %.2g" % worst)
 ck.true("rigid disc: the Rayleigh air load is the piston's radiation impedance within 0.1 %% (%.2g)" % worst,
         worst <= 1e-3)
