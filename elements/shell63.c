@@ -15,6 +15,7 @@
 #include "../fea/model.h"
 #include "../util/hash.h"
 #include "../util/xalloc.h"
+#include "zfeafield.h"
 
 static fea_card card_of(const ms_modelval *m) { return (fea_card){m->name, m->loc, m->n, m->kv}; }
 
@@ -65,6 +66,9 @@ static void phase(void *ctx, const char *what) { ms_progress_fea(ctx, what); }
 static void free_ports(void *p)
 {
     el_fea_ports *t = p;
+    el_zfea_field_free(t->field);
+    if (t->surface) fea_surface_free(t->surface);
+    ms_free(t->surface);
     ms_free(t->ports.y);
     ms_free(t);
 }
@@ -174,23 +178,55 @@ static int take_solved(const ms_prep *pp, uint64_t mk, uint64_t zk, fea_model *f
     return r;
 }
 
-const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const ms_loc *loc)
+/* The variant's card configured, and the keys of its matrices (mk) and of
+ * its table over the variant's sweep (zk). NULL after reporting. */
+static fea_model *configured(const ms_prep *pp, const char *model, uint64_t *mk, uint64_t *zk)
 {
     const ms_modelval *m = ms_prep_model(pp, model);
-    const ms_sweep *sw = ms_prep_sweep(pp);
     fea_model *fm = ms_xcalloc(1, sizeof *fm);
     fea_card c = card_of(m);
     if (fea_model_configure(fm, &c, pp->d)) { free_model(fm); return NULL; }
-    uint64_t mk, zk;
-    keys_of(fm, sw, &mk, &zk);
-    el_fea_ports *t = ms_store_get(pp->store, MS_STORE_FEA_Z, zk);
-    if (t) { free_model(fm); return t; }
+    keys_of(fm, ms_prep_sweep(pp), mk, zk);
+    return fm;
+}
+
+/* The store's built model of fm's card: fm itself, kept for the next
+ * variants, where the store has none (fm freed otherwise). */
+static fea_model *stored(const ms_prep *pp, fea_model *fm, uint64_t mk)
+{
     fea_model *built = ms_store_get(pp->store, MS_STORE_FEA_MODEL, mk);
-    if (built) free_model(fm);
-    else {
-        built = fm;
-        ms_store_put(pp->store, MS_STORE_FEA_MODEL, mk, built, free_model, MODELS_KEPT);
-    }
+    if (built) { free_model(fm); return built; }
+    ms_store_put(pp->store, MS_STORE_FEA_MODEL, mk, fm, free_model, MODELS_KEPT);
+    return fm;
+}
+
+const fea_surface *el_shell63_surface(const ms_prep *pp, const char *model, el_fea_ports *t, const ms_loc *loc)
+{
+    if (t->surface) return t->surface;
+    uint64_t mk, zk;
+    fea_model *fm = configured(pp, model, &mk, &zk);
+    if (!fm) return NULL;
+    fea_model *built = stored(pp, fm, mk);
+    const ms_sweep *sw = ms_prep_sweep(pp);
+    fea_surface *sf = ms_xcalloc(1, sizeof *sf);
+    built->phase = phase;
+    built->phase_ctx = &pp->cm->prog;
+    int r = fea_model_surface(built, sw->f, sw->n, sf, pp->d, loc);
+    built->phase = NULL;
+    ms_progress_fea(&pp->cm->prog, NULL);
+    if (r) { ms_free(sf); return NULL; }
+    return t->surface = sf;
+}
+
+const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const ms_loc *loc)
+{
+    const ms_sweep *sw = ms_prep_sweep(pp);
+    uint64_t mk, zk;
+    fea_model *fm = configured(pp, model, &mk, &zk);
+    if (!fm) return NULL;
+    el_fea_ports *t = ms_store_get(pp->store, MS_STORE_FEA_Z, zk);
+    if (t) { free_model(fm); return t; }   /* a table the run has: no model kept for it */
+    fea_model *built = stored(pp, fm, mk);
     t = ms_xcalloc(1, sizeof *t);
     t->ports.y = ms_xmalloc(sizeof *t->ports.y * (size_t)(sw->n ? sw->n : 1) * 4);
     t->port_coil = built->port_coil;
@@ -205,6 +241,7 @@ const el_fea_ports *el_shell63_ports(const ms_prep *pp, const char *model, const
         built->phase = NULL;
         ms_progress_fea(&pp->cm->prog, NULL);
     }
+    if (r >= 0 && fea_model_area(built, pp->d, loc, &t->area)) r = -1;
     if (r < 0) { free_ports(t); return NULL; }
     if (r == 1) { pp->cm->st.fea_solves++; pp->cm->prog.fea++; ms_progress_update(&pp->cm->prog); }
     ms_store_put(pp->store, MS_STORE_FEA_Z, zk, t, free_ports, 0);

@@ -11,18 +11,40 @@
 #include <stdio.h>
 #include <string.h>
 #include "impedance.h"
+#include "../util/xalloc.h"
 
-enum { P_MODEL };
+enum { P_MODEL, P_AIRLOAD };
 static const ms_param params[] = {
     {"model", P_MODEL, MS_P_MODEL, "", "name of a shell63 .model", -1, MS_PF_REQ, 0, .model_type = &el_model_shell63},
+    {"airload", P_AIRLOAD, MS_P_WORD, "", EL_ZFEA_AIRLOAD_HELP, -1, 0, 0},
     {0},
 };
 
-int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id)
+int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *d)
+{
+    if (!e->given[airload_id] || !strcmp(e->sval[airload_id], "piston") || !strcmp(e->sval[airload_id], "rayleigh"))
+        return 0;
+    ms_error(d, &e->ploc[airload_id], "%s '%s': airload=%s: the air load is piston (the circuit's, the default) or "
+             "rayleigh (the modal radiation matrix)", e->type->prefix, e->name, e->sval[airload_id]);
+    return 1;
+}
+
+int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload_id,
+                   void (*forces)(const ms_elem *, const ms_sol *, double complex F[2]))
 {
     const el_fea_ports *t = el_shell63_ports(pp, e->sval[model_id], &e->loc);
-    e->priv = (void *)t;         /* the store owns it */
-    return t ? 0 : -1;
+    if (!t) return -1;
+    el_zfea_priv *pv = ms_xcalloc(1, sizeof *pv);
+    pv->t = (el_fea_ports *)t;   /* the store owns it */
+    pv->forces = forces;
+    e->priv = pv;
+    return el_zfea_field_derive(e, pp, model_id, e->given[airload_id] && !strcmp(e->sval[airload_id], "rayleigh"));
+}
+
+void el_zfea_destroy(ms_elem *e)
+{
+    ms_free(e->priv);
+    e->priv = NULL;
 }
 
 void el_zfea_plan(const ms_elem *e, const ms_prep *pp, ms_ahead *a) { el_shell63_plan(pp, e->sval[0], &e->loc, a); }
@@ -47,10 +69,28 @@ void el_zfea_warn_one(const ms_elem *e, const ms_prep *pp, el_fea_ports *t, int 
                e->sval[model_id], 1 / x0[0], 1 / x0[2], ratio, fix);
 }
 
+/* the one-port's force on the coil: its velocity (u_mean, or u_c with
+ * port=coil) over that port's mobility; none on the surface */
+static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
+{
+    const double complex *y = el_zfea_at(e, s->k);
+    double complex u = s->x[e->br[0]];
+    F[0] = u / (el_zfea_table(e)->port_coil ? y[0] : y[2]);
+    F[1] = 0;
+}
+
+static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+{
+    if (!el_zfea_field_probe(e, s, q, out)) return 0;
+    return el_probe_branch(e, s, q, out);
+}
+
+static int check(const ms_elem *e, ms_diag *d) { return el_zfea_check_airload(e, P_AIRLOAD, d); }
+
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    if (el_zfea_derive(e, pp, P_MODEL)) return -1;
-    el_fea_ports *t = e->priv;
+    if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return -1;
+    el_fea_ports *t = el_zfea_table(e);
     if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, 1);
     return 0;
 }
@@ -58,12 +98,14 @@ static int derive(ms_elem *e, const ms_prep *pp)
 static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     const double complex *y = el_zfea_at(e, pt);
-    el_z_load(e, s, 1.0 / (((const el_fea_ports *)e->priv)->port_coil ? y[0] : y[2]));
+    el_z_load(e, s, 1.0 / (el_zfea_table(e)->port_coil ? y[0] : y[2]));
     return 0;
 }
 
 const ms_elem_type el_zfea = {
     .name = "FEA one-port impedance", .prefix = "YZFEA", .flags = MS_EF_FEA, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "the thesis's one-port of a shell FEA diaphragm: F/u_mean, one velocity for coil and surface",
-    .derive = derive, .plan = el_zfea_plan, .setup = el_z_setup, .ac_load = ac_load, .probe = el_probe_branch,
+    .check = check, .derive = derive, .plan = el_zfea_plan, .destroy = el_zfea_destroy, .setup = el_z_setup,
+    .ac_load = ac_load, .probe = probe, .field_p = el_zfea_field_p, .field_far = el_zfea_field_far,
+    .field_w = el_zfea_field_w,
 };

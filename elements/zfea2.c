@@ -18,10 +18,11 @@
 #include "zfea.h"
 #include <string.h>
 
-enum { P_MODEL, P_ONEPORT };
+enum { P_MODEL, P_ONEPORT, P_AIRLOAD };
 static const ms_param params[] = {
     {"model", P_MODEL, MS_P_MODEL, "", "name of a shell63 .model", -1, MS_PF_REQ, 0, .model_type = &el_model_shell63},
     {"oneport", P_ONEPORT, MS_P_REAL, "", "1: the thesis's one-port in the two-port's place (one velocity u_mean), 0: the two-port (default)", -1, 0, 0},
+    {"airload", P_AIRLOAD, MS_P_WORD, "", EL_ZFEA_AIRLOAD_HELP, -1, 0, 0},
     {0},
 };
 
@@ -29,6 +30,7 @@ static int oneport(const ms_elem *e) { return e->given[P_ONEPORT] && e->p[P_ONEP
 
 static int check(const ms_elem *e, ms_diag *d)
 {
+    if (el_zfea_check_airload(e, P_AIRLOAD, d)) return 1;
     if (e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0 && e->p[P_ONEPORT] != 1) {
         ms_error(d, &e->ploc[P_ONEPORT], "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
                  "not %g", e->name, e->p[P_ONEPORT]);
@@ -37,10 +39,25 @@ static int check(const ms_elem *e, ms_diag *d)
     return 0;
 }
 
+/* the forces on the ports: F_c = v(c+,c-), F_r = -v(r+,r-); with oneport=1
+ * the one body's, u_c = u_r = y (F_c + F_r), all of it on the coil */
+static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
+{
+    double complex vc = ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]);
+    double complex vr = ms_sol_v(s, e->node[2]) - ms_sol_v(s, e->node[3]);
+    if (oneport(e)) {
+        F[0] = vc - vr;
+        F[1] = 0;
+        return;
+    }
+    F[0] = vc;
+    F[1] = -vr;
+}
+
 static int derive(ms_elem *e, const ms_prep *pp)
 {
-    if (el_zfea_derive(e, pp, P_MODEL)) return -1;
-    el_fea_ports *t = e->priv;
+    if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return -1;
+    el_fea_ports *t = el_zfea_table(e);
     if (oneport(e)) {
         if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, -1);
     } else if (t->port_coil && !t->warned_port) {
@@ -68,7 +85,7 @@ static void admittance(const ms_elem *e, int k, double complex yc[4])
 {
     const double complex *y = el_zfea_at(e, k);
     if (oneport(e)) {
-        double complex y1 = ((const el_fea_ports *)e->priv)->port_coil ? y[0] : y[2];
+        double complex y1 = el_zfea_table(e)->port_coil ? y[0] : y[2];
         yc[0] = y1; yc[1] = -y1; yc[2] = -y1; yc[3] = y1;
     } else {
         yc[0] = y[0]; yc[1] = -y[1]; yc[2] = -y[2]; yc[3] = y[3];
@@ -87,6 +104,7 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
  * x(NAME) is the coil's excursion. */
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
 {
+    if (!el_zfea_field_probe(e, s, q, out)) return 0;
     if (strcmp(q, "i") && strcmp(q, "u")) return -1;
     double complex yc[4];
     admittance(e, s->k, yc);
@@ -99,5 +117,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 const ms_elem_type el_zfea2 = {
     .name = "FEA two-port diaphragm", .prefix = "YZFEA2", .flags = MS_EF_FEA, .nterm = 4, .params = params, .nslot = 16, .nedge = 2,
     .help = "a shell FEA diaphragm as a two-port: the coil (c+ c-) and the radiating surface (r+ r-)",
-    .check = check, .derive = derive, .plan = el_zfea_plan, .setup = setup, .ac_load = ac_load, .probe = probe, .edges = el_edges_twoport,
+    .check = check, .derive = derive, .plan = el_zfea_plan, .destroy = el_zfea_destroy, .setup = setup,
+    .ac_load = ac_load, .probe = probe, .edges = el_edges_twoport, .field_p = el_zfea_field_p,
+    .field_far = el_zfea_field_far, .field_w = el_zfea_field_w,
 };
