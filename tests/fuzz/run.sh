@@ -16,8 +16,11 @@ libs=$(make -s print-ldlibs)   # the build's own link line
 mkdir -p $b/crashes
 status=0
 for h in $harnesses; do
+    # linked by the C++ driver: the library holds a C++ file (the pagmo shim), whose sanitizer runtime is C++'s
     clang -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fopenmp -I/usr/include/suitesparse \
-        -o $b/fuzz_$h tests/fuzz/fuzz_$h.c $b/libmsspice.a $libs
+        -c -o $b/fuzz_$h.o tests/fuzz/fuzz_$h.c
+    clang++ -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -fopenmp -o $b/fuzz_$h $b/fuzz_$h.o \
+        $b/libmsspice.a $libs
     c=$b/corpus/$h
     mkdir -p "$c"
     case $h in
