@@ -10,7 +10,8 @@
 # allocations fail: gfortran's at load time (ARPACK's), "Operating system
 # error: Cannot allocate memory", and libgomp's at thread start, "libgomp:
 # Out of memory" or "Thread creation failed": both exit with status 1 and a
-# message, and count apart.
+# message, and count apart; so does the C++ runtime's abort on std::bad_alloc
+# in a library's static constructor, while the program loads (pagmo's).
 # Under AddressSanitizer, which owns malloc, allocations above a size fail
 # instead (allocator_may_return_null with max_allocation_size_mb).
 set -eu
@@ -34,6 +35,9 @@ if ldd "$MSSPICE" 2>/dev/null | grep -q libasan; then
 fi
 
 cc -O2 -shared -fPIC -o "$t/fm.so" "$d/failmalloc.c"
+# the allocations made while the program loads (the libraries' static constructors): those of a bare --version
+FAILMALLOC_COUNT="$t/n0" LD_PRELOAD="$t/fm.so" "$MSSPICE" --version > /dev/null
+atload=$(sort -n "$t/n0" | tail -1)
 fails=0
 # $1 deck, $2 first N, $3 stride, then the run's options
 sweep() {
@@ -61,6 +65,9 @@ sweep() {
             fi
         elif [ $st -eq 1 ] && grep -q '^Operating system error: Cannot allocate memory$\|^libgomp: Out of memory\|^libgomp: Thread creation failed' "$t/err"; then
             runtime=$((runtime + 1))
+        elif [ $st -eq 134 ] && [ $n -le $atload ] &&
+             grep -q "^terminate called after throwing an instance of 'std::bad_alloc'$" "$t/err"; then
+            runtime=$((runtime + 1))   # the C++ runtime's static constructors (pagmo's, Boost's, TBB's), before main
         else
             echo "FAIL: $deck, allocation $n of $total failing: exit $st"; tail -3 "$t/err"; fails=1
         fi
