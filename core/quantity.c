@@ -128,12 +128,12 @@ static int arg_number(ms_diag *dg, const ms_loc *loc, const char *name, const ch
     return 0;
 }
 
-/* A radiator placed on an enclosure (enclosure=): its field is its body's,
- * all around it and exact near it. */
+/* A radiator or an FEA diaphragm placed on an enclosure (enclosure=): its
+ * field is its body's, all around it and exact near it. */
 static int on_body(const ms_delem *de)
 {
     const ms_elem_type *t = de->e.type;
-    if (!t->field_p || !(t->flags & MS_EF_RADIATOR)) return 0;
+    if (!t->field_p || !(t->flags & (MS_EF_RADIATOR | MS_EF_FEA))) return 0;
     for (const ms_param *q = t->params; q->name; q++)
         if (!strcmp(q->name, "enclosure")) return de->given[q->id];
     return 0;
@@ -210,7 +210,7 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             p->geom = 1;   /* its field is all around it */
             onbody = i;
         } else flows++;
-        if (e->type->field_p && strcmp(e->type->prefix, "YRADIATOR")) {
+        if (e->type->field_p && strcmp(e->type->prefix, "YRADIATOR") && !on_body(de)) {
             p->geom = 1;   /* a diaphragm with its own field (YZFEA), in the baffle */
             fea = i;
         }

@@ -31,6 +31,7 @@
 #include "../field/bem.h"
 #include "../field/edge.h"
 #include "../field/sphere.h"
+#include "zfeafield.h"
 #include "../util/diskcache.h"
 #include "../util/hash.h"
 #include "../util/path.h"
@@ -42,7 +43,8 @@ enum { V_SERIES, V_BEM, V_EDGE };
 
 struct el_body {
     int n, nf;
-    int *elem;                   /* the radiators' design indices */
+    int *elem;                   /* the sources' design indices (-1: a diaphragm's velocity shape) */
+    int *shape0;                 /* a diaphragm's piston: the index of its first velocity shape (-1: none) */
     double complex *Z;           /* nf n n */
     double complex *W;           /* nf n n: the power matrix (the edge model's; NULL: Z) */
     fld_model *m;
@@ -410,9 +412,11 @@ static int check_points(const ms_values *v, const ms_modelval *m, const card *c,
         double x[3];
         ms_listening_point(g.dist, g.angle, g.phi, x);
         for (int k = 0; k < 3; k++) x[k] = fabs(x[k]) < 1e-12 * g.dist ? 0 : x[k];   /* cos(pi) etc. */
-        double complex h[EL_BODY_MAX];
+        double complex *h = sol ? ms_xmalloc(sizeof *h * (size_t)sol->model->nsrc) : NULL;
         char err[256];
-        if (sol ? fld_pressure(sol, 1, x, h, err, sizeof err) != 0 : inside(c, x)) {
+        int in = sol ? fld_pressure(sol, 1, x, h, err, sizeof err) != 0 : inside(c, x);
+        ms_free(h);
+        if (in) {
             ms_error(d, &p->loc, "'%s': the listening point (%.4g, %.4g, %.4g) m is inside enclosure '%s'", p->col, x[0],
                      x[1], x[2], m->name);
             nerr++;
@@ -423,7 +427,8 @@ static int check_points(const ms_values *v, const ms_modelval *m, const card *c,
 
 /* ---- the model and its sweep ---- */
 
-static fld_model *build(const card *c, const src *s, int n, fld_medium med, fld_mesh *mesh, char *err, size_t len)
+static fld_model *build(const card *c, const src *s, int n, const fld_vshape *sh, int nsh, fld_medium med,
+                        fld_mesh *mesh, char *err, size_t len)
 {
     fld_bem_opts o = {.per_lambda = c->per_lambda, .threads = 1};
     if (c->shape == S_SPHERE && c->solver == V_SERIES) {
@@ -441,10 +446,16 @@ static fld_model *build(const card *c, const src *s, int n, fld_medium med, fld_
         return fld_edge_new(&b, p, n, med, err, len);
     }
     if (c->shape == S_MESH) {
-        fld_source src[EL_BODY_MAX];
+        int ns = n;
+        for (int i = 0; i < nsh; i++) ns += sh[i].nb;
+        fld_source *src = ms_xmalloc(sizeof *src * (size_t)ns);
         for (int i = 0; i < n; i++) src[i] = (fld_source){i + 1, NULL};
+        for (int i = 0, q = n; i < nsh; i++)
+            for (int b = 0; b < sh[i].nb; b++) src[q++] = (fld_source){sh[i].group, NULL, &sh[i], b};
         o.per_lambda = -1;    /* a fixed mesh: its size is told against the sweep as a warning */
-        return fld_bem_new(mesh, src, n, med, &o, err, len);
+        fld_model *r = fld_bem_new(mesh, src, ns, med, &o, err, len);
+        ms_free(src);
+        return r;
     }
     fld_patch pt[EL_BODY_MAX];
     fld_cap cap[EL_BODY_MAX];
@@ -453,7 +464,7 @@ static fld_model *build(const card *c, const src *s, int n, fld_medium med, fld_
         cap[i] = (fld_cap){{s[i].ax[0], s[i].ax[1], s[i].ax[2]}, fld_cap_alpha(c->r, s[i].a)};
     }
     fld_body b = {c->shape == S_BOX ? FLD_BODY_BOX : c->shape == S_CYLINDER ? FLD_BODY_CYLINDER : FLD_BODY_SPHERE,
-                  {c->shape == S_BOX ? c->w : c->r, c->shape == S_BOX ? c->h : c->l, c->d}, pt, n, cap, n};
+                  {c->shape == S_BOX ? c->w : c->r, c->shape == S_BOX ? c->h : c->l, c->d}, pt, n, cap, n, sh, nsh};
     if (c->shape == S_SPHERE) b.npatch = 0;
     else b.ncap = 0;
     return fld_bem_body_new(&b, med, &o, err, len);
@@ -469,6 +480,7 @@ static void body_free(void *p)
     ms_free(b->Z);
     ms_free(b->W);
     ms_free(b->elem);
+    ms_free(b->shape0);
     ms_free(b);
 }
 
@@ -597,6 +609,46 @@ static int cache_read(el_body *b, const ms_sweep *sw, const char *path, uint64_t
     return rc;
 }
 
+/* Where a diaphragm's flat velocity field lies on the body (fld_vshape's
+ * frame): its patch's centre and its face's axes; on a sphere the tangent
+ * plane at the cap's pole; on a mesh its physical surface's centroid, mean
+ * normal as the axis and the listening frame's x (y if the normal is near
+ * x) turned into that plane as U. */
+static void shape_frame(const card *c, const src *q, const fld_mesh *mesh, int group, fld_vshape *sh)
+{
+    double o[3] = {0}, U[3] = {1, 0, 0}, V[3] = {0, 1, 0};
+    if (c->shape == S_BOX) fld_box_face_frame(c->w, c->h, c->d, q->face, o, U, V);
+    else if (c->shape == S_CYLINDER || c->shape == S_SPHERE) {
+        int back = c->shape == S_SPHERE ? q->ax[2] < 0 : q->face == FLD_BACK;
+        o[2] = back ? (c->shape == S_SPHERE ? -2 * c->r : -c->l) : 0;
+        U[0] = back ? -1 : 1;
+    } else {
+        double n[3] = {0}, area = 0;
+        for (int e = 0; e < mesh->ne; e++) {
+            if (mesh->group[e] != group) continue;
+            fld_facet f;
+            fld_mesh_facet(mesh, e, &f);
+            for (int k = 0; k < 3; k++) o[k] += f.area * f.c[k], n[k] += f.area * f.n[k];
+            area += f.area;
+        }
+        double ln = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        for (int k = 0; k < 3; k++) o[k] /= area, n[k] /= ln;
+        double x[3] = {fabs(n[0]) > 0.9 ? 0 : 1, fabs(n[0]) > 0.9 ? 1 : 0, 0}, d = x[0] * n[0] + x[1] * n[1];
+        for (int k = 0; k < 3; k++) U[k] = x[k] - d * n[k];
+        double lu = sqrt(U[0] * U[0] + U[1] * U[1] + U[2] * U[2]);
+        for (int k = 0; k < 3; k++) U[k] /= lu;
+        V[0] = n[1] * U[2] - n[2] * U[1];
+        V[1] = n[2] * U[0] - n[0] * U[2];
+        V[2] = n[0] * U[1] - n[1] * U[0];
+    }
+    if (c->shape == S_BOX || c->shape == S_CYLINDER)
+        for (int k = 0; k < 3; k++) o[k] += q->x * U[k] + q->y * V[k];
+    memcpy(sh->o, o, sizeof o);
+    memcpy(sh->U, U, sizeof U);
+    memcpy(sh->V, V, sizeof V);
+    sh->group = group;
+}
+
 const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc *loc)
 {
     const ms_modelval *m = ms_prep_model(pp, model);
@@ -607,32 +659,66 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
     int ne = v->d->elems.n, n = 0;
     src s[EL_BODY_MAX];
     el_place pl[EL_BODY_MAX];
-    int idx[EL_BODY_MAX];
-    for (int i = 0; i < ne && n < EL_BODY_MAX; i++)
-        if (!el_radiator_place(&v->el[i], &pl[n]) && !strcmp(pl[n].enclosure, model)) {
-            s[n] = (src){.p = &pl[n], .name = v->el[i].name};
-            idx[n++] = i;
+    int idx[EL_BODY_MAX], nfea = 0, fea_at[EL_BODY_MAX];
+    fld_vshape sh[EL_BODY_MAX];   /* the diaphragms' velocity fields (zfeafield.h) */
+    for (int i = 0; i < ne && n < EL_BODY_MAX; i++) {
+        int rad = !el_radiator_place(&v->el[i], &pl[n]), fea = !rad && !el_zfea_place(&v->el[i], &pl[n]);
+        if (!(rad || fea) || strcmp(pl[n].enclosure, model)) continue;
+        if (fea && c.solver != V_BEM) {
+            ms_error(pp->d, &pl[n].at, "%s '%s' on enclosure '%s': a diaphragm's own velocity field radiates "
+                     "through the BEM only (the %s model has pistons of uniform velocity): give the enclosure "
+                     "solver=bem", v->el[i].type->prefix, v->el[i].name, model, solvers[c.solver]);
+            for (int q = 0; q < nfea; q++) fld_vshape_free(&sh[q]);
+            return NULL;
         }
+        if (fea) {
+            double area;
+            if (el_zfea_vshape(&v->el[i], pp, &sh[nfea], &area)) {
+                for (int q = 0; q < nfea; q++) fld_vshape_free(&sh[q]);
+                return NULL;
+            }
+            pl[n].a = sqrt(area / M_PI);   /* its piston: the radiating area's disc */
+            fea_at[nfea++] = n;
+        }
+        s[n] = (src){.p = &pl[n], .name = v->el[i].name};
+        idx[n++] = i;
+    }
     fld_medium med = {v->med.rho, v->med.c};
-    if (place(m, &c, s, n, pp->d)) return NULL;
-    if (c.shape != S_MESH && check_points(v, m, &c, idx, n, NULL, pp->d)) return NULL;
+    int N = n;   /* the sources: the pistons, then the diaphragms' shapes */
+    for (int q = 0; q < nfea; q++) N += sh[q].nb;
+#define SH_FREE() for (int q = 0; q < nfea; q++) fld_vshape_free(&sh[q])
+    if (place(m, &c, s, n, pp->d)) { SH_FREE(); return NULL; }
+    if (c.shape != S_MESH && check_points(v, m, &c, idx, n, NULL, pp->d)) { SH_FREE(); return NULL; }
     ms_bytes ck;
     body_key(m, &c, s, n, med, sw, &ck);
+    for (int q = 0; q < nfea; q++) {   /* a diaphragm's field: its nodes, facets and shapes */
+        ms_bytes_put(&ck, &fea_at[q], sizeof fea_at[q]);
+        ms_bytes_put(&ck, &sh[q].nb, sizeof sh[q].nb);
+        ms_bytes_put(&ck, sh[q].uv, sizeof(double) * 2 * (size_t)sh[q].nn);
+        ms_bytes_put(&ck, sh[q].conn, sizeof(int) * 4 * (size_t)sh[q].ne);
+        ms_bytes_put(&ck, sh[q].val, sizeof(double) * (size_t)sh[q].nb * (size_t)sh[q].nn);
+    }
     uint64_t key = ms_hash(MS_HASH_INIT, ck.b, ck.n);
     el_body *b = ms_store_get(pp->store, MS_STORE_FIELD, key);
-    if (b) { ms_free(ck.b); return b; }
+    if (b) { SH_FREE(); ms_free(ck.b); return b; }
     b = ms_xcalloc(1, sizeof *b);
-    b->n = n;
+    b->n = N;
     b->nf = sw->n;
-    b->elem = ms_xmalloc(sizeof(int) * (size_t)n);
-    memcpy(b->elem, idx, sizeof(int) * (size_t)n);
-    b->Z = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * (size_t)(n * n), sizeof *b->Z);
+    b->elem = ms_xmalloc(sizeof(int) * (size_t)N);
+    b->shape0 = ms_xmalloc(sizeof(int) * (size_t)N);
+    for (int i = 0; i < N; i++) b->elem[i] = i < n ? idx[i] : -1, b->shape0[i] = -1;
+    for (int q = 0, at = n; q < nfea; at += sh[q++].nb) b->shape0[fea_at[q]] = at;
+    b->Z = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * (size_t)(N * N), sizeof *b->Z);
     b->sol = ms_xcalloc((size_t)(sw->n ? sw->n : 1), sizeof *b->sol);
     if (c.solver == V_EDGE) b->W = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * (size_t)(n * n), sizeof *b->W);
     char err[512];
-    if (c.shape == S_MESH && read_mesh(m, &c, s, n, &b->mesh, pp->d)) { body_free(b); ms_free(ck.b); return NULL; }
+    if (c.shape == S_MESH && read_mesh(m, &c, s, n, &b->mesh, pp->d)) { SH_FREE(); body_free(b); ms_free(ck.b); return NULL; }
     int threads = ms_common_threads(pp->cm);
-    if (!(b->m = build(&c, s, n, med, &b->mesh, err, sizeof err))) {
+    for (int q = 0; q < nfea; q++) shape_frame(&c, &s[fea_at[q]], &b->mesh, fea_at[q] + 1, &sh[q]);
+    b->m = build(&c, s, n, sh, nfea, med, &b->mesh, err, sizeof err);
+    SH_FREE();
+#undef SH_FREE
+    if (!b->m) {
         ms_error(pp->d, &m->loc, "enclosure '%s': %s", m->name, err);
         body_free(b);
         ms_free(ck.b);
@@ -701,25 +787,39 @@ const double complex *el_body_w(const el_body *b, int k)
     return (b->W ? b->W : b->Z) + (size_t)k * (size_t)(b->n * b->n);
 }
 
-int el_body_pressure(const el_body *b, int k, int j, const double at[3], double complex *h)
+int el_body_pressure_all(const el_body *b, int k, const double at[3], double complex *h)
 {
-    *h = 0;
+    for (int j = 0; j < b->n; j++) h[j] = 0;
     if (!b->sol[k]) return 0;
-    double complex p[EL_BODY_MAX];
     char err[256];
-    if (fld_pressure(b->sol[k], 1, at, p, err, sizeof err)) {
-        *h = NAN;
+    if (fld_pressure(b->sol[k], 1, at, h, err, sizeof err)) {
+        for (int j = 0; j < b->n; j++) h[j] = NAN;
         return -1;
     }
-    *h = p[j];
     return 0;
+}
+
+void el_body_far_all(const el_body *b, int k, const double dir[3], double complex *h)
+{
+    for (int j = 0; j < b->n; j++) h[j] = 0;
+    if (b->sol[k]) fld_far(b->sol[k], 1, dir, h);
+}
+
+int el_body_pressure(const el_body *b, int k, int j, const double at[3], double complex *h)
+{
+    double complex *p = ms_xmalloc(sizeof *p * (size_t)b->n);
+    int rc = el_body_pressure_all(b, k, at, p);
+    *h = p[j];
+    ms_free(p);
+    return rc;
 }
 
 void el_body_far(const el_body *b, int k, int j, const double dir[3], double complex *h)
 {
-    *h = 0;
-    if (!b->sol[k]) return;
-    double complex p[EL_BODY_MAX];
-    fld_far(b->sol[k], 1, dir, p);
+    double complex *p = ms_xmalloc(sizeof *p * (size_t)b->n);
+    el_body_far_all(b, k, dir, p);
     *h = p[j];
+    ms_free(p);
 }
+
+int el_body_shape0(const el_body *b, int j) { return j >= 0 && j < b->n ? b->shape0[j] : -1; }

@@ -16,7 +16,9 @@ typedef struct el_body el_body;
  * unit, plausible range, meaning (msspice elements). */
 int el_enclosure_keydef(int i, const char **key, const char **unit, double *lo, double *hi, const char **help);
 
-/* Where a YRADIATOR sits (elements/radiator.c): 0, or -1 if on no enclosure. */
+/* Where a YRADIATOR sits (elements/radiator.c), or a YZFEA or YZFEA2
+ * (elements/zfeafield.c, a= its radiating area's radius): 0, or -1 if on
+ * no enclosure. */
 typedef struct el_place {
     const char *enclosure;       /* the model's name */
     double a, x, y;
@@ -51,5 +53,13 @@ const double complex *el_body_w(const el_body *b, int k);
 int el_body_pressure(const el_body *b, int k, int j, const double at[3], double complex *h);
 /* Far field r e^{jkr} p along the unit direction dir per unit flow of source j. */
 void el_body_far(const el_body *b, int k, int j, const double dir[3], double complex *h);
+/* The same for every source at once (h: el_body_count of them). */
+int el_body_pressure_all(const el_body *b, int k, const double at[3], double complex *h);
+void el_body_far_all(const el_body *b, int k, const double dir[3], double complex *h);
+/* A diaphragm (YZFEA, YZFEA2) on the body is source j, the piston of its
+ * radiating area (its air load, as a YRADIATOR of that area there), and
+ * the sources from el_body_shape0(b, j) on are its velocity shapes (per
+ * unit amplitude of each basis vector, zfeafield.h); -1: j is a radiator. */
+int el_body_shape0(const el_body *b, int j);
 
 #endif

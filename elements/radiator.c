@@ -24,6 +24,7 @@
 #include <stdlib.h>
 #include "body.h"
 #include "impedance.h"
+#include "zfeafield.h"
 
 enum { P_A, P_MODEL, P_X, P_Y, P_ENCL, P_FACE };
 static const ms_param params[] = {
@@ -177,6 +178,7 @@ static int field_far(const ms_elem *e, const ms_sol *s, const double dir[3], dou
 static int field_w(const ms_elem *e, const ms_elem *other, const ms_sol *s, double complex *w)
 {
     const onbody *o = e->priv, *q = other->type == &el_radiator ? other->priv : NULL;
+    if (o && (other->type->flags & MS_EF_FEA)) return el_zfea_field_w_to(other, o->b, o->j, s, w);   /* a diaphragm on it */
     if (!o || !q || o->b != q->b) return -1;
     *w = el_body_w(o->b, s->k)[o->j * el_body_count(o->b) + q->j];
     return 0;

@@ -13,10 +13,11 @@
 #include "impedance.h"
 #include "../util/xalloc.h"
 
-enum { P_MODEL, P_AIRLOAD };
+enum { P_MODEL, P_AIRLOAD, P_PLACE };
 static const ms_param params[] = {
     {"model", P_MODEL, MS_P_MODEL, "", "name of a shell63 .model", -1, MS_PF_REQ, 0, .model_type = &el_model_shell63},
     {"airload", P_AIRLOAD, MS_P_WORD, "", EL_ZFEA_AIRLOAD_HELP, -1, 0, 0},
+    EL_ZFEA_PLACE_PARAMS(P_PLACE),
     {0},
 };
 
@@ -43,6 +44,7 @@ int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload_id,
 
 void el_zfea_destroy(ms_elem *e)
 {
+    if (e->priv) ms_free(((el_zfea_priv *)e->priv)->own);
     ms_free(e->priv);
     e->priv = NULL;
 }
@@ -85,7 +87,10 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
     return el_probe_branch(e, s, q, out);
 }
 
-static int check(const ms_elem *e, ms_diag *d) { return el_zfea_check_airload(e, P_AIRLOAD, d); }
+static int check(const ms_elem *e, ms_diag *d)
+{
+    return el_zfea_check_airload(e, P_AIRLOAD, d) || el_zfea_check_place(e, P_PLACE, P_AIRLOAD, d);
+}
 
 static int derive(ms_elem *e, const ms_prep *pp)
 {

@@ -18,11 +18,12 @@
 #include "zfea.h"
 #include <string.h>
 
-enum { P_MODEL, P_ONEPORT, P_AIRLOAD };
+enum { P_MODEL, P_ONEPORT, P_AIRLOAD, P_PLACE };
 static const ms_param params[] = {
     {"model", P_MODEL, MS_P_MODEL, "", "name of a shell63 .model", -1, MS_PF_REQ, 0, .model_type = &el_model_shell63},
     {"oneport", P_ONEPORT, MS_P_REAL, "", "1: the thesis's one-port in the two-port's place (one velocity u_mean), 0: the two-port (default)", -1, 0, 0},
     {"airload", P_AIRLOAD, MS_P_WORD, "", EL_ZFEA_AIRLOAD_HELP, -1, 0, 0},
+    EL_ZFEA_PLACE_PARAMS(P_PLACE),
     {0},
 };
 
@@ -30,7 +31,7 @@ static int oneport(const ms_elem *e) { return e->given[P_ONEPORT] && e->p[P_ONEP
 
 static int check(const ms_elem *e, ms_diag *d)
 {
-    if (el_zfea_check_airload(e, P_AIRLOAD, d)) return 1;
+    if (el_zfea_check_airload(e, P_AIRLOAD, d) || el_zfea_check_place(e, P_PLACE, P_AIRLOAD, d)) return 1;
     if (e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0 && e->p[P_ONEPORT] != 1) {
         ms_error(d, &e->ploc[P_ONEPORT], "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
                  "not %g", e->name, e->p[P_ONEPORT]);

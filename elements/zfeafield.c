@@ -88,9 +88,11 @@ static int radiated(const ms_elem *e, const ms_prep *pp)
     return 0;
 }
 
-static el_zfea_field *build(const fea_surface *sf, const ms_medium *med, const ms_elem *e, ms_diag *dg)
+/* the surface's orientation: +1, or -1 where its normals face -z (the sum
+ * of its elements' projected areas) */
+static double orientation(const fea_surface *sf)
 {
-    double nz = 0;   /* the surface's orientation: the sum of its elements' projected areas */
+    double nz = 0;
     for (int i = 0; i < sf->ne; i++) {
         const int *c = sf->conn + 4 * i;
         int nv = c[3] < 0 ? 3 : 4;
@@ -99,7 +101,12 @@ static el_zfea_field *build(const fea_surface *sf, const ms_medium *med, const m
             nz += 0.5 * (p[0] * q[1] - q[0] * p[1]);
         }
     }
-    double sign = nz < 0 ? -1 : 1;
+    return nz < 0 ? -1 : 1;
+}
+
+static el_zfea_field *build(const fea_surface *sf, const ms_medium *med, const ms_elem *e, ms_diag *dg)
+{
+    double sign = orientation(sf);
     fld_mesh m = {0};
     for (int i = 0; i < sf->nn; i++) fld_mesh_add_node(&m, sf->xyz[3 * i], sign * sf->xyz[3 * i + 1], 0);
     double radius = 0;
@@ -222,10 +229,115 @@ static const el_zfea_air *air_load(el_zfea_field *f, const ms_elem *e, const ms_
     return a;
 }
 
+/* ---- on an enclosure ---- */
+
+static int param_id(const ms_elem *e, const char *name)
+{
+    for (const ms_param *q = e->type->params; q->name; q++)
+        if (!strcmp(q->name, name)) return q->id;
+    return -1;
+}
+
+int el_zfea_place(const ms_elem *e, el_place *out)
+{
+    int id = (e->type->flags & MS_EF_FEA) ? param_id(e, "enclosure") : -1;
+    if (id < 0 || !e->given[id]) return -1;
+    *out = (el_place){e->sval[id], 0, e->p[id + 2], e->p[id + 3], e->given[id + 2], e->given[id + 3],
+                      e->given[id + 1] ? e->sval[id + 1] : NULL, e->loc, e->loc, e->ploc[id + 2], e->ploc[id + 3],
+                      e->ploc[id + 1]};
+    return 0;
+}
+
+int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *d)
+{
+    static const char *const key[3] = {"face", "x", "y"};
+    if (!e->given[id]) {
+        for (int i = 0; i < 3; i++)
+            if (e->given[id + 1 + i]) {
+                ms_error(d, &e->ploc[id + 1 + i], "%s '%s': %s= places it on an enclosure, and it names none "
+                         "(enclosure=)", e->type->prefix, e->name, key[i]);
+                return 1;
+            }
+        return 0;
+    }
+    if (e->given[airload_id] && !strcmp(e->sval[airload_id], "rayleigh")) {
+        ms_error(d, &e->ploc[airload_id], "%s '%s': airload=rayleigh is the modal radiation matrix of an infinite "
+                 "baffle (the Rayleigh integral); on enclosure '%s' the air load is the enclosure's piston term "
+                 "(airload=piston, the default)", e->type->prefix, e->name, e->sval[id]);
+        return 1;
+    }
+    return 0;
+}
+
+int el_zfea_vshape(const ms_elem *e, const ms_prep *pp, fld_vshape *out, double *area)
+{
+    const char *model = e->sval[0];   /* model= is the first parameter of both types */
+    el_fea_ports *t = (el_fea_ports *)el_shell63_ports(pp, model, &e->loc);
+    const fea_surface *sf = t ? el_shell63_surface(pp, model, t, &e->loc) : NULL;
+    if (!sf) return -1;
+    double sign = orientation(sf);
+    memset(out, 0, sizeof *out);
+    out->nn = sf->nn;
+    out->ne = sf->ne;
+    out->nb = sf->nb;
+    out->uv = ms_xmalloc(sizeof(double) * 2 * (size_t)(sf->nn ? sf->nn : 1));
+    out->conn = ms_xmalloc(sizeof(int) * 4 * (size_t)(sf->ne ? sf->ne : 1));
+    out->val = ms_xmalloc(sizeof(double) * (size_t)(sf->nb ? sf->nb : 1) * (size_t)(sf->nn ? sf->nn : 1));
+    for (int i = 0; i < sf->nn; i++) {
+        out->uv[2 * i] = sf->xyz[3 * i];
+        out->uv[2 * i + 1] = sign * sf->xyz[3 * i + 1];
+    }
+    memcpy(out->conn, sf->conn, sizeof(int) * 4 * (size_t)sf->ne);
+    for (size_t i = 0; i < (size_t)sf->nb * (size_t)sf->nn; i++) out->val[i] = sign * sf->uz[i];
+    *area = t->area;
+    return 0;
+}
+
+/* The piston's self term Z_jj (acoustic) on the surface port as the
+ * mechanical S^2 Z_jj against u_mean, what a YRADIATOR of the same area
+ * there puts on it through a transformer of ratio S: with D = diag(0, Zm)
+ * the loaded mobility Y' = (I + Y D)^{-1} Y, and the basis vectors' forces
+ * F + [0; -Zm u_r] = M F, M = [1 0; -Zm Y'_rc 1 - Zm Y'_rr]. */
+static int body_derive(ms_elem *e, const ms_prep *pp, int model_id, const char *encl)
+{
+    el_zfea_priv *pv = e->priv;
+    const el_body *b = el_body_solve(pp, encl, &e->loc);
+    if (!b) return -1;
+    const fea_surface *sf = el_shell63_surface(pp, e->sval[model_id], pv->t, &e->loc);
+    if (!sf) return -1;
+    pv->body = b;
+    pv->j = el_body_index(b, e);
+    pv->s0 = el_body_shape0(b, pv->j);
+    int nf = sf->nf, nl = sf->nl, nb = sf->nb, N = el_body_count(b);
+    double S = pv->t->area;
+    pv->own = ms_xcalloc((size_t)(nf ? nf : 1) * (4 + (size_t)nl * nb), sizeof *pv->own);
+    double complex *y1 = pv->own, *c1 = pv->own + (size_t)(nf ? nf : 1) * 4;
+    for (int k = 0; k < nf; k++) {
+        const double complex *y = pv->t->ports.y + (size_t)k * 4;
+        double complex Zm = S * S * el_body_z(b, k)[(size_t)pv->j * N + pv->j], d = 1 + y[3] * Zm, *yl = y1 + 4 * (size_t)k;
+        yl[0] = y[0] - y[1] * Zm * y[2] / d;
+        yl[1] = y[1] / d;
+        yl[2] = y[2] / d;
+        yl[3] = y[3] / d;
+        double complex M[2][2] = {{1, 0}, {-Zm * yl[2], 1 - Zm * yl[3]}};
+        for (int j = 0; j < nl; j++)
+            for (int q = 0; q < nb; q++) {
+                double complex v = 0;
+                for (int i = 0; i < nl; i++) v += sf->h[(size_t)k * nb + q] * sf->g[(size_t)q * nl + i] * M[i][j];
+                c1[((size_t)k * nl + j) * nb + q] = v;
+            }
+    }
+    pv->y = y1;
+    pv->coef = c1;
+    return 0;
+}
+
 int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload)
 {
     el_zfea_priv *pv = e->priv;
     pv->y = pv->t->ports.y;
+    el_place pl;
+    if (!el_zfea_place(e, &pl)) return body_derive(e, pp, model_id, pl.enclosure);
     if (!airload && !radiated(e, pp)) return 0;
     if (e->med->fullspace) {
         ms_error(pp->d, &e->loc, "%s '%s' radiates its own field from an infinite baffle (the Rayleigh integral), "
@@ -262,7 +374,7 @@ int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airloa
 static double complex *amplitudes(const ms_elem *e, const ms_sol *s, double complex *q)
 {
     const el_zfea_priv *pv = e->priv;
-    const fea_surface *sf = pv->fld->sf;
+    const fea_surface *sf = pv->t->surface;
     double complex F[2];
     pv->forces(e, s, F);
     const double complex *y = pv->y + (size_t)s->k * 4;
@@ -290,9 +402,25 @@ int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, const char *q, double
 }
 
 /* pressure (field_p) or far field (far) of the element's state, per unit volume velocity */
+/* the same on a body: its shapes' fields in the body's, summed */
+static int body_field(const ms_elem *e, const ms_sol *s, const double at[3], int far, double complex *h)
+{
+    const el_zfea_priv *pv = e->priv;
+    int N = el_body_count(pv->body), nb = pv->t->surface->nb;
+    double complex q, *a = amplitudes(e, s, &q), *p = ms_xmalloc(sizeof *p * (size_t)N), sum = 0;
+    if (far) el_body_far_all(pv->body, s->k, at, p);
+    else el_body_pressure_all(pv->body, s->k, at, p);   /* inside the body: NaN */
+    for (int b = 0; b < nb; b++) sum += a[b] * p[pv->s0 + b];
+    *h = q != 0 ? sum / q : 0;
+    ms_free(a);
+    ms_free(p);
+    return 0;
+}
+
 static int field(const ms_elem *e, const ms_sol *s, const double at[3], int far, double complex *h)
 {
     const el_zfea_priv *pv = e->priv;
+    if (pv && pv->body) return body_field(e, s, at, far, h);
     if (!pv || !pv->fld) return -1;
     *h = 0;
     if (at[2] < 0) return 0;   /* behind the baffle */
@@ -325,9 +453,46 @@ int el_zfea_field_far(const ms_elem *e, const ms_sol *s, const double dir[3], do
 
 /* its own power per |q|^2, from its far field over the front half space
  * (fld_power_far: exact for the field's angular bandwidth); RMS amplitudes */
+/* On a body: W = Z of the sources, so W_ij = a_i^H Z_(i's shapes, j's) a_j
+ * / (conj(q_i) q_j), a radiator's the unit flow of its piston. */
+static double complex body_w(const el_body *b, int k, int ri, const double complex *ai, int ni, int rj,
+                             const double complex *aj, int nj)
+{
+    int N = el_body_count(b);
+    const double complex *Z = el_body_z(b, k);
+    double complex w = 0;
+    for (int x = 0; x < (ai ? ni : 1); x++)
+        for (int y = 0; y < (aj ? nj : 1); y++)
+            w += (ai ? conj(ai[x]) : 1) * Z[(size_t)(ri + x) * N + rj + y] * (aj ? aj[y] : 1);
+    return w;
+}
+
+int el_zfea_field_w_to(const ms_elem *fea, const el_body *b, int jr, const ms_sol *s, double complex *w)
+{
+    const el_zfea_priv *pv = fea->type->flags & MS_EF_FEA ? fea->priv : NULL;
+    if (!pv || pv->body != b) return -1;
+    double complex q, *a = amplitudes(fea, s, &q);
+    *w = q != 0 ? body_w(b, s->k, jr, NULL, 1, pv->s0, a, pv->t->surface->nb) / q : 0;
+    ms_free(a);
+    return 0;
+}
+
 int el_zfea_field_w(const ms_elem *e, const ms_elem *other, const ms_sol *s, double complex *w)
 {
     const el_zfea_priv *pv = e->priv;
+    if (pv && pv->body) {
+        const el_body *ob;
+        int jr = other->type->flags & MS_EF_RADIATOR ? el_radiator_source(other, &ob) : -1;
+        const el_zfea_priv *po = other->type->flags & MS_EF_FEA ? other->priv : NULL;
+        if (jr >= 0 ? ob != pv->body : !po || po->body != pv->body) return -1;
+        double complex q, *a = amplitudes(e, s, &q), qo = 1, *ao = po ? amplitudes(other, s, &qo) : NULL;
+        double complex z = body_w(pv->body, s->k, pv->s0, a, pv->t->surface->nb, jr >= 0 ? jr : po->s0, ao,
+                                  po ? po->t->surface->nb : 1);
+        *w = q != 0 && qo != 0 ? z / (conj(q) * qo) : 0;
+        ms_free(a);
+        ms_free(ao);
+        return 0;
+    }
     if (other != e || !pv || !pv->fld) return -1;
     double complex q, *a = amplitudes(e, s, &q);
     char err[256];

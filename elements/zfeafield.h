@@ -5,6 +5,8 @@
 #ifndef EL_ZFEAFIELD_H
 #define EL_ZFEAFIELD_H
 #include "shell63.h"
+#include "body.h"
+#include "../field/vshape.h"
 
 /* What one variant's YZFEA or YZFEA2 keeps (e->priv): the port table and,
  * when some output radiates it, the field (both the store's), and how the
@@ -21,7 +23,37 @@ typedef struct el_zfea_priv {
     /* the forces on the coil and on the surface (as fea_ports: [u_c; u_r]
      * = Y [F_c; F_r]) that give the element's solved state */
     void (*forces)(const ms_elem *e, const ms_sol *s, double complex F[2]);
+    /* on an enclosure (enclosure=): its body, its piston's source there and
+     * its first velocity shape's (el_body_shape0), and the mobility and
+     * coefficients loaded by the piston's self term (y and coef point in) */
+    const el_body *body;
+    int j, s0;
+    double complex *own;
 } el_zfea_priv;
+
+/* The placement keys of both types (their ids from `id` on), and their help. */
+#define EL_ZFEA_PLACE_PARAMS(id)                                                                                      \
+    {"enclosure", (id), MS_P_MODEL, "", "name of an enclosure .model the diaphragm sits on (instead of a baffle): "  \
+     "its own velocity field radiates through the enclosure's BEM", -1, 0, 0, .model_type = &el_model_enclosure},      \
+    {"face", (id) + 1, MS_P_WORD, "", "its face of the enclosure: front (default), back, left, right, top, bottom; "   \
+     "on a mesh, its physical surface", -1, 0, 0},                                                                    \
+    {"x", (id) + 2, MS_P_REAL, "m", "on an enclosure: its centre from the face's centre, along the face's u axis "    \
+     "(default 0)", -1, 0, 0, .lo = 1e-4, .hi = 10},                                                                 \
+    {"y", (id) + 3, MS_P_REAL, "m", "on an enclosure: its centre from the face's centre, along the face's v axis "    \
+     "(default 0)", -1, 0, 0, .lo = 1e-4, .hi = 10}
+/* check's share: face=, x= and y= need enclosure=, which takes
+ * airload=piston only. Errors. */
+int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *d);
+/* Where the diaphragm sits (body.h's el_place; a = 0 until the body sets
+ * it from the area): 0, or -1 on no enclosure. */
+int el_zfea_place(const ms_elem *e, el_place *out);
+/* Its velocity field for a body (the frame and group the body's): the
+ * radiating surface projected on its plane, nb shapes of axial velocity per
+ * unit amplitude of each basis vector; the radiating area. 0 or -1 (reported). */
+int el_zfea_vshape(const ms_elem *e, const ms_prep *pp, fld_vshape *out, double *area);
+/* W_ij of radiator `rad` (source jr on body b) towards the diaphragm
+ * `fea` on it, per unit flow of each (core/el.h's field_w). 0 or -1. */
+int el_zfea_field_w_to(const ms_elem *fea, const el_body *b, int jr, const ms_sol *s, double complex *w);
 
 /* derive's share: the field over the variant's sweep when an output of
  * the design names e (spl(), swl(), di(), lw(), eta()) or airload (1:

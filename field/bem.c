@@ -47,6 +47,8 @@ typedef struct bem {
     fld_body b;
     fld_patch *patch;
     fld_cap *cap;
+    fld_vshape *shape;      /* b.nshape */
+    int nshape_src;         /* their components: the last sources */
     double h0;
     bmesh *lev[NLEVEL];     /* level meshes, built when first needed (a fixed mesh: lev[0]) */
     pthread_mutex_t lock;   /* over lev: the model's own, so that an out-of-memory unwinding that
@@ -75,7 +77,19 @@ static void bmesh_free(bmesh *b)
     ms_free(b);
 }
 
-/* facets, Gauss points and the sources' facet velocities (mean of the nodal shape, or 1/S) */
+/* the mean normal velocity over a facet of component comp of a flat field */
+static double shape_mean(const fld_facet *f, const fld_qp *q, int nq, const fld_vshape *sh, int comp)
+{
+    double *val = ms_xmalloc(sizeof(double) * (size_t)(sh->nb ? sh->nb : 1)), acc = 0;
+    for (int g = 0; g < nq; g++) {
+        fld_vshape_at(sh, q[g].x, val);
+        acc += q[g].w * val[comp];
+    }
+    ms_free(val);
+    return acc * fld_vshape_cos(sh, f->n) / f->area;
+}
+
+/* facets, Gauss points and the sources' facet velocities (mean of the nodal shape or a flat field's, or 1/S) */
 static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *err, size_t errlen)
 {
     if (fld_mesh_check_closed(mesh, err, errlen)) return NULL;
@@ -105,7 +119,8 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
         for (int e = 0; e < n; e++) {
             if (b->mesh.group[e] != src[s].group) continue;
             double complex v = 1 / S;
-            if (src[s].vn) {
+            if (src[s].shape) v = shape_mean(&b->f[e], b->q3[e], b->n3[e], src[s].shape, src[s].comp);
+            else if (src[s].vn) {
                 v = 0;
                 for (int g = 0; g < b->n3[e]; g++)
                     for (int a = 0; a < b->f[e].nv; a++) v += b->q3[e][g].w * b->q3[e][g].N[a] * src[s].vn[b->mesh.conn[4 * e + a]];
@@ -149,7 +164,10 @@ static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
                     break;
                 }
                 fld_source *src = ms_xmalloc(sizeof *src * (size_t)m->base.nsrc);
-                for (int s = 0; s < m->base.nsrc; s++) src[s] = (fld_source){s + 1, NULL};
+                int np = m->base.nsrc - m->nshape_src;
+                for (int s = 0; s < np; s++) src[s] = (fld_source){s + 1, NULL};
+                for (int i = 0, s = np; i < m->b.nshape; i++)
+                    for (int c = 0; c < m->shape[i].nb; c++) src[s++] = (fld_source){m->shape[i].group, NULL, &m->shape[i], c};
                 m->lev[L] = bmesh_make(&mesh, src, m->base.nsrc, err, errlen);
                 ms_free(src);
                 fld_mesh_free(&mesh);
@@ -525,6 +543,8 @@ static void bem_free(fld_model *mb)
     pthread_mutex_destroy(&m->lock);
     ms_free(m->patch);
     ms_free(m->cap);
+    for (int i = 0; i < m->b.nshape; i++) fld_vshape_free(&m->shape[i]);
+    ms_free(m->shape);
     ms_free(m);
 }
 
@@ -600,12 +620,18 @@ fld_model *fld_bem_new(const fld_mesh *mesh, const fld_source *src, int n, fld_m
 
 fld_model *fld_bem_body_new(const fld_body *b, fld_medium med, const fld_bem_opts *o, char *err, size_t errlen)
 {
-    int ns = b->kind == FLD_BODY_SPHERE ? b->ncap : b->npatch;
+    int ns = b->kind == FLD_BODY_SPHERE ? b->ncap : b->npatch, nsh = 0;
     if (ns < 1) {
         snprintf(err, errlen, "a body needs at least one radiating patch");
         return NULL;
     }
-    bem *m = bem_alloc(med, o, ns);
+    for (int i = 0; i < b->nshape; i++) nsh += b->shape[i].nb;
+    bem *m = bem_alloc(med, o, ns + nsh);
+    m->nshape_src = nsh;
+    if (b->nshape) {
+        m->shape = ms_xcalloc((size_t)b->nshape, sizeof *m->shape);
+        for (int i = 0; i < b->nshape; i++) fld_vshape_copy(&m->shape[i], &b->shape[i]);
+    }
     m->body = 1;
     m->b = *b;
     if (b->npatch) {
@@ -618,6 +644,7 @@ fld_model *fld_bem_body_new(const fld_body *b, fld_medium med, const fld_bem_opt
     }
     m->b.patch = NULL;
     m->b.cap = NULL;
+    m->b.shape = NULL;
     /* the coarsest mesh resolves the body itself: a quarter of its smallest dimension (a box or
      * cylinder); a twelfth of the radius (a sphere, whose caps' impedance converges as h^1.5 about
      * their rims: within 2 % from R/12, docs/radiation.md) */

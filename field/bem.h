@@ -52,6 +52,7 @@
 #include "mesh.h"
 #include "mesher.h"
 #include "rayleigh.h"
+#include "vshape.h"
 
 enum { FLD_BEM_CHIEF, FLD_BEM_BURTON_MILLER, FLD_BEM_CBIE };
 
@@ -78,6 +79,11 @@ typedef struct fld_body {
     int npatch;
     const fld_cap *cap;     /* sphere: caps about the z axis */
     int ncap;
+    /* flat velocity fields laid on patches or caps (their group: the patch's
+     * index + 1), sources after the patches or caps: shape 0's nb
+     * components, then shape 1's, ... (copied by the model) */
+    const fld_vshape *shape;
+    int nshape;
 } fld_body;
 
 fld_model *fld_bem_body_new(const fld_body *b, fld_medium med, const fld_bem_opts *o, char *err, size_t errlen);

@@ -425,6 +425,15 @@ static int divisions(double len, double h)
 
 static const char *face_name[6] = {"front", "back", "left", "right", "top", "bottom"};
 
+void fld_box_face_frame(double w, double hgt, double d, int face, double o[3], double U[3], double V[3])
+{
+    static const double u[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 0, 1}, {0, 0, -1}, {1, 0, 0}, {1, 0, 0}};
+    static const double v[6][3] = {{0, 1, 0}, {0, 1, 0}, {0, 1, 0}, {0, 1, 0}, {0, 0, -1}, {0, 0, 1}};
+    const double c[6][3] = {{0, 0, 0}, {0, 0, -d}, {-w / 2, 0, -d / 2}, {w / 2, 0, -d / 2}, {0, hgt / 2, -d / 2},
+                            {0, -hgt / 2, -d / 2}};
+    for (int k = 0; k < 3; k++) o[k] = c[face][k], U[k] = u[face][k], V[k] = v[face][k];
+}
+
 int fld_mesh_box(fld_mesh *m, double w, double hgt, double d, const fld_patch *p, int np, double h, char *err,
                  size_t errlen)
 {
@@ -439,15 +448,12 @@ int fld_mesh_box(fld_mesh *m, double w, double hgt, double d, const fld_patch *p
             return -1;
         }
     int nx = divisions(w, h), ny = divisions(hgt, h), nz = divisions(d, h);
-    /* origin, u axis, v axis, size along u and v, divisions */
+    /* origin, u axis, v axis (fld_box_face_frame), size along u and v, divisions */
     struct { double o[3], U[3], V[3], su, sv; int nu, nv; } fc[6] = {
-        {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, w, hgt, nx, ny},              /* front */
-        {{0, 0, -d}, {-1, 0, 0}, {0, 1, 0}, w, hgt, nx, ny},            /* back */
-        {{-w / 2, 0, -d / 2}, {0, 0, 1}, {0, 1, 0}, d, hgt, nz, ny},    /* left */
-        {{w / 2, 0, -d / 2}, {0, 0, -1}, {0, 1, 0}, d, hgt, nz, ny},    /* right */
-        {{0, hgt / 2, -d / 2}, {1, 0, 0}, {0, 0, -1}, w, d, nx, nz},    /* top */
-        {{0, -hgt / 2, -d / 2}, {1, 0, 0}, {0, 0, 1}, w, d, nx, nz},    /* bottom */
+        {{0}, {0}, {0}, w, hgt, nx, ny}, {{0}, {0}, {0}, w, hgt, nx, ny}, {{0}, {0}, {0}, d, hgt, nz, ny},
+        {{0}, {0}, {0}, d, hgt, nz, ny}, {{0}, {0}, {0}, w, d, nx, nz}, {{0}, {0}, {0}, w, d, nx, nz},
     };
+    for (int f = 0; f < 6; f++) fld_box_face_frame(w, hgt, d, f, fc[f].o, fc[f].U, fc[f].V);
     for (int f = 0; f < 6; f++) {
         face2d F = {0};
         f2_grid(&F, fc[f].su, fc[f].sv, fc[f].nu, fc[f].nv);

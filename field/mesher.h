@@ -37,6 +37,8 @@ typedef struct fld_patch {
 /* 0, or -1 with a message (a patch off its face, two patches overlapping) */
 int fld_mesh_box(fld_mesh *m, double w, double hgt, double d, const fld_patch *p, int np, double h, char *err,
                  size_t errlen);
+/* A box's face: its centre o and its axes U, V (seen from outside, above). */
+void fld_box_face_frame(double w, double hgt, double d, int face, double o[3], double U[3], double V[3]);
 /* patches on FLD_FRONT (z = 0) and FLD_BACK only */
 int fld_mesh_cylinder(fld_mesh *m, double r, double l, const fld_patch *p, int np, double h, char *err,
                       size_t errlen);

@@ -28,6 +28,10 @@
 typedef struct fld_source {
     int group;                      /* the facets of this group radiate */
     const double complex *vn;       /* NULL: uniform, per unit volume velocity; else a value per mesh node */
+    /* the BEM's only (fld_bem_new): with vn NULL, shape comp of a flat
+     * velocity field laid on the group (vshape.h) */
+    const struct fld_vshape *shape;
+    int comp;
 } fld_source;
 
 /* The model copies what it needs of the mesh and the velocities. */

@@ -1,0 +1,34 @@
+/* A velocity field given on a flat mesh of its own (an FEA diaphragm's
+ * surface projected on its plane), to be laid on a surface group of a BEM
+ * mesh: the group's facets take, at each of their quadrature points x, the
+ * shapes' values at (u, v) = ((x - o).U, (x - o).V), times the cosine
+ * between the facet's normal and the shape's axis U x V. The shapes are
+ * axial velocities, so that the normal velocity on a curved group (a cap of
+ * a sphere) carries the same volume velocity as the flat field: its flux
+ * through the plane. A point outside the shape's facets (the group's rim
+ * past a polygonal edge) takes the value of the nearest node. Values are
+ * interpolated linearly on triangles, a quadrilateral split along its
+ * diagonal 0-2. */
+#ifndef FLD_VSHAPE_H
+#define FLD_VSHAPE_H
+
+typedef struct fld_vshape {
+    int nn;
+    double *uv;             /* 2 nn */
+    int ne;
+    int *conn;              /* 4 ne (-1 fourth: a triangle) */
+    int nb;                 /* shapes */
+    double *val;            /* nb nn */
+    double o[3], U[3], V[3];/* the frame: U and V orthonormal */
+    int group;              /* the BEM mesh's group it lies on */
+} fld_vshape;
+
+/* a deep copy into *out; free with fld_vshape_free */
+void fld_vshape_copy(fld_vshape *out, const fld_vshape *in);
+void fld_vshape_free(fld_vshape *s);
+/* the nb axial values at the point x (3-D, in the frame's plane or near it) */
+void fld_vshape_at(const fld_vshape *s, const double x[3], double *out);
+/* the cosine between a unit normal n and the shape's axis */
+double fld_vshape_cos(const fld_vshape *s, const double n[3]);
+
+#endif
