@@ -289,7 +289,7 @@ int el_zfea_vshape(const ms_elem *e, const ms_prep *pp, fld_vshape *out, double 
     }
     memcpy(out->conn, sf->conn, sizeof(int) * 4 * (size_t)sf->ne);
     for (size_t i = 0; i < (size_t)sf->nb * (size_t)sf->nn; i++) out->val[i] = sign * sf->uz[i];
-    *area = t->area;
+    *area = out->area = t->area;
     return 0;
 }
 

@@ -116,10 +116,15 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
             bmesh_free(b);
             return NULL;
         }
+        /* a flat field: the group's projected area made the field's own (the faceting of a curved group) */
+        double scale = 1, proj = 0;
+        for (int e = 0; e < n && src[s].shape && src[s].shape->area > 0; e++)
+            if (b->mesh.group[e] == src[s].group) proj += b->f[e].area * fld_vshape_cos(src[s].shape, b->f[e].n);
+        if (proj > 0) scale = src[s].shape->area / proj;
         for (int e = 0; e < n; e++) {
             if (b->mesh.group[e] != src[s].group) continue;
             double complex v = 1 / S;
-            if (src[s].shape) v = shape_mean(&b->f[e], b->q3[e], b->n3[e], src[s].shape, src[s].comp);
+            if (src[s].shape) v = scale * shape_mean(&b->f[e], b->q3[e], b->n3[e], src[s].shape, src[s].comp);
             else if (src[s].vn) {
                 v = 0;
                 for (int g = 0; g < b->n3[e]; g++)

@@ -8,7 +8,8 @@
  * through the plane. A point outside the shape's facets (the group's rim
  * past a polygonal edge) takes the value of the nearest node. Values are
  * interpolated linearly on triangles, a quadrilateral split along its
- * diagonal 0-2. */
+ * diagonal 0-2; a group's velocities are scaled to the field's own area
+ * (below). */
 #ifndef FLD_VSHAPE_H
 #define FLD_VSHAPE_H
 
@@ -21,6 +22,12 @@ typedef struct fld_vshape {
     double *val;            /* nb nn */
     double o[3], U[3], V[3];/* the frame: U and V orthonormal */
     int group;              /* the BEM mesh's group it lies on */
+    /* the field's own area (its facets'), > 0: the group's velocities scaled
+     * by it over the group's area projected on the plane, so that the field
+     * carries its own volume velocity through a faceted curved group (a
+     * cap: its polygons' area is the sphere's cap's less the faceting) as
+     * a piston's 1/S does; 0: unscaled */
+    double area;
 } fld_vshape;
 
 /* a deep copy into *out; free with fld_vshape_free */
