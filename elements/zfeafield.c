@@ -288,6 +288,19 @@ int el_zfea_vshape(const ms_elem *e, const ms_prep *pp, fld_vshape *out, double 
         out->uv[2 * i + 1] = sign * sf->xyz[3 * i + 1];
     }
     memcpy(out->conn, sf->conn, sizeof(int) * 4 * (size_t)sf->ne);
+    /* reach: twice the sagitta of the longest edge on the outer radius, the
+     * most a polygonal rim of the body's patch (a disc of the same area)
+     * strays past the FEA's */
+    double lmax = 0, rout = 0;
+    for (int i = 0; i < sf->nn; i++) rout = fmax(rout, hypot(out->uv[2 * i], out->uv[2 * i + 1]));
+    for (int i = 0; i < sf->ne; i++) {
+        const int *c = sf->conn + 4 * i;
+        for (int a = 0, nv = c[3] < 0 ? 3 : 4; a < nv; a++) {
+            const double *p = out->uv + 2 * c[a], *q = out->uv + 2 * c[(a + 1) % nv];
+            lmax = fmax(lmax, hypot(p[0] - q[0], p[1] - q[1]));
+        }
+    }
+    out->reach = rout > 0 ? lmax * lmax / (4 * rout) : 0;
     for (size_t i = 0; i < (size_t)sf->nb * (size_t)sf->nn; i++) out->val[i] = sign * sf->uz[i];
     *area = out->area = t->area;
     return 0;

@@ -77,16 +77,18 @@ static void bmesh_free(bmesh *b)
     ms_free(b);
 }
 
-/* the mean normal velocity over a facet of component comp of a flat field */
-static double shape_mean(const fld_facet *f, const fld_qp *q, int nq, const fld_vshape *sh, int comp)
+/* the mean normal velocity over a facet of component comp of a flat field;
+ * the facet's area the field covers, projected on its plane, into *proj */
+static double shape_mean(const fld_facet *f, const fld_qp *q, int nq, const fld_vshape *sh, int comp, double *proj)
 {
-    double *val = ms_xmalloc(sizeof(double) * (size_t)(sh->nb ? sh->nb : 1)), acc = 0;
+    double *val = ms_xmalloc(sizeof(double) * (size_t)(sh->nb ? sh->nb : 1)), acc = 0, on = 0, cs = fld_vshape_cos(sh, f->n);
     for (int g = 0; g < nq; g++) {
-        fld_vshape_at(sh, q[g].x, val);
+        on += q[g].w * fld_vshape_at(sh, q[g].x, val);
         acc += q[g].w * val[comp];
     }
     ms_free(val);
-    return acc * fld_vshape_cos(sh, f->n) / f->area;
+    *proj = on * cs;
+    return acc * cs / f->area;
 }
 
 /* facets, Gauss points and the sources' facet velocities (mean of the nodal shape or a flat field's, or 1/S) */
@@ -116,15 +118,13 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
             bmesh_free(b);
             return NULL;
         }
-        /* a flat field: the group's projected area made the field's own (the faceting of a curved group) */
-        double scale = 1, proj = 0;
-        for (int e = 0; e < n && src[s].shape && src[s].shape->area > 0; e++)
-            if (b->mesh.group[e] == src[s].group) proj += b->f[e].area * fld_vshape_cos(src[s].shape, b->f[e].n);
-        if (proj > 0) scale = src[s].shape->area / proj;
+        /* a flat field: the projected area of the group it covers made its own (the faceting of a curved group) */
+        double proj = 0;
         for (int e = 0; e < n; e++) {
             if (b->mesh.group[e] != src[s].group) continue;
             double complex v = 1 / S;
-            if (src[s].shape) v = scale * shape_mean(&b->f[e], b->q3[e], b->n3[e], src[s].shape, src[s].comp);
+            double pe = 0;
+            if (src[s].shape) v = shape_mean(&b->f[e], b->q3[e], b->n3[e], src[s].shape, src[s].comp, &pe);
             else if (src[s].vn) {
                 v = 0;
                 for (int g = 0; g < b->n3[e]; g++)
@@ -132,6 +132,18 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
                 v /= b->f[e].area;
             }
             b->v[(size_t)s * n + e] = v;
+            proj += pe;
+        }
+        if (src[s].shape && src[s].shape->area > 0) {
+            double ratio = proj / src[s].shape->area;
+            if (!(ratio > 0.8 && ratio < 1.25)) {   /* its quadrature misses the field, or the group is not its place */
+                snprintf(err, errlen, "source %d: the %.3g m^2 velocity field covers %.3g m^2 of group %d (facets up to "
+                         "%.3g m): the group's facets must be small beside the field and cover it", s + 1,
+                         src[s].shape->area, proj, src[s].group, b->hmax);
+                bmesh_free(b);
+                return NULL;
+            }
+            for (int e = 0; e < n; e++) b->v[(size_t)s * n + e] /= ratio;
         }
     }
     return b;

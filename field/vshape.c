@@ -48,7 +48,7 @@ static int bary(const double *a, const double *b, const double *c, const double 
     return l[0] >= tol && l[1] >= tol && l[2] >= tol;
 }
 
-void fld_vshape_at(const fld_vshape *s, const double x[3], double *out)
+int fld_vshape_at(const fld_vshape *s, const double x[3], double *out)
 {
     double d[3] = {x[0] - s->o[0], x[1] - s->o[1], x[2] - s->o[2]};
     double p[2] = {fld_dot3(d, s->U), fld_dot3(d, s->V)};
@@ -62,14 +62,27 @@ void fld_vshape_at(const fld_vshape *s, const double x[3], double *out)
                 const double *v = s->val + (size_t)b * s->nn;
                 out[b] = l[0] * v[i0] + l[1] * v[i1] + l[2] * v[i2];
             }
-            return;
+            return 1;
         }
     }
-    int near = 0;
-    double dmin = INFINITY;
-    for (int i = 0; i < s->nn; i++) {
-        double du = s->uv[2 * i] - p[0], dv = s->uv[2 * i + 1] - p[1], r = du * du + dv * dv;
-        if (r < dmin) dmin = r, near = i;
+    /* off the facets: the nearest point of their edges, within reach */
+    int ia = -1, ib = -1;
+    double dmin = INFINITY, tmin = 0;
+    for (int e = 0; e < s->ne; e++) {
+        const int *c = s->conn + 4 * e;
+        for (int a = 0, nv = c[3] < 0 ? 3 : 4; a < nv; a++) {
+            const double *u = s->uv + 2 * c[a], *w = s->uv + 2 * c[(a + 1) % nv];
+            double ex = w[0] - u[0], ey = w[1] - u[1], l2 = ex * ex + ey * ey;
+            double t = l2 > 0 ? ((p[0] - u[0]) * ex + (p[1] - u[1]) * ey) / l2 : 0;
+            t = t < 0 ? 0 : t > 1 ? 1 : t;
+            double dx = u[0] + t * ex - p[0], dy = u[1] + t * ey - p[1], d = dx * dx + dy * dy;
+            if (d < dmin) dmin = d, ia = c[a], ib = c[(a + 1) % nv], tmin = t;
+        }
     }
-    for (int b = 0; b < s->nb; b++) out[b] = s->nn ? s->val[(size_t)b * s->nn + near] : 0;
+    int on = ia >= 0 && dmin <= s->reach * s->reach;
+    for (int b = 0; b < s->nb; b++) {
+        const double *v = s->val + (size_t)b * s->nn;
+        out[b] = on ? (1 - tmin) * v[ia] + tmin * v[ib] : 0;
+    }
+    return on;
 }

@@ -16,6 +16,9 @@ references that do not go through the diaphragm's path:
   Rayleigh result in an infinite baffle, as a piston's there comes to the
   exact baffled piston, rho c (q/S) (e^{-jkz} - e^{-jk sqrt(z^2 + a^2)}),
   while it differs from that piston by more than 2 dB;
+- on a Gmsh mesh (a sphere's polyhedron, the disc on a physical surface
+  about its pole) the series of the disc's velocity on the sphere,
+  u cos(theta) on the cap (its Legendre coefficients by Simpson's rule);
 - the same bytes on one and two threads.
 """
 import cmath, math, os, subprocess, tempfile
@@ -154,6 +157,89 @@ for i, f in enumerate(column(h, rows, "freq")):
         worst = max(worst, abs(column(h, rows, name)[i] - want))
 print("rigid disc on a sphere's BEM against the cap's exact series: %.3g dB" % worst)
 ck.true("rigid disc on a sphere = the cap's exact series within 0.3 dB (%.3g)" % worst, worst <= 0.3)
+
+# --- 2b. on a Gmsh mesh: a sphere's polyhedron, the disc on a physical surface about its pole -------------
+def icosphere(levels):
+    t = (1 + 5 ** 0.5) / 2
+    v = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
+         [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]]
+    v = [[c / math.sqrt(sum(x * x for x in p)) for c in p] for p in v]
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6),
+         (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10),
+         (8, 6, 7), (9, 8, 1)]
+    for _ in range(levels):
+        mid, nf = {}, []
+
+        def m(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                p = [(v[a][c] + v[b][c]) / 2 for c in range(3)]
+                n = math.sqrt(sum(x * x for x in p))
+                v.append([x / n for x in p])
+                mid[key] = len(v) - 1
+            return mid[key]
+        for a, b, c in f:
+            ab, bc, ca = m(a, b), m(b, c), m(c, a)
+            nf += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        f = nf
+    return v, f
+
+
+def disc_on_sphere(R, a, f, r, theta, n=4000):
+    """Pressure per unit volume velocity of a flat rigid disc of radius a moving axially, set in a sphere of
+    radius R (its rim on the sphere): the cap's normal velocity u cos(theta'), by the same series with the
+    Legendre coefficients of that velocity (Simpson)."""
+    k = 2 * math.pi * f / C
+    x0 = math.sqrt(1 - (a / R) ** 2)
+    nmax = 60
+    coef = [0.0] * (nmax + 1)
+    for i in range(n + 1):
+        x = x0 + (1 - x0) * i / n
+        w = (1 if i in (0, n) else 4 if i % 2 else 2) * (1 - x0) / (3 * n)
+        P = legendre(nmax, x)
+        for l in range(nmax + 1):
+            coef[l] += w * x * P[l]
+    q = math.pi * a * a   # per unit axial velocity
+    Pt = legendre(nmax, math.cos(theta))
+    hr, _ = hankel2(nmax, k * r)
+    _, dR = hankel2(nmax, k * R)
+    return sum(-1j * RHO * C * (2 * l + 1) / 2 * coef[l] / q * hr[l] / dR[l] * Pt[l] for l in range(nmax + 1))
+
+
+RS, AD = 0.05, 0.03
+v, fc = icosphere(3)
+tmp = tempfile.mkdtemp()
+msh = os.path.join(tmp, "ball.msh")
+cosg = math.cos(math.asin(AD / RS) + 0.25)   # the physical surface: the facets about the pole, past the disc's rim
+with open(msh, "w") as out:
+    out.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n2\n2 1 \"skin\"\n2 2 \"dia\"\n$EndPhysicalNames\n")
+    out.write("$Nodes\n%d\n" % len(v))
+    for i, p in enumerate(v):
+        out.write("%d %.15g %.15g %.15g\n" % (i + 1, p[0] * RS, p[1] * RS, p[2] * RS - RS))
+    out.write("$EndNodes\n$Elements\n%d\n" % len(fc))
+    for i, (a, b, c) in enumerate(fc):
+        g = 2 if (v[a][2] + v[b][2] + v[c][2]) / 3 > cosg else 1
+        out.write("%d 2 2 %d %d %d %d %d\n" % (i + 1, g, g, a + 1, b + 1, c + 1))
+    out.write("$EndElements\n")
+h, rows = run_deck("""rigid disc on a Gmsh sphere
+.options rho=1.21 c=343 validity=off
+* warnings: expected (the physical surface is larger than the disc's area)
+.model p shell63 (geometry=disc a=30m e=400g nu=0.3 rho=100 t=2m nc=8 nr=8 radiate=all drive=all fix=none zeta=0.01)
+.model ball enclosure (mesh=%s)
+I1 0 m1 AC 1
+YZFEA dia m1 0 model=p enclosure=ball face=dia
+.ac list 500 2000
+.print ac spl(dia, r=1) spl(dia, r=0.5, angle=90) q(dia)
+.end
+""" % msh, args=("--no-cache",))
+worst = 0.0
+for i, f in enumerate(column(h, rows, "freq")):
+    q = column(h, rows, "q(dia)")[i]
+    for r, th, name in [(1 + RS, 0, "spl(dia,r=1)"), (math.hypot(0.5, RS), math.atan2(0.5, RS), "spl(dia,r=0.5,angle=90)")]:
+        want = 20 * math.log10(abs(disc_on_sphere(RS, AD, f, r, th) * q) / 20e-6)
+        worst = max(worst, abs(column(h, rows, name)[i] - want))
+print("rigid disc (a = 30 mm) on a 1280-facet Gmsh sphere (R = 50 mm) against the series: %.3g dB" % worst)
+ck.true("rigid disc on a Gmsh sphere's physical surface = the series within 0.3 dB (%.3g)" % worst, worst <= 0.3)
 
 # --- 3. a clamped disc on a large box: near it, its own Rayleigh result ---------------------------------
 # Listening close to the diaphragm (3 cm) on a face whose edges are 6 cm away, at ka 2.2 and 2.9 (past the
