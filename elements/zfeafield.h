@@ -1,7 +1,10 @@
 /* The sound field of a YZFEA or YZFEA2 diaphragm in an infinite baffle:
  * its radiate= surface, projected on the baffle's plane, radiates with the
  * normal velocity the FEA computes at every node (field/rayleigh.h), the
- * harmonic solution for the forces the circuit puts on its ports. */
+ * harmonic solution for the forces the circuit puts on its ports. On an
+ * enclosure (enclosure=) the same basis radiates through the body's BEM
+ * (elements/body.c, field/vshape.h), and the element holds the body's
+ * piston term as its air load. */
 #ifndef EL_ZFEAFIELD_H
 #define EL_ZFEAFIELD_H
 #include "shell63.h"
@@ -51,8 +54,9 @@ int el_zfea_place(const ms_elem *e, el_place *out);
  * radiating surface projected on its plane, nb shapes of axial velocity per
  * unit amplitude of each basis vector; the radiating area. 0 or -1 (reported). */
 int el_zfea_vshape(const ms_elem *e, const ms_prep *pp, fld_vshape *out, double *area);
-/* W_ij of radiator `rad` (source jr on body b) towards the diaphragm
- * `fea` on it, per unit flow of each (core/el.h's field_w). 0 or -1. */
+/* W_ij of the radiator that is source jr of body b towards the diaphragm
+ * fea on it, per unit flow of each (core/el.h's field_w): 0, or -1 where
+ * fea is no diaphragm on b. */
 int el_zfea_field_w_to(const ms_elem *fea, const el_body *b, int jr, const ms_sol *s, double complex *w);
 
 /* derive's share: the field over the variant's sweep when an output of
