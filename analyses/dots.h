@@ -6,6 +6,7 @@
 #define MS_ANALYSES_DOTS_H
 #include "../core/design.h"
 #include "../parser/deck.h"
+#include "../util/ptable.h"
 
 /* When a card is read: first of all (the unsupported ones report there),
  * before the elements are expanded (.options, .model), or after (what
@@ -29,6 +30,8 @@ typedef struct ms_dot {
 } ms_dot;
 
 extern const ms_dot ms_dot_options, ms_dot_option, ms_dot_opt, ms_dot_temp;   /* options.c */
+/* msspice's own .options (options.c): the table msspice elements prints. */
+extern const ms_ptable ms_options[];
 extern const ms_dot ms_dot_model;                                   /* model.c */
 enum { MS_DOT_PER_INSTANCE = 2 };
 /* A .model card into the design, its values in scope, its name prefixed

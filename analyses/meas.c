@@ -152,13 +152,25 @@ static const ms_expr *key_value(reader *r, const nl_item **key, const char *unit
     return e;
 }
 
+const ms_ptable ms_meas_args[] = {
+    {.name = "at", .type = MS_P_REAL, .unit = "Hz", .pos = -1, .help = "frequency of FIND ... AT=, as FROM= and TO="},
+    {.name = "val", .type = MS_P_REAL, .unit = "", .pos = -1,
+     .help = "level of a crossing, in the quantity's unit (dB for spl, ohm for zm, ...)"},
+    {.name = "from", .type = MS_P_REAL, .unit = "Hz", .pos = -1, .help = "start of the band a measure looks in"},
+    {.name = "to", .type = MS_P_REAL, .unit = "Hz", .pos = -1, .help = "end of the band a measure looks in"},
+    {.name = "td", .type = MS_P_REAL, .unit = "s", .pos = -1, .help = "a delay (transient; no effect in AC)"},
+    {.name = "rise", .type = MS_P_INT, .unit = "", .pos = -1, .help = "the Nth rising crossing (or LAST)"},
+    {.name = "fall", .type = MS_P_INT, .unit = "", .pos = -1, .help = "the Nth falling crossing (or LAST)"},
+    {.name = "cross", .type = MS_P_INT, .unit = "", .pos = -1, .help = "the Nth crossing either way (or LAST)"},
+    {NULL},
+};
+
 /* LTspice writes FROM, TO, AT, VAL and the counts without '=' too. */
 static int is_key(const reader *r)
 {
-    static const char *const keys[] = {"from", "to", "at", "val", "td", "rise", "fall", "cross", NULL};
     if (nl_is_key(r->c, r->i)) return 1;
-    for (int k = 0; keys[k]; k++)
-        if (is_word(r, keys[k]) && r->i + 1 < r->c->nit && nl_is_value(r->c->it[r->i + 1])) return 1;
+    for (const ms_ptable *k = ms_meas_args; k->name; k++)
+        if (is_word(r, k->name) && r->i + 1 < r->c->nit && nl_is_value(r->c->it[r->i + 1])) return 1;
     return 0;
 }
 
@@ -204,7 +216,14 @@ static int options(reader *r, cond *c, const ms_expr **from, const ms_expr **to,
         const ms_expr **slot = !strcasecmp(k, "from") && from ? from : !strcasecmp(k, "to") && to ? to
                              : !strcasecmp(k, "val") && val ? val : NULL;
         if (!strcasecmp(k, "td")) { if (!key_value(r, &key, "s")) return -1; continue; }   /* a delay: no meaning in AC */
-        if (!slot) { ms_error(r->dg, &it->loc, "unknown .meas option '%s'", k); return -1; }
+        if (!slot) {
+            const ms_ptable *tab = ms_meas_args;
+            char hint[80];
+            const char *lk = ms_strlower(r->d->arena, k);
+            ms_error(r->dg, &it->loc, "unknown .meas option '%s'%s", k,
+                     ms_ptable_find(tab, lk) ? "" : ms_ptable_hint(&tab, 1, lk, hint, sizeof hint));
+            return -1;
+        }
         if (!(*slot = key_value(r, &key, slot == val ? (c->q ? ms_print_unit(c->q) : NULL) : "Hz"))) return -1;
     }
     return 0;

@@ -3,6 +3,7 @@
 #ifndef MS_MEAS_H
 #define MS_MEAS_H
 #include "../core/solve.h"
+#include "../util/ptable.h"
 
 int ms_meas_count(const ms_design *d);
 /* A measure's expression reads top-level parameter `slot`. */
@@ -24,5 +25,8 @@ int ms_meas_uses_ref(const ms_design *d);
 /* A measure NAME = e (PARAM=) made by another dot command (.optimize's
  * objective and constraints): its index, or -1 after reporting. */
 int ms_meas_add_param(ms_design *dsn, const char *name, const ms_expr *e, ms_loc loc, ms_diag *d);
+
+/* The options of a .meas line (FROM=, AT=, RISE=, ...), for msspice elements. */
+extern const ms_ptable ms_meas_args[];
 
 #endif

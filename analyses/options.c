@@ -8,11 +8,11 @@
  * ngspice ignores it. The values are expressions, evaluated per variant
  * (core/design.c). */
 #include <stddef.h>
+#include <stdio.h>
 #include <string.h>
 #include <strings.h>
 #include "dots.h"
 #include "../util/sivalue.h"
-#include "../util/strdist.h"
 #include "../util/units.h"
 
 static void set(ms_design *dsn, ms_optvalue *o, const char *key, const char *unit, const nl_card *c, int i, ms_diag *d)
@@ -25,26 +25,31 @@ static void set(ms_design *dsn, ms_optvalue *o, const char *key, const char *uni
     o->loc = c->it[i]->loc;
 }
 
-/* msspice's options that take a number (space, validity and vport are read apart). */
-static ms_optvalue *own(ms_design *dsn, const char *key, const char **unit)
-{
-    static const struct { const char *name, *unit; size_t off; } opts[] = {
-        {"numdgt", "", offsetof(ms_design, opt_numdgt)},   {"temp", "C", offsetof(ms_design, opt_temp)},
-        {"tnom", "C", offsetof(ms_design, opt_tnom)},       {"pressure", "Pa", offsetof(ms_design, opt_pressure)},
-        {"rho", "kg/m^3", offsetof(ms_design, opt_rho)},    {"c", "m/s", offsetof(ms_design, opt_c)},
-        {"rshunt", "ohm", offsetof(ms_design, opt_rshunt)}, {"cshunt", "F", offsetof(ms_design, opt_cshunt)},
-        {"rseries", "ohm", offsetof(ms_design, opt_rseries)}, {"scale", "", offsetof(ms_design, opt_scale)},
-    };
-    for (size_t i = 0; i < sizeof opts / sizeof opts[0]; i++)
-        if (!strcmp(key, opts[i].name)) {
-            *unit = opts[i].unit;
-            return (ms_optvalue *)((char *)dsn + opts[i].off);
-        }
-    return NULL;
-}
-
-static const char *const own_names[] = {"numdgt", "temp", "tnom", "pressure", "rho", "c", "space", "validity", "vport",
-                                        "rshunt", "cshunt", "rseries", "scale"};
+/* msspice's own options: those read as expressions per variant (id: the
+ * ms_optvalue's place in the design), and space, validity and vport (id -1),
+ * read here. In the order of their did-you-mean. */
+#define OPT(k, f, u, h) {.name = k, .id = (int)offsetof(ms_design, f), .type = MS_P_REAL, .unit = u, .pos = -1, .help = h}
+static const char *const spaces[] = {"half", "full", NULL};
+static const char *const validities[] = {"warn", "note", "off", NULL};
+const ms_ptable ms_options[] = {
+    OPT("numdgt", opt_numdgt, "", "significant digits of the CSV output, 1 to 17 (10)"),
+    OPT("temp", opt_temp, "C", "temperature of the medium (20)"),
+    OPT("tnom", opt_tnom, "C", "nominal temperature of R, C and L models (27)"),
+    OPT("pressure", opt_pressure, "Pa", "static pressure of the medium (101325)"),
+    OPT("rho", opt_rho, "kg/m^3", "density of the medium (dry air at temp and pressure)"),
+    OPT("c", opt_c, "m/s", "speed of sound (of dry air at temp)"),
+    {.name = "space", .id = -1, .type = MS_P_WORD, .unit = "", .pos = -1, .words = spaces,
+     .help = "where spl() radiates: half space (a baffle) or full space"},
+    {.name = "validity", .id = -1, .type = MS_P_WORD, .unit = "", .pos = -1, .words = validities,
+     .help = "what to say where an acoustic element's model stops holding"},
+    {.name = "vport", .id = -1, .type = MS_P_REAL, .unit = "m/s", .pos = -1, .flags = MS_PF_GE0,
+     .help = "air speed in a YPORT above which a warning is given (17; 0: none)"},
+    OPT("rshunt", opt_rshunt, "ohm", "a resistor from every node to ground (ngspice)"),
+    OPT("cshunt", opt_cshunt, "F", "a capacitor from every node to ground (ngspice)"),
+    OPT("rseries", opt_rseries, "ohm", "a resistor in series with every inductor (ngspice)"),
+    OPT("scale", opt_scale, "", "factor on the l= and w= of R and C with a model (ngspice)"),
+    {NULL},
+};
 
 /* ngspice's options that change nothing in a linear AC analysis: accepted
  * silently, as ngspice reads them (their values, if given, are still evaluated). */
@@ -172,34 +177,29 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
             w = c->it[++i];
             has_val = 1;
         }
-        if (!strcmp(key, "space") && w) {
-            if (nl_is_word(w) && !strcasecmp(w->text, "full")) dsn->fullspace = 1;
-            else if (nl_is_word(w) && !strcasecmp(w->text, "half")) dsn->fullspace = 0;
-            else ms_error(d, &w->loc, "space must be 'half' or 'full', found '%s'", nl_item_text(w));
+        const ms_ptable *opt = w ? ms_ptable_find(ms_options, key) : NULL;
+        if (opt && opt->type == MS_P_WORD) {
+            int m = nl_is_word(w) ? ms_ptable_word_index(opt, w->text) : -1;
+            const char *near = nl_is_word(w) && m < 0 ? ms_ptable_word_near(opt, w->text) : NULL;
+            char hint[64] = "";
+            if (near) snprintf(hint, sizeof hint, ": did you mean '%s'?", near);
+            if (m >= 0 && opt->words == spaces) dsn->fullspace = m;
+            else if (m >= 0) dsn->validity = m;
+            else if (opt->words == spaces) ms_error(d, &w->loc, "space must be 'half' or 'full', found '%s'%s", nl_item_text(w), hint);
+            else ms_error(d, &w->loc, "validity must be 'warn', 'note' or 'off', found '%s'%s", nl_item_text(w), hint);
             continue;
         }
-        if (!strcmp(key, "validity") && w) {
-            static const char *const modes[] = {"warn", "note", "off"};
-            int m = -1;
-            for (int j = 0; j < 3; j++)
-                if (nl_is_word(w) && !strcasecmp(w->text, modes[j])) m = j;
-            if (m < 0) ms_error(d, &w->loc, "validity must be 'warn', 'note' or 'off', found '%s'", nl_item_text(w));
-            else dsn->validity = m;
-            continue;
-        }
-        if (!strcmp(key, "vport") && w) {
+        if (opt && opt->id < 0) {   /* vport */
             double v;
             const char *trap;
-            if (w->k != NL_I_WORD || ms_si_text(d, &w->loc, key, w->text, "m/s") < 0) continue;
-            if (ms_parse_number(w->text, &v, &trap) != 1 || !(v >= 0))
+            if (w->k != NL_I_WORD || ms_si_text(d, &w->loc, key, w->text, opt->unit) < 0) continue;
+            if (ms_parse_number(w->text, &v, &trap) != 1 || ms_ptable_rule(opt, v) != MS_PR_OK)
                 ms_error(d, &w->loc, "vport must be a number, m/s, not negative (0: no warning), found '%s'",
                          nl_item_text(w));
             else dsn->vport = v;
             continue;
         }
-        const char *unit = "";
-        ms_optvalue *o = w ? own(dsn, key, &unit) : NULL;
-        if (o) { set(dsn, o, key, unit, c, i, d); continue; }
+        if (opt) { set(dsn, (ms_optvalue *)((char *)dsn + opt->id), key, opt->unit, c, i, d); continue; }
         int known = 0;
         for (int j = 0; ngspice_ignored[j] && !known; j++) known = !strcmp(key, ngspice_ignored[j]);
         if (known) continue;
@@ -209,9 +209,9 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
                        f->sim, f->what);
             continue;
         }
-        int mine = 0;
-        for (size_t j = 0; j < sizeof own_names / sizeof own_names[0]; j++) mine |= !strcmp(key, own_names[j]);
-        const char *near = mine ? NULL : ms_nearest(key, own_names, (int)(sizeof own_names / sizeof own_names[0]));
+        const ms_ptable *tab = ms_options;
+        int mine = ms_ptable_find(tab, key) != NULL;
+        const char *near = mine ? NULL : ms_ptable_nearest(&tab, 1, key);
         if (mine) ms_error(d, &it->loc, "option '%s' needs a value: write %s=VALUE", key, key);
         else if (near) ms_error(d, &it->loc, "unknown option '%s': did you mean '%s'?", key, near);
         else

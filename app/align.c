@@ -144,7 +144,7 @@ static int parse(int argc, char **argv, opts *o)
                 fprintf(stderr, "msspice: error: --port needs r=RADIUS (m, positive) and endcorr=K not negative\n");
                 return 2;
             }
-        } else if (a[0] == '-' && a[1]) return ms_bad_option(a);
+        } else if (a[0] == '-' && a[1]) return ms_bad_option("align", a);
         else if (!o->path) o->path = a;
         else { fprintf(stderr, "msspice: error: align takes one driver\n"); return 2; }
     }

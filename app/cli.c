@@ -94,9 +94,67 @@ int ms_close_out(FILE *f, const char *path)
     return bad;
 }
 
-int ms_bad_option(const char *opt)
+/* Each command's options (msspice(1), COMMANDS): their did-you-mean. */
+#define O(k, t, u, h) {.name = k, .type = MS_P_##t, .unit = u, .pos = -1, .help = h}
+#define OUT O("-o", FILE, "", "output file (- : standard output)")
+static const char *const formats[] = {"csv", "raw", "frd", "zma", NULL};
+static const char *const alignments[] = {"QB3", "B4", "SBB4", "C4", "SC4", "BE4", NULL};
+static const char *const coils[] = {"le", "rle", "lr2", "semi", NULL};
+static const ms_ptable opt_run[] = {
+    OUT, {.name = "--format", .type = MS_P_WORD, .unit = "", .pos = -1, .words = formats, .help = "output format"},
+    O("--meas", FILE, "", "measure results"), O("--doe", FILE, "", "design-of-experiments table"),
+    O("--opt", FILE, "", "optimizer's report"), O("--impulse", FILE, "", "impulse and step responses"),
+    O("-D", EXPR, "", "NAME=VALUE: a top-level .param overridden"), O("--digits", INT, "", "significant digits, 1 to 17"),
+    O("-j", INT, "", "threads"), O("--no-cache", FLAG, "", "no FEA disk cache"), O("--stats", FLAG, "", "statistics on stderr"),
+    O("--shard", WORD, "", "K/N: the K-th of N parts of the variants"), {NULL}};
+static const ms_ptable opt_out[] = {OUT, {NULL}};
+static const ms_ptable opt_diff[] = {
+    O("--rtol", REAL, "", "relative tolerance"), O("--atol", REAL, "", "absolute tolerance"),
+    O("--tol", WORD, "", "COLUMNS=VALUE[%]: a tolerance of some columns"), O("--mag", WORD, "", "measured magnitude column"),
+    O("--phase", WORD, "", "measured phase column"), {NULL}};
+static const ms_ptable opt_spin[] = {OUT, O("-r", REAL, "m", "listening distance"), O("-j", INT, "", "threads"), {NULL}};
+static const ms_ptable opt_align[] = {
+    O("--sealed", FLAG, "", "a sealed box"), {.name = "--vented", .type = MS_P_WORD, .unit = "", .pos = -1, .words = alignments,
+    .help = "a vented box's alignment"}, O("--ql", REAL, "", "the box's leakage Q"), O("--port", WORD, "", "r=R [endcorr=K]: the port"),
+    O("--driver", WORD, "", "the driver's name in the file"), O("--drive", REAL, "V", "drive voltage"), OUT,
+    O("--deck", FILE, "", "a deck of the design"), {NULL}};
+static const ms_ptable opt_fit[] = {
+    O("--mass", REAL, "kg", "added mass of the loaded measurement"), O("--box", REAL, "m^3", "box volume of the boxed measurement"),
+    O("--sd", REAL, "m^2", "radiating area"), O("--a", REAL, "m", "radiating radius"),
+    {.name = "--coil", .type = MS_P_WORD, .unit = "", .pos = -1, .words = coils, .help = "the coil's model"},
+    O("--range", WORD, "Hz", "LO:HI: the band fitted"), O("--temp", REAL, "C", "air temperature"),
+    O("--pressure", REAL, "Pa", "static pressure"), O("--rho", REAL, "kg/m^3", "air density"), O("--c", REAL, "m/s", "speed of sound"),
+    OUT, O("--subckt", FILE, "", "a subcircuit of the fitted driver"), O("--name", WORD, "", "the driver's name"),
+    O("--curves", FILE, "", "measured and fitted curves"), O("--plot", FILE, "", "a picture of the curves"),
+    O("--title", WORD, "", "the picture's title"), {NULL}};
+static const ms_ptable opt_driver[] = {O("--name", WORD, "", "the driver's name"), OUT, {NULL}};
+static const ms_ptable opt_modes[] = {
+    O("--model", WORD, "", "the shell63 model"), O("-n", INT, "", "modes"), O("-D", EXPR, "", "NAME=VALUE: a .param overridden"),
+    O("--lumped", FLAG, "", "the lumped equivalent"), O("--png", FILE, "", "pictures of the modes"),
+    O("--ods", WORD, "Hz", "F1,F2,...: operating deflection shapes"), O("--vtk", FILE, "", "the modes for ParaView"),
+    O("--inp", FILE, "", "a CalculiX deck"), OUT, {NULL}};
+static const ms_ptable opt_plot[] = {
+    OUT, O("--title", WORD, "", "title"), O("--yrange", WORD, "", "PANEL=LO:HI"), O("--columns", WORD, "", "GLOB: columns plotted"),
+    O("--diff", FLAG, "", "differences to the first file"), O("--polar", FLAG, "", "a polar plot"),
+    O("--deck", FILE, "", "the deck of the results"), O("--script", FILE, "", "the gnuplot script"), {NULL}};
+static const struct { const char *cmd; const ms_ptable *opts; } cmd_opts[] = {
+    {"run", opt_run}, {"merge", opt_out}, {"diff", opt_diff}, {"ts", opt_out}, {"spin", opt_spin}, {"align", opt_align},
+    {"fit", opt_fit}, {"driver", opt_driver}, {"modes", opt_modes}, {"plot", opt_plot},
+};
+
+const ms_ptable *ms_cli_options(const char *cmd)
 {
-    fprintf(stderr, "msspice: error: unknown option '%s'\n", opt);
+    for (size_t i = 0; i < sizeof cmd_opts / sizeof cmd_opts[0]; i++)
+        if (!strcmp(cmd_opts[i].cmd, cmd)) return cmd_opts[i].opts;
+    return NULL;
+}
+
+int ms_bad_option(const char *cmd, const char *opt)
+{
+    const ms_ptable *t = ms_cli_options(cmd);
+    char hint[80] = "";
+    if (t && strlen(opt) > 2) ms_ptable_hint(&t, 1, opt, hint, sizeof hint);   /* not -x: every letter is one from -o */
+    fprintf(stderr, "msspice: error: unknown option '%s'%s\n", opt, hint);
     return 2;
 }
 

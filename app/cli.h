@@ -4,6 +4,7 @@
 #define MS_CLI_H
 #include <stdio.h>
 #include "../lib/load.h"
+#include "../util/ptable.h"
 
 #include "../lib/msspice.h"
 #define MS_VERSION MSSPICE_VERSION
@@ -25,8 +26,11 @@ int ms_parse_si(const char *opt, const char *s, const char *unit, double *v);
 FILE *ms_open_out(const char *path);
 /* Closes what ms_open_out opened; nonzero (reported) if writing failed. */
 int ms_close_out(FILE *f, const char *path);
-/* Reports an unknown option the same way in every command; returns 2. */
-int ms_bad_option(const char *opt);
+/* A command's options ("run": -o, --format, ...), NULL for none. */
+const ms_ptable *ms_cli_options(const char *cmd);
+/* Reports an unknown option of command cmd the same way in every command,
+ * with a did-you-mean among its options; returns 2. */
+int ms_bad_option(const char *cmd, const char *opt);
 
 /* -D NAME=VALUE: an override of the design's top-level .param NAME, the
  * value an expression of the deck's parameters (kept in a). 0, or -1 after

@@ -391,7 +391,7 @@ int ms_cmd_diff(int argc, char **argv)
             ts[nts++] = (tolspec){glob, rel ? v / 100 : v, rel};
         } else if (!strcmp(a, "--mag")) magcol = argv[++i];
         else if (!strcmp(a, "--phase")) phasecol = argv[++i];
-        else if (a[0] == '-' && a[1]) { free(ts); return ms_bad_option(a); }
+        else if (a[0] == '-' && a[1]) { free(ts); return ms_bad_option("diff", a); }
         else if (nf < 2) f[nf++] = a;
         else { fprintf(stderr, "msspice: error: diff takes two files\n"); free(ts); return 2; }
     }

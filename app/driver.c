@@ -38,7 +38,7 @@ int ms_cmd_driver(int argc, char **argv)
         }
         if (!strcmp(argv[i], "-o")) out = argv[++i];
         else if (!strcmp(argv[i], "--name")) name = argv[++i];
-        else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option(argv[i]);
+        else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option("driver", argv[i]);
         else if (!path) path = argv[i];
         else { fprintf(stderr, "msspice: error: driver import takes one file\n"); return 2; }
     }

@@ -7,14 +7,10 @@
 #include "cli.h"
 #include "../elements/body.h"
 #include "../elements/registry.h"
+#include "../analyses/dots.h"
+#include "../analyses/meas.h"
+#include "../core/quantity.h"
 #include "../fea/model.h"
-
-static void row(const char *owner, const char *key, const char *unit, double lo, double hi, const char *help)
-{
-    char range[48] = "-";
-    if (lo || hi) snprintf(range, sizeof range, "%g to %g", lo, hi);
-    printf("%-14s %-11s %-8s %-16s %s\n", owner, key, *unit ? unit : "-", range, help);
-}
 
 int ms_cmd_elements(int argc, char **argv)
 {
@@ -26,18 +22,17 @@ int ms_cmd_elements(int argc, char **argv)
     for (int i = 0; el_types[i]; i++) {
         const ms_elem_type *t = el_types[i];
         if (strlen(t->prefix) < 2) continue;   /* SPICE letters keep SPICE's reading */
-        for (const ms_param *p = t->params; p && p->name; p++)
-            if (p->type == MS_P_REAL || p->type == MS_P_WORD) row(t->prefix, p->name, p->unit, p->lo, p->hi, p->help);
+        ms_ptable_rows(t->prefix, t->params, 0);
     }
-    const char *key, *unit, *help;
-    double lo, hi;
-    for (int i = 0; fea_model_keydef(i, &key, &unit, &lo, &hi, &help); i++) row(".model shell63", key, unit, lo, hi, help);
-    for (int i = 0; el_enclosure_keydef(i, &key, &unit, &lo, &hi, &help); i++) row(".model enclosure", key, unit, lo, hi, help);
+    const ms_ptable *model;
+    ms_ptable mat[64];
+    fea_model_keys(&model, mat, 64);
+    ms_ptable_rows(".model shell63", model, 1);
+    ms_ptable_rows(".model shell63", mat, 1);
+    ms_ptable_rows(".model enclosure", el_enclosure_keys, 1);
     /* the numeric arguments of quantities and measures, by the same rules */
-    row("spl()", "r", "m", 0.01, 100, "listening distance (default 1); under 2 radii of a radiator named: a warning");
-    row("spl()", "angle", "deg", 0, 0, "listening angle from the axis, -90 to 90 (-180 to 180: YFRD, full space, enclosures)");
-    row("spl()", "phi", "deg", 0, 0, "plane of the angle: 0 horizontal (toward +x), 90 vertical (toward +y)");
-    row(".meas", "at", "Hz", 0, 0, "frequency of FIND ... AT=, as FROM= and TO=");
-    row(".meas", "val", "-", 0, 0, "level of a crossing, in the quantity's unit (dB for spl, ohm for zm, ...)");
+    ms_ptable_rows("spl()", ms_listen_args, 0);
+    ms_ptable_rows(".meas", ms_meas_args, 0);
+    ms_ptable_rows(".options", ms_options, 0);
     return 0;
 }

@@ -240,7 +240,7 @@ static int parse(options *o, int argc, char **argv)
         else if (!strcmp(a, "--curves")) o->curves = argv[++i];
         else if (!strcmp(a, "--plot")) o->plot = argv[++i];
         else if (!strcmp(a, "--name")) o->name = argv[++i];
-        else if (a[0] == '-' && a[1]) return ms_bad_option(a);
+        else if (a[0] == '-' && a[1]) return ms_bad_option("fit", a);
         else if (!o->free_path) o->free_path = a;
         else { fprintf(stderr, "msspice: error: fit takes one free-air curve (a second one with --mass or --box)\n"); return 2; }
     }

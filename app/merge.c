@@ -139,7 +139,7 @@ int ms_cmd_merge(int argc, char **argv)
         if (!strcmp(argv[i], "-o")) {
             if (i + 1 >= argc) { fprintf(stderr, "msspice: error: -o needs a value\n"); rc = 2; }
             else out = argv[++i];
-        } else if (argv[i][0] == '-' && argv[i][1]) rc = ms_bad_option(argv[i]);
+        } else if (argv[i][0] == '-' && argv[i][1]) rc = ms_bad_option("merge", argv[i]);
         else if (load(&p[np++], argv[i])) rc = 2;
     }
     if (!rc && !np) { fprintf(stderr, "msspice: error: merge needs the shards' files\n"); rc = 2; }

@@ -163,7 +163,7 @@ int ms_cmd_modes(int argc, char **argv)
             if (ms_parse_num(a, argv[++i], &v)) { free(defs); return 2; }
             if (v != (int)v || v < 1 || v > 5000) { fprintf(stderr, "msspice: error: -n must be 1..5000\n"); free(defs); return 2; }
             n = (int)v;
-        } else if (a[0] == '-' && a[1]) { free(defs); return ms_bad_option(a); }
+        } else if (a[0] == '-' && a[1]) { free(defs); return ms_bad_option("modes", a); }
         else if (!deck) deck = a;
         else { fprintf(stderr, "msspice: error: more than one deck given\n"); free(defs); return 2; }
     }

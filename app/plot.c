@@ -650,7 +650,7 @@ int ms_cmd_plot(int argc, char **argv)
                 return 2;
             }
         }
-        else if (argv[i][0] == '-' && argv[i][1]) { free(cols); return ms_bad_option(argv[i]); }
+        else if (argv[i][0] == '-' && argv[i][1]) { free(cols); return ms_bad_option("plot", argv[i]); }
         else if (nf < MAXFILES) files[nf++] = argv[i];
         else { fprintf(stderr, "msspice: error: at most %d files to overlay\n", MAXFILES); free(cols); return 2; }
     }

@@ -292,7 +292,7 @@ int ms_cmd_run(int argc, char **argv)
             if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); free(defs); return 2; }
             threads = (int)v;
         } else if (a[0] == '-' && a[1]) {
-            ms_bad_option(a);
+            ms_bad_option("run", a);
             free(defs);
             return ms_usage(stderr, 2);
         } else if (!deck) deck = a;

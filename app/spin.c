@@ -73,7 +73,7 @@ int ms_cmd_spin(int argc, char **argv)
             if (ms_parse_num("-j", argv[++i], &v)) return 2;
             if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); return 2; }
             threads = (int)v;
-        } else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option(argv[i]);
+        } else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option("spin", argv[i]);
         else if (!deck) deck = argv[i];
         else { fprintf(stderr, "msspice: error: more than one deck given\n"); return 2; }
     }

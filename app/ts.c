@@ -72,7 +72,7 @@ int ms_cmd_ts(int argc, char **argv)
     const char *deck = NULL, *outpath = NULL;
     for (int i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "-o") && i + 1 < argc) outpath = argv[++i];
-        else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option(argv[i]);
+        else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option("ts", argv[i]);
         else if (!deck) deck = argv[i];
         else { fprintf(stderr, "msspice: error: more than one deck given\n"); return 2; }
     }

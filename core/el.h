@@ -12,6 +12,7 @@
 #include <complex.h>
 #include "../util/diag.h"
 #include "../util/kv.h"
+#include "../util/ptable.h"
 #include "stamp.h"
 
 typedef struct ms_elem ms_elem;
@@ -52,39 +53,10 @@ typedef struct ms_sol {
 } ms_sol;
 
 /* ---- parameter tables ---- */
-/* REAL: a number (an expression, evaluated per variant); ELEM: the name of
- * another element; WORD: a keyword; MODEL: the name of a .model card. */
-/* MS_P_FILE: a file name, a word or a "quoted string", kept as written and
- * read beside the file of the card */
-typedef enum { MS_P_REAL, MS_P_ELEM, MS_P_WORD, MS_P_MODEL, MS_P_FILE } ms_ptype;
-enum {
-    MS_PF_REQ  = 1u << 0,   /* must be given */
-    MS_PF_GT0  = 1u << 1,   /* > 0 */
-    MS_PF_GE0  = 1u << 2,   /* >= 0 */
-    MS_PF_NZ   = 1u << 3,   /* != 0 */
-    MS_PF_ARGS = 1u << 4,   /* keyword followed by up to nvals values: "ac 1 30" */
-    MS_PF_IGNORED = 1u << 5, /* accepted for SPICE compatibility, no effect in AC */
-    MS_PF_WARN = 1u << 6,   /* IGNORED, with a warning (it would matter in another analysis) */
-    MS_PF_GLOB = 1u << 7    /* MS_P_FILE: a pattern naming many files (glob(7)), all of them data of the deck */
-};
-typedef struct ms_param {
-    const char *name;       /* keyword, lower case */
-    int id;                 /* index into ms_elem.p (ARGS: id .. id+nvals-1) */
-    ms_ptype type;
-    const char *unit;
-    const char *help;
-    int pos;                /* position among the values after the nodes, -1: keyword only */
-    unsigned flags;
-    int nvals;              /* MS_PF_ARGS */
-    /* MS_P_ELEM: the type the named element must have, and what to call it;
-     * MS_P_MODEL: the type of the .model card */
-    const struct ms_elem_type *ref_type;
-    const char *ref_what;
-    const struct ms_model_type *model_type;
-    /* MS_P_REAL of a Y-device: the plausible range of |value| (both 0: none);
-     * outside it, a warning that names the likely intended value */
-    double lo, hi;
-} ms_param;
+/* An element type's parameters: entries of the one parameter table
+ * (util/ptable.h), bound to the element by id (its slot in ms_elem.p) and
+ * pos (its place among the values after the nodes). */
+typedef ms_ptable ms_param;
 
 struct ms_elem {
     const struct ms_elem_type *type;

@@ -128,6 +128,32 @@ static int arg_number(ms_diag *dg, const ms_loc *loc, const char *name, const ch
     return 0;
 }
 
+const ms_ptable ms_listen_args[] = {
+    {.name = "r", .type = MS_P_REAL, .unit = "m", .pos = -1, .flags = MS_PF_GT0, .lo = 0.01, .hi = 100,
+     .help = "listening distance (default 1); under 2 radii of a radiator named: a warning"},
+    {.name = "angle", .type = MS_P_REAL, .unit = "deg", .pos = -1,
+     .help = "listening angle from the axis, -90 to 90 (-180 to 180: YFRD, full space, enclosures)"},
+    {.name = "phi", .type = MS_P_REAL, .unit = "deg", .pos = -1,
+     .help = "plane of the angle: 0 horizontal (toward +x), 90 vertical (toward +y)"},
+    {NULL},
+};
+
+/* An argument KEY=VALUE whose KEY is near a listening argument's name and
+ * no element's: an error with the did-you-mean (0: not such). */
+static int misspelt_arg(const ms_print *p, const char *arg, const ms_loc *loc, ms_diag *dg)
+{
+    const char *eq = strchr(arg, '=');
+    char key[32];
+    if (!eq || eq == arg || (size_t)(eq - arg) >= sizeof key) return 0;
+    memcpy(key, arg, (size_t)(eq - arg));
+    key[eq - arg] = 0;
+    const ms_ptable *tab = ms_listen_args;
+    const char *near = ms_ptable_nearest(&tab, 1, key);
+    if (!near) return 0;
+    ms_error(dg, loc, "unknown argument '%s' of '%s' (r, angle, phi): did you mean '%s'?", key, p->col, near);
+    return 1;
+}
+
 /* A radiator placed on an enclosure (enclosure=): its field is its body's,
  * all around it and exact near it. */
 static int on_body(const ms_delem *de)
@@ -162,7 +188,8 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
                 return -1;
             }
             p->dist_text = args[i] + 2;
-            ms_si_plausible_arg(dg, &argloc[i], "r", p->col, "listening distance", args[i] + 2, p->dist, "m", 0.01, 100);
+            const ms_ptable *r = &ms_listen_args[0];
+            ms_si_plausible_arg(dg, &argloc[i], "r", p->col, "listening distance", args[i] + 2, p->dist, r->unit, r->lo, r->hi);
             continue;
         }
         if (!strncmp(args[i], "angle=", 6) || !strncmp(args[i], "phi=", 4)) {
@@ -188,7 +215,7 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             return -1;
         }
         if (ei < 0) {
-            no_elem(c, args[i], &argloc[i], dg);
+            if (!misspelt_arg(p, args[i], &argloc[i], dg)) no_elem(c, args[i], &argloc[i], dg);
             return -1;
         }
         const ms_elem *e = &ms_design_elem(c, ei)->e;

@@ -7,6 +7,7 @@
 #ifndef MS_QUANTITY_H
 #define MS_QUANTITY_H
 #include "design.h"
+#include "../util/ptable.h"
 
 enum { MS_PART_CPLX, MS_PART_RE, MS_PART_IM, MS_PART_MAG, MS_PART_PH, MS_PART_DB,
        MS_PART_DEG,     /* phase in degrees */
@@ -129,5 +130,9 @@ int ms_print_eval_listen(ms_values *v, struct ms_eval *ev, ms_diag *dg);
 double complex ms_print_pressure(const ms_print *p, const ms_sol *s, const double at[3]);
 /* The point at distance r, angle th off the axis in the plane phi (rad). */
 void ms_listening_point(double r, double th, double phi, double at[3]);
+
+/* The listening point's arguments of spl() and the sound-field quantities
+ * (r=, angle=, phi=). */
+extern const ms_ptable ms_listen_args[];
 
 #endif

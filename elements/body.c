@@ -76,51 +76,48 @@ static int word(const char *t, const char *const *w, int n)
     return -1;
 }
 
-/* The numeric keys: SI unit, plausible range, meaning. */
-static const struct { const char *key, *unit; double lo, hi; const char *help; } numkeys[] = {
-    {"r", "m", 0.005, 10, "sphere: radius; cylinder: radius"},
-    {"w", "m", 0.01, 10, "box: width (x)"},
-    {"h", "m", 0.01, 10, "box: height (y)"},
-    {"d", "m", 0.01, 10, "box: depth (z, behind the front face)"},
-    {"l", "m", 0.01, 10, "cylinder: length (z, behind the front face)"},
-    {"per_lambda", "-", 3, 50, "BEM: facets per wavelength (default 6)"},
+/* The card's keys: the words, then the dimensions (SI unit, plausible
+ * range, meaning; positive). */
+#define DIM(k, u, l, h, hl) {.name = k, .type = MS_P_REAL, .unit = u, .help = hl, .pos = -1, .flags = MS_PF_GT0, .lo = l, .hi = h}
+const ms_param el_enclosure_keys[] = {
+    {.name = "shape", .type = MS_P_WORD, .unit = "", .help = "sphere, box or cylinder", .pos = -1, .words = shapes},
+    {.name = "mesh", .type = MS_P_FILE, .unit = "", .help = "a closed Gmsh mesh instead of a shape", .pos = -1},
+    {.name = "solver", .type = MS_P_WORD, .unit = "", .help = "series (sphere), bem or edge (box, cylinder)", .pos = -1,
+     .words = solvers},
+    DIM("r", "m", 0.005, 10, "sphere: radius; cylinder: radius"),
+    DIM("w", "m", 0.01, 10, "box: width (x)"),
+    DIM("h", "m", 0.01, 10, "box: height (y)"),
+    DIM("d", "m", 0.01, 10, "box: depth (z, behind the front face)"),
+    DIM("l", "m", 0.01, 10, "cylinder: length (z, behind the front face)"),
+    DIM("per_lambda", "-", 3, 50, "BEM: facets per wavelength (default 6)"),
+    {NULL},
 };
-
-int el_enclosure_keydef(int i, const char **key, const char **unit, double *lo, double *hi, const char **help)
-{
-    if (i < 0 || i >= (int)(sizeof numkeys / sizeof numkeys[0])) return 0;
-    *key = numkeys[i].key;
-    *unit = strcmp(numkeys[i].unit, "-") ? numkeys[i].unit : "";
-    *lo = numkeys[i].lo;
-    *hi = numkeys[i].hi;
-    *help = numkeys[i].help;
-    return 1;
-}
 
 /* The card read and checked: errors at its keys. */
 static int read_card(const ms_modelval *m, card *c, ms_diag *d)
 {
-    static const char *const keys[] = {"shape", "mesh", "solver", "r", "w", "h", "d", "l", "per_lambda", NULL};
     memset(c, 0, sizeof *c);
     c->per_lambda = 6;
     int nerr = 0;
     for (int i = 0; i < m->n; i++) {
         const ms_kv *kv = &m->kv[i];
-        int j = 0;
-        while (keys[j] && strcmp(keys[j], kv->key)) j++;
-        if (!keys[j]) {
-            ms_error(d, &kv->loc, "unknown parameter '%s' for a .model of type enclosure (shape, mesh, solver, r, w, h, "
-                     "d, l, per_lambda)", kv->key);
+        const ms_param *p = ms_ptable_find(el_enclosure_keys, kv->key);
+        if (!p) {
+            const ms_ptable *tab = el_enclosure_keys;
+            char list[160], hint[80];
+            ms_ptable_list(tab, list, sizeof list);
+            ms_error(d, &kv->loc, "unknown parameter '%s' for a .model of type enclosure (%s)%s", kv->key, list,
+                     ms_ptable_hint(&tab, 1, kv->key, hint, sizeof hint));
             nerr++;
-        } else if (j >= 3 && (!kv->isnum || !(kv->num > 0) || !isfinite(kv->num))) {
+        } else if (p->type == MS_P_REAL && (!kv->isnum || ms_ptable_rule(p, kv->num) != MS_PR_OK || !isfinite(kv->num))) {
             ms_error(d, &kv->vloc, "'%s' of enclosure '%s' must be a positive number (m%s), found '%s'", kv->key, m->name,
-                     j == 8 ? "; facets per wavelength" : "", kv->text);
+                     strcmp(p->name, "per_lambda") ? "" : "; facets per wavelength", kv->text);
             nerr++;
-        } else if (j >= 3) {
+        } else if (p->type == MS_P_REAL) {
             char owner[96];
             snprintf(owner, sizeof owner, "model '%s'", m->name);
-            ms_si_plausible(d, &kv->vloc, kv->key, owner, strcmp(kv->text, "{...}") ? kv->text : NULL, kv->num,
-                            numkeys[j - 3].unit, numkeys[j - 3].lo, numkeys[j - 3].hi);
+            ms_si_plausible(d, &kv->vloc, kv->key, owner, strcmp(kv->text, "{...}") ? kv->text : NULL, kv->num, p->unit,
+                            p->lo, p->hi);
         }
     }
     if (nerr) return nerr;

@@ -12,9 +12,9 @@
 
 typedef struct el_body el_body;
 
-/* The i-th numeric key of an enclosure card (0 past the last): name, SI
- * unit, plausible range, meaning (msspice elements). */
-int el_enclosure_keydef(int i, const char **key, const char **unit, double *lo, double *hi, const char **help);
+/* An enclosure card's keys (msspice elements): name, SI unit, plausible
+ * range, meaning. */
+extern const ms_param el_enclosure_keys[];
 
 /* Where a YRADIATOR sits (elements/radiator.c): 0, or -1 if on no enclosure. */
 typedef struct el_place {

@@ -148,8 +148,14 @@ const ms_elem_type el_capacitor = {
 
 static int model_check(const ms_modelval *m, ms_diag *d)
 {
-    static const char *const keys[] = {"cap", "cj", "cjsw", "narrow", "short", "defw", "di", "thick", "tc1", "tc2",
-                                       "tnom", "bv_max", NULL};
+    static const ms_param keys[] = {
+        EL_MKEY("cap", "F", "capacitance, where the instance gives none"), EL_MKEY("cj", "F/m^2", "junction bottom capacitance"),
+        EL_MKEY("cjsw", "F/m", "junction sidewall capacitance"), EL_MKEY("narrow", "m", "narrowing of w= by etching"),
+        EL_MKEY("short", "m", "shortening of l= by etching"), EL_MKEY("defw", "m", "default width"),
+        EL_MKEY("di", "", "relative permittivity of the dielectric"), EL_MKEY("thick", "m", "thickness of the dielectric"),
+        EL_MKEY("tc1", "1/C", "first-order temperature coefficient"), EL_MKEY("tc2", "1/C^2", "second-order temperature coefficient"),
+        EL_MKEY("tnom", "C", "nominal temperature"), EL_MKEY("bv_max", "V", "largest voltage (no effect in AC)"),
+        {NULL}};
     return el_model_check_keys(m, keys, d);
 }
 

@@ -107,7 +107,10 @@ const ms_elem_type el_inductor = {
 
 static int model_check(const ms_modelval *m, ms_diag *d)
 {
-    static const char *const keys[] = {"ind", "l", "tc1", "tc2", "tnom", NULL};
+    static const ms_param keys[] = {
+        EL_MKEY("ind", "H", "inductance, where the instance gives none"), EL_MKEY("l", "H", "the same as ind"),
+        EL_MKEY("tc1", "1/C", "first-order temperature coefficient"), EL_MKEY("tc2", "1/C^2", "second-order temperature coefficient"),
+        EL_MKEY("tnom", "C", "nominal temperature"), {NULL}};
     return el_model_check_keys(m, keys, d);
 }
 

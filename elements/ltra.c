@@ -71,17 +71,21 @@ const ms_elem_type el_ltra = {
 
 static int model_check(const ms_modelval *m, ms_diag *d)
 {
-    static const char *const keys[] = {"r", "l", "g", "c", "len", "rel", "abs", "nosteplimit", "nocontrol", "lininterp",
-                                       "quadinterp", "mixedinterp", "compactrel", "compactabs", "truncnr",
-                                       "truncdontcut", "steplimit", "noprint", NULL};
+#define LINE(k, u, h) {.name = k, .type = MS_P_REAL, .unit = u, .help = h, .pos = -1, .flags = MS_PF_GE0}
+#define TRAN(k) EL_MKEY(k, "", "ngspice's transient control (no effect in AC)")
+    static const ms_param keys[] = {
+        LINE("r", "ohm/m", "resistance per length"), LINE("l", "H/m", "inductance per length"),
+        LINE("g", "S/m", "conductance per length"), LINE("c", "F/m", "capacitance per length"),
+        EL_MKEY("len", "m", "the line's length"), TRAN("rel"), TRAN("abs"), TRAN("nosteplimit"), TRAN("nocontrol"),
+        TRAN("lininterp"), TRAN("quadinterp"), TRAN("mixedinterp"), TRAN("compactrel"), TRAN("compactabs"),
+        TRAN("truncnr"), TRAN("truncdontcut"), TRAN("steplimit"), TRAN("noprint"), {NULL}};
     int n = el_model_check_keys(m, keys, d);
     if (n) return n;
     double len = 0, g = 0, l = 0, c = 0;
-    for (const char *const *k = keys; *k; k++) {
+    for (const ms_param *k = keys; k->name; k++) {
         double v;
-        if (!el_model_num(m, *k, &v) && v < 0 && (!strcmp(*k, "r") || !strcmp(*k, "l") || !strcmp(*k, "g") ||
-                                                   !strcmp(*k, "c"))) {
-            ms_error(d, &m->loc, "%s of LTRA model '%s' must not be negative (got %g)", *k, m->name, v);
+        if (!el_model_num(m, k->name, &v) && ms_ptable_rule(k, v) == MS_PR_GE0) {
+            ms_error(d, &m->loc, "%s of LTRA model '%s' must not be negative (got %g)", k->name, m->name, v);
             n++;
         }
     }

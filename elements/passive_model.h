@@ -32,8 +32,11 @@ typedef struct el_tempids { int tc1, tc2, tce, temp, dtemp; } el_tempids;
 int el_model_num(const ms_modelval *m, const char *key, double *out);
 /* The factor value(T) / value(Tnom) of element e with model m (NULL: none). */
 double el_temp_factor(const ms_elem *e, const ms_modelval *m, el_tempids ids);
-/* A model card's keys against the type's list (NULL-terminated); errors at the keys. */
-int el_model_check_keys(const ms_modelval *m, const char *const *keys, ms_diag *d);
+/* A model card's keys against the type's table (util/ptable.h; NULL-name
+ * terminated): each a number; errors at the keys, with a did-you-mean. */
+int el_model_check_keys(const ms_modelval *m, const ms_param *keys, ms_diag *d);
+/* A numeric key of an R, C, L or O .model card. */
+#define EL_MKEY(k, u, h) {.name = k, .type = MS_P_REAL, .unit = u, .help = h, .pos = -1}
 /* The derived value of an R, C or L with a model or temperature values
  * (derive stores it in e->priv), else NULL: ac_load then reads e->p. */
 static inline const double *el_passive_value(const ms_elem *e) { return e->priv; }

@@ -10,31 +10,35 @@
 #include "../util/sivalue.h"
 #include "../util/xalloc.h"
 
-typedef struct propdef { const char *name; const char *unit; double plo, phi, typ; const char *help; } propdef;
+/* A material property's entry (util/ptable.h): name, unit, plausible
+ * range, typical value, help. */
+#define PROP(k, u, l, h, ty, hl) {.name = k, .type = MS_P_REAL, .unit = u, .help = hl, .pos = -1, .lo = l, .hi = h, .typ = ty}
+typedef ms_ptable propdef;
 /* the film's sheet keys, as the manual's table names them */
 static const char *const film_help[FEA_NMP] = {"diaphragm thickness", "Young's modulus of the diaphragm",
     "Poisson's ratio of the diaphragm", "density of the diaphragm", "orthotropic sheet: Young's modulus across the reference axis",
     "orthotropic sheet: in-plane shear modulus", "orthotropic sheet: its axis 1 from the reference axis, degrees"};
 static const propdef props[FEA_NMP] = {
-    {"t", "m", 1e-07, 0.005, 0, "thickness"},
-    {"e", "Pa", 100000, 1e+12, 3e9, "Young's modulus (along the reference axis)"},
-    {"nu", "", 0, 0, 0, "Poisson's ratio (nu_xy)"},
-    {"rho", "kg/m^3", 10, 30000, 1300, "density"},
-    {"ey", "Pa", 100000, 1e+12, 3e9, "Young's modulus across the reference axis"},
-    {"gxy", "Pa", 10000, 5e+11, 1e9, "in-plane shear modulus"},
-    {"theta", "deg", 0, 360, 0, "axis 1 from the reference axis, degrees"},
+    PROP("t", "m", 1e-07, 0.005, 0, "thickness"),
+    PROP("e", "Pa", 100000, 1e+12, 3e9, "Young's modulus (along the reference axis)"),
+    PROP("nu", "", 0, 0, 0, "Poisson's ratio (nu_xy)"),
+    PROP("rho", "kg/m^3", 10, 30000, 1300, "density"),
+    PROP("ey", "Pa", 100000, 1e+12, 3e9, "Young's modulus across the reference axis"),
+    PROP("gxy", "Pa", 10000, 5e+11, 1e9, "in-plane shear modulus"),
+    PROP("theta", "deg", 0, 360, 0, "axis 1 from the reference axis, degrees"),
 };
 
 /* The viscoelastic law's numeric keys, film only (bits of fea_visco.given). */
 enum { V_E0, V_EINF, V_TAU, V_ALPHA, V_TABLE, V_FREF };
 static const propdef vprops[] = {
-    {"e0", "Pa", 100000, 1e+12, 3e9, "viscoelastic film: relaxed (low-frequency) modulus of the fractional Zener model"},
-    {"einf", "Pa", 100000, 1e+12, 3e9, "viscoelastic film: unrelaxed (high-frequency) modulus"},
-    {"tau", "s", 1e-12, 1000, 0, "viscoelastic film: relaxation time"},
-    {"order", "", 0, 0, 0, "viscoelastic film: the Zener model's fractional order, 0 < order <= 1 (1: the standard linear solid)"},
+    PROP("e0", "Pa", 100000, 1e+12, 3e9, "viscoelastic film: relaxed (low-frequency) modulus of the fractional Zener model"),
+    PROP("einf", "Pa", 100000, 1e+12, 3e9, "viscoelastic film: unrelaxed (high-frequency) modulus"),
+    PROP("tau", "s", 1e-12, 1000, 0, "viscoelastic film: relaxation time"),
+    PROP("order", "", 0, 0, 0, "viscoelastic film: the Zener model's fractional order, 0 < order <= 1 (1: the standard linear solid)"),
 };
+static const propdef fref = PROP("fref", "Hz", 1, 1e6, 0, "viscoelastic film: the frequency whose storage modulus the modes are computed with (1 kHz)");
 
-int fea_material_keydef(int i, const char **key, const char **unit, double *plo, double *phi, const char **help)
+int fea_material_keys(ms_ptable *out, int max)
 {
     static const struct { const char *key; int prop; const char *help; } rows[] = {
         {"ey", FEA_MP_EY, "orthotropic sheet: Young's modulus across the reference axis (e along it)"},
@@ -48,25 +52,24 @@ int fea_material_keydef(int i, const char **key, const char **unit, double *plo,
         {"gxyK", FEA_MP_GXY, "laminate: shear modulus of layer K (isotropic: eK/(2(1+nuK)))"},
         {"thetaK", FEA_MP_THETA, "laminate: axis 1 of layer K from the reference axis, degrees (0)"},
     };
-    int nr = (int)(sizeof rows / sizeof rows[0]), nv = (int)(sizeof vprops / sizeof vprops[0]);
-    if (i < 0) return 0;
-    if (i < nr) {
-        const propdef *p = &props[rows[i].prop];
-        *key = rows[i].key, *unit = p->unit, *plo = p->plo, *phi = p->phi, *help = rows[i].help;
-        if (rows[i].prop == FEA_MP_T) *plo = 1e-07;
-        return 1;
+    static const char *const axes[] = {"x", "radial", NULL};
+    int nr = (int)(sizeof rows / sizeof rows[0]), nv = (int)(sizeof vprops / sizeof vprops[0]), n = 0;
+    for (int i = 0; i < nr && n < max - 1; i++) {
+        out[n] = props[rows[i].prop];
+        out[n].name = rows[i].key;
+        out[n].help = rows[i].help;
+        if (rows[i].key[strlen(rows[i].key) - 1] == 'K') out[n].flags |= MS_PF_PATTERN;
+        n++;
     }
-    if (i < nr + nv) {
-        const propdef *p = &vprops[i - nr];
-        *key = p->name, *unit = p->unit, *plo = p->plo, *phi = p->phi, *help = p->help;
-        return 1;
-    }
-    if (i == nr + nv) {
-        *key = "fref", *unit = "Hz", *plo = 1, *phi = 1e6;
-        *help = "viscoelastic film: the frequency whose storage modulus the modes are computed with (1 kHz)";
-        return 1;
-    }
-    return 0;
+    for (int i = 0; i < nv && n < max - 1; i++) out[n++] = vprops[i];
+    ms_ptable words[] = {
+        fref,
+        {.name = "etable", .type = MS_P_FILE, .unit = "", .pos = -1, .help = "viscoelastic film: a table of frequency, E' and loss factor"},
+        {.name = "axes", .type = MS_P_WORD, .unit = "", .pos = -1, .words = axes, .help = "reference axis of an orthotropic sheet"},
+    };
+    for (size_t i = 0; i < sizeof words / sizeof words[0] && n < max - 1; i++) out[n++] = words[i];
+    out[n] = (ms_ptable){0};
+    return n;
 }
 
 double complex fea_visco_modulus(const fea_visco *v, double f)
@@ -128,7 +131,7 @@ static int number(const ms_kv *kv, const char *model, const propdef *p, ms_diag 
         ms_error(d, &kv->vloc, "'%s' (%s) needs a number, found '%s'", kv->key, p->help, kv->text);
         return -1;
     }
-    fea_kv_plausible(d, kv, kv->key, model, p->unit, p->plo, p->phi, p->typ);
+    fea_kv_plausible(d, kv, kv->key, model, p->unit, p->lo, p->hi, p->typ);
     return 0;
 }
 
@@ -152,8 +155,9 @@ int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
             v->file = ms_path_beside(fm->card.loc.file ? fm->card.loc.file->path : NULL, kv->text);
             return 0;
         }
-        static const propdef fref = {"fref", "Hz", 1, 1e6, 0, "the modes' frequency"};
-        const propdef *p = i == V_FREF ? &fref : &vprops[i];
+        propdef fr = fref;
+        fr.help = "the modes' frequency";
+        const propdef *p = i == V_FREF ? &fr : &vprops[i];
         if (number(kv, model, p, d)) return -1;
         double x = kv->num;
         if ((i == V_ALPHA && !(x > 0 && x <= 1)) || (i != V_ALPHA && !(x > 0))) {
@@ -181,8 +185,8 @@ int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
     fea_matspec *sp = dot ? group_spec(fm, dot + 1, kv, d) : &fm->spec[0];
     if (!sp) return -1;
     propdef pd = props[p];
-    if (layer && p == FEA_MP_T) pd.plo = 1e-07;
-    else if (!layer && p == FEA_MP_T) pd.plo = 1e-06;
+    if (layer && p == FEA_MP_T) pd.lo = 1e-07;
+    else if (!layer && p == FEA_MP_T) pd.lo = 1e-06;
     if (!layer && !dot) pd.help = film_help[p];
     if (number(kv, model, &pd, d)) return -1;
     double x = kv->num;

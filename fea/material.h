@@ -14,6 +14,7 @@
  *             frequency whose E' the modes are computed with. */
 #ifndef FEA_MATERIAL_H
 #define FEA_MATERIAL_H
+#include "../util/ptable.h"
 #include <complex.h>
 #include "../util/curve.h"
 #include "../util/diag.h"
@@ -66,8 +67,10 @@ int fea_material_key(struct fea_model *fm, const ms_kv *kv, ms_diag *d);
 int fea_material_finish(struct fea_model *fm, ms_diag *d);
 void fea_material_free(struct fea_model *fm);
 
-/* The i-th material key of the listing (0 past the last): name, SI unit,
- * plausible range and help (msspice elements). */
-int fea_material_keydef(int i, const char **key, const char **unit, double *plo, double *phi, const char **help);
+/* The material keys of a card as parameter-table entries, into out (room
+ * for max, the last one ended by a NULL name): the listing of msspice
+ * elements (laminate layers as patterns, tK) and the did-you-mean. Their
+ * count. */
+int fea_material_keys(ms_ptable *out, int max);
 
 #endif

@@ -1,3 +1,7 @@
+/* A configured shell63 model built and solved: its mesh and matrices,
+ * modes, the ports' mobility (through the disk cache, fea/cache.h) and the
+ * radiating surface's motion. The card is read in fea/config.c, the
+ * exports are fea/export.c. */
 #include "model.h"
 #include <errno.h>
 #include <math.h>
@@ -9,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 #include <dlfcn.h>
+#include "cache.h"
 #include "check.h"
 #include "gmsh.h"
 #include "picture.h"
@@ -20,421 +25,6 @@
 #include "../util/sivalue.h"
 #include "../util/units.h"
 #include "../util/strdist.h"
-
-/* ---- configuration ------------------------------------------------------ */
-
-/* lo: values must be above it; unit and the plausible range of |value|
- * (plo, phi; both 0: none) for the checks of util/sivalue.h */
-typedef struct keydef {
-    const char *key; int kind; size_t off; double lo; const char *help; const char *unit; double plo, phi;
-    double typ;   /* a typical value, for the suggestion of a slipped suffix (0: none) */
-} keydef;
-enum { K_REAL, K_INT, K_WORD };
-#define OFF(f) offsetof(fea_model, f)
-static const keydef keys[] = {
-    {"r", K_REAL, OFF(g.R), 0, "outer radius (microspeaker)", "m", 0.001, 0.5},
-    {"t", K_REAL, OFF(mat[0].t), 0, "diaphragm thickness", "m", 1e-06, 0.005},
-    {"hdome", K_REAL, OFF(g.H), -1, "inner dome height H", "m", 1e-06, 0.05},
-    {"hroll", K_REAL, OFF(g.h), -1e9, "outer arc (roll) height h", "m", 1e-06, 0.05},
-    {"d", K_REAL, OFF(g.d), 0, "roll width d", "m", 0.0001, 0.2},
-    {"rc", K_REAL, OFF(g.rc), 0, "voice-coil radius (default r - d)", "m", 0.0001, 0.5},
-    {"hvc", K_REAL, OFF(g.hvc), 0, "voice-coil height", "m", 1e-05, 0.05},
-    {"ncorr", K_INT, OFF(g.ncorr), -1, "radial corrugations in the roll", ""},
-    {"corrdepth", K_REAL, OFF(g.corr_depth), -1e9, "corrugation depth", "m", 1e-06, 0.02},
-    {"nsec", K_INT, OFF(g.nc), 0, "mesh: core cells per side (4 nsec sectors)", ""},
-    {"ndome", K_INT, OFF(g.ndome), 0, "mesh: radial divisions of the dome ring", ""},
-    {"nroll", K_INT, OFF(g.nroll), 0, "mesh: divisions across the roll", ""},
-    {"ncoil", K_INT, OFF(g.ncoil), 0, "mesh: divisions along the coil", ""},
-    {"ncirc", K_INT, OFF(g.ncirc), 0, "mesh: points around the roll and the coil (4 nsec times a power of 2)", ""},
-    {"a", K_REAL, OFF(a), 0, "disc radius", "m", 0.001, 1},
-    {"nr", K_INT, OFF(nr), 0, "disc: radial divisions", ""},
-    {"nc", K_INT, OFF(nc), 0, "disc: core cells per side", ""},
-    {"ring", K_REAL, OFF(ring), 0, "disc: radius of an edge group 'ring' (a voice-coil drive)", "m", 0.001, 1},
-    {"lx", K_REAL, OFF(lx), 0, "rectangle side x (rect), rim's length (rectspeaker, racetrack)", "m", 0.001, 2},
-    {"ly", K_REAL, OFF(ly), 0, "rectangle side y (rect), rim's width (rectspeaker, racetrack)", "m", 0.001, 2},
-    {"rcorner", K_REAL, OFF(rcorner), 0, "rectspeaker: the rim's corner radius (above d; racetrack: ly/2)", "m", 0.0001, 1},
-    {"nx", K_INT, OFF(nx), 0, "rectangle: divisions along x", ""},
-    {"ny", K_INT, OFF(ny), 0, "rectangle: divisions along y", ""},
-    {"e", K_REAL, OFF(mat[0].E), 0, "Young's modulus of the diaphragm", "Pa", 100000, 1e+12, 3e9},
-    {"nu", K_REAL, OFF(mat[0].nu), -1, "Poisson's ratio of the diaphragm", ""},
-    {"rho", K_REAL, OFF(mat[0].rho), 0, "density of the diaphragm", "kg/m^3", 10, 30000, 1300},
-    {"ecoil", K_REAL, OFF(mat[1].E), 0, "Young's modulus of the coil", "Pa", 100000, 1e+12, 40e9},
-    {"nucoil", K_REAL, OFF(mat[1].nu), -1, "Poisson's ratio of the coil", ""},
-    {"rhocoil", K_REAL, OFF(mat[1].rho), 0, "density of the coil", "kg/m^3", 10, 30000, 6000},
-    {"tcoil", K_REAL, OFF(mat[1].t), 0, "wall thickness of the coil", "m", 1e-06, 0.01},
-    {"force", K_REAL, OFF(force), 0, "drive force, N", "N", 1e-06, 10000},
-    {"driveasym", K_REAL, OFF(asym), -1e-300, "the drive's share round the coil times 1 + driveasym cos(phi - driveangle)",
-     "", 0.001, 1},
-    {"driveangle", K_REAL, OFF(asym_angle), -1e9, "the direction of the drive's largest share, degrees from x", "deg", 0, 360},
-    {"zeta", K_REAL, OFF(damp.zeta[0]), -1e-300, "modal damping ratio (first band)", "", 1e-05, 1},
-    {"zeta2", K_REAL, OFF(damp.zeta[1]), -1e-300, "modal damping ratio above fband", "", 1e-05, 1},
-    {"fband", K_REAL, OFF(damp.fedge[0]), 0, "edge between the two damping bands, Hz", "Hz", 1, 1e+06},
-    {"eta", K_REAL, OFF(damp.eta), -1e-300, "hysteretic loss factor", "", 1e-05, 2},
-    {"alpha", K_REAL, OFF(damp.alpha), -1e-300, "Rayleigh mass coefficient", ""},
-    {"beta", K_REAL, OFF(damp.beta), -1e-300, "Rayleigh stiffness coefficient", ""},
-    {"nmodes", K_INT, OFF(nmodes), 0, "modal: number of modes (default: up to modesfactor x ftop)", ""},
-    {"modesfactor", K_REAL, OFF(modes_factor), 1, "modal: modes up to this multiple of ftop (2)", ""},
-    {"ftop", K_REAL, OFF(ftop), 0, "modal: the basis covers modesfactor x ftop whatever the sweep below it (20 kHz)",
-     "Hz", 10, 1e6},
-    {"scale", K_REAL, OFF(scale), 0, "mesh=: the length of one of the file's units (1m: millimetres; default 1)", "m",
-     1e-06, 1000},
-    {NULL, 0, 0, 0, NULL},
-};
-
-/* The keys that take a word (or a file's name). */
-static const char *const word_keys[] = {"geometry", "mesh", "fix", "drive", "radiate", "damping", "method", "port",
-                                        "axes", "etable", "support"};
-
-int fea_model_keydef(int i, const char **key, const char **unit, double *plo, double *phi, const char **help)
-{
-    int nk = (int)(sizeof keys / sizeof keys[0]) - 1;
-    if (i >= nk) return fea_material_keydef(i - nk, key, unit, plo, phi, help);
-    if (i < 0) return 0;
-    *key = keys[i].key, *unit = keys[i].unit, *plo = keys[i].plo, *phi = keys[i].phi, *help = keys[i].help;
-    return 1;
-}
-
-/* A copy of n bytes of s as a string (group names: as long as the card writes them). */
-static char *dupn(const char *s, size_t n)
-{
-    char *p = ms_xmalloc(n + 1);
-    memcpy(p, s, n);
-    p[n] = 0;
-    return p;
-}
-
-static const keydef *key_of(const char *k)
-{
-    for (const keydef *q = keys; q->key; q++) if (!strcmp(q->key, k)) return q;
-    return NULL;
-}
-
-void fea_kv_plausible(ms_diag *d, const ms_kv *kv, const char *k, const char *model, const char *unit, double lo,
-                      double hi, double typ)
-{
-    if (!ms_si_implausible(kv->num, lo, hi)) return;
-    char owner[96];
-    snprintf(owner, sizeof owner, "model '%s'", model);
-    /* the text as written, where this variant's value is what it reads as (not a -D or a step) */
-    const char *text = strcmp(kv->text, "{...}") ? kv->text : NULL, *trap;
-    double tv;
-    if (text && !(ms_parse_number(text, &tv, &trap) == 1 && tv == kv->num)) text = NULL;
-    ms_si_plausible_typ(d, &kv->vloc, k, owner, text, text ? kv->via : NULL, kv->num, unit, lo, hi, typ);
-}
-
-void fea_kv_via_note(ms_diag *d, const ms_kv *kv)
-{
-    if (kv->via) ms_note(d, &kv->vloc, "'%s' is the value of parameter '%s'", kv->text, kv->via);
-}
-
-static void defaults(fea_model *fm)
-{
-    memset(fm, 0, sizeof *fm);
-    fm->geometry = FEA_GEO_MICRO;
-    /* thesis Table 3 (h_vc: see docs/fea-validation.md) */
-    /* the mesh: at least 3 elements a bending wavelength of the film at 20 kHz (fea_check_resolution) */
-    fm->g = (fea_microspeaker){7.8e-3, 29e-6, 0.5e-3, 0.4e-3, 3e-3, 0, 1.0e-3, 0, 0, 12, 6, 8, 4, 96};
-    /* film: polyetherimide (PEI); coil: copper winding with bobbin and adhesive, smeared */
-    fm->mat[0] = (fea_material){3.35e9, 0.36, 1270, 29e-6};
-    fm->mat[1] = (fea_material){40e9, 0.3, 6000, 0.15e-3};
-    fm->force = 0.13;
-    fm->damp.kind = FEA_DAMP_BAND;
-    fm->damp.nband = 2;
-    fm->damp.fedge[0] = 4000;
-    fm->damp.zeta[0] = 0.16;
-    fm->damp.zeta[1] = 0.07;
-    fm->method = FEA_MODAL;
-    fm->modes_factor = 2;     /* exactly the modes below 2 ftop (40 kHz) and the static residual: within 0.1 % of the direct method to 20 kHz */
-    fm->ftop = 20e3;          /* the audio band: a frequency's Z is then the same in any sweep within it */
-    fm->nc = 16; fm->nr = 12; fm->nx = 16; fm->ny = 16;
-}
-
-static int card_has(const fea_card *card, const char *key)
-{
-    for (int i = 0; i < card->n; i++)
-        if (!strcmp(card->kv[i].key, key)) return 1;
-    return 0;
-}
-
-static int parse_dofs(const char *s, unsigned *dofs)
-{
-    *dofs = 0;
-    if (!*s) return -1;
-    for (; *s; s++) {
-        if (*s < '1' || *s > '6') return -1;
-        *dofs |= 1u << (*s - '1');
-    }
-    return 0;
-}
-
-/* A rectangular or racetrack speaker's dimensions: the rim's corner
- * radius above the surround's width, the coil line inside the rim, points
- * round enough for its four sides. */
-static int rectspeaker_check(fea_model *fm, ms_diag *d)
-{
-    const char *name = fm->card.name;
-    if (!(fm->lx > 0 && fm->ly > 0)) {
-        ms_error(d, &fm->card.loc, "model '%s': geometry=%s needs lx= and ly= (the rim's length and width)", name,
-                 fm->geometry == FEA_GEO_RACETRACK ? "racetrack" : "rectspeaker");
-        return 1;
-    }
-    if (fm->geometry == FEA_GEO_RACETRACK) {
-        if (card_has(&fm->card, "rcorner")) {
-            ms_error(d, &fm->card.loc, "model '%s': a racetrack's ends are half circles (rcorner = ly/2): rcorner= is "
-                     "geometry=rectspeaker's", name);
-            return 1;
-        }
-        fm->rcorner = 0.5 * fmin(fm->lx, fm->ly);
-    } else if (!card_has(&fm->card, "rcorner")) fm->rcorner = fmin(1.5 * fm->g.d, 0.5 * fmin(fm->lx, fm->ly));
-    if (!(fm->rcorner > fm->g.d) || fm->rcorner > 0.5 * fmin(fm->lx, fm->ly) * (1 + 1e-12)) {
-        ms_error(d, &fm->card.loc, "model '%s': the rim's corner radius %g m must lie above the surround's width d=%g m "
-                 "(the coil line's corners are rounded to rcorner - d) and at most half the rim's width", name,
-                 fm->rcorner, fm->g.d);
-        return 1;
-    }
-    if (fm->g.ncirc < 8 || fm->g.ncirc % 2) {
-        ms_error(d, &fm->card.loc, "model '%s': ncirc=%d: a rectangular speaker needs an even count of points round, "
-                 "8 or more", name, fm->g.ncirc);
-        return 1;
-    }
-    return 0;
-}
-
-int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
-{
-    defaults(fm);
-    fm->card = *cd;
-    ms_kv *own = ms_xmalloc(sizeof *own * (size_t)(cd->n ? cd->n : 1));
-    memcpy(own, cd->kv, sizeof *own * (size_t)cd->n);
-    fm->card.kv = own;
-    const fea_card *card = &fm->card;
-    int nerr = 0, have_fix = 0, have_damp = 0, have_support = 0;
-    ms_loc none_loc = {0}, support_loc = {0};
-    for (int i = 0; i < card->n; i++) {
-        const ms_kv *kv = &card->kv[i];
-        const char *k = kv->key;
-        if (!strcmp(k, "geometry") || !strcmp(k, "mesh") || !strcmp(k, "fix") || !strcmp(k, "drive") ||
-            !strcmp(k, "radiate") || !strcmp(k, "damping") || !strcmp(k, "method") || !strcmp(k, "port") ||
-            !strcmp(k, "support")) {
-            if (kv->isnum && strcmp(k, "mesh")) {
-                ms_error(d, &kv->vloc, "'%s' takes a word, not a number", k);
-                nerr++;
-                continue;
-            }
-            const char *v = kv->text;
-            if (!strcmp(k, "geometry")) {
-                if (!strcasecmp(v, "microspeaker")) fm->geometry = FEA_GEO_MICRO;
-                else if (!strcasecmp(v, "disc")) fm->geometry = FEA_GEO_DISC;
-                else if (!strcasecmp(v, "rect")) fm->geometry = FEA_GEO_RECT;
-                else if (!strcasecmp(v, "rectspeaker")) fm->geometry = FEA_GEO_RECTSPK;
-                else if (!strcasecmp(v, "racetrack")) fm->geometry = FEA_GEO_RACETRACK;
-                else { ms_error(d, &kv->vloc, "unknown geometry '%s' (microspeaker, rectspeaker, racetrack, disc, rect; or mesh=FILE)", v); nerr++; }
-            } else if (!strcmp(k, "mesh")) {
-                fm->meshfile = ms_path_beside(card->loc.file ? card->loc.file->path : NULL, v);
-                fm->geometry = FEA_GEO_MESH;
-            } else if (!strcmp(k, "fix")) {
-                if (!strcasecmp(v, "none")) {   /* a free body, meant so */
-                    have_fix = 1;
-                    fm->fix_none = 1;
-                    none_loc = kv->vloc;
-                    continue;
-                }
-                const char *colon = strrchr(v, ':');
-                unsigned dofs;
-                if (!colon || colon == v || parse_dofs(colon + 1, &dofs)) {
-                    ms_error(d, &kv->vloc, "fix=GROUP:DOFS with DOFS digits 1-6 (as fix=rim:123456), or fix=none, found '%s'", v);
-                    nerr++;
-                    continue;
-                }
-                if (fm->nfix == 16) { ms_error(d, &kv->loc, "at most 16 fix= entries"); nerr++; continue; }
-                fea_fixspec *fx = &fm->fix[fm->nfix++];
-                fx->group = dupn(v, (size_t)(colon - v));
-                fx->dofs = dofs;
-                fx->loc = kv->vloc;
-                have_fix = 1;
-            } else if (!strcmp(k, "drive")) { ms_free(fm->drive); fm->drive = ms_xstrdup(v); }
-            else if (!strcmp(k, "radiate")) { ms_free(fm->radiate); fm->radiate = ms_xstrdup(v); }
-            else if (!strcmp(k, "damping")) {
-                have_damp = 1;
-                if (!strcasecmp(v, "band")) fm->damp.kind = FEA_DAMP_BAND;
-                else if (!strcasecmp(v, "structural")) fm->damp.kind = FEA_DAMP_STRUCT;
-                else if (!strcasecmp(v, "hysteretic")) fm->damp.kind = FEA_DAMP_HYST;
-                else if (!strcasecmp(v, "rayleigh")) fm->damp.kind = FEA_DAMP_RAYLEIGH;
-                else { ms_error(d, &kv->vloc, "unknown damping '%s' (band, structural, hysteretic, rayleigh)", v); nerr++; }
-            } else if (!strcmp(k, "method")) {
-                fm->method_given = 1;
-                if (!strcasecmp(v, "modal")) fm->method = FEA_MODAL;
-                else if (!strcasecmp(v, "direct")) fm->method = FEA_DIRECT;
-                else { ms_error(d, &kv->vloc, "unknown method '%s' (modal, direct)", v); nerr++; }
-            } else if (!strcmp(k, "support")) {
-                have_support = 1;
-                support_loc = kv->vloc;
-                if (!strcasecmp(v, "guided")) fm->support = FEA_SUPPORT_GUIDED;
-                else if (!strcasecmp(v, "gap")) fm->support = FEA_SUPPORT_GAP;
-                else if (!strcasecmp(v, "free")) fm->support = FEA_SUPPORT_FREE;
-                else { ms_error(d, &kv->vloc, "unknown support '%s' (guided, gap, free)", v); nerr++; }
-            } else {
-                if (!strcasecmp(v, "mean")) fm->port_coil = 0;
-                else if (!strcasecmp(v, "coil")) fm->port_coil = 1;
-                else { ms_error(d, &kv->vloc, "unknown port '%s' (mean, coil)", v); nerr++; }
-            }
-            continue;
-        }
-        /* materials: the film, its layers, its law, any group's (fea/material.c) */
-        int mr = fea_material_key(fm, kv, d);
-        if (mr <= 0) {
-            if (mr < 0) nerr++;
-            continue;
-        }
-        const keydef *kd = key_of(k);
-        if (!kd) {
-            const char *names[160], *kk, *ku, *kh;
-            double klo, khi;
-            int nn = 0;
-            for (int q = 0; nn < 140 && fea_model_keydef(q, &kk, &ku, &klo, &khi, &kh); q++)
-                if (kk[strlen(kk) - 1] != 'K') names[nn++] = kk;   /* tK, eK, ...: patterns */
-            for (size_t q = 0; q < sizeof word_keys / sizeof word_keys[0]; q++) names[nn++] = word_keys[q];
-            const char *near = strchr(k, '.') ? NULL : ms_nearest(k, names, nn);
-            if (near) ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s': did you mean '%s'?", k, card->name, near);
-            else if (strchr(k, '.'))
-                ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s' (a group's material: KEY.GROUP "
-                         "with KEY one of t e nu rho ey gxy theta axes, or a layer's tK eK nuK rhoK eyK gxyK thetaK)",
-                         k, card->name);
-            else ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s'", k, card->name);
-            nerr++;
-            continue;
-        }
-        const char *text = strcmp(kv->text, "{...}") ? kv->text : NULL;
-        if (text && ms_si_text(d, &kv->vloc, k, text, kd->unit) < 0) { fea_kv_via_note(d, kv); nerr++; continue; }
-        if (!kv->isnum) { ms_error(d, &kv->vloc, "'%s' (%s) needs a number, found '%s'", k, kd->help, kv->text); nerr++; continue; }
-        double v = kv->num;
-        fea_kv_plausible(d, kv, k, card->name, kd->unit, kd->plo, kd->phi, kd->typ);
-        if (!(v > kd->lo) || !isfinite(v)) {
-            char must[48];
-            if (kd->lo == 0) snprintf(must, sizeof must, "positive");
-            else if (kd->lo == -1e-300) snprintf(must, sizeof must, "0 or more");
-            else snprintf(must, sizeof must, "larger than %g", kd->lo);
-            ms_error(d, &kv->vloc, "'%s' (%s) must be %s (got %g)", k, kd->help, must, v);
-            nerr++;
-            continue;
-        }
-        if (!strcmp(k, "nucoil") && v >= 0.5) { ms_error(d, &kv->vloc, "'%s' must be below 0.5 (got %g)", k, v); nerr++; continue; }
-        if (kd->kind == K_INT) {
-            if (v != floor(v) || v > 1e6) { ms_error(d, &kv->vloc, "'%s' must be an integer (got %g)", k, v); nerr++; continue; }
-            *(int *)((char *)fm + kd->off) = (int)v;
-        } else *(double *)((char *)fm + kd->off) = v;
-        if (!strcmp(k, "scale")) fm->scale_given = 1;
-        if (!strcmp(k, "eta") && !have_damp) fm->damp.kind = FEA_DAMP_HYST;
-        if ((!strcmp(k, "alpha") || !strcmp(k, "beta")) && !have_damp) fm->damp.kind = FEA_DAMP_RAYLEIGH;
-        if (!strcmp(k, "zeta") && !card_has(card, "zeta2")) fm->damp.zeta[1] = v;
-    }
-    /* The PEI film, its coil and its damping are the microspeaker's defaults
-     * only: another geometry states its material (nu defaults to 0.3) and,
-     * for an impedance, its damping. */
-    int speaker = fm->geometry == FEA_GEO_MICRO || fm->geometry == FEA_GEO_RECTSPK || fm->geometry == FEA_GEO_RACETRACK;
-    if (!speaker) {
-        static const char *const need[] = {"e", "rho", "t"};
-        static const char *const what[] = {"Young's modulus, Pa", "density, kg/m^3", "thickness, m"};
-        char missing[160] = "";
-        int layered = 0, visco = fm->visco.given & 0x17;   /* a laminate's layers, a law's modulus */
-        for (int k = 0; k < FEA_MAX_LAYERS; k++) layered |= fm->spec[0].lgiven[k] != 0;
-        for (int q = 0; q < 3; q++) {
-            int given = card_has(card, need[q]) || layered || (q == 0 && visco);
-            size_t nk = strlen(need[q]);
-            for (int i = 0; i < card->n && !given; i++)
-                given = !strncmp(card->kv[i].key, need[q], nk) && card->kv[i].key[nk] == '.';
-            if (!given) {
-                size_t l = strlen(missing);
-                snprintf(missing + l, sizeof missing - l, "%s%s= (%s)", l ? ", " : "", need[q], what[q]);
-            }
-        }
-        if (missing[0]) {
-            ms_error(d, &card->loc, "model '%s': a %s has no default material: give %s (the PEI film is the default "
-                     "of the microspeakers only: geometry=microspeaker, rectspeaker, racetrack)", card->name,
-                     fm->geometry == FEA_GEO_DISC ? "disc" : fm->geometry == FEA_GEO_RECT ? "rectangle" : "mesh", missing);
-            nerr++;
-        }
-        if (!card_has(card, "nu")) fm->mat[0].nu = 0.3;
-        fm->no_damping = !have_damp && !card_has(card, "zeta") && !card_has(card, "zeta2") && !card_has(card, "eta") &&
-                         !card_has(card, "alpha") && !card_has(card, "beta") && !(fm->visco.given & 0x17);
-    }
-    nerr += fea_material_finish(fm, d);
-    /* a viscoelastic film brings its own loss: the microspeaker's default
-     * damping bands (the film's) stand down unless the card asks for them */
-    if (fm->visco.kind && !have_damp && !card_has(card, "zeta") && !card_has(card, "zeta2") && !card_has(card, "eta") &&
-        !card_has(card, "alpha") && !card_has(card, "beta")) {
-        fm->damp.kind = FEA_DAMP_HYST;
-        fm->damp.eta = 0;
-    }
-    if (fm->fix_none && fm->nfix) {
-        ms_error(d, &none_loc, "model '%s': fix=none (a free body) with other fix= constraints", card->name);
-        nerr++;
-    }
-    if (have_support && (!speaker || have_fix)) {
-        ms_error(d, &support_loc, "model '%s': support= chooses the coil's default constraints of a microspeaker "
-                 "geometry; %s", card->name, speaker ? "with fix= give them all yourself" : "this geometry has no coil");
-        nerr++;
-    }
-    if (!have_fix) {
-        fea_fixspec *fx = fm->fix;
-        switch (fm->geometry) {
-        case FEA_GEO_MICRO:   /* the thesis: rim clamped, the coil's X and Y fixed */
-        case FEA_GEO_RECTSPK:
-        case FEA_GEO_RACETRACK:
-            fx[0].group = ms_xstrdup("rim"); fx[0].dofs = 077;
-            fm->nfix = 1;
-            if (fm->support != FEA_SUPPORT_FREE) {   /* gap: held sideways at the winding, free to rock */
-                fx[1].group = ms_xstrdup(fm->support == FEA_SUPPORT_GAP ? "gap" : "coil");
-                fx[1].dofs = 03;
-                fm->nfix = 2;
-            }
-            break;
-        case FEA_GEO_DISC:
-        case FEA_GEO_RECT:
-            fx[0].group = ms_xstrdup("edge"); fx[0].dofs = 077;
-            fm->nfix = 1;
-            break;
-        default: break;
-        }
-        for (int i = 0; i < fm->nfix; i++) fx[i].loc = card->loc;
-    }
-    if (!fm->drive) fm->drive = ms_xstrdup(speaker ? "drive" : "all");
-    if (!fm->radiate) fm->radiate = ms_xstrdup(speaker ? "diaphragm" : "all");
-    if (fm->geometry == FEA_GEO_RECTSPK || fm->geometry == FEA_GEO_RACETRACK) nerr += rectspeaker_check(fm, d);
-    if (fm->geometry == FEA_GEO_MICRO && !(fm->g.R > (fm->g.rc > 0 ? fm->g.rc : fm->g.R - fm->g.d))) {
-        ms_error(d, &card->loc, "model '%s': the coil radius must be below the outer radius", card->name);
-        nerr++;
-    }
-    if (fm->geometry == FEA_GEO_MICRO && fm->g.rc <= 0 && !(fm->g.d < fm->g.R)) {
-        ms_error(d, &card->loc, "model '%s': roll width d=%g must be below the radius r=%g", card->name, fm->g.d, fm->g.R);
-        nerr++;
-    }
-    if (card_has(card, "nsec") && !card_has(card, "ncirc")) fm->g.ncirc = 4 * fm->g.nc;   /* the default 96 is nsec 12's */
-    if ((fm->geometry == FEA_GEO_MICRO) && fm->g.ncirc) {
-        int n = 4 * fm->g.nc;
-        while (n < fm->g.ncirc) n *= 2;
-        if (n != fm->g.ncirc) {
-            ms_error(d, &card->loc, "model '%s': ncirc=%d must be 4 nsec = %d times a power of 2 (%d, %d, %d, ...)", card->name,
-                     fm->g.ncirc, 4 * fm->g.nc, 4 * fm->g.nc, 8 * fm->g.nc, 16 * fm->g.nc);
-            nerr++;
-        }
-    }
-    if (fm->geometry == FEA_GEO_DISC && !(fm->a > 0)) { ms_error(d, &card->loc, "model '%s': geometry=disc needs a=", card->name); nerr++; }
-    else if (fm->ring > 0 && (fm->geometry != FEA_GEO_DISC || !(fm->ring < fm->a))) {
-        if (fm->geometry != FEA_GEO_DISC) ms_error(d, &card->loc, "model '%s': ring= is a group of geometry=disc only", card->name);
-        else ms_error(d, &card->loc, "model '%s': ring=%g must be below the disc's radius a=%g", card->name, fm->ring, fm->a);
-        nerr++;
-    }
-    if (fm->geometry == FEA_GEO_RECT && !(fm->lx > 0 && fm->ly > 0)) { ms_error(d, &card->loc, "model '%s': geometry=rect needs lx= and ly=", card->name); nerr++; }
-    if (fm->scale_given && fm->geometry != FEA_GEO_MESH) {
-        ms_error(d, &card->loc, "model '%s': scale= is the unit of a mesh= file; a built-in geometry's keys are in m",
-                 card->name);
-        nerr++;
-    }
-    if (!fm->scale_given) fm->scale = 1;
-    return nerr;
-}
-
 /* ---- build -------------------------------------------------------------- */
 
 static const fea_set *need_set(fea_model *fm, const char *name, ms_diag *d, const ms_loc *loc, const char *what)
@@ -614,8 +204,8 @@ int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
     }
     /* modes alone need neither a drive nor a radiating set: a default group
      * the mesh lacks is left out then; a group the card names must exist */
-    int skip_drive = fm->modes_only && !card_has(&fm->card, "drive") && !fea_mesh_find_set(&fm->mesh, fm->drive);
-    int skip_rad = fm->modes_only && !card_has(&fm->card, "radiate") && !fea_mesh_find_set(&fm->mesh, fm->radiate);
+    int skip_drive = fm->modes_only && !fea_card_has(&fm->card, "drive") && !fea_mesh_find_set(&fm->mesh, fm->drive);
+    int skip_rad = fm->modes_only && !fea_card_has(&fm->card, "radiate") && !fea_mesh_find_set(&fm->mesh, fm->radiate);
     const fea_set *drive = skip_drive ? NULL : need_set(fm, fm->drive, d, loc, "drive=");
     const fea_set *rad = skip_rad ? NULL : need_set(fm, fm->radiate, d, loc, "radiate=");
     if ((!drive && !skip_drive) || (!rad && !skip_rad)) return -1;
@@ -698,106 +288,6 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc 
     return 0;
 }
 
-/* ---- impedance and cache ------------------------------------------------ */
-
-/* Values, not spellings: "29u" and "{t0}" with t0 = 29e-6 are one key. */
-uint64_t fea_model_key(const fea_model *fm)
-{
-    uint64_t h = ms_hash(MS_HASH_INIT, FEA_VERSION, sizeof FEA_VERSION);
-    for (int i = 0; i < fm->card.n; i++) {
-        const ms_kv *kv = &fm->card.kv[i];
-        h = ms_hash_str(h, kv->key);
-        if (kv->isnum) h = ms_hash_double(h, kv->num);
-        else h = ms_hash_str(h, kv->text);
-    }
-    if (fm->meshfile) h = ms_file_hash(h, fm->meshfile, NULL);   /* the mesh's bytes, not its name */
-    if (fm->visco.file) h = ms_file_hash(h, fm->visco.file, NULL);
-    return h;
-}
-
-/* What a cache entry stands for, as bytes: the solver version, every key
- * of the card with its value (a number's bits, a word's text), the mesh
- * file's and the viscoelastic table's digests and the frequencies (every
- * entry holds the 2x2 mobility, whatever couples it). Its hash names the
- * entry; the entry keeps the bytes themselves, so that two keys whose
- * hashes collide are told apart. */
-static void canon_key(const fea_model *fm, const double *f, int nf, ms_bytes *c)
-{
-    memset(c, 0, sizeof *c);
-    ms_bytes_str(c, FEA_VERSION);
-    for (int i = 0; i < fm->card.n; i++) {
-        const ms_kv *kv = &fm->card.kv[i];
-        ms_bytes_str(c, kv->key);
-        if (kv->isnum) { ms_bytes_put(c, "n", 1); ms_bytes_put(c, &kv->num, sizeof kv->num); }
-        else { ms_bytes_put(c, "t", 1); ms_bytes_str(c, kv->text); }
-    }
-    uint64_t mesh = fm->meshfile ? ms_file_hash(MS_HASH_INIT, fm->meshfile, NULL) : 0;
-    uint64_t table = fm->visco.file ? ms_file_hash(MS_HASH_INIT, fm->visco.file, NULL) : 0;
-    ms_bytes_put(c, &mesh, sizeof mesh);
-    ms_bytes_put(c, &table, sizeof table);
-    ms_bytes_put(c, &nf, sizeof nf);
-    ms_bytes_put(c, f, sizeof(double) * (size_t)nf);
-}
-
-/* The payload: the number of values, the mesh's count of warped elements
- * (its warning is given on a hit too), the values. Format 6: the entry
- * (util/diskcache.h) records its payload's length. */
-static const char magic[16] = "MSSPICE-ZFEA-6\n";
-
-/* 0 read; -1 no entry (or one of an earlier format); 1 an entry that fails
- * its checks (why in *why). */
-static int cache_read(const char *path, uint64_t key, const ms_bytes *ck, int nf, double complex *Z, int *nwarp,
-                      const char **why)
-{
-    unsigned char *pay;
-    size_t npay;
-    int rc = ms_cache_read(path, magic, key, ck, &pay, &npay, why), n = 0;
-    if (rc) return rc;
-    if (npay >= 2 * sizeof(int)) memcpy(&n, pay, sizeof n);
-    if (npay != 2 * sizeof(int) + sizeof *Z * (size_t)nf || n != nf) *why = "it holds another number of values", rc = 1;
-    else {
-        memcpy(nwarp, pay + sizeof n, sizeof *nwarp);
-        memcpy(Z, pay + 2 * sizeof n, sizeof *Z * (size_t)nf);
-    }
-    ms_free(pay);
-    return rc;
-}
-
-static void cache_write(const char *path, uint64_t key, const ms_bytes *ck, int nf, int nwarp, const double complex *Z)
-{
-    ms_bytes pay = {0};
-    ms_bytes_put(&pay, &nf, sizeof nf);
-    ms_bytes_put(&pay, &nwarp, sizeof nwarp);
-    ms_bytes_put(&pay, Z, sizeof *Z * (size_t)nf);
-    ms_cache_write(path, magic, key, ck, pay.b, pay.n);
-    ms_free(pay.b);
-}
-
-/* The cache entry of a model's mobility over f: its key's bytes (*ck, to
- * free), their hash and the entry's path in cache_dir (NULL: no cache). */
-static char *entry_of(const fea_model *fm, const double *f, int nf, const char *cache_dir, ms_bytes *ck,
-                      uint64_t *key)
-{
-    canon_key(fm, f, nf, ck);
-    *key = ms_hash(MS_HASH_INIT, ck->b, ck->n);
-    return cache_dir ? ms_cache_path(cache_dir, *key, "zfea") : NULL;
-}
-
-int fea_model_cached(const fea_model *fm, const double *f, int nf, const char *cache_dir)
-{
-    if (!cache_dir) return 0;
-    ms_bytes ck;
-    uint64_t key;
-    char *path = entry_of(fm, f, nf, cache_dir, &ck, &key);
-    int nv = 4 * nf + 3, nwarp = 0;
-    double complex *buf = ms_xmalloc(sizeof *buf * (size_t)nv);
-    const char *why = NULL;
-    int r = cache_read(path, key, &ck, nv, buf, &nwarp, &why) == 0;
-    ms_free(buf);
-    ms_free(path);
-    ms_free(ck.b);
-    return r;
-}
 
 static int mobility(fea_model *fm, const double *f, int nf, const char *path, uint64_t key,
                     const ms_bytes *ck, fea_ports *out, ms_diag *d, const ms_loc *loc);
@@ -943,7 +433,7 @@ int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache
     }
     ms_bytes ck;
     uint64_t key;
-    char *path = entry_of(fm, f, nf, cache_dir, &ck, &key);
+    char *path = fea_cache_entry(fm, f, nf, cache_dir, &ck, &key);
     int r = mobility(fm, f, nf, path, key, &ck, out, d, loc);
     ms_free(path);
     ms_free(ck.b);
@@ -966,7 +456,7 @@ static int mobility(fea_model *fm, const double *f, int nf, const char *path, ui
     double complex *buf = ms_xmalloc(sizeof *buf * (size_t)nv);
     const char *why = NULL;
     int nwarp = 0;
-    int cr = !path ? -1 : cache_read(path, key, ck, nv, buf, &nwarp, &why);
+    int cr = !path ? -1 : fea_cache_read(path, key, ck, nv, buf, &nwarp, &why);
     if (cr == 0) {
         warn_warped(fm, nwarp, d, &fm->card.loc);
         memcpy(out->y, buf, sizeof *buf * (size_t)(4 * nf));
@@ -1043,7 +533,7 @@ static int mobility(fea_model *fm, const double *f, int nf, const char *path, ui
         memcpy(buf, out->y, sizeof *buf * (size_t)(4 * nf));
         memcpy(buf + 4 * nf, out->x0, sizeof out->x0);   /* re, im pairs (C11's layout; clang has no CMPLX) */
         buf[4 * nf + 2] = basis_top;
-        cache_write(path, key, ck, nv, s->nwarp, buf);
+        fea_cache_write(path, key, ck, nv, s->nwarp, buf);
     }
     ms_free(buf);
     return 1;
@@ -1063,71 +553,4 @@ void fea_model_free(fea_model *fm)
     ms_free(fm->drive);
     ms_free(fm->radiate);
     memset(fm, 0, sizeof *fm);
-}
-
-/* ---- exports ------------------------------------------------------------ */
-
-int fea_write_vtu(const fea_model *fm, const char *path)
-{
-    int nm = fm->modes.n;
-    double **u = ms_xmalloc(sizeof *u * (size_t)(nm ? nm : 1));
-    char **names = ms_xmalloc(sizeof *names * (size_t)(nm ? nm : 1));
-    for (int k = 0; k < nm; k++) {
-        u[k] = ms_xmalloc(sizeof(double) * 3 * (size_t)(fm->mesh.nn ? fm->mesh.nn : 1));
-        fea_field_of(&fm->sys, fm->modes.phi + (size_t)k * fm->sys.n, u[k]);
-        if (asprintf(&names[k], "mode%d_%.6gHz", k + 1, sqrt(fabs(fm->modes.lambda[k])) / (2 * M_PI)) < 0) ms_oom();
-    }
-    int r = fea_write_vtu_fields(fm, path, nm, (const double *const *)u, (const char *const *)names);
-    for (int k = 0; k < nm; k++) { ms_free(u[k]); ms_free(names[k]); }
-    ms_free(u);
-    ms_free(names);
-    return r;
-}
-
-int fea_write_inp(const fea_model *fm, const char *path, int nmodes)
-{
-    for (int r = 0; r < fm->nmat; r++)
-        if (fm->mat[r].nlayer || fm->mat[r].ortho || fm->mat[r].visco) return -2;
-    FILE *fp = fopen(path, "w");
-    if (!fp) return -1;
-    const fea_mesh *m = &fm->mesh;
-    fprintf(fp, "** msspice shell63 model %s: %d nodes, %d elements\n*NODE, NSET=NALL\n", fm->card.name, m->nn, m->ne);
-    for (int i = 0; i < m->nn; i++) fprintf(fp, "%d, %.12e, %.12e, %.12e\n", i + 1, m->xyz[3 * i], m->xyz[3 * i + 1], m->xyz[3 * i + 2]);
-    for (int pass = 0; pass < 2; pass++)
-        for (int reg = 0; reg < fm->nmat; reg++) {
-            int any = 0;
-            for (int e = 0; e < m->ne; e++) {
-                int tri = m->conn[4 * e + 3] < 0;
-                if (m->reg[e] != reg || tri != pass) continue;
-                if (!any) fprintf(fp, "*ELEMENT, TYPE=%s, ELSET=R%d%s\n", tri ? "S3" : "S4", reg, tri ? "T" : "Q");
-                any = 1;
-                if (tri) fprintf(fp, "%d, %d, %d, %d\n", e + 1, m->conn[4 * e] + 1, m->conn[4 * e + 1] + 1, m->conn[4 * e + 2] + 1);
-                else fprintf(fp, "%d, %d, %d, %d, %d\n", e + 1, m->conn[4 * e] + 1, m->conn[4 * e + 1] + 1, m->conn[4 * e + 2] + 1, m->conn[4 * e + 3] + 1);
-            }
-        }
-    for (int reg = 0; reg < fm->nmat; reg++) {
-        int count = 0;
-        for (int e = 0; e < m->ne; e++) count += m->reg[e] == reg;
-        if (!count) continue;   /* no empty sets: CalculiX rejects them */
-        fprintf(fp, "*ELSET, ELSET=R%d\n", reg);
-        int col = 0;
-        for (int e = 0; e < m->ne; e++)
-            if (m->reg[e] == reg) fprintf(fp, "%d,%s", e + 1, ++col % 12 ? "" : "\n");
-        fputs(col % 12 ? "\n" : "", fp);
-        const fea_material *mt = &fm->mat[reg];
-        fprintf(fp, "*MATERIAL, NAME=M%d\n*ELASTIC\n%.9e, %.6f\n*DENSITY\n%.9e\n*SHELL SECTION, ELSET=R%d, MATERIAL=M%d\n%.9e\n",
-                reg, mt->E, mt->nu, mt->rho, reg, reg, mt->t);
-    }
-    for (int i = 0; i < fm->nfix; i++) {
-        const fea_set *s = fea_mesh_find_set(m, fm->fix[i].group);
-        if (!s) continue;
-        int *nodes, n = fea_set_nodes(m, s, &nodes);
-        fprintf(fp, "*BOUNDARY\n");
-        for (int k = 0; k < n; k++)
-            for (int dof = 0; dof < 6; dof++)
-                if (fm->fix[i].dofs & (1u << dof)) fprintf(fp, "%d, %d, %d\n", nodes[k] + 1, dof + 1, dof + 1);
-        ms_free(nodes);
-    }
-    fprintf(fp, "*STEP\n*FREQUENCY\n%d\n*END STEP\n", nmodes);
-    return fclose(fp) ? -1 : 0;
 }

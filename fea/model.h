@@ -85,9 +85,12 @@ void fea_kv_via_note(ms_diag *d, const ms_kv *kv);
 /* The radiating area of a configured model, from its mesh alone (the
  * matrices are not assembled): the area its Z(f) divides by. 0 or -1. */
 int fea_model_area(fea_model *fm, ms_diag *d, const ms_loc *loc, double *area);
-/* The i-th numeric key of a shell63 card (0 past the last): its name, SI
- * unit, plausible range of |value| (both 0: none) and help. */
-int fea_model_keydef(int i, const char **key, const char **unit, double *plo, double *phi, const char **help);
+/* A shell63 card's keys: the model's own table (*model) and the material
+ * keys into material (room for max; fea_material_keys), for the listing of
+ * msspice elements and the did-you-mean. The count of material keys. */
+int fea_model_keys(const ms_ptable **model, ms_ptable *material, int max);
+/* Whether the card writes key. */
+int fea_card_has(const fea_card *card, const char *key);
 /* A hash of everything the model's matrices and modes depend on: the card's
  * evaluated values and the mesh file's contents. */
 uint64_t fea_model_key(const fea_model *fm);
