@@ -135,9 +135,10 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *d)
     if (c->kv_mesh) {
         c->shape = S_MESH;
         c->mesh = c->kv_mesh->text;
-    } else if ((c->shape = word(c->kv_shape->text, shapes, 3)) < 0) {
-        ms_error(d, &c->kv_shape->vloc, "enclosure '%s': unknown shape '%s' (sphere, box or cylinder)", m->name,
-                 c->kv_shape->text);
+    } else if ((c->shape = ms_ptable_word_index(ms_ptable_find(el_enclosure_keys, "shape"), c->kv_shape->text)) < 0) {
+        const char *near = ms_ptable_word_near(ms_ptable_find(el_enclosure_keys, "shape"), c->kv_shape->text);
+        ms_error(d, &c->kv_shape->vloc, "enclosure '%s': unknown shape '%s' (sphere, box or cylinder)%s%s%s", m->name,
+                 c->kv_shape->text, near ? ": did you mean '" : "", near ? near : "", near ? "'?" : "");
         return 1;
     }
     static const char *const need[4][4] = {{"r"}, {"w", "h", "d"}, {"r", "l"}, {NULL}};
@@ -165,7 +166,7 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *d)
     if ((kv = key(m, "per_lambda"))) c->per_lambda = kv->num;
     c->solver = c->shape == S_SPHERE ? V_SERIES : V_BEM;
     if ((kv = key(m, "solver"))) {
-        int v = word(kv->text, solvers, 3);
+        int v = ms_ptable_word_index(ms_ptable_find(el_enclosure_keys, "solver"), kv->text);
         static const char *const allowed[4] = {"series or bem", "bem or edge", "bem or edge", "bem"};
         int ok = v >= 0 && (c->shape == S_SPHERE ? v != V_EDGE : c->shape == S_MESH ? v == V_BEM : v != V_SERIES);
         if (!ok) {
