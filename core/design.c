@@ -214,10 +214,9 @@ static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *d)
     for (const ms_param *p = e->type->params; p && p->name; p++) {
         if (!e->given[p->id] || p->type != MS_P_REAL) continue;
         double v = e->p[p->id];
-        const char *bad = NULL;
-        if ((p->flags & MS_PF_GT0) && !(v > 0)) bad = "must be positive";
-        else if ((p->flags & MS_PF_GE0) && !(v >= 0)) bad = "must not be negative";
-        else if ((p->flags & MS_PF_NZ) && v == 0) bad = "must not be zero";
+        ms_prule rule = ms_ptable_rule(p, v);
+        const char *bad = rule == MS_PR_GT0 ? "must be positive" : rule == MS_PR_GE0 ? "must not be negative"
+                        : rule == MS_PR_NZ ? "must not be zero" : NULL;
         if (bad) { ms_error(d, &e->ploc[p->id], "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
         else if (ms_si_implausible(v, p->lo, p->hi)) {   /* every variant checks: format only when due */
             char owner[160];
