@@ -150,11 +150,9 @@ static int model_check(const ms_modelval *m, ms_diag *d)
 {
     static const ms_param keys[] = {
         EL_MKEY("cap", "F", "capacitance, where the instance gives none"), EL_MKEY("cj", "F/m^2", "junction bottom capacitance"),
-        EL_MKEY("cjsw", "F/m", "junction sidewall capacitance"), EL_MKEY("narrow", "m", "narrowing of w= by etching"),
-        EL_MKEY("short", "m", "shortening of l= by etching"), EL_MKEY("defw", "m", "default width"),
+        EL_MKEY("cjsw", "F/m", "junction sidewall capacitance"), EL_MKEYS_ETCH,
         EL_MKEY("di", "", "relative permittivity of the dielectric"), EL_MKEY("thick", "m", "thickness of the dielectric"),
-        EL_MKEY("tc1", "1/C", "first-order temperature coefficient"), EL_MKEY("tc2", "1/C^2", "second-order temperature coefficient"),
-        EL_MKEY("tnom", "C", "nominal temperature"), EL_MKEY("bv_max", "V", "largest voltage (no effect in AC)"),
+        EL_MKEYS_TC, EL_MKEY_TNOM, EL_MKEY("bv_max", "V", "largest voltage (no effect in AC)"),
         {NULL}};
     return el_model_check_keys(m, keys, d);
 }

@@ -109,8 +109,7 @@ static int model_check(const ms_modelval *m, ms_diag *d)
 {
     static const ms_param keys[] = {
         EL_MKEY("ind", "H", "inductance, where the instance gives none"), EL_MKEY("l", "H", "the same as ind"),
-        EL_MKEY("tc1", "1/C", "first-order temperature coefficient"), EL_MKEY("tc2", "1/C^2", "second-order temperature coefficient"),
-        EL_MKEY("tnom", "C", "nominal temperature"), {NULL}};
+        EL_MKEYS_TC, EL_MKEY_TNOM, {NULL}};
     return el_model_check_keys(m, keys, d);
 }
 

@@ -37,6 +37,15 @@ double el_temp_factor(const ms_elem *e, const ms_modelval *m, el_tempids ids);
 int el_model_check_keys(const ms_modelval *m, const ms_param *keys, ms_diag *d);
 /* A numeric key of an R, C, L or O .model card. */
 #define EL_MKEY(k, u, h) {.name = k, .type = MS_P_REAL, .unit = u, .help = h, .pos = -1}
+/* The keys R and C models share: the etching of their geometry, and the
+ * polynomial temperature coefficients (R, C and L). */
+#define EL_MKEYS_ETCH \
+    EL_MKEY("narrow", "m", "narrowing of w= by etching"), EL_MKEY("short", "m", "shortening of l= by etching"), \
+    EL_MKEY("defw", "m", "default width")
+#define EL_MKEYS_TC \
+    EL_MKEY("tc1", "1/C", "first-order temperature coefficient"), \
+    EL_MKEY("tc2", "1/C^2", "second-order temperature coefficient")
+#define EL_MKEY_TNOM EL_MKEY("tnom", "C", "nominal temperature")
 /* The derived value of an R, C or L with a model or temperature values
  * (derive stores it in e->priv), else NULL: ac_load then reads e->p. */
 static inline const double *el_passive_value(const ms_elem *e) { return e->priv; }

@@ -118,10 +118,8 @@ static int model_check(const ms_modelval *m, ms_diag *d)
 {
     static const ms_param keys[] = {
         EL_MKEY("r", "ohm", "resistance, where the instance gives none"), EL_MKEY("res", "ohm", "the same as r"),
-        EL_MKEY("rsh", "ohm", "sheet resistance, of an instance's l= and w="), EL_MKEY("narrow", "m", "narrowing of w= by etching"),
-        EL_MKEY("short", "m", "shortening of l= by etching"), EL_MKEY("defw", "m", "default width"),
-        EL_MKEY("tc1", "1/C", "first-order temperature coefficient"), EL_MKEY("tc2", "1/C^2", "second-order temperature coefficient"),
-        EL_MKEY("tce", "%/C", "exponential temperature coefficient"), EL_MKEY("tnom", "C", "nominal temperature"),
+        EL_MKEY("rsh", "ohm", "sheet resistance, of an instance's l= and w="), EL_MKEYS_ETCH, EL_MKEYS_TC,
+        EL_MKEY("tce", "%/C", "exponential temperature coefficient"), EL_MKEY_TNOM,
         EL_MKEY("kf", "", "flicker noise coefficient (no effect in AC)"), EL_MKEY("af", "", "flicker noise exponent (no effect in AC)"),
         EL_MKEY("lf", "", "flicker noise length exponent (no effect in AC)"), EL_MKEY("wf", "", "flicker noise width exponent (no effect in AC)"),
         EL_MKEY("ef", "", "flicker noise frequency exponent (no effect in AC)"), EL_MKEY("bv_max", "V", "largest voltage (no effect in AC)"),
