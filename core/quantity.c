@@ -148,9 +148,11 @@ static int misspelt_arg(const ms_print *p, const char *arg, const ms_loc *loc, m
     memcpy(key, arg, (size_t)(eq - arg));
     key[eq - arg] = 0;
     const ms_ptable *tab = ms_listen_args;
-    const char *near = ms_ptable_nearest(&tab, 1, key);
+    const char *near = strlen(key) >= 2 ? ms_ptable_nearest(&tab, 1, key) : NULL;   /* as element names */
     if (!near) return 0;
-    ms_error(dg, loc, "unknown argument '%s' of '%s' (r, angle, phi): did you mean '%s'?", key, p->col, near);
+    char list[64];
+    ms_ptable_list(tab, list, sizeof list);
+    ms_error(dg, loc, "unknown argument '%s' of '%s' (%s): did you mean '%s'?", key, p->col, list, near);
     return 1;
 }
 

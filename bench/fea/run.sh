@@ -8,7 +8,7 @@
 #   (c) CalculiX (ccx) on the same mesh, exported by `msspice modes --inp`:
 #       a *FREQUENCY step with the modes msspice keeps (all below
 #       modesfactor x 20 kHz; the default modesfactor is read from
-#       fea/model.c, MODESFACTOR= overrides it) and a *STEADY STATE DYNAMICS step
+#       fea/config.c, MODESFACTOR= overrides it) and a *STEADY STATE DYNAMICS step
 #       over 20 Hz - 20 kHz with the drive force on the coil's bottom ring
 #       (*CLOAD, 0.13 N along z shared by its nodes), modal damping as in
 #       msspice (0.16 below 4 kHz, 0.07 above), displacements to the .frd
@@ -72,8 +72,8 @@ fixed=$(awk '/^\*BOUNDARY/ {on = 1; next} /^\*/ {on = 0} on {n++} END {print n}'
 free=$((6 * nodes - fixed))
 note_dof=$(sed -n 's/.* \([0-9][0-9]*\) free DOF.*/\1/p' "$tmp/modes.err")
 [ -z "$note_dof" ] || [ "$note_dof" = "$free" ] || die "free DOF: .inp gives $free, msspice says $note_dof"
-mf=${MODESFACTOR:-$(sed -n 's/^ *fm->modes_factor = \([0-9.]*\);.*/\1/p' "$top/fea/model.c")}
-[ -n "$mf" ] || die "cannot read the default modesfactor from fea/model.c: set MODESFACTOR="
+mf=${MODESFACTOR:-$(sed -n 's/^ *fm->modes_factor = \([0-9.]*\);.*/\1/p' "$top/fea/config.c")}
+[ -n "$mf" ] || die "cannot read the default modesfactor from fea/config.c: set MODESFACTOR="
 ftop=$(awk -v m="$mf" 'BEGIN {print m * 20000}')
 nmodes=$(awk -F, -v f="$ftop" 'NR > 1 && $2 < f {n++} END {print n + 0}' "$tmp/modes.csv")
 [ "$nmodes" -lt 200 ] || die "200 modes all below $ftop Hz: raise -n"
