@@ -66,8 +66,8 @@ static const ms_kv *key(const ms_modelval *m, const char *k)
     return NULL;
 }
 
-static const char *const shapes[] = {"sphere", "box", "cylinder"};
-static const char *const solvers[] = {"series", "bem", "edge"};
+static const char *const shapes[] = {"sphere", "box", "cylinder", NULL};
+static const char *const solvers[] = {"series", "bem", "edge", NULL};
 
 static int word(const char *t, const char *const *w, int n)
 {

@@ -57,6 +57,10 @@ static int sound(const ms_ptable *t, char *why, size_t n, const char *what)
         if ((p->type == MS_P_REAL || p->type == MS_P_INT) && !p->unit) { snprintf(why, n, "%s: '%s' no unit", what, p->name); return 0; }
         if (!p->help || !*p->help) { snprintf(why, n, "%s: '%s' no help", what, p->name); return 0; }
         if (p->lo > p->hi) { snprintf(why, n, "%s: '%s' range %g > %g", what, p->name, p->lo, p->hi); return 0; }
+        /* every allowed word found, and the list ended (the sanitized build reads past an unended one) */
+        for (int w = 0; p->words && p->words[w]; w++)
+            if (ms_ptable_word_index(p, p->words[w]) != w) { snprintf(why, n, "%s: '%s' word %d", what, p->name, w); return 0; }
+        if (p->words && ms_ptable_word_index(p, "no such word") != -1) { snprintf(why, n, "%s: '%s' words", what, p->name); return 0; }
     }
     return 1;
 }
