@@ -1,33 +1,37 @@
 /* msspice spin DECK.cir [-o FILE] [-r DIST] [-j N]: the CTA-2034-A curves
  * (field/spin.h) of the sources of the deck's first printed spl(): their
  * pressure at DIST (the spl()'s r=, else 2 m) on the standard's two orbits,
- * 70 points every 10 degrees, as 72 more spl() columns of one run of the
- * deck (its sweep, its first variant), then reduced to the on-axis
- * response, the listening window, the early reflections (and their five
- * groups), the sound power, the predicted in-room response and the two
- * directivity indices, one CSV row per frequency. */
+ * 70 points every 10 degrees, as 72 more spl() columns of a run of the
+ * deck (its sweep, every variant), then reduced to the on-axis response,
+ * the listening window, the early reflections (and their five groups), the
+ * sound power, the predicted in-room response and the two directivity
+ * indices, one CSV row per frequency; a stepped deck's table as msspice
+ * run's: the stepped parameters first, one block of rows a variant. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include "../analyses/step.h"
 #include "../core/batch.h"
 #include "../core/common.h"
 #include "../core/quantity.h"
 #include "../field/spin.h"
 #include "../util/csv.h"
 #include "../util/xalloc.h"
+#include "../lib/plan.h"
 #include "cli.h"
 
 typedef struct spinctx {
     FILE *out;
     int col[2][FLD_SPIN_N];      /* the orbits' columns */
     int digits;
+    const ms_variants *V;
 } spinctx;
 
 static int sink(void *ctx, int i, const ms_values *v, const ms_result *r)
 {
     spinctx *x = ctx;
-    int dg = x->digits ? x->digits : v->numdgt;
+    int dg = x->digits ? x->digits : v->numdgt, ns = x->V->nstep;
     for (int k = 0; k < r->npts; k++) {
         const double *row = r->val + (size_t)k * (size_t)r->ncols;
         double complex orbit[2][FLD_SPIN_N];
@@ -38,6 +42,10 @@ static int sink(void *ctx, int i, const ms_values *v, const ms_result *r)
         fld_spin_eval(orbit[0], orbit[1], &s);
         const double c[] = {s.on, s.lw, s.er, s.sp, s.pir, s.spdi, s.erdi, s.floor_b, s.ceiling_b, s.front_b, s.side_b,
                             s.rear_b};
+        for (int j = 0; j < ns; j++) {
+            ms_csv_put_number(x->out, x->V->val[(size_t)i * ns + j], dg);
+            fputc(',', x->out);
+        }
         ms_csv_put_number(x->out, v->sweep.f[k], dg);
         for (size_t j = 0; j < sizeof c / sizeof c[0]; j++) {
             fputc(',', x->out);
@@ -113,16 +121,27 @@ int ms_cmd_spin(int argc, char **argv)
     ms_common cm;
     ms_common_init(&cm, &L.d);
     cm.threads = threads;
+    ms_variants V = {0};
+    ms_plan P = {0};
+    ms_override none[1];
+    if (!rc && ms_step_variants(d, none, 0, &V, &cm)) rc = 2;
+    if (!rc) ms_plan_make(&P, &V, none, 0);
+    x.V = &V;
     if (!rc && !(x.out = ms_open_out(outpath))) rc = 2;
     if (!rc) {
         for (int o = 0; o < 2; o++)
             for (int a = 0; a < FLD_SPIN_N; a++) x.col[o][a] = orb[o][a]->col0;
+        for (int j = 0; j < V.nstep; j++) {
+            ms_csv_put_field(x.out, V.name[j]);
+            fputc(',', x.out);
+        }
         fputs("freq,spl(on),spl(lw),spl(er),spl(sp),spl(pir),di(sp),di(er),spl(floor),spl(ceiling),spl(front),"
               "spl(side),spl(rear)\n", x.out);
-        ms_run run = {NULL, 0, NULL};
-        rc = ms_batch(d, &run, 1, 0, NULL, sink, &x, &cm);
+        rc = ms_batch(d, P.runs, P.n, 0, NULL, sink, &x, &cm);
         if (ms_close_out(x.out, outpath) && !rc) rc = 1;
     }
+    ms_plan_free(&P);
+    ms_variants_free(&V);
     free(args);
     free(loc);
     ms_common_free(&cm);

@@ -51,6 +51,18 @@ $MSSPICE spin "$t/nospl.cir" > /dev/null 2> "$t/err"; st=$?
 sed 's/enclosure=ball/model=exact/' "$t/cap.cir" > "$t/baffle.cir"
 $MSSPICE spin "$t/baffle.cir" > /dev/null 2> "$t/err"; st=$?
 [ $st -eq 2 ] && grep -q 'behind the baffle' "$t/err" || { echo "FAIL: baffle: exit $st"; cat "$t/err"; exit 1; }
+# a stepped deck: one block of rows a variant after its stepped value, each
+# block that of the deck run alone with that value (the sphere's size)
+sed 's/^.model ball.*/.param rb=0.1\n.step param rb list 0.1 0.15\n.model ball enclosure (shape=sphere r={rb})/' "$t/cap.cir" > "$t/stp.cir"
+$MSSPICE spin "$t/stp.cir" -o "$t/stp.csv" 2> "$t/err" && [ ! -s "$t/err" ] || { echo "FAIL: stepped spin"; cat "$t/err"; exit 1; }
+[ "$(head -1 "$t/stp.csv")" = "rb,$(head -1 "$t/cap.csv")" ] || { echo "FAIL: stepped header"; head -1 "$t/stp.csv"; exit 1; }
+for rb in 0.1 0.15; do
+    sed "s/^.model ball.*/.model ball enclosure (shape=sphere r=$rb)/" "$t/cap.cir" > "$t/one.cir"
+    $MSSPICE spin "$t/one.cir" -o "$t/one.csv" || exit 1
+    awk -F, -v rb=$rb 'NR > 1 && $1 == rb { sub(/^[^,]*,/, ""); print }' "$t/stp.csv" > "$t/blk.csv"
+    tail -n +2 "$t/one.csv" | cmp -s - "$t/blk.csv" || { echo "FAIL: stepped spin, rb=$rb: not the deck's own"; exit 1; }
+done
+[ "$(wc -l < "$t/stp.csv")" -eq 7 ] || { echo "FAIL: stepped rows"; exit 1; }
 # the polar map
 cat > "$t/pol.cir" <<'EOD'
 a polar family
