@@ -20,6 +20,7 @@
  * radius is a=; on a mesh face= names its physical surface. */
 #include "body.h"
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -48,6 +49,13 @@ struct el_body {
     fld_model *m;
     fld_sol **sol;               /* nf; NULL at 0 Hz */
     fld_mesh mesh;               /* a mesh= card's */
+    /* per point, the field of every source at the last point (and the last
+     * direction) asked for: spl(), lw() and di() of several radiators ask
+     * for each radiator's field at one point, which the solution gives for
+     * all of them at once; under lock, as variants on several threads share
+     * the body */
+    struct memo { int have, rc; double at[3]; double complex p[EL_BODY_MAX]; } *near, *far;
+    pthread_mutex_t lock;
 };
 
 /* ---- the card ---- */
@@ -465,6 +473,9 @@ static void body_free(void *p)
     for (int k = 0; k < b->nf; k++) fld_sol_free(b->sol[k]);
     fld_model_free(b->m);
     fld_mesh_free(&b->mesh);
+    ms_free(b->near);
+    ms_free(b->far);
+    pthread_mutex_destroy(&b->lock);
     ms_free(b->sol);
     ms_free(b->Z);
     ms_free(b->W);
@@ -542,8 +553,10 @@ static void body_key(const ms_modelval *m, const card *c, const src *s, int n, f
 /* A disk cache entry (the BEM's only: the series and the edge model are
  * closed forms, faster to compute than to read): the radiator count, the
  * frequency count, Z (nf n n), then per frequency of the sweep the length of
- * its solution's bytes (0 at 0 Hz) and the bytes (fld_sol_save). */
-static const char magic[16] = "MSSPICE-FLD-1\n";
+ * its solution's bytes (0 at 0 Hz) and the bytes (fld_sol_save), then the
+ * length and bytes of what the model built for them (fld_model_save_built:
+ * the meshes, which a hit then does not build again). */
+static const char magic[16] = "MSSPICE-FLD-2\n";
 
 static void cache_write(const el_body *b, const char *path, uint64_t key, const ms_bytes *ck)
 {
@@ -561,6 +574,14 @@ static void cache_write(const el_body *b, const char *path, uint64_t key, const 
         if (n) fld_sol_save(b->sol[k], pay.b + pay.n);
         pay.n += n;
     }
+    uint64_t nm = fld_model_save_built(b->m, NULL);
+    ms_bytes_put(&pay, &nm, sizeof nm);
+    if (pay.n + nm > pay.cap) {
+        pay.cap = pay.n + nm;
+        pay.b = ms_xrealloc(pay.b, pay.cap);
+    }
+    if (nm) fld_model_save_built(b->m, pay.b + pay.n);
+    pay.n += nm;
     ms_cache_write(path, magic, key, ck, pay.b, pay.n);
     ms_free(pay.b);
 }
@@ -579,16 +600,31 @@ static int cache_read(el_body *b, const ms_sweep *sw, const char *path, uint64_t
     if (hd[0] != b->n || hd[1] != b->nf || npay < at) rc = 1;
     else memcpy(b->Z, pay + sizeof hd, nz);
     char err[256];
+    /* the model's built part first (after the solutions), so that loading them builds nothing */
+    size_t sol0 = at;
     for (int k = 0; !rc && k < b->nf; k++) {
         uint64_t n;
         if (npay - at < sizeof n) { rc = 1; break; }
         memcpy(&n, pay + at, sizeof n);
         at += sizeof n;
         if (n > npay - at || (n == 0) != !(sw->f[k] > 0)) { rc = 1; break; }
-        if (n && !(b->sol[k] = fld_sol_load(b->m, sw->f[k], pay + at, (size_t)n, err, sizeof err))) rc = 1;
         at += (size_t)n;
     }
-    if (!rc && at != npay) rc = 1;
+    uint64_t nm = 0;
+    if (!rc && npay - at < sizeof nm) rc = 1;
+    if (!rc) {
+        memcpy(&nm, pay + at, sizeof nm);
+        at += sizeof nm;
+        if (nm != npay - at || fld_model_load_built(b->m, pay + at, (size_t)nm, err, sizeof err)) rc = 1;
+    }
+    size_t q = sol0;
+    for (int k = 0; !rc && k < b->nf; k++) {
+        uint64_t n;
+        memcpy(&n, pay + q, sizeof n);
+        q += sizeof n;
+        if (n && !(b->sol[k] = fld_sol_load(b->m, sw->f[k], pay + q, (size_t)n, err, sizeof err))) rc = 1;
+        q += (size_t)n;
+    }
     if (rc) {
         *why = "it holds another body's solutions";
         for (int k = 0; k < b->nf; k++) { fld_sol_free(b->sol[k]); b->sol[k] = NULL; }
@@ -628,6 +664,9 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
     memcpy(b->elem, idx, sizeof(int) * (size_t)n);
     b->Z = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * (size_t)(n * n), sizeof *b->Z);
     b->sol = ms_xcalloc((size_t)(sw->n ? sw->n : 1), sizeof *b->sol);
+    b->near = ms_xcalloc((size_t)(sw->n ? sw->n : 1), sizeof *b->near);
+    b->far = ms_xcalloc((size_t)(sw->n ? sw->n : 1), sizeof *b->far);
+    pthread_mutex_init(&b->lock, NULL);
     if (c.solver == V_EDGE) b->W = ms_xcalloc((size_t)(sw->n ? sw->n : 1) * (size_t)(n * n), sizeof *b->W);
     char err[512];
     if (c.shape == S_MESH && read_mesh(m, &c, s, n, &b->mesh, pp->d)) { body_free(b); ms_free(ck.b); return NULL; }
@@ -643,9 +682,18 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
     char *path = cached ? ms_cache_path(pp->cm->cache_dir, key, "field") : NULL;
     const char *why = NULL;
     int cr = cached ? cache_read(b, sw, path, key, &ck, &why) : -1;
-    if (cr == 1)
+    if (cr == 1) {
         ms_warning(pp->d, &m->loc, "enclosure '%s': the cache entry %s is damaged (%s): computed again and replaced",
                    m->name, path, why);
+        fld_model_free(b->m);   /* and whatever the model took from it */
+        if (!(b->m = build(&c, s, n, med, &b->mesh, err, sizeof err))) {
+            ms_error(pp->d, &m->loc, "enclosure '%s': %s", m->name, err);
+            body_free(b);
+            ms_free(ck.b);
+            ms_free(path);
+            return NULL;
+        }
+    }
     double fmax = 0;
     int np = 0, *at = ms_xmalloc(sizeof(int) * (size_t)(sw->n ? sw->n : 1));
     double *f = ms_xmalloc(sizeof(double) * (size_t)(sw->n ? sw->n : 1));
@@ -701,13 +749,37 @@ const double complex *el_body_w(const el_body *b, int k)
     return (b->W ? b->W : b->Z) + (size_t)k * (size_t)(b->n * b->n);
 }
 
+/* point k's field at x (far: along the direction x) of every source, from
+ * the memo when x is the last asked for */
+static int field_all(const el_body *bc, int k, int far, const double x[3], double complex *p)
+{
+    el_body *b = (el_body *)bc;
+    struct memo *m = (far ? b->far : b->near) + k;
+    int hit = 0, rc = 0;
+    pthread_mutex_lock(&b->lock);
+    if (m->have && m->at[0] == x[0] && m->at[1] == x[1] && m->at[2] == x[2]) {
+        memcpy(p, m->p, sizeof m->p);
+        rc = m->rc;
+        hit = 1;
+    }
+    pthread_mutex_unlock(&b->lock);
+    if (hit) return rc;
+    char err[256];
+    if (far) fld_far(b->sol[k], 1, x, p);
+    else rc = fld_pressure(b->sol[k], 1, x, p, err, sizeof err);
+    pthread_mutex_lock(&b->lock);
+    *m = (struct memo){1, rc, {x[0], x[1], x[2]}, {0}};
+    memcpy(m->p, p, sizeof m->p);
+    pthread_mutex_unlock(&b->lock);
+    return rc;
+}
+
 int el_body_pressure(const el_body *b, int k, int j, const double at[3], double complex *h)
 {
     *h = 0;
     if (!b->sol[k]) return 0;
-    double complex p[EL_BODY_MAX];
-    char err[256];
-    if (fld_pressure(b->sol[k], 1, at, p, err, sizeof err)) {
+    double complex p[EL_BODY_MAX] = {0};
+    if (field_all(b, k, 0, at, p)) {
         *h = NAN;
         return -1;
     }
@@ -719,7 +791,7 @@ void el_body_far(const el_body *b, int k, int j, const double dir[3], double com
 {
     *h = 0;
     if (!b->sol[k]) return;
-    double complex p[EL_BODY_MAX];
-    fld_far(b->sol[k], 1, dir, p);
+    double complex p[EL_BODY_MAX] = {0};
+    field_all(b, k, 1, dir, p);
     *h = p[j];
 }

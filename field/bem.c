@@ -29,7 +29,9 @@ void zgemm_(const char *ta, const char *tb, const int *m, const int *n, const in
 #define NLEVEL 80
 
 /* A mesh prepared for the solver: facets, their Gauss points, the sources'
- * facet velocities. */
+ * facet velocities. The 3 x 3 rule (q3: near a facet, and at high k times
+ * its size) is built when first needed (need_q3): a run that reads its
+ * solutions and listens from afar uses the 2 x 2 rule alone. */
 typedef struct bmesh {
     fld_mesh mesh;
     int n;
@@ -38,6 +40,7 @@ typedef struct bmesh {
     int *n2, *n3;
     double complex *v;      /* v[s n + e]: source s's mean velocity on facet e */
     double hmax;
+    double lo[3], hi[3];    /* the bounding box of the nodes */
 } bmesh;
 
 typedef struct bem {
@@ -75,6 +78,14 @@ static void bmesh_free(bmesh *b)
     ms_free(b);
 }
 
+static void make_q3(bmesh *b)
+{
+    fld_qp (*q)[9] = ms_xmalloc(sizeof *q * (size_t)b->n);
+    b->n3 = ms_xmalloc(sizeof(int) * (size_t)b->n);
+    for (int e = 0; e < b->n; e++) b->n3[e] = fld_facet_gauss(&b->f[e], 3, q[e]);
+    b->q3 = q;
+}
+
 /* facets, Gauss points and the sources' facet velocities (mean of the nodal shape, or 1/S) */
 static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *err, size_t errlen)
 {
@@ -85,16 +96,21 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
     int n = b->n = b->mesh.ne;
     b->f = ms_xmalloc(sizeof *b->f * (size_t)n);
     b->q2 = ms_xmalloc(sizeof *b->q2 * (size_t)n);
-    b->q3 = ms_xmalloc(sizeof *b->q3 * (size_t)n);
     b->n2 = ms_xmalloc(sizeof(int) * (size_t)n);
-    b->n3 = ms_xmalloc(sizeof(int) * (size_t)n);
     b->v = ms_xcalloc((size_t)n * (size_t)ns, sizeof *b->v);
     for (int e = 0; e < n; e++) {
         fld_mesh_facet(&b->mesh, e, &b->f[e]);
         b->n2[e] = fld_facet_gauss(&b->f[e], 2, b->q2[e]);
-        b->n3[e] = fld_facet_gauss(&b->f[e], 3, b->q3[e]);
         b->hmax = fmax(b->hmax, b->f[e].size);
     }
+    for (int s = 0; s < ns; s++)
+        if (src[s].vn && !b->q3) make_q3(b);
+    for (int c = 0; c < 3; c++) b->lo[c] = INFINITY, b->hi[c] = -INFINITY;
+    for (int i = 0; i < b->mesh.nn; i++)
+        for (int c = 0; c < 3; c++) {
+            b->lo[c] = fmin(b->lo[c], b->mesh.xyz[3 * i + c]);
+            b->hi[c] = fmax(b->hi[c], b->mesh.xyz[3 * i + c]);
+        }
     for (int s = 0; s < ns; s++) {
         double S = fld_mesh_group_area(&b->mesh, src[s].group);
         if (!(S > 0)) {
@@ -125,6 +141,25 @@ static int body_mesh(const bem *m, double h, fld_mesh *out, char *err, size_t er
     return fld_mesh_sphere(out, b->dim[0], m->cap, b->ncap, h, err, errlen);
 }
 
+/* a body's level from its mesh (taken), source s the patch of group s + 1 */
+static bmesh *level_make(const bem *m, fld_mesh *mesh, char *err, size_t errlen)
+{
+    fld_source *src = ms_xmalloc(sizeof *src * (size_t)m->base.nsrc);
+    for (int s = 0; s < m->base.nsrc; s++) src[s] = (fld_source){s + 1, NULL};
+    bmesh *b = bmesh_make(mesh, src, m->base.nsrc, err, errlen);
+    ms_free(src);
+    fld_mesh_free(mesh);
+    return b;
+}
+
+static void need_q3(const bem *mc, const bmesh *bc)
+{
+    bem *m = (bem *)mc;
+    pthread_mutex_lock(&m->lock);
+    if (!bc->q3) make_q3((bmesh *)bc);
+    pthread_mutex_unlock(&m->lock);
+}
+
 /* the level of a body model for frequency f */
 static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
 {
@@ -148,11 +183,7 @@ static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
                     rc = -1;
                     break;
                 }
-                fld_source *src = ms_xmalloc(sizeof *src * (size_t)m->base.nsrc);
-                for (int s = 0; s < m->base.nsrc; s++) src[s] = (fld_source){s + 1, NULL};
-                m->lev[L] = bmesh_make(&mesh, src, m->base.nsrc, err, errlen);
-                ms_free(src);
-                fld_mesh_free(&mesh);
+                m->lev[L] = level_make(m, &mesh, err, errlen);
                 if (!m->lev[L]) { rc = -1; break; }
             }
             if (m->lev[L]->hmax <= need) found = m->lev[L];
@@ -191,12 +222,7 @@ static void halton(int i, double *u)
  * test: the facets' solid angles add up to 4 pi. */
 static int chief_points(const bmesh *b, int M, double *pts)
 {
-    double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-    for (int i = 0; i < b->mesh.nn; i++)
-        for (int c = 0; c < 3; c++) {
-            lo[c] = fmin(lo[c], b->mesh.xyz[3 * i + c]);
-            hi[c] = fmax(hi[c], b->mesh.xyz[3 * i + c]);
-        }
+    const double *lo = b->lo, *hi = b->hi;
     double ext = fmin(hi[0] - lo[0], fmin(hi[1] - lo[1], hi[2] - lo[2]));
     int got = 0;
     for (int i = 1; got < M && i < 200 * M; i++) {
@@ -255,9 +281,16 @@ static int bem_pressure(const fld_sol *s, int np, const double *xyz, double comp
     double complex jwr = I * s->omega * s->model->med.rho;
     for (int q = 0; q < np; q++) {
         const double *x = xyz + 3 * q;
-        /* outside: the closed surface subtends no solid angle (4 pi from inside) */
+        /* outside: the closed surface subtends no solid angle (4 pi from inside); a point
+         * outside the bounding box is outside */
+        int boxed = 1, near = 1;   /* near: within 4 facet sizes of the box (facet_int's 3 x 3 rule) */
+        for (int c = 0; c < 3; c++) {
+            boxed &= x[c] >= b->lo[c] && x[c] <= b->hi[c];
+            near &= x[c] > b->lo[c] - 4 * b->hmax && x[c] < b->hi[c] + 4 * b->hmax;
+        }
+        if (near || s->k * b->hmax > 2) need_q3((const bem *)s->model, b);
         double om = 0;
-        for (int e = 0; e < n; e++) om += fld_bemint_solid_angle(&b->f[e], x);
+        for (int e = 0; boxed && e < n; e++) om += fld_bemint_solid_angle(&b->f[e], x);
         if (fabs(om) > 2 * M_PI) {
             snprintf(err, errlen, "point (%g, %g, %g) m is inside the body", x[0], x[1], x[2]);
             return -1;
@@ -281,6 +314,7 @@ static void bem_far(const fld_sol *s, int nd, const double *dir, double complex 
     int ns = s->model->nsrc, n = b->n;
     double k = s->k;
     double complex jwr = I * s->omega * s->model->med.rho;
+    if (k * b->hmax > 2) need_q3((const bem *)s->model, b);
     for (int q = 0; q < nd; q++) {
         const double *d = dir + 3 * q;
         double complex *pq = p + (size_t)q * ns;
@@ -465,6 +499,7 @@ static fld_sol *bem_solve(const fld_model *mb, double f, char *err, size_t errle
     const bem *m = (const bem *)mb;
     const bmesh *b = level_for(m, f, err, errlen);
     if (!b) return NULL;
+    need_q3(m, b);
     double omega = 2 * M_PI * f, k = omega / mb->med.c;
     if (!m->body && m->o.per_lambda > 0 && fld_mesh_check_freq(&b->mesh, f, mb->med.c, m->o.per_lambda, err, errlen))
         return NULL;
@@ -555,7 +590,80 @@ static fld_sol *bem_load(const fld_model *mb, double f, const void *in, size_t n
     return &s->base;
 }
 
-static const fld_model_ops model_ops = {bem_solve, bem_free, bem_load};
+/* A body's levels built so far (those from the coarsest on: level_for builds
+ * them in order) as bytes: their count, then per level its node and facet
+ * counts, nodes (3 doubles), connectivity (4 ints) and groups. */
+static size_t bem_save_built(const fld_model *mb, void *out)
+{
+    const bem *m = (const bem *)mb;
+    int32_t nl = 0;
+    while (m->body && nl < NLEVEL && m->lev[nl]) nl++;
+    if (!nl) return 0;
+    size_t at = 0;
+    unsigned char *o = out;
+#define PUT(p, n) do { if (o) memcpy(o + at, (p), (n)); at += (n); } while (0)
+    PUT(&nl, sizeof nl);
+    for (int L = 0; L < nl; L++) {
+        const fld_mesh *g = &m->lev[L]->mesh;
+        int32_t hd[2] = {g->nn, g->ne};
+        PUT(hd, sizeof hd);
+        PUT(g->xyz, sizeof(double) * 3 * (size_t)g->nn);
+        PUT(g->conn, sizeof(int) * 4 * (size_t)g->ne);
+        PUT(g->group, sizeof(int) * (size_t)g->ne);
+    }
+#undef PUT
+    return at;
+}
+
+/* the levels from those bytes, where not built yet; every index checked, the
+ * meshes closed (bmesh_make) */
+static int bem_load_built(fld_model *mb, const void *in, size_t nb, char *err, size_t errlen)
+{
+    bem *m = (bem *)mb;
+    const unsigned char *b = in;
+    size_t at = 0;
+    int32_t nl = 0;
+    int took[NLEVEL] = {0};
+    if (nb == 0) return 0;
+    if (!m->body || nb < sizeof nl) goto bad;
+    memcpy(&nl, b, sizeof nl);
+    at = sizeof nl;
+    if (nl < 1 || nl > NLEVEL) goto bad;
+    for (int L = 0; L < nl; L++) {
+        int32_t hd[2];
+        if (nb - at < sizeof hd) goto bad;
+        memcpy(hd, b + at, sizeof hd);
+        at += sizeof hd;
+        int nn = hd[0], ne = hd[1];
+        if (nn < 4 || ne < 4 || ne > m->o.max_facets || (size_t)nn > (nb - at) / 24) goto bad;
+        size_t sx = sizeof(double) * 3 * (size_t)nn, sc = sizeof(int) * 4 * (size_t)ne, sg = sizeof(int) * (size_t)ne;
+        if (nb - at < sx + sc + sg) goto bad;
+        fld_mesh g = {nn, ms_xmalloc(sx), ne, ms_xmalloc(sc), ms_xmalloc(sg), nn, ne};
+        memcpy(g.xyz, b + at, sx);
+        memcpy(g.conn, b + at + sx, sc);
+        memcpy(g.group, b + at + sx + sc, sg);
+        at += sx + sc + sg;
+        int ok = 1;
+        for (int e = 0; e < ne && ok; e++) {
+            for (int a = 0; a < 4; a++) ok &= (g.conn[4 * e + a] >= 0 && g.conn[4 * e + a] < nn) || (a == 3 && g.conn[4 * e + a] == -1);
+            ok &= g.group[e] >= 0 && g.group[e] <= mb->nsrc;
+        }
+        for (int i = 0; i < 3 * nn && ok; i++) ok &= isfinite(g.xyz[i]);
+        pthread_mutex_lock(&m->lock);
+        if (ok && !m->lev[L]) ok = (took[L] = (m->lev[L] = level_make(m, &g, err, errlen)) != NULL);
+        pthread_mutex_unlock(&m->lock);
+        fld_mesh_free(&g);
+        if (!ok) goto bad;
+    }
+    if (at == nb) return 0;
+bad:
+    for (int L = 0; L < NLEVEL; L++)   /* none of them taken */
+        if (took[L]) { bmesh_free(m->lev[L]); m->lev[L] = NULL; }
+    snprintf(err, errlen, "the meshes kept are not this body's");
+    return -1;
+}
+
+static const fld_model_ops model_ops = {bem_solve, bem_free, bem_load, bem_save_built, bem_load_built};
 
 static bem *bem_alloc(fld_medium med, const fld_bem_opts *o, int ns)
 {

@@ -60,6 +60,9 @@ typedef struct fld_model_ops {
     void (*free)(fld_model *m);
     /* a solution from the bytes its save gave (NULL: the solver's solutions are not kept as bytes) */
     fld_sol *(*load)(const fld_model *m, double f, const void *b, size_t n, char *err, size_t errlen);
+    /* what the model built for its solutions (NULL: nothing worth keeping) */
+    size_t (*save_built)(const fld_model *m, void *b);
+    int (*load_built)(fld_model *m, const void *b, size_t n, char *err, size_t errlen);
 } fld_model_ops;
 
 typedef struct fld_sol_ops {
@@ -103,6 +106,15 @@ void fld_model_free(fld_model *m);
 int fld_can_save(const fld_model *m);
 size_t fld_sol_save(const fld_sol *s, void *b);
 fld_sol *fld_sol_load(const fld_model *m, double f, const void *b, size_t n, char *err, size_t errlen);
+/* What a model builds for its solutions as they need it (the BEM body's
+ * meshes, one a level: nodes, facets, groups), as bytes kept beside its
+ * solutions, so that a model rebuilt from the same inputs takes them instead
+ * of building them again (the facets, and every number from them, the same
+ * bit for bit). fld_model_save_built: the bytes into b (NULL: their count;
+ * 0: nothing kept); fld_model_load_built: 0, or -1 with a message when the
+ * bytes are not such a model's (nothing taken). */
+size_t fld_model_save_built(const fld_model *m, void *b);
+int fld_model_load_built(fld_model *m, const void *b, size_t n, char *err, size_t errlen);
 
 /* Z: nsrc x nsrc, row-major (see the conventions above). */
 void fld_z(const fld_sol *s, double complex *Z);
