@@ -87,9 +87,11 @@ int ms_cache_read(const char *path, const char magic[16], uint64_t key, const ms
         if (sum != entry_sum(magic, key, ck, p, n)) *why = "its checksum does not match its content", rc = 1;
         else if (at != len) *why = "it runs past its end", rc = 1;
         else {
-            *pay = ms_xmalloc(n ? (size_t)n : 1);
-            memcpy(*pay, p, (size_t)n);
+            /* the payload moved to the front of the bytes read: no second buffer of its size */
+            memmove(b, p, (size_t)n);
+            *pay = b;
             *npay = (size_t)n;
+            b = NULL;
         }
     }
     ms_free(b);
