@@ -2,7 +2,9 @@
 #   sh bench/field/run.sh [sphere|converge|box|speed|spin|cache|all] [RUNS]
 # RUNS: timed runs of the speed and cache studies (default 3; the figures are medians).
 # cache: the speed study's box through msspice run, cold (an empty cache
-# directory) and cached (the entry the cold run wrote), side by side in each round.
+# directory) and cached (the entry the cold run wrote), side by side in each round,
+# and the program's start alone (msspice --version); wall and processor (user +
+# system) time, which the machine's load does not stretch.
 # Builds the program against the library of the normal build (make first).
 set -u
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -41,17 +43,25 @@ ms="$top/build/msspice"
 for r in $(seq "$runs"); do
     export MSSPICE_CACHE="$tmp/cache.$r"
     rm -rf "$MSSPICE_CACHE"
-    /usr/bin/time -f '%e %M' -o "$tmp/t.cold.$r" "$ms" run "$deck" -j 2 -o "$tmp/cold.$r.csv" 2> /dev/null ||
+    /usr/bin/time -f '%e %M %U %S' -o "$tmp/t.cold.$r" "$ms" run "$deck" -j 2 -o "$tmp/cold.$r.csv" 2> /dev/null ||
         die "the cold run failed"
-    /usr/bin/time -f '%e %M' -o "$tmp/t.cached.$r" "$ms" run "$deck" -j 2 -o "$tmp/cached.$r.csv" --stats \
+    /usr/bin/time -f '%e %M %U %S' -o "$tmp/t.cached.$r" "$ms" run "$deck" -j 2 -o "$tmp/cached.$r.csv" --stats \
         2> "$tmp/stats.$r" || die "the cached run failed"
+    # the floor of any run: the program's start alone (its libraries loaded and initialised)
+    /usr/bin/time -f '%e %M %U %S' -o "$tmp/t.start.$r" "$ms" --version > /dev/null || die "msspice --version failed"
     grep -q ' 0 enclosure solves;' "$tmp/stats.$r" || die "the cached run solved the box again"
     cmp -s "$tmp/cold.$r.csv" "$tmp/cached.$r.csv" || die "the cached run's output differs from the cold run's"
-    echo "round $r: cold $(cut -d' ' -f1 "$tmp/t.cold.$r") s, cached $(cut -d' ' -f1 "$tmp/t.cached.$r") s," \
+    for w in cold cached start; do   # the processor time, user + system: what the load does not stretch
+        awk '{ printf "%s %s %.2f\n", $1, $2, $3 + $4 }' "$tmp/t.$w.$r" > "$tmp/t.$w.$r.x" && mv "$tmp/t.$w.$r.x" "$tmp/t.$w.$r"
+    done
+    echo "round $r: cold $(cut -d' ' -f1 "$tmp/t.cold.$r") s (processor $(cut -d' ' -f3 "$tmp/t.cold.$r") s)," \
+         "cached $(cut -d' ' -f1 "$tmp/t.cached.$r") s (processor $(cut -d' ' -f3 "$tmp/t.cached.$r") s)," \
          "entry $(du -k "$MSSPICE_CACHE"/*.field | cut -f1) kB; $(grep 'seconds:' "$tmp/stats.$r" | sed 's/ (load.*//;s/msspice: //')"
 done
 echo
 echo "msspice run, the 20 l box (woofer 80 mm, tweeter 13 mm, port 25 mm), 200 frequencies 20 Hz .. 5 kHz, -j 2;"
 echo "medians of $runs rounds, wall time of the whole run (outputs identical byte for byte):"
-echo "  cold (empty cache): $(med cold 1) s, peak RSS $(med cold 2) kB"
-echo "  cached:             $(med cached 1) s, peak RSS $(med cached 2) kB"
+echo "  cold (empty cache): $(med cold 1) s, processor time $(med cold 3) s, peak RSS $(med cold 2) kB"
+echo "  cached:             $(med cached 1) s, processor time $(med cached 3) s, peak RSS $(med cached 2) kB"
+echo "  msspice --version:  $(med start 1) s, processor time $(med start 3) s (the start of any run)"
+echo "load at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
