@@ -4,7 +4,7 @@
 # digits, on the axis, off it, behind the box, close to its front (where the
 # field integrals take their finer rule), in lw(), swl() and di(); one
 # radiator's field asked for alone or beside the others' at the same point
-# gives the same bytes; an entry whose kept mesh names a node it does not
+# gives the same bytes; a stepped polar family solves the body once; an entry whose kept mesh names a node it does not
 # have (a valid checksum around it) is damaged: computed again, the same
 # bytes, replaced.
 set -e
@@ -41,6 +41,15 @@ $MSSPICE run "$t/alone.cir" --no-cache --digits 17 -o "$t/alone.csv"
 $MSSPICE run "$t/beside.cir" --digits 17 -o "$t/beside.csv"
 cut -d, -f1,3,4 "$t/beside.csv" | tail -n +2 > "$t/x"
 tail -n +2 "$t/alone.csv" | cmp -s - "$t/x" || { echo "FAIL: one radiator's field depends on the others printed"; exit 1; }
+# a polar family: 13 angles, one body solution per frequency (the angles are
+# post-processing of it), each variant's row the deck's own spl() at that angle
+sed 's/^\.print.*/.param ang=0\n.step param ang -180 180 30\n.print ac spl(w, t, r=2, angle={ang})/;/^+/d' "$deck" > "$t/pol.cir"
+$MSSPICE run "$t/pol.cir" --no-cache --digits 17 -o "$t/pol.csv" --stats 2> "$t/err"
+grep -q '13 variants,.* 1 enclosure solves;' "$t/err" || { echo "FAIL: the polar family solved the body again"; cat "$t/err"; exit 1; }
+sed 's/^\.print.*/.print ac spl(w, t, r=2, angle=120)/;/^+/d' "$deck" > "$t/one.cir"
+$MSSPICE run "$t/one.cir" --no-cache --digits 17 -o "$t/one.csv"
+awk -F, 'NR > 1 && $1 == 120 { sub(/^[^,]*,/, ""); print }' "$t/pol.csv" > "$t/x"
+tail -n +2 "$t/one.csv" | cmp -s - "$t/x" || { echo "FAIL: the polar family's 120 degrees"; exit 1; }
 # a kept mesh that names a node it does not have
 e=$(ls "$t/cache"/*.field)
 /usr/bin/python3 - "$e" <<'EOP'
