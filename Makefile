@@ -25,9 +25,9 @@ VERSION = $(shell sed -n 's/^#define MSSPICE_VERSION "\(.*\)"/\1/p' lib/msspice.
 
 PARSER_GEN = $(BUILD)/gen/grammar.c $(BUILD)/gen/lexer.c
 # Folders depend one way: util <- parser, core, fea, io, field; core, fea, io, field <- elements;
-# parser, core, elements <- analyses <- elab <- lib (the C library's API);
-# everything <- app.
-SRC = $(foreach d,util io parser core fea field elements analyses elab lib app,$(wildcard $(d)/*.c))
+# parser, core, elements <- analyses <- elab <- study (the planning and running of a study's
+# variants) <- lib (the C library's API); everything <- app.
+SRC = $(foreach d,util io parser core fea field elements analyses elab study lib app,$(wildcard $(d)/*.c))
 CXXSRC = $(foreach d,analyses,$(wildcard $(d)/*.cpp))
 LIBSRC = $(filter-out app/main.c,$(SRC))
 OBJ = $(patsubst %.c,$(BUILD)/%.o,$(LIBSRC)) $(patsubst %.cpp,$(BUILD)/%.o,$(CXXSRC)) $(BUILD)/gen/grammar.o $(BUILD)/gen/lexer.o

@@ -335,7 +335,7 @@ typedef struct optrun {
     double worst[MAXOBJ];
 } optrun;
 
-static int collect(void *ctx, int i, const ms_values *v, const ms_result *r)
+static ms_status collect(void *ctx, int i, const ms_values *v, const ms_result *r)
 {
     optrun *o = ctx;
     i += o->qoff;
@@ -349,7 +349,7 @@ static int collect(void *ctx, int i, const ms_values *v, const ms_result *r)
                                          ms_meas_expr(o->d, v, mv, mok, o->ref, c->rhs, &b, o->cm->d)
                                              ? NAN : fmax(fabs(a), fabs(b));
     }
-    return 0;
+    return MS_OK;
 }
 
 /* A constraint's allowance: its tol=, else the search's own precision, xtol

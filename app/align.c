@@ -59,10 +59,10 @@ static int has_driver(ms_loaded *L, const char *want)
 
 /* Loads the driver: the file as a deck, its .subckt, or a driver file. 0 or 2;
  * label: the name its rows get (the .subckt's for a library, else the element's). */
-static int load(ms_loaded *L, const opts *o, char *label, size_t nlabel)
+static ms_status load(ms_loaded *L, const opts *o, char *label, size_t nlabel)
 {
     *label = 0;
-    if (!ms_load_text(L, o->path, NULL, MS_ELAB_NO_ANALYSIS, 1) && has_driver(L, o->driver)) return 0;
+    if (!ms_load_text(L, o->path, NULL, MS_ELAB_NO_ANALYSIS, 1) && has_driver(L, o->driver)) return MS_OK;
     ms_loaded_free(L);
     char abs[PATH_MAX];
     if (!realpath(o->path, abs)) snprintf(abs, sizeof abs, "%s", o->path);
@@ -82,16 +82,16 @@ static int load(ms_loaded *L, const opts *o, char *label, size_t nlabel)
     /* the wrapper's own name: it includes the file by its absolute path */
     if (!ms_load_text(L, "msspice align", text, MS_ELAB_NO_ANALYSIS, 1) && has_driver(L, sub ? o->driver : NULL)) {
         if (sub) snprintf(label, nlabel, "%s", sub);
-        return 0;
+        return MS_OK;
     }
     ms_loaded_free(L);
     /* none of the three: the deck's own messages, or that it has no driver */
-    int rc = ms_load(L, o->path, MS_ELAB_NO_ANALYSIS);
+    ms_status rc = ms_load(L, o->path, MS_ELAB_NO_ANALYSIS);
     if (!rc) {
         if (o->driver) fprintf(stderr, "%s: error: no YDRIVER '%s' in the deck\n", o->path, o->driver);
         else fprintf(stderr, "%s: error: no YDRIVER in the deck, nor a .subckt holding one, and not a driver file\n",
                      o->path);
-        rc = 2;
+        rc = MS_ERR_INPUT;
     }
     return rc;
 }
@@ -103,7 +103,7 @@ static int keyval(const char *arg, const char *key, double *v)
     return ms_parse_num(key, arg + n + 1, v) ? -1 : 1;
 }
 
-static int parse(int argc, char **argv, opts *o)
+static ms_status parse(int argc, char **argv, opts *o)
 {
     *o = (opts){.qtc = 0.707, .ql = INFINITY, .endcorr = 0.85 + 0.61, .drive = 2.83};
     for (int i = 0; i < argc; i++) {
@@ -112,53 +112,53 @@ static int parse(int argc, char **argv, opts *o)
         if ((!strcmp(a, "-o") || !strcmp(a, "--deck") || !strcmp(a, "--vented") || !strcmp(a, "--driver") ||
              !strcmp(a, "--ql") || !strcmp(a, "--drive") || !strcmp(a, "--port")) && i + 1 >= argc) {
             fprintf(stderr, "msspice: error: %s needs a value\n", a);
-            return 2;
+            return MS_ERR_INPUT;
         }
         if (!strcmp(a, "-o")) o->out = argv[++i];
         else if (!strcmp(a, "--deck")) o->deck = argv[++i];
         else if (!strcmp(a, "--vented")) o->vented = argv[++i];
         else if (!strcmp(a, "--driver")) o->driver = argv[++i];
         else if (!strcmp(a, "--ql")) {
-            if (ms_parse_num("--ql", argv[++i], &o->ql)) return 2;
-            if (!(o->ql > 0)) { fprintf(stderr, "msspice: error: --ql must be positive\n"); return 2; }
+            if (ms_parse_num("--ql", argv[++i], &o->ql)) return MS_ERR_INPUT;
+            if (!(o->ql > 0)) { fprintf(stderr, "msspice: error: --ql must be positive\n"); return MS_ERR_INPUT; }
         } else if (!strcmp(a, "--drive")) {
-            if (ms_parse_num("--drive", argv[++i], &o->drive)) return 2;
-            if (!(o->drive > 0)) { fprintf(stderr, "msspice: error: --drive must be positive\n"); return 2; }
+            if (ms_parse_num("--drive", argv[++i], &o->drive)) return MS_ERR_INPUT;
+            if (!(o->drive > 0)) { fprintf(stderr, "msspice: error: --drive must be positive\n"); return MS_ERR_INPUT; }
         } else if (!strcmp(a, "--sealed")) {
             o->sealed = 1;
             if (i + 1 < argc && (k = keyval(argv[i + 1], "qtc", &o->qtc))) {
-                if (k < 0) return 2;
+                if (k < 0) return MS_ERR_INPUT;
                 i++;
             }
         } else if (!strcmp(a, "--port")) {
             while (i + 1 < argc && strchr(argv[i + 1], '=')) {
                 const char *kv = argv[++i];
                 if ((k = keyval(kv, "r", &o->r)) == 0) k = keyval(kv, "endcorr", &o->endcorr);
-                if (k < 0) return 2;
+                if (k < 0) return MS_ERR_INPUT;
                 if (k == 0) {
                     fprintf(stderr, "msspice: error: --port takes r=RADIUS and endcorr=K, not '%s'\n", kv);
-                    return 2;
+                    return MS_ERR_INPUT;
                 }
             }
             if (!(o->r > 0) || !(o->endcorr >= 0)) {
                 fprintf(stderr, "msspice: error: --port needs r=RADIUS (m, positive) and endcorr=K not negative\n");
-                return 2;
+                return MS_ERR_INPUT;
             }
         } else if (a[0] == '-' && a[1]) return ms_bad_option(a);
         else if (!o->path) o->path = a;
-        else { fprintf(stderr, "msspice: error: align takes one driver\n"); return 2; }
+        else { fprintf(stderr, "msspice: error: align takes one driver\n"); return MS_ERR_INPUT; }
     }
-    if (!o->path) { fprintf(stderr, "msspice: error: align needs a driver (a deck, a library or a driver file)\n"); return 2; }
+    if (!o->path) { fprintf(stderr, "msspice: error: align needs a driver (a deck, a library or a driver file)\n"); return MS_ERR_INPUT; }
     if (o->sealed == !!o->vented) {
         fprintf(stderr, "msspice: error: align needs one of --sealed [qtc=Q] and --vented ALIGNMENT\n");
-        return 2;
+        return MS_ERR_INPUT;
     }
-    if (o->sealed && !(o->qtc > 0)) { fprintf(stderr, "msspice: error: qtc must be positive\n"); return 2; }
+    if (o->sealed && !(o->qtc > 0)) { fprintf(stderr, "msspice: error: qtc must be positive\n"); return MS_ERR_INPUT; }
     if (o->sealed && (!isinf(o->ql) || o->r > 0)) {
         fprintf(stderr, "msspice: error: --ql and --port belong to --vented\n");
-        return 2;
+        return MS_ERR_INPUT;
     }
-    return 0;
+    return MS_OK;
 }
 
 typedef struct box {
@@ -166,11 +166,11 @@ typedef struct box {
 } box;
 
 /* The deck of the box: the driver on a baffle, the box behind it, measures of its tuning and f3. */
-static int write_deck(const opts *o, const ms_values *v, const ms_elem *drv, const char *name, const el_ts *t,
+static ms_status write_deck(const opts *o, const ms_values *v, const ms_elem *drv, const char *name, const el_ts *t,
                       const box *b, const char *what)
 {
     FILE *f = ms_open_out(o->deck);
-    if (!f) return 2;
+    if (!f) return MS_ERR_INPUT;
     double c = v->med.c, ftop = 20 * fmax(t->fs, b->f3);
     /* below the ranges of the lumped box and vent, so that it runs without a warning */
     ftop = fmin(ftop, 0.9 * c / (6 * cbrt(b->vb)));
@@ -200,7 +200,7 @@ static int write_deck(const opts *o, const ms_values *v, const ms_elem *drv, con
         fprintf(f, ".meas ac fc maxat zm(v1) from=%.6g to=%.6g\n", fmax(fbot, b->fc / 3), fmin(ftop, 3 * b->fc));
     /* f3: 3 dB below the mass-controlled level of the driver on the baffle */
     fprintf(f, ".meas ac f3 when %s=%.10g rise=1\n.end\n", spl, b->ref - 3);
-    return ms_close_out(f, o->deck) ? 1 : 0;
+    return ms_close_out(f, o->deck) ? MS_ERR_IO : MS_OK;
 }
 
 static void row(FILE *f, const char *d, const char *name, double v, const char *unit, int dg)
@@ -208,10 +208,10 @@ static void row(FILE *f, const char *d, const char *name, double v, const char *
     fprintf(f, "%s,%s,%.*e,%s\n", d, name, dg - 1, v, unit);
 }
 
-int ms_cmd_align(int argc, char **argv)
+ms_status ms_cmd_align(int argc, char **argv)
 {
     opts o;
-    int rc = parse(argc, argv, &o);
+    ms_status rc = parse(argc, argv, &o);
     if (rc) return rc;
     ms_loaded L;
     char label[256];
@@ -232,7 +232,7 @@ int ms_cmd_align(int argc, char **argv)
         if (!(o.qtc > t.qts)) {
             fprintf(stderr, "msspice: error: a closed box raises Qts: qtc=%g must be above the driver's Qts %.4g\n",
                     o.qtc, t.qts);
-            rc = 2;
+            rc = MS_ERR_INPUT;
             goto done;
         }
         double alpha, fc, f3;
@@ -244,7 +244,7 @@ int ms_cmd_align(int argc, char **argv)
     } else {
         if (ms_alignment_vented(o.vented, &al, msg, sizeof msg)) {
             fprintf(stderr, "msspice: error: %s\n", msg);
-            rc = 2;
+            rc = MS_ERR_INPUT;
             goto done;
         }
         b.vb = t.vas / al.alpha;
@@ -256,7 +256,7 @@ int ms_cmd_align(int argc, char **argv)
             double xmax = el_driver_xmax(drv);
             if (!(xmax > 0)) {
                 fprintf(stderr, "msspice: error: the vent needs --port r=RADIUS, or the driver's xmax= to size it\n");
-                rc = 2;
+                rc = MS_ERR_INPUT;
                 goto done;
             }
             b.r = sqrt(2 * M_PI * b.fb * t.sd * xmax / (0.05 * c) / M_PI);
@@ -266,7 +266,7 @@ int ms_cmd_align(int argc, char **argv)
         if (!(b.l > 0)) {
             fprintf(stderr, "msspice: error: a vent of radius %g m is too narrow to tune %.4g m^3 to %.4g Hz: its end "
                     "corrections alone tune it lower: give a larger --port r=\n", b.r, b.vb, b.fb);
-            rc = 2;
+            rc = MS_ERR_INPUT;
             goto done;
         }
         if (b.l > c / (8 * b.fb))
@@ -276,7 +276,7 @@ int ms_cmd_align(int argc, char **argv)
     }
     b.ref = t.spl_1v + 20 * log10(o.drive);
     FILE *f = ms_open_out(o.out);
-    if (!f) { rc = 2; goto done; }
+    if (!f) { rc = MS_ERR_INPUT; goto done; }
     int dg = v->numdgt;
     fputs("driver,parameter,value,unit\n", f);
     row(f, name, "qts", t.qts, "", dg);
@@ -296,7 +296,7 @@ int ms_cmd_align(int argc, char **argv)
     row(f, name, "f3", b.f3, "Hz", dg);
     row(f, name, "f3_fs", b.f3 / t.fs, "", dg);
     row(f, name, "spl_ref", b.ref, "dB", dg);
-    if (ms_close_out(f, o.out)) rc = 1;
+    if (ms_close_out(f, o.out)) rc = MS_ERR_IO;
     if (!rc && o.deck) rc = write_deck(&o, v, drv, name, &t, &b, what);
 done:
     ms_values_free(&v);

@@ -28,7 +28,7 @@ static const struct { const char *cmd, *text; } usage[] = {
     {"elements", "       msspice elements\n"},
 };
 
-int ms_usage(FILE *f, int rc)
+ms_status ms_usage(FILE *f, ms_status rc)
 {
     for (size_t i = 0; i < sizeof usage / sizeof usage[0]; i++) fputs(usage[i].text, f);
     fputs("       msspice --version | --help\n"
@@ -37,7 +37,7 @@ int ms_usage(FILE *f, int rc)
     return rc;
 }
 
-int ms_cmd_usage(FILE *f, const char *cmd)
+ms_status ms_cmd_usage(FILE *f, const char *cmd)
 {
     for (size_t i = 0; i < sizeof usage / sizeof usage[0]; i++)
         if (!strcmp(usage[i].cmd, cmd)) {
@@ -45,9 +45,9 @@ int ms_cmd_usage(FILE *f, const char *cmd)
             if (strncmp(t, "usage:", 6)) fprintf(f, "usage:%s", t + 6);   /* its first line starts the usage */
             else fputs(t, f);
             fprintf(f, "Numbers are SI, with SPICE's scale suffixes (10m, 2.2k, 1meg). See msspice(1), COMMANDS.\n");
-            return 0;
+            return MS_OK;
         }
-    return ms_usage(f, 0);
+    return ms_usage(f, MS_OK);
 }
 
 int ms_parse_si(const char *opt, const char *s, const char *unit, double *v)
@@ -94,10 +94,10 @@ int ms_close_out(FILE *f, const char *path)
     return bad;
 }
 
-int ms_bad_option(const char *opt)
+ms_status ms_bad_option(const char *opt)
 {
     fprintf(stderr, "msspice: error: unknown option '%s'\n", opt);
-    return 2;
+    return MS_ERR_INPUT;
 }
 
 /* -D NAME=VALUE: an override of a top-level .param; the value is an

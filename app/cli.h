@@ -8,9 +8,10 @@
 #include "../lib/msspice.h"
 #define MS_VERSION MSSPICE_VERSION
 
-int ms_usage(FILE *f, int rc);
-/* One command's usage (msspice CMD --help), 0. */
-int ms_cmd_usage(FILE *f, const char *cmd);
+/* The usage on f; returns rc. */
+ms_status ms_usage(FILE *f, ms_status rc);
+/* One command's usage (msspice CMD --help), MS_OK. */
+ms_status ms_cmd_usage(FILE *f, const char *cmd);
 /* The part of s before end ("20" of "20:2k") as a SPICE number in unit into
  * *v (buf holds the part); 0, or -1 after reporting. */
 int ms_parse_range_end(const char *s, const char *end, const char *unit, char *buf, double *v);
@@ -25,8 +26,9 @@ int ms_parse_si(const char *opt, const char *s, const char *unit, double *v);
 FILE *ms_open_out(const char *path);
 /* Closes what ms_open_out opened; nonzero (reported) if writing failed. */
 int ms_close_out(FILE *f, const char *path);
-/* Reports an unknown option the same way in every command; returns 2. */
-int ms_bad_option(const char *opt);
+/* Reports an unknown option the same way in every command; returns
+ * MS_ERR_INPUT. */
+ms_status ms_bad_option(const char *opt);
 
 /* -D NAME=VALUE: an override of the design's top-level .param NAME, the
  * value an expression of the deck's parameters (kept in a). 0, or -1 after
@@ -36,16 +38,18 @@ int ms_parse_define(const char *arg, const ms_design *d, ms_arena *a, ms_diag *d
 /* s as a gnuplot single-quoted string (' doubled). */
 void ms_gnuplot_quoted(FILE *g, const char *s);
 
-int ms_cmd_run(int argc, char **argv);
-int ms_cmd_diff(int argc, char **argv);
-int ms_cmd_plot(int argc, char **argv);
-int ms_cmd_ts(int argc, char **argv);
-int ms_cmd_spin(int argc, char **argv);
-int ms_cmd_modes(int argc, char **argv);
-int ms_cmd_elements(int argc, char **argv);
-int ms_cmd_fit(int argc, char **argv);
-int ms_cmd_driver(int argc, char **argv);
-int ms_cmd_merge(int argc, char **argv);
-int ms_cmd_align(int argc, char **argv);
+/* Each command: MS_OK, or the status after reporting; app/main.c makes it
+ * the exit status. */
+ms_status ms_cmd_run(int argc, char **argv);
+ms_status ms_cmd_diff(int argc, char **argv);
+ms_status ms_cmd_plot(int argc, char **argv);
+ms_status ms_cmd_ts(int argc, char **argv);
+ms_status ms_cmd_spin(int argc, char **argv);
+ms_status ms_cmd_modes(int argc, char **argv);
+ms_status ms_cmd_elements(int argc, char **argv);
+ms_status ms_cmd_fit(int argc, char **argv);
+ms_status ms_cmd_driver(int argc, char **argv);
+ms_status ms_cmd_merge(int argc, char **argv);
+ms_status ms_cmd_align(int argc, char **argv);
 
 #endif

@@ -163,7 +163,7 @@ static int globs_match(const ms_table *a, int nk, const tolspec *ts, int nts, FI
     return 0;
 }
 
-static int compare(const ms_table *a, const ms_table *b, int nk, int freq, const int *map, const int *bcol,
+static ms_status compare(const ms_table *a, const ms_table *b, int nk, int freq, const int *map, const int *bcol,
                    double rtol_g, double atol_g, const tolspec *ts, int nts, FILE *out)
 {
     int ndiff = 0, special = nts > 0;
@@ -202,7 +202,7 @@ static int compare(const ms_table *a, const ms_table *b, int nk, int freq, const
         fprintf(out, "equal: %d columns, %d %s within rtol=%g atol=%g%s\n", a->ncols - nk, a->nrows,
                 freq >= 0 ? "points" : "rows", rtol_g, atol_g,
                 special ? " (levels and phases: the absolute tolerance that implies; --tol where given)" : "");
-    return ndiff ? 1 : 0;
+    return ndiff ? MS_ERR_SOLVE : MS_OK;
 }
 
 /* The columns of a found in b by name (bcol), the keys in the same places;
@@ -230,12 +230,13 @@ static int pair_columns(const ms_table *a, const ms_table *b, const char *pa, co
     return bad ? -1 : 0;
 }
 
-static int diff_files(const char *pa, const char *pb, double rtol, double atol, const tolspec *ts, int nts, FILE *out,
-                      FILE *err)
+static ms_status diff_files(const char *pa, const char *pb, double rtol, double atol, const tolspec *ts, int nts, FILE *out,
+                            FILE *err)
 {
     ms_table a, b;
     int ra = ms_table_read(&a, pa, err), rb = ms_table_read(&b, pb, err);
-    int rc = 2, *map = NULL, *bcol = NULL;
+    ms_status rc = MS_ERR_INPUT;
+    int *map = NULL, *bcol = NULL;
     if (ra || rb) goto done;
     int freq = ms_table_col(&a, "freq");
     bcol = ms_xmalloc((size_t)(a.ncols ? a.ncols : 1) * sizeof *bcol);
@@ -278,7 +279,7 @@ static int diff_files(const char *pa, const char *pb, double rtol, double atol, 
         }
         goto done;
     }
-    rc = globs_match(&a, nk, ts, nts, err) ? 2 : compare(&a, &b, nk, freq, map, bcol, rtol, atol, ts, nts, out);
+    rc = globs_match(&a, nk, ts, nts, err) ? MS_ERR_INPUT : compare(&a, &b, nk, freq, map, bcol, rtol, atol, ts, nts, out);
 done:
     free(map);
     free(bcol);
@@ -291,7 +292,7 @@ done:
  * magcol (and phasecol) of a at its frequencies inside the curve's range,
  * against the curve interpolated there (ms_curve_eval; the phase taken to
  * the turn nearest the simulated one), through the same comparison. */
-static int diff_measured(const char *pa, const char *pb, const char *magcol, const char *phasecol, double rtol,
+static ms_status diff_measured(const char *pa, const char *pb, const char *magcol, const char *phasecol, double rtol,
                          double atol, const tolspec *ts, int nts, FILE *out, FILE *err)
 {
     ms_table a;
@@ -299,7 +300,7 @@ static int diff_measured(const char *pa, const char *pb, const char *magcol, con
     ms_diag d;
     ms_diag_init(&d);
     d.out = err;
-    int rc = 2;
+    ms_status rc = MS_ERR_INPUT;
     if (ms_table_read(&a, pa, err) || ms_curve_read(&c, pb, NULL, NULL, &d, NULL)) goto done;
     int fc = ms_table_col(&a, "freq"), mc = ms_table_col(&a, magcol), pc = phasecol ? ms_table_col(&a, phasecol) : -1;
     if (fc != 0) { fprintf(err, "msspice diff: error: %s is not one sweep (its first column is not freq)\n", pa); goto done; }
@@ -340,7 +341,7 @@ static int diff_measured(const char *pa, const char *pb, const char *magcol, con
         for (int k = 0; k < n; k++) map[k] = k;
         fprintf(err, "msspice diff: %d of %d points of %s lie within %s's %g to %g Hz\n", n, a.nrows, pa, pb, c.f[0],
                 c.f[c.n - 1]);
-        rc = globs_match(&sa, 1, ts, nts, err) ? 2 : compare(&sa, &sb, 1, 0, map, bcol, rtol, atol, ts, nts, out);
+        rc = globs_match(&sa, 1, ts, nts, err) ? MS_ERR_INPUT : compare(&sa, &sb, 1, 0, map, bcol, rtol, atol, ts, nts, out);
         free(map);
     }
     free(mag), free(ph), free(f), free(sa.v), free(sb.v), free(sa.empty), free(sb.empty);
@@ -351,7 +352,7 @@ done:
     return rc;
 }
 
-int ms_cmd_diff(int argc, char **argv)
+ms_status ms_cmd_diff(int argc, char **argv)
 {
     const char *f[2] = {NULL, NULL}, *magcol = NULL, *phasecol = NULL;
     int nf = 0, nts = 0, rc;
@@ -363,15 +364,15 @@ int ms_cmd_diff(int argc, char **argv)
              !strcmp(a, "--phase")) && i + 1 >= argc) {
             fprintf(stderr, "msspice: error: %s needs a value\n", a);
             free(ts);
-            return 2;
+            return MS_ERR_INPUT;
         }
         if (!strcmp(a, "--rtol") || !strcmp(a, "--atol")) {
             double *v = a[2] == 'r' ? &rtol : &atol;
-            if (ms_parse_num(a, argv[++i], v)) { free(ts); return 2; }
+            if (ms_parse_num(a, argv[++i], v)) { free(ts); return MS_ERR_INPUT; }
             if (!(*v >= 0)) {
                 fprintf(stderr, "msspice: error: %s must not be negative, got '%s'\n", a, argv[i]);
                 free(ts);
-                return 2;
+                return MS_ERR_INPUT;
             }
         } else if (!strcmp(a, "--tol")) {
             /* GLOB=VALUE (absolute, in the column's unit) or GLOB=VALUE% (relative) */
@@ -383,7 +384,7 @@ int ms_cmd_diff(int argc, char **argv)
                 fprintf(stderr, "msspice: error: --tol takes COLUMNS=VALUE or COLUMNS=VALUE%% (as 'spl*=0.05' or "
                         "'zm*=0.5%%'), got '%s'\n", s);
                 free(ts);
-                return 2;
+                return MS_ERR_INPUT;
             }
             char *glob = ms_xmalloc((size_t)(eq - s) + 1);
             memcpy(glob, s, (size_t)(eq - s));
@@ -393,18 +394,18 @@ int ms_cmd_diff(int argc, char **argv)
         else if (!strcmp(a, "--phase")) phasecol = argv[++i];
         else if (a[0] == '-' && a[1]) { free(ts); return ms_bad_option(a); }
         else if (nf < 2) f[nf++] = a;
-        else { fprintf(stderr, "msspice: error: diff takes two files\n"); free(ts); return 2; }
+        else { fprintf(stderr, "msspice: error: diff takes two files\n"); free(ts); return MS_ERR_INPUT; }
     }
-    if (nf != 2) { free(ts); return ms_usage(stderr, 2); }
+    if (nf != 2) { free(ts); return ms_usage(stderr, MS_ERR_INPUT); }
     size_t lb = strlen(f[1]);
     int measured = !(lb > 4 && !strcasecmp(f[1] + lb - 4, ".csv"));
     if (phasecol && !magcol) {
         fprintf(stderr, "msspice: error: --phase needs --mag\n");
-        rc = 2;
+        rc = MS_ERR_INPUT;
     } else if (measured && !magcol) {
         fprintf(stderr, "msspice: error: %s is a measured curve: name the simulated column it is compared with, "
                 "--mag COLUMN [--phase COLUMN]\n", f[1]);
-        rc = 2;
+        rc = MS_ERR_INPUT;
     } else if (magcol) rc = diff_measured(f[0], f[1], magcol, phasecol, rtol, atol, ts, nts, stdout, stderr);
     else rc = diff_files(f[0], f[1], rtol, atol, ts, nts, stdout, stderr);
     for (int i = 0; i < nts; i++) free((void *)ts[i].glob);

@@ -24,25 +24,25 @@ static void card(FILE *f, const ms_driverfile *df)
     fputc('\n', f);
 }
 
-int ms_cmd_driver(int argc, char **argv)
+ms_status ms_cmd_driver(int argc, char **argv)
 {
     const char *path = NULL, *out = NULL, *name = "imported";
     if (argc < 1 || strcmp(argv[0], "import")) {
         fprintf(stderr, "msspice: error: driver takes 'import FILE' (a Hornresp, WinISD, Klippel LPM or .sdrv file)\n");
-        return 2;
+        return MS_ERR_INPUT;
     }
     for (int i = 1; i < argc; i++) {
         if ((!strcmp(argv[i], "-o") || !strcmp(argv[i], "--name")) && i + 1 >= argc) {
             fprintf(stderr, "msspice: error: %s needs a value\n", argv[i]);
-            return 2;
+            return MS_ERR_INPUT;
         }
         if (!strcmp(argv[i], "-o")) out = argv[++i];
         else if (!strcmp(argv[i], "--name")) name = argv[++i];
         else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option(argv[i]);
         else if (!path) path = argv[i];
-        else { fprintf(stderr, "msspice: error: driver import takes one file\n"); return 2; }
+        else { fprintf(stderr, "msspice: error: driver import takes one file\n"); return MS_ERR_INPUT; }
     }
-    if (!path) { fprintf(stderr, "msspice: error: driver import needs a file\n"); return 2; }
+    if (!path) { fprintf(stderr, "msspice: error: driver import needs a file\n"); return MS_ERR_INPUT; }
     ms_diag d;
     ms_diag_init(&d);
     ms_driverfile df;
@@ -56,13 +56,13 @@ int ms_cmd_driver(int argc, char **argv)
                 ms_si_plausible(&d, &at, q->name, "the imported driver", NULL, df.v[i], q->unit, q->lo, q->hi);
             }
     ms_diag_free(&d);
-    if (rc) return 2;
+    if (rc) return MS_ERR_INPUT;
     FILE *f = ms_open_out(out);
-    if (!f) return 2;
+    if (!f) return MS_ERR_INPUT;
     fprintf(f, "* %s: imported by msspice driver import from the %s %s\n", name, df.format, path);
     if (df.ignored[0]) fprintf(f, "* not imported (no YDRIVER value): %s\n", df.ignored);
     fprintf(f, ".subckt %s ep em front rear\n", name);
     card(f, &df);
     fprintf(f, ".ends %s\n", name);
-    return ms_close_out(f, out) ? 1 : 0;
+    return ms_close_out(f, out) ? MS_ERR_IO : MS_OK;
 }

@@ -16,11 +16,11 @@ static void row(const char *owner, const char *key, const char *unit, double lo,
     printf("%-14s %-11s %-8s %-16s %s\n", owner, key, *unit ? unit : "-", range, help);
 }
 
-int ms_cmd_elements(int argc, char **argv)
+ms_status ms_cmd_elements(int argc, char **argv)
 {
     if (argc > 0) {
         fprintf(stderr, "msspice: error: elements takes no arguments (found '%s')\n", argv[0]);
-        return 2;
+        return MS_ERR_INPUT;
     }
     printf("%-14s %-11s %-8s %-16s %s\n", "element", "parameter", "unit", "plausible", "meaning");
     for (int i = 0; el_types[i]; i++) {
@@ -39,5 +39,5 @@ int ms_cmd_elements(int argc, char **argv)
     row("spl()", "phi", "deg", 0, 0, "plane of the angle: 0 horizontal (toward +x), 90 vertical (toward +y)");
     row(".meas", "at", "Hz", 0, 0, "frequency of FIND ... AT=, as FROM= and TO=");
     row(".meas", "val", "-", 0, 0, "level of a crossing, in the quantity's unit (dB for spl, ohm for zm, ...)");
-    return 0;
+    return MS_OK;
 }

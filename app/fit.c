@@ -132,10 +132,10 @@ static void report_fit(FILE *f, const ms_tsfit *r, const char *suffix)
 }
 
 /* The YDRIVER, in a .subckt to .include and place with X. */
-static int write_subckt(const options *o, const ms_tsfit *r, const ms_tsabs *a)
+static ms_status write_subckt(const options *o, const ms_tsfit *r, const ms_tsabs *a)
 {
     FILE *f = ms_open_out(o->subckt);
-    if (!f) return 2;
+    if (!f) return MS_ERR_INPUT;
     const double *p = r->p;
     fprintf(f, "* %s: fitted by msspice fit from %s%s%s\n", o->name, o->free_path, o->second_path ? " and " : "",
             o->second_path ? o->second_path : "");
@@ -149,13 +149,13 @@ static int write_subckt(const options *o, const ms_tsfit *r, const ms_tsabs *a)
     }
     fprintf(f, " bl=%.6g mms=%.6g cms=%.6g rms=%.6g sd=%.6g\n.ends %s\n", a->p[TA_BL], a->p[TA_MMS], a->p[TA_CMS],
             a->p[TA_RMS], o->sd, o->name);
-    return ms_close_out(f, o->subckt) ? 1 : 0;
+    return ms_close_out(f, o->subckt) ? MS_ERR_IO : MS_OK;
 }
 
-static int write_curves(const options *o, const ms_curve *c, const ms_tsfit *r)
+static ms_status write_curves(const options *o, const ms_curve *c, const ms_tsfit *r)
 {
     FILE *f = ms_open_out(o->curves);
-    if (!f) return 2;
+    if (!f) return MS_ERR_INPUT;
     fprintf(f, "freq,zm(measured)%s,zm(fit),zp(fit),residual\n", c->phase ? ",zp(measured)" : "");
     for (int k = 0; k < c->n; k++) {
         if (c->f[k] < r->lo || c->f[k] > r->hi) continue;
@@ -170,7 +170,7 @@ static int write_curves(const options *o, const ms_curve *c, const ms_tsfit *r)
         }
         fputc('\n', f);
     }
-    return ms_close_out(f, o->curves) ? 1 : 0;
+    return ms_close_out(f, o->curves) ? MS_ERR_IO : MS_OK;
 }
 
 /* A value of the command line outside the plausible range of the YDRIVER
@@ -183,7 +183,7 @@ static void plausible(const char *opt, const char *text, double v, const char *u
     ms_diag_free(&d);
 }
 
-static int parse(options *o, int argc, char **argv)
+static ms_status parse(options *o, int argc, char **argv)
 {
     memset(o, 0, sizeof *o);
     o->temp = 20, o->pressure = 101325, o->name = "fitted";
@@ -197,20 +197,20 @@ static int parse(options *o, int argc, char **argv)
             fprintf(stderr, "msspice: error: %s needs %s\n", a,
                     !strcmp(a, "--mass") ? "a mass in kg and the loaded curve's file" :
                     !strcmp(a, "--box") ? "a volume in m^3 and the boxed curve's file" : "a value");
-            return 2;
+            return MS_ERR_INPUT;
         }
         double v;
         if (!strcmp(a, "--mass") || !strcmp(a, "--box")) {
-            if (o->second_path) { fprintf(stderr, "msspice: error: one second measurement: --mass or --box\n"); return 2; }
-            if (ms_parse_si(a, argv[++i], a[2] == 'b' ? "m^3" : "kg", &o->x)) return 2;
-            if (!(o->x > 0)) { fprintf(stderr, "msspice: error: %s must be positive, got '%s'\n", a, argv[i]); return 2; }
+            if (o->second_path) { fprintf(stderr, "msspice: error: one second measurement: --mass or --box\n"); return MS_ERR_INPUT; }
+            if (ms_parse_si(a, argv[++i], a[2] == 'b' ? "m^3" : "kg", &o->x)) return MS_ERR_INPUT;
+            if (!(o->x > 0)) { fprintf(stderr, "msspice: error: %s must be positive, got '%s'\n", a, argv[i]); return MS_ERR_INPUT; }
             o->boxed = a[2] == 'b';
             if (o->boxed) plausible(a, argv[i], o->x, "m^3", 1e-9, 10, "the box volume");
             else plausible(a, argv[i], o->x, "kg", 1e-7, 1, "the added mass");
             o->second_path = argv[++i];
         } else if (!strcmp(a, "--sd") || !strcmp(a, "--a")) {
-            if (ms_parse_si(a, argv[++i], a[2] == 's' ? "m^2" : "m", &v)) return 2;
-            if (!(v > 0)) { fprintf(stderr, "msspice: error: %s must be positive, got '%s'\n", a, argv[i]); return 2; }
+            if (ms_parse_si(a, argv[++i], a[2] == 's' ? "m^2" : "m", &v)) return MS_ERR_INPUT;
+            if (!(v > 0)) { fprintf(stderr, "msspice: error: %s must be positive, got '%s'\n", a, argv[i]); return MS_ERR_INPUT; }
             o->sd = a[2] == 's' ? v : M_PI * v * v;
             if (a[2] == 's') plausible(a, argv[i], v, "m^2", 1e-6, 1, "the diaphragm");
             else plausible(a, argv[i], v, "m", 0.0005, 0.6, "the diaphragm");
@@ -218,7 +218,7 @@ static int parse(options *o, int argc, char **argv)
         } else if (!strcmp(a, "--coil")) {
             o->coil = -1;
             for (int k = 0; k < 4; k++) if (!strcmp(argv[i + 1], coil_name[k])) o->coil = k;
-            if (o->coil < 0) { fprintf(stderr, "msspice: error: --coil takes le, rle, lr2 or semi, got '%s'\n", argv[i + 1]); return 2; }
+            if (o->coil < 0) { fprintf(stderr, "msspice: error: --coil takes le, rle, lr2 or semi, got '%s'\n", argv[i + 1]); return MS_ERR_INPUT; }
             i++;
         } else if (!strcmp(a, "--range")) {
             const char *s = argv[++i], *colon = strchr(s, ':');
@@ -226,11 +226,11 @@ static int parse(options *o, int argc, char **argv)
             if (!colon || colon - s >= (long)sizeof lo || ms_parse_range_end(s, colon, "Hz", lo, &o->flo) ||
                 ms_parse_si("--range", colon + 1, "Hz", &o->fhi) || !(o->fhi > o->flo) || !(o->flo > 0)) {
                 fprintf(stderr, "msspice: error: --range takes LO:HI in Hz, 0 < LO < HI, got '%s'\n", s);
-                return 2;
+                return MS_ERR_INPUT;
             }
         } else if (!strcmp(a, "--temp") || !strcmp(a, "--pressure") || !strcmp(a, "--rho") || !strcmp(a, "--c")) {
             if (ms_parse_si(a, argv[++i], a[2] == 't' ? "C" : a[2] == 'p' ? "Pa" : a[2] == 'r' ? "kg/m^3" : "m/s", &v))
-                return 2;
+                return MS_ERR_INPUT;
             if (a[2] == 't') o->temp = v;
             else if (a[2] == 'p') o->pressure = v;
             else if (a[2] == 'r') o->rho = v, o->have_rho = 1;
@@ -242,30 +242,30 @@ static int parse(options *o, int argc, char **argv)
         else if (!strcmp(a, "--name")) o->name = argv[++i];
         else if (a[0] == '-' && a[1]) return ms_bad_option(a);
         else if (!o->free_path) o->free_path = a;
-        else { fprintf(stderr, "msspice: error: fit takes one free-air curve (a second one with --mass or --box)\n"); return 2; }
+        else { fprintf(stderr, "msspice: error: fit takes one free-air curve (a second one with --mass or --box)\n"); return MS_ERR_INPUT; }
     }
-    if (!o->free_path) return ms_usage(stderr, 2);
+    if (!o->free_path) return ms_usage(stderr, MS_ERR_INPUT);
     if (o->second_path && !o->have_sd) {
         fprintf(stderr, "msspice: error: the absolute parameters need the diaphragm's area: --sd M2 or --a M\n");
-        return 2;
+        return MS_ERR_INPUT;
     }
     if (o->subckt && !o->second_path) {
         fprintf(stderr, "msspice: error: --subckt needs the absolute parameters: a second measurement, --mass or --box\n");
-        return 2;
+        return MS_ERR_INPUT;
     }
-    return 0;
+    return MS_OK;
 }
 
-int ms_cmd_fit(int argc, char **argv)
+ms_status ms_cmd_fit(int argc, char **argv)
 {
     options o;
-    int rc = parse(&o, argc, argv);
+    ms_status rc = parse(&o, argc, argv);
     if (rc) return rc;
     ms_curve c1 = {0}, c2 = {0};
     ms_tsfit r1, r2;
     ms_tsabs ab;
     FILE *f = NULL;
-    if (fit_file(&o, o.free_path, &c1, &r1) || (o.second_path && fit_file(&o, o.second_path, &c2, &r2))) { rc = 2; goto done; }
+    if (fit_file(&o, o.free_path, &c1, &r1) || (o.second_path && fit_file(&o, o.second_path, &c2, &r2))) { rc = MS_ERR_INPUT; goto done; }
     judge(&o, o.free_path, &c1, &r1);
     if (o.second_path) judge(&o, o.second_path, &c2, &r2);
     ms_medium m = {.temp = o.temp, .pressure = o.pressure, .rho = o.rho, .c = o.c};
@@ -274,11 +274,11 @@ int ms_cmd_fit(int argc, char **argv)
         char err[256];
         if (ms_tsabs_run(&r1, &r2, o.boxed, o.x, o.sd, m.rho, m.c, &ab, err, sizeof err)) {
             fprintf(stderr, "msspice: error: %s\n", err);
-            rc = 2;
+            rc = MS_ERR_INPUT;
             goto done;
         }
     }
-    if (!(f = ms_open_out(o.out))) { rc = 2; goto done; }
+    if (!(f = ms_open_out(o.out))) { rc = MS_ERR_INPUT; goto done; }
     fputs("parameter,value,stderr,unit\n", f);
     report_fit(f, &r1, "");
     if (o.second_path) {
@@ -291,12 +291,12 @@ int ms_cmd_fit(int argc, char **argv)
         row(f, "rho", m.rho, NAN, "kg/m^3");
         row(f, "c", m.c, NAN, "m/s");
     }
-    if (ms_close_out(f, o.out)) rc = 1;
+    if (ms_close_out(f, o.out)) rc = MS_ERR_IO;
     if (!rc && o.subckt) rc = write_subckt(&o, &r1, &ab);
     char tmp[] = "/tmp/msspice-fit-XXXXXX.csv";
     if (!rc && o.plot && !o.curves) {   /* the curves for the plot only: a temporary file */
         int fd = mkstemps(tmp, 4);
-        if (fd < 0) { fprintf(stderr, "msspice: error: cannot write a temporary file\n"); rc = 2; }
+        if (fd < 0) { fprintf(stderr, "msspice: error: cannot write a temporary file\n"); rc = MS_ERR_INPUT; }
         else { close(fd); o.curves = tmp; }
     }
     if (!rc && o.curves) rc = write_curves(&o, &c1, &r1);

@@ -33,24 +33,25 @@ int ms_is_front_file(const char *path)
     return yes;
 }
 
-int ms_plot_front(const char *path, const char *const *cols, int ncols, const char *out, const char *title,
+ms_status ms_plot_front(const char *path, const char *const *cols, int ncols, const char *out, const char *title,
                   const char *script)
 {
     const char *ext = strrchr(out, '.');
     const char *term = ext && !strcmp(ext, ".png") ? "pngcairo size %d,%d font 'sans,10'"
                      : ext && !strcmp(ext, ".svg") ? "svg size %d,%d dynamic font 'sans,10'" : NULL;
-    if (!term) { fprintf(stderr, "msspice: error: output '%s' must end in .png or .svg\n", out); return 2; }
+    if (!term) { fprintf(stderr, "msspice: error: output '%s' must end in .png or .svg\n", out); return MS_ERR_INPUT; }
     FILE *f = fopen(path, "r");
-    if (!f) { fprintf(stderr, "msspice: error: cannot read '%s': %s\n", path, strerror(errno)); return 2; }
+    if (!f) { fprintf(stderr, "msspice: error: cannot read '%s': %s\n", path, strerror(errno)); return MS_ERR_INPUT; }
     char *hline = first_line(f), **hdr = NULL;
-    int nh = ms_csv_split(hline, &hdr), obj[16], nobj = 0, feas = nh - 2, rank = nh - 1, rc = 0;
+    int nh = ms_csv_split(hline, &hdr), obj[16], nobj = 0, feas = nh - 2, rank = nh - 1;
+    ms_status rc = MS_OK;
     /* the objectives: the columns named, else the two before c1 (the constraints) or feasible */
     int end = feas;
     for (int c = 2; c < nh; c++)
         if (!strcmp(hdr[c], "c1")) { end = c; break; }
     if (!ncols) {
         obj[0] = end - 2, obj[1] = end - 1, nobj = 2;
-        if (obj[0] < 3) { fprintf(stderr, "%s: error: no objective columns in this history\n", path); rc = 2; }
+        if (obj[0] < 3) { fprintf(stderr, "%s: error: no objective columns in this history\n", path); rc = MS_ERR_INPUT; }
     }
     for (int q = 0; q < ncols && !rc; q++) {
         int any = 0;
@@ -61,12 +62,12 @@ int ms_plot_front(const char *path, const char *const *cols, int ncols, const ch
             }
         if (!any) {
             fprintf(stderr, "msspice: error: --columns '%s' matches no column of the history '%s'\n", cols[q], path);
-            rc = 2;
+            rc = MS_ERR_INPUT;
         }
     }
     if (!rc && nobj < 2) {
         fprintf(stderr, "msspice: error: a front is drawn in two objectives or more; --columns names %d\n", nobj);
-        rc = 2;
+        rc = MS_ERR_INPUT;
     }
     char data[4200];
     FILE *d = NULL;
@@ -78,7 +79,7 @@ int ms_plot_front(const char *path, const char *const *cols, int ncols, const ch
             int fd = mkstemp(data);
             d = fd >= 0 ? fdopen(fd, "w") : NULL;
         }
-        if (!d) { fprintf(stderr, "msspice: error: cannot write '%s': %s\n", data, strerror(errno)); rc = 2; }
+        if (!d) { fprintf(stderr, "msspice: error: cannot write '%s': %s\n", data, strerror(errno)); rc = MS_ERR_INPUT; }
     }
     /* the data: every feasible row, its objectives and its rank (block 0), then the front alone, in
      * the order of the first objective drawn (block 1) */
@@ -95,7 +96,7 @@ int ms_plot_front(const char *path, const char *const *cols, int ncols, const ch
         int n = ms_csv_split(line, &v);
         if (n != nh) {
             fprintf(stderr, "%s:%d:1: error: %d fields where the header has %d\n", path, lineno, n, nh);
-            rc = 2;
+            rc = MS_ERR_INPUT;
         } else if (!strcmp(v[feas], "1")) {
             for (int k = 0; k < nobj; k++) fprintf(d, "%s ", v[obj[k]]);
             fprintf(d, "%s\n", v[rank]);
@@ -112,12 +113,12 @@ int ms_plot_front(const char *path, const char *const *cols, int ncols, const ch
     if (fr) fclose(fr);
     if (d) {
         fprintf(d, "\n\n%s", front ? front : "");
-        if (fclose(d)) rc = 2;
+        if (fclose(d)) rc = MS_ERR_INPUT;
     }
     free(front);
-    if (!rc && !nfront) { fprintf(stderr, "%s: error: no point of the history is on the front (rank 1)\n", path); rc = 2; }
+    if (!rc && !nfront) { fprintf(stderr, "%s: error: no point of the history is on the front (rank 1)\n", path); rc = MS_ERR_INPUT; }
     FILE *g = rc ? NULL : script ? fopen(script, "w") : popen("gnuplot", "w");
-    if (!rc && !g) rc = 2;
+    if (!rc && !g) rc = MS_ERR_INPUT;
     if (g) {
         int np = nobj * (nobj - 1) / 2, ncol = np == 1 ? 1 : np <= 4 ? 2 : 3, nrow = (np + ncol - 1) / ncol;
         fprintf(g, "set terminal ");
@@ -142,7 +143,7 @@ int ms_plot_front(const char *path, const char *const *cols, int ncols, const ch
             }
         fputs("unset multiplot\n", g);
         int st = script ? fclose(g) != 0 : pclose(g);
-        if (st) { fprintf(stderr, "msspice: error: gnuplot failed (status %d)\n", st); rc = 1; }
+        if (st) { fprintf(stderr, "msspice: error: gnuplot failed (status %d)\n", st); rc = MS_ERR_IO; }
     }
     if (!script && d) unlink(data);
     free(hdr);

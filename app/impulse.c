@@ -18,7 +18,7 @@ typedef struct ictx {
     unsigned char *dc;           /* 1 where that value exists */
     FILE *out;
     ms_diag *dg;
-    int rc;
+    ms_status rc;
 } ictx;
 
 static int nunknowns(const ms_design *d, const ms_values *v)
@@ -35,7 +35,7 @@ static double complex value_at(const ictx *c, int j, const ms_values *v, const m
 }
 
 /* the 0 Hz point's run: each quantity's value, where the circuit has one */
-static int dc_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
+static ms_status dc_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
 {
     ictx *c = ctx;
     for (int j = 0; j < c->nq; j++) {
@@ -43,10 +43,10 @@ static int dc_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
         c->x0[(size_t)i * c->nq + j] = x;
         c->dc[(size_t)i * c->nq + j] = isfinite(creal(x)) && isfinite(cimag(x));
     }
-    return 0;
+    return MS_OK;
 }
 
-static int grid_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
+static ms_status grid_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
 {
     ictx *c = ctx;
     if (r->nfail) {
@@ -55,7 +55,7 @@ static int grid_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
                 ms_error(c->dg, NULL, "--impulse: the circuit is singular at %g Hz of the impulse grid", v->sweep.f[k]);
                 break;
             }
-        return c->rc = 1;
+        return c->rc = MS_ERR_SOLVE;
     }
     int npts = v->sweep.n, N = ms_impulse_nout(npts);
     double df = v->sweep.f[0];
@@ -84,10 +84,10 @@ static int grid_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
         fputc('\n', c->out);
     }
     free(X), free(t), free(h), free(st);
-    return 0;
+    return MS_OK;
 }
 
-int ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_variants *V, int first, const char *path,
+ms_status ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_variants *V, int first, const char *path,
                      int digits, ms_common *cm)
 {
     ictx c = {d, V, first, digits};
@@ -103,11 +103,11 @@ int ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_var
         names[c.nq] = name;
         c.q[c.nq++] = p;
     }
-    int rc = 0;
+    ms_status rc = MS_OK;
     if (!c.nq) {
         ms_error(cm->d, NULL, "--impulse: no printed quantity has a complex value (v, i, z, spl, x, u, q or a complex "
                  "expression)");
-        rc = 2;
+        rc = MS_ERR_INPUT;
     }
     c.x0 = ms_xcalloc((size_t)n * (size_t)(c.nq ? c.nq : 1), sizeof *c.x0);
     c.dc = ms_xcalloc((size_t)n * (size_t)(c.nq ? c.nq : 1), 1);
@@ -123,7 +123,7 @@ int ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_var
         ms_batch(d, runs, n, 1, NULL, dc_sink, &c, &c0);
         ms_diag_free(&q);
     }
-    if (!rc && !(c.out = ms_open_out(path))) rc = 2;
+    if (!rc && !(c.out = ms_open_out(path))) rc = MS_ERR_INPUT;
     if (!rc) {
         for (int s = 0; s < V->nstep; s++) {
             ms_csv_put_field(c.out, V->name[s]);
@@ -146,7 +146,7 @@ int ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_var
         rc = ms_batch(d, runs, n, 1, NULL, grid_sink, &c, &c1);
         cm->st = c1.st;
         if (!rc) rc = c.rc;
-        if (ms_close_out(c.out, path && strcmp(path, "-") ? path : NULL) && !rc) rc = 1;
+        if (ms_close_out(c.out, path && strcmp(path, "-") ? path : NULL) && !rc) rc = MS_ERR_IO;
     }
     free(c.q), free(names), free(c.x0), free(c.dc);
     return rc;

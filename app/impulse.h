@@ -7,8 +7,8 @@
 #include "../core/batch.h"
 
 /* The variants runs[0..n-1] (the rows V's first + i), written to path.
- * 0, or the exit status after reporting. */
-int ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_variants *V, int first, const char *path,
+ * MS_OK, or the status after reporting. */
+ms_status ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_variants *V, int first, const char *path,
                      int digits, ms_common *cm);
 
 #endif

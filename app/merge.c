@@ -130,19 +130,20 @@ static int by_k(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-int ms_cmd_merge(int argc, char **argv)
+ms_status ms_cmd_merge(int argc, char **argv)
 {
     const char *out = NULL;
     part *p = ms_xcalloc((size_t)argc + 1, sizeof *p);
-    int np = 0, rc = 0;
+    int np = 0;
+    ms_status rc = MS_OK;
     for (int i = 0; i < argc && !rc; i++) {
         if (!strcmp(argv[i], "-o")) {
-            if (i + 1 >= argc) { fprintf(stderr, "msspice: error: -o needs a value\n"); rc = 2; }
+            if (i + 1 >= argc) { fprintf(stderr, "msspice: error: -o needs a value\n"); rc = MS_ERR_INPUT; }
             else out = argv[++i];
         } else if (argv[i][0] == '-' && argv[i][1]) rc = ms_bad_option(argv[i]);
-        else if (load(&p[np++], argv[i])) rc = 2;
+        else if (load(&p[np++], argv[i])) rc = MS_ERR_INPUT;
     }
-    if (!rc && !np) { fprintf(stderr, "msspice: error: merge needs the shards' files\n"); rc = 2; }
+    if (!rc && !np) { fprintf(stderr, "msspice: error: merge needs the shards' files\n"); rc = MS_ERR_INPUT; }
     if (!rc) {
         qsort(p, (size_t)np, sizeof *p, by_k);
         for (int i = 0; i < np && !rc; i++) {
@@ -151,19 +152,19 @@ int ms_cmd_merge(int argc, char **argv)
                 fprintf(stderr, "msspice merge: error: %s and %s are shards of different runs (%s)\n", z->path, a->path,
                         a->n != z->n ? "shard counts differ" : a->deck != z->deck ?
                         "decks, -D values or --digits differ" : "variant counts differ");
-                rc = 2;
+                rc = MS_ERR_INPUT;
             } else if (i && a->k == p[i - 1].k) {
                 fprintf(stderr, "msspice merge: error: shard %lld/%lld is given twice: %s and %s\n", a->k, a->n,
                         p[i - 1].path, a->path);
-                rc = 2;
+                rc = MS_ERR_INPUT;
             } else if (a->hlen != z->hlen || memcmp(a->header, z->header, a->hlen)) {
                 fprintf(stderr, "%s:2:1: error: its header differs from %s's: a sweep and a measure file, or another "
                         "deck\n", a->path, z->path);
-                rc = 2;
+                rc = MS_ERR_INPUT;
             } else if (a->points >= 0 && z->points >= 0 && a->count && z->count && a->points != z->points) {
                 fprintf(stderr, "msspice merge: error: %s and %s are shards of different runs (their variants have %lld "
                         "and %lld points)\n", z->path, a->path, z->points, a->points);
-                rc = 2;
+                rc = MS_ERR_INPUT;
             }
         }
         long long next = 0;
@@ -172,26 +173,26 @@ int ms_cmd_merge(int argc, char **argv)
                 if (p[i].first != next) {
                     fprintf(stderr, "%s:1:1: error: shard %lld/%lld starts at variant %lld, not %lld\n", p[i].path, k,
                             p[i].n, p[i].first, next);
-                    rc = 2;
+                    rc = MS_ERR_INPUT;
                 }
                 next += p[i++].count;
             } else {
                 fprintf(stderr, "msspice merge: error: shard %lld/%lld is missing\n", k, p[0].n);
-                rc = 2;
+                rc = MS_ERR_INPUT;
             }
         }
         if (!rc && next != p[0].total) {
             fprintf(stderr, "msspice merge: error: the shards hold %lld of the run's %lld variants\n", next, p[0].total);
-            rc = 2;
+            rc = MS_ERR_INPUT;
         }
     }
     if (!rc) {
         FILE *f = ms_open_out(out);
-        if (!f) rc = 2;
+        if (!f) rc = MS_ERR_INPUT;
         else {
             fwrite(p[0].header, 1, p[0].hlen, f);
             for (int i = 0; i < np; i++) fwrite(p[i].rows_at, 1, p[i].rlen, f);
-            if (ms_close_out(f, out)) rc = 1;
+            if (ms_close_out(f, out)) rc = MS_ERR_IO;
         }
     }
     for (int i = 0; i < np; i++) free(p[i].text);

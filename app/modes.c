@@ -79,32 +79,32 @@ static void add_field(fields *fs, double *u, char *name)
 /* The operating deflection shapes at f[0..nf-1] per unit force on the
  * drive set: the modal basis a sweep up to them would have, its response
  * (and static residual) at every DOF. 0, or 2 after reporting. */
-static int ods(fea_model *fm, const double *f, int nf, const char *png, fields *fs, ms_diag *d)
+static ms_status ods(fea_model *fm, const double *f, int nf, const char *png, fields *fs, ms_diag *d)
 {
     if (fm->no_damping) {
         ms_error(d, &fm->card.loc, "model '%s': an operating deflection shape needs damping: give zeta=, eta= or "
                  "alpha=/beta=", fm->card.name);
-        return 2;
+        return MS_ERR_INPUT;
     }
     if (!(fm->sys.F > 0)) {
         ms_error(d, &fm->card.loc, "model '%s': an operating deflection shape needs a drive (drive=)", fm->card.name);
-        return 2;
+        return MS_ERR_INPUT;
     }
     double fmax = 0;
     for (int i = 0; i < nf; i++) if (f[i] > fmax) fmax = f[i];
-    if (fea_model_sweep_modes(fm, fmax, d, &fm->card.loc)) return 2;
+    if (fea_model_sweep_modes(fm, fmax, d, &fm->card.loc)) return MS_ERR_INPUT;
     const fea_system *s = &fm->sys;
     double *wc = ms_xmalloc(sizeof(double) * (size_t)(s->n ? s->n : 1));
     fea_coil_weights(s, wc);
     double complex *x = ms_xmalloc(sizeof *x * (size_t)(s->n ? s->n : 1));
     fea_damping dmp = fm->damp;
     if (fm->visco.kind) dmp.visco = &fm->visco;
-    int rc = 0;
+    ms_status rc = MS_OK;
     for (int i = 0; i < nf && !rc; i++) {
         char err[256];
         if (fea_response_shape(s, &fm->modes, &dmp, f[i], wc, x, err, sizeof err)) {
             ms_error(d, &fm->card.loc, "model '%s': %s", fm->card.name, err);
-            rc = 2;
+            rc = MS_ERR_INPUT;
             break;
         }
         size_t nn3 = 3 * (size_t)(fm->mesh.nn ? fm->mesh.nn : 1);
@@ -126,7 +126,7 @@ static int ods(fea_model *fm, const double *f, int nf, const char *png, fields *
             snprintf(title, sizeof title, "model %s: operating deflection shape at %.6g Hz (per unit force on the "
                      "drive, at its peak phase)", fm->card.name, f[i]);
             char *path = png_path(png, what);
-            if (ms_shape_png(fm, pk, path, title)) rc = 2;
+            if (ms_shape_png(fm, pk, path, title)) rc = MS_ERR_INPUT;
             free(path);
         }
         free(pk);
@@ -136,7 +136,7 @@ static int ods(fea_model *fm, const double *f, int nf, const char *png, fields *
     return rc;
 }
 
-int ms_cmd_modes(int argc, char **argv)
+ms_status ms_cmd_modes(int argc, char **argv)
 {
     const char *deck = NULL, *outpath = NULL, *mname = NULL, *vtk = NULL, *inp = NULL, *png = NULL;
     const char **defs = ms_xcalloc((size_t)argc + 1, sizeof *defs);
@@ -155,26 +155,26 @@ int ms_cmd_modes(int argc, char **argv)
         else if (!strcmp(a, "--png") && more) png = argv[++i];
         else if (!strcmp(a, "--ods") && more) {
             free(fods);
-            if (parse_freqs(argv[++i], &fods, &nods)) { free(defs); free(fods); return 2; }
+            if (parse_freqs(argv[++i], &fods, &nods)) { free(defs); free(fods); return MS_ERR_INPUT; }
         }
         else if (!strcmp(a, "-D") && more) defs[ndefs++] = argv[++i];
         else if (!strncmp(a, "-D", 2) && a[2]) defs[ndefs++] = a + 2;
         else if (!strcmp(a, "-n") && more) {
-            if (ms_parse_num(a, argv[++i], &v)) { free(defs); return 2; }
-            if (v != (int)v || v < 1 || v > 5000) { fprintf(stderr, "msspice: error: -n must be 1..5000\n"); free(defs); return 2; }
+            if (ms_parse_num(a, argv[++i], &v)) { free(defs); return MS_ERR_INPUT; }
+            if (v != (int)v || v < 1 || v > 5000) { fprintf(stderr, "msspice: error: -n must be 1..5000\n"); free(defs); return MS_ERR_INPUT; }
             n = (int)v;
         } else if (a[0] == '-' && a[1]) { free(defs); return ms_bad_option(a); }
         else if (!deck) deck = a;
-        else { fprintf(stderr, "msspice: error: more than one deck given\n"); free(defs); return 2; }
+        else { fprintf(stderr, "msspice: error: more than one deck given\n"); free(defs); return MS_ERR_INPUT; }
     }
-    if (!deck) { free(defs); free(fods); return ms_usage(stderr, 2); }
+    if (!deck) { free(defs); free(fods); return ms_usage(stderr, MS_ERR_INPUT); }
     if (nods && !png && !vtk) {
         fprintf(stderr, "msspice: error: --ods draws its shapes with --png PREFIX or writes them with --vtk FILE\n");
         free(defs); free(fods);
-        return 2;
+        return MS_ERR_INPUT;
     }
     ms_loaded L;
-    int rc = ms_load(&L, deck, MS_ELAB_NO_ANALYSIS);
+    ms_status rc = ms_load(&L, deck, MS_ELAB_NO_ANALYSIS);
     ms_values *v = NULL;
     fea_model fm = {0};
     int configured = 0;
@@ -185,10 +185,10 @@ int ms_cmd_modes(int argc, char **argv)
     ms_settings_env(&cm);
     if (rc) goto done;
     for (int i = 0; i < ndefs && !rc; i++)
-        if (ms_parse_define(defs[i], L.design, arena, &L.d, &ov[i])) rc = 2;
+        if (ms_parse_define(defs[i], L.design, arena, &L.d, &ov[i])) rc = MS_ERR_INPUT;
     if (rc) goto done;
     v = ms_design_eval(L.design, ov, ndefs, &cm);
-    if (!v || v->nerr) { rc = 2; goto done; }
+    if (!v || v->nerr) { rc = MS_ERR_INPUT; goto done; }
     const ms_modelval *card = NULL;
     for (int i = 0; i < L.design->models.n && !card; i++) {
         const ms_modelval *m = &v->model[i];
@@ -197,16 +197,16 @@ int ms_cmd_modes(int argc, char **argv)
     if (!card) {
         if (mname) fprintf(stderr, "%s: error: no shell63 model '%s' in the deck\n", deck, mname);
         else fprintf(stderr, "%s: error: no shell63 model in the deck\n", deck);
-        rc = 2;
+        rc = MS_ERR_INPUT;
         goto done;
     }
     if (lumped) {   /* the twin instead of the table */
         fea_twin tw;
         FILE *out = NULL;
-        if (ms_twin_of_card(card, &L.d, &tw) || !(out = ms_open_out(outpath))) { rc = 2; goto done; }
+        if (ms_twin_of_card(card, &L.d, &tw) || !(out = ms_open_out(outpath))) { rc = MS_ERR_INPUT; goto done; }
         fputs("model,parameter,value,unit\n", out);
         ms_twin_rows(out, card->name, &tw, v->numdgt);
-        if (ms_close_out(out, outpath)) rc = 1;
+        if (ms_close_out(out, outpath)) rc = MS_ERR_IO;
         goto done;
     }
     fea_card fc = {card->name, card->loc, card->n, card->kv};
@@ -214,7 +214,7 @@ int ms_cmd_modes(int argc, char **argv)
     int bad = fea_model_configure(&fm, &fc, &L.d);
     fm.modes_only = 1;
     if (bad || fea_model_build(&fm, &L.d, &card->loc) ||
-        fea_model_modes(&fm, n, 0, &L.d, &card->loc)) { rc = 2; goto done; }
+        fea_model_modes(&fm, n, 0, &L.d, &card->loc)) { rc = MS_ERR_INPUT; goto done; }
     double fcut = fm.modes_factor * fm.ftop;   /* the default modal basis's cut, for a sweep within ftop */
     int below = fea_count_below(&fm.sys, pow(2 * M_PI * fcut, 2));
     char area[64] = "no radiating set";
@@ -239,15 +239,15 @@ int ms_cmd_modes(int argc, char **argv)
                 fm.nfix == 0 ? (fm.fix_none ? "a free body (fix=none)" : "no fix= holds the body")
                              : "the constraints (fix=) leave them free");
     FILE *out = ms_open_out(outpath);
-    if (!out) { rc = 2; goto done; }
+    if (!out) { rc = MS_ERR_INPUT; goto done; }
     write_modes(out, &fm, n, v->numdgt);
-    if (ms_close_out(out, outpath)) rc = 1;
+    if (ms_close_out(out, outpath)) rc = MS_ERR_IO;
     int wr = inp ? fea_write_inp(&fm, inp, n) : 0;
     if (wr == -2)
         fprintf(stderr, "msspice: error: --inp writes isotropic, elastic sheets only (one *ELASTIC a *SHELL SECTION): "
                 "model '%s' has a laminate, an orthotropic or a viscoelastic material\n", card->name);
     else if (wr) fprintf(stderr, "msspice: error: cannot write '%s'\n", inp);
-    if (wr) rc = 2;
+    if (wr) rc = MS_ERR_INPUT;
     for (int k = 0; k < fm.modes.n && k < n; k++) {   /* the printed modes, for the VTK file and the pictures */
         double *u = ms_xmalloc(sizeof(double) * 3 * (size_t)(fm.mesh.nn ? fm.mesh.nn : 1));
         double fk = sqrt(fabs(fm.modes.lambda[k])) / (2 * M_PI);
@@ -260,14 +260,14 @@ int ms_cmd_modes(int argc, char **argv)
             snprintf(what, sizeof what, "mode%d", k + 1);
             snprintf(title, sizeof title, "model %s: mode %d, %.6g Hz", card->name, k + 1, fk);
             char *path = png_path(png, what);
-            if (ms_shape_png(&fm, u, path, title)) rc = 2;
+            if (ms_shape_png(&fm, u, path, title)) rc = MS_ERR_INPUT;
             free(path);
         }
     }
     if (nods && !rc) rc = ods(&fm, fods, nods, png, &fs, &L.d);
     if (vtk && !rc && fea_write_vtu_fields(&fm, vtk, fs.n, (const double *const *)fs.u, (const char *const *)fs.name)) {
         fprintf(stderr, "msspice: error: cannot write '%s'\n", vtk);
-        rc = 2;
+        rc = MS_ERR_INPUT;
     }
 done:
     for (int k = 0; k < fs.n; k++) { free(fs.u[k]); free(fs.name[k]); }

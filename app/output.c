@@ -77,13 +77,14 @@ void ms_write_raw(FILE *f, const ms_design *d, const ms_values *v, const ms_resu
     }
 }
 
-int ms_write_curves(const ms_design *d, const ms_values *v, const ms_result *r, int zma, const char *path, int digits,
+ms_status ms_write_curves(const ms_design *d, const ms_values *v, const ms_result *r, int zma, const char *path, int digits,
                     ms_diag *dg)
 {
     const char *want = zma ? "z(" : "spl(";
     const ms_print **q = ms_xcalloc((size_t)d->nprint + 1, sizeof *q);
     const char **names = ms_xcalloc((size_t)d->nprint + 1, sizeof *names);
-    int nq = 0, rc = 0;
+    int nq = 0;
+    ms_status rc = MS_OK;
     for (int i = 0; i < d->nprint; i++) {
         const ms_print *p = d->prints.v[i];
         const char *name = ms_print_cplx_name(d, p);
@@ -95,22 +96,22 @@ int ms_write_curves(const ms_design *d, const ms_values *v, const ms_result *r, 
     if (!nq) {
         ms_error(dg, NULL, "--format %s: the deck prints no %s", zma ? "zma" : "frd",
                  zma ? "impedance (zm, zp, zr or zi of a voltage source)" : "pressure (spl or splp)");
-        rc = 2;
+        rc = MS_ERR_INPUT;
     } else if (nq > 1 && zma) {
         ms_error(dg, NULL, "--format zma: the deck prints %d impedances (%s, %s%s); a .zma holds one", nq, names[0],
                  names[1], nq > 2 ? ", ..." : "");
-        rc = 2;
+        rc = MS_ERR_INPUT;
     } else if (nq > 1 && (!path || !strchr(path, '*'))) {
         ms_error(dg, NULL, "--format frd: the deck prints %d pressures (%s, %s%s): name the files with a '*' in -o, "
                  "which each one's angle replaces (-o \"woofer hor *.frd\")", nq, names[0], names[1], nq > 2 ? ", ..." : "");
-        rc = 2;
+        rc = MS_ERR_INPUT;
     }
     for (int i = 0; !rc && i < nq; i++)
         for (int j = 0; j < i && !rc; j++)
             if (q[i]->angle == q[j]->angle) {
                 ms_error(dg, NULL, "--format frd: %s and %s are at the same angle, and would go to one file", names[j],
                          names[i]);
-                rc = 2;
+                rc = MS_ERR_INPUT;
             }
     int n = d->nnodes - 1;
     for (int i = 0; i < d->elems.n; i++) n += v->el[i].type->nbr;
@@ -131,11 +132,11 @@ int ms_write_curves(const ms_design *d, const ms_values *v, const ms_result *r, 
             sprintf(file, "%.*s%s%s", (int)(star - path), path, ang, star + 1);
         }
         FILE *f = ms_open_out(file ? file : path);
-        if (!f) { free(file); rc = 2; break; }
+        if (!f) { free(file); rc = MS_ERR_INPUT; break; }
         char what[512];
         snprintf(what, sizeof what, "msspice: %s of %s", names[j], d->title);
         ms_curve_write(f, zma ? MS_CURVE_ZMA : MS_CURVE_FRD, what, v->sweep.f, mag, ph, r->npts, digits);
-        if (ms_close_out(f, file ? file : path && strcmp(path, "-") ? path : NULL)) rc = 1;
+        if (ms_close_out(f, file ? file : path && strcmp(path, "-") ? path : NULL)) rc = MS_ERR_IO;
         free(file);
     }
     free(mag), free(ph), free(q), free(names);

@@ -22,8 +22,8 @@ void ms_write_raw(FILE *f, const ms_design *d, const ms_values *v, const ms_resu
  * and phase) or impedance (z of a source) as a curve file (io/curvefile.h)
  * at path (standard output for NULL or "-"); several pressures at
  * different angles go to one file each, the '*' of path replaced by each
- * one's angle. 0, or the exit status after reporting. */
-int ms_write_curves(const ms_design *d, const ms_values *v, const ms_result *r, int zma, const char *path, int digits,
+ * one's angle. MS_OK, or the status after reporting. */
+ms_status ms_write_curves(const ms_design *d, const ms_values *v, const ms_result *r, int zma, const char *path, int digits,
                     ms_diag *dg);
 
 #endif

@@ -379,7 +379,7 @@ static int diff_data(const input *in, view *vw)
     return fclose(f) ? -1 : 0;
 }
 
-static int plot(input *in, int nf, const char *out, const char *title, const yrange *yr, const char *script, view *vw)
+static ms_status plot(input *in, int nf, const char *out, const char *title, const yrange *yr, const char *script, view *vw)
 {
     /* a phase goes with its magnitude's panel, or with the others if that
      * panel has no magnitude; magnitudes alone get a logarithmic axis */
@@ -423,14 +423,14 @@ static int plot(input *in, int nf, const char *out, const char *title, const yra
                     in[i].path);
             for (int k = 0; k < nf; k++) free(pan[k]);
             free(pan);
-            return 2;
+            return MS_ERR_INPUT;
         }
     int tm = in[0].time;   /* time responses: a linear time axis in ms */
     if (!npanel) {
         fprintf(stderr, "msspice: error: --columns selects no column to draw\n");
         for (int i = 0; i < nf; i++) free(pan[i]);
         free(pan);
-        return 2;
+        return MS_ERR_INPUT;
     }
     const char *ext = strrchr(out, '.');
     const char *term;
@@ -441,7 +441,7 @@ static int plot(input *in, int nf, const char *out, const char *title, const yra
         fprintf(stderr, "msspice: error: output '%s' must end in .png or .svg\n", out);
         for (int i = 0; i < nf; i++) free(pan[i]);
         free(pan);
-        return 2;
+        return MS_ERR_INPUT;
     }
     /* The key stands right of the panels and of their right-hand axis, never
      * over them: the panels' right edge moves left for the longest entry
@@ -476,7 +476,7 @@ static int plot(input *in, int nf, const char *out, const char *title, const yra
         if (errpath[0]) unlink(errpath);
         for (int i = 0; i < nf; i++) free(pan[i]);
         free(pan);
-        return script ? 2 : 1;
+        return script ? MS_ERR_INPUT : MS_ERR_IO;   /* no gnuplot: the output not made */
     }
     fputs("set terminal ", g);
     fprintf(g, term, height);
@@ -592,7 +592,7 @@ static int plot(input *in, int nf, const char *out, const char *title, const yra
     if (npanel > 1) fputs("unset multiplot\n", g);
     for (int i = 0; i < nf; i++) free(pan[i]);
     free(pan);
-    if (script) return fclose(g) ? 2 : 0;
+    if (script) return fclose(g) ? MS_ERR_INPUT : MS_OK;
     int st = pclose(g);
     if (st != 0) {
         FILE *e = fopen(errpath, "r");
@@ -602,7 +602,7 @@ static int plot(input *in, int nf, const char *out, const char *title, const yra
         fprintf(stderr, "msspice: error: gnuplot failed (status %d)\n", st);
     }
     unlink(errpath);
-    return st != 0 ? 1 : 0;
+    return st != 0 ? MS_ERR_IO : MS_OK;
 }
 
 /* "dB=40:110" */
@@ -626,7 +626,7 @@ static int parse_yrange(const char *s, yrange *yr)
     return 0;
 }
 
-int ms_cmd_plot(int argc, char **argv)
+ms_status ms_cmd_plot(int argc, char **argv)
 {
     const char *files[MAXFILES], *out = NULL, *title = NULL, *script = NULL, *deck = NULL;
     const char **cols = ms_xcalloc((size_t)argc + 1, sizeof *cols);
@@ -647,21 +647,21 @@ int ms_cmd_plot(int argc, char **argv)
                         "m/s, m^3/s, V, A, W, s, impulse, step, zimpulse, zstep, vimpulse, vstep, other, diff (as --yrange "
                         "dB=40:110), got '%s'\n", argv[i]);
                 free(cols);
-                return 2;
+                return MS_ERR_INPUT;
             }
         }
         else if (argv[i][0] == '-' && argv[i][1]) { free(cols); return ms_bad_option(argv[i]); }
         else if (nf < MAXFILES) files[nf++] = argv[i];
-        else { fprintf(stderr, "msspice: error: at most %d files to overlay\n", MAXFILES); free(cols); return 2; }
+        else { fprintf(stderr, "msspice: error: at most %d files to overlay\n", MAXFILES); free(cols); return MS_ERR_INPUT; }
     }
-    if (!nf) { free(cols); return ms_usage(stderr, 2); }
+    if (!nf) { free(cols); return ms_usage(stderr, MS_ERR_INPUT); }
     if (vw.diff && nf != 2) {
         fprintf(stderr, "msspice: error: --diff draws the difference of two files: give two, got %d\n", nf);
         free(cols);
-        return 2;
+        return MS_ERR_INPUT;
     }
     nodes nd;
-    if (deck && read_deck(&nd, deck)) { free(cols); return 2; }
+    if (deck && read_deck(&nd, deck)) { free(cols); return MS_ERR_INPUT; }
     if (deck) vw.deck = &nd;
     char *def = NULL;
     if (!out) {   /* a.csv -> a.png */
@@ -673,18 +673,18 @@ int ms_cmd_plot(int argc, char **argv)
         out = def;
     }
     if (ms_is_front_file(files[0])) {   /* a pareto search's history (msspice run --opt FILE) */
-        int rc = nf == 1 && !vw.diff && !polar && !deck
+        ms_status rc = nf == 1 && !vw.diff && !polar && !deck
                      ? ms_plot_front(files[0], vw.cols, vw.ncols, out, title, script)
-                     : (fprintf(stderr, "msspice: error: a pareto history is drawn alone (with -o, --title, --columns, --script)\n"), 2);
+                     : (fprintf(stderr, "msspice: error: a pareto history is drawn alone (with -o, --title, --columns, --script)\n"), MS_ERR_INPUT);
         if (deck) nodes_free(&nd);
         free(cols);
         free(def);
         return rc;
     }
     input in[MAXFILES] = {{0}};
-    int rc = 0;
+    ms_status rc = MS_OK;
     for (int i = 0; i < nf && !rc; i++)
-        if (load(&in[i], files[i])) rc = 2;
+        if (load(&in[i], files[i])) rc = MS_ERR_INPUT;
     for (int q = 0; q < vw.ncols && !rc; q++) {   /* a glob that names no column is a typo */
         int any = 0;
         for (int f = 0; f < nf; f++)
@@ -693,7 +693,7 @@ int ms_cmd_plot(int argc, char **argv)
         fprintf(stderr, "msspice: error: --columns '%s' matches no column; the columns are", cols[q]);
         for (int c = in[0].freq + 1; c < in[0].t.ncols; c++) fprintf(stderr, "%s %s", c > in[0].freq + 1 ? "," : "", in[0].t.hdr[c]);
         fputc('\n', stderr);
-        rc = 2;
+        rc = MS_ERR_INPUT;
     }
     if (!rc && polar) {   /* a polar map: one file stepped over one parameter, its first spl() column (or --columns') */
         int col = -1;
@@ -702,18 +702,18 @@ int ms_cmd_plot(int argc, char **argv)
         if (nf != 1 || in[0].freq != 1 || in[0].time || col < 0) {
             fprintf(stderr, "msspice: error: --polar draws one sweep stepped over one parameter (the angle: .step param "
                     "ang -180 180 10 with spl(..., angle={ang})) that has an spl() column\n");
-            rc = 2;
+            rc = MS_ERR_INPUT;
         } else rc = ms_plot_polar(&in[0].t, in[0].first, in[0].nvar, col, out, title, script);
         polar = 2;
     }
-    if (!rc && vw.diff && diff_data(in, &vw)) rc = 2;
+    if (!rc && vw.diff && diff_data(in, &vw)) rc = MS_ERR_INPUT;
     /* --script: the gnuplot commands to a file, the data beside it (SCRIPT.N.dat), nothing drawn */
     for (int i = 0; i <= nf && !rc && script; i++) {
         char *src = i < nf ? in[i].data : vw.diffdata, dst[sizeof in[0].data];
         if (i == nf && !src[0]) break;
         if (snprintf(dst, sizeof dst, "%s.%d.dat", script, i) >= (int)sizeof dst || rename(src, dst)) {
             fprintf(stderr, "msspice: error: cannot write '%s'\n", dst);
-            rc = 2;
+            rc = MS_ERR_INPUT;
         } else memcpy(src, dst, sizeof dst);
     }
     if (!rc && !polar) rc = plot(in, nf, out, title, yr, script, &vw);

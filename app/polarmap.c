@@ -18,7 +18,7 @@ static void quote(FILE *g, const char *s)
     fputc('\'', g);
 }
 
-int ms_plot_polar(const ms_table *t, const int *first, int nvar, int col, const char *out, const char *title,
+ms_status ms_plot_polar(const ms_table *t, const int *first, int nvar, int col, const char *out, const char *title,
                   const char *script)
 {
     int nc = t->ncols, npts = first[1] - first[0];
@@ -26,14 +26,14 @@ int ms_plot_polar(const ms_table *t, const int *first, int nvar, int col, const 
         if (first[v + 1] - first[v] != npts) {
             fprintf(stderr, "%s: error: --polar: the variants' sweeps differ in length (%d and %d points)\n", t->path,
                     npts, first[v + 1] - first[v]);
-            return 2;
+            return MS_ERR_INPUT;
         }
     const char *ext = strrchr(out, '.');
     const char *term = ext && !strcmp(ext, ".png") ? "pngcairo size 1000,620 font 'sans,10'"
                      : ext && !strcmp(ext, ".svg") ? "svg size 1000,620 dynamic font 'sans,10'" : NULL;
     if (!term) {
         fprintf(stderr, "msspice: error: output '%s' must end in .png or .svg\n", out);
-        return 2;
+        return MS_ERR_INPUT;
     }
     int ref = -1;   /* the on-axis variant */
     for (int v = 0; v < nvar && ref < 0; v++)
@@ -49,7 +49,7 @@ int ms_plot_polar(const ms_table *t, const int *first, int nvar, int col, const 
     }
     if (!f) {
         fprintf(stderr, "msspice: error: cannot write '%s': %s\n", data, strerror(errno));
-        return 2;
+        return MS_ERR_INPUT;
     }
     double lo = 0;
     for (int v = 0; v < nvar; v++) {   /* one block a variant: gnuplot's pm3d grid */
@@ -65,9 +65,9 @@ int ms_plot_polar(const ms_table *t, const int *first, int nvar, int col, const 
         }
         fputc('\n', f);
     }
-    if (fclose(f)) { if (!script) unlink(data); return 2; }
+    if (fclose(f)) { if (!script) unlink(data); return MS_ERR_INPUT; }
     FILE *g = script ? fopen(script, "w") : popen("gnuplot", "w");
-    if (!g) { if (!script) unlink(data); return 2; }
+    if (!g) { if (!script) unlink(data); return MS_ERR_INPUT; }
     fprintf(g, "set terminal %s\nset output ", term);
     quote(g, out);
     fprintf(g, "\nset logscale x\nset xlabel 'frequency (Hz)'\nset ylabel ");
@@ -88,5 +88,5 @@ int ms_plot_polar(const ms_table *t, const int *first, int nvar, int col, const 
     int st = script ? fclose(g) != 0 : pclose(g);
     if (!script) unlink(data);
     if (st) fprintf(stderr, "msspice: error: gnuplot failed (status %d)\n", st);
-    return st ? 1 : 0;
+    return st ? MS_ERR_IO : MS_OK;
 }

@@ -5,19 +5,15 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include "../analyses/doe.h"
 #include "../analyses/meas.h"
 #include "../analyses/optimize.h"
-#include "../analyses/step.h"
-#include "../core/batch.h"
 #include "../parser/card.h"
+#include "../study/study.h"
 #include "../util/csv.h"
 #include "../util/hash.h"
 #include "../util/xalloc.h"
-#include "../lib/plan.h"
 #include "cli.h"
 #include "impulse.h"
-#include "mpi.h"
 #include "output.h"
 
 typedef struct runctx {
@@ -41,7 +37,8 @@ typedef struct runctx {
     int mem;                     /* MPI: a chunk's output into memory (mbuf), headers only in the first */
     char *mbuf[2];
     size_t mlen[2];
-    const ms_run *runs;
+    const ms_study *study;
+    ms_study_sink sinks;         /* the four below, for the study */
     int first_written;
     FILE *wout, *wmeas;          /* MPI, rank 0: the files (out and meas are each chunk's memory) */
     long nfail_all;
@@ -65,7 +62,7 @@ static void meas_header(runctx *x)
     fputc('\n', x->meas);
 }
 
-static int format_rows(void *ctx, int i, const ms_values *v, const ms_result *r)
+static ms_status format_rows(void *ctx, int i, const ms_values *v, const ms_result *r)
 {
     runctx *x = ctx;
     if (x->want_out && !x->raw && !x->curve) {
@@ -75,20 +72,20 @@ static int format_rows(void *ctx, int i, const ms_values *v, const ms_result *r)
         ms_format_csv_rows(b, x->d, x->V, i + x->first, v, r, x->digits ? x->digits : v->numdgt);
         if (x->cm->timing) x->tfmt[i % MS_BATCH_CHUNK] = ms_now() - t0;
     }
-    return 0;
+    return MS_OK;
 }
 
 /* Opens the output files and writes what starts them: a shard's record
  * line, the headers. */
-static int open_outputs(runctx *x)
+static ms_status open_outputs(runctx *x)
 {
     if (x->mem) {
         if (x->want_out && !(x->out = open_memstream(&x->mbuf[0], &x->mlen[0]))) ms_oom();
         if (x->measpath && !(x->meas = open_memstream(&x->mbuf[1], &x->mlen[1]))) ms_oom();
-        if (x->first) return 0;
+        if (x->first) return MS_OK;
     } else {
-        if (x->want_out && !x->curve && !(x->out = ms_open_out(x->outpath))) return 2;
-        if (x->measpath && !(x->meas = ms_open_out(x->measpath))) return 2;
+        if (x->want_out && !x->curve && !(x->out = ms_open_out(x->outpath))) return MS_ERR_INPUT;
+        if (x->measpath && !(x->meas = ms_open_out(x->measpath))) return MS_ERR_INPUT;
     }
     if (x->out && x->shard[0]) fputs(x->shard, x->out);
     if (x->meas && x->shard[0]) fputs(x->shard, x->meas);
@@ -99,15 +96,17 @@ static int open_outputs(runctx *x)
         ms_buf_free(&h);
     }
     if (x->meas) meas_header(x);
-    return 0;
+    return MS_OK;
 }
 
-static int sink(void *ctx, int i, const ms_values *v, const ms_result *r)
+static ms_status empty(void *ctx) { return open_outputs(ctx); }
+
+static ms_status sink(void *ctx, int i, const ms_values *v, const ms_result *r)
 {
     runctx *x = ctx;
     double t0 = x->cm->timing ? ms_now() : 0;
     if (!x->digits) x->digits = v->numdgt;
-    int rc = i == 0 ? open_outputs(x) : 0;
+    ms_status rc = i == 0 ? open_outputs(x) : MS_OK;
     if (rc) return rc;
     i += x->first;
     if (x->curve && x->want_out) {
@@ -146,7 +145,7 @@ static int sink(void *ctx, int i, const ms_values *v, const ms_result *r)
     }
     x->nfail += r->nfail;
     if (x->cm->timing) x->cm->st.t_output += ms_now() - t0 + x->tfmt[(i - x->first) % MS_BATCH_CHUNK];
-    return 0;
+    return MS_OK;
 }
 
 /* MPI: variants first .. first+count-1 on this rank, their rows into memory. */
@@ -156,7 +155,7 @@ static int chunk_work(void *ctx, int first, int count, ms_chunk_out *o)
     x->mem = 1, x->first = first, x->nfail = 0;
     x->out = x->meas = NULL;
     x->mbuf[0] = x->mbuf[1] = NULL, x->mlen[0] = x->mlen[1] = 0;
-    int rc = ms_batch(x->d, x->runs + first, count, 0, format_rows, sink, x, x->cm);
+    int rc = ms_study_batch(x->study, first, count, &x->sinks);
     for (int k = 0; k < 2; k++) {
         FILE *f = k ? x->meas : x->out;
         if (f && fclose(f)) ms_oom();
@@ -173,63 +172,31 @@ static int chunk_write(void *ctx, const ms_chunk_out *o)
     runctx *x = ctx;
     if (!x->first_written) {
         x->first_written = 1;
-        if (x->want_out && !(x->wout = ms_open_out(x->outpath))) return 2;
-        if (x->measpath && !(x->wmeas = ms_open_out(x->measpath))) return 2;
+        if (x->want_out && !(x->wout = ms_open_out(x->outpath))) return MS_ERR_INPUT;
+        if (x->measpath && !(x->wmeas = ms_open_out(x->measpath))) return MS_ERR_INPUT;
     }
     if (x->wout && o->n[0]) fwrite(o->s[0], 1, o->n[0], x->wout);
     if (x->wmeas && o->n[1]) fwrite(o->s[1], 1, o->n[1], x->wmeas);
     x->nfail_all += o->nfail;
-    return 0;
+    return MS_OK;
 }
 
-/* A confirmation run's measures: run i confirms measure i. */
-typedef struct confirmctx {
-    const ms_design *d;
-    ms_common *cm;
-    const double *ref;
-    double *y, *mv;
-    unsigned char *ok, *mok;
-} confirmctx;
-
-static int confirm_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
+/* The Taguchi analysis of a .doe's runs, and its confirmation runs,
+ * written to path ("-": standard output). */
+static ms_status doe_report(runctx *x, const char *path)
 {
-    confirmctx *c = ctx;
-    ms_meas_eval(c->d, v, r, c->mv, c->mok, "the confirmation run", c->ref, c->cm->d);
-    c->y[i] = c->mv[i];
-    c->ok[i] = c->mok[i];
-    return 0;
-}
-
-/* The Taguchi analysis of a .doe's runs, one confirmation run per measure
- * at its predicted optimum, written to path ("-": standard output). */
-static int doe_report(runctx *x, const ms_override *base, int nbase, const char *path)
-{
-    const ms_design *d = x->d;
-    int nm = ms_meas_count(d), rc = 0;
+    int nm = ms_meas_count(x->d);
     ms_doe_analysis a;
-    ms_doe_analyze(d, x->ally, x->allok, nm, &a);
-    int nf = a.nf, nov = nbase + nf;
-    ms_override *ovs = ms_xcalloc((size_t)nm * (size_t)nov + 1, sizeof *ovs);
-    ms_run *runs = ms_xcalloc((size_t)nm + 1, sizeof *runs);
-    for (int j = 0; j < nm; j++) {
-        ms_override *o = ovs + (size_t)j * nov;
-        memcpy(o, base, (size_t)nbase * sizeof *o);
-        ms_doe_optimum(d, x->V, &a, j, o + nbase);
-        runs[j] = (ms_run){o, nov, NULL};
-    }
-    confirmctx c = {d, x->cm, x->ref, ms_xcalloc((size_t)nm + 1, sizeof(double)), ms_xcalloc((size_t)nm + 1, sizeof(double)),
-                    ms_xcalloc((size_t)nm + 1, 1), ms_xcalloc((size_t)nm + 1, 1)};
-    int ok = 1;
-    for (int j = 0; j < nm; j++) ok &= a.best[j * nf] >= 0;
-    if (ok && nm) rc = ms_batch(d, runs, nm, 0, NULL, confirm_sink, &c, x->cm);
+    double *y = ms_xcalloc((size_t)nm + 1, sizeof *y);
+    unsigned char *ok = ms_xcalloc((size_t)nm + 1, 1);
+    ms_status rc = ms_study_doe(x->study, x->ally, x->allok, &a, y, ok);
     FILE *f = rc ? NULL : ms_open_out(path);
     if (f) {
-        ms_doe_write(f, d, x->V, &a, c.y, c.ok, x->digits);
-        if (ms_close_out(f, strcmp(path, "-") ? path : NULL)) rc = 1;
-    } else if (!rc) rc = 2;
-    free(c.y); free(c.mv); free(c.ok); free(c.mok);
-    free(runs);
-    free(ovs);
+        ms_doe_write(f, x->d, x->V, &a, y, ok, x->digits);
+        if (ms_close_out(f, strcmp(path, "-") ? path : NULL)) rc = MS_ERR_IO;
+    } else if (!rc) rc = MS_ERR_INPUT;
+    ms_free(y);
+    ms_free(ok);
     ms_doe_analysis_free(&a);
     return rc;
 }
@@ -245,14 +212,16 @@ static void print_stats(const ms_common *cm)
             s->t_eval, s->t_prep, s->t_load, s->t_factor, s->t_quant, s->t_output);
 }
 
-/* --shard K/N's slice of n variants: its count, its first in *first (all of them without shards). */
-static int slice(int n, int k, int nshard, int *first)
+/* --opt FILE: the .optimize search's history (ms_study_opts.history). */
+static ms_status history(void *ctx, FILE **f)
 {
-    *first = nshard ? (int)((long long)n * (k - 1) / nshard) : 0;
-    return nshard ? (int)((long long)n * k / nshard) - *first : n;
+    const char *path = ctx;
+    if (*f) return ms_close_out(*f, strcmp(path, "-") ? path : NULL) ? MS_ERR_IO : MS_OK;
+    *f = path ? ms_open_out(path) : NULL;
+    return path && !*f ? MS_ERR_INPUT : MS_OK;
 }
 
-int ms_cmd_run(int argc, char **argv)
+ms_status ms_cmd_run(int argc, char **argv)
 {
     const char *deck = NULL, *outpath = NULL, *format = "csv", *measpath = NULL, *doepath = NULL, *optpath = NULL,
                *impath = NULL;
@@ -272,8 +241,8 @@ int ms_cmd_run(int argc, char **argv)
         else if (!strcmp(a, "-D") && more) defs[ndefs++] = argv[++i];
         else if (!strncmp(a, "-D", 2) && a[2]) defs[ndefs++] = a + 2;
         else if (!strcmp(a, "--digits") && more) {
-            if (ms_parse_num(a, argv[++i], &v)) { free(defs); return 2; }
-            if (v != (int)v || v < 1 || v > 17) { fprintf(stderr, "msspice: error: --digits must be 1..17\n"); free(defs); return 2; }
+            if (ms_parse_num(a, argv[++i], &v)) { free(defs); return MS_ERR_INPUT; }
+            if (v != (int)v || v < 1 || v > 17) { fprintf(stderr, "msspice: error: --digits must be 1..17\n"); free(defs); return MS_ERR_INPUT; }
             digits = (int)v;
         } else if (!strcmp(a, "--shard") && more) {
             const char *s = argv[++i];
@@ -282,27 +251,27 @@ int ms_cmd_run(int argc, char **argv)
             if (e1 == s || *e1 != '/' || *e2 || n < 1 || n > 1000000 || k < 1 || k > n) {
                 fprintf(stderr, "msspice: error: --shard takes K/N, 1 <= K <= N (the K-th of N slices), got '%s'\n", s);
                 free(defs);
-                return 2;
+                return MS_ERR_INPUT;
             }
             shard_k = (int)k, shard_n = (int)n;
         } else if (!strcmp(a, "--no-cache")) no_cache = 1;
         else if (!strcmp(a, "--stats")) stats = 1;
         else if (!strcmp(a, "-j") && more) {
-            if (ms_parse_num(a, argv[++i], &v)) { free(defs); return 2; }
-            if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); free(defs); return 2; }
+            if (ms_parse_num(a, argv[++i], &v)) { free(defs); return MS_ERR_INPUT; }
+            if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); free(defs); return MS_ERR_INPUT; }
             threads = (int)v;
         } else if (a[0] == '-' && a[1]) {
             ms_bad_option(a);
             free(defs);
-            return ms_usage(stderr, 2);
+            return ms_usage(stderr, MS_ERR_INPUT);
         } else if (!deck) deck = a;
-        else { fprintf(stderr, "msspice: error: more than one deck given\n"); free(defs); return 2; }
+        else { fprintf(stderr, "msspice: error: more than one deck given\n"); free(defs); return MS_ERR_INPUT; }
     }
-    if (!deck) { free(defs); return ms_usage(stderr, 2); }
+    if (!deck) { free(defs); return ms_usage(stderr, MS_ERR_INPUT); }
     if (strcmp(format, "csv") && strcmp(format, "raw") && strcmp(format, "frd") && strcmp(format, "zma")) {
         fprintf(stderr, "msspice: error: unknown format '%s' (csv, raw, frd or zma)\n", format);
         free(defs);
-        return 2;
+        return MS_ERR_INPUT;
     }
     int meas_to_stdout = measpath && !strcmp(measpath, "-"), doe_to_stdout = doepath && !strcmp(doepath, "-");
     int imp_to_stdout = impath && !strcmp(impath, "-");
@@ -310,16 +279,16 @@ int ms_cmd_run(int argc, char **argv)
         fprintf(stderr, "msspice: error: two outputs ask for standard output: give the others a file (-o FILE, --meas FILE, "
                 "--impulse FILE)\n");
         free(defs);
-        return 2;
+        return MS_ERR_INPUT;
     }
     if ((meas_to_stdout && outpath && !strcmp(outpath, "-")) || (doe_to_stdout && (meas_to_stdout || (outpath && !strcmp(outpath, "-"))))) {
         fprintf(stderr, "msspice: error: %s ask for standard output: give the others a file (-o FILE, --meas FILE)\n",
                 doe_to_stdout ? "--doe - and the sweep or the measures both" : "--meas - and -o - both");
         free(defs);
-        return 2;
+        return MS_ERR_INPUT;
     }
     ms_loaded L;
-    int rc = ms_load(&L, deck, 0);
+    ms_status rc = ms_load(&L, deck, 0);
     ms_common cm;
     ms_common_init(&cm, &L.d);
     ms_settings_env(&cm);
@@ -329,26 +298,23 @@ int ms_cmd_run(int argc, char **argv)
     cm.timing = stats;
     ms_arena *a = ms_arena_new();
     ms_override *base = ms_xcalloc((size_t)ndefs + 1, sizeof *base);
-    ms_variants V = {0};
-    ms_plan P = {0};
+    ms_study S = {0};
     runctx x = {0};
     for (int i = 0; i < ndefs && !rc; i++) {
-        if (ms_parse_define(defs[i], L.design, a, &L.d, &base[i])) rc = 2;
+        if (ms_parse_define(defs[i], L.design, a, &L.d, &base[i])) rc = MS_ERR_INPUT;
         else if (ms_step_is_stepped(L.design, base[i].slot))
             ms_warning(&L.d, NULL, "-D %s: '%s' is stepped, and the .step values replace this one", defs[i],
                        ms_params_name(L.design->params, base[i].slot));
     }
-    if (rc) goto done;
-    if (ms_step_variants(L.design, base, ndefs, &V, &cm)) { rc = 2; goto done; }
+    if (rc || (rc = ms_study_variants(&S, L.design, base, ndefs, &cm))) goto done;
     if (measpath && !ms_meas_count(L.design))
         ms_warning(&L.d, NULL, "--meas: the deck has no .meas lines; the file has the stepped parameters only");
     if (doepath && !ms_doe_given(L.design)) ms_warning(&L.d, NULL, "--doe: the deck has no .doe line; nothing is written");
     if (!doepath && ms_doe_given(L.design))
         ms_note(&L.d, NULL, "the deck's .doe runs are its variants; --doe FILE writes their Taguchi analysis");
-    ms_plan_make(&P, &V, base, ndefs);
-    x.label = P.label;
+    x.study = &S;
     x.d = L.design;
-    x.V = &V;
+    x.V = &S.V;
     x.raw = !strcmp(format, "raw");
     x.curve = !strcmp(format, "frd") ? 1 : !strcmp(format, "zma") ? 2 : 0;
     x.digits = digits;
@@ -357,61 +323,28 @@ int ms_cmd_run(int argc, char **argv)
     x.mok = ms_xcalloc((size_t)ms_meas_count(L.design) + 1, 1);
     x.want_out = (!meas_to_stdout && !doe_to_stdout && !imp_to_stdout) || outpath;
     if (doepath && ms_doe_given(L.design)) {
-        x.ally = ms_xcalloc((size_t)V.n * (size_t)ms_meas_count(L.design) + 1, sizeof *x.ally);
-        x.allok = ms_xcalloc((size_t)V.n * (size_t)ms_meas_count(L.design) + 1, 1);
+        x.ally = ms_xcalloc((size_t)S.V.n * (size_t)ms_meas_count(L.design) + 1, sizeof *x.ally);
+        x.allok = ms_xcalloc((size_t)S.V.n * (size_t)ms_meas_count(L.design) + 1, 1);
     }
     x.outpath = outpath;
     x.measpath = measpath;
-    /* MPI ranks share the variants of .step and .doe, and an .optimize search's batches of evaluations;
-     * a run that needs every variant in one process (the --doe analysis, raw output) or a shard runs
-     * whole on rank 0 */
-    int opt = ms_optimize_given(L.design), spread = ms_mpi_size() > 1 && !opt && !x.ally && !x.raw && !shard_n;
-    if (shard_n && (opt || x.ally || x.raw)) {   /* before any work */
-        ms_error(&L.d, NULL, "--shard: %s", opt ? "an .optimize run is one search, not slices of variants" :
-                 x.raw ? "raw output is not sharded (use csv)" :
-                 "--doe analyses every run: run the shards with --meas, merge them, or run unsharded");
-        rc = 2;
-        goto done;
-    }
-    if (ms_mpi_size() > 1 && !spread && !opt) {
-        if (ms_mpi_rank()) goto done;
-        ms_note(&L.d, NULL, "%s runs on rank 0 alone: MPI ranks share the variants of .step and .doe and the "
-                "evaluations of .optimize", x.ally ? "a run with --doe" : x.raw ? "raw output" : "a shard");
-    }
-    if (ms_meas_uses_ref(L.design) && !opt && !spread) {
-        /* the reference's FEA model beside the first variants', in worker processes */
-        int sfirst, scount = slice(V.n, shard_k, shard_n, &sfirst);
-        ms_run *both = ms_xmalloc(sizeof *both * (size_t)(scount + 1));
-        both[0] = (ms_run){base, ndefs, NULL};
-        memcpy(both + 1, P.runs + sfirst, sizeof *both * (size_t)scount);
-        ms_batch_ahead(L.design, both, 1 + scount, &cm);
-        ms_free(both);
-    }
-    if ((rc = ms_plan_ref(L.design, base, ndefs, &x.ref, &cm))) goto done;   /* ref(): the deck's own values, once */
-    if (opt) {
-        /* the search, then its start and its optimum as the two variants of the output */
-        FILE *h = optpath && !ms_mpi_rank() ? ms_open_out(optpath) : NULL;
-        int go = !(optpath && !ms_mpi_rank() && !h);
-        ms_mpi_bcast(&go, sizeof go);   /* the other ranks serve the search only if rank 0 starts it */
-        if (!go) { rc = 2; goto done; }
-        ms_variants O;
-        int orc = ms_optimize_run(L.design, base, ndefs, x.ref, h, &O, &cm);
-        if (ms_mpi_rank()) { rc = 0; goto done; }   /* it served rank 0's search; rank 0 writes */
-        if (h && ms_close_out(h, strcmp(optpath, "-") ? optpath : NULL) && !orc) orc = 1;
-        if (orc) { rc = orc < 0 ? 2 : orc; goto done; }
-        ms_plan_free(&P);
-        ms_variants_free(&V);
-        V = O;
-        ms_plan_make(&P, &V, base, ndefs);
-        x.label = P.label;
-    } else if (optpath) ms_warning(&L.d, NULL, "--opt: the deck has no .optimize line; nothing is written");
-    if (x.curve && V.n > 1) {
+    ms_study_opts so = {shard_k, shard_n, x.ally || x.raw, x.ally ? "a run with --doe" : "raw output",
+                        x.raw ? "raw output is not sharded (use csv)" :
+                        "--doe analyses every run: run the shards with --meas, merge them, or run unsharded",
+                        history, (void *)optpath};
+    if (!optpath) so.history = NULL;
+    if ((rc = ms_study_plan(&S, &so)) || S.idle) goto done;
+    if (optpath && !ms_optimize_given(L.design))
+        ms_warning(&L.d, NULL, "--opt: the deck has no .optimize line; nothing is written");
+    x.label = S.P.label;
+    x.ref = S.ref;
+    if (x.curve && S.V.n > 1) {
         ms_error(&L.d, NULL, "--format %s: a curve file holds one response, and the deck has %d variants (run one, with -D)",
-                 format, V.n);
-        rc = 2;
+                 format, S.V.n);
+        rc = MS_ERR_INPUT;
         goto done;
     }
-    int first, count = slice(V.n, shard_k, shard_n, &first);
+    int first = S.first, count = S.count;
     if (shard_n) {
         /* the K-th of N contiguous slices; each file opens with a record of the deck and the slice (and its
          * last line says it is complete), which msspice merge checks */
@@ -419,20 +352,19 @@ int ms_cmd_run(int argc, char **argv)
         for (int i = 0; i < ndefs; i++) h = ms_hash_str(h, defs[i]);
         h = ms_hash(h, &digits, sizeof digits);
         snprintf(x.shard, sizeof x.shard, "# msspice shard %d/%d deck=%016llx first=%d count=%d total=%d\n", shard_k,
-                 shard_n, (unsigned long long)h, first, count, V.n);
+                 shard_n, (unsigned long long)h, first, count, S.V.n);
         x.first = first;
     }
     x.npts = -1;
-    if (spread) {
-        x.runs = P.runs;
-        rc = ms_mpi_run(V.n, chunk_work, chunk_write, &x);
+    x.sinks = (ms_study_sink){format_rows, sink, empty, chunk_work, chunk_write, x.raw || x.curve, &x};
+    rc = ms_study_run(&S, &x.sinks);
+    if (S.spread) {
         x.nfail = x.nfail_all;
         x.out = x.wout, x.meas = x.wmeas;   /* closed below like a serial run's */
         if (ms_mpi_rank()) goto done;
-    } else
-        rc = count ? ms_batch(L.design, P.runs + first, count, x.raw || x.curve, format_rows, sink, &x, &cm) : open_outputs(&x);
+    }
     if (!rc && impath && count && !ms_mpi_rank())
-        rc = ms_write_impulse(L.design, P.runs + first, count, &V, first, impath, x.digits ? x.digits : 10, &cm);
+        rc = ms_write_impulse(L.design, S.P.runs + first, count, &S.V, first, impath, x.digits ? x.digits : 10, &cm);
     if (!rc && shard_n) {   /* what the shard holds, which msspice merge holds it to */
         if (x.out && x.npts >= 0)
             fprintf(x.out, "# msspice shard %d/%d end rows=%ld points=%d\n", shard_k, shard_n, x.nrows, x.npts);
@@ -440,22 +372,20 @@ int ms_cmd_run(int argc, char **argv)
                                 x.npts == -1 ? "0" : "mixed");
         if (x.meas) fprintf(x.meas, "# msspice shard %d/%d end rows=%d points=1\n", shard_k, shard_n, count);
     }
-    if (!rc && x.ally) rc = doe_report(&x, base, ndefs, doepath);
-    if (!rc && x.nfail) rc = 1;
+    if (!rc && x.ally) rc = doe_report(&x, doepath);
+    if (!rc && x.nfail) rc = MS_ERR_SOLVE;
 done:
-    if (ms_close_out(x.out, outpath) && !rc) rc = 1;
-    if (ms_close_out(x.meas, meas_to_stdout ? NULL : measpath) && !rc) rc = 1;
+    if (ms_close_out(x.out, outpath) && !rc) rc = MS_ERR_IO;
+    if (ms_close_out(x.meas, meas_to_stdout ? NULL : measpath) && !rc) rc = MS_ERR_IO;
     if (stats) print_stats(&cm);
-    ms_plan_free(&P);
     free(x.mv);
     free(x.mok);
     free(x.ally);
     free(x.allok);
-    free(x.ref);
     for (int i = 0; i < MS_BATCH_CHUNK; i++) ms_buf_free(&x.rows[i]);
+    ms_study_free(&S);
     free(base);
     free(defs);
-    ms_variants_free(&V);
     ms_common_free(&cm);
     ms_arena_free(&a);
     ms_loaded_free(&L);

@@ -24,7 +24,7 @@ typedef struct spinctx {
     int digits;
 } spinctx;
 
-static int sink(void *ctx, int i, const ms_values *v, const ms_result *r)
+static ms_status sink(void *ctx, int i, const ms_values *v, const ms_result *r)
 {
     spinctx *x = ctx;
     int dg = x->digits ? x->digits : v->numdgt;
@@ -45,7 +45,7 @@ static int sink(void *ctx, int i, const ms_values *v, const ms_result *r)
         }
         fputc('\n', x->out);
     }
-    return 0;
+    return MS_OK;
 }
 
 /* The deck's first printed spl() with its sources. */
@@ -58,7 +58,7 @@ static const ms_print *first_spl(const ms_design *d)
     return NULL;
 }
 
-int ms_cmd_spin(int argc, char **argv)
+ms_status ms_cmd_spin(int argc, char **argv)
 {
     const char *deck = NULL, *outpath = NULL, *dist = NULL;
     int threads = 0;
@@ -67,19 +67,19 @@ int ms_cmd_spin(int argc, char **argv)
         if (!strcmp(argv[i], "-o") && i + 1 < argc) outpath = argv[++i];
         else if (!strcmp(argv[i], "-r") && i + 1 < argc) {
             dist = argv[++i];
-            if (ms_parse_si("-r", dist, "m", &v)) return 2;
-            if (!(v > 0)) { fprintf(stderr, "msspice: error: -r must be a positive distance (m)\n"); return 2; }
+            if (ms_parse_si("-r", dist, "m", &v)) return MS_ERR_INPUT;
+            if (!(v > 0)) { fprintf(stderr, "msspice: error: -r must be a positive distance (m)\n"); return MS_ERR_INPUT; }
         } else if (!strcmp(argv[i], "-j") && i + 1 < argc) {
-            if (ms_parse_num("-j", argv[++i], &v)) return 2;
-            if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); return 2; }
+            if (ms_parse_num("-j", argv[++i], &v)) return MS_ERR_INPUT;
+            if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); return MS_ERR_INPUT; }
             threads = (int)v;
         } else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option(argv[i]);
         else if (!deck) deck = argv[i];
-        else { fprintf(stderr, "msspice: error: more than one deck given\n"); return 2; }
+        else { fprintf(stderr, "msspice: error: more than one deck given\n"); return MS_ERR_INPUT; }
     }
-    if (!deck) return ms_usage(stderr, 2);
+    if (!deck) return ms_usage(stderr, MS_ERR_INPUT);
     ms_loaded L;
-    int rc = ms_load(&L, deck, 0);
+    ms_status rc = ms_load(&L, deck, 0);
     if (rc) { ms_loaded_free(&L); return rc; }
     ms_design *d = L.design;
     const ms_print *p = first_spl(d);
@@ -87,7 +87,7 @@ int ms_cmd_spin(int argc, char **argv)
         fprintf(stderr, "%s: error: msspice spin needs a printed spl() naming the sources (spl(woofer, tweeter, r=2))\n",
                 deck);
         ms_loaded_free(&L);
-        return 2;
+        return MS_ERR_INPUT;
     }
     if (!dist) dist = p->dist_text ? p->dist_text : "2";
     int ns = p->nelem, nargs = ns + 3;
@@ -106,14 +106,14 @@ int ms_cmd_spin(int argc, char **argv)
             int deg = 10 * a <= 180 ? 10 * a : 10 * a - 360;
             snprintf(aarg, sizeof aarg, "angle=%d", deg);
             snprintf(parg, sizeof parg, "phi=%d", o ? 90 : 0);
-            if (!(orb[o][a] = ms_print_bind(d, "spl", args, loc, nargs, &p->loc, &L.d))) rc = 2;
+            if (!(orb[o][a] = ms_print_bind(d, "spl", args, loc, nargs, &p->loc, &L.d))) rc = MS_ERR_INPUT;
             else ms_print_add(d, orb[o][a], 1);
         }
     spinctx x = {.digits = 0};
     ms_common cm;
     ms_common_init(&cm, &L.d);
     cm.threads = threads;
-    if (!rc && !(x.out = ms_open_out(outpath))) rc = 2;
+    if (!rc && !(x.out = ms_open_out(outpath))) rc = MS_ERR_INPUT;
     if (!rc) {
         for (int o = 0; o < 2; o++)
             for (int a = 0; a < FLD_SPIN_N; a++) x.col[o][a] = orb[o][a]->col0;
@@ -121,7 +121,7 @@ int ms_cmd_spin(int argc, char **argv)
               "spl(side),spl(rear)\n", x.out);
         ms_run run = {NULL, 0, NULL};
         rc = ms_batch(d, &run, 1, 0, NULL, sink, &x, &cm);
-        if (ms_close_out(x.out, outpath) && !rc) rc = 1;
+        if (ms_close_out(x.out, outpath) && !rc) rc = MS_ERR_IO;
     }
     free(args);
     free(loc);

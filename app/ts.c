@@ -67,33 +67,33 @@ static int report(FILE *f, const ms_values *v, int digits, ms_diag *d)
     return nf < 0 ? -1 : n + nf;
 }
 
-int ms_cmd_ts(int argc, char **argv)
+ms_status ms_cmd_ts(int argc, char **argv)
 {
     const char *deck = NULL, *outpath = NULL;
     for (int i = 0; i < argc; i++) {
         if (!strcmp(argv[i], "-o") && i + 1 < argc) outpath = argv[++i];
         else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option(argv[i]);
         else if (!deck) deck = argv[i];
-        else { fprintf(stderr, "msspice: error: more than one deck given\n"); return 2; }
+        else { fprintf(stderr, "msspice: error: more than one deck given\n"); return MS_ERR_INPUT; }
     }
-    if (!deck) return ms_usage(stderr, 2);
+    if (!deck) return ms_usage(stderr, MS_ERR_INPUT);
     ms_loaded L;
-    int rc = ms_load(&L, deck, MS_ELAB_NO_ANALYSIS);
+    ms_status rc = ms_load(&L, deck, MS_ELAB_NO_ANALYSIS);
     if (!rc) {
         ms_common cm;
         ms_common_init(&cm, &L.d);
         ms_settings_env(&cm);
         ms_values *v = ms_design_eval(L.design, NULL, 0, &cm);
         FILE *out = ms_open_out(outpath);
-        if (!out) rc = 2;
+        if (!out) rc = MS_ERR_INPUT;
         else {
             int n = v->nerr ? -1 : report(out, v, v->numdgt, &L.d);
-            if (n < 0) rc = 2;
+            if (n < 0) rc = MS_ERR_INPUT;
             else if (!n) {
                 fprintf(stderr, "%s: error: no YDRIVER and no FEA diaphragm (YZFEA2, YZFEA) in the deck\n", deck);
-                rc = 2;
+                rc = MS_ERR_INPUT;
             }
-            if (ms_close_out(out, outpath) && !rc) rc = 1;
+            if (ms_close_out(out, outpath) && !rc) rc = MS_ERR_IO;
         }
         ms_values_free(&v);
         ms_common_free(&cm);

@@ -41,12 +41,12 @@ static ms_values *eval_quiet(const ms_design *d, const ms_run *ru, const ms_comm
 }
 
 /* The first variant with bad values, evaluated again to report them. */
-static int report_bad(const ms_design *d, const ms_run *ru, ms_common *cm)
+static ms_status report_bad(const ms_design *d, const ms_run *ru, ms_common *cm)
 {
     ms_values *v = ms_design_eval(d, ru->ov, ru->nov, cm);
     ms_values_free(&v);
     if (ru->label) ms_note(cm->d, NULL, "in variant %s", ru->label);
-    return 2;
+    return MS_ERR_INPUT;
 }
 
 static void check_one(const ms_design *d, const ms_run *runs, int i, const ms_common *cm, int *first_bad,
@@ -119,16 +119,17 @@ void ms_batch_ahead(const ms_design *d, const ms_run *runs, int n, ms_common *cm
     ms_free(vals);
 }
 
-int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
-             ms_common *cm)
+static ms_status batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
+                       ms_common *cm)
 {
     double t0 = cm->timing ? ms_now() : 0;
     if (!cm->store) cm->store = ms_store_new();   /* before the checks: their area() calls memoise in it */
-    if (n > 1 && check_all(d, runs, n, cm)) return 2;
+    if (n > 1 && check_all(d, runs, n, cm)) return MS_ERR_INPUT;
     ms_topo *t = ms_topo_build(d, cm);
-    if (!t) return 2;
+    if (!t) return MS_ERR_INPUT;
     if (cm->timing) cm->st.t_eval += ms_now() - t0;
-    int nt = ms_common_threads(cm), rc = 0, bs = ms_ac_block_size(cm);
+    int nt = ms_common_threads(cm), bs = ms_ac_block_size(cm);
+    ms_status rc = MS_OK;
     ms_ac_work **work = ms_xcalloc((size_t)nt, sizeof *work);
     for (int i = 0; i < nt; i++) work[i] = ms_ac_work_new(t, cm);
     ms_store *store = cm->store;
@@ -151,7 +152,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
         } else {
             int before = cm->d->nerr;
             vals[0] = ms_design_eval(d, runs[0].ov, runs[0].nov, cm);
-            if (cm->d->nerr != before) rc = 2;
+            if (cm->d->nerr != before) rc = MS_ERR_INPUT;
         }
         if (cm->timing) cm->st.t_eval += ms_now() - ta;
         if (!rc && nt > 1) solve_ahead(vals, nc, nt, cm, store);
@@ -159,9 +160,8 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
             const ms_run *ru = &runs[c0 + j];
             double tb = cm->timing ? ms_now() : 0;
             ms_progress_prep_begin(&cm->prog);
-            if (ms_values_prepare(vals[j], cm, store)) {   /* a model that does not build is bad input */
+            if ((rc = ms_values_prepare(vals[j], cm, store))) {   /* a model that does not build is bad input */
                 if (ru->label) ms_note(cm->d, NULL, "in variant %s", ru->label);
-                rc = 2;
                 break;
             }
             ms_progress_prep_end(&cm->prog);
@@ -204,17 +204,17 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
                 }
             }
             ms_free(pc);
-            int prc = 0;
+            ms_status prc = MS_OK;
             if (nt == 1)
                 for (int j = 0; j < nc && !prc; j++) {
                     ms_ac_finish(vals[j], &res[j]);
-                    prc = pre ? pre(ctx, c0 + j, vals[j], &res[j]) : 0;
+                    prc = pre ? pre(ctx, c0 + j, vals[j], &res[j]) : MS_OK;
                 }
             else {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
                 for (int j = 0; j < nc; j++) {
                     ms_ac_finish(vals[j], &res[j]);
-                    int r = pre ? pre(ctx, c0 + j, vals[j], &res[j]) : 0;
+                    ms_status r = pre ? pre(ctx, c0 + j, vals[j], &res[j]) : MS_OK;
                     if (r) {
 #pragma omp critical
                         prc = prc ? prc : r;
@@ -225,7 +225,7 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
             for (int j = 0; j < nc && !rc; j++) {
                 ms_ac_report(vals[j], &res[j], runs[c0 + j].label, cm->d, told);
                 cm->st.variants++;
-                rc = sink ? sink(ctx, c0 + j, vals[j], &res[j]) : 0;
+                rc = sink ? sink(ctx, c0 + j, vals[j], &res[j]) : MS_OK;
             }
             cm->prog.done = c0 + nc;
         }
@@ -243,4 +243,10 @@ int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink 
     ms_free(told);
     ms_topo_free(&t);
     return rc;
+}
+
+ms_status ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
+                   ms_common *cm)
+{
+    return ms_common_fail(cm, batch(d, runs, n, want_x, pre, sink, ctx, cm));
 }

@@ -21,14 +21,15 @@ typedef struct ms_run {
  * order, and only for what is thread safe (formatting its output, into
  * storage of its own: i % MS_BATCH_CHUNK is free to use); then `sink`, for
  * i = 0, 1, ... in order, after the variant's messages are reported.
- * Nonzero from either stops the batch with that status. */
-typedef int (*ms_sink)(void *ctx, int i, const ms_values *v, const ms_result *r);
+ * An error from either stops the batch with that status. */
+typedef ms_status (*ms_sink)(void *ctx, int i, const ms_values *v, const ms_result *r);
 
-/* Returns 0; 2 if a variant's values are bad or its models do not build
- * (reported); or the sink's status. want_x keeps the unknowns in the
- * results (raw output). pre may be NULL. */
-int ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
-             ms_common *cm);
+/* MS_OK; MS_ERR_INPUT if a variant's values are bad or its models do not
+ * build (reported); or the sink's status; kept as the run's (cm->status)
+ * too. want_x keeps the unknowns in the results (raw output). pre may be
+ * NULL. */
+ms_status ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
+                   ms_common *cm);
 /* The FEA models of runs (the first chunk of them), solved ahead in worker
  * processes into the run's store (cm->store) and reported nothing: for a
  * batch that will run them after another (the reference design a ref()

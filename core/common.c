@@ -24,6 +24,12 @@ int ms_common_threads(const ms_common *cm)
 #endif
 }
 
+ms_status ms_common_fail(ms_common *cm, ms_status st)
+{
+    cm->status = ms_status_join(cm->status, st);
+    return st;
+}
+
 void ms_common_free(ms_common *cm)
 {
     ms_store_free(&cm->store);

@@ -5,6 +5,7 @@
 #define MS_COMMON_H
 #include "../util/diag.h"
 #include "progress.h"
+#include "status.h"
 
 typedef struct ms_stats {
     long variants;               /* variants solved */
@@ -44,6 +45,8 @@ typedef struct ms_common {
      * the first evaluation, core/validity.h; NULL: every evaluation says it) */
     unsigned char *validity_told;
     const void *validity_design; /* the design it is for */
+    /* the run's status: MS_OK, or the first error its steps returned */
+    ms_status status;
     /* statistics */
     ms_stats st;
     ms_progress prog;
@@ -53,6 +56,8 @@ void ms_common_init(ms_common *cm, ms_diag *d);
 /* The run's thread count: its setting, or OpenMP's default (1 without
  * OpenMP); what its threads and its FEA solver processes number. */
 int ms_common_threads(const ms_common *cm);
+/* Records st as the run's status unless an error came first; returns st. */
+ms_status ms_common_fail(ms_common *cm, ms_status st);
 /* Releases the store and the cache directory's name. */
 void ms_common_free(ms_common *cm);
 /* Wall-clock seconds (monotonic), for timings and progress. */

@@ -310,7 +310,7 @@ int ms_eval_model(const ms_modelcard *mc, ms_eval *ev, ms_kv *kv, ms_modelval *m
     return ev->d->nerr - before;
 }
 
-int ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev)
+ms_status ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev)
 {
     double *p = (double *)e->p;
     int bad = 0;
@@ -319,9 +319,8 @@ int ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev)
         for (int id = q->id; id < top; id++)
             if (q->type == MS_P_REAL && de->given[id] && value(&de->pv[id], ev, &p[id])) bad++;
     }
-    if (bad) return bad;
-    if ((bad = check_ranges(e, de->pv, ev->d))) return bad;
-    return e->type->check ? e->type->check(e, ev->d) : 0;
+    if (bad || check_ranges(e, de->pv, ev->d)) return MS_ERR_INPUT;
+    return e->type->check ? e->type->check(e, ev->d) : MS_OK;
 }
 
 int ms_eval_sweep(const ms_sweepspec *sp, ms_eval *ev, double **f)
@@ -451,14 +450,15 @@ static void free_priv(ms_values *v)
     }
 }
 
-int ms_values_prepare(ms_values *v, ms_common *cm, ms_store *store)
+ms_status ms_values_prepare(ms_values *v, ms_common *cm, ms_store *store)
 {
     ms_prep pp = {v, cm, store, cm->d};
     for (int i = 0; i < v->d->elems.n; i++) {
         ms_elem *e = &v->el[i];
-        if (e->type->derive && e->type->derive(e, &pp)) return -1;
+        ms_status st = e->type->derive ? e->type->derive(e, &pp) : MS_OK;
+        if (st) return st;
     }
-    return 0;
+    return MS_OK;
 }
 
 void ms_values_plan(ms_values *v, ms_common *cm, ms_store *store, ms_ahead *a)

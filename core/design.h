@@ -188,12 +188,14 @@ void ms_eval_medium(const ms_design *d, ms_eval *ev, ms_medium *m, int *numdgt);
 void ms_eval_calls(const ms_calls *c, ms_eval *ev);
 int ms_eval_model(const ms_modelcard *mc, ms_eval *ev, ms_kv *kv /* mc->n */, ms_modelval *out);
 /* e: an instance of de with room for its values (e->p), its references
- * (NULL when unresolved) and its medium: values, ranges, the type's check. */
-int ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev);
+ * (NULL when unresolved) and its medium: values, ranges, the type's check.
+ * MS_OK, or MS_ERR_INPUT after reporting. */
+ms_status ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev);
 int ms_eval_sweep(const ms_sweepspec *sp, ms_eval *ev, double **f /* malloc'ed */);
 
-/* Runs each element's derive (FEA tables) for this variant. 0 or -1. */
-int ms_values_prepare(ms_values *v, ms_common *cm, ms_store *store);
+/* Runs each element's derive (FEA tables) for this variant: MS_OK, or the
+ * first one's error (reported). */
+ms_status ms_values_prepare(ms_values *v, ms_common *cm, ms_store *store);
 /* Each element's plan: the work its derive can have done in worker processes. */
 void ms_values_plan(ms_values *v, ms_common *cm, ms_store *store, ms_ahead *a);
 void ms_values_free(ms_values **v);

@@ -6,13 +6,17 @@
  *   check   once per variant: validate the values;
  *   derive  once per variant: precompute from the values (YZFEA: Z(f) at
  *           every point of the variant's sweep);
- *   ac_load once per point: add values into the reserved slots. */
+ *   ac_load once per point: add values into the reserved slots.
+ * check and derive return a status (core/status.h), MS_OK or the error
+ * after reporting it at the element's line; ac_load cannot fail: what
+ * could make a point unsolvable was found by check and derive. */
 #ifndef MS_EL_H
 #define MS_EL_H
 #include <complex.h>
 #include "../util/diag.h"
 #include "../util/kv.h"
 #include "stamp.h"
+#include "status.h"
 
 typedef struct ms_elem ms_elem;
 typedef struct ms_values ms_values;        /* one evaluated variant (core/design.h) */
@@ -187,10 +191,12 @@ typedef struct ms_elem_type {
      * card's sval, given and ploc as bound. 0, or -1 after reporting. */
     int (*file_values)(const char *const *sval, const unsigned char *given, const ms_loc *ploc, ms_diag *d,
                        double *v, const char **word);
-    /* Validate one variant's values; report with ms_error, return errors. */
-    int (*check)(const ms_elem *, ms_diag *);
-    /* Per-variant precomputation into e->priv; 0 or -1 (reported). */
-    int (*derive)(ms_elem *, const ms_prep *);
+    /* Validate one variant's values: MS_OK, or MS_ERR_INPUT after
+     * reporting each error with ms_error. */
+    ms_status (*check)(const ms_elem *, ms_diag *);
+    /* Per-variant precomputation into e->priv: MS_OK, or the error after
+     * reporting it (MS_ERR_INPUT: a model that does not build). */
+    ms_status (*derive)(ms_elem *, const ms_prep *);
     /* Before derive, with the other variants of a chunk: the work derive
      * will do that can be done in a worker process (an FEA solve), added to
      * the jobs; derive then finds its outcome in the run's store. NULL: none. */
@@ -198,7 +204,7 @@ typedef struct ms_elem_type {
     /* Reserve matrix slots (the branches e->br are numbered already). */
     int (*setup)(ms_elem *, ms_stamp *);
     /* Add this element's values at angular frequency omega (point k of the sweep). */
-    int (*ac_load)(const ms_elem *, ms_stamp *, double omega, int k);
+    void (*ac_load)(const ms_elem *, ms_stamp *, double omega, int k);
     /* Add the derivative with respect to omega of what ac_load adds, into the
      * same slots and right-hand side: 0, or -1 where it has none (a table of
      * the sweep's points without one). NULL: none either. el_dload_none
@@ -240,8 +246,9 @@ typedef struct ms_elem_type {
 typedef struct ms_model_type {
     const char *name;            /* "shell63" */
     const char *help;
-    /* Validate one variant's card; report at the keys' locations, return errors. */
-    int (*check)(const ms_modelval *, ms_diag *);
+    /* Validate one variant's card: MS_OK, or MS_ERR_INPUT after reporting
+     * at the keys' locations. */
+    ms_status (*check)(const ms_modelval *, ms_diag *);
     /* The radiating area of one variant's card (area(NAME) in expressions), memoised in the run's
      * store (NULL: none): 0 or -1 (reported). */
     int (*area)(const ms_modelval *, ms_diag *, ms_store *, double *out);

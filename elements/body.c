@@ -183,10 +183,10 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *d)
     return nerr;
 }
 
-static int check(const ms_modelval *m, ms_diag *d)
+static ms_status check(const ms_modelval *m, ms_diag *d)
 {
     card c;
-    return read_card(m, &c, d);
+    return read_card(m, &c, d) ? MS_ERR_INPUT : MS_OK;
 }
 
 static const char *const file_keys[] = {"mesh", NULL};

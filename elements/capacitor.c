@@ -44,24 +44,24 @@ static double capacitance(const ms_elem *e)
     return e->p[P_C] * (e->given[P_SCALE] ? e->p[P_SCALE] : 1) * (e->given[P_M] ? e->p[P_M] : 1);
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
-    if (e->given[P_C] || e->given[P_MODEL]) return 0;
+    if (e->given[P_C] || e->given[P_MODEL]) return MS_OK;
     ms_error(d, &e->loc, "capacitor '%s' needs a capacitance: a value or a .model of type C", e->name);
-    return 1;
+    return MS_ERR_INPUT;
 }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     const ms_modelval *m;
-    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return 0;
+    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return MS_OK;
     double c;
     if (e->given[P_C]) c = e->p[P_C];
     else if (el_model_num(m, "cap", &c)) {
         if (!e->given[P_L]) {
             ms_error(pp->d, &e->loc, "capacitor '%s' has no capacitance: give a value, the model's cap=, or l= (and w=) "
                      "with its cj or cjsw", e->name);
-            return -1;
+            return MS_ERR_INPUT;
         }
         double cj = 0, cjsw = 0, narrow = 0, shrt = 0, w = 10e-6, thick = 0, di = 3.9;
         const double eps0 = 8.854187817620389e-12;   /* ngspice's, 1/(mu0 c^2) with mu0 = 4 pi 1e-7 */
@@ -79,7 +79,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
         c = cj * le * we + 2 * cjsw * (le + we);
     }
     double mult = (e->given[P_SCALE] ? e->p[P_SCALE] : 1) * (e->given[P_M] ? e->p[P_M] : 1);
-    return el_passive_store(e, pp, m, tids, c, mult, "capacitance", 1);
+    return el_passive_store(e, pp, m, tids, c, mult, "capacitance", 1) ? MS_ERR_INPUT : MS_OK;
 }
 
 static int setup(ms_elem *e, ms_stamp *s)
@@ -103,10 +103,9 @@ static double complex admittance(const ms_elem *e, double omega)
     return m * (y + (g[P_CPAR] ? I * omega * e->p[P_CPAR] : 0));
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     ms_stamp_y4(s, e->slot, admittance(e, omega));
-    return 0;
 }
 
 /* d(admittance)/domega: the same chain differentiated (y = 1/z, z = 1/yc
@@ -146,11 +145,11 @@ const ms_elem_type el_capacitor = {
     .destroy = el_passive_destroy,
 };
 
-static int model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *d)
 {
     static const char *const keys[] = {"cap", "cj", "cjsw", "narrow", "short", "defw", "di", "thick", "tc1", "tc2",
                                        "tnom", "bv_max", NULL};
-    return el_model_check_keys(m, keys, d);
+    return el_model_check_keys(m, keys, d) ? MS_ERR_INPUT : MS_OK;
 }
 
 const ms_model_type el_model_c = {

@@ -53,7 +53,7 @@ static int fill_of(const ms_elem *e, el_fill *f)
     return n;
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     int n = el_fill_check(e, d, P_FILL, -1, P_PHI, -1, -1, P_LAMT);
     if (e->given[P_FRAC] && !e->given[P_FILL]) {
@@ -69,7 +69,7 @@ static int check(const ms_elem *e, ms_diag *d)
         ms_error(d, &e->ploc[P_FB], "cavity '%s': fb= is where ql= and qa= hold, and the card has neither", e->name);
         n++;
     }
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
 int el_cavity_losses(const ms_elem *e, const ms_elem *all, int n, ms_diag *d, double *rab, double *ral)
@@ -84,16 +84,16 @@ int el_cavity_losses(const ms_elem *e, const ms_elem *all, int n, ms_diag *d, do
     return 0;
 }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     e->priv = NULL;
-    if (!e->given[P_QL] && !e->given[P_QA]) return 0;
+    if (!e->given[P_QL] && !e->given[P_QA]) return MS_OK;
     cavloss l;
-    if (el_cavity_losses(e, pp->v->el, pp->v->d->elems.n, pp->d, &l.rab, &l.ral)) return -1;
+    if (el_cavity_losses(e, pp->v->el, pp->v->d->elems.n, pp->d, &l.rab, &l.ral)) return MS_ERR_INPUT;
     cavloss *m = ms_xmalloc(sizeof *m);
     *m = l;
     e->priv = m;
-    return 0;
+    return MS_OK;
 }
 
 static void destroy(ms_elem *e) { ms_free(e->priv); e->priv = NULL; }
@@ -114,10 +114,9 @@ static double complex z(const ms_elem *e, double w)
     return l->ral > 0 ? el_par(zc, l->ral) : zc;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     el_z_load(e, s, z(e, w));
-    return 0;
 }
 
 /* Without a fill, zc = (1 + j/q)/(j w C) goes as 1/w, and the box losses

@@ -21,11 +21,10 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     ms_stamp_add(s, e->slot[0], gain(e));
     ms_stamp_add(s, e->slot[1], -gain(e));
-    return 0;
 }
 
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)

@@ -16,11 +16,10 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     el_load_branch(s, e->slot);
     ms_stamp_add(s, e->slot[4], -e->p[P_R]);
-    return 0;
 }
 
 const ms_elem_type el_ccvs = {

@@ -201,14 +201,14 @@ static int check_form(const ms_elem *e, ms_diag *d)
     return n;
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     int n = check_form(e, d) + el_either(e, d, P_SD, P_A, "sd", "a");
     int m = coil_model(e);
     if (m < 0) {
         ms_error(d, &e->ploc[P_MODEL], "driver '%s': unknown coil model '%s' (rle, lr2 or semi)", e->name,
                  e->sval[P_MODEL]);
-        return n + 1;
+        return MS_ERR_INPUT;
     }
     if (m == EL_COIL_LR2 && (!e->given[P_L2] || !e->given[P_R2])) {
         ms_error(d, &e->loc, "driver '%s': model=lr2 needs l2 and r2", e->name);
@@ -230,15 +230,15 @@ static int check(const ms_elem *e, ms_diag *d)
                  "a^3/3 = %g kg", e->name, mv.mms, air_load2(e));
         n++;
     }
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
 /* A side node loaded by a YCAVITY and by no YRADIATOR gets its air load back. */
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     e->priv = NULL;
     int sheet = datasheet(e);
-    if (!e->given[P_MMS] && !sheet) return 0;
+    if (!e->given[P_MMS] && !sheet) return MS_OK;
     static const char *const names[2] = {"front", "rear"};
     static const el_airload_text mms_txt = {"mms= includes", "mms", "give mmd= (the diaphragm and coil alone)"};
     static const el_airload_text sheet_txt = {"fs= and vas= (free-air values) include", "their Mms",
@@ -250,7 +250,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
         *m = add;
         e->priv = m;
     }
-    return 0;
+    return MS_OK;
 }
 
 static void destroy(ms_elem *e) { ms_free(e->priv); e->priv = NULL; }
@@ -338,7 +338,7 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     mechvals m;
     mech(e, &m);
@@ -353,7 +353,6 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     ms_stamp_add(s, e->slot[9], sd);
     ms_stamp_add(s, e->slot[10], -sd);
     ms_stamp_add(s, e->slot[11], sd);
-    return 0;
 }
 
 /* i: coil current; u: diaphragm velocity; q: volume velocity out of front;

@@ -69,7 +69,7 @@ static const ms_param params[] = {
 
 static int minimum(const ms_elem *e) { return e->sval[P_PHASE] && !strcmp(e->sval[P_PHASE], "minimum"); }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     int n = 0;
     const char *ph = e->sval[P_PHASE];
@@ -96,7 +96,7 @@ static int check(const ms_elem *e, ms_diag *d)
                      id == P_LSLOPE ? "lslope" : "hslope");
             n++;
         }
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
 /* ---- the files, read once a run ---- */
@@ -243,10 +243,10 @@ static void extend(const frdcurve *fc, double f, double *lev, double *ph, double
     *dph = top ? fc->dph_hi * 2 * M_PI * f : 0;
 }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     const frdset *s = load(e, pp);
-    if (!s) return -1;
+    if (!s) return MS_ERR_INPUT;
     const ms_sweep *sw = ms_prep_sweep(pp);
     int n = sw->n, ext = pp->cm && pp->cm->impulse;
     frdtab *t = ms_xcalloc(1, sizeof *t);
@@ -290,7 +290,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
     }
     ms_free(f), ms_free(idx), ms_free(lv);
     e->priv = t;
-    return rc;
+    return rc ? MS_ERR_INPUT : MS_OK;
 }
 
 /* Level and phase of plane q at the signed angle a (degrees), at point k:

@@ -19,13 +19,12 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     el_load_branch(s, e->slot);
     el_load_branch(s, e->slot + 4);
     ms_stamp_add(s, e->slot[8], e->p[P_R]);   /* v_p + r i_s = 0 */
     ms_stamp_add(s, e->slot[9], -e->p[P_R]);  /* v_s - r i_p = 0 */
-    return 0;
 }
 
 const ms_elem_type el_gyrator = {

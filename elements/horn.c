@@ -38,15 +38,15 @@ static int flare_of(const ms_elem *e, el_flare *f, char *msg, size_t n)
     return el_flare_init(f, el_flare_kind(e->sval[P_FLARE]), e->p[P_S1], e->p[P_S2], e->p[P_L], t, msg, n);
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     int n = el_fill_check(e, d, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT);
-    if (!e->sval[P_FLARE]) return n;   /* missing: reported where the card was read */
+    if (!e->sval[P_FLARE]) return n ? MS_ERR_INPUT : MS_OK;   /* missing: reported where the card was read */
     int kind = el_flare_kind(e->sval[P_FLARE]);
     if (kind < 0) {
         ms_error(d, &e->ploc[P_FLARE], "horn '%s': unknown flare '%s' (con, exp, hyp, tractrix or par)", e->name,
                  e->sval[P_FLARE]);
-        return n + 1;
+        return MS_ERR_INPUT;
     }
     if (e->given[P_T] && kind != EL_FLARE_HYP) {
         ms_error(d, &e->ploc[P_T], "horn '%s': t= is the T of flare=hyp, not of flare=%s", e->name, e->sval[P_FLARE]);
@@ -63,10 +63,10 @@ static int check(const ms_elem *e, ms_diag *d)
         ms_error(d, &e->ploc[P_L], "horn '%s': %s", e->name, msg);
         n++;
     }
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     el_flare f;
     el_fill fl;
@@ -80,7 +80,6 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
         abcd[0] = abcd[1] = abcd[2] = abcd[3] = NAN;
     }
     el_twoport_load(e, s, abcd);
-    return 0;
 }
 
 static int validity(const ms_elem *e, ms_validity *out)

@@ -31,25 +31,25 @@ static const el_tempids tids = {P_TC1, P_TC2, -1, P_TEMP, P_DTEMP};
 
 static double mult(const ms_elem *e) { return e->given[P_M] ? e->p[P_M] : 1; }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
-    if (e->given[P_L] || e->given[P_MODEL]) return 0;
+    if (e->given[P_L] || e->given[P_MODEL]) return MS_OK;
     ms_error(d, &e->loc, "inductor '%s' needs an inductance: a value or a .model of type L", e->name);
-    return 1;
+    return MS_ERR_INPUT;
 }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     const ms_modelval *m;
-    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return 0;
+    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return MS_OK;
     double l;
     if (e->given[P_L]) l = e->p[P_L];
     else if (el_model_num(m, "ind", &l) && el_model_num(m, "l", &l)) {
         ms_error(pp->d, &e->loc, "inductor '%s' has no inductance: give a value or the model's ind=", e->name);
-        return -1;
+        return MS_ERR_INPUT;
     }
     double mult = (e->given[P_SCALE] ? e->p[P_SCALE] : 1) / (e->given[P_M] ? e->p[P_M] : 1);
-    return el_passive_store(e, pp, m, tids, l, mult, "inductance", 0);
+    return el_passive_store(e, pp, m, tids, l, mult, "inductance", 0) ? MS_ERR_INPUT : MS_OK;
 }
 
 static int setup(ms_elem *e, ms_stamp *s)
@@ -68,12 +68,11 @@ static double complex impedance(const ms_elem *e, double omega)
     return z + (e->given[P_RSER] ? e->p[P_RSER] / m : 0);
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     el_load_branch(s, e->slot);
     ms_stamp_add(s, e->slot[4], -impedance(e, omega));
     if (e->given[P_CPAR]) el_load_cpar(s, e->slot + 5, omega, e->p[P_CPAR] * mult(e));
-    return 0;
 }
 
 /* dZ/domega: j L, through Rpar's parallel R^2 / (j w L + R)^2 */
@@ -105,10 +104,10 @@ const ms_elem_type el_inductor = {
     .probe = probe, .destroy = el_passive_destroy,
 };
 
-static int model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *d)
 {
     static const char *const keys[] = {"ind", "l", "tc1", "tc2", "tnom", NULL};
-    return el_model_check_keys(m, keys, d);
+    return el_model_check_keys(m, keys, d) ? MS_ERR_INPUT : MS_OK;
 }
 
 const ms_model_type el_model_l = {

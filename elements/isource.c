@@ -14,12 +14,11 @@ static const ms_param params[] = {
 
 static double complex current(const ms_elem *e) { return el_source_ac(e) * (e->given[P_M] ? e->p[P_M] : 1); }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     double complex i = current(e);
     ms_stamp_rhs(s, ms_unk(e->node[0]), -i);
     ms_stamp_rhs(s, ms_unk(e->node[1]), i);
-    return 0;
 }
 
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)

@@ -49,12 +49,12 @@ static double complex dtransfer(const ms_elem *e, double omega)
     return I * (dpoly(e, P_NUM, s) * d - n * dpoly(e, P_DEN, s)) / (d * d) * (e->given[P_M] ? e->p[P_M] : 1);
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     for (int k = 0; k < NCOEF && e->given[P_DEN + k]; k++)
-        if (e->p[P_DEN + k] != 0) return 0;
+        if (e->p[P_DEN + k] != 0) return MS_OK;
     ms_error(d, &e->loc, "the LAPLACE transfer function of '%s' has a zero denominator", e->name);
-    return 1;
+    return MS_ERR_INPUT;
 }
 
 static int setup_v(ms_elem *e, ms_stamp *s)
@@ -65,13 +65,12 @@ static int setup_v(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int load_v(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void load_v(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     double complex h = transfer(e, omega);
     el_load_branch(s, e->slot);
     ms_stamp_add(s, e->slot[4], -h);
     ms_stamp_add(s, e->slot[5], h);
-    return 0;
 }
 
 static int dload_v(const ms_elem *e, ms_stamp *s, double omega, int pt)
@@ -88,10 +87,9 @@ static int setup_i(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int load_i(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void load_i(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     ms_stamp_y4(s, e->slot, transfer(e, omega));
-    return 0;
 }
 
 static int dload_i(const ms_elem *e, ms_stamp *s, double omega, int pt)

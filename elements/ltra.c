@@ -23,7 +23,7 @@ static const ms_param params[] = {
 
 typedef struct rlgc { double r, l, g, c, len; } rlgc;
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     const ms_modelval *m = ms_prep_model(pp, e->sval[P_MODEL]);
     rlgc *v = ms_xcalloc(1, sizeof *v);
@@ -33,7 +33,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
     el_model_num(m, "c", &v->c);
     el_model_num(m, "len", &v->len);
     e->priv = v;
-    return 0;
+    return MS_OK;
 }
 
 static void destroy(ms_elem *e)
@@ -48,11 +48,10 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     const rlgc *v = e->priv;
     el_line_load(e, s, (v->r + I * omega * v->l) * v->len, (v->g + I * omega * v->c) * v->len);
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)
@@ -69,13 +68,13 @@ const ms_elem_type el_ltra = {
     .probe = el_probe_branch, .edges = el_line_edges, .destroy = destroy,
 };
 
-static int model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *d)
 {
     static const char *const keys[] = {"r", "l", "g", "c", "len", "rel", "abs", "nosteplimit", "nocontrol", "lininterp",
                                        "quadinterp", "mixedinterp", "compactrel", "compactabs", "truncnr",
                                        "truncdontcut", "steplimit", "noprint", NULL};
     int n = el_model_check_keys(m, keys, d);
-    if (n) return n;
+    if (n) return MS_ERR_INPUT;
     double len = 0, g = 0, l = 0, c = 0;
     for (const char *const *k = keys; *k; k++) {
         double v;
@@ -98,7 +97,7 @@ static int model_check(const ms_modelval *m, ms_diag *d)
     else if (!n && c == 0)
         ms_note(d, &m->loc, "LTRA model '%s' has no C (an RL or RG line): ngspice 39 refuses such a line (\"lossy line "
                 "parallel capacitance not given\"); msspice computes it exactly", m->name);
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
 const ms_model_type el_model_ltra = {

@@ -11,7 +11,7 @@ static const ms_param params[] = {
     {0},
 };
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     int n = 0;
     if (fabs(e->p[P_K]) > 1.0) {
@@ -28,7 +28,7 @@ static int check(const ms_elem *e, ms_diag *d)
         ms_error(d, &e->ploc[P_L2], "'%s' couples inductor '%s' with itself", e->name, e->sval[P_L1]);
         n++;
     }
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
 static int setup(ms_elem *e, ms_stamp *s)
@@ -44,11 +44,10 @@ static double mutual(const ms_elem *e)
     return e->p[P_K] * sqrt(fabs(el_inductance(e->ref[P_L1]) * el_inductance(e->ref[P_L2])));
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     ms_stamp_add(s, e->slot[0], -I * omega * mutual(e));
     ms_stamp_add(s, e->slot[1], -I * omega * mutual(e));
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)

@@ -43,7 +43,7 @@ void el_passive_values(const ms_elem *e, el_pr *pr)
 }
 
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     int n = el_either(e, d, P_MMD, P_MMS, "mmd", "mms") + el_either(e, d, P_SD, P_A, "sd", "a");
     if (!n && e->given[P_MMS] && !(e->p[P_MMS] > air_load2(e))) {
@@ -51,13 +51,13 @@ static int check(const ms_elem *e, ms_diag *d)
                  e->name, e->p[P_MMS], air_load2(e));
         n++;
     }
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     e->priv = NULL;
-    if (!e->given[P_MMS]) return 0;
+    if (!e->given[P_MMS]) return MS_OK;
     static const char *const names[2] = {"a+", "a-"};
     static const el_airload_text txt = {"mms= includes", "mms", "give mmd= (the diaphragm alone)"};
     double add = el_airload_back(e, pp, e->node, names, air_load2(e) / 2, &txt, &e->ploc[P_MMS]);
@@ -66,19 +66,18 @@ static int derive(ms_elem *e, const ms_prep *pp)
         *m = add;
         e->priv = m;
     }
-    return 0;
+    return MS_OK;
 }
 
 static void destroy(ms_elem *e) { ms_free(e->priv); e->priv = NULL; }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     el_pr pr;
     el_passive_values(e, &pr);
     double m = pr.mmd + (e->priv ? *(const double *)e->priv : 0);
     double complex zm = pr.rms + I * w * m + 1.0 / (I * w * pr.cms);
     el_z_load(e, s, zm / (pr.sd * pr.sd));
-    return 0;
 }
 
 /* d/dw (Rms + j w M + 1/(j w Cms)) / Sd^2 */

@@ -16,24 +16,23 @@ static const ms_param params[] = {
     {0},
 };
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     if (e->p[P_B] <= 2 * e->p[P_A]) {
         ms_error(d, &e->ploc[P_B], "perforate '%s': hole spacing b=%g must exceed the hole diameter 2a=%g",
                  e->name, e->p[P_B], 2 * e->p[P_A]);
-        return 1;
+        return MS_ERR_INPUT;
     }
-    return 0;
+    return MS_OK;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     double a = e->p[P_A], b = e->p[P_B], t = e->p[P_T], n = e->p[P_N];
     double k = e->med->rho / (n * M_PI * a * a);
     double R = k * sqrt(2 * w * e->med->nu) * (t / a + 2 * (1 - M_PI * a * a / (b * b)));
     double M = k * (t + 1.7 * a * (1 - a / b));
     el_z_load(e, s, R + I * w * M);
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)

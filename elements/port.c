@@ -34,13 +34,13 @@ static double complex z(const ms_elem *e, double w)
     return R + I * w * el_port_mass(e);
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     if (e->given[P_FB] && !e->given[P_QP]) {
         ms_error(d, &e->ploc[P_FB], "port '%s': fb= is where qp= holds, and the card has no qp=", e->name);
-        return 1;
+        return MS_ERR_INPUT;
     }
-    return 0;
+    return MS_OK;
 }
 
 int el_port_loss(const ms_elem *e, const ms_elem *all, int n, ms_diag *d, double *rap)
@@ -53,24 +53,23 @@ int el_port_loss(const ms_elem *e, const ms_elem *all, int n, ms_diag *d, double
     return 0;
 }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     e->priv = NULL;
     double rap;
-    if (el_port_loss(e, pp->v->el, pp->v->d->elems.n, pp->d, &rap)) return -1;
-    if (rap < 0) return 0;
+    if (el_port_loss(e, pp->v->el, pp->v->d->elems.n, pp->d, &rap)) return MS_ERR_INPUT;
+    if (rap < 0) return MS_OK;
     double *r = ms_xmalloc(sizeof *r);
     *r = rap;
     e->priv = r;
-    return 0;
+    return MS_OK;
 }
 
 static void destroy(ms_elem *e) { ms_free(e->priv); e->priv = NULL; }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     el_z_load(e, s, z(e, w));
-    return 0;
 }
 
 /* the viscous resistance goes as sqrt(w); Small's vent loss (qp=) is constant */

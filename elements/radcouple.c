@@ -30,7 +30,7 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     int n = count(e);
     for (int i = 0; i < n; i++) {
@@ -45,7 +45,6 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
             if (i != j && q >= 0 && bj == b) ms_stamp_add(s, e->slot[i * NR + j], -z[bi * nb + q]);
         }
     }
-    return 0;
 }
 
 /* no frequency derivative: the body's table holds the sweep's points only */

@@ -51,24 +51,24 @@ static int model(const ms_elem *e)
     return -1;
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     if (e->given[P_ENCL] && e->given[P_MODEL]) {
         ms_error(d, &e->ploc[P_MODEL], "radiator '%s': model= is the load of a piston in a baffle or a tube; on "
                  "enclosure '%s' the load is the enclosure's", e->name, e->sval[P_ENCL]);
-        return 1;
+        return MS_ERR_INPUT;
     }
     if (e->given[P_FACE] && !e->given[P_ENCL]) {
         ms_error(d, &e->ploc[P_FACE], "radiator '%s': face= places it on an enclosure, and it names none (enclosure=)",
                  e->name);
-        return 1;
+        return MS_ERR_INPUT;
     }
     if (model(e) < 0) {
         ms_error(d, &e->ploc[P_MODEL], "radiator '%s': unknown model '%s' (baffle, tube or exact)", e->name,
                  e->sval[P_MODEL]);
-        return 1;
+        return MS_ERR_INPUT;
     }
-    return 0;
+    return MS_OK;
 }
 
 /* The lumped networks' mass, resistance and compliance (baffled or free). */
@@ -145,15 +145,15 @@ int el_radiator_source(const ms_elem *e, const el_body **b)
     return o->j;
 }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
-    if (!e->given[P_ENCL]) return 0;
+    if (!e->given[P_ENCL]) return MS_OK;
     const el_body *b = el_body_solve(pp, e->sval[P_ENCL], &e->loc);
-    if (!b) return -1;
+    if (!b) return MS_ERR_INPUT;
     onbody *o = ms_xmalloc(sizeof *o);
     *o = (onbody){b, el_body_index(b, e)};
     e->priv = o;
-    return 0;
+    return MS_OK;
 }
 
 static void destroy(ms_elem *e) { ms_free(e->priv); }
@@ -189,15 +189,14 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     const onbody *o = e->priv;
     if (o) {
         el_z_load(e, s, el_body_z(o->b, pt)[o->j * el_body_count(o->b) + o->j]);
-        return 0;
+        return;
     }
     el_z_load(e, s, el_radiator_z(e->p[P_A], model(e), e->med->rho, e->med->c, w));
-    return 0;
 }
 
 /* i: the radiated volume velocity; a, x, y: the piston's radius and position,

@@ -54,20 +54,20 @@ static void no_resistance(const ms_elem *e, ms_diag *d)
                "mOhm\"), and so does msspice", e->name);
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
-    if (e->given[P_AC] || e->given[P_MODEL]) return 0;
+    if (e->given[P_AC] || e->given[P_MODEL]) return MS_OK;
     if (!e->given[P_R]) no_resistance(e, d);
     else if (e->p[P_R] == 0)
         ms_warning(d, &e->ploc[P_R], "resistor '%s' of 0 ohm is 1 mOhm, as ngspice 39 reads it", e->name);
-    return 0;
+    return MS_OK;
 }
 
 /* With a model or temperature values: the resistance of this variant. */
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     const ms_modelval *m;
-    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return 0;
+    if (!el_passive_wanted(e, pp, P_MODEL, tids, &m)) return MS_OK;
     double r;
     if (e->given[P_AC]) r = e->p[P_AC];
     else if (e->given[P_R]) r = e->p[P_R] != 0 ? e->p[P_R] : R_LEAST;
@@ -86,7 +86,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
         }
     }
     double mult = (e->given[P_SCALE] ? e->p[P_SCALE] : 1) / (e->given[P_M] ? e->p[P_M] : 1);
-    return el_passive_store(e, pp, m, tids, r, mult, "resistance", 0);
+    return el_passive_store(e, pp, m, tids, r, mult, "resistance", 0) ? MS_ERR_INPUT : MS_OK;
 }
 
 static int setup(ms_elem *e, ms_stamp *s)
@@ -95,10 +95,9 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     ms_stamp_y4(s, e->slot, 1.0 / resistance(e));
-    return 0;
 }
 
 static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
@@ -114,11 +113,11 @@ const ms_elem_type el_resistor = {
     .destroy = el_passive_destroy,
 };
 
-static int model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *d)
 {
     static const char *const keys[] = {"r", "res", "rsh", "narrow", "short", "defw", "tc1", "tc2", "tce", "tnom",
                                        "kf", "af", "lf", "wf", "ef", "bv_max", NULL};
-    return el_model_check_keys(m, keys, d);
+    return el_model_check_keys(m, keys, d) ? MS_ERR_INPUT : MS_OK;
 }
 
 const ms_model_type el_model_r = {

@@ -20,28 +20,28 @@ static const ms_param params[] = {
     {0},
 };
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     if (e->given[P_N] && e->p[P_N] != 1) {
         ms_error(d, &e->ploc[P_N], "W line '%s' has N=%g conductors: msspice reads a single line (N=1) only", e->name,
                  e->p[P_N]);
-        return 1;
+        return MS_ERR_INPUT;
     }
     if (!e->given[P_MODEL]) {
         ms_error(d, &e->loc, "W line '%s' needs RLGCmodel= (HSPICE's W element; ngspice's W, a current-controlled "
                  "switch, switches at its operating point, which msspice does not compute)", e->name);
-        return 1;
+        return MS_ERR_INPUT;
     }
     if (!e->given[P_LEN]) {
         ms_error(d, &e->loc, "W line '%s' needs L= (its length)", e->name);
-        return 1;
+        return MS_ERR_INPUT;
     }
-    return 0;
+    return MS_OK;
 }
 
 typedef struct perlen { double r, l, g, c; } perlen;
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     const ms_modelval *m = ms_prep_model(pp, e->sval[P_MODEL]);
     perlen *v = ms_xcalloc(1, sizeof *v);
@@ -50,7 +50,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
     el_model_num(m, "go", &v->g);
     el_model_num(m, "co", &v->c);
     e->priv = v;
-    return 0;
+    return MS_OK;
 }
 
 static void destroy(ms_elem *e)
@@ -65,12 +65,11 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     const perlen *v = e->priv;
     double len = e->p[P_LEN];
     el_line_load(e, s, (v->r + I * omega * v->l) * len, (v->g + I * omega * v->c) * len);
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)
@@ -87,7 +86,7 @@ const ms_elem_type el_rlgc = {
     .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload, .probe = el_probe_branch, .edges = el_line_edges, .destroy = destroy,
 };
 
-static int model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *d)
 {
     static const char *const keys[] = {"modeltype", "n", "lo", "co", "ro", "go", "rs", "gd", NULL};
     int n = 0;
@@ -109,7 +108,7 @@ static int model_check(const ms_modelval *m, ms_diag *d)
             n++;
         }
     }
-    if (n) return n;
+    if (n) return MS_ERR_INPUT;
     double v;
     if (!el_model_num(m, "n", &v) && v != 1) {
         ms_error(d, &m->loc, "W model '%s' has N=%g conductors: msspice reads a single line (N=1) only", m->name, v);
@@ -133,7 +132,7 @@ static int model_check(const ms_modelval *m, ms_diag *d)
         ms_error(d, &m->loc, "W model '%s' needs Lo= and Co= (per unit length)", m->name);
         n++;
     }
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
 const ms_model_type el_model_w = {

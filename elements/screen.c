@@ -24,31 +24,30 @@ double el_screen_k(double mesh)
     return tab_k[4];
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     if (e->given[P_R]) {
         if (e->given[P_MESH] || e->given[P_S]) {
             ms_error(d, &e->ploc[P_R], "screen '%s': give either r= or mesh= and s=, not both", e->name);
-            return 1;
+            return MS_ERR_INPUT;
         }
-        return 0;
+        return MS_OK;
     }
     if (!e->given[P_MESH] || !e->given[P_S]) {
         ms_error(d, &e->loc, "screen '%s' needs r= or both mesh= and s=", e->name);
-        return 1;
+        return MS_ERR_INPUT;
     }
     if (e->p[P_MESH] < 30 || e->p[P_MESH] > 200) {
         ms_error(d, &e->ploc[P_MESH], "screen '%s': mesh=%g is outside Table 1 (30 to 200 wires per inch)",
                  e->name, e->p[P_MESH]);
-        return 1;
+        return MS_ERR_INPUT;
     }
-    return 0;
+    return MS_OK;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     el_z_load(e, s, e->given[P_R] ? e->p[P_R] : el_screen_k(e->p[P_MESH]) / e->p[P_S]);
-    return 0;
 }
 
 const ms_elem_type el_screen = {

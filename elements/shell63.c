@@ -19,13 +19,13 @@
 
 static fea_card card_of(const ms_modelval *m) { return (fea_card){m->name, m->loc, m->n, m->kv}; }
 
-static int check(const ms_modelval *m, ms_diag *d)
+static ms_status check(const ms_modelval *m, ms_diag *d)
 {
     fea_model fm;
     fea_card c = card_of(m);
     int r = fea_model_configure(&fm, &c, d);
     fea_model_free(&fm);
-    return r;
+    return r ? MS_ERR_INPUT : MS_OK;
 }
 
 /* area(NAME): the mesh's radiating area, remembered per distinct card in

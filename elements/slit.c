@@ -14,12 +14,11 @@ static const ms_param params[] = {
     {0},
 };
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     double t = e->p[P_T], wd = e->p[P_W], l = e->p[P_L];
     double R = 12 * e->med->eta * l / (wd * t * t * t), M = 6 * e->med->rho * l / (5 * wd * t);
     el_z_load(e, s, R + I * w * M);
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)

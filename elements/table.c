@@ -60,10 +60,10 @@ static const ms_curve *load(const ms_elem *e, const ms_prep *pp)
 typedef struct tab { double complex *z, *dz; } tab;
 
 /* Z at every point of the variant's sweep into e->priv. */
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     const ms_curve *c = load(e, pp);
-    if (!c) return -1;
+    if (!c) return MS_ERR_INPUT;
     const ms_sweep *sw = ms_prep_sweep(pp);
     int n = sw->n ? sw->n : 1;
     double *mag = ms_xmalloc((size_t)n * sizeof *mag), *ph = ms_xmalloc((size_t)n * sizeof *ph);
@@ -79,7 +79,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
         ms_error(pp->d, &e->loc, "table '%s': the sweep's %g Hz is outside '%s' (%g to %g Hz): a measured "
                  "impedance is not extrapolated", e->name, sw->f[k], e->sval[P_FILE], c->f[0], c->f[c->n - 1]);
         ms_free(mag), ms_free(ph), ms_free(dm), ms_free(dp);
-        return -1;
+        return MS_ERR_INPUT;
     }
     /* Z at each point, then dZ/domega = Z (d ln|Z|/d ln f + j d phase/d ln f) / omega: the interpolant's own */
     tab *t = ms_xmalloc(sizeof *t);
@@ -91,7 +91,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
     }
     ms_free(mag), ms_free(ph), ms_free(dm), ms_free(dp);
     e->priv = t;
-    return 0;
+    return MS_OK;
 }
 
 static void destroy(ms_elem *e)
@@ -101,10 +101,9 @@ static void destroy(ms_elem *e)
     ms_free(t);
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     el_z_load(e, s, ((const tab *)e->priv)->z[pt]);
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)

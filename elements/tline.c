@@ -20,7 +20,7 @@ static const ms_param params[] = {
     {0},
 };
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
     int n = 0;
     if (!e->given[P_Z0]) {
@@ -32,7 +32,7 @@ static int check(const ms_elem *e, ms_diag *d)
                  e->name);
         n++;
     }
-    return n;
+    return n ? MS_ERR_INPUT : MS_OK;
 }
 
 static double delay(const ms_elem *e)
@@ -47,12 +47,11 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     /* per unit delay: series j w Z0, shunt j w / Z0 */
     double td = delay(e), z0 = e->p[P_Z0];
     el_line_load(e, s, I * omega * td * z0, I * omega * td / z0);
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)

@@ -19,7 +19,7 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     double n = e->p[P_N];
     el_load_branch(s, e->slot);
@@ -27,7 +27,6 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
     ms_stamp_add(s, e->slot[5], n);
     ms_stamp_add(s, e->slot[6], -n);   /* v_p - n v_s = 0 */
     ms_stamp_add(s, e->slot[7], n);
-    return 0;
 }
 
 const ms_elem_type el_transformer = {

@@ -33,11 +33,10 @@ static double complex z(const ms_elem *e, double w, double complex *dz)
     return (1 - t) * R1 + t * R2 + I * w * ((1 - t) * M1 + t * M2);
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     double complex dz;
     el_z_load(e, s, z(e, w, &dz));
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)

@@ -22,13 +22,12 @@ static int setup(ms_elem *e, ms_stamp *s)
     return 0;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 {
     el_load_branch(s, e->slot);
     if (e->given[P_RSER]) ms_stamp_add(s, e->slot[4], -e->p[P_RSER]);
     if (e->given[P_CPAR]) el_load_cpar(s, e->slot + 5, omega, e->p[P_CPAR]);
     ms_stamp_rhs(s, e->br[0], el_source_ac(e));
-    return 0;
 }
 
 static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)

@@ -24,12 +24,12 @@ static int fill_of(const ms_elem *e, el_fill *f)
     return el_fill_of(e, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT, EL_FILL_MIKI, f);
 }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
-    return el_fill_check(e, d, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT);
+    return el_fill_check(e, d, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT) ? MS_ERR_INPUT : MS_OK;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     el_fill f;
     el_duct du = {e->med, e->given[P_LOSS] && e->p[P_LOSS] != 0, fill_of(e, &f) ? &f : NULL};
@@ -37,7 +37,6 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     el_duct_wave(&du, e->p[P_S], w, &k, &z0);
     el_duct_uniform(k, z0, e->p[P_L], abcd);
     el_twoport_load(e, s, abcd);
-    return 0;
 }
 
 /* Lossless or with wall losses, the exact derivative of the transfer

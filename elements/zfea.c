@@ -85,21 +85,20 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
     return el_probe_branch(e, s, q, out);
 }
 
-static int check(const ms_elem *e, ms_diag *d) { return el_zfea_check_airload(e, P_AIRLOAD, d); }
+static ms_status check(const ms_elem *e, ms_diag *d) { return el_zfea_check_airload(e, P_AIRLOAD, d) ? MS_ERR_INPUT : MS_OK; }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
-    if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return -1;
+    if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return MS_ERR_INPUT;
     el_fea_ports *t = el_zfea_table(e);
     if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, 1);
-    return 0;
+    return MS_OK;
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     const double complex *y = el_zfea_at(e, pt);
     el_z_load(e, s, 1.0 / (el_zfea_table(e)->port_coil ? y[0] : y[2]));
-    return 0;
 }
 
 const ms_elem_type el_zfea = {

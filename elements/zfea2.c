@@ -28,15 +28,15 @@ static const ms_param params[] = {
 
 static int oneport(const ms_elem *e) { return e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0; }
 
-static int check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *d)
 {
-    if (el_zfea_check_airload(e, P_AIRLOAD, d)) return 1;
+    if (el_zfea_check_airload(e, P_AIRLOAD, d)) return MS_ERR_INPUT;
     if (e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0 && e->p[P_ONEPORT] != 1) {
         ms_error(d, &e->ploc[P_ONEPORT], "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
                  "not %g", e->name, e->p[P_ONEPORT]);
-        return 1;
+        return MS_ERR_INPUT;
     }
-    return 0;
+    return MS_OK;
 }
 
 /* the forces on the ports: F_c = v(c+,c-), F_r = -v(r+,r-); with oneport=1
@@ -54,9 +54,9 @@ static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
     F[1] = -vr;
 }
 
-static int derive(ms_elem *e, const ms_prep *pp)
+static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
-    if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return -1;
+    if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return MS_ERR_INPUT;
     el_fea_ports *t = el_zfea_table(e);
     if (oneport(e)) {
         if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, -1);
@@ -65,7 +65,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
         ms_warning(pp->d, &e->loc, "YZFEA2 '%s': port=coil on model '%s' chooses the one-port's velocity and has "
                    "no effect on the two-port, which has both", e->name, e->sval[P_MODEL]);
     }
-    return 0;
+    return MS_OK;
 }
 
 static int setup(ms_elem *e, ms_stamp *s)
@@ -92,12 +92,11 @@ static void admittance(const ms_elem *e, int k, double complex yc[4])
     }
 }
 
-static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
+static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
     double complex yc[4];
     admittance(e, pt, yc);
     for (int q = 0; q < 4; q++) ms_stamp_y4(s, e->slot + 4 * q, yc[q]);
-    return 0;
 }
 
 /* i: the coil's velocity u_c (the current into c+); u likewise, so that

@@ -4,14 +4,14 @@
 #include <string.h>
 #include "../util/xalloc.h"
 
-int ms_load(ms_loaded *L, const char *path, int flags) { return ms_load_into(L, path, NULL, flags, 0, NULL, NULL); }
+ms_status ms_load(ms_loaded *L, const char *path, int flags) { return ms_load_into(L, path, NULL, flags, 0, NULL, NULL); }
 
-int ms_load_text(ms_loaded *L, const char *name, const char *text, int flags, int quiet)
+ms_status ms_load_text(ms_loaded *L, const char *name, const char *text, int flags, int quiet)
 {
     return ms_load_into(L, name, text, flags, quiet, NULL, NULL);
 }
 
-int ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, int quiet, FILE *out,
+ms_status ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, int quiet, FILE *out,
                  const ms_common *cm)
 {
     memset(L, 0, sizeof *L);
@@ -26,7 +26,7 @@ int ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, in
         ms_note(&L->d, NULL, "the deck is not checked further: what the missing file defines would be missing at every use");
     else L->design = ms_elab(L->deck, flags, cm, &L->d);
     nl_deck_release_cards(L->deck);
-    return L->d.nerr ? 2 : 0;
+    return L->d.nerr ? MS_ERR_INPUT : MS_OK;
 }
 
 void ms_loaded_free(ms_loaded *L)

@@ -12,14 +12,15 @@ typedef struct ms_loaded {
     nl_deck *deck;
     ms_design *design;
 } ms_loaded;
-/* Parses and elaborates path (flags: MS_ELAB_*). 0, or 2 after reporting. */
-int ms_load(ms_loaded *L, const char *path, int flags);
+/* Parses and elaborates path (flags: MS_ELAB_*). MS_OK, or MS_ERR_INPUT
+ * after reporting (a file that cannot be read among them). */
+ms_status ms_load(ms_loaded *L, const char *path, int flags);
 /* The same from text (NULL: read the file name), reporting nothing if quiet
  * (counts only). */
-int ms_load_text(ms_loaded *L, const char *name, const char *text, int flags, int quiet);
+ms_status ms_load_text(ms_loaded *L, const char *name, const char *text, int flags, int quiet);
 /* The same, reporting to out (NULL: standard error), with the settings of
  * cm that elaboration reads (NULL: the defaults). */
-int ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, int quiet, FILE *out,
+ms_status ms_load_into(ms_loaded *L, const char *name, const char *text, int flags, int quiet, FILE *out,
                  const ms_common *cm);
 void ms_loaded_free(ms_loaded *L);
 

@@ -1,7 +1,6 @@
 /* The library's API (msspice.h) over the core: a deck is the command's
- * loaded design; a run is `msspice run`'s plan of variants (lib/plan.h)
- * solved by the batch, whose sink keeps every variant's numbers instead of
- * formatting them. Each call runs under an out-of-memory guard
+ * loaded design; a run is `msspice run`'s study (study/study.h), whose sink
+ * keeps every variant's numbers instead of formatting them. Each call runs under an out-of-memory guard
  * (util/xalloc.h) on the calling thread alone, its diagnostics into a
  * string of its own. */
 #include "msspice.h"
@@ -15,11 +14,15 @@
 #include <string.h>
 #include <SuiteSparse_config.h>
 #include "../analyses/meas.h"
-#include "../analyses/optimize.h"
 #include "../core/quantity.h"
+#include "../study/study.h"
 #include "../util/xalloc.h"
 #include "load.h"
-#include "plan.h"
+
+_Static_assert((int)MS_OK == MSSPICE_OK && (int)MS_ERR_INPUT == MSSPICE_ERR_INPUT && (int)MS_ERR_SOLVE == MSSPICE_ERR_SOLVE &&
+               (int)MS_ERR_NOMEM == MSSPICE_ERR_NOMEM && (int)MS_ERR_IO == MSSPICE_ERR_IO &&
+               (int)MS_ERR_INTERNAL == MSSPICE_ERR_INTERNAL,
+               "the internal status codes are the public ones");
 
 #define VISIBLE __attribute__((visibility("default")))
 
@@ -224,7 +227,7 @@ static void tables_free(msspice_result *r)
 
 /* Variant i solved: its frequencies, its columns (the batch's rows
  * transposed) and its measures. */
-static int keep(void *ctx, int i, const ms_values *v, const ms_result *res)
+static ms_status keep(void *ctx, int i, const ms_values *v, const ms_result *res)
 {
     runcall *c = ctx;
     msspice_result *r = c->r;
@@ -243,7 +246,7 @@ static int keep(void *ctx, int i, const ms_values *v, const ms_result *res)
             if (!c->mok[j]) mv[j] = NAN;
     }
     c->nfail += res->nfail;
-    return 0;
+    return MS_OK;
 }
 
 /* The overrides by name, as -D NAME=VALUE: 0, or -1 after reporting. */
@@ -280,33 +283,24 @@ static void run(void *arg)
     cm.threads = 1;   /* the calling thread's: see guarded() */
     c->cm = &cm;
     ms_override *base = ms_xcalloc((size_t)c->n + 1, sizeof *base);
-    ms_variants V = {0};
-    ms_plan P = {0};
-    double *ref = NULL;
-    int rc = overrides(D, c->n, c->names, c->values, base, &dg) ? 2 : 0;
-    if (!rc && ms_step_variants(D, base, c->n, &V, &cm)) rc = 2;
-    if (!rc) rc = ms_plan_ref(D, base, c->n, &ref, &cm);
-    if (!rc && ms_optimize_given(D)) {
-        ms_variants O;
-        int orc = ms_optimize_run(D, base, c->n, ref, NULL, &O, &cm);
-        if (orc) rc = 2;
-        else { ms_variants_free(&V); V = O; }
-    }
+    ms_study S = {0};
+    ms_study_opts so = {0};
+    ms_status rc = overrides(D, c->n, c->names, c->values, base, &dg) ? MS_ERR_INPUT : MS_OK;
+    if (!rc) rc = ms_study_variants(&S, D, base, c->n, &cm);
+    if (!rc) rc = ms_study_plan(&S, &so);
     if (!rc) {
-        ms_plan_make(&P, &V, base, c->n);
-        tables(c->r, D, &V);
-        c->ref = ref;
-        c->label = P.label;
+        tables(c->r, D, &S.V);
+        c->ref = S.ref;
+        c->label = S.P.label;
         c->mok = ms_xcalloc((size_t)c->r->nmeas + 1, 1);
-        rc = P.n ? ms_batch(D, P.runs, P.n, 0, NULL, keep, c, &cm) : 0;
+        ms_study_sink k = {NULL, keep, NULL, NULL, NULL, 0, c};
+        rc = ms_study_run(&S, &k);
     }
     ms_diag_finish(&dg);
-    c->r->status = rc == 2 ? MSSPICE_ERR_INPUT : rc ? MSSPICE_ERR_INTERNAL : c->nfail ? MSSPICE_ERR_SOLVE : MSSPICE_OK;
+    c->r->status = rc ? (int)rc : c->nfail ? MSSPICE_ERR_SOLVE : MSSPICE_OK;
     if (rc) tables_free(c->r);
     ms_free(c->mok);
-    ms_free(ref);
-    ms_plan_free(&P);
-    ms_variants_free(&V);
+    ms_study_free(&S);
     ms_free(base);
     ms_common_free(&cm);
     ms_diag_free(&dg);

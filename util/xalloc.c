@@ -20,12 +20,16 @@ struct ms_guard {
 static _Thread_local ms_guard *tl_guard;
 static _Thread_local jmp_buf *tl_jmp;
 
+static void (*fallback)(void);
+
+void ms_oom_set_fallback(void (*fn)(void)) { fallback = fn; }
+
 void ms_oom(void)
 {
     if (tl_jmp) longjmp(*tl_jmp, 1);
-    static const char msg[] = "msspice: error: out of memory\n";
-    /* write and _exit: no stdio buffer, no atexit handler racing other threads */
-    if (write(2, msg, sizeof msg - 1) < 0) _exit(3);
+    if (fallback) fallback();
+    /* no guard and no program's end: a worker or solver process the library forked (core/ahead.c, fea/),
+     * whose exit status tells its parent; _exit, for its stdio buffers and atexit handlers are the parent's */
     _exit(3);
 }
 

@@ -22,10 +22,15 @@ ssize_t ms_xgetline(char **line, size_t *cap, FILE *f);
 /* fopen, whose failed allocation (ENOMEM) is out of memory as above: NULL
  * only for the file's own reasons (errno set). */
 FILE *ms_xfopen(const char *path, const char *mode);
-/* Out of memory: unwinds to the current guard's jump target, or writes
- * "msspice: error: out of memory" on stderr and ends the process with exit
- * status 3 (without allocating, from any thread). */
+/* Out of memory: unwinds to the current guard's jump target (a library
+ * call's); else calls the program's fallback, which must not return (the
+ * command's: "msspice: error: out of memory" and exit status 3, without
+ * allocating, from any thread); else, in a process the library forked (a
+ * worker, a solver: no guard there), ends it with status 3, which is how
+ * its parent learns why. */
 _Noreturn void ms_oom(void);
+/* The program's end for out of memory outside a guard (see ms_oom). */
+void ms_oom_set_fallback(void (*fn)(void));
 
 /* A library call's guard: the live allocations of the call, released at
  * once if it runs out of memory. The call's work runs on its own thread and

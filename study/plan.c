@@ -1,7 +1,6 @@
 #include "plan.h"
 #include <stdio.h>
 #include <string.h>
-#include "../analyses/meas.h"
 #include "../util/xalloc.h"
 
 static char *variant_label(const ms_variants *V, int i)
@@ -39,31 +38,4 @@ void ms_plan_free(ms_plan *p)
     ms_free(p->runs);
     ms_free(p->ovs);
     memset(p, 0, sizeof *p);
-}
-
-typedef struct refctx {
-    const ms_design *d;
-    ms_common *cm;
-    double *y;
-    unsigned char *ok;
-} refctx;
-
-static int ref_sink(void *ctx, int i, const ms_values *v, const ms_result *r)
-{
-    refctx *c = ctx;
-    ms_meas_eval(c->d, v, r, c->y, c->ok, "the reference design", NULL, c->cm->d);
-    return 0;
-}
-
-int ms_plan_ref(const ms_design *d, const ms_override *base, int nbase, double **ref, ms_common *cm)
-{
-    *ref = NULL;
-    if (!ms_meas_uses_ref(d)) return 0;
-    int nm = ms_meas_count(d);
-    ms_run rr = {base, nbase, NULL};
-    refctx c = {d, cm, ms_xcalloc((size_t)nm + 1, sizeof(double)), ms_xcalloc((size_t)nm + 1, 1)};
-    int rc = ms_batch(d, &rr, 1, 0, NULL, ref_sink, &c, cm);
-    ms_free(c.ok);
-    *ref = c.y;
-    return rc;
 }
