@@ -167,8 +167,9 @@ static void take_answers(slot *s, const ms_ahead *a, ms_store *store, unsigned c
 }
 
 /* A worker's pipe at its end: the jobs it took and did not answer (it
- * died in them) are kept as its way of ending. */
-static void finish(slot *s, int w, const shared *sh, const ms_ahead *a, ms_store *store, unsigned char *answered)
+ * died in them) are kept as its way of ending. 1 if it ran out of memory
+ * (its exit status 3, util/xalloc.h). */
+static int finish(slot *s, int w, const shared *sh, const ms_ahead *a, ms_store *store, unsigned char *answered)
 {
     close(s->fd);
     s->fd = -1;
@@ -185,6 +186,7 @@ static void finish(slot *s, int w, const shared *sh, const ms_ahead *a, ms_store
         }
     ms_free(s->buf);
     s->buf = NULL;
+    return died == 1000 + 3;
 }
 
 void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
@@ -198,7 +200,7 @@ void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
     slot *s = ms_xcalloc((size_t)nproc, sizeof *s);
     struct pollfd *pf = ms_xmalloc((size_t)nproc * sizeof *pf);
     unsigned char *answered = ms_xcalloc((size_t)a->n, 1);
-    int running = 0;
+    int running = 0, oom = 0;
     fflush(NULL);   /* nothing buffered is written twice */
     for (int w = 0; w < nproc; w++) {
         int fd[2];
@@ -239,7 +241,7 @@ void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
                 take_answers(&s[w], a, store, answered);
                 continue;
             }
-            finish(&s[w], w, sh, a, store, answered);   /* its end (or a read that fails: the same) */
+            oom |= finish(&s[w], w, sh, a, store, answered);   /* its end (or a read that fails: the same) */
             running--;
         }
     }
@@ -248,4 +250,5 @@ void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
     ms_free(answered);
     ms_free(pf);
     ms_free(s);
+    if (oom) ms_oom();   /* a worker's out of memory is the run's, once every worker is reaped */
 }

@@ -72,7 +72,8 @@ int fea_count_below(fea_system *s, double lambda)
     int ws = 0;
     pid_t got;
     while ((got = waitpid(pid, &ws, 0)) < 0 && errno == EINTR) {}
-    if (got != pid || !WIFEXITED(ws) || WEXITSTATUS(ws)) count = -2;   /* MUMPS ends by a signal when memory fails */
+    if (got == pid && WIFEXITED(ws) && WEXITSTATUS(ws) == 3) count = -3;   /* its out of memory (util/xalloc.h) */
+    else if (got != pid || !WIFEXITED(ws) || WEXITSTATUS(ws)) count = -2;   /* MUMPS ends by a signal when memory fails */
     close(fd[0]);
     ms_free(irn);
     ms_free(jcn);

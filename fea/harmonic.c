@@ -306,7 +306,7 @@ typedef struct shared {
     int status[];
 } shared;
 
-enum { CHILD_OOM = 3, CHILD_FAIL = 4 };
+enum { CHILD_OOM = 3, CHILD_FAIL = 4 };   /* CHILD_OOM: a forked child's out of memory (util/xalloc.h) */
 
 /* MUMPS's codes of a failed allocation: -5 and -7 (real and integer
  * workspace, analysis), -13 (factorization and solve). */

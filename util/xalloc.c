@@ -163,7 +163,21 @@ ms_guard_frame ms_guard_push(ms_guard *g, jmp_buf *jb)
 
 void ms_guard_pop(ms_guard_frame saved) { tl_guard = saved.g, tl_jmp = saved.jb; }
 
-void ms_guard_leave(void) { tl_guard = NULL, tl_jmp = NULL; }
+/* A runtime library's own end in a forked child (gfortran's "Operating
+ * system error: Cannot allocate memory" when an ALLOCATE without STAT=
+ * fails in MUMPS or ARPACK): it calls exit(), which the children's own ends
+ * never do (they _exit), so this runs only then; a failed allocation has
+ * left errno ENOMEM. */
+static void runtime_end(void)
+{
+    if (errno == ENOMEM) _exit(3);
+}
+
+void ms_guard_leave(void)
+{
+    tl_guard = NULL, tl_jmp = NULL, fallback = NULL;
+    if (atexit(runtime_end)) _exit(3);   /* atexit fails only for want of memory */
+}
 
 static void guard_free(ms_guard *g, int release)
 {

@@ -47,7 +47,9 @@ ms_guard *ms_guard_new(void);                /* NULL if that fails */
 /* Makes g and jb this thread's guard and out-of-memory target. */
 ms_guard_frame ms_guard_push(ms_guard *g, jmp_buf *jb);
 void ms_guard_pop(ms_guard_frame saved);
-/* In a forked child: no guard (its out of memory is its own exit). */
+/* In a forked child: no guard and no program's fallback: its out of memory
+ * is its exit status 3, which its parent reads, and so is a runtime
+ * library's exit() after an allocation that failed. */
 void ms_guard_leave(void);
 /* After the guard's call: ownership of what it allocated passes to what
  * the call returns; the guard is freed. */
