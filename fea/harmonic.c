@@ -380,6 +380,31 @@ static void solver(const upper *u, const fea_damping *d, const double *f, int nf
     _exit(0);   /* the factor goes with the process: no MUMPS termination, no stdio */
 }
 
+/* The solvers' standard error, in a memory file: what a runtime library
+ * says when it ends a solver itself (gfortran's "Operating system error:
+ * Cannot allocate memory", "Memory allocation failed in ...", "Allocation
+ * would exceed memory limit"; MUMPS prints nothing, ICNTL(1-3) = -1),
+ * passed on to the run's, and read for those words: a solver that ends so
+ * ran out of memory. 1 if it said so. */
+static int solver_stderr(int fd)
+{
+    static const char *const nomem[] = {"Cannot allocate memory", "Memory allocation failed",
+                                        "Allocation would exceed memory limit"};
+    char buf[4096];
+    int said = 0;
+    size_t keep = 0;   /* the end of the last read, so that words across two reads are found */
+    if (lseek(fd, 0, SEEK_SET) < 0) return 0;
+    for (ssize_t n; (n = read(fd, buf + keep, sizeof buf - 1 - keep)) > 0;) {
+        if (write(2, buf + keep, (size_t)n) < 0) { /* standard error closed: nothing to pass on */ }
+        size_t len = keep + (size_t)n;
+        buf[len] = 0;
+        for (size_t k = 0; k < sizeof nomem / sizeof nomem[0]; k++) said |= strstr(buf, nomem[k]) != NULL;
+        keep = len < 64 ? len : 64;
+        memmove(buf, buf + len - keep, keep);
+    }
+    return said;
+}
+
 static long avail_mb(void)
 {
     long pages = sysconf(_SC_AVPHYS_PAGES), size = sysconf(_SC_PAGESIZE);
@@ -404,6 +429,7 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
     pid_t pid[64];
     if (want > 64) want = 64;
     if (pipe(pfd)) ms_oom();
+    int efd = memfd_create("msspice-solver-stderr", MFD_CLOEXEC);   /* -1: the solvers write to the run's */
     fflush(NULL);   /* nothing buffered is written twice */
     for (int c = 0; c < want; c++) {
         pid_t p = fork();
@@ -415,6 +441,7 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
             ms_guard_leave();
             close(pfd[0]);
             if (c) close(pfd[1]);
+            if (efd >= 0) dup2(efd, 2);
             solver(&u, d, f, nf, L, nl, W, nw, sh, res, c ? -1 : pfd[1]);
         }
         pid[nchild++] = p;
@@ -435,6 +462,10 @@ int fea_response_direct(const fea_system *s, const fea_damping *d, const double 
         if (WIFSIGNALED(ws)) sig = WTERMSIG(ws);
         else if (WEXITSTATUS(ws) == CHILD_OOM) oom = 1;
         else if (WEXITSTATUS(ws)) fail = 1, status = WEXITSTATUS(ws);
+    }
+    if (efd >= 0) {
+        if (solver_stderr(efd) && (fail || sig)) oom = 1;   /* a runtime library ended a solver for want of memory */
+        close(efd);
     }
     upper_free(&u);
     int singular = 0;

@@ -115,7 +115,8 @@ ms_status ms_study_run(ms_study *s, const ms_study_sink *k)
     if (s->idle) return MS_OK;
     if (s->spread) {
         int rc = ms_mpi_run(s->V.n, k->chunk, k->put, k->ctx);
-        return ms_common_fail(s->cm, rc < 0 ? MS_ERR_INTERNAL : (ms_status)rc);
+        /* below 0: a chunk's output past one MPI message (reported), which more ranks or shards avoid */
+        return ms_common_fail(s->cm, rc < 0 ? MS_ERR_INPUT : (ms_status)rc);
     }
     if (s->count) return ms_study_batch(s, s->first, s->count, k);
     return k->empty ? ms_common_fail(s->cm, k->empty(k->ctx)) : MS_OK;

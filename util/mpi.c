@@ -58,15 +58,20 @@ enum { TAG_CHUNK = 7 };
 /* a chunk on the wire: its number, then the header, then the two streams */
 typedef struct wire { int c, rc, rank; long nfail; size_t n[2]; } wire;
 
+enum { TOO_LARGE = -1 };   /* a chunk's status: its output is past what one message holds */
+
 static void send_chunk(int c, const ms_chunk_out *o)
 {
     wire w = {c, o->rc, o->rank, o->nfail, {o->n[0], o->n[1]}};
     size_t len = sizeof w + o->n[0] + o->n[1];
+    if (len > (size_t)0x7fffffff) {   /* rank 0 reports it and stops writing, as for a chunk that failed */
+        w.rc = TOO_LARGE, w.n[0] = w.n[1] = 0;
+        len = sizeof w;
+    }
     char *buf = ms_xmalloc(len);
     memcpy(buf, &w, sizeof w);
-    if (o->n[0]) memcpy(buf + sizeof w, o->s[0], o->n[0]);
-    if (o->n[1]) memcpy(buf + sizeof w + o->n[0], o->s[1], o->n[1]);
-    if (len > (size_t)0x7fffffff) { fprintf(stderr, "msspice: error: a chunk's output past 2 GB\n"); MPI_Abort(MPI_COMM_WORLD, 2); }
+    if (w.n[0]) memcpy(buf + sizeof w, o->s[0], o->n[0]);
+    if (w.n[1]) memcpy(buf + sizeof w + o->n[0], o->s[1], o->n[1]);
     MPI_Send(buf, (int)len, MPI_BYTE, 0, TAG_CHUNK, MPI_COMM_WORLD);
     free(buf);
 }
@@ -97,7 +102,10 @@ static int recv_chunk(ms_chunk_out *slots)
  * (its standard error is closed). */
 static int take(ms_chunk_out *o, int c, int chunk, int rc, ms_chunk_write write, void *ctx)
 {
-    if (!rc && o->rc && o->rank)
+    if (!rc && o->rc == TOO_LARGE)
+        fprintf(stderr, "msspice: error: the output of variants %d to %d (rank %d) is past 2 GB, more than one MPI "
+                "message holds: run more ranks, or shards (--shard)\n", c * chunk + 1, (c + 1) * chunk, o->rank);
+    else if (!rc && o->rc && o->rank)
         fprintf(stderr, "msspice: error: rank %d failed (status %d) on variants %d to %d; run them alone (--shard or "
                 "-D) to see why\n", o->rank, o->rc, c * chunk + 1, (c + 1) * chunk);
     if (!rc) rc = o->rc ? o->rc : write(ctx, o);

@@ -23,9 +23,10 @@ typedef struct ms_chunk_out { char *s[2]; size_t n[2]; long nfail; int rc, rank;
 typedef int (*ms_chunk_work)(void *ctx, int first, int count, ms_chunk_out *out);
 /* Writes a chunk's output (rank 0, in chunk order); nonzero stops the writing. */
 typedef int (*ms_chunk_write)(void *ctx, const ms_chunk_out *out);
-/* Every rank calls it, with more than one rank (a build without MPI
- * has one: it returns -1); returns on rank 0 the first nonzero status of a chunk or of
- * a write (0 on the others). */
+/* Every rank calls it, with more than one rank (a build without MPI has
+ * one: it returns -1); returns on rank 0 the first nonzero status of a
+ * chunk or of a write, -1 (reported) for a chunk whose output is past 2 GB,
+ * what one MPI message holds (0 on the other ranks). */
 int ms_mpi_run(int n, ms_chunk_work work, ms_chunk_write write, void *ctx);
 
 

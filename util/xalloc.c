@@ -2,6 +2,7 @@
 #include <errno.h>
 #include <malloc.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -173,10 +174,25 @@ static void runtime_end(void)
     if (errno == ENOMEM) _exit(3);
 }
 
+/* A crash in a forked child just after an allocation failed (C code in a
+ * dependency that uses what malloc returned unchecked: MUMPS's ordering)
+ * is its out of memory too; any other crash ends it by the same signal. */
+static void crashed(int sig)
+{
+    if (errno == ENOMEM) _exit(3);
+    raise(sig);   /* the handler was reset: the default action now */
+}
+
 void ms_guard_leave(void)
 {
     tl_guard = NULL, tl_jmp = NULL, fallback = NULL;
     if (atexit(runtime_end)) _exit(3);   /* atexit fails only for want of memory */
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = crashed;
+    sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+    sigaction(SIGSEGV, &sa, NULL);
+    sigaction(SIGBUS, &sa, NULL);
 }
 
 static void guard_free(ms_guard *g, int release)
