@@ -16,19 +16,7 @@ t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 export MSSPICE_CACHE="$t/cache" OMP_NUM_THREADS=1
 ldd "$MSSPICE" 2>/dev/null | grep -q libasan && { echo "skip: sanitized build"; echo pass; exit 0; }
 cc -O2 -shared -fPIC -o "$t/fm.so" "$d/oom/failmalloc.c"
-cat > "$t/direct.cir" <<'EOD'
-a disc by the direct method
-.model dia shell63 (ncorr=0 nsec=2 ndome=2 nroll=4 ncoil=2 ncirc=16 method=direct)
-V1 1 0 AC 2
-Re 1 2 7.76
-YGYRATOR bl 2 0 m1 0 r=0.54
-YZFEA2 zms m1 0 m2 0 model=dia
-YTRANSFORMER sd m2 0 f 0 n={area(dia)}
-YRADIATOR rad f 0 a=6.2m model=baffle
-.ac dec 5 100 10k
-.print ac i(v1) spl(rad)
-.end
-EOD
+cp "$d/oom/direct.cir" "$t/direct.cir"   # a disc by the direct method
 "$MSSPICE" run "$t/direct.cir" --no-cache -j 1 -o "$t/ref.csv" 2> /dev/null
 # the allocations of one solver process: the largest count a child reports
 rm -f "$t/n"
