@@ -12,11 +12,11 @@
 #include "../core/quantity.h"
 #include "../fea/model.h"
 
-int ms_cmd_elements(int argc, char **argv)
+ms_status ms_cmd_elements(int argc, char **argv)
 {
     if (argc > 0) {
         fprintf(stderr, "msspice: error: elements takes no arguments (found '%s')\n", argv[0]);
-        return 2;
+        return MS_ERR_INPUT;
     }
     printf("%-14s %-11s %-8s %-16s %s\n", "element", "parameter", "unit", "plausible", "meaning");
     for (int i = 0; el_types[i]; i++) {
@@ -34,5 +34,5 @@ int ms_cmd_elements(int argc, char **argv)
     ms_ptable_rows("spl()", ms_listen_args, 0);
     ms_ptable_rows(".meas", ms_meas_args, 0);
     ms_ptable_rows(".options", ms_options, 0);
-    return 0;
+    return MS_OK;
 }

@@ -2,6 +2,7 @@
 #include <errno.h>
 #include <malloc.h>
 #include <pthread.h>
+#include <signal.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -20,12 +21,16 @@ struct ms_guard {
 static _Thread_local ms_guard *tl_guard;
 static _Thread_local jmp_buf *tl_jmp;
 
+static void (*fallback)(void);
+
+void ms_oom_set_fallback(void (*fn)(void)) { fallback = fn; }
+
 void ms_oom(void)
 {
     if (tl_jmp) longjmp(*tl_jmp, 1);
-    static const char msg[] = "msspice: error: out of memory\n";
-    /* write and _exit: no stdio buffer, no atexit handler racing other threads */
-    if (write(2, msg, sizeof msg - 1) < 0) _exit(3);
+    if (fallback) fallback();
+    /* no guard and no program's end: a worker or solver process the library forked (core/ahead.c, fea/),
+     * whose exit status tells its parent; _exit, for its stdio buffers and atexit handlers are the parent's */
     _exit(3);
 }
 
@@ -159,7 +164,36 @@ ms_guard_frame ms_guard_push(ms_guard *g, jmp_buf *jb)
 
 void ms_guard_pop(ms_guard_frame saved) { tl_guard = saved.g, tl_jmp = saved.jb; }
 
-void ms_guard_leave(void) { tl_guard = NULL, tl_jmp = NULL; }
+/* A runtime library's own end in a forked child (gfortran's "Operating
+ * system error: Cannot allocate memory" when an ALLOCATE without STAT=
+ * fails in MUMPS or ARPACK): it calls exit(), which the children's own ends
+ * never do (they _exit), so this runs only then; a failed allocation has
+ * left errno ENOMEM. */
+static void runtime_end(void)
+{
+    if (errno == ENOMEM) _exit(3);
+}
+
+/* A crash in a forked child just after an allocation failed (C code in a
+ * dependency that uses what malloc returned unchecked: MUMPS's ordering)
+ * is its out of memory too; any other crash ends it by the same signal. */
+static void crashed(int sig)
+{
+    if (errno == ENOMEM) _exit(3);
+    raise(sig);   /* the handler was reset: the default action now */
+}
+
+void ms_guard_leave(void)
+{
+    tl_guard = NULL, tl_jmp = NULL, fallback = NULL;
+    if (atexit(runtime_end)) _exit(3);   /* atexit fails only for want of memory */
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = crashed;
+    sa.sa_flags = SA_RESETHAND | SA_NODEFER;
+    sigaction(SIGSEGV, &sa, NULL);
+    sigaction(SIGBUS, &sa, NULL);
+}
 
 static void guard_free(ms_guard *g, int release)
 {
