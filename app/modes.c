@@ -9,6 +9,7 @@
 #include <string.h>
 #include <strings.h>
 #include "../core/common.h"
+#include "../elements/registry.h"
 #include "../fea/model.h"
 #include "../fea/ports.h"
 #include "../util/units.h"
@@ -55,13 +56,13 @@ static int parse_freqs(const char *arg, double **f, int *nf)
     return 0;
 }
 
-/* PREFIX-WHAT.png */
-static char *png_path(const char *prefix, const char *what)
+/* BASE-WHAT.png */
+static char *png_path(const char *base, const char *what)
 {
-    size_t n = strlen(prefix);
-    if (n > 4 && !strcmp(prefix + n - 4, ".png")) n -= 4;   /* --png modes.png: modes-mode1.png */
+    size_t n = strlen(base);
+    if (n > 4 && !strcmp(base + n - 4, ".png")) n -= 4;   /* --png modes.png: modes-mode1.png */
     char *p;
-    if (asprintf(&p, "%.*s-%s.png", (int)n, prefix, what) < 0) ms_oom();
+    if (asprintf(&p, "%.*s-%s.png", (int)n, base, what) < 0) ms_oom();
     return p;
 }
 
@@ -192,7 +193,7 @@ int ms_cmd_modes(int argc, char **argv)
     const ms_modelval *card = NULL;
     for (int i = 0; i < L.design->models.n && !card; i++) {
         const ms_modelval *m = &v->model[i];
-        if (!strcmp(m->type->name, "shell63") && (!mname || !strcasecmp(m->name, mname))) card = m;
+        if (m->type == &el_model_shell63 && (!mname || !strcasecmp(m->name, mname))) card = m;
     }
     if (!card) {
         if (mname) fprintf(stderr, "%s: error: no shell63 model '%s' in the deck\n", deck, mname);

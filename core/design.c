@@ -1,4 +1,5 @@
 #include "design.h"
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -496,15 +497,55 @@ const ms_modelval *ms_prep_model(const ms_prep *pp, const char *name)
     return i < 0 ? NULL : &pp->v->model[i];
 }
 
+void ms_design_index_nodes(ms_design *d)
+{
+    int nn = d->nnodes, ne = d->elems.n;
+    /* pass 0 counts into first[n + 2], pass 1 places at first[n + 1] (the
+     * count before node n, then past its last): ascending, each once */
+    int *first = ms_alloc(d->arena, ((size_t)nn + 2) * sizeof *first), *last = ms_xmalloc(((size_t)nn + 1) * sizeof *last);
+    int *elem = NULL;
+    memset(first, 0, ((size_t)nn + 2) * sizeof *first);
+    for (int pass = 0; pass < 2; pass++) {
+        for (int n = 0; n <= nn; n++) last[n] = -1;
+        for (int i = 0; i < ne; i++) {
+            const ms_elem *e = &ms_design_elem(d, i)->e;
+            for (int t = 0; t < e->nnode; t++) {
+                int n = e->node[t];
+                if (n <= 0 || n >= nn || last[n] == i) continue;
+                last[n] = i;
+                if (pass) elem[first[n + 1]++] = i;
+                else first[n + 2]++;
+            }
+        }
+        if (pass) break;
+        for (int n = 2; n <= nn + 1; n++) first[n] += first[n - 1];
+        elem = ms_alloc(d->arena, ((size_t)first[nn + 1] + 1) * sizeof *elem);
+    }
+    ms_free(last);
+    d->node_first = first;
+    d->node_elem = elem;
+}
+
+const int *ms_design_node_elems(const ms_design *d, int node, int *n)
+{
+    assert(d->node_first);   /* made when elaboration ends */
+    if (node <= 0 || node >= d->nnodes) { *n = 0; return d->node_elem; }
+    *n = d->node_first[node + 1] - d->node_first[node];
+    return d->node_elem + d->node_first[node];
+}
+
+const int *ms_prep_node_elems(const ms_prep *pp, int node, int *n) { return ms_design_node_elems(pp->v->d, node, n); }
+
 int ms_prep_in_circuit(const ms_prep *pp, const ms_elem *e)
 {
     const ms_values *v = pp->v;
-    for (int i = 0; i < v->d->elems.n; i++) {
-        const ms_elem *o = &v->el[i];
-        if (o->index == e->index || (o->type->flags & (MS_EF_VSOURCE | MS_EF_ISOURCE))) continue;
-        for (int a = 0; a < o->nnode; a++)
-            for (int b = 0; b < e->nnode; b++)
-                if (o->node[a] && o->node[a] == e->node[b]) return 1;
+    for (int b = 0; b < e->nnode; b++) {
+        int n;
+        const int *on = ms_prep_node_elems(pp, e->node[b], &n);
+        for (int k = 0; k < n; k++) {
+            const ms_elem *o = &v->el[on[k]];
+            if (o->index != e->index && !(o->type->flags & (MS_EF_VSOURCE | MS_EF_ISOURCE))) return 1;
+        }
     }
     return 0;
 }

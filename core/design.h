@@ -72,6 +72,9 @@ typedef struct ms_design {
     ms_strmap nodemap;
     /* elements */
     ms_vec elems;                /* ms_delem * */
+    /* the elements on each node (ms_design_node_elems): node n's are
+     * node_elem[node_first[n] .. node_first[n + 1]) */
+    int *node_first, *node_elem;
     ms_strmap elemmap;
     ms_strmap failed;            /* elements whose cards had errors: references to them stay silent */
     ms_strmap globals;           /* .global node names (lower case) */
@@ -123,6 +126,13 @@ int  ms_design_find_model(const ms_design *d, const char *name);          /* ind
 void ms_design_add_model(ms_design *d, ms_modelcard *m);
 static inline ms_delem *ms_design_elem(const ms_design *d, int i) { return d->elems.v[i]; }
 static inline int ms_design_nelems(const ms_design *d) { return d->elems.n; }
+/* Once the last element is added (elaboration's end): the index of the
+ * elements on each node, so that a neighbour is found without walking
+ * the design. */
+void ms_design_index_nodes(ms_design *d);
+/* The elements with a terminal on node, in ascending index order, each
+ * once: *n of them (none on ground, node 0, which every circuit shares). */
+const int *ms_design_node_elems(const ms_design *d, int node, int *n);
 /* A new element of type t named name (lower case, hierarchical); its arrays
  * are sized for the type. Returns NULL if the name is taken (not added). */
 ms_delem *ms_design_add_elem(ms_design *d, const ms_elem_type *t, const char *name, ms_loc loc, int *node);

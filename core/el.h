@@ -10,6 +10,7 @@
 #ifndef MS_EL_H
 #define MS_EL_H
 #include <complex.h>
+#include <stddef.h>
 #include "../util/diag.h"
 #include "../util/kv.h"
 #include "stamp.h"
@@ -131,6 +132,9 @@ typedef struct ms_modelval {
 const ms_sweep *ms_prep_sweep(const ms_prep *pp);
 /* The variant's model card of that name (the name was checked at elaboration). */
 const ms_modelval *ms_prep_model(const ms_prep *pp, const char *name);
+/* The variant's elements on node (ms_design_node_elems): their indices in
+ * its element list, *n of them (none on ground). */
+const int *ms_prep_node_elems(const ms_prep *pp, int node, int *n);
 /* Another element than an independent source (V, I) shares a terminal of
  * e other than ground: e is in a circuit, not only measured by a source. */
 int ms_prep_in_circuit(const ms_prep *pp, const ms_elem *e);
@@ -150,6 +154,47 @@ typedef struct ms_validity {
  * (core/validity.h): an acoustic mass (kg/m^4) and a compliance (m^5/N)
  * in series between the nodes a and b (either 0: none of it). */
 typedef struct ms_lumped { int a, b; double mass, compl; } ms_lumped;
+
+/* What an element offers to output quantities and to the checks of its
+ * neighbours (ngspice's askable parameters): each id has one name, unit and
+ * meaning wherever it is offered (ms_eq_info), and a type declares the ids
+ * it offers (ms_elem_type.quantities), each with what it is of that type.
+ * A quantity is resolved to its id when it is bound, so a solved point
+ * compares no names. */
+typedef enum {
+    MS_EQ_NONE = -1,
+    MS_EQ_I,                     /* the current into terminal 1 (the flow of an acoustic or mechanical branch) */
+    MS_EQ_U,                     /* a velocity: a cone's, a duct's mean particle velocity */
+    MS_EQ_Q,                     /* the volume velocity it radiates */
+    MS_EQ_VT,                    /* the voltage across terminals 1 and 2 */
+    MS_EQ_A,                     /* the radius of the piston that radiates */
+    MS_EQ_RADIUS,                /* the radius of its open area */
+    MS_EQ_AREA,                  /* its open or radiating area */
+    MS_EQ_X, MS_EQ_Y, MS_EQ_Z,   /* its centre on the baffle (and off it) */
+    MS_EQ_LENGTH,
+    MS_EQ_VOLUME,                /* the air it holds */
+    MS_EQ_XVOL,                  /* the air its cone displaces at xmax */
+    MS_EQ_RE,                    /* the coil's resistance */
+    MS_EQ_XMAX,                  /* the largest excursion, peak (-1: not given) */
+    MS_EQ_PE,                    /* the largest power in the coil (-1: not given) */
+    MS_EQ_COUNT
+} ms_eq_id;
+/* POINT: a complex value at each solved point; VALUE: a real number of
+ * one variant's values. */
+typedef enum { MS_EQK_POINT, MS_EQK_VALUE } ms_eq_kind;
+typedef struct ms_eq_info { const char *name; const char *unit; ms_eq_kind kind; } ms_eq_info;
+typedef struct ms_equantity {
+    ms_eq_id id;
+    const char *help;            /* what it is of this type */
+} ms_equantity;
+/* The name, unit and kind of a quantity id (NULL for none). */
+const ms_eq_info *ms_eq_info_of(int id);
+/* The id of the quantity named name (MS_EQ_NONE: none). */
+int ms_eq_by_name(const char *name);
+/* Type t offers quantity id: its declaration of it, or NULL. */
+const ms_equantity *ms_type_offers(const struct ms_elem_type *t, int id);
+/* The names of the quantities t offers, ", "-separated, into buf. */
+void ms_type_quantity_names(const struct ms_elem_type *t, char *buf, size_t cap);
 
 /* What a type is to the rules outside its file (ms_elem_type's flags), so
  * that nothing compares type names. */
@@ -204,8 +249,12 @@ typedef struct ms_elem_type {
      * the sweep's points without one). NULL: none either. el_dload_none
      * serves a type whose load does not depend on omega. */
     int (*ac_dload)(const ms_elem *, ms_stamp *, double omega, int k);
-    /* Quantity "i" (current into terminal 1), "u", "q": 0 ok, -1 unsupported. */
-    int (*probe)(const ms_elem *, const ms_sol *, const char *quantity, double complex *out);
+    /* The quantities it offers (MS_EQ_*, terminated by MS_EQ_NONE; NULL:
+     * none), and its value of one of them at the solved point (a value
+     * quantity: of the variant's values, s->x NULL allowed): 0, or -1 where
+     * this element has none after all (an FEA diaphragm without its field). */
+    const struct ms_equantity *quantities;
+    int (*probe)(const ms_elem *, const ms_sol *, int quantity, double complex *out);
     /* Topology edges (at most nedge); NULL means: terminals 0-1 conduct. */
     int (*edges)(const ms_elem *, ms_edge *out);
     /* Releases e->priv (one variant's). */

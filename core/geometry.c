@@ -4,7 +4,7 @@
 
 #define TOLD 2
 
-static double size(const ms_elem *e, const char *what)
+static double size(const ms_elem *e, int what)
 {
     ms_sol none = {NULL, NULL, 0, 0};   /* a probe of values only */
     double complex v = 0;
@@ -19,22 +19,18 @@ static int role(const ms_elem *e, ms_lumped *l)
     return (l->compl > 0) | (l->mass > 0) << 1;
 }
 
-static int touches(const ms_elem *e, int node)
-{
-    for (int t = 0; node > 0 && t < e->nnode; t++)
-        if (e->node[t] == node) return 1;
-    return 0;
-}
-
 /* The boxes on node n: their volume, and the first of them. */
 static double boxes(const ms_values *v, int n, int *first)
 {
     double vol = 0;
+    int non;
+    const int *on = ms_design_node_elems(v->d, n, &non);
     *first = -1;
-    for (int i = 0; n > 0 && i < v->d->elems.n; i++) {
+    for (int k = 0; k < non; k++) {
+        int i = on[k];
         ms_lumped l;
-        if (role(&v->el[i], &l) != 1 || !touches(&v->el[i], n)) continue;
-        double x = size(&v->el[i], "volume");
+        if (role(&v->el[i], &l) != 1) continue;
+        double x = size(&v->el[i], MS_EQ_VOLUME);
         if (x > 0) { vol += x; if (*first < 0) *first = i; }
     }
     return vol;
@@ -51,11 +47,14 @@ static int once(unsigned char *told, int i, const ms_diag *dg)
 static void loads(const ms_values *v, int ei, int n, double area, const char *what, ms_diag *dg, unsigned char *told)
 {
     const ms_elem *e = &v->el[ei];
-    for (int j = 0; n > 0 && j < v->d->elems.n; j++) {
+    int non;
+    const int *on = ms_design_node_elems(v->d, n, &non);
+    for (int k = 0; k < non; k++) {
+        int j = on[k];
         const ms_elem *r = &v->el[j];
         ms_lumped l;
-        double ra = size(r, "a"), rs = size(r, "area");
-        if (j == ei || role(r, &l) || !(ra > 0) || !(rs > 0) || !touches(r, n)) continue;
+        double ra = size(r, MS_EQ_A), rs = size(r, MS_EQ_AREA);
+        if (j == ei || role(r, &l) || !(ra > 0) || !(rs > 0)) continue;
         if (rs <= MS_AREA_RATIO * area && area <= MS_AREA_RATIO * rs) continue;
         if (!once(told, j, dg)) continue;
         ms_warning(dg, &r->loc, "%s '%s' (a = %.4g m, %.4g cm^2) loads %s of %s '%s' (%.4g cm^2): a radiation load is "
@@ -71,7 +70,7 @@ void ms_check_geometry(const ms_values *v, ms_diag *dg, unsigned char *told)
         ms_lumped l;
         int kind = role(e, &l);
         if (kind == 2) {   /* a duct: its air against the box it vents, its length against the box's size */
-            double len = size(e, "length"), vol = size(e, "volume"), area = size(e, "area");
+            double len = size(e, MS_EQ_LENGTH), vol = size(e, MS_EQ_VOLUME), area = size(e, MS_EQ_AREA);
             int ends[2] = {l.a, l.b};
             for (int k = 0; k < 2 && vol > 0; k++) {
                 int box;
@@ -96,7 +95,7 @@ void ms_check_geometry(const ms_values *v, ms_diag *dg, unsigned char *told)
             /* a radiator at a duct's mouth (a perforated sheet or a slit radiates from the face around them) */
             for (int k = 0; k < 2 && area > 0 && len > 0; k++) loads(v, i, ends[k], area, "the mouth", dg, told);
         } else if (kind == 3) {   /* a driver: the box behind it against the air its cone displaces */
-            double xv = size(e, "xvol"), area = size(e, "area");
+            double xv = size(e, MS_EQ_XVOL), area = size(e, MS_EQ_AREA);
             int ends[2] = {l.a, l.b};
             for (int k = 0; k < 2; k++) {
                 int box;

@@ -77,7 +77,7 @@ static int bind_i(ms_design *c, ms_print *p, const char *const *args, const ms_l
         return -1;
     }
     const ms_elem *e = &ms_design_elem(c, ei)->e;
-    if (!e->type->probe || e->type->pressure) {
+    if (!e->type->probe || !ms_type_offers(e->type, MS_EQ_I)) {
         ms_error(dg, &argloc[0], "the current of %s '%s' cannot be printed", e->type->name, args[0]);
         return -1;
     }
@@ -89,7 +89,7 @@ static double complex value_i(const ms_print *p, const ms_sol *s)
 {
     double complex v = 0;
     const ms_elem *e = inst(s, p->elem);
-    e->type->probe(e, s, "i", &v);
+    e->type->probe(e, s, MS_EQ_I, &v);
     return v;
 }
 
@@ -139,7 +139,7 @@ static int on_body(const ms_delem *de)
     return 0;
 }
 
-/* Elements whose flow radiates: their "q" probe (volume velocity) or their
+/* Elements whose flow radiates: their volume velocity q or their
  * current; and sources of pressure (YFRD). */
 static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int from, int nargs,
                       ms_diag *dg)
@@ -197,7 +197,7 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             p->geom = 1;
             continue;
         }
-        if (!e->type->probe || e->nnode < 2) {
+        if (!e->type->probe || !(ms_type_offers(e->type, MS_EQ_Q) || ms_type_offers(e->type, MS_EQ_I)) || e->nnode < 2) {
             ms_error(dg, &argloc[i], "%s '%s' carries no volume velocity", e->type->name, args[i]);
             return -1;
         }
@@ -210,7 +210,7 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             p->geom = 1;   /* its field is all around it */
             onbody = i;
         } else flows++;
-        if (e->type->field_p && strcmp(e->type->prefix, "YRADIATOR")) {
+        if (e->type->field_p && !(e->type->flags & MS_EF_RADIATOR)) {
             p->geom = 1;   /* a diaphragm with its own field (YZFEA), in the baffle */
             fea = i;
         }
@@ -322,7 +322,7 @@ static double complex flow(int ei, const ms_sol *s)
 {
     const ms_elem *e = inst(s, ei);
     double complex u = 0;
-    if (e->type->probe(e, s, "q", &u)) e->type->probe(e, s, "i", &u);
+    if (e->type->probe(e, s, MS_EQ_Q, &u)) e->type->probe(e, s, MS_EQ_I, &u);
     return u;
 }
 
@@ -360,9 +360,9 @@ double complex ms_print_pressure(const ms_print *p, const ms_sol *s, const doubl
         }
         if (!o->fullspace && at[2] < 0) continue;
         double complex a = 0, x = 0, y = 0;   /* a piston (a radiator, a driver's cone) or a point */
-        if (e->type->probe(e, s, "a", &a)) a = 0;
-        if (e->type->probe(e, s, "x", &x)) x = 0;
-        if (e->type->probe(e, s, "y", &y)) y = 0;
+        if (e->type->probe(e, s, MS_EQ_A, &a)) a = 0;
+        if (e->type->probe(e, s, MS_EQ_X, &x)) x = 0;
+        if (e->type->probe(e, s, MS_EQ_Y, &y)) y = 0;
         double dx = at[0] - creal(x), dy = at[1] - creal(y), d = sqrt(dx * dx + dy * dy + at[2] * at[2]);
         double st = sqrt(dx * dx + dy * dy) / d, v = k * creal(a) * st;
         double dir = v < 1e-8 ? 1 : 2 * j1(v) / v;
@@ -418,10 +418,10 @@ static double power(const ms_print *p, const ms_sol *s, double *rad)
     for (int i = 0; i < p->nelem; i++) {
         const ms_elem *e = inst(s, p->elems[i]);
         double complex a = 0, x = 0, y = 0, z = 0;   /* a piston's radius, a centre */
-        if (e->type->probe(e, s, "a", &a)) a = 0;
-        if (e->type->probe(e, s, "x", &x)) x = 0;
-        if (e->type->probe(e, s, "y", &y)) y = 0;
-        if (e->type->probe(e, s, "z", &z)) z = 0;
+        if (e->type->probe(e, s, MS_EQ_A, &a)) a = 0;
+        if (e->type->probe(e, s, MS_EQ_X, &x)) x = 0;
+        if (e->type->probe(e, s, MS_EQ_Y, &y)) y = 0;
+        if (e->type->probe(e, s, MS_EQ_Z, &z)) z = 0;
         double r = sqrt(creal(x) * creal(x) + creal(y) * creal(y) + creal(z) * creal(z)) + creal(a);
         if (r > ext) ext = r;
     }
@@ -515,7 +515,7 @@ static double complex velocity(const ms_print *p, const ms_sol *s)
 {
     double complex u = 0;
     const ms_elem *e = inst(s, p->elem);
-    if (e->type->probe(e, s, "u", &u)) e->type->probe(e, s, "i", &u);
+    if (e->type->probe(e, s, MS_EQ_U, &u)) e->type->probe(e, s, MS_EQ_I, &u);
     return u;
 }
 
@@ -553,10 +553,6 @@ static double complex value_eta(const ms_print *p, const ms_sol *s)
 /* ---- loudspeaker quantities of a YDRIVER (and the excursion of a YPASSIVE).
  * Phasors are RMS values (the source magnitudes are), so x() is the RMS
  * excursion and xpk() the peak. */
-static int is_type(const ms_design *c, int ei, const char *prefix)
-{
-    return !strcmp(ms_design_elem(c, ei)->e.type->prefix, prefix);
-}
 
 static int given_param(const ms_delem *de, const char *name)
 {
@@ -594,7 +590,8 @@ static int bind_xpk(ms_design *c, ms_print *p, const char *const *args, const ms
 {
     if (nargs != 1) { ms_error(dg, &p->loc, "'%s' takes one YDRIVER or YPASSIVE", p->col); return -1; }
     if (bind_i(c, p, args, argloc, 1, dg)) return -1;
-    if (!is_type(c, p->elem, "YDRIVER") && !is_type(c, p->elem, "YPASSIVE")) {
+    const ms_elem_type *t = ms_design_elem(c, p->elem)->e.type;
+    if (!ms_type_offers(t, MS_EQ_U) || !ms_type_offers(t, MS_EQ_XMAX)) {   /* a moving part with an excursion limit */
         ms_error(dg, &argloc[0], "'%s' needs a YDRIVER or a YPASSIVE, '%s' is a %s", p->col, args[0],
                  ms_design_elem(c, p->elem)->e.type->name);
         return -1;
@@ -642,14 +639,14 @@ static int bind_splmax(ms_design *c, ms_print *p, const char *const *args, const
     return bind_flows(c, p, args, argloc, 1, nargs, dg);
 }
 
-static double dprobe(const ms_elem *e, const ms_sol *s, const char *q)
+static double dprobe(const ms_elem *e, const ms_sol *s, int q)
 {
     double complex v = 0;
     e->type->probe(e, s, q, &v);
     return creal(v);
 }
 
-static double complex probe_c(const ms_elem *e, const ms_sol *s, const char *q)
+static double complex probe_c(const ms_elem *e, const ms_sol *s, int q)
 {
     double complex v = 0;
     e->type->probe(e, s, q, &v);
@@ -663,23 +660,23 @@ static double xpk_of(int ei, const ms_sol *s)
 {
     const ms_elem *e = inst(s, ei);
     double complex u = 0;
-    e->type->probe(e, s, "u", &u);
+    e->type->probe(e, s, MS_EQ_U, &u);
     return M_SQRT2 * cabs(u / (I * s->omega));
 }
 
 /* the electrical power into the driver, Re(v i*) */
-static double pin_of(const ms_elem *e, const ms_sol *s) { return creal(probe_c(e, s, "vt") * conj(probe_c(e, s, "i"))); }
+static double pin_of(const ms_elem *e, const ms_sol *s) { return creal(probe_c(e, s, MS_EQ_VT) * conj(probe_c(e, s, MS_EQ_I))); }
 static double complex value_pin(const ms_print *p, const ms_sol *s) { return pin_of(inst(s, p->elem), s); }
 
 /* the drive scale at which the peak excursion of elem2 is its xmax */
 static double xscale(const ms_print *p, const ms_sol *s)
 {
-    return dprobe(inst(s, p->elem2), s, "xmax") / xpk_of(p->elem2, s);
+    return dprobe(inst(s, p->elem2), s, MS_EQ_XMAX) / xpk_of(p->elem2, s);
 }
 
 static double complex value_vxmax(const ms_print *p, const ms_sol *s)
 {
-    return cabs(probe_c(inst(s, p->elem), s, "vt")) * xscale(p, s);
+    return cabs(probe_c(inst(s, p->elem), s, MS_EQ_VT)) * xscale(p, s);
 }
 
 static double complex value_pxmax(const ms_print *p, const ms_sol *s)
@@ -694,17 +691,17 @@ static double complex value_pxmax(const ms_print *p, const ms_sol *s)
 static double complex value_splmax(const ms_print *p, const ms_sol *s)
 {
     const ms_elem *e = inst(s, p->elem);
-    double k = INFINITY, xmax = dprobe(e, s, "xmax"), pe = dprobe(e, s, "pe");
+    double k = INFINITY, xmax = dprobe(e, s, MS_EQ_XMAX), pe = dprobe(e, s, MS_EQ_PE);
     if (xmax > 0) k = xscale(p, s);
     for (int i = 0; i < p->nelem; i++) {
         const ms_elem *r = inst(s, p->elems[i]);
         double rx;
-        if (!(r->type->flags & MS_EF_XMAX) || !((rx = dprobe(r, s, "xmax")) > 0)) continue;
+        if (!(r->type->flags & MS_EF_XMAX) || !((rx = dprobe(r, s, MS_EQ_XMAX)) > 0)) continue;
         double kr = rx / xpk_of(p->elems[i], s);
         if (kr < k) k = kr;
     }
     if (pe > 0) {
-        double ia = cabs(probe_c(e, s, "i")), pd = ia * ia * dprobe(e, s, "re");
+        double ia = cabs(probe_c(e, s, MS_EQ_I)), pd = ia * ia * dprobe(e, s, MS_EQ_RE);
         if (sqrt(pe / pd) < k) k = sqrt(pe / pd);
     }
     return value_spl(p, s) * k;
@@ -930,7 +927,7 @@ void ms_print_check(const ms_values *v, ms_diag *dg)
             double complex a = 0;
             if (on_body(ms_design_elem(d, p->elems[j]))) continue;   /* its body's field holds near it */
             double r = ms_print_listen(p, v).dist;
-            if (e->type->probe(e, &none, "radius", &a) || !(r < NEAR_RADII * creal(a))) continue;
+            if (e->type->probe(e, &none, MS_EQ_RADIUS, &a) || !(r < NEAR_RADII * creal(a))) continue;
             /* the low-frequency on-axis pressure of a baffled piston of radius a at r, over the far field's */
             double ra = creal(a), ratio = 2 * r * (sqrt(r * r + ra * ra) - r) / (ra * ra);
             ms_warning(dg, &p->loc, "%s: the listening distance %g m is under %d radii of %s '%s' (a = %.4g m), in its "

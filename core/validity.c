@@ -16,7 +16,10 @@ static int lumped(const ms_elem *e, ms_lumped *l)
 static double node_compliance(const ms_values *v, int n, int *largest)
 {
     double c = 0, big = 0;
-    for (int i = 0; n > 0 && i < v->d->elems.n; i++) {
+    int non;
+    const int *on = ms_design_node_elems(v->d, n, &non);   /* its terminals a and b are among its nodes */
+    for (int k = 0; k < non; k++) {
+        int i = on[k];
         ms_lumped l;
         if (!lumped(&v->el[i], &l) || l.mass > 0 || !(l.compl > 0)) continue;
         if ((l.a == n && l.b == 0) || (l.b == n && l.a == 0)) {

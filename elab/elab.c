@@ -1091,6 +1091,7 @@ ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *dg
     ms_strmap_free(&top.ports);
     resolve_refs(&x);
     if (!dg->nerr) add_couplings(&x);
+    ms_design_index_nodes(d);   /* every element is in */
     /* not expanded: the output lines would only report that the circuit has nothing */
     if (size <= most) ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
     for (int k = 0; k < ms_design_nsweeps(d); k++) {

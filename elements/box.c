@@ -74,9 +74,11 @@ double el_airload_back(const ms_elem *e, const ms_prep *pp, const int nodes[2], 
                        "or %s", e->type->name, e->name, txt->form, m1, names[s], m1, txt->mass, txt->remedy);
             continue;
         }
-        for (int i = 0; i < pp->v->d->elems.n; i++) {
-            const ms_elem *o = &pp->v->el[i];
-            if (o == e || (o->type != &el_cavity && o->type != &el_radiator) || !on(o, node)) continue;
+        int n;
+        const int *at = ms_prep_node_elems(pp, node, &n);
+        for (int i = 0; i < n; i++) {
+            const ms_elem *o = &pp->v->el[at[i]];
+            if (o == e || (o->type != &el_cavity && o->type != &el_radiator)) continue;
             cav |= o->type == &el_cavity;
             rad |= o->type == &el_radiator;
         }

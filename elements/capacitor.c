@@ -133,16 +133,16 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)
     return 0;
 }
 
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "i")) return -1;
+    if (q != MS_EQ_I) return -1;
     *out = admittance(e, s->omega) * (ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]));
     return 0;
 }
 
 const ms_elem_type el_capacitor = {
     .name = "capacitor", .prefix = "C", .flags = MS_EF_M_COPIES | MS_EF_LT_PARASITICS | MS_EF_LT_KEYS, .nterm = 2, .params = params, .nslot = 4,
-    .help = "linear capacitor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload, .probe = probe,
+    .help = "linear capacitor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload, .quantities = el_q_current, .probe = probe,
     .destroy = el_passive_destroy,
 };
 

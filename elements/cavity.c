@@ -138,9 +138,13 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)
 
 double el_cavity_volume(const ms_elem *e) { return e->p[P_V]; }
 
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "the volume velocity into it"}, {MS_EQ_VOLUME, "v="}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "volume")) return el_probe_branch(e, s, q, out);
+    if (q != MS_EQ_VOLUME) return el_probe_branch(e, s, q, out);
     *out = e->p[P_V];
     return 0;
 }
@@ -165,5 +169,5 @@ const ms_elem_type el_cavity = {
     .name = "cavity", .prefix = "YCAVITY", .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 1,
     .help = "acoustic compliance of an enclosed volume (box losses, absorbent fill)", .check = check,
     .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload,
-    .probe = probe, .validity = validity, .lumped = lumped,
+    .quantities = quantities, .probe = probe, .validity = validity, .lumped = lumped,
 };

@@ -28,15 +28,15 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
     return 0;
 }
 
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "i")) return -1;
+    if (q != MS_EQ_I) return -1;
     *out = gain(e) * s->x[e->ref[P_V]->br[0]];
     return 0;
 }
 
 const ms_elem_type el_cccs = {
     .name = "current-controlled current source", .prefix = "F", .flags = MS_EF_M_COPIES | MS_EF_SENSES, .nterm = 2, .params = params, .nslot = 2, .nedge = 1,
-    .help = "CCCS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .probe = probe,
+    .help = "CCCS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .quantities = el_q_current, .probe = probe,
     .edges = el_edges_idef,
 };

@@ -26,6 +26,7 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 const ms_elem_type el_ccvs = {
     .name = "current-controlled voltage source", .prefix = "H", .flags = MS_EF_M_KEEPS | MS_EF_SENSES, .nterm = 2, .nbr = 1, .params = params,
     .nslot = 5, .nedge = 1,
-    .help = "CCVS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .probe = el_probe_branch,
+    .help = "CCVS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none,
+    .quantities = el_q_current, .probe = el_probe_branch,
     .edges = el_edges_vdef,
 };

@@ -359,19 +359,28 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 /* i: coil current; u: diaphragm velocity; q: volume velocity out of front;
  * vt: the voltage across the coil terminals; re, xmax, pe: the parameters
  * (xmax and pe -1 if absent), for the loudspeaker quantities. */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "the coil's current"}, {MS_EQ_U, "the cone's velocity"}, {MS_EQ_Q, "the cone's volume velocity, Sd u"},
+    {MS_EQ_VT, "the voltage across the coil's terminals"}, {MS_EQ_A, "the cone's radius, a piston of Sd"},
+    {MS_EQ_RADIUS, "the cone's radius"}, {MS_EQ_AREA, "Sd"}, {MS_EQ_XVOL, "Sd xmax (-1: no xmax=)"},
+    {MS_EQ_RE, "re="}, {MS_EQ_XMAX, "xmax= (-1: not given)"}, {MS_EQ_PE, "pe= (-1: not given)"}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (!strcmp(q, "i")) *out = s->x[e->br[0]];
-    else if (!strcmp(q, "u")) *out = s->x[e->br[1]];
-    else if (!strcmp(q, "q")) *out = area(e) * s->x[e->br[1]];
-    else if (!strcmp(q, "vt")) *out = ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]);
-    else if (!strcmp(q, "a") || !strcmp(q, "radius")) *out = radius(e);   /* the cone: a piston of Sd */
-    else if (!strcmp(q, "area")) *out = area(e);
-    else if (!strcmp(q, "xvol")) *out = e->given[P_XMAX] ? area(e) * e->p[P_XMAX] : -1;   /* displaced at xmax */
-    else if (!strcmp(q, "re")) *out = e->p[P_RE];
-    else if (!strcmp(q, "xmax")) *out = e->given[P_XMAX] ? e->p[P_XMAX] : -1;
-    else if (!strcmp(q, "pe")) *out = e->given[P_PE] ? e->p[P_PE] : -1;
-    else return -1;
+    switch (q) {
+    case MS_EQ_I: *out = s->x[e->br[0]]; break;
+    case MS_EQ_U: *out = s->x[e->br[1]]; break;
+    case MS_EQ_Q: *out = area(e) * s->x[e->br[1]]; break;
+    case MS_EQ_VT: *out = ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]); break;
+    case MS_EQ_A: case MS_EQ_RADIUS: *out = radius(e); break;   /* the cone: a piston of Sd */
+    case MS_EQ_AREA: *out = area(e); break;
+    case MS_EQ_XVOL: *out = e->given[P_XMAX] ? area(e) * e->p[P_XMAX] : -1; break;   /* displaced at xmax */
+    case MS_EQ_RE: *out = e->p[P_RE]; break;
+    case MS_EQ_XMAX: *out = e->given[P_XMAX] ? e->p[P_XMAX] : -1; break;
+    case MS_EQ_PE: *out = e->given[P_PE] ? e->p[P_PE] : -1; break;
+    default: return -1;
+    }
     return 0;
 }
 
@@ -433,5 +442,5 @@ const ms_elem_type el_driver = {
     .name = "driver", .prefix = "YDRIVER", .flags = MS_EF_DRIVER, .nterm = 4, .nbr = 2, .params = params, .nslot = 12, .nedge = 2,
     .help = "moving-coil driver from Thiele-Small parameters", .file_values = file_values, .check = check, .derive = derive,
     .destroy = destroy, .setup = setup,
-    .ac_load = ac_load, .ac_dload = ac_dload, .probe = probe, .edges = el_edges_twoport, .lumped = lumped,
+    .ac_load = ac_load, .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .edges = el_edges_twoport, .lumped = lumped,
 };

@@ -104,10 +104,15 @@ void el_twoport_dload(const ms_elem *e, ms_stamp *s, const double complex dabcd[
     ms_stamp_add(s, e->slot[12], -dabcd[3]);
 }
 
-int el_twoport_probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+const ms_equantity el_twoport_quantities[] = {
+    {MS_EQ_I, "the volume velocity into its throat (terminal 1)"}, {MS_EQ_Q, "the volume velocity out of its mouth"},
+    {MS_EQ_NONE, NULL},
+};
+
+int el_twoport_probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (!strcmp(q, "i")) *out = s->x[e->br[0]];
-    else if (!strcmp(q, "q")) *out = s->x[e->br[1]];
+    if (q == MS_EQ_I) *out = s->x[e->br[0]];
+    else if (q == MS_EQ_Q) *out = s->x[e->br[1]];
     else return -1;
     return 0;
 }

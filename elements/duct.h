@@ -36,10 +36,11 @@ void el_duct_duniform(double complex k, double complex z0, double complex dk, do
 /* The two-port's 13 slots (terminals a+ a- b+ b-, branches U_a, U_b). */
 int el_twoport_setup(ms_elem *e, ms_stamp *s);
 void el_twoport_load(const ms_elem *e, ms_stamp *s, const double complex abcd[4]);
-/* i: U_a; q: U_b, the flow out of b+ (what a mouth radiates). */
 /* The derivative of el_twoport_load's stamp, d(ABCD)/dw where it put ABCD. */
 void el_twoport_dload(const ms_elem *e, ms_stamp *s, const double complex dabcd[4]);
-int el_twoport_probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out);
+/* i: U_a; q: U_b, the flow out of b+ (what a mouth radiates). */
+extern const ms_equantity el_twoport_quantities[];
+int el_twoport_probe(const ms_elem *e, const ms_sol *s, int q, double complex *out);
 /* Below the first cross mode of a circular section of radius r, f < 1.84 c/(2 pi r). */
 int el_valid_crossmode(const ms_elem *e, const char *what, double r, ms_validity *out, int n);
 

@@ -353,9 +353,13 @@ static int pressure(const ms_elem *e, const ms_sol *s, const double at[3], doubl
 static int edges(const ms_elem *e, ms_edge *out) { return 0; }
 
 /* x, y, z: where the acoustic centre sits, for the sound-field outputs' extent (no current: none) */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_X, "x= (0: not given)"}, {MS_EQ_Y, "y= (0: not given)"}, {MS_EQ_Z, "z= (0: not given)"}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    int id = !strcmp(q, "x") ? P_X : !strcmp(q, "y") ? P_Y : !strcmp(q, "z") ? P_Z : -1;
+    int id = q == MS_EQ_X ? P_X : q == MS_EQ_Y ? P_Y : q == MS_EQ_Z ? P_Z : -1;
     if (id < 0) return -1;
     *out = e->given[id] ? e->p[id] : 0;
     return 0;
@@ -364,5 +368,5 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 const ms_elem_type el_frd = {
     .name = "frd", .prefix = "YFRD", .nterm = 2, .nbr = 0, .params = params, .nedge = 0,
     .help = "a measured driver's response (.frd, polar sets) as a source of sound, driven by its terminal voltage",
-    .check = check, .derive = derive, .destroy = destroy, .edges = edges, .probe = probe, .pressure = pressure,
+    .check = check, .derive = derive, .destroy = destroy, .edges = edges, .quantities = quantities, .probe = probe, .pressure = pressure,
 };

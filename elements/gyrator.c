@@ -31,5 +31,5 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 const ms_elem_type el_gyrator = {
     .name = "gyrator", .prefix = "YGYRATOR", .nterm = 4, .nbr = 2, .params = params, .nslot = 10, .nedge = 2,
     .help = "ideal gyrator (electro-mechanical coupling)", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none,
-    .probe = el_probe_branch, .edges = el_edges_twoport,
+    .quantities = el_q_current, .probe = el_probe_branch, .edges = el_edges_twoport,
 };

@@ -91,7 +91,7 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)
 }
 
 /* The current into n+: the branch's, and Cpar's beside it. */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
     if (el_probe_branch(e, s, q, out)) return -1;
     if (e->given[P_CPAR])
@@ -102,7 +102,7 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 const ms_elem_type el_inductor = {
     .name = "inductor", .prefix = "L", .flags = MS_EF_M_COPIES | MS_EF_LT_PARASITICS | MS_EF_LT_KEYS, .nterm = 2, .nbr = 1, .params = params, .nslot = 9,
     .help = "linear inductor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload,
-    .probe = probe, .destroy = el_passive_destroy,
+    .quantities = el_q_current, .probe = probe, .destroy = el_passive_destroy,
 };
 
 static int model_check(const ms_modelval *m, ms_diag *d)

@@ -22,15 +22,15 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
     return 0;
 }
 
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "i")) return -1;
+    if (q != MS_EQ_I) return -1;
     *out = current(e);
     return 0;
 }
 
 const ms_elem_type el_isource = {
     .name = "current source", .prefix = "I", .flags = MS_EF_ISOURCE | MS_EF_M_COPIES | MS_EF_LT_KEYS, .nterm = 2, .params = params, .nedge = 1,
-    .help = "independent current source", .ac_load = ac_load, .ac_dload = el_dload_none, .probe = probe,
+    .help = "independent current source", .ac_load = ac_load, .ac_dload = el_dload_none, .quantities = el_q_current, .probe = probe,
     .edges = el_edges_idef,
 };

@@ -100,9 +100,9 @@ static int dload_i(const ms_elem *e, ms_stamp *s, double omega, int pt)
     return 0;
 }
 
-static int probe_i(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static int probe_i(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "i")) return -1;
+    if (q != MS_EQ_I) return -1;
     *out = transfer(e, s->omega) * (ms_sol_v(s, e->node[2]) - ms_sol_v(s, e->node[3]));
     return 0;
 }
@@ -110,11 +110,11 @@ static int probe_i(const ms_elem *e, const ms_sol *s, const char *q, double comp
 const ms_elem_type el_laplace_v = {
     .name = "LAPLACE voltage source", .prefix = "E", .flags = MS_EF_M_KEEPS, .nterm = 4, .nbr = 1, .params = params, .nslot = 6, .nedge = 1,
     .help = "VCVS with a transfer function H(s)", .check = check, .setup = setup_v, .ac_load = load_v, .ac_dload = dload_v,
-    .probe = el_probe_branch, .edges = el_edges_vdef,
+    .quantities = el_q_current, .probe = el_probe_branch, .edges = el_edges_vdef,
 };
 
 const ms_elem_type el_laplace_i = {
     .name = "LAPLACE current source", .prefix = "G", .flags = MS_EF_M_COPIES, .nterm = 4, .params = params, .nslot = 4, .nedge = 1,
     .help = "VCCS with a transfer function H(s)", .check = check, .setup = setup_i, .ac_load = load_i, .ac_dload = dload_i,
-    .probe = probe_i, .edges = el_edges_idef,
+    .quantities = el_q_current, .probe = probe_i, .edges = el_edges_idef,
 };

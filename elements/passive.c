@@ -103,11 +103,16 @@ static int lumped(const ms_elem *e, ms_lumped *out)
 
 /* i, q: the volume velocity out of a+; u: the diaphragm's velocity U/Sd;
  * xmax: the parameter (-1 if absent), for the excursion quantities. */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "its volume velocity"}, {MS_EQ_Q, "its volume velocity"}, {MS_EQ_U, "the diaphragm's velocity"},
+    {MS_EQ_XMAX, "xmax= (-1: not given)"}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (!strcmp(q, "i") || !strcmp(q, "q")) *out = s->x[e->br[0]];
-    else if (!strcmp(q, "u")) *out = s->x[e->br[0]] / area(e);
-    else if (!strcmp(q, "xmax")) *out = e->given[P_XMAX] ? e->p[P_XMAX] : -1;
+    if (q == MS_EQ_I || q == MS_EQ_Q) *out = s->x[e->br[0]];
+    else if (q == MS_EQ_U) *out = s->x[e->br[0]] / area(e);
+    else if (q == MS_EQ_XMAX) *out = e->given[P_XMAX] ? e->p[P_XMAX] : -1;
     else return -1;
     return 0;
 }
@@ -115,5 +120,5 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 const ms_elem_type el_passive = {
     .name = "passive radiator", .prefix = "YPASSIVE", .flags = MS_EF_XMAX, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "passive radiator: a diaphragm on a suspension, as an acoustic impedance", .check = check,
-    .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload, .probe = probe, .lumped = lumped,
+    .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .lumped = lumped,
 };

@@ -57,7 +57,12 @@ static int lumped(const ms_elem *e, ms_lumped *out)
 }
 
 /* u: the air's mean particle velocity in the open area, m/s */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "its volume velocity"}, {MS_EQ_U, "the mean particle velocity in its open area"},
+    {MS_EQ_RADIUS, "the radius of its open area"}, {MS_EQ_AREA, "its open area"}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
     return el_probe_duct(e, s, q, out, e->p[P_N] * M_PI * e->p[P_A] * e->p[P_A]);
 }
@@ -65,5 +70,5 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 const ms_elem_type el_perforate = {
     .name = "perforate", .prefix = "YPERFORATE", .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 1,
     .help = "perforated sheet: resistance and mass of N holes", .check = check, .setup = el_z_setup,
-    .ac_load = ac_load, .ac_dload = ac_dload, .probe = probe, .validity = validity, .lumped = lumped,
+    .ac_load = ac_load, .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .validity = validity, .lumped = lumped,
 };

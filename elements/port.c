@@ -96,11 +96,17 @@ double el_port_mass(const ms_elem *e)
 static int lumped(const ms_elem *e, ms_lumped *out) { return el_lumped2(e, el_port_mass(e), 0, out); }
 
 /* u: the air's mean particle velocity in the open area, m/s */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "its volume velocity"}, {MS_EQ_U, "the mean particle velocity in it"},
+    {MS_EQ_RADIUS, "r="}, {MS_EQ_AREA, "its cross-section"}, {MS_EQ_LENGTH, "l="},
+    {MS_EQ_VOLUME, "the air it holds"}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
     double S = M_PI * e->p[P_R] * e->p[P_R];
-    if (!strcmp(q, "length")) *out = e->p[P_L];
-    else if (!strcmp(q, "volume")) *out = S * e->p[P_L];   /* the air it holds */
+    if (q == MS_EQ_LENGTH) *out = e->p[P_L];
+    else if (q == MS_EQ_VOLUME) *out = S * e->p[P_L];   /* the air it holds */
     else return el_probe_duct(e, s, q, out, S);
     return 0;
 }
@@ -109,5 +115,5 @@ const ms_elem_type el_port = {
     .name = "port", .prefix = "YPORT", .flags = MS_EF_PORT, .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 2,
     .help = "vent or duct: acoustic mass with end corrections and viscous resistance",
     .check = check, .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load,
-    .ac_dload = ac_dload, .probe = probe, .validity = validity, .lumped = lumped,
+    .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .validity = validity, .lumped = lumped,
 };

@@ -202,13 +202,20 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 
 /* i: the radiated volume velocity; a, x, y: the piston's radius and position,
  * for spl()'s directivity and path lengths. */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "the volume velocity it radiates"}, {MS_EQ_A, "a="}, {MS_EQ_RADIUS, "a="},
+    {MS_EQ_AREA, "pi a^2"}, {MS_EQ_X, "x= (0: not given)"}, {MS_EQ_Y, "y= (0: not given)"}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (!strcmp(q, "a") || !strcmp(q, "radius")) *out = e->p[P_A];
-    else if (!strcmp(q, "area")) *out = M_PI * e->p[P_A] * e->p[P_A];
-    else if (!strcmp(q, "x")) *out = e->given[P_X] ? e->p[P_X] : 0;
-    else if (!strcmp(q, "y")) *out = e->given[P_Y] ? e->p[P_Y] : 0;
-    else return el_probe_branch(e, s, q, out);
+    switch (q) {
+    case MS_EQ_A: case MS_EQ_RADIUS: *out = e->p[P_A]; break;
+    case MS_EQ_AREA: *out = M_PI * e->p[P_A] * e->p[P_A]; break;
+    case MS_EQ_X: *out = e->given[P_X] ? e->p[P_X] : 0; break;
+    case MS_EQ_Y: *out = e->given[P_Y] ? e->p[P_Y] : 0; break;
+    default: return el_probe_branch(e, s, q, out);
+    }
     return 0;
 }
 
@@ -216,5 +223,5 @@ const ms_elem_type el_radiator = {
     .name = "radiator", .prefix = "YRADIATOR", .flags = MS_EF_RADIATOR, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "radiation impedance of a piston (baffle, tube end, exact)", .check = check,
     .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload,
-    .probe = probe, .field_p = field_p, .field_far = field_far, .field_w = field_w,
+    .quantities = quantities, .probe = probe, .field_p = field_p, .field_far = field_far, .field_w = field_w,
 };

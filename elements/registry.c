@@ -103,21 +103,24 @@ int el_edges_twoport(const ms_elem *e, ms_edge *out)
     return 2;
 }
 
-int el_probe_duct(const ms_elem *e, const ms_sol *s, const char *q, double complex *out, double area)
+int el_probe_duct(const ms_elem *e, const ms_sol *s, int q, double complex *out, double area)
 {
-    if (!strcmp(q, "radius")) { *out = sqrt(area / M_PI); return 0; }   /* of the open area (its near field) */
-    if (!strcmp(q, "area")) { *out = area; return 0; }
-    if (strcmp(q, "u")) return el_probe_branch(e, s, q, out);
-    *out = s->x[e->br[0]] / area;
-    return 0;
+    switch (q) {
+    case MS_EQ_RADIUS: *out = sqrt(area / M_PI); return 0;   /* of the open area (its near field) */
+    case MS_EQ_AREA: *out = area; return 0;
+    case MS_EQ_U: *out = s->x[e->br[0]] / area; return 0;
+    default: return el_probe_branch(e, s, q, out);
+    }
 }
 
-int el_probe_branch(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+int el_probe_branch(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "i")) return -1;
+    if (q != MS_EQ_I) return -1;
     *out = s->x[e->br[0]];
     return 0;
 }
+
+const ms_equantity el_q_current[] = {{MS_EQ_I, "the current into terminal 1"}, {MS_EQ_NONE, NULL}};
 
 int el_either(const ms_elem *e, ms_diag *d, int p1, int p2, const char *n1, const char *n2)
 {

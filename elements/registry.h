@@ -54,14 +54,16 @@ int el_either(const ms_elem *e, ms_diag *d, int p1, int p2, const char *n1, cons
 /* A piston's area and radius from its sd= or a= (whichever is given). */
 double el_piston_area(const ms_elem *e, int sd, int a);
 double el_piston_radius(const ms_elem *e, int sd, int a);
-/* Current through a branch element (V, L, E, H, ...). */
 double el_inductance(const ms_elem *inductor);
 /* The inductor has LTspice's Rpar= (K cannot couple it: its branch current is not the inductance's). */
 int el_inductor_has_rpar(const ms_elem *inductor);
-int el_probe_branch(const ms_elem *e, const ms_sol *s, const char *q, double complex *out);
-/* As el_probe_branch, and "u": the mean particle velocity, the branch's
- * volume velocity over the open area. */
-int el_probe_duct(const ms_elem *e, const ms_sol *s, const char *q, double complex *out, double area);
+/* The current through a branch element (V, L, E, H, ...): i. */
+int el_probe_branch(const ms_elem *e, const ms_sol *s, int q, double complex *out);
+/* The quantities of a type that offers its current alone (i). */
+extern const ms_equantity el_q_current[];
+/* As el_probe_branch, and u: the mean particle velocity, the branch's
+ * volume velocity over the open area; radius and area: of that area. */
+int el_probe_duct(const ms_elem *e, const ms_sol *s, int q, double complex *out, double area);
 /* The pressure (Pa, RMS) per volt across the terminals of YFRD e at the
  * point `at` (m, from the baffle's origin) at point k of its variant's
  * sweep and angular frequency omega (elements/frd.c). */

@@ -101,16 +101,16 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
     return 0;
 }
 
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "i")) return -1;
+    if (q != MS_EQ_I) return -1;
     *out = (ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1])) / resistance(e);
     return 0;
 }
 
 const ms_elem_type el_resistor = {
     .name = "resistor", .prefix = "R", .flags = MS_EF_M_COPIES | MS_EF_LT_KEYS, .nterm = 2, .params = params, .nslot = 4,
-    .help = "linear resistor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .probe = probe,
+    .help = "linear resistor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .quantities = el_q_current, .probe = probe,
     .destroy = el_passive_destroy,
 };
 

@@ -84,7 +84,8 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)
 const ms_elem_type el_rlgc = {
     .name = "RLGC line", .prefix = "W", .nterm = 4, .nbr = 2, .params = params, .nslot = EL_LINE_NSLOT, .nedge = 2,
     .help = "uniform RLGC transmission line (HSPICE's W element, N=1)", .check = check, .derive = derive,
-    .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload, .probe = el_probe_branch, .edges = el_line_edges, .destroy = destroy,
+    .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload,
+    .quantities = el_q_current, .probe = el_probe_branch, .edges = el_line_edges, .destroy = destroy,
 };
 
 static int model_check(const ms_modelval *m, ms_diag *d)

@@ -42,7 +42,12 @@ static int lumped(const ms_elem *e, ms_lumped *out)
 }
 
 /* u: the air's mean particle velocity in the open area, m/s */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "its volume velocity"}, {MS_EQ_U, "the mean particle velocity in its open area"},
+    {MS_EQ_RADIUS, "the radius of its open area"}, {MS_EQ_AREA, "its open area"}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
     return el_probe_duct(e, s, q, out, e->p[P_T] * e->p[P_W]);
 }
@@ -50,5 +55,5 @@ static int probe(const ms_elem *e, const ms_sol *s, const char *q, double comple
 const ms_elem_type el_slit = {
     .name = "slit", .prefix = "YSLIT", .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 2,
     .help = "narrow slit: viscous resistance and mass", .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload,
-    .probe = probe, .validity = validity, .lumped = lumped,
+    .quantities = quantities, .probe = probe, .validity = validity, .lumped = lumped,
 };

@@ -116,5 +116,6 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)
 const ms_elem_type el_table = {
     .name = "table", .prefix = "YTABLE", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "impedance from a measured curve file (.zma, CSV), interpolated in log frequency", .derive = derive,
-    .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload, .probe = el_probe_branch,
+    .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload,
+    .quantities = el_q_current, .probe = el_probe_branch,
 };

@@ -65,5 +65,5 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double omega, int pt)
 const ms_elem_type el_tline = {
     .name = "transmission line", .prefix = "T", .nterm = 4, .nbr = 2, .params = params, .nslot = EL_LINE_NSLOT,
     .nedge = 2, .help = "lossless transmission line", .check = check, .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload,
-    .probe = el_probe_branch, .edges = el_line_edges,
+    .quantities = el_q_current, .probe = el_probe_branch, .edges = el_line_edges,
 };

@@ -33,5 +33,5 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 const ms_elem_type el_transformer = {
     .name = "transformer", .prefix = "YTRANSFORMER", .nterm = 4, .nbr = 1, .params = params, .nslot = 8, .nedge = 2,
     .help = "ideal n:1 transformer (mechano-acoustic coupling)", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none,
-    .probe = el_probe_branch, .edges = el_edges_twoport,
+    .quantities = el_q_current, .probe = el_probe_branch, .edges = el_edges_twoport,
 };

@@ -25,14 +25,14 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
     return 0;
 }
 
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "i")) return -1;
+    if (q != MS_EQ_I) return -1;
     *out = gm(e) * (ms_sol_v(s, e->node[2]) - ms_sol_v(s, e->node[3]));
     return 0;
 }
 
 const ms_elem_type el_vccs = {
     .name = "voltage-controlled current source", .prefix = "G", .flags = MS_EF_M_COPIES, .nterm = 4, .params = params, .nslot = 4, .nedge = 1,
-    .help = "VCCS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .probe = probe, .edges = el_edges_idef,
+    .help = "VCCS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .quantities = el_q_current, .probe = probe, .edges = el_edges_idef,
 };

@@ -27,6 +27,7 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double omega, int pt)
 const ms_elem_type el_vcvs = {
     .name = "voltage-controlled voltage source", .prefix = "E", .flags = MS_EF_M_KEEPS, .nterm = 4, .nbr = 1, .params = params,
     .nslot = 6, .nedge = 1,
-    .help = "VCVS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .probe = el_probe_branch,
+    .help = "VCVS", .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none,
+    .quantities = el_q_current, .probe = el_probe_branch,
     .edges = el_edges_vdef,
 };

@@ -47,5 +47,5 @@ static int edges(const ms_elem *e, ms_edge *out)
 const ms_elem_type el_vsource = {
     .name = "voltage source", .prefix = "V", .flags = MS_EF_VSOURCE | MS_EF_M_KEEPS | MS_EF_LT_PARASITICS | MS_EF_LT_KEYS, .nterm = 2, .nbr = 1, .params = params, .nslot = 9, .nedge = 1,
     .help = "independent voltage source", .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload,
-    .probe = el_probe_branch, .edges = edges,
+    .quantities = el_q_current, .probe = el_probe_branch, .edges = edges,
 };

@@ -102,10 +102,16 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 
 /* i: the coil's velocity u_c (the current into c+); u likewise, so that
  * x(NAME) is the coil's excursion. */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "the coil's velocity"}, {MS_EQ_U, "the coil's velocity"},
+    {MS_EQ_Q, "the volume velocity of its own field (spl())"},
+    {MS_EQ_A, "the radius of its radiating surface (with its own field)"}, {MS_EQ_NONE, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
     if (!el_zfea_field_probe(e, s, q, out)) return 0;
-    if (strcmp(q, "i") && strcmp(q, "u")) return -1;
+    if (q != MS_EQ_I && q != MS_EQ_U) return -1;
     double complex yc[4];
     admittance(e, s->k, yc);
     double complex vc = ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]);
@@ -118,6 +124,6 @@ const ms_elem_type el_zfea2 = {
     .name = "FEA two-port diaphragm", .prefix = "YZFEA2", .flags = MS_EF_FEA, .nterm = 4, .params = params, .nslot = 16, .nedge = 2,
     .help = "a shell FEA diaphragm as a two-port: the coil (c+ c-) and the radiating surface (r+ r-)",
     .check = check, .derive = derive, .plan = el_zfea_plan, .destroy = el_zfea_destroy, .setup = setup,
-    .ac_load = ac_load, .probe = probe, .edges = el_edges_twoport, .field_p = el_zfea_field_p,
+    .ac_load = ac_load, .quantities = quantities, .probe = probe, .edges = el_edges_twoport, .field_p = el_zfea_field_p,
     .field_far = el_zfea_field_far, .field_w = el_zfea_field_w,
 };

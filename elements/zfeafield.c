@@ -276,12 +276,12 @@ static double complex *amplitudes(const ms_elem *e, const ms_sol *s, double comp
     return a;
 }
 
-int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
     const el_zfea_priv *pv = e->priv;
     if (!pv) return -1;
-    if (!strcmp(q, "a") && pv->fld) { *out = pv->fld->radius; return 0; }
-    if (strcmp(q, "q") || !s->x) return -1;
+    if (q == MS_EQ_A && pv->fld) { *out = pv->fld->radius; return 0; }
+    if (q != MS_EQ_Q || !s->x) return -1;
     double complex F[2];
     pv->forces(e, s, F);
     const double complex *y = pv->y + (size_t)s->k * 4;

@@ -28,9 +28,9 @@ typedef struct el_zfea_priv {
  * rayleigh) asks for its air load. 0 or -1 (reported). */
 int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload);
 void el_zfea_field_free(void *fld);
-/* "q": the surface's volume velocity (its area times u_mean); "a" (with
+/* q: the surface's volume velocity (its area times u_mean); a (with
  * the field built): the radius of the surface about the origin. 0 or -1. */
-int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out);
+int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, int q, double complex *out);
 /* the element-type hooks (core/el.h: per unit volume velocity "q") */
 int el_zfea_field_p(const ms_elem *e, const ms_sol *s, const double at[3], double complex *h);
 int el_zfea_field_far(const ms_elem *e, const ms_sol *s, const double dir[3], double complex *h);
