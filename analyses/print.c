@@ -162,6 +162,27 @@ static int gnucap_probe(const char *n)
     return 0;
 }
 
+/* ngspice's @name[quantity]: a quantity that the element's type offers
+ * (msspice elements lists them), a column of its own name as an
+ * expression's; name is the word as read, lower case, from s. */
+static const ms_oexpr *element_quantity(oparse *o, int s, const char *name)
+{
+    const char *lb = strchr(name, '['), *rb = lb ? strchr(lb, ']') : NULL;
+    if (!lb || lb == name + 1 || !rb || rb == lb + 1 || rb[1]) {
+        fail(o, s, "'%s': an element's quantity is written @name[quantity], as @d1[xmax]", name);
+        return NULL;
+    }
+    const char *args[2] = {ms_strndup(o->A, name + 1, (size_t)(lb - name - 1)), ms_strndup(o->A, lb + 1, (size_t)(rb - lb - 1))};
+    ms_loc argloc[2] = {*loc_at(o, s + 1), *loc_at(o, s + (int)(lb - name) + 1)};
+    ms_print *q = ms_print_bind(o->d, "@", args, argloc, 2, loc_at(o, s), o->dg);
+    if (!q) { o->err = 3; return NULL; }
+    o->single = 0;
+    ms_oexpr *e = node(o, MS_OX_Q, NULL, NULL);
+    e->q = q;
+    e->cplx = q->part == MS_PART_CPLX;
+    return e;
+}
+
 static const ms_oexpr *primary(oparse *o)
 {
     blanks(o);
@@ -190,6 +211,7 @@ static const ms_oexpr *primary(oparse *o)
         word = ms_strndup(o->A, o->t.s + s, (size_t)(o->pos - s));
     }
     char *name = ms_strlower(o->A, word);
+    if (name[0] == '@') return element_quantity(o, s, name);
     double v;
     const char *trap;
     if (at(o) != '(') {

@@ -1,7 +1,7 @@
 /* msspice elements: every Y-device's and .model type's numeric parameters
  * with their SI unit and plausible range (and the Y-devices' keywords), the table the manual prints
  * (msspice-netlist(5), PLAUSIBLE VALUES) and the checks of util/sivalue.c
- * apply. */
+ * apply; then the quantities every type offers (its declared table). */
 #include <stdio.h>
 #include <string.h>
 #include "cli.h"
@@ -39,5 +39,13 @@ int ms_cmd_elements(int argc, char **argv)
     row("spl()", "phi", "deg", 0, 0, "plane of the angle: 0 horizontal (toward +x), 90 vertical (toward +y)");
     row(".meas", "at", "Hz", 0, 0, "frequency of FIND ... AT=, as FROM= and TO=");
     row(".meas", "val", "-", 0, 0, "level of a crossing, in the quantity's unit (dB for spl, ohm for zm, ...)");
+    /* what each type offers to @name[quantity] (msspice-netlist(5), ELEMENT QUANTITIES) */
+    printf("\n%-14s %-11s %-8s %-6s %s\n", "element", "quantity", "unit", "kind", "meaning");
+    for (int i = 0; el_types[i]; i++)
+        for (const ms_equantity *q = el_types[i]->quantities; q && q->id != MS_EQ_NONE; q++) {
+            const ms_eq_info *in = ms_eq_info_of(q->id);
+            printf("%-14s %-11s %-8s %-6s %s\n", el_types[i]->prefix, in->name, ms_equantity_unit(q),
+                   in->kind == MS_EQK_POINT ? "point" : "value", q->help);
+        }
     return 0;
 }

@@ -185,10 +185,13 @@ typedef enum { MS_EQK_POINT, MS_EQK_VALUE } ms_eq_kind;
 typedef struct ms_eq_info { const char *name; const char *unit; ms_eq_kind kind; } ms_eq_info;
 typedef struct ms_equantity {
     ms_eq_id id;
+    const char *unit;            /* NULL: the id's (an acoustic branch's i is a volume velocity, m^3/s) */
     const char *help;            /* what it is of this type */
 } ms_equantity;
 /* The name, unit and kind of a quantity id (NULL for none). */
 const ms_eq_info *ms_eq_info_of(int id);
+/* The unit of a type's quantity: its own, else its id's. */
+const char *ms_equantity_unit(const ms_equantity *q);
 /* The id of the quantity named name (MS_EQ_NONE: none). */
 int ms_eq_by_name(const char *name);
 /* Type t offers quantity id: its declaration of it, or NULL. */

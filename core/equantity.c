@@ -25,6 +25,8 @@ static const ms_eq_info info[MS_EQ_COUNT] = {
 
 const ms_eq_info *ms_eq_info_of(int id) { return id >= 0 && id < MS_EQ_COUNT ? &info[id] : NULL; }
 
+const char *ms_equantity_unit(const ms_equantity *q) { return q->unit ? q->unit : info[q->id].unit; }
+
 int ms_eq_by_name(const char *name)
 {
     for (int id = 0; id < MS_EQ_COUNT; id++)

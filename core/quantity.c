@@ -709,6 +709,47 @@ static double complex value_splmax(const ms_print *p, const ms_sol *s)
 
 static double complex value_q(const ms_print *p, const ms_sol *s) { return flow(p->elem, s); }
 
+/* @name[q] (ngspice's askable quantities): one that the element's type
+ * declares, complex per point or a real value of the variant */
+static int bind_at(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int nargs, ms_diag *dg)
+{
+    if (nargs != 2) { ms_error(dg, &p->loc, "an element's quantity is written @name[quantity], as @d1[xmax]"); return -1; }
+    int ei = ms_design_find_elem(c, args[0]);
+    if (ei < 0) {
+        no_elem(c, args[0], &argloc[0], dg);
+        return -1;
+    }
+    const ms_elem_type *t = ms_design_elem(c, ei)->e.type;
+    int id = ms_eq_by_name(args[1]);
+    if (id == MS_EQ_NONE || !ms_type_offers(t, id)) {
+        const char *names[MS_EQ_COUNT];
+        int n = 0;
+        for (const ms_equantity *q = t->quantities; q && q->id != MS_EQ_NONE && n < MS_EQ_COUNT; q++)
+            names[n++] = ms_eq_info_of(q->id)->name;
+        char offers[256];
+        ms_type_quantity_names(t, offers, sizeof offers);
+        const char *near = n && strlen(args[1]) >= 2 ? ms_nearest(args[1], names, n) : NULL;
+        if (!n) ms_error(dg, &argloc[1], "%s '%s' offers no quantities", t->name, args[0]);
+        else if (near)
+            ms_error(dg, &argloc[1], "%s '%s' offers no quantity '%s': did you mean '%s'? (it offers %s)", t->name,
+                     args[0], args[1], near, offers);
+        else ms_error(dg, &argloc[1], "%s '%s' offers no quantity '%s' (it offers %s)", t->name, args[0], args[1], offers);
+        return -1;
+    }
+    p->elem = ei;
+    p->eq = id;
+    p->part = ms_eq_info_of(id)->kind == MS_EQK_POINT ? MS_PART_CPLX : MS_PART_RE;
+    return 0;
+}
+
+/* NaN where the element has none after all (an FEA diaphragm's a without its field) */
+static double complex value_at(const ms_print *p, const ms_sol *s)
+{
+    const ms_elem *e = inst(s, p->elem);
+    double complex v = 0;
+    return e->type->probe(e, s, p->eq, &v) ? NAN : v;
+}
+
 static double complex value_gd(const ms_print *p, const ms_sol *s);
 static double complex value_expr(const ms_print *p, const ms_sol *s);
 
@@ -729,6 +770,7 @@ static const ms_quantity quantities[] = {
     {"pxmax", MS_PART_RE, 1, bind_drv_x, value_pxmax, 1, "W"}, {"splmax", MS_PART_SPL, 1, bind_splmax, value_splmax, 0, "dB"},
     {"lw", MS_PART_SPL, 1, bind_avg, value_lw, 1, "dB"}, {"swl", MS_PART_RE, 1, bind_swl, value_swl, 1, "dB"},
     {"di", MS_PART_RE, 1, bind_power, value_di, 1, "dB"}, {"egd", MS_PART_EGD, 1, NULL, value_gd, 0, "s"},
+    {"@", MS_PART_CPLX, 2, bind_at, value_at, 0, ""},   /* inside an expression only (analyses/print.c) */
     {"<expr>", MS_PART_CPLX, 2, NULL, value_expr, 0, ""},   /* an output expression: no name to write, no binding */
     {NULL, 0, 0, NULL, NULL, 0, NULL},
 };
@@ -956,7 +998,7 @@ void ms_print_add(ms_design *d, ms_print *p, int printed)
     }
 }
 
-int ms_quantity_known(const char *name) { return find_q(name) != NULL; }
+int ms_quantity_known(const char *name) { return name[0] != '@' && find_q(name) != NULL; }   /* @: as @name[q] */
 
 const ms_print *ms_print_add_measured(ms_design *d, ms_print *p)
 {

@@ -37,6 +37,7 @@ struct ms_print {
     int n1, n2;                  /* nodes */
     int elem;                    /* element index (-1: none) */
     int elem2;                   /* vxmax(), pxmax(): the element whose excursion limits the drive (elem's own: elem) */
+    int eq;                      /* @elem[q]: the element's quantity (MS_EQ_*) */
     int *elems;                  /* spl(), eta(): the radiators (in the design's arena) */
     int nelem;
     double dist;                 /* spl(): distance, m */

@@ -105,8 +105,8 @@ void el_twoport_dload(const ms_elem *e, ms_stamp *s, const double complex dabcd[
 }
 
 const ms_equantity el_twoport_quantities[] = {
-    {MS_EQ_I, "the volume velocity into its throat (terminal 1)"}, {MS_EQ_Q, "the volume velocity out of its mouth"},
-    {MS_EQ_NONE, NULL},
+    {MS_EQ_I, "m^3/s", "the volume velocity into its throat (terminal 1)"}, {MS_EQ_Q, NULL, "the volume velocity out of its mouth"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 int el_twoport_probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)

@@ -354,7 +354,7 @@ static int edges(const ms_elem *e, ms_edge *out) { return 0; }
 
 /* x, y, z: where the acoustic centre sits, for the sound-field outputs' extent (no current: none) */
 static const ms_equantity quantities[] = {
-    {MS_EQ_X, "x= (0: not given)"}, {MS_EQ_Y, "y= (0: not given)"}, {MS_EQ_Z, "z= (0: not given)"}, {MS_EQ_NONE, NULL},
+    {MS_EQ_X, NULL, "x= (0: not given)"}, {MS_EQ_Y, NULL, "y= (0: not given)"}, {MS_EQ_Z, NULL, "z= (0: not given)"}, {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)

@@ -104,8 +104,8 @@ static int lumped(const ms_elem *e, ms_lumped *out)
 /* i, q: the volume velocity out of a+; u: the diaphragm's velocity U/Sd;
  * xmax: the parameter (-1 if absent), for the excursion quantities. */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "its volume velocity"}, {MS_EQ_Q, "its volume velocity"}, {MS_EQ_U, "the diaphragm's velocity"},
-    {MS_EQ_XMAX, "xmax= (-1: not given)"}, {MS_EQ_NONE, NULL},
+    {MS_EQ_I, "m^3/s", "its volume velocity"}, {MS_EQ_Q, NULL, "its volume velocity"}, {MS_EQ_U, NULL, "the diaphragm's velocity"},
+    {MS_EQ_XMAX, NULL, "xmax= (-1: not given)"}, {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)

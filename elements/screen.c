@@ -51,8 +51,10 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
+static const ms_equantity quantities[] = {{MS_EQ_I, "m^3/s", "the volume velocity through it"}, {MS_EQ_NONE, NULL, NULL}};
+
 const ms_elem_type el_screen = {
     .name = "screen", .prefix = "YSCREEN", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "mesh screen: acoustic resistance (Table 1)", .check = check, .setup = el_z_setup,
-    .ac_load = ac_load, .ac_dload = el_dload_none, .quantities = el_q_current, .probe = el_probe_branch,
+    .ac_load = ac_load, .ac_dload = el_dload_none, .quantities = quantities, .probe = el_probe_branch,
 };

@@ -80,8 +80,8 @@ static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
 }
 
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "the velocity of its drive point"}, {MS_EQ_Q, "the volume velocity of its own field (spl())"},
-    {MS_EQ_A, "the radius of its radiating surface (with its own field)"}, {MS_EQ_NONE, NULL},
+    {MS_EQ_I, "m/s", "the velocity of its drive point"}, {MS_EQ_Q, NULL, "the volume velocity of its own field (spl())"},
+    {MS_EQ_A, NULL, "the radius of its radiating surface (with its own field)"}, {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)

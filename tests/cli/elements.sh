@@ -6,11 +6,17 @@ set -u
 MSSPICE=${MSSPICE:-build/msspice}
 t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
 $MSSPICE elements > "$t/table" || exit 1
-sed -n '/^\.\\" begin: the output of msspice elements/,/^\.\\" end/p' man/msspice-netlist.5 |
-    sed '1,4d' | sed '$d' | sed '$d' | sed '$d' | sed '$d' |
-    sed -e 's/^\\&//' -e 's/\\-/-/g' -e 's/\\\\/\\/g' > "$t/man"
+# the two blocks of the manual, the parameters and (after a blank line) the quantities
+block() {
+    sed -n "/^\\.\\\\\" begin: $1/,/^\\.\\\\\" end/p" man/msspice-netlist.5 |
+        sed '1,4d' | sed '$d' | sed '$d' | sed '$d' | sed '$d' |
+        sed -e 's/^\\&//' -e 's/\\-/-/g' -e 's/\\\\/\\/g'
+}
+{ block "the output of msspice elements"; echo; block "the quantities of msspice elements"; } > "$t/man"
 cmp "$t/table" "$t/man" || { diff "$t/table" "$t/man"; echo "man page table differs from msspice elements"; exit 1; }
 grep -q '^YDRIVER        mms         kg       1e-07 to 1 ' "$t/table" || { echo "no mms row"; exit 1; }
+grep -q '^YDRIVER        xmax        m        value  ' "$t/table" || { echo "no quantity row of xmax"; exit 1; }
+grep -q '^YPORT          i           m^3/s    point  ' "$t/table" || { echo "no quantity row of a port's flow"; exit 1; }
 # the range decides: 0.5 m port radius is plausible, 0.51 m is not
 for r in 0.5 0.51; do
     cat > "$t/p.cir" <<EOD
