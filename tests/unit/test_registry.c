@@ -2,7 +2,8 @@
  * nslot matrix slots (the last one included, none past it), edges gives at
  * most nedge and validity at most nvalid entries. The topology sizes its
  * arrays from these counts, so a type that writes more would overwrite the
- * next element's slots. */
+ * next element's slots. Its quantities: each declared once, and answered
+ * by its probe exactly where declared. */
 #include <stdlib.h>
 #include <string.h>
 #include "../../core/el.h"
@@ -69,6 +70,26 @@ static void check_type(const ms_elem_type *t)
         CHECK(id, n >= 1 && n <= t->nvalid, "%d ranges, declares %d", n, t->nvalid);
     } else
         CHECK(id, t->nvalid == 0, "no validity function but %d declared", t->nvalid);
+    /* the quantities: declared once each, a probe to answer them, and no
+     * answer to one not declared; a value of the variant from its values
+     * alone (no solved point), unless derive makes what it needs */
+    ident(id, sizeof id, t, "quantities");
+    int seen[MS_EQ_COUNT] = {0}, nq = 0, bad = 0;
+    for (const ms_equantity *q = t->quantities; q && q->id != MS_EQ_NONE; q++, nq++)
+        if (q->id < 0 || q->id >= MS_EQ_COUNT || seen[q->id]++ || !q->help || !*q->help) bad++;
+    CHECK(id, !bad && (nq > 0) == (t->probe != NULL), "%d bad entries, %d quantities, probe %s", bad, nq,
+          t->probe ? "set" : "NULL");
+    if (t->probe && !bad) {
+        ms_sol none = {0};
+        int answers = 0, values = 0;
+        for (int q = 0; q < MS_EQ_COUNT; q++) {
+            double complex v = 0;
+            if (!seen[q]) answers += t->probe(&e, &none, q, &v) == 0;
+            else if (ms_eq_info_of(q)->kind == MS_EQK_VALUE && !t->derive) values += t->probe(&e, &none, q, &v) != 0;
+        }
+        ident(id, sizeof id, t, "probe");
+        CHECK(id, !answers && !values, "answers %d undeclared quantities, fails %d declared values", answers, values);
+    }
     free(p);
     free(given);
 }
