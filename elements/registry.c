@@ -3,12 +3,18 @@
 #include <string.h>
 #include <strings.h>
 
-const ms_elem_type *const el_types[] = {
-    &el_resistor, &el_capacitor, &el_inductor, &el_mutual, &el_vsource, &el_isource,
-    &el_vcvs, &el_cccs, &el_vccs, &el_ccvs, &el_gyrator, &el_transformer, &el_cavity, &el_port,
-    &el_tube, &el_slit, &el_perforate, &el_screen, &el_radiator, &el_waveguide, &el_horn, &el_driver, &el_passive, &el_zfea, &el_zfea2, &el_table, &el_frd,
-    &el_tline, &el_ltra, &el_rlgc, NULL,
-};
+/* Every element type, in the manual's order: X(NAME) for the el_NAME that
+ * its file defines. A new type is its file and one line here. */
+#define EL_TYPES(X) \
+    X(resistor) X(capacitor) X(inductor) X(mutual) X(vsource) X(isource) \
+    X(vcvs) X(cccs) X(vccs) X(ccvs) X(gyrator) X(transformer) X(cavity) X(port) \
+    X(tube) X(slit) X(perforate) X(screen) X(radiator) X(waveguide) X(horn) X(driver) X(passive) \
+    X(zfea) X(zfea2) X(table) X(frd) \
+    X(tline) X(ltra) X(rlgc)
+#define EL_DECLARE(n) extern const ms_elem_type el_##n;
+#define EL_ENTRY(n) &el_##n,
+EL_TYPES(EL_DECLARE)
+const ms_elem_type *const el_types[] = {EL_TYPES(EL_ENTRY) NULL};
 
 const ms_model_type *const el_model_types[] = {&el_model_shell63, &el_model_r, &el_model_c, &el_model_l, &el_model_ltra,
                                                &el_model_w, &el_model_enclosure, NULL};

@@ -13,6 +13,7 @@ extern const ms_elem_type *const el_types[];
 extern const ms_model_type *const el_model_types[];
 const ms_model_type *el_model_lookup(const char *name);
 
+/* the types other files name (every one is in el_types) */
 extern const ms_elem_type el_resistor, el_capacitor, el_inductor, el_vsource, el_isource,
     el_vcvs, el_cccs, el_vccs, el_ccvs, el_mutual, el_gyrator, el_transformer, el_cavity, el_port,
     el_tube, el_slit, el_perforate, el_screen, el_radiator, el_waveguide, el_horn, el_driver, el_passive, el_zfea, el_zfea2, el_table, el_frd,
