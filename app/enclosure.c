@@ -37,14 +37,14 @@ static void chamber_y(const encl *b, int s, double w, double complex *y, double 
         double complex z;
         if (o->type == &el_cavity) {
             double rab, ral;
-            if (el_cavity_losses(o, b->all, b->n, NULL, &rab, &ral)) rab = ral = 0;
+            if (el_cavity_losses(o, b->v, NULL, &rab, &ral)) rab = ral = 0;
             double cab = el_cavity_volume(o) / (b->v->med.rho * b->v->med.c * b->v->med.c);
             *y += 1 / (rab + 1 / (I * w * cab));
             if (ral > 0) { *y += 1 / ral; *yout += 1 / ral; }
             continue;
         } else if (o->type == &el_port) {
             double rap;
-            if (el_port_loss(o, b->all, b->n, NULL, &rap) || rap < 0) rap = 0;
+            if (el_port_loss(o, b->v, NULL, &rap) || rap < 0) rap = 0;
             z = rap + I * w * el_port_mass(o);
         } else if (o->type == &el_passive) {
             el_pr pr;
@@ -244,7 +244,7 @@ void ms_enclosure_report(FILE *f, const ms_values *v, const ms_elem *drv, int dg
     el_driver_ts(drv, &b.t);
     for (int s = 0; s < 2; s++) {
         b.node[s] = drv->node[2 + s];
-        b.ch[s] = el_chamber_of(b.all, b.n, b.node[s], &b.c[s]);
+        b.ch[s] = el_chamber_of(v, b.node[s], &b.c[s]);
     }
     for (int s = 0; s < 2; s++) {
         el_horninfo h = {0};

@@ -5,21 +5,15 @@
 #include "passive.h"
 #include "../core/design.h"
 
-static int on(const ms_elem *o, int node)
-{
-    for (int t = 0; t < o->nnode; t++)
-        if (o->node[t] == node) return 1;
-    return 0;
-}
-
-int el_chamber_of(const ms_elem *all, int n, int node, el_chamber *c)
+int el_chamber_of(const ms_values *v, int node, el_chamber *c)
 {
     *c = (el_chamber){.node = node};
     if (!node) return 0;
     double iport = 0, ipr = 0;
+    int n;
+    const int *at = ms_design_node_elems(v->d, node, &n);
     for (int i = 0; i < n; i++) {
-        const ms_elem *o = &all[i];
-        if (!on(o, node)) continue;
+        const ms_elem *o = &v->el[at[i]];
         if (o->type == &el_cavity) {
             c->vb += el_cavity_volume(o);
             c->ncav++;
@@ -35,7 +29,7 @@ int el_chamber_of(const ms_elem *all, int n, int node, el_chamber *c)
         }
     }
     if (!c->ncav) return 0;
-    const ms_medium *m = all[0].med;
+    const ms_medium *m = v->el[0].med;
     c->cab = c->vb / (m->rho * m->c * m->c);
     c->map = c->nport ? 1 / iport : 0;
     c->mpr = c->npr ? 1 / ipr : 0;
@@ -48,12 +42,14 @@ double el_chamber_mass(const el_chamber *c)
     return inv > 0 ? 1 / inv : 0;
 }
 
-double el_chamber_tuning(const ms_elem *all, int n, const el_chamber *c)
+double el_chamber_tuning(const ms_values *v, const el_chamber *c)
 {
     double m = el_chamber_mass(c);
     if (m > 0) return 1 / sqrt(m * c->cab);
+    int n;
+    const int *at = ms_design_node_elems(v->d, c->node, &n);
     for (int i = 0; i < n; i++) {
-        const ms_elem *o = &all[i];
+        const ms_elem *o = &v->el[at[i]];
         if (o->type != &el_driver || (o->node[2] != c->node && o->node[3] != c->node)) continue;
         el_ts t;
         el_driver_ts(o, &t);
@@ -87,14 +83,14 @@ double el_airload_back(const ms_elem *e, const ms_prep *pp, const int nodes[2], 
     return add;
 }
 
-double el_box_wq(const ms_elem *e, const ms_elem *all, int n, int fb_id, ms_diag *d, const char *what)
+double el_box_wq(const ms_elem *e, const ms_values *v, int fb_id, ms_diag *d, const char *what)
 {
     if (e->given[fb_id]) return 2 * M_PI * e->p[fb_id];
     el_chamber c;
     int box = 0;
     for (int s = 0; s < 2; s++)
-        if (el_chamber_of(all, n, e->node[s], &c)) {
-            double w = el_chamber_tuning(all, n, &c);
+        if (el_chamber_of(v, e->node[s], &c)) {
+            double w = el_chamber_tuning(v, &c);
             if (w > 0) return w;
             box = 1;
         }

@@ -14,21 +14,20 @@ typedef struct el_chamber {
     double mpr, cpr;             /* the passive radiators' masses in parallel and compliances summed */
 } el_chamber;
 
-/* The chamber at node (not 0) among the n elements all: 1 if it has a cavity. */
-int el_chamber_of(const ms_elem *all, int n, int node, el_chamber *c);
+/* The chamber at node (not 0) of variant v: 1 if it has a cavity. */
+int el_chamber_of(const ms_values *v, int node, el_chamber *c);
 /* The vents' and radiators' acoustic mass in parallel (0: a closed chamber). */
 double el_chamber_mass(const el_chamber *c);
 /* The chamber's tuning w_B = 1/sqrt(M Cab), M the vents' and radiators'
  * masses in parallel (Small's f_B, for a passive radiator its mass alone);
  * a closed chamber behind (or before) a YDRIVER: its closed-box resonance
  * w_c = w_s sqrt(1 + Vas/Vb). rad/s, 0 if neither. */
-double el_chamber_tuning(const ms_elem *all, int n, const el_chamber *c);
+double el_chamber_tuning(const ms_values *v, const el_chamber *c);
 
-/* The w (rad/s) at which a box-loss Q of element e (among the n elements
- * all) holds: its fb= (the parameter fb_id) if given, else the tuning of
+/* The w (rad/s) at which a box-loss Q of element e (of variant v) holds: its fb= (the parameter fb_id) if given, else the tuning of
  * the chamber on its first node, failing that its second; 0 when nothing
  * gives it, with an error at e naming what (the Q's) if d is not NULL. */
-double el_box_wq(const ms_elem *e, const ms_elem *all, int n, int fb_id, ms_diag *d, const char *what);
+double el_box_wq(const ms_elem *e, const ms_values *v, int fb_id, ms_diag *d, const char *what);
 
 /* YDRIVER's and YPASSIVE's mms= rule: a moving mass that includes the
  * free-air load m1 (kg, one side's) gets it back on a side whose node
@@ -45,7 +44,7 @@ double el_airload_back(const ms_elem *e, const ms_prep *pp, const int nodes[2], 
 /* The box-loss resistances of a YCAVITY (Rab in series, Ral across; 0:
  * none) and of a YPORT (Rap; -1: none, the viscous resistance stands):
  * 0, or -1 when the tuning they need is missing (reported to d if not NULL). */
-int el_cavity_losses(const ms_elem *cav, const ms_elem *all, int n, ms_diag *d, double *rab, double *ral);
-int el_port_loss(const ms_elem *port, const ms_elem *all, int n, ms_diag *d, double *rap);
+int el_cavity_losses(const ms_elem *cav, const ms_values *v, ms_diag *d, double *rab, double *ral);
+int el_port_loss(const ms_elem *port, const ms_values *v, ms_diag *d, double *rap);
 
 #endif

@@ -72,11 +72,11 @@ static int check(const ms_elem *e, ms_diag *d)
     return n;
 }
 
-int el_cavity_losses(const ms_elem *e, const ms_elem *all, int n, ms_diag *d, double *rab, double *ral)
+int el_cavity_losses(const ms_elem *e, const ms_values *v, ms_diag *d, double *rab, double *ral)
 {
     *rab = *ral = 0;
     if (!e->given[P_QL] && !e->given[P_QA]) return 0;
-    double wb = el_box_wq(e, all, n, P_FB, d, e->given[P_QL] ? (e->given[P_QA] ? "ql= and qa=" : "ql=") : "qa=");
+    double wb = el_box_wq(e, v, P_FB, d, e->given[P_QL] ? (e->given[P_QA] ? "ql= and qa=" : "ql=") : "qa=");
     if (!(wb > 0)) return -1;
     double C = compliance(e);
     if (e->given[P_QA]) *rab = 1 / (wb * C * e->p[P_QA]);
@@ -89,7 +89,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
     e->priv = NULL;
     if (!e->given[P_QL] && !e->given[P_QA]) return 0;
     cavloss l;
-    if (el_cavity_losses(e, pp->v->el, pp->v->d->elems.n, pp->d, &l.rab, &l.ral)) return -1;
+    if (el_cavity_losses(e, pp->v, pp->d, &l.rab, &l.ral)) return -1;
     cavloss *m = ms_xmalloc(sizeof *m);
     *m = l;
     e->priv = m;

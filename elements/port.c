@@ -43,11 +43,11 @@ static int check(const ms_elem *e, ms_diag *d)
     return 0;
 }
 
-int el_port_loss(const ms_elem *e, const ms_elem *all, int n, ms_diag *d, double *rap)
+int el_port_loss(const ms_elem *e, const ms_values *v, ms_diag *d, double *rap)
 {
     *rap = -1;
     if (!e->given[P_QP]) return 0;
-    double wb = el_box_wq(e, all, n, P_FB, d, "qp=");
+    double wb = el_box_wq(e, v, P_FB, d, "qp=");
     if (!(wb > 0)) return -1;
     *rap = wb * el_port_mass(e) / e->p[P_QP];
     return 0;
@@ -57,7 +57,7 @@ static int derive(ms_elem *e, const ms_prep *pp)
 {
     e->priv = NULL;
     double rap;
-    if (el_port_loss(e, pp->v->el, pp->v->d->elems.n, pp->d, &rap)) return -1;
+    if (el_port_loss(e, pp->v, pp->d, &rap)) return -1;
     if (rap < 0) return 0;
     double *r = ms_xmalloc(sizeof *r);
     *r = rap;
