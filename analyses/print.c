@@ -172,7 +172,8 @@ static const ms_oexpr *element_quantity(oparse *o, int s, const char *name)
         fail(o, s, "'%s': an element's quantity is written @name[quantity], as @d1[xmax]", name);
         return NULL;
     }
-    const char *args[2] = {ms_strndup(o->A, name + 1, (size_t)(lb - name - 1)), ms_strndup(o->A, lb + 1, (size_t)(rb - lb - 1))};
+    const char *args[2] = {ms_strndup(o->A, name + 1, (size_t)(lb - name - 1)),
+                           ms_strndup(o->A, lb + 1, (size_t)(rb - lb - 1))};
     ms_loc argloc[2] = {*loc_at(o, s + 1), *loc_at(o, s + (int)(lb - name) + 1)};
     ms_print *q = ms_print_bind(o->d, "@", args, argloc, 2, loc_at(o, s), o->dg);
     if (!q) { o->err = 3; return NULL; }

@@ -502,7 +502,8 @@ void ms_design_index_nodes(ms_design *d)
     int nn = d->nnodes, ne = d->elems.n;
     /* pass 0 counts into first[n + 2], pass 1 places at first[n + 1] (the
      * count before node n, then past its last): ascending, each once */
-    int *first = ms_alloc(d->arena, ((size_t)nn + 2) * sizeof *first), *last = ms_xmalloc(((size_t)nn + 1) * sizeof *last);
+    int *first = ms_alloc(d->arena, ((size_t)nn + 2) * sizeof *first);
+    int *last = ms_xmalloc(((size_t)nn + 1) * sizeof *last);
     int *elem = NULL;
     memset(first, 0, ((size_t)nn + 2) * sizeof *first);
     for (int pass = 0; pass < 2; pass++) {

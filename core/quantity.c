@@ -197,7 +197,8 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
             p->geom = 1;
             continue;
         }
-        if (!e->type->probe || !(ms_type_offers(e->type, MS_EQ_Q) || ms_type_offers(e->type, MS_EQ_I)) || e->nnode < 2) {
+        int flows_of = e->type->probe && (ms_type_offers(e->type, MS_EQ_Q) || ms_type_offers(e->type, MS_EQ_I));
+        if (!flows_of || e->nnode < 2) {
             ms_error(dg, &argloc[i], "%s '%s' carries no volume velocity", e->type->name, args[i]);
             return -1;
         }
@@ -665,7 +666,10 @@ static double xpk_of(int ei, const ms_sol *s)
 }
 
 /* the electrical power into the driver, Re(v i*) */
-static double pin_of(const ms_elem *e, const ms_sol *s) { return creal(probe_c(e, s, MS_EQ_VT) * conj(probe_c(e, s, MS_EQ_I))); }
+static double pin_of(const ms_elem *e, const ms_sol *s)
+{
+    return creal(probe_c(e, s, MS_EQ_VT) * conj(probe_c(e, s, MS_EQ_I)));
+}
 static double complex value_pin(const ms_print *p, const ms_sol *s) { return pin_of(inst(s, p->elem), s); }
 
 /* the drive scale at which the peak excursion of elem2 is its xmax */
@@ -713,7 +717,10 @@ static double complex value_q(const ms_print *p, const ms_sol *s) { return flow(
  * declares, complex per point or a real value of the variant */
 static int bind_at(ms_design *c, ms_print *p, const char *const *args, const ms_loc *argloc, int nargs, ms_diag *dg)
 {
-    if (nargs != 2) { ms_error(dg, &p->loc, "an element's quantity is written @name[quantity], as @d1[xmax]"); return -1; }
+    if (nargs != 2) {
+        ms_error(dg, &p->loc, "an element's quantity is written @name[quantity], as @d1[xmax]");
+        return -1;
+    }
     int ei = ms_design_find_elem(c, args[0]);
     if (ei < 0) {
         no_elem(c, args[0], &argloc[0], dg);
@@ -733,7 +740,8 @@ static int bind_at(ms_design *c, ms_print *p, const char *const *args, const ms_
         else if (near)
             ms_error(dg, &argloc[1], "%s '%s' offers no quantity '%s': did you mean '%s'? (it offers %s)", t->name,
                      args[0], args[1], near, offers);
-        else ms_error(dg, &argloc[1], "%s '%s' offers no quantity '%s' (it offers %s)", t->name, args[0], args[1], offers);
+        else
+            ms_error(dg, &argloc[1], "%s '%s' offers no quantity '%s' (it offers %s)", t->name, args[0], args[1], offers);
         return -1;
     }
     p->elem = ei;

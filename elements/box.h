@@ -24,8 +24,9 @@ double el_chamber_mass(const el_chamber *c);
  * w_c = w_s sqrt(1 + Vas/Vb). rad/s, 0 if neither. */
 double el_chamber_tuning(const ms_values *v, const el_chamber *c);
 
-/* The w (rad/s) at which a box-loss Q of element e (of variant v) holds: its fb= (the parameter fb_id) if given, else the tuning of
- * the chamber on its first node, failing that its second; 0 when nothing
+/* The w (rad/s) at which a box-loss Q of element e (of variant v) holds:
+ * its fb= (the parameter fb_id) if given, else the tuning of the chamber
+ * on its first node, failing that its second; 0 when nothing
  * gives it, with an error at e naming what (the Q's) if d is not NULL. */
 double el_box_wq(const ms_elem *e, const ms_values *v, int fb_id, ms_diag *d, const char *what);
 

@@ -142,7 +142,8 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 
 const ms_elem_type el_capacitor = {
     .name = "capacitor", .prefix = "C", .flags = MS_EF_M_COPIES | MS_EF_LT_PARASITICS | MS_EF_LT_KEYS, .nterm = 2, .params = params, .nslot = 4,
-    .help = "linear capacitor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload, .quantities = el_q_current, .probe = probe,
+    .help = "linear capacitor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = ac_dload,
+    .quantities = el_q_current, .probe = probe,
     .destroy = el_passive_destroy,
 };
 

@@ -139,7 +139,9 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)
 double el_cavity_volume(const ms_elem *e) { return e->p[P_V]; }
 
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m^3/s", "the volume velocity into it"}, {MS_EQ_VOLUME, NULL, "v="}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, "m^3/s", "the volume velocity into it"},
+    {MS_EQ_VOLUME, NULL, "v="},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)

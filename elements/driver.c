@@ -360,10 +360,18 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
  * vt: the voltage across the coil terminals; re, xmax, pe: the parameters
  * (xmax and pe -1 if absent), for the loudspeaker quantities. */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, NULL, "the coil's current"}, {MS_EQ_U, NULL, "the cone's velocity"}, {MS_EQ_Q, NULL, "the cone's volume velocity, Sd u"},
-    {MS_EQ_VT, NULL, "the voltage across the coil's terminals"}, {MS_EQ_A, NULL, "the cone's radius, a piston of Sd"},
-    {MS_EQ_RADIUS, NULL, "the cone's radius"}, {MS_EQ_AREA, NULL, "Sd"}, {MS_EQ_XVOL, NULL, "Sd xmax (-1: no xmax=)"},
-    {MS_EQ_RE, NULL, "re="}, {MS_EQ_XMAX, NULL, "xmax= (-1: not given)"}, {MS_EQ_PE, NULL, "pe= (-1: not given)"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, NULL, "the coil's current"},
+    {MS_EQ_U, NULL, "the cone's velocity"},
+    {MS_EQ_Q, NULL, "the cone's volume velocity, Sd u"},
+    {MS_EQ_VT, NULL, "the voltage across the coil's terminals"},
+    {MS_EQ_A, NULL, "the cone's radius, a piston of Sd"},
+    {MS_EQ_RADIUS, NULL, "the cone's radius"},
+    {MS_EQ_AREA, NULL, "Sd"},
+    {MS_EQ_XVOL, NULL, "Sd xmax (-1: no xmax=)"},
+    {MS_EQ_RE, NULL, "re="},
+    {MS_EQ_XMAX, NULL, "xmax= (-1: not given)"},
+    {MS_EQ_PE, NULL, "pe= (-1: not given)"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
@@ -442,5 +450,6 @@ const ms_elem_type el_driver = {
     .name = "driver", .prefix = "YDRIVER", .flags = MS_EF_DRIVER, .nterm = 4, .nbr = 2, .params = params, .nslot = 12, .nedge = 2,
     .help = "moving-coil driver from Thiele-Small parameters", .file_values = file_values, .check = check, .derive = derive,
     .destroy = destroy, .setup = setup,
-    .ac_load = ac_load, .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .edges = el_edges_twoport, .lumped = lumped,
+    .ac_load = ac_load, .ac_dload = ac_dload,
+    .quantities = quantities, .probe = probe, .edges = el_edges_twoport, .lumped = lumped,
 };

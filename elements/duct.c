@@ -105,7 +105,8 @@ void el_twoport_dload(const ms_elem *e, ms_stamp *s, const double complex dabcd[
 }
 
 const ms_equantity el_twoport_quantities[] = {
-    {MS_EQ_I, "m^3/s", "the volume velocity into its throat (terminal 1)"}, {MS_EQ_Q, NULL, "the volume velocity out of its mouth"},
+    {MS_EQ_I, "m^3/s", "the volume velocity into its throat (terminal 1)"},
+    {MS_EQ_Q, NULL, "the volume velocity out of its mouth"},
     {MS_EQ_NONE, NULL, NULL},
 };
 

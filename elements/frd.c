@@ -354,7 +354,10 @@ static int edges(const ms_elem *e, ms_edge *out) { return 0; }
 
 /* x, y, z: where the acoustic centre sits, for the sound-field outputs' extent (no current: none) */
 static const ms_equantity quantities[] = {
-    {MS_EQ_X, NULL, "x= (0: not given)"}, {MS_EQ_Y, NULL, "y= (0: not given)"}, {MS_EQ_Z, NULL, "z= (0: not given)"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_X, NULL, "x= (0: not given)"},
+    {MS_EQ_Y, NULL, "y= (0: not given)"},
+    {MS_EQ_Z, NULL, "z= (0: not given)"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
@@ -368,5 +371,6 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 const ms_elem_type el_frd = {
     .name = "frd", .prefix = "YFRD", .nterm = 2, .nbr = 0, .params = params, .nedge = 0,
     .help = "a measured driver's response (.frd, polar sets) as a source of sound, driven by its terminal voltage",
-    .check = check, .derive = derive, .destroy = destroy, .edges = edges, .quantities = quantities, .probe = probe, .pressure = pressure,
+    .check = check, .derive = derive, .destroy = destroy, .edges = edges,
+    .quantities = quantities, .probe = probe, .pressure = pressure,
 };

@@ -112,6 +112,7 @@ int el_horn_info(const ms_elem *e, el_horninfo *h)
 const ms_elem_type el_horn = {
     .name = "horn", .prefix = "YHORN", .nterm = 4, .nbr = 2, .params = params, .nslot = 13, .nedge = 2, .nvalid = 2,
     .help = "horn or tapered line two-port (Webster: con, exp, hyp, tractrix, par; optional losses or fill)",
-    .check = check, .setup = el_twoport_setup, .ac_load = ac_load, .ac_dload = el_dload_closed, .quantities = el_twoport_quantities, .probe = el_twoport_probe,
+    .check = check, .setup = el_twoport_setup, .ac_load = ac_load, .ac_dload = el_dload_closed,
+    .quantities = el_twoport_quantities, .probe = el_twoport_probe,
     .edges = el_edges_twoport, .validity = validity,
 };

@@ -31,6 +31,7 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 
 const ms_elem_type el_isource = {
     .name = "current source", .prefix = "I", .flags = MS_EF_ISOURCE | MS_EF_M_COPIES | MS_EF_LT_KEYS, .nterm = 2, .params = params, .nedge = 1,
-    .help = "independent current source", .ac_load = ac_load, .ac_dload = el_dload_none, .quantities = el_q_current, .probe = probe,
+    .help = "independent current source", .ac_load = ac_load, .ac_dload = el_dload_none,
+    .quantities = el_q_current, .probe = probe,
     .edges = el_edges_idef,
 };

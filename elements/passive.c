@@ -104,8 +104,11 @@ static int lumped(const ms_elem *e, ms_lumped *out)
 /* i, q: the volume velocity out of a+; u: the diaphragm's velocity U/Sd;
  * xmax: the parameter (-1 if absent), for the excursion quantities. */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m^3/s", "its volume velocity"}, {MS_EQ_Q, NULL, "its volume velocity"}, {MS_EQ_U, NULL, "the diaphragm's velocity"},
-    {MS_EQ_XMAX, NULL, "xmax= (-1: not given)"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, "m^3/s", "its volume velocity"},
+    {MS_EQ_Q, NULL, "its volume velocity"},
+    {MS_EQ_U, NULL, "the diaphragm's velocity"},
+    {MS_EQ_XMAX, NULL, "xmax= (-1: not given)"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
@@ -120,5 +123,6 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 const ms_elem_type el_passive = {
     .name = "passive radiator", .prefix = "YPASSIVE", .flags = MS_EF_XMAX, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "passive radiator: a diaphragm on a suspension, as an acoustic impedance", .check = check,
-    .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .lumped = lumped,
+    .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload,
+    .quantities = quantities, .probe = probe, .lumped = lumped,
 };

@@ -58,8 +58,11 @@ static int lumped(const ms_elem *e, ms_lumped *out)
 
 /* u: the air's mean particle velocity in the open area, m/s */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m^3/s", "its volume velocity"}, {MS_EQ_U, NULL, "the mean particle velocity in its open area"},
-    {MS_EQ_RADIUS, NULL, "the radius of its open area"}, {MS_EQ_AREA, NULL, "its open area"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, "m^3/s", "its volume velocity"},
+    {MS_EQ_U, NULL, "the mean particle velocity in its open area"},
+    {MS_EQ_RADIUS, NULL, "the radius of its open area"},
+    {MS_EQ_AREA, NULL, "its open area"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
@@ -70,5 +73,6 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 const ms_elem_type el_perforate = {
     .name = "perforate", .prefix = "YPERFORATE", .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 1,
     .help = "perforated sheet: resistance and mass of N holes", .check = check, .setup = el_z_setup,
-    .ac_load = ac_load, .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .validity = validity, .lumped = lumped,
+    .ac_load = ac_load, .ac_dload = ac_dload,
+    .quantities = quantities, .probe = probe, .validity = validity, .lumped = lumped,
 };

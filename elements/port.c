@@ -97,9 +97,13 @@ static int lumped(const ms_elem *e, ms_lumped *out) { return el_lumped2(e, el_po
 
 /* u: the air's mean particle velocity in the open area, m/s */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m^3/s", "its volume velocity"}, {MS_EQ_U, NULL, "the mean particle velocity in it"},
-    {MS_EQ_RADIUS, NULL, "r="}, {MS_EQ_AREA, NULL, "its cross-section"}, {MS_EQ_LENGTH, NULL, "l="},
-    {MS_EQ_VOLUME, NULL, "the air it holds"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, "m^3/s", "its volume velocity"},
+    {MS_EQ_U, NULL, "the mean particle velocity in it"},
+    {MS_EQ_RADIUS, NULL, "r="},
+    {MS_EQ_AREA, NULL, "its cross-section"},
+    {MS_EQ_LENGTH, NULL, "l="},
+    {MS_EQ_VOLUME, NULL, "the air it holds"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)

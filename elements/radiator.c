@@ -203,8 +203,13 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 /* i: the radiated volume velocity; a, x, y: the piston's radius and position,
  * for spl()'s directivity and path lengths. */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m^3/s", "the volume velocity it radiates"}, {MS_EQ_A, NULL, "a="}, {MS_EQ_RADIUS, NULL, "a="},
-    {MS_EQ_AREA, NULL, "pi a^2"}, {MS_EQ_X, NULL, "x= (0: not given)"}, {MS_EQ_Y, NULL, "y= (0: not given)"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, "m^3/s", "the volume velocity it radiates"},
+    {MS_EQ_A, NULL, "a="},
+    {MS_EQ_RADIUS, NULL, "a="},
+    {MS_EQ_AREA, NULL, "pi a^2"},
+    {MS_EQ_X, NULL, "x= (0: not given)"},
+    {MS_EQ_Y, NULL, "y= (0: not given)"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)

@@ -126,7 +126,10 @@ int el_probe_branch(const ms_elem *e, const ms_sol *s, int q, double complex *ou
     return 0;
 }
 
-const ms_equantity el_q_current[] = {{MS_EQ_I, NULL, "the current into terminal 1"}, {MS_EQ_NONE, NULL, NULL}};
+const ms_equantity el_q_current[] = {
+    {MS_EQ_I, NULL, "the current into terminal 1"},
+    {MS_EQ_NONE, NULL, NULL},
+};
 
 int el_either(const ms_elem *e, ms_diag *d, int p1, int p2, const char *n1, const char *n2)
 {

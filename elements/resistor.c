@@ -110,7 +110,8 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 
 const ms_elem_type el_resistor = {
     .name = "resistor", .prefix = "R", .flags = MS_EF_M_COPIES | MS_EF_LT_KEYS, .nterm = 2, .params = params, .nslot = 4,
-    .help = "linear resistor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none, .quantities = el_q_current, .probe = probe,
+    .help = "linear resistor", .check = check, .derive = derive, .setup = setup, .ac_load = ac_load, .ac_dload = el_dload_none,
+    .quantities = el_q_current, .probe = probe,
     .destroy = el_passive_destroy,
 };
 

@@ -51,7 +51,10 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     return 0;
 }
 
-static const ms_equantity quantities[] = {{MS_EQ_I, "m^3/s", "the volume velocity through it"}, {MS_EQ_NONE, NULL, NULL}};
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "m^3/s", "the volume velocity through it"},
+    {MS_EQ_NONE, NULL, NULL},
+};
 
 const ms_elem_type el_screen = {
     .name = "screen", .prefix = "YSCREEN", .nterm = 2, .nbr = 1, .params = params, .nslot = 5,

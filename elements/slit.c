@@ -43,8 +43,11 @@ static int lumped(const ms_elem *e, ms_lumped *out)
 
 /* u: the air's mean particle velocity in the open area, m/s */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m^3/s", "its volume velocity"}, {MS_EQ_U, NULL, "the mean particle velocity in its open area"},
-    {MS_EQ_RADIUS, NULL, "the radius of its open area"}, {MS_EQ_AREA, NULL, "its open area"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, "m^3/s", "its volume velocity"},
+    {MS_EQ_U, NULL, "the mean particle velocity in its open area"},
+    {MS_EQ_RADIUS, NULL, "the radius of its open area"},
+    {MS_EQ_AREA, NULL, "its open area"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)

@@ -64,9 +64,13 @@ static int lumped(const ms_elem *e, ms_lumped *out)
 
 /* u: the air's mean particle velocity in the open area, m/s */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m^3/s", "its volume velocity"}, {MS_EQ_U, NULL, "the mean particle velocity in it"},
-    {MS_EQ_RADIUS, NULL, "r="}, {MS_EQ_AREA, NULL, "its cross-section"}, {MS_EQ_LENGTH, NULL, "l="},
-    {MS_EQ_VOLUME, NULL, "the air it holds"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, "m^3/s", "its volume velocity"},
+    {MS_EQ_U, NULL, "the mean particle velocity in it"},
+    {MS_EQ_RADIUS, NULL, "r="},
+    {MS_EQ_AREA, NULL, "its cross-section"},
+    {MS_EQ_LENGTH, NULL, "l="},
+    {MS_EQ_VOLUME, NULL, "the air it holds"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
@@ -81,6 +85,7 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 const ms_elem_type el_tube = {
     .name = "tube", .prefix = "YTUBE", .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 2,
     .help = "narrow tube: viscous resistance and mass, Poiseuille to wide-tube",
-    .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .validity = validity,
+    .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload,
+    .quantities = quantities, .probe = probe, .validity = validity,
     .lumped = lumped,
 };

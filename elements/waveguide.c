@@ -74,6 +74,7 @@ void el_waveguide_info(const ms_elem *e, el_horninfo *h)
 const ms_elem_type el_waveguide = {
     .name = "waveguide", .prefix = "YWAVEGUIDE", .nterm = 4, .nbr = 2, .params = params, .nslot = 13, .nedge = 2,
     .nvalid = 2, .help = "plane-wave duct two-port (exact transfer matrix, optional losses or fill)", .check = check,
-    .setup = el_twoport_setup, .ac_load = ac_load, .ac_dload = ac_dload, .quantities = el_twoport_quantities, .probe = el_twoport_probe, .edges = el_edges_twoport,
+    .setup = el_twoport_setup, .ac_load = ac_load, .ac_dload = ac_dload,
+    .quantities = el_twoport_quantities, .probe = el_twoport_probe, .edges = el_edges_twoport,
     .validity = validity,
 };

@@ -80,8 +80,10 @@ static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
 }
 
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m/s", "the velocity of its drive point"}, {MS_EQ_Q, NULL, "the volume velocity of its own field (spl())"},
-    {MS_EQ_A, NULL, "the radius of its radiating surface (with its own field)"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_I, "m/s", "the velocity of its drive point"},
+    {MS_EQ_Q, NULL, "the volume velocity of its own field (spl())"},
+    {MS_EQ_A, NULL, "the radius of its radiating surface (with its own field)"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
@@ -111,6 +113,7 @@ const ms_elem_type el_zfea = {
     .name = "FEA one-port impedance", .prefix = "YZFEA", .flags = MS_EF_FEA, .nterm = 2, .nbr = 1, .params = params, .nslot = 5,
     .help = "the thesis's one-port of a shell FEA diaphragm: F/u_mean, one velocity for coil and surface",
     .check = check, .derive = derive, .plan = el_zfea_plan, .destroy = el_zfea_destroy, .setup = el_z_setup,
-    .ac_load = ac_load, .quantities = quantities, .probe = probe, .field_p = el_zfea_field_p, .field_far = el_zfea_field_far,
+    .ac_load = ac_load,
+    .quantities = quantities, .probe = probe, .field_p = el_zfea_field_p, .field_far = el_zfea_field_far,
     .field_w = el_zfea_field_w,
 };

@@ -103,9 +103,11 @@ static int ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 /* i: the coil's velocity u_c (the current into c+); u likewise, so that
  * x(NAME) is the coil's excursion. */
 static const ms_equantity quantities[] = {
-    {MS_EQ_I, "m/s", "the coil's velocity"}, {MS_EQ_U, NULL, "the coil's velocity"},
+    {MS_EQ_I, "m/s", "the coil's velocity"},
+    {MS_EQ_U, NULL, "the coil's velocity"},
     {MS_EQ_Q, NULL, "the volume velocity of its own field (spl())"},
-    {MS_EQ_A, NULL, "the radius of its radiating surface (with its own field)"}, {MS_EQ_NONE, NULL, NULL},
+    {MS_EQ_A, NULL, "the radius of its radiating surface (with its own field)"},
+    {MS_EQ_NONE, NULL, NULL},
 };
 
 static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
