@@ -72,11 +72,11 @@ static ms_status check(const ms_elem *e, ms_diag *d)
     return n ? MS_ERR_INPUT : MS_OK;
 }
 
-int el_cavity_losses(const ms_elem *e, const ms_elem *all, int n, ms_diag *d, double *rab, double *ral)
+int el_cavity_losses(const ms_elem *e, const ms_values *v, ms_diag *d, double *rab, double *ral)
 {
     *rab = *ral = 0;
     if (!e->given[P_QL] && !e->given[P_QA]) return 0;
-    double wb = el_box_wq(e, all, n, P_FB, d, e->given[P_QL] ? (e->given[P_QA] ? "ql= and qa=" : "ql=") : "qa=");
+    double wb = el_box_wq(e, v, P_FB, d, e->given[P_QL] ? (e->given[P_QA] ? "ql= and qa=" : "ql=") : "qa=");
     if (!(wb > 0)) return -1;
     double C = compliance(e);
     if (e->given[P_QA]) *rab = 1 / (wb * C * e->p[P_QA]);
@@ -89,7 +89,7 @@ static ms_status derive(ms_elem *e, const ms_prep *pp)
     e->priv = NULL;
     if (!e->given[P_QL] && !e->given[P_QA]) return MS_OK;
     cavloss l;
-    if (el_cavity_losses(e, pp->v->el, pp->v->d->elems.n, pp->d, &l.rab, &l.ral)) return MS_ERR_INPUT;
+    if (el_cavity_losses(e, pp->v, pp->d, &l.rab, &l.ral)) return MS_ERR_INPUT;
     cavloss *m = ms_xmalloc(sizeof *m);
     *m = l;
     e->priv = m;
@@ -137,9 +137,15 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)
 
 double el_cavity_volume(const ms_elem *e) { return e->p[P_V]; }
 
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "m^3/s", "the volume velocity into it"},
+    {MS_EQ_VOLUME, NULL, "v="},
+    {MS_EQ_NONE, NULL, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "volume")) return el_probe_branch(e, s, q, out);
+    if (q != MS_EQ_VOLUME) return el_probe_branch(e, s, q, out);
     *out = e->p[P_V];
     return 0;
 }
@@ -164,5 +170,5 @@ const ms_elem_type el_cavity = {
     .name = "cavity", .prefix = "YCAVITY", .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 1,
     .help = "acoustic compliance of an enclosed volume (box losses, absorbent fill)", .check = check,
     .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load, .ac_dload = ac_dload,
-    .probe = probe, .validity = validity, .lumped = lumped,
+    .quantities = quantities, .probe = probe, .validity = validity, .lumped = lumped,
 };

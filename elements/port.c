@@ -43,11 +43,11 @@ static ms_status check(const ms_elem *e, ms_diag *d)
     return MS_OK;
 }
 
-int el_port_loss(const ms_elem *e, const ms_elem *all, int n, ms_diag *d, double *rap)
+int el_port_loss(const ms_elem *e, const ms_values *v, ms_diag *d, double *rap)
 {
     *rap = -1;
     if (!e->given[P_QP]) return 0;
-    double wb = el_box_wq(e, all, n, P_FB, d, "qp=");
+    double wb = el_box_wq(e, v, P_FB, d, "qp=");
     if (!(wb > 0)) return -1;
     *rap = wb * el_port_mass(e) / e->p[P_QP];
     return 0;
@@ -57,7 +57,7 @@ static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     e->priv = NULL;
     double rap;
-    if (el_port_loss(e, pp->v->el, pp->v->d->elems.n, pp->d, &rap)) return MS_ERR_INPUT;
+    if (el_port_loss(e, pp->v, pp->d, &rap)) return MS_ERR_INPUT;
     if (rap < 0) return MS_OK;
     double *r = ms_xmalloc(sizeof *r);
     *r = rap;
@@ -95,11 +95,21 @@ double el_port_mass(const ms_elem *e)
 static int lumped(const ms_elem *e, ms_lumped *out) { return el_lumped2(e, el_port_mass(e), 0, out); }
 
 /* u: the air's mean particle velocity in the open area, m/s */
-static int probe(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+static const ms_equantity quantities[] = {
+    {MS_EQ_I, "m^3/s", "its volume velocity"},
+    {MS_EQ_U, NULL, "the mean particle velocity in it"},
+    {MS_EQ_RADIUS, NULL, "r="},
+    {MS_EQ_AREA, NULL, "its cross-section"},
+    {MS_EQ_LENGTH, NULL, "l="},
+    {MS_EQ_VOLUME, NULL, "the air it holds"},
+    {MS_EQ_NONE, NULL, NULL},
+};
+
+static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
     double S = M_PI * e->p[P_R] * e->p[P_R];
-    if (!strcmp(q, "length")) *out = e->p[P_L];
-    else if (!strcmp(q, "volume")) *out = S * e->p[P_L];   /* the air it holds */
+    if (q == MS_EQ_LENGTH) *out = e->p[P_L];
+    else if (q == MS_EQ_VOLUME) *out = S * e->p[P_L];   /* the air it holds */
     else return el_probe_duct(e, s, q, out, S);
     return 0;
 }
@@ -108,5 +118,5 @@ const ms_elem_type el_port = {
     .name = "port", .prefix = "YPORT", .flags = MS_EF_PORT, .nterm = 2, .nbr = 1, .params = params, .nslot = 5, .nvalid = 2,
     .help = "vent or duct: acoustic mass with end corrections and viscous resistance",
     .check = check, .derive = derive, .destroy = destroy, .setup = el_z_setup, .ac_load = ac_load,
-    .ac_dload = ac_dload, .probe = probe, .validity = validity, .lumped = lumped,
+    .ac_dload = ac_dload, .quantities = quantities, .probe = probe, .validity = validity, .lumped = lumped,
 };

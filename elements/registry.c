@@ -3,12 +3,18 @@
 #include <string.h>
 #include <strings.h>
 
-const ms_elem_type *const el_types[] = {
-    &el_resistor, &el_capacitor, &el_inductor, &el_mutual, &el_vsource, &el_isource,
-    &el_vcvs, &el_cccs, &el_vccs, &el_ccvs, &el_gyrator, &el_transformer, &el_cavity, &el_port,
-    &el_tube, &el_slit, &el_perforate, &el_screen, &el_radiator, &el_waveguide, &el_horn, &el_driver, &el_passive, &el_zfea, &el_zfea2, &el_table, &el_frd,
-    &el_tline, &el_ltra, &el_rlgc, NULL,
-};
+/* Every element type, in the manual's order: X(NAME) for the el_NAME that
+ * its file defines. A new type is its file and one line here. */
+#define EL_TYPES(X) \
+    X(resistor) X(capacitor) X(inductor) X(mutual) X(vsource) X(isource) \
+    X(vcvs) X(cccs) X(vccs) X(ccvs) X(gyrator) X(transformer) X(cavity) X(port) \
+    X(tube) X(slit) X(perforate) X(screen) X(radiator) X(waveguide) X(horn) X(driver) X(passive) \
+    X(zfea) X(zfea2) X(table) X(frd) \
+    X(tline) X(ltra) X(rlgc)
+#define EL_DECLARE(n) extern const ms_elem_type el_##n;
+#define EL_ENTRY(n) &el_##n,
+EL_TYPES(EL_DECLARE)
+const ms_elem_type *const el_types[] = {EL_TYPES(EL_ENTRY) NULL};
 
 const ms_model_type *const el_model_types[] = {&el_model_shell63, &el_model_r, &el_model_c, &el_model_l, &el_model_ltra,
                                                &el_model_w, &el_model_enclosure, NULL};
@@ -103,21 +109,27 @@ int el_edges_twoport(const ms_elem *e, ms_edge *out)
     return 2;
 }
 
-int el_probe_duct(const ms_elem *e, const ms_sol *s, const char *q, double complex *out, double area)
+int el_probe_duct(const ms_elem *e, const ms_sol *s, int q, double complex *out, double area)
 {
-    if (!strcmp(q, "radius")) { *out = sqrt(area / M_PI); return 0; }   /* of the open area (its near field) */
-    if (!strcmp(q, "area")) { *out = area; return 0; }
-    if (strcmp(q, "u")) return el_probe_branch(e, s, q, out);
-    *out = s->x[e->br[0]] / area;
-    return 0;
+    switch (q) {
+    case MS_EQ_RADIUS: *out = sqrt(area / M_PI); return 0;   /* of the open area (its near field) */
+    case MS_EQ_AREA: *out = area; return 0;
+    case MS_EQ_U: *out = s->x[e->br[0]] / area; return 0;
+    default: return el_probe_branch(e, s, q, out);
+    }
 }
 
-int el_probe_branch(const ms_elem *e, const ms_sol *s, const char *q, double complex *out)
+int el_probe_branch(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 {
-    if (strcmp(q, "i")) return -1;
+    if (q != MS_EQ_I) return -1;
     *out = s->x[e->br[0]];
     return 0;
 }
+
+const ms_equantity el_q_current[] = {
+    {MS_EQ_I, NULL, "the current into terminal 1"},
+    {MS_EQ_NONE, NULL, NULL},
+};
 
 int el_either(const ms_elem *e, ms_diag *d, int p1, int p2, const char *n1, const char *n2)
 {
