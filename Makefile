@@ -24,8 +24,8 @@ SAN     ?=
 VERSION = $(shell sed -n 's/^#define MSSPICE_VERSION "\(.*\)"/\1/p' lib/msspice.h)
 
 PARSER_GEN = $(BUILD)/gen/grammar.c $(BUILD)/gen/lexer.c
-# Folders depend one way: util <- parser, core, fea, io, field; core, fea, io, field <- elements;
-# parser, core, elements <- analyses <- elab <- lib (the C library's API);
+# Folders depend one way: util <- io, parser, core, field; io <- fea; core, fea, io, field <- elements;
+# parser, core, io, elements <- analyses <- elab <- lib (the C library's API);
 # everything <- app.
 SRC = $(foreach d,util io parser core fea field elements analyses elab lib app,$(wildcard $(d)/*.c))
 CXXSRC = $(foreach d,analyses,$(wildcard $(d)/*.cpp))

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include "../util/curve.h"
+#include "../io/curve.h"
 #include "../util/path.h"
 #include "../util/xalloc.h"
 #include "dots.h"

@@ -1,6 +1,6 @@
 /* .target NAME file=FILE [mag=COL] | .target NAME {EXPR} | .target NAME VALUE:
  * a target curve for the DEV and DEVMAX measures (analyses/meas.c). A file
- * is a curve in the text form util/curve.h reads (Hz, then the level; a
+ * is a curve in the text form io/curve.h reads (Hz, then the level; a
  * .csv by its freq column and mag=, default the second column), between
  * its points a natural cubic spline of the level over ln f, no value
  * outside them; an expression (or a number) is evaluated at each

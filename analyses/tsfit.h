@@ -12,7 +12,7 @@
 #ifndef MS_TSFIT_H
 #define MS_TSFIT_H
 #include <complex.h>
-#include "../util/curve.h"
+#include "../io/curve.h"
 
 /* What a fit reports: the parameters and their standard errors. */
 enum { TS_RE, TS_FS, TS_QMS, TS_QES, TS_LE, TS_RLE, TS_L2, TS_R2, TS_KE, TS_N, TS_NPAR };

@@ -10,7 +10,7 @@
 #include <string.h>
 #include <strings.h>
 #include "../util/csv.h"
-#include "../util/curve.h"
+#include "../io/curve.h"
 #include "../util/xalloc.h"
 #include "cli.h"
 
@@ -287,7 +287,7 @@ done:
     return rc;
 }
 
-/* A simulated sweep against a measured curve (util/curve.h): the columns
+/* A simulated sweep against a measured curve (io/curve.h): the columns
  * magcol (and phasecol) of a at its frequencies inside the curve's range,
  * against the curve interpolated there (ms_curve_eval; the phase taken to
  * the turn nearest the simulated one), through the same comparison. */

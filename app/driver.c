@@ -1,12 +1,12 @@
 /* msspice driver import FILE: a driver file of another program (Hornresp,
- * WinISD, Klippel LPM, .sdrv: util/driverfile.h) as a .subckt holding a
+ * WinISD, Klippel LPM, .sdrv: io/driverfile.h) as a .subckt holding a
  * YDRIVER, to .include and place with X. The same files are read by
  * YDRIVER's file= (elements/driver.c). */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include "../elements/registry.h"
-#include "../util/driverfile.h"
+#include "../io/driverfile.h"
 #include "../util/sivalue.h"
 #include "cli.h"
 

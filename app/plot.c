@@ -16,7 +16,7 @@
 #include <strings.h>
 #include <unistd.h>
 #include "../util/csv.h"
-#include "../util/curve.h"
+#include "../io/curve.h"
 #include "../util/xalloc.h"
 #include "cli.h"
 #include "frontplot.h"
@@ -206,7 +206,7 @@ static int same_step(const ms_table *t, int nk, int a, int b)
     return 1;
 }
 
-/* A measured curve (util/curve.h) as a table: freq, then zm(measured) and
+/* A measured curve (io/curve.h) as a table: freq, then zm(measured) and
  * zp(measured) for an impedance file (.zma), spl(measured) and
  * splp(measured) for a response file (.frd), so that it lands in the panels
  * of the simulated curves. */

@@ -1,6 +1,6 @@
 /* YDRIVER name e+ e- front rear re= (bl= cms= rms= (mms= | mmd=) | fs= vas= two of qms= qes= qts=)
  *         (sd= | a=) [le= rle=] [model=rle|lr2|semi  l2= r2= | ke= n=] [file=FILE]
- * file= reads a driver file of another program (util/driverfile.h) once,
+ * file= reads a driver file of another program (io/driverfile.h) once,
  * at elaboration, for the values the card leaves out.
  * A moving-coil driver, stamped directly (no hidden nodes):
  *   electrical:  v(e+,e-) = Z_E i + Bl u                     (gyrator, back-EMF)
@@ -31,7 +31,7 @@
 #include "driver.h"
 #include "box.h"
 #include "../core/design.h"
-#include "../util/driverfile.h"
+#include "../io/driverfile.h"
 #include "../util/xalloc.h"
 
 enum { P_RE, P_LE, P_RLE, P_BL, P_MMS, P_MMD, P_CMS, P_RMS, P_SD, P_A, P_MODEL, P_L2, P_R2, P_KE, P_N, P_XMAX, P_PE,

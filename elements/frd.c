@@ -33,7 +33,7 @@
 #include "../core/common.h"
 #include "../core/store.h"
 #include "../io/polar.h"
-#include "../util/curve.h"
+#include "../io/curve.h"
 #include "../util/hash.h"
 #include "../util/minphase.h"
 #include "../util/xalloc.h"

@@ -1,5 +1,5 @@
 /* YTABLE name n+ n- file=FILE [mag=COL phase=COL]: an impedance from a
- * measured curve (util/curve.h: .zma and the other text exports, or a CSV
+ * measured curve (io/curve.h: .zma and the other text exports, or a CSV
  * by named columns), so that a measured driver, crossover part or load sits
  * in a circuit. Z(f) = |Z| exp(j phase), |Z| in the circuit's units of
  * impedance (ohm on the electrical side) and the phase in degrees, between
@@ -13,7 +13,7 @@
 #include <string.h>
 #include "../core/common.h"
 #include "../core/store.h"
-#include "../util/curve.h"
+#include "../io/curve.h"
 #include "../util/hash.h"
 #include "../util/xalloc.h"
 #include "impedance.h"

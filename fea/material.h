@@ -15,7 +15,7 @@
 #ifndef FEA_MATERIAL_H
 #define FEA_MATERIAL_H
 #include <complex.h>
-#include "../util/curve.h"
+#include "../io/curve.h"
 #include "../util/diag.h"
 #include "../util/kv.h"
 #include "shell.h"

@@ -5,7 +5,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <unistd.h>
-#include "../../util/driverfile.h"
+#include "../../io/driverfile.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 

@@ -1,9 +1,9 @@
-/* The measured-curve reader (util/curve.c): the text styles of the common
+/* The measured-curve reader (io/curve.c): the text styles of the common
  * measurement programs' exports, msspice's own CSV by column names, and
  * malformed files with their exact messages. */
 #include <stdlib.h>
 #include <string.h>
-#include "../../util/curve.h"
+#include "../../io/curve.h"
 #include "unit.h"
 
 static char dir[] = "/tmp/msspice-curve-XXXXXX";

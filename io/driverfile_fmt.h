@@ -1,8 +1,8 @@
-/* What the readers of util/driverfile_*.c share: the file as lines, the
+/* What the readers of io/driverfile_*.c share: the file as lines, the
  * reading of a number, the record of a value and of an ignored field. */
 #ifndef MS_DRIVERFILE_FMT_H
 #define MS_DRIVERFILE_FMT_H
-#include "diag.h"
+#include "../util/diag.h"
 #include "driverfile.h"
 
 typedef struct df_text {

@@ -1,6 +1,6 @@
 /* Driver files of other programs, read into one driver's values in SI.
  *
- * Formats (each reader in its own file, util/driverfile_*.c; the layouts,
+ * Formats (each reader in its own file, io/driverfile_*.c; the layouts,
  * units and mass conventions are in docs/measured.md):
  *   - Hornresp: the record (ID = ..., "|TRADITIONAL DRIVER PARAMETER
  *     VALUES:") and the parameter file manufacturers publish for it (a
@@ -16,7 +16,7 @@
  * in a file is an error, not a plausible wrong driver. */
 #ifndef MS_DRIVERFILE_H
 #define MS_DRIVERFILE_H
-#include "diag.h"
+#include "../util/diag.h"
 
 /* The values: those of YDRIVER's names first, then the ones only checked. */
 enum {

@@ -17,7 +17,7 @@
  * named by the caller. */
 #ifndef MS_CURVE_H
 #define MS_CURVE_H
-#include "diag.h"
+#include "../util/diag.h"
 
 typedef struct ms_curve {
     int n;

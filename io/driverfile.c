@@ -1,6 +1,6 @@
 /* Driver files: the reading of the text, the choice of the format, and the
  * checks every format's values get (positivity, the values a file states
- * twice). The formats themselves are util/driverfile_*.c. */
+ * twice). The formats themselves are io/driverfile_*.c. */
 #include <ctype.h>
 #include <errno.h>
 #include <math.h>
@@ -9,7 +9,7 @@
 #include <string.h>
 #include <strings.h>
 #include "driverfile_fmt.h"
-#include "xalloc.h"
+#include "../util/xalloc.h"
 
 const char *const ms_df_name[MS_DF_NYD] = {"re", "le", "bl", "mms", "mmd", "cms", "rms", "sd", "l2", "r2", "xmax", "pe"};
 

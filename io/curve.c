@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include "csv.h"
-#include "xalloc.h"
+#include "../util/csv.h"
+#include "../util/xalloc.h"
 
 void ms_curve_free(ms_curve *c)
 {
