@@ -62,8 +62,9 @@ $(BUILD)/gen/lexer.c: parser/lexer.l $(BUILD)/gen/grammar.h | deps-check
 $(BUILD)/gen/%.o: $(BUILD)/gen/%.c
 	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -MMD -MP -Iparser -I$(BUILD)/gen -Wno-sign-compare -c -o $@ $<
 
-# header dependencies from the compiler (-MMD -MP: a .d file beside each object)
-$(BUILD)/%.o: %.c $(BUILD)/gen/grammar.h
+# header dependencies from the compiler (-MMD -MP: a .d file beside each object);
+# grammar.h only made first (order-only): the .d files name it where it is included
+$(BUILD)/%.o: %.c | $(BUILD)/gen/grammar.h
 	@mkdir -p $(dir $@)
 	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -MMD -MP -I$(BUILD)/gen -c -o $@ $<
 $(BUILD)/%.o: %.cpp
