@@ -10,6 +10,11 @@ CXX     = $(if $(findstring clang,$(CC)),clang++,g++)
 # pagmo's headers free Eigen storage its library allocated: Eigen must take malloc as aligned, as the
 # library does (glibc's 16 bytes), also under AddressSanitizer, where it would not by default
 MS_CXXFLAGS = -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -I/usr/include/eigen3 -DEIGEN_MALLOC_ALREADY_ALIGNED=1
+# WERROR=1 (.ci/run): a warning of the compiler fails the build
+ifeq ($(WERROR),1)
+MS_CFLAGS += -Werror
+MS_CXXFLAGS += -Werror
+endif
 PREFIX  ?= /usr/local
 # make MPI=1: the build with Open MPI (mpicc; mpirun -n N msspice run spreads variants over ranks), in build-mpi
 ifeq ($(MPI),1)
@@ -42,13 +47,16 @@ API_A   = $(BUILD)/api/libmsspice.a
 
 all: deps-check $(BIN)
 
-# A plain make (and make install) only checks for the Debian packages; the
-# README's commands (make demo, make check) and .ci/run install what is
-# missing, through scripts/install-deps.sh.
+# A plain make (and make install) only checks for the Debian packages that
+# building needs (and Open MPI's with MPI=1); the README's commands install
+# what is missing, through scripts/install-deps.sh: make demo what building
+# and plotting need, make check (and .ci/run) everything the tests use too.
 deps-check:
-	@sh scripts/install-deps.sh --check
+	@sh scripts/install-deps.sh --check build $(if $(filter 1,$(MPI)),mpi)
 deps-install:
 	@sh scripts/install-deps.sh --check-or-install
+deps-run:
+	@sh scripts/install-deps.sh --check-or-install build run
 
 # one bison run makes both (a grouped target: make -j runs it once)
 $(BUILD)/gen/grammar.c $(BUILD)/gen/grammar.h &: parser/grammar.y | deps-check
@@ -92,7 +100,7 @@ api: $(API_SO) $(API_A)
 
 # The main job: the thesis's microspeaker in its vented box (Table 8,
 # original and optimised), simulated and plotted.
-demo: deps-install
+demo: deps-run
 	@$(MAKE) --no-print-directory all
 	$(BIN) run netlists/microspeaker-vented.cir -o $(BUILD)/microspeaker-vented.csv
 	$(BIN) plot $(BUILD)/microspeaker-vented.csv -o $(BUILD)/microspeaker-vented.png \
@@ -140,7 +148,7 @@ clean:
 print-ldlibs:
 	@echo $(LDLIBS)
 
-.PHONY: all api deps-check deps-install demo check bench fuzz install clean print-ldlibs
+.PHONY: all api deps-check deps-install deps-run demo check bench fuzz install clean print-ldlibs
 
 UNIT_SRC = $(wildcard tests/unit/*.c)
 UNIT_BIN = $(patsubst tests/unit/%.c,$(BUILD)/tests/unit/%,$(UNIT_SRC))
