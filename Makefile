@@ -10,6 +10,10 @@ CXX     = $(if $(findstring clang,$(CC)),clang++,g++)
 # pagmo's headers free Eigen storage its library allocated: Eigen must take malloc as aligned, as the
 # library does (glibc's 16 bytes), also under AddressSanitizer, where it would not by default
 MS_CXXFLAGS = -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -I/usr/include/eigen3 -DEIGEN_MALLOC_ALREADY_ALIGNED=1
+# assert()s (the stamps, the topology, the expressions) are checked in the
+# sanitized builds (SAN set: the sanitized suite, the fuzzers), not in the
+# command a user runs
+MS_CFLAGS += $(if $(SAN),,-DNDEBUG)
 # WERROR=1 (.ci/run): a warning of the compiler fails the build
 ifeq ($(WERROR),1)
 MS_CFLAGS += -Werror

@@ -1,4 +1,5 @@
 #include "stamp.h"
+#include <assert.h>
 #include <stdlib.h>
 #include <string.h>
 #include "../util/xalloc.h"
@@ -20,6 +21,7 @@ int ms_stamp_reserve(ms_stamp *s, int row, int col)
 {
     ms_pattern *p = s->pat;
     if (row < 0 || col < 0) return -1;
+    assert(row < p->n && col < p->n && !p->Ap);   /* an unknown of the pattern, before ms_pattern_finish */
     if (p->nres == p->capres) {
         p->capres = p->capres ? 2 * p->capres : 1024;
         p->rrow = ms_xrealloc(p->rrow, (size_t)p->capres * sizeof(int));
@@ -83,12 +85,14 @@ void ms_pattern_finish(ms_pattern *p)
         if (e < p->nres) p->pos[e] = nz - 1;
     }
     while (c < n) p->Ap[++c] = nz;
+    assert(c == n && nz >= n && nz <= m);   /* every column, the diagonal in each, no slot lost */
     p->nnz = nz;
     ms_free(row); ms_free(col); ms_free(cnt); ms_free(ord); ms_free(tmp);
 }
 
 void ms_stamp_alloc(ms_stamp *s, ms_pattern *p)
 {
+    assert(p->Ap);   /* the pattern finished */
     s->pat = p;
     s->Ax = ms_xcalloc((size_t)(p->nnz ? p->nnz : 1), sizeof(double complex));
     s->b = ms_xcalloc((size_t)(p->n ? p->n : 1), sizeof(double complex));

@@ -2,6 +2,7 @@
  * slots once; the per-frequency load only adds into reserved slots. */
 #ifndef MS_STAMP_H
 #define MS_STAMP_H
+#include <assert.h>
 #include <complex.h>
 
 typedef struct ms_pattern {
@@ -36,10 +37,12 @@ void ms_stamp_y4(ms_stamp *s, const int *slots, double complex y);
 void ms_stamp_reserve_cross(ms_stamp *s, int a, int b, int c, int d, int *slots);
 static inline void ms_stamp_add(ms_stamp *s, int slot, double complex v)
 {
+    assert(slot < 0 || (slot < s->pat->nres && s->Ax));   /* a slot this pattern reserved, after ms_stamp_alloc */
     if (slot >= 0) s->Ax[s->pat->pos[slot]] += v;
 }
 static inline void ms_stamp_rhs(ms_stamp *s, int row, double complex v)
 {
+    assert(row < 0 || (row < s->pat->n && s->b));
     if (row >= 0) s->b[row] += v;
 }
 

@@ -1,4 +1,5 @@
 #include "topo.h"
+#include <assert.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
@@ -40,6 +41,7 @@ static int elem_edges(const ms_elem *e, ms_edge *out)
         return 1;
     }
     int n = e->type->edges(e, out);
+    assert(n >= 0);
     return n <= e->type->nedge ? n : -1;
 }
 
@@ -48,6 +50,7 @@ static void loop_names(const ms_design *c, const int *vlist, int nv, const ms_ed
                        size_t cap)
 {
     int n = c->nnodes;
+    assert(a >= 0 && a < n && b >= 0 && b < n);
     int *prev = ms_xmalloc((size_t)n * sizeof(int)), *via = ms_xmalloc((size_t)n * sizeof(int)),
         *queue = ms_xmalloc((size_t)n * sizeof(int));
     for (int i = 0; i < n; i++) prev[i] = -1;
@@ -93,6 +96,7 @@ static void check_dangling(const ms_design *c, ms_diag *dg)
         const ms_elem *e = &ms_design_elem(c, i)->e;
         for (int t = 0; t < e->nnode; t++) {
             int k = e->node[t];
+            assert(k >= 0 && k < n);
             if (last[k] != i) { count[k]++; last[k] = i; }
         }
     }
@@ -146,6 +150,7 @@ static int check(const ms_design *c, ms_diag *dg)
         const ms_elem *e = &ms_design_elem(c, i)->e;
         int ne = elem_edges(e, ed);
         for (int j = 0; j < ne; j++) {
+            assert(ed[j].a >= 0 && ed[j].a < n && ed[j].b >= 0 && ed[j].b < n);   /* nodes of the design, 0 ground */
             if (ed[j].kind == MS_E_IDEF) continue;
             int ra = find(up, ed[j].a), rb = find(up, ed[j].b);
             if (ra != rb) up[ra] = rb;
@@ -233,6 +238,7 @@ ms_topo *ms_topo_build(const ms_design *d, ms_common *cm)
     t->n = d->nnodes - 1 + nb;
     t->br = ms_xmalloc(((size_t)nb + 1) * sizeof(int));
     t->slot = ms_xmalloc(((size_t)ns + GUARD) * sizeof(int));
+    assert(d->nnodes >= 1);   /* ground is node 0 */
     for (int b = 0; b < nb; b++) t->br[b] = d->nnodes - 1 + b;
     for (int i = 0; i < ns + GUARD; i++) t->slot[i] = UNSET;
     /* setup on copies of the templates whose references point to each other */
@@ -270,6 +276,7 @@ ms_topo *ms_topo_build(const ms_design *d, ms_common *cm)
     ms_free(refs);
     if (bad) { ms_topo_free(&t); return NULL; }
     ms_pattern_finish(&t->pat);
+    assert(t->pat.nnz >= t->n && t->pat.Ap[t->n] == t->pat.nnz);
     klu_defaults(&t->kc);
     t->sym = klu_analyze(t->n, t->pat.Ap, t->pat.Ai, &t->kc);
     ms_klu_check(&t->kc);

@@ -1,5 +1,6 @@
 #include "expr.h"
 #include "strdist.h"
+#include <assert.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -62,6 +63,7 @@ ms_expr *ms_expr_var(ms_arena *a, const char *name, ms_loc loc)
 
 ms_expr *ms_expr_un(ms_arena *a, ms_ekind k, const ms_expr *x, ms_loc loc)
 {
+    assert((k == ME_NEG || k == ME_NOT) && x);
     ms_expr *e = node(a, k, loc);
     e->a = x;
     return e;
@@ -69,6 +71,7 @@ ms_expr *ms_expr_un(ms_arena *a, ms_ekind k, const ms_expr *x, ms_loc loc)
 
 ms_expr *ms_expr_bin(ms_arena *a, int op, const ms_expr *x, const ms_expr *y, ms_loc loc)
 {
+    assert(op >= MB_ADD && op <= MB_OR && x && y);
     ms_expr *e = node(a, ME_BIN, loc);
     e->op = op; e->a = x; e->b = y;
     return e;
@@ -76,6 +79,7 @@ ms_expr *ms_expr_bin(ms_arena *a, int op, const ms_expr *x, const ms_expr *y, ms
 
 ms_expr *ms_expr_cond(ms_arena *a, const ms_expr *c, const ms_expr *x, const ms_expr *y, ms_loc loc)
 {
+    assert(c && x && y);
     ms_expr *e = node(a, ME_COND, loc);
     e->a = c; e->b = x; e->c = y;
     return e;
@@ -143,13 +147,19 @@ ms_params *ms_params_new(ms_arena *a)
     return P;
 }
 
+static const pdef *slot_def(const ms_params *P, int slot)
+{
+    assert(slot >= 0 && slot < P->slots.n);
+    return P->slots.v[slot];
+}
+
 int ms_params_count(const ms_params *P) { return P->slots.n; }
-const char *ms_params_name(const ms_params *P, int slot) { return ((const pdef *)P->slots.v[slot])->name; }
-ms_loc ms_params_loc(const ms_params *P, int slot) { return ((const pdef *)P->slots.v[slot])->loc; }
+const char *ms_params_name(const ms_params *P, int slot) { return slot_def(P, slot)->name; }
+ms_loc ms_params_loc(const ms_params *P, int slot) { return slot_def(P, slot)->loc; }
 
 const ms_expr *ms_params_expr(const ms_params *P, int slot, const ms_scope **in)
 {
-    const pdef *p = P->slots.v[slot];
+    const pdef *p = slot_def(P, slot);
     if (in) *in = p->in;
     return p->e;
 }
@@ -204,6 +214,7 @@ int ms_scope_param(ms_scope *s, const char *name, const ms_expr *e, const ms_sco
 
 void ms_scope_func(ms_scope *s, const char *name, int nargs, const char **argn, const ms_expr *body, ms_loc loc)
 {
+    assert(nargs >= 0 && (nargs == 0 || argn) && body);
     ms_arena *a = s->P->arena;
     fdef *f = ms_alloc(a, sizeof *f);
     f->name = ms_strlower(a, name);
@@ -287,6 +298,7 @@ void ms_eval_init(ms_eval *ev, const ms_params *P, double *val, unsigned char *s
 
 void ms_eval_fix(ms_eval *ev, int slot, double v)
 {
+    assert(slot >= 0 && slot < ev->P->slots.n && ev->state);
     ev->val[slot] = v;
     ev->state[slot] = S_DONE;
 }
@@ -302,7 +314,8 @@ int ms_eval_override(ms_eval *ev, int slot, const ms_expr *e, const ms_scope *s)
 
 int ms_eval_slot(ms_eval *ev, int slot, double *out)
 {
-    const pdef *p = ev->P->slots.v[slot];
+    const pdef *p = slot_def(ev->P, slot);
+    assert(ev->state);
     switch (ev->state[slot]) {
     case S_DONE: *out = ev->val[slot]; return 0;
     case S_FAILED: return -1;
