@@ -196,157 +196,221 @@ static int ints(rd *r, long **f, int *cap)
     return n;
 }
 
-int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
+/* What the sections read into, and what later sections read from. */
+typedef struct msh {
+    rd r;
+    fea_mesh *m;
+    double ver;                 /* $MeshFormat's version; 0 before it */
+    phys *ph;                   /* $PhysicalNames */
+    int nph;
+    tagmap nodes;               /* node tag -> index in m */
+    entities ent[4];            /* MSH 4 $Entities, by dimension */
+    long *fld;                  /* the integers of an MSH 2 element line */
+    int capf;
+    fea_set **g;                /* the groups of the element block being read */
+    int *etag, capt;            /* each element's elementary entity */
+} msh;
+
+static int read_format(msh *s)
 {
-    rd r = {ms_xfopen(path, "r"), 0, NULL, 0, path, err, errlen};
-    if (!r.f) { snprintf(err, errlen, "cannot open mesh '%s': %s", path, strerror(errno)); return -1; }
-    phys *ph = NULL;
-    int nph = 0, rc = 0;
-    double ver = 0;
-    tagmap nodes = {NULL, 0};
-    entities ent[4] = {{0}};
-    long *fld = NULL;
-    int capf = 0;
-    fea_set **g = NULL;   /* the groups of the element block being read */
-    int *etag = NULL, capt = 0;   /* each element's elementary entity */
-    while (!rc && !next(&r)) {
-        if (!strncmp(r.buf, "$MeshFormat", 11)) {
-            int ft, ds;
-            if (next(&r) || sscanf(r.buf, "%lf %d %d", &ver, &ft, &ds) != 3) { rc = fail(&r, "bad $MeshFormat"); break; }
-            if (ft != 0) { rc = fail(&r, "binary .msh files are not supported (save as ASCII)"); break; }
-            if (!(ver >= 2 && ver < 3) && !(ver >= 4 && ver < 5)) { rc = fail(&r, "unsupported .msh version (2.2 and 4.1 are)"); break; }
-        } else if (!strncmp(r.buf, "$PhysicalNames", 14)) {
-            int n;
-            if (next(&r) || sscanf(r.buf, "%d", &n) != 1 || n < 0) { rc = fail(&r, "bad $PhysicalNames"); break; }
-            /* storage grows with the lines read, not with the count a file claims */
-            for (int i = 0; i < n && !rc; i++) {
-                if ((nph & (nph - 1)) == 0) ph = ms_xrealloc(ph, sizeof *ph * (size_t)(nph ? 2 * nph : 1));
-                if (next(&r) || physical_name(&r, &ph[nph])) rc = fail(&r, "bad physical name");
-                else nph++;
+    rd *r = &s->r;
+    int ft, ds;
+    if (next(r) || sscanf(r->buf, "%lf %d %d", &s->ver, &ft, &ds) != 3) return fail(r, "bad $MeshFormat");
+    if (ft != 0) return fail(r, "binary .msh files are not supported (save as ASCII)");
+    if (!(s->ver >= 2 && s->ver < 3) && !(s->ver >= 4 && s->ver < 5)) return fail(r, "unsupported .msh version (2.2 and 4.1 are)");
+    return 0;
+}
+
+static int read_physical_names(msh *s)
+{
+    rd *r = &s->r;
+    int n;
+    if (next(r) || sscanf(r->buf, "%d", &n) != 1 || n < 0) return fail(r, "bad $PhysicalNames");
+    /* storage grows with the lines read, not with the count a file claims */
+    for (int i = 0; i < n; i++) {
+        if ((s->nph & (s->nph - 1)) == 0) s->ph = ms_xrealloc(s->ph, sizeof *s->ph * (size_t)(s->nph ? 2 * s->nph : 1));
+        if (next(r) || physical_name(r, &s->ph[s->nph])) return fail(r, "bad physical name");
+        s->nph++;
+    }
+    return 0;
+}
+
+/* One $Entities line of dimension dim: tag, bounding box (3 numbers for
+ * points, 6 otherwise), numPhysicalTags, tags, ... */
+static int read_entity(msh *s, int dim)
+{
+    rd *r = &s->r;
+    char *p = r->buf, *q;
+    long tag = strtol(p, &q, 10);
+    p = q;
+    for (int k = 0; k < (dim == 0 ? 3 : 6); k++) { strtod(p, &q); p = q; }
+    long np = strtol(p, &q, 10);
+    p = q;
+    if (tag < 0 || tag > 10000000 || np < 0 || np > 1000000) return fail(r, "bad entity");
+    entity *e = entity_at(&s->ent[dim], (int)tag);
+    e->n = 0;
+    for (long k = 0; k < np; k++) {
+        if ((k & (k - 1)) == 0) e->phys = ms_xrealloc(e->phys, sizeof *e->phys * (size_t)(k ? 2 * k : 1));
+        long t = strtol(p, &q, 10);
+        if (q == p) return fail(r, "bad entity: fewer physical tags than it counts");
+        if (t < -100000000 || t > 100000000) return fail(r, "bad entity: physical tag out of range");
+        e->phys[e->n++] = (int)(t < 0 ? -t : t);   /* a negative tag: the group with reversed orientation */
+        p = q;
+    }
+    return 0;
+}
+
+static int read_entities(msh *s)
+{
+    rd *r = &s->r;
+    long cnt[4];
+    if (next(r) || sscanf(r->buf, "%ld %ld %ld %ld", &cnt[0], &cnt[1], &cnt[2], &cnt[3]) != 4) return fail(r, "bad $Entities");
+    for (int dim = 0; dim < 4; dim++)
+        for (long i = 0; i < cnt[dim]; i++) {
+            if (next(r)) return fail(r, "truncated $Entities");
+            if (read_entity(s, dim)) return -1;
+        }
+    return 0;
+}
+
+/* MSH 2: a count, then tag x y z lines. */
+static int read_nodes2(msh *s)
+{
+    rd *r = &s->r;
+    int n;
+    if (next(r) || sscanf(r->buf, "%d", &n) != 1 || n < 0) return fail(r, "bad $Nodes");
+    for (int i = 0; i < n; i++) {
+        int tag;
+        double x, y, z;
+        if (next(r) || sscanf(r->buf, "%d %lf %lf %lf", &tag, &x, &y, &z) != 4 || tag < 0 || tag > 100000000)
+            return fail(r, "bad node line");
+        tag_set(&s->nodes, tag, fea_mesh_add_node(s->m, x, y, z));
+    }
+    return 0;
+}
+
+/* MSH 4: blocks of the tags of their nodes, then the coordinates. */
+static int read_nodes4(msh *s)
+{
+    rd *r = &s->r;
+    long nb, nn, mn, mx;
+    if (next(r) || sscanf(r->buf, "%ld %ld %ld %ld", &nb, &nn, &mn, &mx) != 4) return fail(r, "bad $Nodes");
+    for (long b = 0; b < nb; b++) {
+        int ed, et, par, cnt, rc = 0;
+        if (next(r) || sscanf(r->buf, "%d %d %d %d", &ed, &et, &par, &cnt) != 4 || cnt < 0) return fail(r, "bad node block");
+        int *tags = NULL;
+        for (int i = 0; i < cnt && !rc; i++) {
+            if ((i & (i - 1)) == 0) tags = ms_xrealloc(tags, sizeof(int) * (size_t)(i ? 2 * i : 1));
+            if (next(r) || sscanf(r->buf, "%d", &tags[i]) != 1 || tags[i] < 0 || tags[i] > 100000000) rc = fail(r, "bad node tag");
+        }
+        for (int i = 0; i < cnt && !rc; i++) {
+            double x, y, z;
+            if (next(r) || sscanf(r->buf, "%lf %lf %lf", &x, &y, &z) != 3) rc = fail(r, "bad node coordinates");
+            else tag_set(&s->nodes, tags[i], fea_mesh_add_node(s->m, x, y, z));
+        }
+        ms_free(tags);
+        if (rc) return rc;
+    }
+    return 0;
+}
+
+/* MSH 2: number type ntags tags... nodes... on each line; the first tag is
+ * the physical group, the second the elementary entity. */
+static int read_elements2(msh *s)
+{
+    rd *r = &s->r;
+    int n;
+    if (next(r) || sscanf(r->buf, "%d", &n) != 1 || n < 0) return fail(r, "bad $Elements");
+    for (int i = 0; i < n; i++) {
+        if (next(r)) return fail(r, "truncated $Elements");
+        int nfld = ints(r, &s->fld, &s->capf);
+        const long *fld = s->fld;
+        if (nfld < 3 || fld[2] < 0) return fail(r, "bad element line");
+        int type = (int)fld[1], ntag = (int)fld[2], kk = kind_of(type);
+        if (kk < 0) continue;   /* other element types are not shells */
+        int nv = kinds[kk].nodes, shape = kinds[kk].shape;
+        if (nfld != 3 + ntag + nv) return fail(r, "bad element line: its node count does not match its type");
+        int v[4];
+        for (int k = 0; k < kinds[kk].corners; k++)
+            if ((v[k] = tag_get(&s->nodes, (int)fld[3 + ntag + k])) < 0) return fail(r, "element refers to an unknown node");
+        fea_set *g1 = ntag > 0 && fld[3] > 0 ? group(s->m, s->ph, s->nph, shape == 1 ? 1 : shape == 15 ? 0 : 2, (int)fld[3]) : NULL;
+        add(s->m, kk, v, &g1, 1, ntag > 1 ? (int)fld[4] : -1, &s->etag, &s->capt);
+    }
+    return 0;
+}
+
+/* MSH 4: blocks of one entity and one element type; the groups are the
+ * entity's (from $Entities). */
+static int read_elements4(msh *s)
+{
+    rd *r = &s->r;
+    long nb, ne, mn, mx;
+    if (next(r) || sscanf(r->buf, "%ld %ld %ld %ld", &nb, &ne, &mn, &mx) != 4) return fail(r, "bad $Elements");
+    for (long b = 0; b < nb; b++) {
+        int ed, et, type, cnt;
+        if (next(r) || sscanf(r->buf, "%d %d %d %d", &ed, &et, &type, &cnt) != 4 || ed < 0 || ed > 3 || cnt < 0) return fail(r, "bad element block");
+        /* every physical group of the block's entity */
+        const entity *e = et >= 0 && et < s->ent[ed].max ? &s->ent[ed].e[et] : NULL;
+        int ng = e ? e->n : 0;
+        s->g = ms_xrealloc(s->g, sizeof *s->g * (size_t)(ng ? ng : 1));
+        for (int k = 0; k < ng; k++) s->g[k] = group(s->m, s->ph, s->nph, ed, e->phys[k]);
+        int kk = kind_of(type);
+        for (int i = 0; i < cnt; i++) {
+            if (next(r)) return fail(r, "truncated element block");
+            if (kk < 0) continue;
+            char *p = r->buf, *q;
+            strtol(p, &q, 10);
+            p = q;
+            int v[4];
+            for (int k = 0; k < kinds[kk].nodes; k++) {
+                long t = strtol(p, &q, 10);
+                int idx = q == p ? -1 : tag_get(&s->nodes, (int)t);
+                if (idx < 0) return fail(r, "element refers to an unknown node");
+                if (k < kinds[kk].corners) v[k] = idx;
+                p = q;
             }
-        } else if (!strncmp(r.buf, "$Entities", 9)) {
-            long cnt[4];
-            if (next(&r) || sscanf(r.buf, "%ld %ld %ld %ld", &cnt[0], &cnt[1], &cnt[2], &cnt[3]) != 4) { rc = fail(&r, "bad $Entities"); break; }
-            for (int dim = 0; dim < 4 && !rc; dim++)
-                for (long i = 0; i < cnt[dim] && !rc; i++) {
-                    if (next(&r)) { rc = fail(&r, "truncated $Entities"); break; }
-                    /* tag, bounding box (3 numbers for points, 6 otherwise), numPhysicalTags, tags, ... */
-                    char *p = r.buf, *q;
-                    long tag = strtol(p, &q, 10);
-                    p = q;
-                    for (int k = 0; k < (dim == 0 ? 3 : 6); k++) { strtod(p, &q); p = q; }
-                    long np = strtol(p, &q, 10);
-                    p = q;
-                    if (tag < 0 || tag > 10000000 || np < 0 || np > 1000000) { rc = fail(&r, "bad entity"); break; }
-                    entity *e = entity_at(&ent[dim], (int)tag);
-                    e->n = 0;
-                    for (long k = 0; k < np; k++) {
-                        if ((k & (k - 1)) == 0) e->phys = ms_xrealloc(e->phys, sizeof *e->phys * (size_t)(k ? 2 * k : 1));
-                        long t = strtol(p, &q, 10);
-                        if (q == p) { rc = fail(&r, "bad entity: fewer physical tags than it counts"); break; }
-                        if (t < -100000000 || t > 100000000) { rc = fail(&r, "bad entity: physical tag out of range"); break; }
-                        e->phys[e->n++] = (int)(t < 0 ? -t : t);   /* a negative tag: the group with reversed orientation */
-                        p = q;
-                    }
-                }
-        } else if (!strncmp(r.buf, "$Nodes", 6)) {
-            if (ver < 3) {
-                int n;
-                if (next(&r) || sscanf(r.buf, "%d", &n) != 1 || n < 0) { rc = fail(&r, "bad $Nodes"); break; }
-                for (int i = 0; i < n && !rc; i++) {
-                    int tag;
-                    double x, y, z;
-                    if (next(&r) || sscanf(r.buf, "%d %lf %lf %lf", &tag, &x, &y, &z) != 4 || tag < 0 || tag > 100000000)
-                        rc = fail(&r, "bad node line");
-                    else tag_set(&nodes, tag, fea_mesh_add_node(m, x, y, z));
-                }
-            } else {
-                long nb, nn, mn, mx;
-                if (next(&r) || sscanf(r.buf, "%ld %ld %ld %ld", &nb, &nn, &mn, &mx) != 4) { rc = fail(&r, "bad $Nodes"); break; }
-                for (long b = 0; b < nb && !rc; b++) {
-                    int ed, et, par, cnt;
-                    if (next(&r) || sscanf(r.buf, "%d %d %d %d", &ed, &et, &par, &cnt) != 4 || cnt < 0) { rc = fail(&r, "bad node block"); break; }
-                    int *tags = NULL;
-                    for (int i = 0; i < cnt && !rc; i++) {
-                        if ((i & (i - 1)) == 0) tags = ms_xrealloc(tags, sizeof(int) * (size_t)(i ? 2 * i : 1));
-                        if (next(&r) || sscanf(r.buf, "%d", &tags[i]) != 1 || tags[i] < 0 || tags[i] > 100000000) rc = fail(&r, "bad node tag");
-                    }
-                    for (int i = 0; i < cnt && !rc; i++) {
-                        double x, y, z;
-                        if (next(&r) || sscanf(r.buf, "%lf %lf %lf", &x, &y, &z) != 3) rc = fail(&r, "bad node coordinates");
-                        else tag_set(&nodes, tags[i], fea_mesh_add_node(m, x, y, z));
-                    }
-                    ms_free(tags);
-                }
-            }
-        } else if (!strncmp(r.buf, "$Elements", 9)) {
-            if (ver < 3) {
-                int n;
-                if (next(&r) || sscanf(r.buf, "%d", &n) != 1 || n < 0) { rc = fail(&r, "bad $Elements"); break; }
-                for (int i = 0; i < n && !rc; i++) {
-                    if (next(&r)) { rc = fail(&r, "truncated $Elements"); break; }
-                    /* number type ntags tags... nodes...: the first tag is the physical group */
-                    int nfld = ints(&r, &fld, &capf);
-                    if (nfld < 3 || fld[2] < 0) { rc = fail(&r, "bad element line"); break; }
-                    int type = (int)fld[1], ntag = (int)fld[2], kk = kind_of(type);
-                    if (kk < 0) continue;   /* other element types are not shells */
-                    int nv = kinds[kk].nodes, shape = kinds[kk].shape;
-                    if (nfld != 3 + ntag + nv) { rc = fail(&r, "bad element line: its node count does not match its type"); break; }
-                    int v[4];
-                    for (int k = 0; k < kinds[kk].corners; k++)
-                        if ((v[k] = tag_get(&nodes, (int)fld[3 + ntag + k])) < 0) { rc = fail(&r, "element refers to an unknown node"); break; }
-                    if (rc) break;
-                    fea_set *g1 = ntag > 0 && fld[3] > 0 ? group(m, ph, nph, shape == 1 ? 1 : shape == 15 ? 0 : 2, (int)fld[3]) : NULL;
-                    add(m, kk, v, &g1, 1, ntag > 1 ? (int)fld[4] : -1, &etag, &capt);
-                }
-            } else {
-                long nb, ne, mn, mx;
-                if (next(&r) || sscanf(r.buf, "%ld %ld %ld %ld", &nb, &ne, &mn, &mx) != 4) { rc = fail(&r, "bad $Elements"); break; }
-                for (long b = 0; b < nb && !rc; b++) {
-                    int ed, et, type, cnt;
-                    if (next(&r) || sscanf(r.buf, "%d %d %d %d", &ed, &et, &type, &cnt) != 4 || ed < 0 || ed > 3 || cnt < 0) { rc = fail(&r, "bad element block"); break; }
-                    /* every physical group of the block's entity */
-                    const entity *e = et >= 0 && et < ent[ed].max ? &ent[ed].e[et] : NULL;
-                    int ng = e ? e->n : 0;
-                    g = ms_xrealloc(g, sizeof *g * (size_t)(ng ? ng : 1));
-                    for (int k = 0; k < ng; k++) g[k] = group(m, ph, nph, ed, e->phys[k]);
-                    int kk = kind_of(type);
-                    for (int i = 0; i < cnt && !rc; i++) {
-                        if (next(&r)) { rc = fail(&r, "truncated element block"); break; }
-                        if (kk < 0) continue;
-                        char *p = r.buf, *q;
-                        strtol(p, &q, 10);
-                        p = q;
-                        int v[4];
-                        for (int k = 0; k < kinds[kk].nodes && !rc; k++) {
-                            long t = strtol(p, &q, 10);
-                            int idx = q == p ? -1 : tag_get(&nodes, (int)t);
-                            if (idx < 0) rc = fail(&r, "element refers to an unknown node");
-                            else if (k < kinds[kk].corners) v[k] = idx;
-                            p = q;
-                        }
-                        if (!rc) add(m, kk, v, g, ng, et, &etag, &capt);
-                    }
-                }
-            }
+            add(s->m, kk, v, s->g, ng, et, &s->etag, &s->capt);
         }
     }
-    if (!rc && ver == 0) rc = fail(&r, "not a Gmsh mesh (no $MeshFormat)");
-    if (!rc && m->ne == 0) rc = fail(&r, "no triangles or quadrangles in the mesh");
+    return 0;
+}
+
+/* The section that starts on the current line; other sections are skipped
+ * line by line. */
+static int read_section(msh *s)
+{
+    const char *l = s->r.buf;
+    if (!strncmp(l, "$MeshFormat", 11)) return read_format(s);
+    if (!strncmp(l, "$PhysicalNames", 14)) return read_physical_names(s);
+    if (!strncmp(l, "$Entities", 9)) return read_entities(s);
+    if (!strncmp(l, "$Nodes", 6)) return s->ver < 3 ? read_nodes2(s) : read_nodes4(s);
+    if (!strncmp(l, "$Elements", 9)) return s->ver < 3 ? read_elements2(s) : read_elements4(s);
+    return 0;
+}
+
+int fea_gmsh_read(const char *path, fea_mesh *m, char *err, size_t errlen)
+{
+    msh s = {.r = {ms_xfopen(path, "r"), 0, NULL, 0, path, err, errlen}, .m = m};
+    rd *r = &s.r;
+    if (!r->f) { snprintf(err, errlen, "cannot open mesh '%s': %s", path, strerror(errno)); return -1; }
+    int rc = 0;
+    while (!rc && !next(r)) rc = read_section(&s);
+    if (!rc && s.ver == 0) rc = fail(r, "not a Gmsh mesh (no $MeshFormat)");
+    if (!rc && m->ne == 0) rc = fail(r, "no triangles or quadrangles in the mesh");
     for (int d = 0; d < m->nset && !rc; d++)
         if (m->set[d]->kind == FEA_SET_EDGES) m->set[d]->n /= 2;
-    if (!rc) merge_copies(m, etag);
-    ms_free(etag);
-    fclose(r.f);
-    ms_free(r.buf);
-    ms_free(nodes.idx);
-    ms_free(fld);
-    ms_free(g);
-    for (int i = 0; i < nph; i++) ms_free(ph[i].name);
-    ms_free(ph);
+    if (!rc) merge_copies(m, s.etag);
+    ms_free(s.etag);
+    fclose(r->f);
+    ms_free(r->buf);
+    ms_free(s.nodes.idx);
+    ms_free(s.fld);
+    ms_free(s.g);
+    for (int i = 0; i < s.nph; i++) ms_free(s.ph[i].name);
+    ms_free(s.ph);
     for (int d = 0; d < 4; d++) {
-        for (int i = 0; i < ent[d].max; i++) ms_free(ent[d].e[i].phys);
-        ms_free(ent[d].e);
+        for (int i = 0; i < s.ent[d].max; i++) ms_free(s.ent[d].e[i].phys);
+        ms_free(s.ent[d].e);
     }
     return rc;
 }
