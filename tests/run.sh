@@ -17,11 +17,30 @@ export MSSPICE_CACHE="$tmp/cache"
 
 ok()  { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
+# Each part of the suite runs at least the number of checks tests/floors
+# gives it: a part that silently runs fewer (a test binary not built, a
+# script that stops early, a glob that finds nothing) fails.
+start() { part_n0=$((pass + fail)); }
+floor() {   # $1 = label, $2 = part
+    n=$((pass + fail - part_n0))
+    want=$(sed -n "s/^$2  *\([0-9][0-9]*\)\$/\1/p" tests/floors)
+    if [ -z "$want" ]; then bad "$1 tests/floors has no line for '$2'"
+    elif [ "$n" -lt "$want" ]; then bad "$1 $2: $n checks ran, fewer than the $want of tests/floors"; fi
+}
 
 suite() {   # $1 = binary dir, $2 = label
     bin="$1/msspice"
     label=$2
     # unit tests: each prints "ok ID" / "FAIL ID: why" lines
+    start
+    # every test of tests/unit built (a build without any, such as make
+    # MPI=1's, run alone by --only, says so and runs the rest)
+    if [ -d "$1/tests/unit" ] || [ "$unit_required" = 1 ]; then
+        for src in tests/unit/*.c; do
+            t=$1/tests/unit/$(basename "$src" .c)
+            [ -x "$t" ] || bad "$label $t: not built (make BUILD=$1 unit-tests)"
+        done
+    else echo "note: no unit tests in $1 (make BUILD=$1 unit-tests builds them)"; fi
     for t in "$1"/tests/unit/*; do
         [ -x "$t" ] || continue
         "$t" > "$tmp/unit.out" 2>&1
@@ -33,7 +52,9 @@ suite() {   # $1 = binary dir, $2 = label
         fail=$((fail + n_bad))
         if [ $st -ne 0 ] && [ "$n_bad" -eq 0 ]; then bad "$label $(basename "$t") exited $st"; sed 's/^/    /' "$tmp/unit.out" | tail -20; fi
     done
+    [ -d "$1/tests/unit" ] || [ "$unit_required" = 1 ] && floor "$label" unit
     # golden decks vs ngspice references
+    start
     for deck in tests/golden/*.cir; do
         ref=${deck%.cir}.ref.csv
         shared=$(sed -n 's/^\* reference: *//p' "$deck")
@@ -43,8 +64,10 @@ suite() {   # $1 = binary dir, $2 = label
            "$bin" diff "$tmp/out.csv" "$ref" --rtol 1e-9 --atol 1e-15 > "$tmp/diff" 2>&1; then ok
         else bad "$label $deck"; cat "$tmp/err" "$tmp/diff" | sed 's/^/    /' | head -20; fi
     done
+    floor "$label" golden
     # bad input: the exact diagnostics; exit status 2 and nothing on standard
     # output where they hold an error, else (warnings, notes) a run that completes
+    start
     for deck in tests/errors/*.cir; do
         exp=${deck%.cir}.expected
         want=0; grep -q ': error: ' "$exp" && want=2
@@ -53,27 +76,44 @@ suite() {   # $1 = binary dir, $2 = label
         if [ $st -eq $want ] && { [ $want -eq 0 ] || [ ! -s "$tmp/out" ]; } && cmp -s "$tmp/err" "$exp"; then ok
         else bad "$label $deck (exit $st, want $want)"; diff "$exp" "$tmp/err" | sed 's/^/    /' | head -20; fi
     done
+    floor "$label" errors
     # .meas against ngspice 39's own results
+    start
     for deck in tests/meas/*.cir; do
         if MSSPICE="$bin" python3 tests/meas/check.py "$deck" > "$tmp/meas" 2>&1; then ok
         else bad "$label $deck"; sed 's/^/    /' "$tmp/meas" | tail -20; fi
     done
+    floor "$label" meas
     # output identical for any thread count (a study deck that takes minutes
     # says so in a comment line "* determinism test: skip"; tests/cli/step.sh
-    # covers stepped FEA decks); blocks of 4 points, so that a short sweep
-    # is several blocks and the second thread has work
+    # covers stepped FEA decks): blocks of 4 points, so that a short sweep
+    # is several blocks and the second thread has work, and the blocks the
+    # command takes when MSSPICE_BLOCK is not set; every run succeeds
+    start
     for deck in netlists/*.cir tests/golden/0[0-9]*.cir; do
         [ -f "$deck" ] || continue
         grep -q '^\* determinism test: skip' "$deck" && continue
         OMP_NUM_THREADS=1 MSSPICE_BLOCK=4 "$bin" run "$deck" --no-cache > "$tmp/t1" 2> "$tmp/e1"
+        s1=$?
         OMP_NUM_THREADS=2 MSSPICE_BLOCK=4 "$bin" run "$deck" --no-cache > "$tmp/t2" 2>/dev/null
-        if cmp -s "$tmp/t1" "$tmp/t2" && [ -s "$tmp/t1" ]; then ok; else bad "$label determinism $deck"; fi
+        s2=$?
+        OMP_NUM_THREADS=2 env -u MSSPICE_BLOCK "$bin" run "$deck" --no-cache > "$tmp/t3" 2>/dev/null
+        s3=$?
+        if [ $s1 -ne 0 ] || [ $s2 -ne 0 ] || [ $s3 -ne 0 ]; then
+            bad "$label determinism $deck: exit $s1, $s2, $s3 (1 thread, 2 threads, 2 threads in the default blocks)"
+            sed 's/^/    /' "$tmp/e1" | head -5
+        elif ! [ -s "$tmp/t1" ]; then bad "$label determinism $deck: no output"
+        elif ! cmp -s "$tmp/t1" "$tmp/t2"; then bad "$label determinism $deck: 1 and 2 threads differ"
+        elif ! cmp -s "$tmp/t1" "$tmp/t3"; then bad "$label determinism $deck: blocks of 4 points and the default blocks differ"
+        else ok; fi
         # a correct deck runs without warnings (unless it tests them: "* warnings: expected")
         if grep -q ': warning: ' "$tmp/e1" && ! grep -q '^\* warnings: expected' "$deck"; then
             bad "$label warnings from $deck"; sed 's/^/    /' "$tmp/e1" | head -5
         else ok; fi
     done
+    floor "$label" determinism
     # physics: elements and loudspeaker figures against closed forms and published tables
+    start
     for t in tests/physics/[a-z]*.py; do
         [ "$(basename "$t")" = msrun.py ] && continue
         # each check counts (a script's last line "N checks, M failed", tests/physics/msrun.py)
@@ -90,14 +130,19 @@ suite() {   # $1 = binary dir, $2 = label
         elif [ $st -eq 0 ]; then ok
         else bad "$label $t"; sed 's/^/    /' "$tmp/phys" | tail -20; fi
     done
+    floor "$label" physics
     # scripted checks (diff tool, raw output, closed forms through the CLI)
+    start
     for t in tests/cli/*.sh; do
         [ -f "$t" ] || continue
         if MSSPICE="$bin" sh "$t" > "$tmp/cli" 2>&1; then ok; else bad "$label $t"; sed 's/^/    /' "$tmp/cli" | tail -20; fi
     done
+    floor "$label" cli
 }
 
+unit_required=1
 if [ "${1:-}" = "--only" ]; then
+    unit_required=0
     suite "$2" ""
     echo "$pass passed, $fail failed"
     [ $fail -eq 0 ]
