@@ -10,6 +10,15 @@ CXX     = $(if $(findstring clang,$(CC)),clang++,g++)
 # pagmo's headers free Eigen storage its library allocated: Eigen must take malloc as aligned, as the
 # library does (glibc's 16 bytes), also under AddressSanitizer, where it would not by default
 MS_CXXFLAGS = -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -I/usr/include/eigen3 -DEIGEN_MALLOC_ALREADY_ALIGNED=1
+# assert()s (the stamps, the topology, the expressions) are checked in the
+# sanitized builds (SAN set: the sanitized suite, the fuzzers), not in the
+# command a user runs
+MS_CFLAGS += $(if $(SAN),,-DNDEBUG)
+# WERROR=1 (.ci/run): a warning of the compiler fails the build
+ifeq ($(WERROR),1)
+MS_CFLAGS += -Werror
+MS_CXXFLAGS += -Werror
+endif
 PREFIX  ?= /usr/local
 # make MPI=1: the build with Open MPI (mpicc; mpirun -n N msspice run spreads variants over ranks), in build-mpi
 ifeq ($(MPI),1)
@@ -24,8 +33,8 @@ SAN     ?=
 VERSION = $(shell sed -n 's/^#define MSSPICE_VERSION "\(.*\)"/\1/p' lib/msspice.h)
 
 PARSER_GEN = $(BUILD)/gen/grammar.c $(BUILD)/gen/lexer.c
-# Folders depend one way: util <- parser, core, fea, io, field; core, fea, io, field <- elements;
-# parser, core, elements <- analyses <- elab <- study (the planning and running of a study's
+# Folders depend one way: util <- io, parser, core, field; io <- fea; core, fea, io, field <- elements;
+# parser, core, io, elements <- analyses <- elab <- study (the planning and running of a study's
 # variants) <- lib (the C library's API); everything <- app.
 SRC = $(foreach d,util io parser core fea field elements analyses elab study lib app,$(wildcard $(d)/*.c))
 CXXSRC = $(foreach d,analyses,$(wildcard $(d)/*.cpp))
@@ -42,13 +51,16 @@ API_A   = $(BUILD)/api/libmsspice.a
 
 all: deps-check $(BIN)
 
-# A plain make (and make install) only checks for the Debian packages; the
-# README's commands (make demo, make check) and .ci/run install what is
-# missing, through scripts/install-deps.sh.
+# A plain make (and make install) only checks for the Debian packages that
+# building needs (and Open MPI's with MPI=1); the README's commands install
+# what is missing, through scripts/install-deps.sh: make demo what building
+# and plotting need, make check (and .ci/run) everything the tests use too.
 deps-check:
-	@sh scripts/install-deps.sh --check
+	@sh scripts/install-deps.sh --check build $(if $(filter 1,$(MPI)),mpi)
 deps-install:
 	@sh scripts/install-deps.sh --check-or-install
+deps-run:
+	@sh scripts/install-deps.sh --check-or-install build run
 
 # one bison run makes both (a grouped target: make -j runs it once)
 $(BUILD)/gen/grammar.c $(BUILD)/gen/grammar.h &: parser/grammar.y | deps-check
@@ -62,8 +74,9 @@ $(BUILD)/gen/lexer.c: parser/lexer.l $(BUILD)/gen/grammar.h | deps-check
 $(BUILD)/gen/%.o: $(BUILD)/gen/%.c
 	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -MMD -MP -Iparser -I$(BUILD)/gen -Wno-sign-compare -c -o $@ $<
 
-# header dependencies from the compiler (-MMD -MP: a .d file beside each object)
-$(BUILD)/%.o: %.c $(BUILD)/gen/grammar.h
+# header dependencies from the compiler (-MMD -MP: a .d file beside each object);
+# grammar.h only made first (order-only): the .d files name it where it is included
+$(BUILD)/%.o: %.c | $(BUILD)/gen/grammar.h
 	@mkdir -p $(dir $@)
 	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -MMD -MP -I$(BUILD)/gen -c -o $@ $<
 $(BUILD)/%.o: %.cpp
@@ -91,7 +104,7 @@ api: $(API_SO) $(API_A)
 
 # The main job: the thesis's microspeaker in its vented box (Table 8,
 # original and optimised), simulated and plotted.
-demo: deps-install
+demo: deps-run
 	@$(MAKE) --no-print-directory all
 	$(BIN) run netlists/microspeaker-vented.cir -o $(BUILD)/microspeaker-vented.csv
 	$(BIN) plot $(BUILD)/microspeaker-vented.csv -o $(BUILD)/microspeaker-vented.png \
@@ -139,7 +152,7 @@ clean:
 print-ldlibs:
 	@echo $(LDLIBS)
 
-.PHONY: all api deps-check deps-install demo check bench fuzz install clean print-ldlibs
+.PHONY: all api deps-check deps-install deps-run demo check bench fuzz install clean print-ldlibs
 
 UNIT_SRC = $(wildcard tests/unit/*.c)
 UNIT_BIN = $(patsubst tests/unit/%.c,$(BUILD)/tests/unit/%,$(UNIT_SRC))

@@ -16,7 +16,7 @@
 #define FEA_MATERIAL_H
 #include "../util/ptable.h"
 #include <complex.h>
-#include "../util/curve.h"
+#include "../io/curve.h"
 #include "../util/diag.h"
 #include "../util/kv.h"
 #include "shell.h"
