@@ -87,7 +87,7 @@ struct ms_doeplan {
 };
 
 /* "larger", "smaller", "nominal:T": 0 or -1 (reported) */
-static int parse_sense(const nl_item *w, int *sense, double *target, ms_diag *d)
+static int parse_sense(const nl_item *w, int *sense, double *target, ms_diag *dg)
 {
     const char *s = w->text ? w->text : "";
     char *end;
@@ -95,35 +95,35 @@ static int parse_sense(const nl_item *w, int *sense, double *target, ms_diag *d)
     else if (!strcasecmp(s, "smaller")) *sense = 1;
     else if (!strncasecmp(s, "nominal:", 8) && s[8] && (*target = strtod(s + 8, &end), !*end)) *sense = 2;
     else if (!strncasecmp(s, "nominal:", 8)) {
-        ms_error(d, &w->loc, "sn=nominal:TARGET needs a number, found '%s'", s + 8);
+        ms_error(dg, &w->loc, "sn=nominal:TARGET needs a number, found '%s'", s + 8);
         return -1;
     } else {
-        ms_error(d, &w->loc, "sn must be larger, smaller or nominal:TARGET, found '%s'", s);
+        ms_error(dg, &w->loc, "sn must be larger, smaller or nominal:TARGET, found '%s'", s);
         return -1;
     }
     return 0;
 }
 
-int ms_doe_given(const ms_design *d) { return d->doe != NULL; }
+int ms_doe_given(const ms_design *dsn) { return dsn->doe != NULL; }
 
-static void read_doe(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_doe(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
-    if (dsn->doe) { ms_error(d, &c->loc, "one .doe line a deck"); return; }
-    if (dsn->steps) { ms_error(d, &c->loc, ".doe and .step do not go together: the .doe's runs are the variants"); return; }
+    if (dsn->doe) { ms_error(dg, &c->loc, "one .doe line a deck"); return; }
+    if (dsn->steps) { ms_error(dg, &c->loc, ".doe and .step do not go together: the .doe's runs are the variants"); return; }
     int i = 0;
-    if (i >= c->nit || !nl_is_word(c->it[i])) { ms_error(d, &c->loc, ".doe needs a kind: taguchi L4|L8|L9|L16|L18|L27, or full"); return; }
+    if (i >= c->nit || !nl_is_word(c->it[i])) { ms_error(dg, &c->loc, ".doe needs a kind: taguchi L4|L8|L9|L16|L18|L27, or full"); return; }
     const nl_item *kind = c->it[i++];
     int full = !strcasecmp(kind->text, "full"), nrun = 0, ncol = MAXFACTORS, levels[MAXFACTORS], *table = NULL;
     const nl_item *arr = NULL;
     if (!full) {
         if (strcasecmp(kind->text, "taguchi")) {
-            ms_error(d, &kind->loc, "unknown .doe kind '%s' (taguchi or full)", kind->text);
+            ms_error(dg, &kind->loc, "unknown .doe kind '%s' (taguchi or full)", kind->text);
             return;
         }
         if (i >= c->nit || !nl_is_word(c->it[i]) || nl_is_key(c, i) ||
             ms_doe_array(c->it[i]->text, &nrun, &ncol, levels, &table)) {
-            ms_error(d, i < c->nit ? &c->it[i]->loc : &kind->loc,
+            ms_error(dg, i < c->nit ? &c->it[i]->loc : &kind->loc,
                      ".doe taguchi needs an array: L4, L8, L9, L16, L18 or L27");
             return;
         }
@@ -134,7 +134,7 @@ static void read_doe(ms_design *dsn, const nl_card *c, ms_diag *d)
     int bad = 0;
     while (i < c->nit && !bad) {
         if (!nl_is_key(c, i) || i + 2 >= c->nit) {
-            ms_error(d, &c->it[i]->loc, ".doe factors are written NAME=LEVEL,LEVEL,..., found '%s'", nl_item_text(c->it[i]));
+            ms_error(dg, &c->it[i]->loc, ".doe factors are written NAME=LEVEL,LEVEL,..., found '%s'", nl_item_text(c->it[i]));
             bad = 1;
             break;
         }
@@ -142,20 +142,20 @@ static void read_doe(ms_design *dsn, const nl_card *c, ms_diag *d)
         const char *name = ms_strlower(A, key->text);
         i += 2;
         if (!strcmp(name, "sn")) {
-            if (parse_sense(c->it[i++], &p->sense, &p->target, d)) bad = 1;
+            if (parse_sense(c->it[i++], &p->sense, &p->target, dg)) bad = 1;
             continue;
         }
         if (!strncmp(name, "sn.", 3) && name[3]) {   /* one response's own sense */
-            if (p->nsn == 32) { ms_error(d, &key->loc, "at most 32 sn.NAME= keys"); bad = 1; break; }
+            if (p->nsn == 32) { ms_error(dg, &key->loc, "at most 32 sn.NAME= keys"); bad = 1; break; }
             int k = p->nsn;
-            if (parse_sense(c->it[i++], &p->snsense[k], &p->sntarget[k], d)) { bad = 1; break; }
+            if (parse_sense(c->it[i++], &p->snsense[k], &p->sntarget[k], dg)) { bad = 1; break; }
             p->snname[k] = name + 3;
             p->snloc[k] = key->loc;
             p->nsn++;
             continue;
         }
         if (p->nf == (full ? MAXFACTORS : ncol)) {
-            ms_error(d, &key->loc, "%s has %d columns: factor '%s' has none", full ? "a full factorial" : arr->text,
+            ms_error(dg, &key->loc, "%s has %d columns: factor '%s' has none", full ? "a full factorial" : arr->text,
                      full ? MAXFACTORS : ncol, name);
             bad = 1;
             break;
@@ -165,21 +165,21 @@ static void read_doe(ms_design *dsn, const nl_card *c, ms_diag *d)
         int n = 0;
         while (i < c->nit && !nl_is_key(c, i) && (nl_is_value(c->it[i]) || c->it[i]->k == NL_I_COMMA)) {
             if (c->it[i]->k == NL_I_COMMA) { i++; continue; }
-            if (n == 16) { ms_error(d, &c->it[i]->loc, "at most 16 levels a factor"); bad = 1; break; }
-            if (!(lv[n++] = nl_item_expr(c->it[i], A, d))) bad = 1;
+            if (n == 16) { ms_error(dg, &c->it[i]->loc, "at most 16 levels a factor"); bad = 1; break; }
+            if (!(lv[n++] = nl_item_expr(c->it[i], A, dg))) bad = 1;
             i++;
         }
         if (bad) break;
         int f = p->nf;
-        if (n < 2) { ms_error(d, &key->loc, "factor '%s' needs at least two levels", name); bad = 1; break; }
+        if (n < 2) { ms_error(dg, &key->loc, "factor '%s' needs at least two levels", name); bad = 1; break; }
         if (!full && n != levels[f]) {
-            ms_error(d, &key->loc, "factor '%s' is column %d of %s, which has %d levels; %d given", name, f + 1,
+            ms_error(dg, &key->loc, "factor '%s' is column %d of %s, which has %d levels; %d given", name, f + 1,
                      arr->text, levels[f], n);
             bad = 1;
             break;
         }
         for (int g = 0; g < f; g++)
-            if (!strcmp(p->name[g], name)) { ms_error(d, &key->loc, "factor '%s' is given twice", name); bad = 1; }
+            if (!strcmp(p->name[g], name)) { ms_error(dg, &key->loc, "factor '%s' is given twice", name); bad = 1; }
         if (bad) break;
         int slot = ms_scope_find_local(dsn->global, name);
         if (slot < 0) slot = ms_scope_param(dsn->global, name, lv[0], dsn->global, key->loc);
@@ -191,12 +191,12 @@ static void read_doe(ms_design *dsn, const nl_card *c, ms_diag *d)
         memcpy(p->lev[f], lv, (size_t)n * sizeof *lv);
         p->nf++;
     }
-    if (!bad && p->nf == 0) { ms_error(d, &c->loc, ".doe needs at least one factor"); bad = 1; }
+    if (!bad && p->nf == 0) { ms_error(dg, &c->loc, ".doe needs at least one factor"); bad = 1; }
     if (bad) { ms_free(table); return; }
     if (full) {
         double total = 1;
         for (int f = 0; f < p->nf; f++) total *= p->nlev[f];
-        if (total > MAXRUNS) { ms_error(d, &c->loc, "the full factorial has %.0f runs: too many (at most %d)", total, MAXRUNS); return; }
+        if (total > MAXRUNS) { ms_error(dg, &c->loc, "the full factorial has %.0f runs: too many (at most %d)", total, MAXRUNS); return; }
         nrun = (int)total;
         p->level = ms_alloc(A, (size_t)nrun * (size_t)p->nf * sizeof *p->level);
         for (int r = 0; r < nrun; r++) {   /* the first factor slowest */
@@ -213,18 +213,18 @@ static void read_doe(ms_design *dsn, const nl_card *c, ms_diag *d)
     dsn->doe = p;
 }
 
-static void finish_doe(ms_design *dsn, ms_diag *d)
+static void finish_doe(ms_design *dsn, ms_diag *dg)
 {
     const struct ms_doeplan *p = dsn->doe;
     for (int f = 0; p && f < p->nf; f++)
         if (!ms_design_reads(dsn, p->slot[f]) && !ms_meas_reads(dsn, p->slot[f]))
-            ms_warning(d, &p->nameloc[f], "factor '%s' is read by nothing in the deck: its levels change nothing", p->name[f]);
+            ms_warning(dg, &p->nameloc[f], "factor '%s' is read by nothing in the deck: its levels change nothing", p->name[f]);
     if (p && !ms_meas_count(dsn))
-        ms_warning(d, &p->loc, ".doe without .meas lines: there is no response to analyse");
+        ms_warning(dg, &p->loc, ".doe without .meas lines: there is no response to analyse");
     for (int k = 0; p && k < p->nsn; k++) {
         int found = 0;
         for (int j = 0; j < ms_meas_count(dsn); j++) found |= !strcmp(ms_meas_name(dsn, j), p->snname[k]);
-        if (!found) ms_error(d, &p->snloc[k], "sn.%s: the deck has no measure '%s'", p->snname[k], p->snname[k]);
+        if (!found) ms_error(dg, &p->snloc[k], "sn.%s: the deck has no measure '%s'", p->snname[k], p->snname[k]);
     }
 }
 
@@ -240,10 +240,10 @@ const ms_dot ms_dot_doe = {".doe", MS_DOT_AFTER_ELEMENTS, 2, 0, read_doe, finish
 /* ---- the runs -------------------------------------------------------- */
 
 /* the level values, evaluated once (with the command line's overrides) */
-static int level_values(const ms_design *d, const ms_override *base, int nbase, ms_common *cm, double **val)
+static int level_values(const ms_design *dsn, const ms_override *base, int nbase, ms_common *cm, double **val)
 {
-    const struct ms_doeplan *p = d->doe;
-    ms_values *bv = ms_design_eval(d, base, nbase, cm);
+    const struct ms_doeplan *p = dsn->doe;
+    ms_values *bv = ms_design_eval(dsn, base, nbase, cm);
     if (bv->nerr) { ms_values_free(&bv); return -1; }
     ms_eval ev;
     ms_values_evaluator(bv, &ev, cm->d);
@@ -251,18 +251,18 @@ static int level_values(const ms_design *d, const ms_override *base, int nbase, 
     for (int f = 0; f < p->nf; f++) {
         val[f] = ms_xmalloc((size_t)p->nlev[f] * sizeof **val);
         for (int l = 0; l < p->nlev[f] && !rc; l++)
-            if (ms_expr_eval(p->lev[f][l], d->global, &ev, &val[f][l])) rc = -1;
+            if (ms_expr_eval(p->lev[f][l], dsn->global, &ev, &val[f][l])) rc = -1;
     }
     ms_values_free(&bv);
     return rc;
 }
 
-int ms_doe_variants(const ms_design *d, const ms_override *base, int nbase, ms_variants *out, ms_common *cm)
+int ms_doe_variants(const ms_design *dsn, const ms_override *base, int nbase, ms_variants *out, ms_common *cm)
 {
-    const struct ms_doeplan *p = d->doe;
+    const struct ms_doeplan *p = dsn->doe;
     if (!p) return 0;
     double *val[MAXFACTORS] = {0};
-    int rc = level_values(d, base, nbase, cm, val);
+    int rc = level_values(dsn, base, nbase, cm, val);
     if (!rc) {
         int ns = p->nf + 1;
         out->n = p->nrun;
@@ -291,9 +291,9 @@ static double sn_of(double y, int sense, double target)
     return e != 0 ? -20 * log10(fabs(e)) : NAN;                   /* -10 log10((y - T)^2) */
 }
 
-int ms_doe_analyze(const ms_design *d, const double *y, const unsigned char *ok, int nm, ms_doe_analysis *a)
+int ms_doe_analyze(const ms_design *dsn, const double *y, const unsigned char *ok, int nm, ms_doe_analysis *a)
 {
-    const struct ms_doeplan *p = d->doe;
+    const struct ms_doeplan *p = dsn->doe;
     memset(a, 0, sizeof *a);
     int nf = p->nf, N = p->nrun, L = 0;
     for (int f = 0; f < nf; f++) if (p->nlev[f] > L) L = p->nlev[f];
@@ -303,7 +303,7 @@ int ms_doe_analyze(const ms_design *d, const double *y, const unsigned char *ok,
     for (int j = 0; j < nm; j++) {
         a->sense[j] = p->sense, a->target[j] = p->target;
         for (int k = 0; k < p->nsn; k++)
-            if (!strcmp(p->snname[k], ms_meas_name(d, j))) a->sense[j] = p->snsense[k], a->target[j] = p->sntarget[k];
+            if (!strcmp(p->snname[k], ms_meas_name(dsn, j))) a->sense[j] = p->snsense[k], a->target[j] = p->sntarget[k];
     }
     a->best = ms_xcalloc((size_t)nm * nf, sizeof *a->best);
     a->rank = ms_xcalloc((size_t)nm * nf, sizeof *a->rank);
@@ -373,9 +373,9 @@ int ms_doe_analyze(const ms_design *d, const double *y, const unsigned char *ok,
     return 0;
 }
 
-void ms_doe_optimum(const ms_design *d, const ms_variants *V, const ms_doe_analysis *a, int j, ms_override *ov)
+void ms_doe_optimum(const ms_design *dsn, const ms_variants *V, const ms_doe_analysis *a, int j, ms_override *ov)
 {
-    const struct ms_doeplan *p = d->doe;
+    const struct ms_doeplan *p = dsn->doe;
     for (int f = 0; f < p->nf; f++) {
         int b = a->best[j * p->nf + f];
         double v = NAN;
@@ -388,15 +388,15 @@ void ms_doe_optimum(const ms_design *d, const ms_variants *V, const ms_doe_analy
 
 static void put(FILE *f, double v, int digits) { if (isnan(v)) fputs("nan", f); else ms_csv_put_number(f, v, digits); }
 
-void ms_doe_write(FILE *f, const ms_design *d, const ms_variants *V, const ms_doe_analysis *a, const double *confirmed,
+void ms_doe_write(FILE *f, const ms_design *dsn, const ms_variants *V, const ms_doe_analysis *a, const double *confirmed,
                   const unsigned char *cok, int digits)
 {
-    const struct ms_doeplan *p = d->doe;
+    const struct ms_doeplan *p = dsn->doe;
     static const char *const sense[] = {"larger-the-better", "smaller-the-better", "nominal-the-best"};
     int nf = p->nf, L = a->maxlev;
     fputs("# the responses' S/N ratios (dB, larger the better in every sense)\nresponse,sense,target\n", f);
     for (int j = 0; j < a->nm; j++) {
-        ms_csv_put_field(f, ms_meas_name(d, j));
+        ms_csv_put_field(f, ms_meas_name(dsn, j));
         fprintf(f, ",%s,", sense[a->sense[j]]);
         if (a->sense[j] == 2) put(f, a->target[j], digits);
         fputc('\n', f);
@@ -409,7 +409,7 @@ void ms_doe_write(FILE *f, const ms_design *d, const ms_variants *V, const ms_do
                 double v = NAN;
                 for (int r = 0; r < p->nrun && isnan(v); r++)
                     if (p->level[r * nf + k] == l + 1) v = V->val[(size_t)r * V->nstep + k + 1];
-                ms_csv_put_field(f, ms_meas_name(d, j));
+                ms_csv_put_field(f, ms_meas_name(dsn, j));
                 fputc(',', f);
                 ms_csv_put_field(f, p->name[k]);
                 fprintf(f, ",%d,", l + 1);
@@ -424,7 +424,7 @@ void ms_doe_write(FILE *f, const ms_design *d, const ms_variants *V, const ms_do
           "is the largest effect\nresponse,factor,range,rank,best_level\n", f);
     for (int j = 0; j < a->nm; j++)
         for (int k = 0; k < nf; k++) {
-            ms_csv_put_field(f, ms_meas_name(d, j));
+            ms_csv_put_field(f, ms_meas_name(dsn, j));
             fputc(',', f);
             ms_csv_put_field(f, p->name[k]);
             fputc(',', f);
@@ -437,8 +437,8 @@ void ms_doe_write(FILE *f, const ms_design *d, const ms_variants *V, const ms_do
     fputs(",predicted,predicted_sn,confirmed\n", f);
     ms_override ov[MAXFACTORS];
     for (int j = 0; j < a->nm; j++) {
-        ms_csv_put_field(f, ms_meas_name(d, j));
-        ms_doe_optimum(d, V, a, j, ov);
+        ms_csv_put_field(f, ms_meas_name(dsn, j));
+        ms_doe_optimum(dsn, V, a, j, ov);
         for (int k = 0; k < nf; k++) { fputc(',', f); put(f, ov[k].v, digits); }
         fputc(',', f);
         put(f, a->predicted[j], digits);

@@ -22,7 +22,7 @@ int ms_doe_array(const char *name, int *nrun, int *ncol, int *levels, int **tabl
 
 /* The runs of the design's .doe as variants (a run column, then the
  * factors' values); 0 if the design has none, 1 if it has, -1 after reporting. */
-int ms_doe_variants(const ms_design *d, const ms_override *base, int nbase, ms_variants *out, ms_common *cm);
+int ms_doe_variants(const ms_design *dsn, const ms_override *base, int nbase, ms_variants *out, ms_common *cm);
 
 /* The Taguchi analysis of the runs' measures y[run * nm + j] (ok: found):
  * per measure, the optimum levels it predicts, to be confirmed by a run. */
@@ -37,13 +37,13 @@ typedef struct ms_doe_analysis {
     double *target;              /* nm */
 } ms_doe_analysis;
 
-int ms_doe_analyze(const ms_design *d, const double *y, const unsigned char *ok, int nm, ms_doe_analysis *a);
+int ms_doe_analyze(const ms_design *dsn, const double *y, const unsigned char *ok, int nm, ms_doe_analysis *a);
 /* The overrides of measure j's optimum (nf of them, to a run of its own). */
-void ms_doe_optimum(const ms_design *d, const ms_variants *V, const ms_doe_analysis *a, int j, ms_override *ov);
+void ms_doe_optimum(const ms_design *dsn, const ms_variants *V, const ms_doe_analysis *a, int j, ms_override *ov);
 /* The analysis as CSV tables; confirmed[j] (cok[j]) the confirmation run's value of measure j. */
-void ms_doe_write(FILE *f, const ms_design *d, const ms_variants *V, const ms_doe_analysis *a, const double *confirmed,
+void ms_doe_write(FILE *f, const ms_design *dsn, const ms_variants *V, const ms_doe_analysis *a, const double *confirmed,
                   const unsigned char *cok, int digits);
 void ms_doe_analysis_free(ms_doe_analysis *a);
-int ms_doe_given(const ms_design *d);
+int ms_doe_given(const ms_design *dsn);
 
 #endif

@@ -19,10 +19,10 @@ typedef struct ms_dot {
     int order;                   /* within a phase: lower first, then as written */
     int in_subckt;               /* allowed inside .subckt (MS_DOT_PER_INSTANCE: and read there by elaboration) */
     /* Reads one card into the design; errors through d. */
-    void (*read)(ms_design *dsn, const nl_card *c, ms_diag *d);
+    void (*read)(ms_design *dsn, const nl_card *c, ms_diag *dg);
     /* After every card of the phase is read (once, also for aliases): checks
      * across the cards. */
-    void (*finish)(ms_design *dsn, ms_diag *d);
+    void (*finish)(ms_design *dsn, ms_diag *dg);
     /* Before anything reads the parameters (right after the top level's
      * .param lines, wherever the card stands): the names the card defines
      * (NULL: none). Quiet: read reports the card's errors. */
@@ -36,7 +36,7 @@ extern const ms_dot ms_dot_model;                                   /* model.c *
 enum { MS_DOT_PER_INSTANCE = 2 };
 /* A .model card into the design, its values in scope, its name prefixed
  * ("x1." inside instance x1; "" at top level). NULL after an error. */
-ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *scope, const char *prefix, ms_diag *d);
+ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *scope, const char *prefix, ms_diag *dg);
 extern const ms_dot ms_dot_ac;                                      /* ac.c */
 extern const ms_dot ms_dot_print, ms_dot_plot;                      /* print.c */
 extern const ms_dot ms_dot_step;                                    /* step.c */

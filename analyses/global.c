@@ -4,13 +4,13 @@
 #include <string.h>
 #include "dots.h"
 
-static void read_global(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_global(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
-    if (!c->nit) ms_error(d, &c->loc, ".global needs node names");
+    if (!c->nit) ms_error(dg, &c->loc, ".global needs node names");
     for (int i = 0; i < c->nit; i++) {
         const nl_item *it = c->it[i];
         if (!nl_is_word(it) || (i + 1 < c->nit && c->it[i + 1]->k == NL_I_EQ)) {
-            ms_error(d, &it->loc, "expected a node name, found '%s'", nl_item_text(it));
+            ms_error(dg, &it->loc, "expected a node name, found '%s'", nl_item_text(it));
             return;
         }
         const char *name = ms_strlower(dsn->arena, it->text);

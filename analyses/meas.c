@@ -312,13 +312,13 @@ static int is_ident(const char *s)
     return 1;
 }
 
-int ms_meas_add_param(ms_design *dsn, const char *name, const ms_expr *e, ms_loc loc, ms_diag *d)
+int ms_meas_add_param(ms_design *dsn, const char *name, const ms_expr *e, ms_loc loc, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
     if (!dsn->meas) dsn->meas = ms_alloc(A, sizeof *dsn->meas);
     for (int i = 0; i < dsn->meas->m.n; i++)
         if (!strcmp(((measure *)dsn->meas->m.v[i])->name, name)) {
-            ms_error(d, &loc, "measure '%s' is defined twice", name);
+            ms_error(dg, &loc, "measure '%s' is defined twice", name);
             return -1;
         }
     measure *m = ms_alloc(A, sizeof *m);
@@ -330,29 +330,29 @@ int ms_meas_add_param(ms_design *dsn, const char *name, const ms_expr *e, ms_loc
     return dsn->meas->m.n - 1;
 }
 
-static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
     static const char *const analyses[] = {"ac", "dc", "tran", "op", "tf", "noise", "sp", "disto", "pz", "sens", NULL};
     int b = 1;   /* the name's item: LTspice leaves the analysis out (".meas f3 WHEN ...") */
-    if (c->nit < 1 || !nl_is_word(c->it[0])) { ms_error(d, &c->loc, "'%s' needs an analysis type: %s ac NAME ...", c->dot, c->dot); return; }
+    if (c->nit < 1 || !nl_is_word(c->it[0])) { ms_error(dg, &c->loc, "'%s' needs an analysis type: %s ac NAME ...", c->dot, c->dot); return; }
     int known = 0;
     for (int k = 0; analyses[k]; k++) known |= !strcasecmp(c->it[0]->text, analyses[k]);
     if (!known && c->nit >= 2 && nl_is_word(c->it[1]))
         for (size_t j = 0; j < sizeof funcs / sizeof funcs[0]; j++)
             if (!strcasecmp(c->it[1]->text, funcs[j].word)) b = 0;
     if (b && strcasecmp(c->it[0]->text, "ac")) {
-        if (known) ms_warning(d, &c->it[0]->loc, "'%s %s' is ignored: msspice runs AC analysis only", c->dot, c->it[0]->text);
-        else ms_error(d, &c->it[0]->loc, "'%s' needs an analysis type: %s ac NAME ...", c->dot, c->dot);
+        if (known) ms_warning(dg, &c->it[0]->loc, "'%s %s' is ignored: msspice runs AC analysis only", c->dot, c->it[0]->text);
+        else ms_error(dg, &c->it[0]->loc, "'%s' needs an analysis type: %s ac NAME ...", c->dot, c->dot);
         return;
     }
     if (c->nit < b + 1 || !nl_is_word(c->it[b]) || !is_ident(ms_strlower(A, c->it[b]->text))) {
-        ms_error(d, c->nit >= b + 1 ? &c->it[b]->loc : &c->loc, "'%s ac' needs a measure name (letters, digits and _)", c->dot);
+        ms_error(dg, c->nit >= b + 1 ? &c->it[b]->loc : &c->loc, "'%s ac' needs a measure name (letters, digits and _)", c->dot);
         return;
     }
     if (!dsn->meas) dsn->meas = ms_alloc(A, sizeof *dsn->meas);
     if (!b) {
-        reader r0 = {dsn, c, 0, d};
+        reader r0 = {dsn, c, 0, dg};
         lt_form(&r0, &c->it[0]->loc, "a .meas without its analysis type");
     }
     measure *m = ms_alloc(A, sizeof *m);
@@ -360,12 +360,12 @@ static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *d)
     m->loc = c->it[b]->loc;
     for (int i = 0; i < dsn->meas->m.n; i++)
         if (!strcmp(((measure *)dsn->meas->m.v[i])->name, m->name)) {
-            ms_error(d, &m->loc, "measure '%s' is defined twice", m->name);
-            ms_note(d, &((measure *)dsn->meas->m.v[i])->loc, "first defined here");
+            ms_error(dg, &m->loc, "measure '%s' is defined twice", m->name);
+            ms_note(dg, &((measure *)dsn->meas->m.v[i])->loc, "first defined here");
             return;
         }
     if (c->nit < b + 2 || !nl_is_word(c->it[b + 1])) {
-        ms_error(d, &c->loc, "measure '%s' needs a function: FIND, WHEN, MAX, MIN, PP, AVG, RMS, INTEG, TRIG, PARAM, ...", m->name);
+        ms_error(dg, &c->loc, "measure '%s' needs a function: FIND, WHEN, MAX, MIN, PP, AVG, RMS, INTEG, TRIG, PARAM, ...", m->name);
         return;
     }
     const nl_item *fw = c->it[b + 1];
@@ -373,12 +373,12 @@ static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *d)
     for (size_t j = 0; j < sizeof funcs / sizeof funcs[0]; j++)
         if (!strcasecmp(fw->text, funcs[j].word)) k = (int)funcs[j].k;
     if (k < 0) {
-        ms_error(d, &fw->loc, "unknown .meas function '%s' (FIND, WHEN, MAX, MIN, MAXAT, MINAT, PP, AVG, MEAN, STD, RMS, INTEG, "
+        ms_error(dg, &fw->loc, "unknown .meas function '%s' (FIND, WHEN, MAX, MIN, MAXAT, MINAT, PP, AVG, MEAN, STD, RMS, INTEG, "
                  "TRIG/TARG, DEV, DEVMAX, PARAM)", fw->text);
         return;
     }
     m->k = (mkind)k;
-    reader r = {dsn, c, b + 2, d};
+    reader r = {dsn, c, b + 2, dg};
     int bad = 0;
     switch (m->k) {
     case K_PARAM: {
@@ -393,20 +393,20 @@ static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *d)
             const nl_item *key;
             const ms_expr *from = NULL, *to = NULL;
             if (!(m->at = key_value(&r, &key, "Hz")) || options(&r, &m->w, &from, &to, NULL, 0)) bad = 1;
-            else if (from || to) ms_warning(d, &m->loc, "measure '%s': FROM and TO have no effect on FIND ... AT=", m->name);
+            else if (from || to) ms_warning(dg, &m->loc, "measure '%s': FROM and TO have no effect on FIND ... AT=", m->name);
         } else if (is_word(&r, "when")) {
             m->k = K_FIND_WHEN;
             r.i++;
             bad = condition(&r, &m->w) != 0;
         } else {
-            ms_error(d, at_end(&r) ? &fw->loc : &cur(&r)->loc, "FIND %s needs AT=x or WHEN condition", m->q->col);
+            ms_error(dg, at_end(&r) ? &fw->loc : &cur(&r)->loc, "FIND %s needs AT=x or WHEN condition", m->q->col);
             bad = 1;
         }
         break;
     case K_WHEN: bad = condition(&r, &m->w) != 0; break;
     case K_TRIGTARG:
         if (side(&r, &m->trig, "TRIG")) { bad = 1; break; }
-        if (!is_word(&r, "targ")) { ms_error(d, &c->loc, "measure '%s': TRIG needs a TARG", m->name); bad = 1; break; }
+        if (!is_word(&r, "targ")) { ms_error(dg, &c->loc, "measure '%s': TRIG needs a TARG", m->name); bad = 1; break; }
         r.i++;
         bad = side(&r, &m->targ, "TARG") != 0;
         break;
@@ -415,7 +415,7 @@ static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *d)
         if (!(m->q = quantity(&r)) || options(&r, &m->w, &m->from, &m->to, NULL, 0)) bad = 1;
     }
     if (!bad && r.i >= 0 && !at_end(&r)) {
-        ms_error(d, &cur(&r)->loc, "unexpected '%s' in .meas", nl_item_text(cur(&r)));
+        ms_error(dg, &cur(&r)->loc, "unexpected '%s' in .meas", nl_item_text(cur(&r)));
         bad = 1;
     }
     if (!bad) ms_vec_push(A, &dsn->meas->m, m);
@@ -467,28 +467,28 @@ static void visit_exprs(const measure *m, names *nm)
         if (all[i]) ms_expr_vars(all[i], visit_name, nm);
 }
 
-int ms_meas_reads(const ms_design *d, int slot)
+int ms_meas_reads(const ms_design *dsn, int slot)
 {
-    for (int i = 0; i < ms_meas_count(d); i++) {
+    for (int i = 0; i < ms_meas_count(dsn); i++) {
         const ms_expr *all[NEXPR];
-        const measure *m = d->meas->m.v[i];
+        const measure *m = dsn->meas->m.v[i];
         exprs_of(m, all);
         for (int k = 0; k < NEXPR; k++)
-            if (all[k] && ms_expr_reads(all[k], d->global, slot)) return 1;
-        if (m->weight && ms_expr_reads(m->weight, d->global, slot)) return 1;
+            if (all[k] && ms_expr_reads(all[k], dsn->global, slot)) return 1;
+        if (m->weight && ms_expr_reads(m->weight, dsn->global, slot)) return 1;
     }
-    return ms_target_reads(d, slot);
+    return ms_target_reads(dsn, slot);
 }
 
 static int uses_ref(const ms_expr *e, const ms_scope *s, int depth);
 
-int ms_meas_uses_ref(const ms_design *d)
+int ms_meas_uses_ref(const ms_design *dsn)
 {
-    for (int i = 0; i < ms_meas_count(d); i++) {
+    for (int i = 0; i < ms_meas_count(dsn); i++) {
         const ms_expr *all[NEXPR];
-        exprs_of(d->meas->m.v[i], all);
+        exprs_of(dsn->meas->m.v[i], all);
         for (int k = 0; k < NEXPR; k++)
-            if (uses_ref(all[k], d->global, 0)) return 1;
+            if (uses_ref(all[k], dsn->global, 0)) return 1;
     }
     return 0;
 }
@@ -505,24 +505,24 @@ static int on_cycle(const names *dep, int i, unsigned char *color)
     return 0;
 }
 
-static void finish_meas(ms_design *dsn, ms_diag *d)
+static void finish_meas(ms_design *dsn, ms_diag *dg)
 {
     const ms_measset *S = dsn->meas;
     if (!S) return;
     int n = S->m.n;
     names *dep = ms_xcalloc((size_t)n + 1, sizeof *dep);
     for (int i = 0; i < n; i++) {
-        dep[i] = (names){dsn, d, NULL, 0, 0};
+        dep[i] = (names){dsn, dg, NULL, 0, 0};
         visit_exprs(S->m.v[i], &dep[i]);
     }
     for (int i = 0; i < n; i++) {
         const measure *m = S->m.v[i];
         int slot = ms_scope_find_local(dsn->global, m->name);
         if (slot >= 0 && ms_step_is_stepped(dsn, slot))
-            ms_error(d, &m->loc, "measure '%s' has the name of a stepped parameter (the measure file would hold two '%s' columns)",
+            ms_error(dg, &m->loc, "measure '%s' has the name of a stepped parameter (the measure file would hold two '%s' columns)",
                      m->name, m->name);
         else if (slot >= 0)
-            ms_warning(d, &m->loc, "measure '%s' has the name of a .param: in measures and PARAM= expressions '%s' is the measure",
+            ms_warning(dg, &m->loc, "measure '%s' has the name of a .param: in measures and PARAM= expressions '%s' is the measure",
                        m->name, m->name);
     }
     unsigned char *color = ms_xcalloc((size_t)n + 1, 1);
@@ -530,7 +530,7 @@ static void finish_meas(ms_design *dsn, ms_diag *d)
         memset(color, 0, (size_t)n);
         if (on_cycle(dep, i, color)) {
             const measure *m = S->m.v[i];
-            ms_error(d, &m->loc, "measure '%s' is defined in terms of itself", m->name);
+            ms_error(dg, &m->loc, "measure '%s' is defined in terms of itself", m->name);
         }
     }
     ms_free(color);
@@ -541,10 +541,10 @@ static void finish_meas(ms_design *dsn, ms_diag *d)
 const ms_dot ms_dot_meas = {".meas", MS_DOT_AFTER_ELEMENTS, 3, 0, read_meas, finish_meas};
 const ms_dot ms_dot_measure = {".measure", MS_DOT_AFTER_ELEMENTS, 3, 0, read_meas, finish_meas};
 
-int ms_meas_count(const ms_design *d) { return d->meas ? d->meas->m.n : 0; }
+int ms_meas_count(const ms_design *dsn) { return dsn->meas ? dsn->meas->m.n : 0; }
 
 
-const char *ms_meas_name(const ms_design *d, int i) { return ((const measure *)d->meas->m.v[i])->name; }
+const char *ms_meas_name(const ms_design *dsn, int i) { return ((const measure *)dsn->meas->m.v[i])->name; }
 
 /* ------------------------------------------------------------ evaluation */
 
@@ -949,10 +949,10 @@ static void measure_one(mctx *x, int i)
 }
 
 /* The measuring run's context over out[] with the states st[]. */
-static void measuring(mctx *x, const ms_design *d, const ms_values *v, const ms_result *r, double *out,
+static void measuring(mctx *x, const ms_design *dsn, const ms_values *v, const ms_result *r, double *out,
                       unsigned char *st, const char *label, const double *ref, ms_diag *dg)
 {
-    *x = (mctx){d, v, r, label, dg};
+    *x = (mctx){dsn, v, r, label, dg};
     ms_values_evaluator(v, &x->ev, dg);
     x->ev.lookup = lookup;
     x->ev.ctx = x;
@@ -967,26 +967,26 @@ static void measuring(mctx *x, const ms_design *d, const ms_values *v, const ms_
     x->n = v->sweep.n;
 }
 
-int ms_meas_expr(const ms_design *d, const ms_values *v, const double *out, const unsigned char *ok, const double *ref,
+int ms_meas_expr(const ms_design *dsn, const ms_values *v, const double *out, const unsigned char *ok, const double *ref,
                  const ms_expr *e, double *val, ms_diag *dg)
 {
-    int n = ms_meas_count(d);
+    int n = ms_meas_count(dsn);
     unsigned char *st = ms_xmalloc((size_t)n + 1);
     for (int i = 0; i < n; i++) st[i] = ok[i] ? S_DONE : S_FAILED;
     mctx x;
-    measuring(&x, d, v, NULL, (double *)out, st, NULL, ref, dg);   /* out is only read: every state is final */
+    measuring(&x, dsn, v, NULL, (double *)out, st, NULL, ref, dg);   /* out is only read: every state is final */
     int r = expr(&x, e, val);
     ms_free(st);
     return r;
 }
 
-void ms_meas_eval(const ms_design *d, const ms_values *v, const ms_result *r, double *out, unsigned char *ok,
+void ms_meas_eval(const ms_design *dsn, const ms_values *v, const ms_result *r, double *out, unsigned char *ok,
                   const char *label, const double *ref, ms_diag *dg)
 {
-    int n = ms_meas_count(d);
+    int n = ms_meas_count(dsn);
     if (!n) return;
     mctx x;
-    measuring(&x, d, v, r, out, ms_xcalloc((size_t)n, 1), label, ref, dg);
+    measuring(&x, dsn, v, r, out, ms_xcalloc((size_t)n, 1), label, ref, dg);
     for (int i = 0; i < n; i++) {
         measure_one(&x, i);
         ok[i] = x.state[i] == S_DONE;

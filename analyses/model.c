@@ -7,11 +7,11 @@
 #include "../util/units.h"
 #include "dots.h"
 
-ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *scope, const char *prefix, ms_diag *d)
+ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *scope, const char *prefix, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
     if (c->nit < 2 || !nl_is_word(c->it[0]) || !nl_is_word(c->it[1])) {
-        ms_error(d, &c->loc, ".model needs a name and a type");
+        ms_error(dg, &c->loc, ".model needs a name and a type");
         return NULL;
     }
     const ms_model_type *t = el_model_lookup(c->it[1]->text);
@@ -19,7 +19,7 @@ ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *sc
         char names[256] = "";
         for (int i = 0; el_model_types[i]; i++)
             snprintf(names + strlen(names), sizeof names - strlen(names), "%s%s", i ? ", " : "", el_model_types[i]->name);
-        ms_error(d, &c->it[1]->loc, "unknown model type '%s' (%s)", c->it[1]->text, names);
+        ms_error(dg, &c->it[1]->loc, "unknown model type '%s' (%s)", c->it[1]->text, names);
         return NULL;
     }
     ms_modelcard *m = ms_alloc(A, sizeof *m);
@@ -27,7 +27,7 @@ ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *sc
     m->type = t;
     m->loc = c->it[0]->loc;
     if (ms_design_find_model(dsn, m->name) >= 0) {
-        ms_error(d, &c->it[0]->loc, "model '%s' is defined twice", m->name);
+        ms_error(dg, &c->it[0]->loc, "model '%s' is defined twice", m->name);
         return NULL;
     }
     int i = 2, close = 0;
@@ -48,7 +48,7 @@ ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *sc
             continue;
         }
         if (!nl_is_word(it) || i + 2 >= c->nit || c->it[i + 1]->k != NL_I_EQ || !nl_is_value(c->it[i + 2])) {
-            ms_error(d, &it->loc, "model parameters must be written key=value, found '%s'", nl_item_text(it));
+            ms_error(dg, &it->loc, "model parameters must be written key=value, found '%s'", nl_item_text(it));
             return NULL;
         }
         ms_kv *kv = &m->kv[m->n];
@@ -74,19 +74,19 @@ ms_modelcard *ms_model_read(ms_design *dsn, const nl_card *c, const ms_scope *sc
             double x;
             const char *trap;
             if (ms_parse_number_range(v->text, &x, &trap) == 1) {
-                if (trap) ms_warning(d, &v->loc, "'%s': %s", v->text, trap);
+                if (trap) ms_warning(dg, &v->loc, "'%s': %s", v->text, trap);
                 *pv = (ms_pvalue){ms_expr_num(A, x, v->loc), scope};
             }
         }
         i += 3;
     }
-    if (close) { ms_error(d, &c->loc, "missing ')' in .model '%s'", m->name); return NULL; }
-    if (i < c->nit) { ms_error(d, &c->it[i]->loc, "unexpected '%s' after ')'", nl_item_text(c->it[i])); return NULL; }
+    if (close) { ms_error(dg, &c->loc, "missing ')' in .model '%s'", m->name); return NULL; }
+    if (i < c->nit) { ms_error(dg, &c->it[i]->loc, "unexpected '%s' after ')'", nl_item_text(c->it[i])); return NULL; }
     ms_design_add_model(dsn, m);
     return m;
 }
 
-static void read_model(ms_design *dsn, const nl_card *c, ms_diag *d) { ms_model_read(dsn, c, dsn->global, "", d); }
+static void read_model(ms_design *dsn, const nl_card *c, ms_diag *dg) { ms_model_read(dsn, c, dsn->global, "", dg); }
 
 /* in a subcircuit body: read by elaboration for each instance (MS_DOT_PER_INSTANCE) */
 const ms_dot ms_dot_model = {".model", MS_DOT_BEFORE_ELEMENTS, 1, MS_DOT_PER_INSTANCE, read_model};

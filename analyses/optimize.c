@@ -53,24 +53,24 @@ static const struct { const char *name; nlopt_algorithm alg; int grad, cons, glo
 };
 #define NMETHODS (int)(sizeof methods / sizeof methods[0])
 
-int ms_optimize_given(const ms_design *d) { return d->opt != NULL; }
+int ms_optimize_given(const ms_design *dsn) { return dsn->opt != NULL; }
 
-static int number(const nl_item *it, double *v, ms_diag *d)
+static int number(const nl_item *it, double *v, ms_diag *dg)
 {
     char *end;
     *v = it->text ? strtod(it->text, &end) : 0;
     if (!it->text || end == it->text || *end) {
-        ms_error(d, &it->loc, "expected a number, found '%s'", nl_item_text(it));
+        ms_error(dg, &it->loc, "expected a number, found '%s'", nl_item_text(it));
         return -1;
     }
     return 0;
 }
 
-static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
-    if (dsn->opt) { ms_error(d, &c->loc, "one .optimize line a deck"); return; }
-    if (dsn->steps || dsn->doe) { ms_error(d, &c->loc, ".optimize does not go with .step or .doe: its evaluations are the variants"); return; }
+    if (dsn->opt) { ms_error(dg, &c->loc, "one .optimize line a deck"); return; }
+    if (dsn->steps || dsn->doe) { ms_error(dg, &c->loc, ".optimize does not go with .step or .doe: its evaluations are the variants"); return; }
     struct ms_optplan *p = ms_alloc(A, sizeof *p);
     p->loc = c->loc;
     p->xtol = 1e-6, p->ftol = 1e-10, p->step = 1e-5, p->maxeval = 500, p->seed = 1, p->method = -1;
@@ -79,7 +79,7 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
         for (int m = 0; m < NMETHODS; m++)
             if (!strcasecmp(c->it[i]->text, methods[m].name)) p->method = (int)m;
     if (p->method < 0) {
-        ms_error(d, i < c->nit ? &c->it[i]->loc : &c->loc,
+        ms_error(dg, i < c->nit ? &c->it[i]->loc : &c->loc,
                  ".optimize needs a method: sqp, cobyla, bobyqa, neldermead, direct, crs, isres, mlsl; de, sade, "
                  "cmaes, pso; or pareto (nsga2) with several objectives");
         return;
@@ -99,12 +99,12 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
                 i++;
                 continue;
             }
-            if (p->nobj == MAXOBJ) { ms_error(d, &it->loc, "a pareto search takes at most %d objectives", MAXOBJ); return; }
-            const ms_expr *e = nl_item_expr(it, A, d);
+            if (p->nobj == MAXOBJ) { ms_error(dg, &it->loc, "a pareto search takes at most %d objectives", MAXOBJ); return; }
+            const ms_expr *e = nl_item_expr(it, A, dg);
             if (!e) return;
             char nm[32];
             snprintf(nm, sizeof nm, "opt_o%d", p->nobj + 1);
-            int m = ms_meas_add_param(dsn, ms_strdup(A, nm), e, it->loc, d);
+            int m = ms_meas_add_param(dsn, ms_strdup(A, nm), e, it->loc, dg);
             if (m < 0) return;
             p->oname[p->nobj] = nl_is_word(it) ? ms_strlower(A, it->text) : ms_strdup(A, nm);
             p->omax[p->nobj] = mx;
@@ -112,7 +112,7 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
             i++;
         }
         if (p->nobj < 2) {
-            ms_error(d, p->nobj ? &c->it[i - 1]->loc : &c->loc,
+            ms_error(dg, p->nobj ? &c->it[i - 1]->loc : &c->loc,
                      ".optimize %s needs two objectives or more (measures or {expressions}, each after min or max); "
                      "one objective is searched by de, sade, cmaes or pso", methods[p->method].name);
             return;
@@ -121,23 +121,23 @@ static void read_optimize(ms_design *dsn, const nl_card *c, ms_diag *d)
         goto options;
     }
     if (i >= c->nit || !nl_is_word(c->it[i]) || (strcasecmp(c->it[i]->text, "max") && strcasecmp(c->it[i]->text, "min"))) {
-        ms_error(d, i < c->nit ? &c->it[i]->loc : &c->loc, ".optimize %s needs max or min, then the objective",
+        ms_error(dg, i < c->nit ? &c->it[i]->loc : &c->loc, ".optimize %s needs max or min, then the objective",
                  methods[p->method].name);
         return;
     }
     p->maximize = !strcasecmp(c->it[i++]->text, "max");
-    if (i >= c->nit || nl_is_key(c, i)) { ms_error(d, &c->loc, ".optimize needs an objective: a measure or {expression}"); return; }
-    obj = nl_item_expr(c->it[i], A, d);
+    if (i >= c->nit || nl_is_key(c, i)) { ms_error(dg, &c->loc, ".optimize needs an objective: a measure or {expression}"); return; }
+    obj = nl_item_expr(c->it[i], A, dg);
     objloc = c->it[i++]->loc;
     if (!obj) return;
     if (i < c->nit && !nl_is_key(c, i)) {
-        ms_error(d, &c->it[i]->loc, ".optimize %s takes one objective; .optimize pareto searches several", methods[p->method].name);
+        ms_error(dg, &c->it[i]->loc, ".optimize %s takes one objective; .optimize pareto searches several", methods[p->method].name);
         return;
     }
 options:
     while (i < c->nit) {
         if (!nl_is_key(c, i) || i + 2 >= c->nit) {
-            ms_error(d, &c->it[i]->loc, ".optimize variables are NAME=START,LO,HI, options KEY=VALUE; found '%s'",
+            ms_error(dg, &c->it[i]->loc, ".optimize variables are NAME=START,LO,HI, options KEY=VALUE; found '%s'",
                      nl_item_text(c->it[i]));
             return;
         }
@@ -147,7 +147,7 @@ options:
         double v;
         if (!strcmp(name, "series")) {   /* every variable's series, unless its own says otherwise */
             int sr = nl_is_word(c->it[i]) ? ms_eseries_parse(c->it[i]->text) : 0;
-            if (!sr) { ms_error(d, &c->it[i]->loc, "series= is E6, E12, E24, E48 or E96, found '%s'", nl_item_text(c->it[i])); return; }
+            if (!sr) { ms_error(dg, &c->it[i]->loc, "series= is E6, E12, E24, E48 or E96, found '%s'", nl_item_text(c->it[i])); return; }
             series_all = sr;
             i++;
             continue;
@@ -158,12 +158,12 @@ options:
             for (int k = 0; nl_is_word(v) && k < NMETHODS; k++)
                 if (!strcasecmp(v->text, methods[k].name)) m = k;
             if (!methods[p->method].multi) {
-                ms_error(d, &key->loc, "method= chooses a pareto search's method; .optimize %s searches one objective",
+                ms_error(dg, &key->loc, "method= chooses a pareto search's method; .optimize %s searches one objective",
                          methods[p->method].name);
                 return;
             }
             if (m < 0 || !methods[m].multi || !strcmp(methods[m].name, "pareto")) {
-                ms_error(d, &v->loc, "a pareto search's method is nsga2; '%s' is %s", nl_item_text(v),
+                ms_error(dg, &v->loc, "a pareto search's method is nsga2; '%s' is %s", nl_item_text(v),
                          m >= 0 ? "a single-objective method" : "no method");
                 return;
             }
@@ -174,15 +174,15 @@ options:
                          !strcmp(name, "step") || !strcmp(name, "maxeval");
         int pg_only = !strcmp(name, "pop") || !strcmp(name, "gen");
         if ((nlopt_only && pg) || (pg_only && !pg)) {
-            ms_error(d, &key->loc, "%s= is no option of .optimize %s (%s)", name, methods[p->method].name,
+            ms_error(dg, &key->loc, "%s= is no option of .optimize %s (%s)", name, methods[p->method].name,
                      pg ? "a population method takes pop=, gen= and seed=" : "pop= and gen= are the population methods'");
             return;
         }
         if (pg_only) {
-            if (number(c->it[i], &v, d)) return;
+            if (number(c->it[i], &v, dg)) return;
             int ispop = !strcmp(name, "pop"), multi = methods[p->method].multi;
             if (v != floor(v) || (ispop ? v < 8 || v > 100000 || (multi && fmod(v, 4) != 0) : v < 1 || v > 100000)) {
-                ms_error(d, &c->it[i]->loc, "%s=%g is out of its range (%s)", name, v,
+                ms_error(dg, &c->it[i]->loc, "%s=%g is out of its range (%s)", name, v,
                          !ispop ? "a whole number from 1 to 100000" : multi ? "a multiple of 4 from 8 to 100000"
                                                                         : "a whole number from 8 to 100000");
                 return;
@@ -193,14 +193,14 @@ options:
             continue;
         }
         if (nlopt_only || !strcmp(name, "seed")) {
-            if (number(c->it[i], &v, d)) return;
+            if (number(c->it[i], &v, dg)) return;
             if (pg && !strcmp(name, "seed") && v > 4294967295.0) {   /* pagmo's seeds are unsigned 32-bit */
-                ms_error(d, &c->it[i]->loc, "seed=%g is out of its range (below 2^32 for a population method)", v);
+                ms_error(dg, &c->it[i]->loc, "seed=%g is out of its range (below 2^32 for a population method)", v);
                 return;
             }
             if (!(v >= 0) || (!strcmp(name, "step") && !(v > 0 && v < 0.1)) ||
                 ((!strcmp(name, "maxeval") || !strcmp(name, "seed")) && v != floor(v))) {
-                ms_error(d, &c->it[i]->loc, "%s=%g is out of its range (%s)", name, v,
+                ms_error(dg, &c->it[i]->loc, "%s=%g is out of its range (%s)", name, v,
                          !strcmp(name, "step") ? "0 < step < 0.1" : !strcmp(name, "maxeval") || !strcmp(name, "seed")
                                                                       ? "a whole number, not negative" : "not negative");
                 return;
@@ -214,7 +214,7 @@ options:
             i++;
             continue;
         }
-        if (p->nv == MAXVARS - 1) { ms_error(d, &key->loc, "at most %d variables", MAXVARS - 1); return; }
+        if (p->nv == MAXVARS - 1) { ms_error(dg, &key->loc, "at most %d variables", MAXVARS - 1); return; }
         const ms_expr *e[3];
         int n = 0, sr = -1;
         while (i < c->nit && !nl_is_key(c, i) && n < 4) {
@@ -222,10 +222,10 @@ options:
             if (!nl_is_value(c->it[i])) break;
             if (n == 3 && sr < 0 && nl_is_word(c->it[i]) && (sr = ms_eseries_parse(c->it[i]->text))) { i++; continue; }
             if (n == 3) { n = 4; break; }
-            if (!(e[n++] = nl_item_expr(c->it[i], A, d))) return;
+            if (!(e[n++] = nl_item_expr(c->it[i], A, dg))) return;
             i++;
         }
-        if (n != 3) { ms_error(d, &key->loc, "variable '%s' needs START,LO,HI (and optionally its series, E12)", name); return; }
+        if (n != 3) { ms_error(dg, &key->loc, "variable '%s' needs START,LO,HI (and optionally its series, E12)", name); return; }
         int slot = ms_scope_find_local(dsn->global, name);
         if (slot < 0) slot = ms_scope_param(dsn->global, name, e[0], dsn->global, key->loc);
         int k = p->nv++;
@@ -234,27 +234,27 @@ options:
     }
     for (int k = 0; k < p->nv; k++)
         if (p->series[k] < 0) p->series[k] = series_all;
-    if (!p->nv) { ms_error(d, &c->loc, ".optimize needs at least one variable NAME=START,LO,HI"); return; }
+    if (!p->nv) { ms_error(dg, &c->loc, ".optimize needs at least one variable NAME=START,LO,HI"); return; }
     for (int k = 0; k < p->nv && methods[p->method].multi; k++)
         if (p->series[k]) {
-            ms_error(d, &c->loc, ".optimize %s: a series post-step rounds one optimum, and a front has many (round the "
+            ms_error(dg, &c->loc, ".optimize %s: a series post-step rounds one optimum, and a front has many (round the "
                      "design chosen from it with -D)", methods[p->method].name);
             return;
         }
     if (!p->nobj) {
-        if ((p->objmeas = ms_meas_add_param(dsn, "opt_objective", obj, objloc, d)) < 0) return;
+        if ((p->objmeas = ms_meas_add_param(dsn, "opt_objective", obj, objloc, dg)) < 0) return;
         p->nobj = 1, p->objm[0] = p->objmeas, p->omax[0] = p->maximize, p->oname[0] = "objective";
     }
     dsn->opt = p;
 }
 
 /* .constraint {EXPR} <= {EXPR} | >= | == [tol=T] */
-static void read_constraint(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_constraint(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
     struct ms_optplan *p = dsn->opt;
-    if (!p) { ms_error(d, &c->loc, ".constraint needs an .optimize line before it"); return; }
-    if (p->nc == MAXCONS) { ms_error(d, &c->loc, "at most %d constraints", MAXCONS); return; }
+    if (!p) { ms_error(dg, &c->loc, ".constraint needs an .optimize line before it"); return; }
+    if (p->nc == MAXCONS) { ms_error(dg, &c->loc, "at most %d constraints", MAXCONS); return; }
     /* the relation: a word "<", ">" or "=" followed by '=' */
     int i = 1, rel = -1;
     if (c->nit >= 4 && nl_is_word(c->it[1]) && c->it[2]->k == NL_I_EQ) {
@@ -263,29 +263,29 @@ static void read_constraint(ms_design *dsn, const nl_card *c, ms_diag *d)
         i = 3;
     } else if (c->nit >= 4 && c->it[1]->k == NL_I_EQ && c->it[2]->k == NL_I_EQ) { rel = 2; i = 3; }
     if (c->nit < 3 || rel < 0) {
-        ms_error(d, &c->loc, ".constraint is written {EXPR} <= {EXPR}, >= or ==");
+        ms_error(dg, &c->loc, ".constraint is written {EXPR} <= {EXPR}, >= or ==");
         return;
     }
-    const ms_expr *lhs = nl_item_expr(c->it[0], A, d), *rhs = i < c->nit ? nl_item_expr(c->it[i], A, d) : NULL;
-    if (!lhs || !rhs) { if (i >= c->nit) ms_error(d, &c->loc, ".constraint needs a right-hand side"); return; }
+    const ms_expr *lhs = nl_item_expr(c->it[0], A, dg), *rhs = i < c->nit ? nl_item_expr(c->it[i], A, dg) : NULL;
+    if (!lhs || !rhs) { if (i >= c->nit) ms_error(dg, &c->loc, ".constraint needs a right-hand side"); return; }
     double tol = 0;
     if (i + 3 < c->nit + 0 && nl_is_key(c, i + 1) && !strcasecmp(c->it[i + 1]->text, "tol")) {
-        if (number(c->it[i + 3], &tol, d)) return;
+        if (number(c->it[i + 3], &tol, dg)) return;
     }
     /* g = lhs - rhs <= 0, rhs - lhs for >=, h = lhs - rhs = 0 */
     const ms_expr *g = rel == 1 ? ms_expr_bin(A, MB_SUB, rhs, lhs, c->loc) : ms_expr_bin(A, MB_SUB, lhs, rhs, c->loc);
     char name[32];
     snprintf(name, sizeof name, "opt_c%d", p->nc + 1);
-    int m = ms_meas_add_param(dsn, name, g, c->loc, d);
+    int m = ms_meas_add_param(dsn, name, g, c->loc, dg);
     if (m < 0) return;
     p->c[p->nc++] = (optcons){m, rel == 2 ? C_EQ : C_LE, tol, c->loc, lhs, rhs};
 }
 
-static void finish_optimize(ms_design *dsn, ms_diag *d)
+static void finish_optimize(ms_design *dsn, ms_diag *dg)
 {
     const struct ms_optplan *p = dsn->opt;
     if (p && p->nc && !methods[p->method].cons)
-        ms_error(d, &p->loc, "method %s takes no constraints (sqp, cobyla, isres and the population methods do)",
+        ms_error(dg, &p->loc, "method %s takes no constraints (sqp, cobyla, isres and the population methods do)",
                  methods[p->method].name);
 }
 
@@ -822,22 +822,22 @@ static int pareto_result(optrun *o, const double *x0, const double *last, ms_var
 
 static void free_record(optrun *o) { ms_free(o->ax), ms_free(o->aobj), ms_free(o->acon), ms_free(o->aviol), ms_free(o->afeas); }
 
-int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, const double *ref, FILE *hist,
+int ms_optimize_run(const ms_design *dsn, const ms_override *base, int nbase, const double *ref, FILE *hist,
                     ms_variants *out, ms_common *cm)
 {
-    const struct ms_optplan *p = d->opt;
-    optrun o = {d, p, cm, base, nbase, ms_meas_count(d), ref};
+    const struct ms_optplan *p = dsn->opt;
+    optrun o = {dsn, p, cm, base, nbase, ms_meas_count(dsn), ref};
     o.hist = hist;
     o.digits = 10;
     double x0[MAXVARS];
-    ms_values *bv = ms_design_eval(d, base, nbase, cm);
+    ms_values *bv = ms_design_eval(dsn, base, nbase, cm);
     if (bv->nerr) { ms_values_free(&bv); return -1; }
     ms_eval ev;
     ms_values_evaluator(bv, &ev, cm->d);
     int rc = 0;
     for (int j = 0; j < p->nv && !rc; j++)
-        if (ms_expr_eval(p->start[j], d->global, &ev, &x0[j]) || ms_expr_eval(p->lo[j], d->global, &ev, &o.lo[j]) ||
-            ms_expr_eval(p->hi[j], d->global, &ev, &o.hi[j]))
+        if (ms_expr_eval(p->start[j], dsn->global, &ev, &x0[j]) || ms_expr_eval(p->lo[j], dsn->global, &ev, &o.lo[j]) ||
+            ms_expr_eval(p->hi[j], dsn->global, &ev, &o.hi[j]))
             rc = -1;
         else if (!(o.lo[j] < o.hi[j]) || x0[j] < o.lo[j] || x0[j] > o.hi[j]) {
             ms_error(cm->d, &p->loc, ".optimize: variable '%s' needs LO < HI and its start between them (%g, %g, %g)",

@@ -14,7 +14,7 @@
 #include "../core/design.h"
 #include "step.h"
 
-int ms_optimize_given(const ms_design *d);
+int ms_optimize_given(const ms_design *dsn);
 /* Runs the optimisation from the deck's start values (base: the command
  * line's overrides; ref: the reference design's measures for ref()),
  * writing one history row per evaluation to hist (may be NULL). Returns 0
@@ -22,7 +22,7 @@ int ms_optimize_given(const ms_design *d);
  * or 1, then the variables), or -1 after reporting. On an MPI rank other
  * than 0 it solves rank 0's batches of evaluations until the search ends
  * and returns 1 (out untouched). */
-int ms_optimize_run(const ms_design *d, const ms_override *base, int nbase, const double *ref, FILE *hist,
+int ms_optimize_run(const ms_design *dsn, const ms_override *base, int nbase, const double *ref, FILE *hist,
                     ms_variants *out, ms_common *cm);
 
 #endif

@@ -15,11 +15,11 @@
 #include "../util/sivalue.h"
 #include "../util/units.h"
 
-static void set(ms_design *dsn, ms_optvalue *o, const char *key, const char *unit, const nl_card *c, int i, ms_diag *d)
+static void set(ms_design *dsn, ms_optvalue *o, const char *key, const char *unit, const nl_card *c, int i, ms_diag *dg)
 {
     const nl_item *it = c->it[i];
-    if (it->k == NL_I_WORD && ms_si_text(d, &it->loc, key, it->text, unit) < 0) return;
-    const ms_expr *e = nl_item_expr(it, dsn->arena, d);
+    if (it->k == NL_I_WORD && ms_si_text(dg, &it->loc, key, it->text, unit) < 0) return;
+    const ms_expr *e = nl_item_expr(it, dsn->arena, dg);
     if (!e) return;
     o->v = (ms_pvalue){e, dsn->global, it->k == NL_I_WORD ? ms_strdup(dsn->arena, it->text) : NULL};
     o->loc = c->it[i]->loc;
@@ -152,22 +152,22 @@ static const foreign_opt *find_foreign(const char *key)
 static const char *const xyce_packages[] = {"device", "timeint", "nonlin", "nonlin-tran", "nonlin-hb", "linsol",
                                             "linsol-hb", "output", "restart", "hbint", "parser", "sensitivity", NULL};
 
-static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_options(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     if (c->nit >= 1 && nl_is_word(c->it[0]) && !nl_is_key(c, 0))
         for (int j = 0; xyce_packages[j]; j++)
             if (!strcasecmp(c->it[0]->text, xyce_packages[j])) {
-                ms_warning(d, &c->it[0]->loc, "'%s %s' is ignored: Xyce's options of its %s package, without effect on "
+                ms_warning(dg, &c->it[0]->loc, "'%s %s' is ignored: Xyce's options of its %s package, without effect on "
                            "the AC solution", c->dot, c->it[0]->text, xyce_packages[j]);
                 return;
             }
     for (int i = 0; i < c->nit; i++) {
         const nl_item *it = c->it[i];
         if (it->k == NL_I_COMMA) continue;
-        if (!nl_is_word(it)) { ms_error(d, &it->loc, "expected an option name, found '%s'", nl_item_text(it)); continue; }
+        if (!nl_is_word(it)) { ms_error(dg, &it->loc, "expected an option name, found '%s'", nl_item_text(it)); continue; }
         const char *key = ms_strlower(dsn->arena, it->text);
         int has_val = i + 1 < c->nit && c->it[i + 1]->k == NL_I_EQ;
-        if (has_val && i + 2 >= c->nit) { ms_error(d, &c->it[i + 1]->loc, "missing value after '%s='", key); return; }
+        if (has_val && i + 2 >= c->nit) { ms_error(dg, &c->it[i + 1]->loc, "missing value after '%s='", key); return; }
         const nl_item *w = has_val ? c->it[i + 2] : NULL;
         if (has_val) i += 2;
         /* gnucap's ".opt out 170": a number after a name is its value */
@@ -185,54 +185,54 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *d)
             if (near) snprintf(hint, sizeof hint, ": did you mean '%s'?", near);
             if (m >= 0 && opt->words == spaces) dsn->fullspace = m;
             else if (m >= 0) dsn->validity = m;
-            else if (opt->words == spaces) ms_error(d, &w->loc, "space must be 'half' or 'full', found '%s'%s", nl_item_text(w), hint);
-            else ms_error(d, &w->loc, "validity must be 'warn', 'note' or 'off', found '%s'%s", nl_item_text(w), hint);
+            else if (opt->words == spaces) ms_error(dg, &w->loc, "space must be 'half' or 'full', found '%s'%s", nl_item_text(w), hint);
+            else ms_error(dg, &w->loc, "validity must be 'warn', 'note' or 'off', found '%s'%s", nl_item_text(w), hint);
             continue;
         }
         if (opt && opt->id < 0) {   /* vport */
             double v;
             const char *trap;
-            if (w->k != NL_I_WORD || ms_si_text(d, &w->loc, key, w->text, opt->unit) < 0) continue;
+            if (w->k != NL_I_WORD || ms_si_text(dg, &w->loc, key, w->text, opt->unit) < 0) continue;
             if (ms_parse_number(w->text, &v, &trap) != 1 || ms_ptable_rule(opt, v) != MS_PR_OK)
-                ms_error(d, &w->loc, "vport must be a number, m/s, not negative (0: no warning), found '%s'",
+                ms_error(dg, &w->loc, "vport must be a number, m/s, not negative (0: no warning), found '%s'",
                          nl_item_text(w));
             else dsn->vport = v;
             continue;
         }
-        if (opt) { set(dsn, (ms_optvalue *)((char *)dsn + opt->id), key, opt->unit, c, i, d); continue; }
+        if (opt) { set(dsn, (ms_optvalue *)((char *)dsn + opt->id), key, opt->unit, c, i, dg); continue; }
         int known = 0;
         for (int j = 0; ngspice_ignored[j] && !known; j++) known = !strcmp(key, ngspice_ignored[j]);
         if (known) continue;
         const foreign_opt *f = find_foreign(key);
         if (f) {
-            ms_warning(d, &it->loc, "option '%s' is ignored: it is %s's, for %s, without effect on the AC solution", key,
+            ms_warning(dg, &it->loc, "option '%s' is ignored: it is %s's, for %s, without effect on the AC solution", key,
                        f->sim, f->what);
             continue;
         }
         const ms_ptable *tab = ms_options;
         int mine = ms_ptable_find(tab, key) != NULL;
         const char *near = mine ? NULL : ms_ptable_nearest(&tab, 1, key);
-        if (mine) ms_error(d, &it->loc, "option '%s' needs a value: write %s=VALUE", key, key);
-        else if (near) ms_error(d, &it->loc, "unknown option '%s': did you mean '%s'?", key, near);
+        if (mine) ms_error(dg, &it->loc, "option '%s' needs a value: write %s=VALUE", key, key);
+        else if (near) ms_error(dg, &it->loc, "unknown option '%s': did you mean '%s'?", key, near);
         else
-            ms_warning(d, &it->loc, "unknown option '%s' is ignored, as ngspice ignores the options it does not know", key);
+            ms_warning(dg, &it->loc, "unknown option '%s' is ignored, as ngspice ignores the options it does not know", key);
     }
 }
 
 /* .temp T (also .temp = T): the electrical circuit's temperature (ngspice),
  * for R, C and L temperature coefficients; the medium's stays .options temp. */
-static void read_temp(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_temp(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     int i = c->nit >= 1 && c->it[0]->k == NL_I_EQ;   /* SPICE2's ".temp = 20" */
     if (c->nit - i != 1) {
-        ms_error(d, &c->loc, ".temp takes one temperature, in C");
+        ms_error(dg, &c->loc, ".temp takes one temperature, in C");
         return;
     }
     if (dsn->opt_ctemp.v.e) {
-        ms_error(d, &c->loc, "more than one .temp");
+        ms_error(dg, &c->loc, "more than one .temp");
         return;
     }
-    set(dsn, &dsn->opt_ctemp, "temp", "C", c, i, d);
+    set(dsn, &dsn->opt_ctemp, "temp", "C", c, i, dg);
 }
 
 const ms_dot ms_dot_temp = {".temp", MS_DOT_BEFORE_ELEMENTS, 0, 0, read_temp};

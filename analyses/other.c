@@ -8,31 +8,31 @@
 #include "dots.h"
 #include <strings.h>
 
-static void control(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void control(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     (void)dsn;
-    ms_warning(d, &c->loc, "the '.control' block is ignored: msspice runs the deck's .ac analysis, not ngspice's scripts");
+    ms_warning(dg, &c->loc, "the '.control' block is ignored: msspice runs the deck's .ac analysis, not ngspice's scripts");
 }
 
-static void endc(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void endc(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     (void)dsn;
-    ms_error(d, &c->loc, "'.endc' without '.control'");
+    ms_error(dg, &c->loc, "'.endc' without '.control'");
 }
 
-static void other_analysis(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void other_analysis(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     (void)dsn;
-    ms_warning(d, &c->loc, "'%s' is ignored: msspice runs the deck's .ac analysis only", c->dot);
+    ms_warning(dg, &c->loc, "'%s' is ignored: msspice runs the deck's .ac analysis only", c->dot);
 }
 
 /* Other simulators' commands that ngspice 39 rejects ("unimplemented control card") */
-static void foreign(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void foreign(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     (void)dsn;
     const char *who = !strcasecmp(c->dot, ".backanno") ? "LTspice's"
                       : (!strcasecmp(c->dot, ".list") || !strcasecmp(c->dot, ".status")) ? "gnucap's" : "HSPICE's";
-    ms_note(d, &c->loc, "'%s' is %s, without effect on the AC solution (ngspice 39 rejects it): msspice ignores it",
+    ms_note(dg, &c->loc, "'%s' is %s, without effect on the AC solution (ngspice 39 rejects it): msspice ignores it",
             c->dot, who);
 }
 

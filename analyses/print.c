@@ -400,13 +400,13 @@ static int items_to(oparse *o, int start, int end)
     return k + 1;
 }
 
-ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *d)
+ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
     int i = *pi;
     const nl_item *f = c->it[i];
     if (!nl_is_word(f) && f->k != NL_I_LPAREN) {
-        ms_error(d, &f->loc, "expected an output quantity such as v(node), found '%s'", nl_item_text(f));
+        ms_error(dg, &f->loc, "expected an output quantity such as v(node), found '%s'", nl_item_text(f));
         *pi = -1;
         return NULL;
     }
@@ -414,7 +414,7 @@ ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *d
     int excess = !strcasecmp(f->text, "egd");
     if ((excess || !strcasecmp(f->text, "gd")) && i + 1 < c->nit && c->it[i + 1]->k == NL_I_LPAREN) {
         const char *gn = excess ? "egd" : "gd";
-        oparse o = {dsn, d, A, c, {0}, 0, 0, 1};
+        oparse o = {dsn, dg, A, c, {0}, 0, 0, 1};
         text_of(c, i + 2, A, &o.t);
         blanks(&o);
         int s = o.pos;
@@ -424,7 +424,7 @@ ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *d
         ms_loc argloc[64];
         int na;
         if (o.pos == s || at(&o) != '(') {
-            ms_error(d, &f->loc, "%s() takes a quantity, as in %s(v(out))", gn, gn);
+            ms_error(dg, &f->loc, "%s() takes a quantity, as in %s(v(out))", gn, gn);
             *pi = -1;
             return NULL;
         }
@@ -432,15 +432,15 @@ ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *d
         if (quantity_args(&o, g, k0, args, argloc, &na)) { *pi = -1; return NULL; }
         blanks(&o);
         if (at(&o) != ')') {
-            ms_error(d, &f->loc, "missing ')' after '%s('", gn);
+            ms_error(dg, &f->loc, "missing ')' after '%s('", gn);
             *pi = -1;
             return NULL;
         }
         o.pos++;
         *pi = items_to(&o, 0, o.pos);
-        return *pi < 0 ? NULL : ms_print_bind_gd(dsn, g, args, argloc, na, &f->loc, d, excess);
+        return *pi < 0 ? NULL : ms_print_bind_gd(dsn, g, args, argloc, na, &f->loc, dg, excess);
     }
-    oparse o = {dsn, d, A, c, {0}, 0, 0, 1};
+    oparse o = {dsn, dg, A, c, {0}, 0, 0, 1};
     text_of(c, i, A, &o.t);
     const ms_oexpr *e = sum(&o);
     if (o.err) {
@@ -482,7 +482,7 @@ static int plot_limits(const nl_card *c, int i)
 /* .print [ac] item [,] item ...; .plot the same (a table here too).
  * Without an analysis type the quantities are AC's (ngspice prints them
  * for the analysis run); a line for another analysis is ignored. */
-static void read_print(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_print(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     static const char *const other[] = {"tran", "dc", "op", "noise", "disto", "tf", "pz", "sens", "sp", NULL};
     int i = 0, plot = !strcasecmp(c->dot, ".plot");
@@ -492,12 +492,12 @@ static void read_print(ms_design *dsn, const nl_card *c, ms_diag *d)
           c->it[1]->loc.col == c->it[0]->loc.col + (int)strlen(c->it[0]->text))) {
         for (int k = 0; other[k]; k++)
             if (!strcasecmp(c->it[0]->text, other[k])) {
-                ms_warning(d, &c->it[0]->loc, "'%s %s' is ignored: msspice runs AC analysis only", c->dot, c->it[0]->text);
+                ms_warning(dg, &c->it[0]->loc, "'%s %s' is ignored: msspice runs AC analysis only", c->dot, c->it[0]->text);
                 return;
             }
         if (!strcasecmp(c->it[0]->text, "ac")) i = 1;
     }
-    if (i >= c->nit) { ms_error(d, &c->loc, "'%s' needs at least one output quantity, as v(out)", c->dot); return; }
+    if (i >= c->nit) { ms_error(dg, &c->loc, "'%s' needs at least one output quantity, as v(out)", c->dot); return; }
     /* ngspice 39 reads a first item in parentheses as the analysis type, and
      * ignores a line none of whose items names a vector outside parentheses */
     if (c->it[i]->k == NL_I_LPAREN) {
@@ -507,7 +507,7 @@ static void read_print(ms_design *dsn, const nl_card *c, ms_diag *d)
             plain = depth == 0 && nl_is_word(c->it[k]);
         }
         if (!i || !plain) {
-            ms_warning(d, &c->it[i]->loc, "the line is ignored, as ngspice 39 ignores it: %s (write the item without its "
+            ms_warning(dg, &c->it[i]->loc, "the line is ignored, as ngspice 39 ignores it: %s (write the item without its "
                        "outer parentheses, or after another)",
                        !i ? "without an analysis type, it reads a first item in parentheses as the type"
                           : "no item names a vector outside parentheses (\"no nodes given\")");
@@ -516,7 +516,7 @@ static void read_print(ms_design *dsn, const nl_card *c, ms_diag *d)
     }
     while (i < c->nit) {
         if (c->it[i]->k == NL_I_COMMA) { i++; continue; }   /* ngspice accepts commas between items */
-        ms_print *p = ms_read_quantity(dsn, c, &i, d);
+        ms_print *p = ms_read_quantity(dsn, c, &i, dg);
         if (i < 0) return;
         if (p) ms_print_add(dsn, p, 1);
         if (plot) i = plot_limits(c, i);

@@ -9,6 +9,6 @@
  * "db(v(a)/v(b))"), bound to the design; *pi moves past it. NULL after
  * reporting: gnucap's probe of an element, left out with a warning (*pi
  * past it), or items that do not read as one (*pi = -1). */
-ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *d);
+ms_print *ms_read_quantity(ms_design *dsn, const nl_card *c, int *pi, ms_diag *dg);
 
 #endif

@@ -34,7 +34,7 @@ struct ms_stepplan {
  * parameter of the design, which the stepped value reads, its value at
  * first what the deck gives. The column's name is *name; -1 after an
  * error, else the slot. */
-static int step_target(ms_design *dsn, const nl_card *c, int *pi, const char **name, ms_diag *d)
+static int step_target(ms_design *dsn, const nl_card *c, int *pi, const char **name, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
     int i = *pi;
@@ -54,10 +54,10 @@ static int step_target(ms_design *dsn, const nl_card *c, int *pi, const char **n
         c->it[i + 4]->k == NL_I_RPAREN) {   /* TYPE NAME(KEY): a model's parameter */
         const char *mname = ms_strlower(A, c->it[i + 1]->text), *key = ms_strlower(A, c->it[i + 3]->text);
         int m = ms_design_find_model(dsn, mname);
-        if (m < 0) { ms_error(d, &c->it[i + 1]->loc, "no .model '%s' to step", mname); return -1; }
+        if (m < 0) { ms_error(dg, &c->it[i + 1]->loc, "no .model '%s' to step", mname); return -1; }
         ms_modelcard *mc = dsn->models.v[m];
         if (el_model_lookup(w->text) != mc->type) {
-            ms_error(d, &w->loc, "model '%s' is of type %s, not %s", mname, mc->type->name, w->text);
+            ms_error(dg, &w->loc, "model '%s' is of type %s, not %s", mname, mc->type->name, w->text);
             return -1;
         }
         *pi = i + 5;
@@ -85,20 +85,20 @@ static int step_target(ms_design *dsn, const nl_card *c, int *pi, const char **n
     if (e >= 0 && (ms_design_elem(dsn, e)->e.type->flags & (MS_EF_VSOURCE | MS_EF_ISOURCE))) {
         *pi = i + 1;
         *name = lw;
-        ms_warning(d, &w->loc, "'.step %s' steps the DC value of %s, which changes nothing in an AC analysis: every "
+        ms_warning(dg, &w->loc, "'.step %s' steps the DC value of %s, which changes nothing in an AC analysis: every "
                    "variant is the same (step a parameter that its AC value or the circuit reads)", w->text, lw);
         return ms_scope_param(dsn->global, ms_sprintf(A, "<step:%s>", lw), ms_expr_num(A, 0, w->loc), dsn->global, w->loc);
     }
-    ms_error(d, &w->loc, ".step steps a parameter (param NAME), temp, an independent source (V1) or a model's "
+    ms_error(dg, &w->loc, ".step steps a parameter (param NAME), temp, an independent source (V1) or a model's "
              "parameter (TYPE MODEL(KEY)), found '%s'", w->text);
     return -1;
 }
 
 /* .step [dec|oct|lin] param NAME values... (and the targets of step_target) */
-static void read_step(ms_design *dsn, const nl_card *c, ms_diag *d)
+static void read_step(ms_design *dsn, const nl_card *c, ms_diag *dg)
 {
     ms_arena *A = dsn->arena;
-    if (dsn->doe) { ms_error(d, &c->loc, ".step and .doe do not go together: the .doe's runs are the variants"); return; }
+    if (dsn->doe) { ms_error(dg, &c->loc, ".step and .doe do not go together: the .doe's runs are the variants"); return; }
     if (!dsn->steps) dsn->steps = ms_alloc(A, sizeof *dsn->steps);
     struct ms_stepplan *sp = dsn->steps;
     int i = 0, kind = K_LIST;
@@ -109,7 +109,7 @@ static void read_step(ms_design *dsn, const nl_card *c, ms_diag *d)
         else if (!strcasecmp(w, "lin")) { kind = K_LIN; i++; }
     }
     if (i >= c->nit || !nl_is_word(c->it[i])) {
-        ms_error(d, i < c->nit ? &c->it[i]->loc : &c->loc,
+        ms_error(dg, i < c->nit ? &c->it[i]->loc : &c->loc,
                  ".step steps parameters: write '.step param NAME ...' (list, start stop incr, or dec/oct)");
         return;
     }
@@ -118,37 +118,37 @@ static void read_step(ms_design *dsn, const nl_card *c, ms_diag *d)
     const char *name;
     if (strcasecmp(c->it[i]->text, "param")) {
         int k = i;
-        if ((target = step_target(dsn, c, &k, &name, d)) < 0) return;
+        if ((target = step_target(dsn, c, &k, &name, dg)) < 0) return;
         i = k;
     } else {
         i++;
-        if (i >= c->nit || !nl_is_word(c->it[i])) { ms_error(d, &c->loc, ".step param needs a parameter name"); return; }
+        if (i >= c->nit || !nl_is_word(c->it[i])) { ms_error(dg, &c->loc, ".step param needs a parameter name"); return; }
         nameit = c->it[i++];
         name = ms_strlower(A, nameit->text);
     }
     if (i < c->nit && nl_is_word(c->it[i]) && !strcasecmp(c->it[i]->text, "list")) {
-        if (kind != K_LIST) { ms_error(d, &c->it[i]->loc, "'list' and '%s' do not go together", c->it[0]->text); return; }
+        if (kind != K_LIST) { ms_error(dg, &c->it[i]->loc, "'list' and '%s' do not go together", c->it[0]->text); return; }
         i++;
     } else if (kind == K_LIST) kind = K_LIN;
     int nv = c->nit - i;
-    if (kind == K_LIST && nv < 1) { ms_error(d, &c->loc, ".step param %s list needs at least one value", name); return; }
+    if (kind == K_LIST && nv < 1) { ms_error(dg, &c->loc, ".step param %s list needs at least one value", name); return; }
     if (kind != K_LIST && nv != 3) {
-        ms_error(d, &c->loc, kind == K_LIN ? ".step param %s needs a start, a stop and an increment (or 'list')"
+        ms_error(dg, &c->loc, kind == K_LIN ? ".step param %s needs a start, a stop and an increment (or 'list')"
                                            : ".step %s param %s needs a start, a stop and a point count",
                  kind == K_LIN ? name : c->it[0]->text, name);
         return;
     }
     const ms_expr **v = ms_alloc(A, (size_t)nv * sizeof *v);
     for (int j = 0; j < nv; j++)
-        if (!(v[j] = nl_item_expr(c->it[i + j], A, d))) return;
+        if (!(v[j] = nl_item_expr(c->it[i + j], A, dg))) return;
     for (int j = 0; j < sp->n; j++)
         if (!strcmp(sp->line[j].name, name)) {
-            ms_error(d, &nameit->loc, "parameter '%s' is stepped twice", name);
-            ms_note(d, &sp->line[j].nameloc, "first stepped here");
+            ms_error(dg, &nameit->loc, "parameter '%s' is stepped twice", name);
+            ms_note(dg, &sp->line[j].nameloc, "first stepped here");
             return;
         }
     if (sp->n == MS_STEP_MAXLINES) {
-        ms_error(d, &c->loc, "at most %d .step lines (nested, the first outermost)", MS_STEP_MAXLINES);
+        ms_error(dg, &c->loc, "at most %d .step lines (nested, the first outermost)", MS_STEP_MAXLINES);
         return;
     }
     int slot = target >= 0 ? target : ms_scope_find_local(dsn->global, name);
@@ -199,21 +199,21 @@ static void define_step(ms_design *dsn, const nl_card *c)
     if (i < c->nit) ms_define_varied(dsn, name, c->it[i]);
 }
 
-int ms_step_is_stepped(const ms_design *d, int slot)
+int ms_step_is_stepped(const ms_design *dsn, int slot)
 {
-    for (int j = 0; d->steps && j < d->steps->n; j++)
-        if (d->steps->line[j].slot == slot) return 1;
+    for (int j = 0; dsn->steps && j < dsn->steps->n; j++)
+        if (dsn->steps->line[j].slot == slot) return 1;
     return 0;
 }
 
 /* A stepped name that nothing reads is a typo, or a parameter shadowed in
  * a subcircuit: say so, as every variant would be the same. */
-static void finish_step(ms_design *dsn, ms_diag *d)
+static void finish_step(ms_design *dsn, ms_diag *dg)
 {
     for (int j = 0; dsn->steps && j < dsn->steps->n; j++) {
         const stepline *l = &dsn->steps->line[j];
         if (!l->hidden && !ms_design_reads(dsn, l->slot) && !ms_meas_reads(dsn, l->slot))
-            ms_warning(d, &l->nameloc, "stepped parameter '%s' is read by nothing in the deck: every variant is the same",
+            ms_warning(dg, &l->nameloc, "stepped parameter '%s' is read by nothing in the deck: every variant is the same",
                        l->name);
     }
 }
@@ -221,7 +221,7 @@ static void finish_step(ms_design *dsn, ms_diag *d)
 const ms_dot ms_dot_step = {".step", MS_DOT_AFTER_ELEMENTS, 2, 0, read_step, finish_step, define_step};
 
 /* The values of one line, from its evaluated numbers x[nv]. */
-static int line_values(const stepline *l, const double *x, double **out, ms_diag *d)
+static int line_values(const stepline *l, const double *x, double **out, ms_diag *dg)
 {
     *out = NULL;
     if (l->kind == K_LIST) {
@@ -232,24 +232,24 @@ static int line_values(const stepline *l, const double *x, double **out, ms_diag
     double a = x[0], b = x[1], s = x[2], dn;
     if (l->kind == K_LIN) {
         if (s == 0 || (b != a && (b - a) / s < 0)) {
-            ms_error(d, &l->loc, ".step param %s: the increment %g does not lead from %g to %g", l->name, s, a, b);
+            ms_error(dg, &l->loc, ".step param %s: the increment %g does not lead from %g to %g", l->name, s, a, b);
             return -1;
         }
         dn = floor((b - a) / s + 1e-9) + 1;
     } else {
         if (!(a > 0) || !(b >= a)) {
-            ms_error(d, &l->loc, ".step %s param %s needs 0 < start <= stop (got %g, %g)", l->kind == K_DEC ? "dec" : "oct",
+            ms_error(dg, &l->loc, ".step %s param %s needs 0 < start <= stop (got %g, %g)", l->kind == K_DEC ? "dec" : "oct",
                      l->name, a, b);
             return -1;
         }
         if (s != floor(s) || s < 1) {
-            ms_error(d, &l->loc, ".step %s param %s: the point count must be a positive integer (got %g)",
+            ms_error(dg, &l->loc, ".step %s param %s: the point count must be a positive integer (got %g)",
                      l->kind == K_DEC ? "dec" : "oct", l->name, s);
             return -1;
         }
         dn = floor(s * (l->kind == K_DEC ? log10(b / a) : log2(b / a)) + 1e-9) + 1;
     }
-    if (dn > MAXVARIANTS) { ms_error(d, &l->loc, ".step param %s gives %.0f values: too many", l->name, dn); return -1; }
+    if (dn > MAXVARIANTS) { ms_error(dg, &l->loc, ".step param %s gives %.0f values: too many", l->name, dn); return -1; }
     int n = (int)dn;
     *out = ms_xmalloc((size_t)n * sizeof **out);
     /* each value from its index, so that no rounding accumulates */
@@ -258,24 +258,24 @@ static int line_values(const stepline *l, const double *x, double **out, ms_diag
     return n;
 }
 
-int ms_step_variants(const ms_design *d, const ms_override *base, int nbase, ms_variants *out, ms_common *cm)
+int ms_step_variants(const ms_design *dsn, const ms_override *base, int nbase, ms_variants *out, ms_common *cm)
 {
     memset(out, 0, sizeof *out);
     out->n = 1;
-    const struct ms_stepplan *sp = d->steps;
-    if (d->doe) return ms_doe_variants(d, base, nbase, out, cm) < 0 ? -1 : 0;
-    int nac = d->acslot >= 0 ? ms_design_nsweeps(d) : 0;   /* several .ac lines: the outermost column "ac" */
+    const struct ms_stepplan *sp = dsn->steps;
+    if (dsn->doe) return ms_doe_variants(dsn, base, nbase, out, cm) < 0 ? -1 : 0;
+    int nac = dsn->acslot >= 0 ? ms_design_nsweeps(dsn) : 0;   /* several .ac lines: the outermost column "ac" */
     if ((!sp || !sp->n) && !nac) return 0;
     if (!sp || !sp->n) {
         out->n = nac;
         out->nstep = 1;
         out->name[0] = "ac";
-        out->slot[0] = d->acslot;
+        out->slot[0] = dsn->acslot;
         out->val = ms_xmalloc((size_t)nac * sizeof *out->val);
         for (int v = 0; v < nac; v++) out->val[v] = v + 1;
         return 0;
     }
-    ms_values *bv = ms_design_eval(d, base, nbase, cm);
+    ms_values *bv = ms_design_eval(dsn, base, nbase, cm);
     if (bv->nerr) { ms_values_free(&bv); return -1; }
     ms_eval ev;
     ms_values_evaluator(bv, &ev, cm->d);
@@ -286,7 +286,7 @@ int ms_step_variants(const ms_design *d, const ms_override *base, int nbase, ms_
         const stepline *l = &sp->line[j];
         double *x = ms_xmalloc((size_t)l->nv * sizeof *x);
         for (int q = 0; q < l->nv && !rc; q++)
-            if (ms_expr_eval(l->v[q], d->global, &ev, &x[q])) rc = -1;
+            if (ms_expr_eval(l->v[q], dsn->global, &ev, &x[q])) rc = -1;
         if (!rc && (cnt[j] = line_values(l, x, &vals[j], cm->d)) < 0) rc = -1;
         ms_free(x);
         if (!rc) total *= cnt[j];
@@ -302,7 +302,7 @@ int ms_step_variants(const ms_design *d, const ms_override *base, int nbase, ms_
         out->n = n;
         out->nstep = ns;
         out->val = ms_xmalloc((size_t)n * (size_t)ns * sizeof *out->val);
-        if (a) { out->name[0] = "ac"; out->slot[0] = d->acslot; }
+        if (a) { out->name[0] = "ac"; out->slot[0] = dsn->acslot; }
         for (int j = 0; j < sp->n; j++) { out->name[a + j] = sp->line[j].name; out->slot[a + j] = sp->line[j].slot; }
         /* the first line outermost: its index changes slowest; the .ac lines outside them all */
         for (int v = 0; v < n; v++) {

@@ -37,10 +37,10 @@ void ms_define_varied(ms_design *dsn, const nl_item *name, const nl_item *v);
 void ms_define_keys(ms_design *dsn, const nl_card *c, const char *const *skip);
 
 /* Parameter `slot` is stepped. */
-int ms_step_is_stepped(const ms_design *d, int slot);
+int ms_step_is_stepped(const ms_design *dsn, int slot);
 /* The variants, the overrides base[nbase] applied to every one (and to the
  * evaluation of the step values). 0, or -1 after reporting. */
-int ms_step_variants(const ms_design *d, const ms_override *base, int nbase, ms_variants *out, ms_common *cm);
+int ms_step_variants(const ms_design *dsn, const ms_override *base, int nbase, ms_variants *out, ms_common *cm);
 void ms_variants_free(ms_variants *v);
 
 #endif

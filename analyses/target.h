@@ -12,18 +12,18 @@
 #include "../core/design.h"
 
 /* The index of target NAME (lower case), or -1. */
-int ms_target_find(const ms_design *d, const char *name);
-const char *ms_target_name(const ms_design *d, int i);
+int ms_target_find(const ms_design *dsn, const char *name);
+const char *ms_target_name(const ms_design *dsn, int i);
 /* Target i at the frequencies f[0..n-1] into out, with the variant's
  * evaluator ev (its parameters): 0, or -1 with *why (a frequency outside
  * its file, an expression without a value: reported through ev). */
-int ms_target_eval(const ms_design *d, int i, ms_eval *ev, const double *f, int n, double *out, const char **why);
+int ms_target_eval(const ms_design *dsn, int i, ms_eval *ev, const double *f, int n, double *out, const char **why);
 /* An expression of freq and the deck's parameters (a target's, a WEIGHT=)
  * at f: 0, or -1 (reported). */
-int ms_freq_expr_eval(const ms_design *d, const ms_expr *e, ms_eval *ev, double f, double *out);
+int ms_freq_expr_eval(const ms_design *dsn, const ms_expr *e, ms_eval *ev, double f, double *out);
 /* Every name of e is freq, frequency, pi or a top-level parameter: the number of errors reported. */
-int ms_freq_expr_check(const ms_design *d, const ms_expr *e, ms_diag *dg);
+int ms_freq_expr_check(const ms_design *dsn, const ms_expr *e, ms_diag *dg);
 /* A target's expression reads top-level parameter slot. */
-int ms_target_reads(const ms_design *d, int slot);
+int ms_target_reads(const ms_design *dsn, int slot);
 
 #endif

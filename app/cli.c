@@ -160,7 +160,7 @@ ms_status ms_bad_option(const char *cmd, const char *opt)
 
 /* -D NAME=VALUE: an override of a top-level .param; the value is an
  * expression of the deck's parameters. */
-int ms_parse_define(const char *arg, const ms_design *d, ms_arena *a, ms_diag *dg, ms_override *ov)
+int ms_parse_define(const char *arg, const ms_design *dsn, ms_arena *a, ms_diag *dg, ms_override *ov)
 {
     const char *eq = strchr(arg, '=');
     if (!eq || eq == arg || !eq[1]) {
@@ -168,7 +168,7 @@ int ms_parse_define(const char *arg, const ms_design *d, ms_arena *a, ms_diag *d
         return -1;
     }
     char *name = ms_strlower(a, ms_strndup(a, arg, (size_t)(eq - arg)));
-    ov->slot = ms_scope_find_local(d->global, name);
+    ov->slot = ms_scope_find_local(dsn->global, name);
     if (ov->slot < 0) {
         fprintf(stderr, "msspice: error: -D %s: the deck has no top-level .param '%s'\n", arg, name);
         return -1;

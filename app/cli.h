@@ -37,7 +37,7 @@ ms_status ms_bad_option(const char *cmd, const char *opt);
 /* -D NAME=VALUE: an override of the design's top-level .param NAME, the
  * value an expression of the deck's parameters (kept in a). 0, or -1 after
  * reporting. */
-int ms_parse_define(const char *arg, const ms_design *d, ms_arena *a, ms_diag *dg, ms_override *ov);
+int ms_parse_define(const char *arg, const ms_design *dsn, ms_arena *a, ms_diag *dg, ms_override *ov);
 
 /* s as a gnuplot single-quoted string (' doubled). */
 void ms_gnuplot_quoted(FILE *g, const char *s);

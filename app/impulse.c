@@ -21,10 +21,10 @@ typedef struct ictx {
     ms_status rc;
 } ictx;
 
-static int nunknowns(const ms_design *d, const ms_values *v)
+static int nunknowns(const ms_design *dsn, const ms_values *v)
 {
-    int n = d->nnodes - 1;
-    for (int i = 0; i < d->elems.n; i++) n += v->el[i].type->nbr;
+    int n = dsn->nnodes - 1;
+    for (int i = 0; i < dsn->elems.n; i++) n += v->el[i].type->nbr;
     return n;
 }
 
@@ -87,16 +87,16 @@ static ms_status grid_sink(void *ctx, int i, const ms_values *v, const ms_result
     return MS_OK;
 }
 
-ms_status ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_variants *V, int first, const char *path,
+ms_status ms_write_impulse(const ms_design *dsn, const ms_run *runs, int n, const ms_variants *V, int first, const char *path,
                      int digits, ms_common *cm)
 {
-    ictx c = {d, V, first, digits};
+    ictx c = {dsn, V, first, digits};
     c.dg = cm->d;
-    c.q = ms_xcalloc((size_t)d->nprint + 1, sizeof *c.q);
-    const char **names = ms_xcalloc((size_t)d->nprint + 1, sizeof *names);
-    for (int i = 0; i < d->nprint; i++) {
-        const ms_print *p = d->prints.v[i];
-        const char *name = ms_print_cplx_name(d, p);
+    c.q = ms_xcalloc((size_t)dsn->nprint + 1, sizeof *c.q);
+    const char **names = ms_xcalloc((size_t)dsn->nprint + 1, sizeof *names);
+    for (int i = 0; i < dsn->nprint; i++) {
+        const ms_print *p = dsn->prints.v[i];
+        const char *name = ms_print_cplx_name(dsn, p);
         int seen = !name;
         for (int j = 0; j < c.nq && !seen; j++) seen = !strcmp(names[j], name);
         if (seen) continue;
@@ -120,7 +120,7 @@ ms_status ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const 
         c0.d = &q;
         c0.impulse = 2;
         c0.progress = 0;
-        ms_batch(d, runs, n, 1, NULL, dc_sink, &c, &c0);
+        ms_batch(dsn, runs, n, 1, NULL, dc_sink, &c, &c0);
         ms_diag_free(&q);
     }
     if (!rc && !(c.out = ms_open_out(path))) rc = MS_ERR_INPUT;
@@ -143,7 +143,7 @@ ms_status ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const 
         fputc('\n', c.out);
         ms_common c1 = *cm;
         c1.impulse = 1;
-        rc = ms_batch(d, runs, n, 1, NULL, grid_sink, &c, &c1);
+        rc = ms_batch(dsn, runs, n, 1, NULL, grid_sink, &c, &c1);
         cm->st = c1.st;
         if (!rc) rc = c.rc;
         if (ms_close_out(c.out, path && strcmp(path, "-") ? path : NULL) && !rc) rc = MS_ERR_IO;

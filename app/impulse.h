@@ -8,7 +8,7 @@
 
 /* The variants runs[0..n-1] (the rows V's first + i), written to path.
  * MS_OK, or the status after reporting. */
-ms_status ms_write_impulse(const ms_design *d, const ms_run *runs, int n, const ms_variants *V, int first, const char *path,
+ms_status ms_write_impulse(const ms_design *dsn, const ms_run *runs, int n, const ms_variants *V, int first, const char *path,
                      int digits, ms_common *cm);
 
 #endif

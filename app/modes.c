@@ -80,20 +80,20 @@ static void add_field(fields *fs, double *u, char *name)
 /* The operating deflection shapes at f[0..nf-1] per unit force on the
  * drive set: the modal basis a sweep up to them would have, its response
  * (and static residual) at every DOF. 0, or 2 after reporting. */
-static ms_status ods(fea_model *fm, const double *f, int nf, const char *png, fields *fs, ms_diag *d)
+static ms_status ods(fea_model *fm, const double *f, int nf, const char *png, fields *fs, ms_diag *dg)
 {
     if (fm->no_damping) {
-        ms_error(d, &fm->card.loc, "model '%s': an operating deflection shape needs damping: give zeta=, eta= or "
+        ms_error(dg, &fm->card.loc, "model '%s': an operating deflection shape needs damping: give zeta=, eta= or "
                  "alpha=/beta=", fm->card.name);
         return MS_ERR_INPUT;
     }
     if (!(fm->sys.F > 0)) {
-        ms_error(d, &fm->card.loc, "model '%s': an operating deflection shape needs a drive (drive=)", fm->card.name);
+        ms_error(dg, &fm->card.loc, "model '%s': an operating deflection shape needs a drive (drive=)", fm->card.name);
         return MS_ERR_INPUT;
     }
     double fmax = 0;
     for (int i = 0; i < nf; i++) if (f[i] > fmax) fmax = f[i];
-    if (fea_model_sweep_modes(fm, fmax, d, &fm->card.loc)) return MS_ERR_INPUT;
+    if (fea_model_sweep_modes(fm, fmax, dg, &fm->card.loc)) return MS_ERR_INPUT;
     const fea_system *s = &fm->sys;
     double *wc = ms_xmalloc(sizeof(double) * (size_t)(s->n ? s->n : 1));
     fea_coil_weights(s, wc);
@@ -104,7 +104,7 @@ static ms_status ods(fea_model *fm, const double *f, int nf, const char *png, fi
     for (int i = 0; i < nf && !rc; i++) {
         char err[256];
         if (fea_response_shape(s, &fm->modes, &dmp, f[i], wc, x, err, sizeof err)) {
-            ms_error(d, &fm->card.loc, "model '%s': %s", fm->card.name, err);
+            ms_error(dg, &fm->card.loc, "model '%s': %s", fm->card.name, err);
             rc = MS_ERR_INPUT;
             break;
         }

@@ -8,7 +8,7 @@
 #include "../util/xalloc.h"
 #include "cli.h"
 
-void ms_format_csv_header(ms_buf *b, const ms_design *d, const ms_variants *V)
+void ms_format_csv_header(ms_buf *b, const ms_design *dsn, const ms_variants *V)
 {
     for (int j = 0; j < V->nstep; j++) {
         ms_buf_field(b, V->name[j]);
@@ -16,19 +16,19 @@ void ms_format_csv_header(ms_buf *b, const ms_design *d, const ms_variants *V)
     }
     ms_buf_put(b, "freq", 4);
     int ncols = 0;
-    for (int i = 0; i < d->nprint; i++) ncols += ms_print_width(d->prints.v[i]);
+    for (int i = 0; i < dsn->nprint; i++) ncols += ms_print_width(dsn->prints.v[i]);
     for (int j = 0; j < ncols; j++) {
         ms_buf_putc(b, ',');
-        ms_buf_field(b, ms_print_header(d, j));
+        ms_buf_field(b, ms_print_header(dsn, j));
     }
     ms_buf_putc(b, '\n');
 }
 
-void ms_format_csv_rows(ms_buf *b, const ms_design *d, const ms_variants *V, int i, const ms_values *v,
+void ms_format_csv_rows(ms_buf *b, const ms_design *dsn, const ms_variants *V, int i, const ms_values *v,
                         const ms_result *r, int digits)
 {
     int nprinted = 0;
-    for (int p = 0; p < d->nprint; p++) nprinted += ms_print_width(d->prints.v[p]);
+    for (int p = 0; p < dsn->nprint; p++) nprinted += ms_print_width(dsn->prints.v[p]);
     const double *sv = V->nstep ? V->val + (size_t)i * V->nstep : NULL;
     for (int k = 0; k < r->npts; k++) {
         for (int j = 0; j < V->nstep; j++) {
@@ -45,20 +45,20 @@ void ms_format_csv_rows(ms_buf *b, const ms_design *d, const ms_variants *V, int
     }
 }
 
-void ms_write_raw(FILE *f, const ms_design *d, const ms_values *v, const ms_result *r, const char *label)
+void ms_write_raw(FILE *f, const ms_design *dsn, const ms_values *v, const ms_result *r, const char *label)
 {
     int nb = 0;
-    for (int i = 0; i < d->elems.n; i++) nb += v->el[i].type->nbr;
-    int n = d->nnodes - 1 + nb, nvar = 1 + n;
-    if (label) fprintf(f, "Title: %s (%s)\n", d->title, label);
-    else fprintf(f, "Title: %s\n", d->title);
+    for (int i = 0; i < dsn->elems.n; i++) nb += v->el[i].type->nbr;
+    int n = dsn->nnodes - 1 + nb, nvar = 1 + n;
+    if (label) fprintf(f, "Title: %s (%s)\n", dsn->title, label);
+    else fprintf(f, "Title: %s\n", dsn->title);
     fprintf(f, "Date: \n");
     fprintf(f, "Plotname: AC Analysis\nFlags: complex\n");
     fprintf(f, "No. Variables: %d\nNo. Points: %d\n", nvar, v->sweep.n);
     fprintf(f, "Variables:\n\t0\tfrequency\tfrequency\tgrid=3\n");
     int k = 1;
-    for (int q = 1; q < d->nnodes; q++) fprintf(f, "\t%d\tv(%s)\tvoltage\n", k++, (const char *)d->nodes.v[q]);
-    for (int i = 0; i < d->elems.n; i++) {
+    for (int q = 1; q < dsn->nnodes; q++) fprintf(f, "\t%d\tv(%s)\tvoltage\n", k++, (const char *)dsn->nodes.v[q]);
+    for (int i = 0; i < dsn->elems.n; i++) {
         const ms_elem *e = &v->el[i];
         for (int b = 0; b < e->type->nbr; b++) {
             if (e->type->nbr == 1) fprintf(f, "\t%d\ti(%s)\tcurrent\n", k++, e->name);
@@ -69,25 +69,25 @@ void ms_write_raw(FILE *f, const ms_design *d, const ms_values *v, const ms_resu
     for (int p = 0; p < v->sweep.n; p++) {
         const double complex *x = r->x + (size_t)p * (size_t)n;
         fprintf(f, "%d\t\t%.15e,%.15e\n", p, v->sweep.f[p], 0.0);
-        for (int j = 0; j < d->nnodes - 1; j++) fprintf(f, "\t%.15e,%.15e\n", creal(x[j]), cimag(x[j]));
-        for (int i = 0; i < d->elems.n; i++) {
+        for (int j = 0; j < dsn->nnodes - 1; j++) fprintf(f, "\t%.15e,%.15e\n", creal(x[j]), cimag(x[j]));
+        for (int i = 0; i < dsn->elems.n; i++) {
             const ms_elem *e = &v->el[i];
             for (int b = 0; b < e->type->nbr; b++) fprintf(f, "\t%.15e,%.15e\n", creal(x[e->br[b]]), cimag(x[e->br[b]]));
         }
     }
 }
 
-ms_status ms_write_curves(const ms_design *d, const ms_values *v, const ms_result *r, int zma, const char *path, int digits,
+ms_status ms_write_curves(const ms_design *dsn, const ms_values *v, const ms_result *r, int zma, const char *path, int digits,
                     ms_diag *dg)
 {
     const char *want = zma ? "z(" : "spl(";
-    const ms_print **q = ms_xcalloc((size_t)d->nprint + 1, sizeof *q);
-    const char **names = ms_xcalloc((size_t)d->nprint + 1, sizeof *names);
+    const ms_print **q = ms_xcalloc((size_t)dsn->nprint + 1, sizeof *q);
+    const char **names = ms_xcalloc((size_t)dsn->nprint + 1, sizeof *names);
     int nq = 0;
     ms_status rc = MS_OK;
-    for (int i = 0; i < d->nprint; i++) {
-        const ms_print *p = d->prints.v[i];
-        const char *name = ms_print_cplx_name(d, p);
+    for (int i = 0; i < dsn->nprint; i++) {
+        const ms_print *p = dsn->prints.v[i];
+        const char *name = ms_print_cplx_name(dsn, p);
         if (!name || p->ox || strncmp(name, want, strlen(want))) continue;
         int seen = 0;
         for (int j = 0; j < nq && !seen; j++) seen = !strcmp(names[j], name);
@@ -113,8 +113,8 @@ ms_status ms_write_curves(const ms_design *d, const ms_values *v, const ms_resul
                          names[i]);
                 rc = MS_ERR_INPUT;
             }
-    int n = d->nnodes - 1;
-    for (int i = 0; i < d->elems.n; i++) n += v->el[i].type->nbr;
+    int n = dsn->nnodes - 1;
+    for (int i = 0; i < dsn->elems.n; i++) n += v->el[i].type->nbr;
     double *mag = ms_xmalloc(((size_t)r->npts + 1) * sizeof *mag), *ph = ms_xmalloc(((size_t)r->npts + 1) * sizeof *ph);
     for (int j = 0; !rc && j < nq; j++) {
         for (int k = 0; k < r->npts; k++) {
@@ -134,7 +134,7 @@ ms_status ms_write_curves(const ms_design *d, const ms_values *v, const ms_resul
         FILE *f = ms_open_out(file ? file : path);
         if (!f) { free(file); rc = MS_ERR_INPUT; break; }
         char what[512];
-        snprintf(what, sizeof what, "msspice: %s of %s", names[j], d->title);
+        snprintf(what, sizeof what, "msspice: %s of %s", names[j], dsn->title);
         ms_curve_write(f, zma ? MS_CURVE_ZMA : MS_CURVE_FRD, what, v->sweep.f, mag, ph, r->npts, digits);
         if (ms_close_out(f, file ? file : path && strcmp(path, "-") ? path : NULL)) rc = MS_ERR_IO;
         free(file);

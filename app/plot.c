@@ -107,27 +107,27 @@ static int read_deck(nodes *nd, const char *path)
     ms_loaded L;
     memset(nd, 0, sizeof *nd);
     if (ms_load(&L, path, MS_ELAB_NO_ANALYSIS)) { ms_loaded_free(&L); return -1; }
-    const ms_design *d = L.design;
-    nd->n = d->nnodes;
+    const ms_design *dsn = L.design;
+    nd->n = dsn->nnodes;
     nd->domain = ms_xcalloc((size_t)nd->n, sizeof *nd->domain);
     nd->name = ms_xcalloc((size_t)nd->n, sizeof *nd->name);
-    for (int i = 0; i < nd->n; i++) nd->name[i] = ms_xstrdup(d->nodes.v[i]), nd->domain[i] = -1;
+    for (int i = 0; i < nd->n; i++) nd->name[i] = ms_xstrdup(dsn->nodes.v[i]), nd->domain[i] = -1;
     static const struct { const ms_elem_type *t; int from, to, dom; } seed[] = {
         {&el_cavity, 0, 2, D_ACOU}, {&el_port, 0, 2, D_ACOU}, {&el_tube, 0, 2, D_ACOU}, {&el_slit, 0, 2, D_ACOU},
         {&el_perforate, 0, 2, D_ACOU}, {&el_screen, 0, 2, D_ACOU}, {&el_radiator, 0, 2, D_ACOU},
         {&el_waveguide, 0, 4, D_ACOU}, {&el_driver, 2, 4, D_ACOU}, {&el_transformer, 2, 4, D_ACOU},
         {&el_transformer, 0, 2, D_MECH}, {&el_gyrator, 2, 4, D_MECH}, {&el_zfea, 0, 2, D_MECH},
         {&el_zfea2, 0, 4, D_MECH}};
-    for (int i = 0; i < d->elems.n; i++) {
-        const ms_elem *e = &ms_design_elem(d, i)->e;
+    for (int i = 0; i < dsn->elems.n; i++) {
+        const ms_elem *e = &ms_design_elem(dsn, i)->e;
         for (size_t s = 0; s < sizeof seed / sizeof seed[0]; s++)
             if (e->type == seed[s].t)
                 for (int t = seed[s].from; t < seed[s].to; t++) if (e->node[t] > 0) nd->domain[e->node[t]] = seed[s].dom;
     }
     for (int changed = 1; changed;) {   /* through R, L and C */
         changed = 0;
-        for (int i = 0; i < d->elems.n; i++) {
-            const ms_elem *e = &ms_design_elem(d, i)->e;
+        for (int i = 0; i < dsn->elems.n; i++) {
+            const ms_elem *e = &ms_design_elem(dsn, i)->e;
             if (e->type != &el_resistor && e->type != &el_inductor && e->type != &el_capacitor) continue;
             int a = e->node[0], b = e->node[1];
             if (a > 0 && b > 0 && nd->domain[a] != nd->domain[b]) {
@@ -139,8 +139,8 @@ static int read_deck(nodes *nd, const char *path)
     for (int i = 0; i < nd->n; i++) if (nd->domain[i] < 0) nd->domain[i] = D_ELEC;
     /* a unit current into one node, and no other source: that node's voltage is an impedance */
     int nsrc = 0, node = -1;
-    for (int i = 0; i < d->elems.n; i++) {
-        const ms_delem *de = ms_design_elem(d, i);
+    for (int i = 0; i < dsn->elems.n; i++) {
+        const ms_delem *de = ms_design_elem(dsn, i);
         if (de->e.type != &el_vsource && de->e.type != &el_isource) continue;
         nsrc++;
         double mag = NAN;

@@ -57,10 +57,10 @@ static ms_status sink(void *ctx, int i, const ms_values *v, const ms_result *r)
 }
 
 /* The deck's first printed spl() with its sources. */
-static const ms_print *first_spl(const ms_design *d)
+static const ms_print *first_spl(const ms_design *dsn)
 {
-    for (int i = 0; i < d->nprint; i++) {
-        const ms_print *p = d->prints.v[i];
+    for (int i = 0; i < dsn->nprint; i++) {
+        const ms_print *p = dsn->prints.v[i];
         if (!strncmp(p->col, "spl(", 4) && p->nelem > 0) return p;
     }
     return NULL;
@@ -89,8 +89,8 @@ ms_status ms_cmd_spin(int argc, char **argv)
     ms_loaded L;
     ms_status rc = ms_load(&L, deck, 0);
     if (rc) { ms_loaded_free(&L); return rc; }
-    ms_design *d = L.design;
-    const ms_print *p = first_spl(d);
+    ms_design *dsn = L.design;
+    const ms_print *p = first_spl(dsn);
     if (!p) {
         fprintf(stderr, "%s: error: msspice spin needs a printed spl() naming the sources (spl(woofer, tweeter, r=2))\n",
                 deck);
@@ -103,7 +103,7 @@ ms_status ms_cmd_spin(int argc, char **argv)
     ms_loc *loc = ms_xcalloc((size_t)nargs, sizeof *loc);
     char rarg[64], aarg[32], parg[32];
     snprintf(rarg, sizeof rarg, "r=%s", dist);
-    for (int j = 0; j < ns; j++) args[j] = ms_design_elem(d, p->elems[j])->e.name;
+    for (int j = 0; j < ns; j++) args[j] = ms_design_elem(dsn, p->elems[j])->e.name;
     args[ns] = rarg;
     args[ns + 1] = aarg;
     args[ns + 2] = parg;
@@ -114,8 +114,8 @@ ms_status ms_cmd_spin(int argc, char **argv)
             int deg = 10 * a <= 180 ? 10 * a : 10 * a - 360;
             snprintf(aarg, sizeof aarg, "angle=%d", deg);
             snprintf(parg, sizeof parg, "phi=%d", o ? 90 : 0);
-            if (!(orb[o][a] = ms_print_bind(d, "spl", args, loc, nargs, &p->loc, &L.d))) rc = MS_ERR_INPUT;
-            else ms_print_add(d, orb[o][a], 1);
+            if (!(orb[o][a] = ms_print_bind(dsn, "spl", args, loc, nargs, &p->loc, &L.d))) rc = MS_ERR_INPUT;
+            else ms_print_add(dsn, orb[o][a], 1);
         }
     spinctx x = {.digits = 0};
     ms_common cm;
@@ -124,7 +124,7 @@ ms_status ms_cmd_spin(int argc, char **argv)
     ms_variants V = {0};
     ms_plan P = {0};
     ms_override none[1];
-    if (!rc && ms_step_variants(d, none, 0, &V, &cm)) rc = MS_ERR_INPUT;
+    if (!rc && ms_step_variants(dsn, none, 0, &V, &cm)) rc = MS_ERR_INPUT;
     if (!rc) ms_plan_make(&P, &V, none, 0);
     x.V = &V;
     if (!rc && !(x.out = ms_open_out(outpath))) rc = MS_ERR_INPUT;
@@ -137,7 +137,7 @@ ms_status ms_cmd_spin(int argc, char **argv)
         }
         fputs("freq,spl(on),spl(lw),spl(er),spl(sp),spl(pir),di(sp),di(er),spl(floor),spl(ceiling),spl(front),"
               "spl(side),spl(rear)\n", x.out);
-        rc = ms_batch(d, P.runs, P.n, 0, NULL, sink, &x, &cm);
+        rc = ms_batch(dsn, P.runs, P.n, 0, NULL, sink, &x, &cm);
         if (ms_close_out(x.out, outpath) && !rc) rc = MS_ERR_IO;
     }
     ms_plan_free(&P);

@@ -28,7 +28,7 @@ static const struct { const char *name; size_t off; const char *unit; } rows[] =
 
 /* The twin of each FEA diaphragm, its model analysed once however many
  * elements share it; -1 after an error. */
-static int report_fea(FILE *f, const ms_values *v, int digits, ms_diag *d)
+static int report_fea(FILE *f, const ms_values *v, int digits, ms_diag *dg)
 {
     int n = 0, nm = v->d->models.n;
     fea_twin *tw = ms_xcalloc((size_t)(nm ? nm : 1), sizeof *tw);
@@ -38,7 +38,7 @@ static int report_fea(FILE *f, const ms_values *v, int digits, ms_diag *d)
         if (!(e->type->flags & MS_EF_FEA)) continue;
         int m = ms_design_find_model(v->d, e->sval[0]);   /* model= is the first parameter of both */
         if (m < 0) continue;
-        if (!done[m]) done[m] = ms_twin_of_card(&v->model[m], d, &tw[m]) ? -1 : 1;
+        if (!done[m]) done[m] = ms_twin_of_card(&v->model[m], dg, &tw[m]) ? -1 : 1;
         if (done[m] < 0) { n = -1; break; }
         ms_twin_rows(f, e->name, &tw[m], digits);
         n++;
@@ -48,7 +48,7 @@ static int report_fea(FILE *f, const ms_values *v, int digits, ms_diag *d)
     return n;
 }
 
-static int report(FILE *f, const ms_values *v, int digits, ms_diag *d)
+static int report(FILE *f, const ms_values *v, int digits, ms_diag *dg)
 {
     int n = 0;
     fputs("driver,parameter,value,unit\n", f);
@@ -63,7 +63,7 @@ static int report(FILE *f, const ms_values *v, int digits, ms_diag *d)
         ms_enclosure_report(f, v, e, digits);
         n++;
     }
-    int nf = report_fea(f, v, digits, d);
+    int nf = report_fea(f, v, digits, dg);
     return nf < 0 ? -1 : n + nf;
 }
 

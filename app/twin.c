@@ -2,19 +2,19 @@
 #include <math.h>
 #include <stddef.h>
 
-int ms_twin_of_card(const ms_modelval *card, ms_diag *d, fea_twin *tw)
+int ms_twin_of_card(const ms_modelval *card, ms_diag *dg, fea_twin *tw)
 {
     fea_model fm;
     fea_card fc = {card->name, card->loc, card->n, card->kv};
-    int r = fea_model_configure(&fm, &fc, d) || fea_model_build(&fm, d, &card->loc) ? -1 : 0;
+    int r = fea_model_configure(&fm, &fc, dg) || fea_model_build(&fm, dg, &card->loc) ? -1 : 0;
     /* the first coil-driven mode is normally among the lowest few; a
      * diaphragm with many rocking or split modes below it needs more */
     for (int n = 20; !r; n *= 4) {
-        if (fea_model_modes(&fm, n, 0, d, &card->loc)) { r = -1; break; }
-        r = fea_model_twin(&fm, tw, d, &card->loc);
+        if (fea_model_modes(&fm, n, 0, dg, &card->loc)) { r = -1; break; }
+        r = fea_model_twin(&fm, tw, dg, &card->loc);
         if (r != 1) break;
         if (fm.modes.n < n || n >= 320) {
-            ms_error(d, &card->loc, "model '%s': none of its lowest %d modes moves the drive set", card->name,
+            ms_error(dg, &card->loc, "model '%s': none of its lowest %d modes moves the drive set", card->name,
                      fm.modes.n);
             r = -1;
             break;

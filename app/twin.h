@@ -8,7 +8,7 @@
 
 /* Configures, builds and analyses the card (its lowest modes), then the
  * twin. 0, or -1 after reporting. */
-int ms_twin_of_card(const ms_modelval *card, ms_diag *d, fea_twin *tw);
+int ms_twin_of_card(const ms_modelval *card, ms_diag *dg, fea_twin *tw);
 /* Rows name,parameter,value,unit. */
 void ms_twin_rows(FILE *f, const char *name, const fea_twin *tw, int digits);
 

@@ -19,7 +19,7 @@ typedef struct ms_ahead ms_ahead;
 
 /* A job, run in the worker: its return code (any int), its diagnostics
  * into d, its result as *data (malloc'ed, *n bytes; NULL for none). */
-typedef int (*ms_ahead_fn)(void *arg, ms_diag *d, void **data, size_t *n);
+typedef int (*ms_ahead_fn)(void *arg, ms_diag *dg, void **data, size_t *n);
 
 /* A job's outcome, as the store keeps it. */
 typedef struct ms_ahead_result {

@@ -26,14 +26,14 @@ static int thread_num(void)
 
 /* Variant i evaluated on a worker thread, its diagnostics counted but
  * not printed (an evaluation reads the design only). NULL if it has errors. */
-static ms_values *eval_quiet(const ms_design *d, const ms_run *ru, const ms_common *cm, int *nwarn)
+static ms_values *eval_quiet(const ms_design *dsn, const ms_run *ru, const ms_common *cm, int *nwarn)
 {
     ms_diag q;
     ms_diag_init(&q);
     q.quiet = 1;
     ms_common c = *cm;
     c.d = &q;
-    ms_values *v = ms_design_eval(d, ru->ov, ru->nov, &c);
+    ms_values *v = ms_design_eval(dsn, ru->ov, ru->nov, &c);
     if (q.nerr) ms_values_free(&v);
     if (nwarn) *nwarn = q.nwarn;
     ms_diag_free(&q);
@@ -41,19 +41,19 @@ static ms_values *eval_quiet(const ms_design *d, const ms_run *ru, const ms_comm
 }
 
 /* The first variant with bad values, evaluated again to report them. */
-static ms_status report_bad(const ms_design *d, const ms_run *ru, ms_common *cm)
+static ms_status report_bad(const ms_design *dsn, const ms_run *ru, ms_common *cm)
 {
-    ms_values *v = ms_design_eval(d, ru->ov, ru->nov, cm);
+    ms_values *v = ms_design_eval(dsn, ru->ov, ru->nov, cm);
     ms_values_free(&v);
     if (ru->label) ms_note(cm->d, NULL, "in variant %s", ru->label);
     return MS_ERR_INPUT;
 }
 
-static void check_one(const ms_design *d, const ms_run *runs, int i, const ms_common *cm, int *first_bad,
+static void check_one(const ms_design *dsn, const ms_run *runs, int i, const ms_common *cm, int *first_bad,
                       int *first_warn, int *nwarned)
 {
     int nw = 0;
-    ms_values *v = eval_quiet(d, &runs[i], cm, &nw);
+    ms_values *v = eval_quiet(dsn, &runs[i], cm, &nw);
     if (!v && i < *first_bad) *first_bad = i;
     if (v && nw) { ++*nwarned; if (i < *first_warn) *first_warn = i; }
     ms_values_free(&v);
@@ -63,21 +63,21 @@ static void check_one(const ms_design *d, const ms_run *runs, int i, const ms_co
  * last variant stops the run before the first is computed. A run of one
  * thread enters no OpenMP region: a library call's out of memory unwinds
  * through its frames only (util/xalloc.h). */
-static int check_all(const ms_design *d, const ms_run *runs, int n, ms_common *cm)
+static int check_all(const ms_design *dsn, const ms_run *runs, int n, ms_common *cm)
 {
     int first_bad = n, first_warn = n, nwarned = 0;
     if (ms_common_threads(cm) == 1)
-        for (int i = 0; i < n; i++) check_one(d, runs, i, cm, &first_bad, &first_warn, &nwarned);
+        for (int i = 0; i < n; i++) check_one(dsn, runs, i, cm, &first_bad, &first_warn, &nwarned);
     else {
 #pragma omp parallel for schedule(dynamic, 16) reduction(min : first_bad, first_warn) reduction(+ : nwarned) \
     num_threads(ms_common_threads(cm))
-        for (int i = 0; i < n; i++) check_one(d, runs, i, cm, &first_bad, &first_warn, &nwarned);
+        for (int i = 0; i < n; i++) check_one(dsn, runs, i, cm, &first_bad, &first_warn, &nwarned);
     }
-    if (first_bad < n) return report_bad(d, &runs[first_bad], cm);
+    if (first_bad < n) return report_bad(dsn, &runs[first_bad], cm);
     if (first_warn < n) {
         /* the first variant's warnings, once: the others' would differ only in their values */
         int before = cm->d->nwarn;
-        ms_values *v = ms_design_eval(d, runs[first_warn].ov, runs[first_warn].nov, cm);
+        ms_values *v = ms_design_eval(dsn, runs[first_warn].ov, runs[first_warn].nov, cm);
         ms_values_free(&v);
         if (cm->d->nwarn > before && runs[first_warn].label) {
             char more[64] = "";
@@ -103,7 +103,7 @@ static void solve_ahead(ms_values **vals, int nc, int nt, ms_common *cm, ms_stor
     if (cm->timing) cm->st.t_prep += ms_now() - t0;
 }
 
-void ms_batch_ahead(const ms_design *d, const ms_run *runs, int n, ms_common *cm)
+void ms_batch_ahead(const ms_design *dsn, const ms_run *runs, int n, ms_common *cm)
 {
     int nt = ms_common_threads(cm);
     if (nt < 2 || n < 1) return;
@@ -111,7 +111,7 @@ void ms_batch_ahead(const ms_design *d, const ms_run *runs, int n, ms_common *cm
     if (!cm->store) cm->store = ms_store_new();
     ms_values **vals = ms_xcalloc((size_t)n, sizeof *vals);
 #pragma omp parallel for schedule(dynamic, 8) num_threads(nt)
-    for (int j = 0; j < n; j++) vals[j] = eval_quiet(d, &runs[j], cm, NULL);
+    for (int j = 0; j < n; j++) vals[j] = eval_quiet(dsn, &runs[j], cm, NULL);
     ms_progress_start(&cm->prog, cm->progress, n);
     solve_ahead(vals, n, nt, cm, cm->store);
     ms_progress_end(&cm->prog);
@@ -119,13 +119,13 @@ void ms_batch_ahead(const ms_design *d, const ms_run *runs, int n, ms_common *cm
     ms_free(vals);
 }
 
-static ms_status batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
+static ms_status batch(const ms_design *dsn, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
                        ms_common *cm)
 {
     double t0 = cm->timing ? ms_now() : 0;
     if (!cm->store) cm->store = ms_store_new();   /* before the checks: their area() calls memoise in it */
-    if (n > 1 && check_all(d, runs, n, cm)) return MS_ERR_INPUT;
-    ms_topo *t = ms_topo_build(d, cm);
+    if (n > 1 && check_all(dsn, runs, n, cm)) return MS_ERR_INPUT;
+    ms_topo *t = ms_topo_build(dsn, cm);
     if (!t) return MS_ERR_INPUT;
     if (cm->timing) cm->st.t_eval += ms_now() - t0;
     int nt = ms_common_threads(cm), bs = ms_ac_block_size(cm);
@@ -133,7 +133,7 @@ static ms_status batch(const ms_design *d, const ms_run *runs, int n, int want_x
     ms_ac_work **work = ms_xcalloc((size_t)nt, sizeof *work);
     for (int i = 0; i < nt; i++) work[i] = ms_ac_work_new(t, cm);
     ms_store *store = cm->store;
-    unsigned char *told = ms_xcalloc((size_t)d->portwatch.n + 1, 1);
+    unsigned char *told = ms_xcalloc((size_t)dsn->portwatch.n + 1, 1);
     ms_values **vals = ms_xcalloc(CHUNK, sizeof *vals);
     ms_result *res = ms_xcalloc(CHUNK, sizeof *res);
     ms_progress_start(&cm->prog, cm->progress, n);
@@ -142,16 +142,16 @@ static ms_status batch(const ms_design *d, const ms_run *runs, int n, int want_x
         double ta = cm->timing ? ms_now() : 0;
         if (n > 1) {   /* checked already: evaluated again on the threads, quietly */
             if (nt == 1)
-                for (int j = 0; j < nc; j++) vals[j] = eval_quiet(d, &runs[c0 + j], cm, NULL);
+                for (int j = 0; j < nc; j++) vals[j] = eval_quiet(dsn, &runs[c0 + j], cm, NULL);
             else {
 #pragma omp parallel for schedule(dynamic, 8) num_threads(nt)
-                for (int j = 0; j < nc; j++) vals[j] = eval_quiet(d, &runs[c0 + j], cm, NULL);
+                for (int j = 0; j < nc; j++) vals[j] = eval_quiet(dsn, &runs[c0 + j], cm, NULL);
             }
             for (int j = 0; j < nc && !rc; j++)
-                if (!vals[j]) rc = report_bad(d, &runs[c0 + j], cm);
+                if (!vals[j]) rc = report_bad(dsn, &runs[c0 + j], cm);
         } else {
             int before = cm->d->nerr;
-            vals[0] = ms_design_eval(d, runs[0].ov, runs[0].nov, cm);
+            vals[0] = ms_design_eval(dsn, runs[0].ov, runs[0].nov, cm);
             if (cm->d->nerr != before) rc = MS_ERR_INPUT;
         }
         if (cm->timing) cm->st.t_eval += ms_now() - ta;
@@ -167,7 +167,7 @@ static ms_status batch(const ms_design *d, const ms_run *runs, int n, int want_x
             ms_progress_prep_end(&cm->prog);
             if (cm->timing) cm->st.t_prep += ms_now() - tb;
             ms_topo_attach(t, vals[j]);
-            ms_result_init(&res[j], d, t, vals[j], want_x);
+            ms_result_init(&res[j], dsn, t, vals[j], want_x);
             npiece += (vals[j]->sweep.n + bs - 1) / bs;
             ms_progress_update(&cm->prog);
         }
@@ -245,8 +245,8 @@ static ms_status batch(const ms_design *d, const ms_run *runs, int n, int want_x
     return rc;
 }
 
-ms_status ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
+ms_status ms_batch(const ms_design *dsn, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
                    ms_common *cm)
 {
-    return ms_common_fail(cm, batch(d, runs, n, want_x, pre, sink, ctx, cm));
+    return ms_common_fail(cm, batch(dsn, runs, n, want_x, pre, sink, ctx, cm));
 }

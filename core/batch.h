@@ -28,13 +28,13 @@ typedef ms_status (*ms_sink)(void *ctx, int i, const ms_values *v, const ms_resu
  * build (reported); or the sink's status; kept as the run's (cm->status)
  * too. want_x keeps the unknowns in the results (raw output). pre may be
  * NULL. */
-ms_status ms_batch(const ms_design *d, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
+ms_status ms_batch(const ms_design *dsn, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
                    ms_common *cm);
 /* The FEA models of runs (the first chunk of them), solved ahead in worker
  * processes into the run's store (cm->store) and reported nothing: for a
  * batch that will run them after another (the reference design a ref()
  * measure runs first, alone), so that its models are solved beside the
  * reference's. A run whose values are bad is left to its batch. */
-void ms_batch_ahead(const ms_design *d, const ms_run *runs, int n, ms_common *cm);
+void ms_batch_ahead(const ms_design *dsn, const ms_run *runs, int n, ms_common *cm);
 
 #endif

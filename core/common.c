@@ -8,10 +8,10 @@
 #include <omp.h>
 #endif
 
-void ms_common_init(ms_common *cm, ms_diag *d)
+void ms_common_init(ms_common *cm, ms_diag *dg)
 {
     memset(cm, 0, sizeof *cm);
-    cm->d = d;
+    cm->d = dg;
     cm->st.rcond_min = 1;
 }
 

@@ -52,7 +52,7 @@ typedef struct ms_common {
     ms_progress prog;
 } ms_common;
 
-void ms_common_init(ms_common *cm, ms_diag *d);
+void ms_common_init(ms_common *cm, ms_diag *dg);
 /* The run's thread count: its setting, or OpenMP's default (1 without
  * OpenMP); what its threads and its FEA solver processes number. */
 int ms_common_threads(const ms_common *cm);

@@ -18,23 +18,23 @@
 ms_design *ms_design_new(void)
 {
     ms_arena *a = ms_arena_new();
-    ms_design *d = ms_alloc(a, sizeof *d);
-    d->arena = a;
-    d->title = "";
-    d->params = ms_params_new(a);
-    d->global = ms_scope_new(d->params, NULL);
-    d->acslot = -1;
-    ms_vec_push(a, &d->scopes, d->global);
-    ms_strmap_init(&d->nodemap);
-    ms_strmap_init(&d->elemmap);
-    ms_strmap_init(&d->modelmap);
-    ms_strmap_init(&d->failed);
-    ms_strmap_init(&d->globals);
-    ms_vec_push(a, &d->nodes, "0");
-    ms_vec_push(a, &d->nodelocs, ms_alloc(a, sizeof(ms_loc)));
-    d->nnodes = 1;
-    d->vport = 17;               /* m/s peak: a usual limit against audible port noise */
-    return d;
+    ms_design *dsn = ms_alloc(a, sizeof *dsn);
+    dsn->arena = a;
+    dsn->title = "";
+    dsn->params = ms_params_new(a);
+    dsn->global = ms_scope_new(dsn->params, NULL);
+    dsn->acslot = -1;
+    ms_vec_push(a, &dsn->scopes, dsn->global);
+    ms_strmap_init(&dsn->nodemap);
+    ms_strmap_init(&dsn->elemmap);
+    ms_strmap_init(&dsn->modelmap);
+    ms_strmap_init(&dsn->failed);
+    ms_strmap_init(&dsn->globals);
+    ms_vec_push(a, &dsn->nodes, "0");
+    ms_vec_push(a, &dsn->nodelocs, ms_alloc(a, sizeof(ms_loc)));
+    dsn->nnodes = 1;
+    dsn->vport = 17;               /* m/s peak: a usual limit against audible port noise */
+    return dsn;
 }
 
 void ms_design_free(ms_design **d)
@@ -52,42 +52,42 @@ void ms_design_free(ms_design **d)
 
 static int is_ground(const char *s) { return !strcmp(s, "0") || !strcmp(s, "gnd"); }
 
-int ms_design_find_node(const ms_design *d, const char *name)
+int ms_design_find_node(const ms_design *dsn, const char *name)
 {
     if (is_ground(name)) return 0;
-    return ms_strmap_get(&d->nodemap, name);
+    return ms_strmap_get(&dsn->nodemap, name);
 }
 
-int ms_design_node(ms_design *d, const char *name, const ms_loc *loc)
+int ms_design_node(ms_design *dsn, const char *name, const ms_loc *loc)
 {
-    int k = ms_design_find_node(d, name);
+    int k = ms_design_find_node(dsn, name);
     if (k >= 0) return k;
-    const char *key = ms_strdup(d->arena, name);
-    ms_loc *l = ms_alloc(d->arena, sizeof *l);
+    const char *key = ms_strdup(dsn->arena, name);
+    ms_loc *l = ms_alloc(dsn->arena, sizeof *l);
     if (loc) *l = *loc;
-    ms_vec_push(d->arena, &d->nodes, (void *)key);
-    ms_vec_push(d->arena, &d->nodelocs, l);
-    ms_strmap_put(&d->nodemap, key, d->nnodes);
-    return d->nnodes++;
+    ms_vec_push(dsn->arena, &dsn->nodes, (void *)key);
+    ms_vec_push(dsn->arena, &dsn->nodelocs, l);
+    ms_strmap_put(&dsn->nodemap, key, dsn->nnodes);
+    return dsn->nnodes++;
 }
 
-int ms_design_find_elem(const ms_design *d, const char *name) { return ms_strmap_get(&d->elemmap, name); }
-int ms_design_failed_elem(const ms_design *d, const char *name) { return ms_strmap_get(&d->failed, name) >= 0; }
+int ms_design_find_elem(const ms_design *dsn, const char *name) { return ms_strmap_get(&dsn->elemmap, name); }
+int ms_design_failed_elem(const ms_design *dsn, const char *name) { return ms_strmap_get(&dsn->failed, name) >= 0; }
 
 /* a map, not a scan: every instance of a subcircuit adds its own models,
  * and every element of every instance looks its model up */
-int ms_design_find_model(const ms_design *d, const char *name) { return ms_strmap_get(&d->modelmap, name); }
+int ms_design_find_model(const ms_design *dsn, const char *name) { return ms_strmap_get(&dsn->modelmap, name); }
 
-void ms_design_add_model(ms_design *d, ms_modelcard *m)
+void ms_design_add_model(ms_design *dsn, ms_modelcard *m)
 {
-    if (ms_strmap_get(&d->modelmap, m->name) < 0) ms_strmap_put(&d->modelmap, m->name, d->models.n);
-    ms_vec_push(d->arena, &d->models, m);
+    if (ms_strmap_get(&dsn->modelmap, m->name) < 0) ms_strmap_put(&dsn->modelmap, m->name, dsn->models.n);
+    ms_vec_push(dsn->arena, &dsn->models, m);
 }
 
-ms_delem *ms_design_add_elem(ms_design *d, const ms_elem_type *t, const char *name, ms_loc loc, int *node)
+ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *name, ms_loc loc, int *node)
 {
-    if (ms_strmap_get(&d->elemmap, name) >= 0) return NULL;
-    ms_arena *a = d->arena;
+    if (ms_strmap_get(&dsn->elemmap, name) >= 0) return NULL;
+    ms_arena *a = dsn->arena;
     ms_delem *de = ms_alloc(a, sizeof *de);
     size_t np = (size_t)(ms_type_nparams(t) ? ms_type_nparams(t) : 1);
     de->pv = ms_alloc(a, np * sizeof *de->pv);
@@ -100,73 +100,73 @@ ms_delem *ms_design_add_elem(ms_design *d, const ms_elem_type *t, const char *na
     e->type = t;
     e->name = ms_strdup(a, name);
     e->loc = loc;
-    e->index = d->elems.n;
+    e->index = dsn->elems.n;
     e->nnode = t->nterm;
     e->node = node;
     e->given = de->given;
     e->ploc = de->ploc;
     e->sval = de->sval;
-    ms_strmap_put(&d->elemmap, e->name, d->elems.n);
-    ms_vec_push(a, &d->elems, de);
+    ms_strmap_put(&dsn->elemmap, e->name, dsn->elems.n);
+    ms_vec_push(a, &dsn->elems, de);
     return de;
 }
 
-const ms_expr *ms_design_number_of(const ms_design *d, const ms_expr *e, const ms_scope *s, const char **via, int *slot)
+const ms_expr *ms_design_number_of(const ms_design *dsn, const ms_expr *e, const ms_scope *s, const char **via, int *slot)
 {
     *via = NULL;
     *slot = -1;
     for (int depth = 0; e && e->k == ME_VAR && depth < 16; depth++) {
         if ((*slot = ms_scope_resolve(s, e->name)) < 0) return NULL;
-        *via = ms_params_name(d->params, *slot);
-        e = ms_params_expr(d->params, *slot, &s);
+        *via = ms_params_name(dsn->params, *slot);
+        e = ms_params_expr(dsn->params, *slot, &s);
     }
     return e && e->k == ME_NUM ? e : NULL;
 }
 
-int ms_design_reads(const ms_design *d, int slot)
+int ms_design_reads(const ms_design *dsn, int slot)
 {
-    for (int i = 0; i < d->scopes.n; i++)
-        if (ms_scope_reads(d->scopes.v[i], slot)) return 1;
-    for (int i = 0; i < d->elems.n; i++) {
-        const ms_delem *de = d->elems.v[i];
+    for (int i = 0; i < dsn->scopes.n; i++)
+        if (ms_scope_reads(dsn->scopes.v[i], slot)) return 1;
+    for (int i = 0; i < dsn->elems.n; i++) {
+        const ms_delem *de = dsn->elems.v[i];
         int np = ms_type_nparams(de->e.type);
         for (int id = 0; id < np; id++)
             if (de->pv[id].e && ms_expr_reads(de->pv[id].e, de->pv[id].s, slot)) return 1;
     }
-    for (int i = 0; i < d->models.n; i++) {
-        const ms_modelcard *mc = d->models.v[i];
+    for (int i = 0; i < dsn->models.n; i++) {
+        const ms_modelcard *mc = dsn->models.v[i];
         for (int j = 0; j < mc->n; j++)
             if (mc->pv[j].e && ms_expr_reads(mc->pv[j].e, mc->pv[j].s, slot)) return 1;
     }
-    const ms_optvalue *opt[] = {&d->opt_temp, &d->opt_pressure, &d->opt_rho, &d->opt_c, &d->opt_numdgt,
-                                &d->opt_ctemp, &d->opt_tnom, &d->opt_rshunt, &d->opt_cshunt, &d->opt_rseries,
-                                &d->opt_scale};
+    const ms_optvalue *opt[] = {&dsn->opt_temp, &dsn->opt_pressure, &dsn->opt_rho, &dsn->opt_c, &dsn->opt_numdgt,
+                                &dsn->opt_ctemp, &dsn->opt_tnom, &dsn->opt_rshunt, &dsn->opt_cshunt, &dsn->opt_rseries,
+                                &dsn->opt_scale};
     for (size_t i = 0; i < sizeof opt / sizeof opt[0]; i++)
         if (opt[i]->v.e && ms_expr_reads(opt[i]->v.e, opt[i]->v.s, slot)) return 1;
-    for (int k = 0; k < ms_design_nsweeps(d); k++) {
-        const ms_sweepspec *sw = ms_design_sweep(d, k);
+    for (int k = 0; k < ms_design_nsweeps(dsn); k++) {
+        const ms_sweepspec *sw = ms_design_sweep(dsn, k);
         for (int i = 0; i < sw->nv; i++)
             if (ms_expr_reads(sw->v[i], sw->scope, slot)) return 1;
     }
-    for (int i = 0; i < d->prints.n; i++) {   /* spl(..., angle={ang}): a polar family */
-        const ms_print *p = d->prints.v[i];
+    for (int i = 0; i < dsn->prints.n; i++) {   /* spl(..., angle={ang}): a polar family */
+        const ms_print *p = dsn->prints.v[i];
         for (int k = 0; k < 3 && p->listen_slot >= 0; k++)
-            if (p->listen_e[k] && ms_expr_reads(p->listen_e[k], d->global, slot)) return 1;
+            if (p->listen_e[k] && ms_expr_reads(p->listen_e[k], dsn->global, slot)) return 1;
     }
     return 0;
 }
 
-int ms_design_nsweeps(const ms_design *d) { return d->sweep.given ? 1 + d->more_sweeps.n : 0; }
+int ms_design_nsweeps(const ms_design *dsn) { return dsn->sweep.given ? 1 + dsn->more_sweeps.n : 0; }
 
-const ms_sweepspec *ms_design_sweep(const ms_design *d, int k)
+const ms_sweepspec *ms_design_sweep(const ms_design *dsn, int k)
 {
-    return k == 0 ? &d->sweep : (const ms_sweepspec *)d->more_sweeps.v[k - 1];
+    return k == 0 ? &dsn->sweep : (const ms_sweepspec *)dsn->more_sweeps.v[k - 1];
 }
 
-int ms_design_ncols(const ms_design *d)
+int ms_design_ncols(const ms_design *dsn)
 {
     int n = 0;
-    for (int i = 0; i < d->prints.n; i++) n += ms_print_width(d->prints.v[i]);
+    for (int i = 0; i < dsn->prints.n; i++) n += ms_print_width(dsn->prints.v[i]);
     return n;
 }
 
@@ -179,18 +179,18 @@ static int value(const ms_pvalue *pv, ms_eval *ev, double *out) { return ms_expr
 static int model_call(const void *ctx, ms_eval *ev, const ms_expr *call, double *out)
 {
     const ms_calls *cs = ctx;
-    const ms_design *d = cs->d;
+    const ms_design *dsn = cs->d;
     if (strcmp(call->name, "area")) return 1;
     if (call->nargs != 1 || call->args[0]->k != ME_VAR) {
         ms_error(ev->d, &call->loc, "area() takes the name of a .model card, as area(dia)");
         return -1;
     }
-    int i = ms_design_find_model(d, call->args[0]->name);
+    int i = ms_design_find_model(dsn, call->args[0]->name);
     if (i < 0) {
         ms_error(ev->d, &call->args[0]->loc, "area(): no .model '%s'", call->args[0]->name);
         return -1;
     }
-    const ms_modelcard *mc = d->models.v[i];
+    const ms_modelcard *mc = dsn->models.v[i];
     if (!mc->type->area) {
         ms_error(ev->d, &call->loc, "area(): a %s model has no radiating area", mc->type->name);
         return -1;
@@ -209,7 +209,7 @@ void ms_eval_calls(const ms_calls *c, ms_eval *ev)
 }
 
 /* Range flags of the parameter table. */
-static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *d)
+static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *dg)
 {
     int n = 0;
     for (const ms_param *p = e->type->params; p && p->name; p++) {
@@ -218,7 +218,7 @@ static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *d)
         ms_prule rule = ms_ptable_rule(p, v);
         const char *bad = rule == MS_PR_GT0 ? "must be positive" : rule == MS_PR_GE0 ? "must not be negative"
                         : rule == MS_PR_NZ ? "must not be zero" : NULL;
-        if (bad) { ms_error(d, &e->ploc[p->id], "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
+        if (bad) { ms_error(dg, &e->ploc[p->id], "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
         else if (ms_si_implausible(v, p->lo, p->hi)) {   /* every variant checks: format only when due */
             char owner[160];
             snprintf(owner, sizeof owner, "%s '%s'", e->type->name, e->name);
@@ -226,14 +226,14 @@ static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *d)
             const char *text = texts ? texts[p->id].text : NULL, *trap;
             double tv;
             if (text && !(ms_parse_number(text, &tv, &trap) == 1 && tv == v)) text = NULL;
-            ms_si_plausible_via(d, &e->ploc[p->id], p->name, owner, text, text ? texts[p->id].via : NULL, v, p->unit,
+            ms_si_plausible_via(dg, &e->ploc[p->id], p->name, owner, text, text ? texts[p->id].via : NULL, v, p->unit,
                                 p->lo, p->hi);
         }
     }
     return n;
 }
 
-void ms_eval_medium(const ms_design *d, ms_eval *ev, ms_medium *m, int *numdgt)
+void ms_eval_medium(const ms_design *dsn, ms_eval *ev, ms_medium *m, int *numdgt)
 {
     ms_diag *dg = ev->d;
     double x;
@@ -241,52 +241,52 @@ void ms_eval_medium(const ms_design *d, ms_eval *ev, ms_medium *m, int *numdgt)
     ev->fctx = NULL;
     m->temp = 20.0;
     m->pressure = 101325.0;
-    m->fullspace = d->fullspace;
+    m->fullspace = dsn->fullspace;
     int rho_given = 0, c_given = 0;
     *numdgt = 10;
-    if (d->opt_numdgt.v.e && !value(&d->opt_numdgt.v, ev, &x)) {
-        if (x != floor(x) || x < 1 || x > 17) ms_error(dg, &d->opt_numdgt.loc, "numdgt must be an integer from 1 to 17 (got %g)", x);
+    if (dsn->opt_numdgt.v.e && !value(&dsn->opt_numdgt.v, ev, &x)) {
+        if (x != floor(x) || x < 1 || x > 17) ms_error(dg, &dsn->opt_numdgt.loc, "numdgt must be an integer from 1 to 17 (got %g)", x);
         else *numdgt = (int)x;
     }
-    if (d->opt_temp.v.e && !value(&d->opt_temp.v, ev, &x)) {
-        if (x <= -273.15) ms_error(dg, &d->opt_temp.loc, "temp must be above -273.15 C (got %g)", x);
+    if (dsn->opt_temp.v.e && !value(&dsn->opt_temp.v, ev, &x)) {
+        if (x <= -273.15) ms_error(dg, &dsn->opt_temp.loc, "temp must be above -273.15 C (got %g)", x);
         else m->temp = x;
     }
     /* the circuit's temperatures (R, C, L models): ngspice's .temp, else its .options temp */
     m->ctemp = m->tnom = 27.0;
-    if (d->opt_temp.v.e) m->ctemp = m->temp;
-    if (d->opt_ctemp.v.e && !value(&d->opt_ctemp.v, ev, &x)) {
-        if (x <= -273.15) ms_error(dg, &d->opt_ctemp.loc, ".temp must be above -273.15 C (got %g)", x);
+    if (dsn->opt_temp.v.e) m->ctemp = m->temp;
+    if (dsn->opt_ctemp.v.e && !value(&dsn->opt_ctemp.v, ev, &x)) {
+        if (x <= -273.15) ms_error(dg, &dsn->opt_ctemp.loc, ".temp must be above -273.15 C (got %g)", x);
         else m->ctemp = x;
     }
-    if (d->opt_tnom.v.e && !value(&d->opt_tnom.v, ev, &x)) {
-        if (x <= -273.15) ms_error(dg, &d->opt_tnom.loc, "tnom must be above -273.15 C (got %g)", x);
+    if (dsn->opt_tnom.v.e && !value(&dsn->opt_tnom.v, ev, &x)) {
+        if (x <= -273.15) ms_error(dg, &dsn->opt_tnom.loc, "tnom must be above -273.15 C (got %g)", x);
         else m->tnom = x;
     }
     m->scale = 1;
-    if (d->opt_scale.v.e && !value(&d->opt_scale.v, ev, &x)) {
-        if (!(x > 0)) ms_error(dg, &d->opt_scale.loc, "scale must be positive (got %g)", x);
+    if (dsn->opt_scale.v.e && !value(&dsn->opt_scale.v, ev, &x)) {
+        if (!(x > 0)) ms_error(dg, &dsn->opt_scale.loc, "scale must be positive (got %g)", x);
         else m->scale = x;
     }
-    if (d->opt_pressure.v.e && !value(&d->opt_pressure.v, ev, &x)) {
-        if (x <= 0) ms_error(dg, &d->opt_pressure.loc, "pressure must be positive (got %g)", x);
+    if (dsn->opt_pressure.v.e && !value(&dsn->opt_pressure.v, ev, &x)) {
+        if (x <= 0) ms_error(dg, &dsn->opt_pressure.loc, "pressure must be positive (got %g)", x);
         else {
             m->pressure = x;
-            ms_si_plausible(dg, &d->opt_pressure.loc, "pressure", "the medium", d->opt_pressure.v.text, x, "Pa", 1e3, 1e7);
+            ms_si_plausible(dg, &dsn->opt_pressure.loc, "pressure", "the medium", dsn->opt_pressure.v.text, x, "Pa", 1e3, 1e7);
         }
     }
-    if (d->opt_rho.v.e && !value(&d->opt_rho.v, ev, &x)) {
-        if (x <= 0) ms_error(dg, &d->opt_rho.loc, "rho must be positive (got %g)", x);
+    if (dsn->opt_rho.v.e && !value(&dsn->opt_rho.v, ev, &x)) {
+        if (x <= 0) ms_error(dg, &dsn->opt_rho.loc, "rho must be positive (got %g)", x);
         else {
             m->rho = x; rho_given = 1;
-            ms_si_plausible(dg, &d->opt_rho.loc, "rho", "the medium", d->opt_rho.v.text, x, "kg/m^3", 0.05, 2000);
+            ms_si_plausible(dg, &dsn->opt_rho.loc, "rho", "the medium", dsn->opt_rho.v.text, x, "kg/m^3", 0.05, 2000);
         }
     }
-    if (d->opt_c.v.e && !value(&d->opt_c.v, ev, &x)) {
-        if (x <= 0) ms_error(dg, &d->opt_c.loc, "c must be positive (got %g)", x);
+    if (dsn->opt_c.v.e && !value(&dsn->opt_c.v, ev, &x)) {
+        if (x <= 0) ms_error(dg, &dsn->opt_c.loc, "c must be positive (got %g)", x);
         else {
             m->c = x; c_given = 1;
-            ms_si_plausible(dg, &d->opt_c.loc, "c", "the medium", d->opt_c.v.text, x, "m/s", 50, 2000);
+            ms_si_plausible(dg, &dsn->opt_c.loc, "c", "the medium", dsn->opt_c.v.text, x, "m/s", 50, 2000);
         }
     }
     ms_medium_resolve(m, rho_given, c_given);
@@ -335,34 +335,34 @@ int ms_eval_sweep(const ms_sweepspec *sp, ms_eval *ev, double **f)
     return n;
 }
 
-ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms_common *cm)
+ms_values *ms_design_eval(const ms_design *dsn, const ms_override *ov, int nov, ms_common *cm)
 {
     ms_diag *dg = cm->d;
     int before = dg->nerr;
     ms_values *v = ms_xcalloc(1, sizeof *v);
-    v->d = d;
+    v->d = dsn;
     v->impulse = cm->impulse;
-    int nslot = ms_params_count(d->params), ne = d->elems.n;
+    int nslot = ms_params_count(dsn->params), ne = dsn->elems.n;
     v->param = ms_xcalloc((size_t)nslot, sizeof *v->param);
     v->pstate = ms_xcalloc((size_t)nslot, 1);
     ms_eval ev;
-    ms_eval_init(&ev, d->params, v->param, v->pstate, dg);
-    v->calls = (ms_calls){d, cm->store};
+    ms_eval_init(&ev, dsn->params, v->param, v->pstate, dg);
+    v->calls = (ms_calls){dsn, cm->store};
     ms_eval_calls(&v->calls, &ev);
     for (int i = 0; i < nov; i++) {
-        if (ov[i].e) ms_eval_override(&ev, ov[i].slot, ov[i].e, d->global);
+        if (ov[i].e) ms_eval_override(&ev, ov[i].slot, ov[i].e, dsn->global);
         else ms_eval_fix(&ev, ov[i].slot, ov[i].v);
     }
     /* element storage: values, references, the copies of the templates */
     size_t npv = 0;
-    for (int i = 0; i < ne; i++) npv += (size_t)ms_type_nparams(ms_design_elem(d, i)->e.type);
+    for (int i = 0; i < ne; i++) npv += (size_t)ms_type_nparams(ms_design_elem(dsn, i)->e.type);
     v->pv = ms_xcalloc(npv, sizeof *v->pv);
     v->refs = ms_xcalloc(npv, sizeof *v->refs);
     v->el = ms_xcalloc((size_t)ne, sizeof *v->el);
     double *pv = v->pv;
     ms_elem **refs = v->refs;
     for (int i = 0; i < ne; i++) {
-        const ms_delem *de = d->elems.v[i];
+        const ms_delem *de = dsn->elems.v[i];
         ms_elem *e = &v->el[i];
         *e = de->e;
         int np = ms_type_nparams(e->type);
@@ -378,32 +378,32 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
         refs += np;
     }
     /* in the order the deck reads: options, models, then scopes and elements as expanded, the sweep */
-    ms_eval_medium(d, &ev, &v->med, &v->numdgt);
+    ms_eval_medium(dsn, &ev, &v->med, &v->numdgt);
     int nkv = 0;
-    for (int i = 0; i < d->models.n; i++) nkv += ((ms_modelcard *)d->models.v[i])->n;
-    v->model = ms_xcalloc((size_t)d->models.n, sizeof *v->model);
+    for (int i = 0; i < dsn->models.n; i++) nkv += ((ms_modelcard *)dsn->models.v[i])->n;
+    v->model = ms_xcalloc((size_t)dsn->models.n, sizeof *v->model);
     v->kv = ms_xcalloc((size_t)nkv, sizeof *v->kv);
-    for (int i = 0, k = 0; i < d->models.n; k += ((ms_modelcard *)d->models.v[i])->n, i++)
-        ms_eval_model(d->models.v[i], &ev, v->kv + k, &v->model[i]);
-    for (int i = 0; i < d->order.n; i++) {
-        const ms_evalstep *st = d->order.v[i];
-        if (st->scope >= 0) ms_eval_scope(&ev, d->scopes.v[st->scope]);
-        else ms_eval_elem(d->elems.v[st->elem], &v->el[st->elem], &ev);
+    for (int i = 0, k = 0; i < dsn->models.n; k += ((ms_modelcard *)dsn->models.v[i])->n, i++)
+        ms_eval_model(dsn->models.v[i], &ev, v->kv + k, &v->model[i]);
+    for (int i = 0; i < dsn->order.n; i++) {
+        const ms_evalstep *st = dsn->order.v[i];
+        if (st->scope >= 0) ms_eval_scope(&ev, dsn->scopes.v[st->scope]);
+        else ms_eval_elem(dsn->elems.v[st->elem], &v->el[st->elem], &ev);
     }
-    for (int i = 0; i < d->ifconds.n; i++) {
-        const ms_ifcond *ic = d->ifconds.v[i];
+    for (int i = 0; i < dsn->ifconds.n; i++) {
+        const ms_ifcond *ic = dsn->ifconds.v[i];
         double c;
         if (ms_expr_eval(ic->e, ic->s, &ev, &c) == 0 && (c != 0) != ic->value)
             ms_error(dg, &ic->loc, "this variant's parameters make the condition %s: the elements a .if chooses are "
                      "decided once, by the deck's own values (write the variants as separate decks or elements)",
                      c != 0 ? "true" : "false");
     }
-    if (d->sweep.given) {
+    if (dsn->sweep.given) {
         double k = 1;
-        if (d->acslot >= 0 && ms_eval_slot(&ev, d->acslot, &k) == 0 && k == floor(k) && k >= 1 &&
-            k <= ms_design_nsweeps(d))
+        if (dsn->acslot >= 0 && ms_eval_slot(&ev, dsn->acslot, &k) == 0 && k == floor(k) && k >= 1 &&
+            k <= ms_design_nsweeps(dsn))
             v->ac = (int)k - 1;
-        int n = ms_eval_sweep(ms_design_sweep(d, v->ac), &ev, &v->f);
+        int n = ms_eval_sweep(ms_design_sweep(dsn, v->ac), &ev, &v->f);
         if (n >= 0 && cm->impulse == 2) {   /* the time responses' 0 Hz point */
             ms_free(v->f);
             v->f = ms_xcalloc(1, sizeof *v->f);
@@ -412,10 +412,10 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
             double *g, df;
             int r = ms_impulse_grid(v->f, n, &g, &n, &df);
             if (r < 0) {
-                ms_error(dg, &ms_design_sweep(d, v->ac)->loc, "--impulse: the sweep has no frequency above 0 Hz");
+                ms_error(dg, &ms_design_sweep(dsn, v->ac)->loc, "--impulse: the sweep has no frequency above 0 Hz");
                 n = -1;
             } else {
-                if (r) ms_warning(dg, &ms_design_sweep(d, v->ac)->loc, "--impulse: the band's grid of df = fmin/2 would "
+                if (r) ms_warning(dg, &ms_design_sweep(dsn, v->ac)->loc, "--impulse: the band's grid of df = fmin/2 would "
                                   "exceed %d points; df is %g Hz, a window of %g s", MS_IMPULSE_MAXHALF, df, 1 / df);
                 ms_free(v->f);
                 v->f = g;
@@ -423,19 +423,19 @@ ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms
         }
         if (n >= 0) { v->sweep.n = n; v->sweep.f = v->f; }
     }
-    if (d->nlisten) {
-        v->listen = ms_xcalloc(3 * (size_t)d->nlisten, sizeof *v->listen);
+    if (dsn->nlisten) {
+        v->listen = ms_xcalloc(3 * (size_t)dsn->nlisten, sizeof *v->listen);
         ms_print_eval_listen(v, &ev, dg);
     }
     v->nerr = dg->nerr - before;
     if (!v->nerr && !cm->impulse) {   /* the impulse grid (--impulse) repeats a variant: no second warning */
-        if (!dg->quiet && cm->validity_design != d) {   /* once per element and run (made on the main thread) */
+        if (!dg->quiet && cm->validity_design != dsn) {   /* once per element and run (made on the main thread) */
             ms_free(cm->validity_told);
-            cm->validity_told = ms_xcalloc((size_t)d->elems.n + 1, 1);
-            cm->validity_design = d;
+            cm->validity_told = ms_xcalloc((size_t)dsn->elems.n + 1, 1);
+            cm->validity_design = dsn;
         }
-        ms_check_validity(v, dg, cm->validity_design == d ? cm->validity_told : NULL);
-        ms_check_geometry(v, dg, cm->validity_design == d ? cm->validity_told : NULL);
+        ms_check_validity(v, dg, cm->validity_design == dsn ? cm->validity_told : NULL);
+        ms_check_geometry(v, dg, cm->validity_design == dsn ? cm->validity_told : NULL);
         ms_print_check(v, dg);
     }
     return v;
@@ -478,9 +478,9 @@ void ms_values_free(ms_values **v)
     *v = NULL;
 }
 
-void ms_values_evaluator(const ms_values *v, ms_eval *ev, ms_diag *d)
+void ms_values_evaluator(const ms_values *v, ms_eval *ev, ms_diag *dg)
 {
-    ms_eval_init(ev, v->d->params, NULL, NULL, d);
+    ms_eval_init(ev, v->d->params, NULL, NULL, dg);
     ev->val = v->param;
     ev->state = v->pstate;
     ev->fallback = ms_medium_lookup;
@@ -496,19 +496,19 @@ const ms_modelval *ms_prep_model(const ms_prep *pp, const char *name)
     return i < 0 ? NULL : &pp->v->model[i];
 }
 
-void ms_design_index_nodes(ms_design *d)
+void ms_design_index_nodes(ms_design *dsn)
 {
-    int nn = d->nnodes, ne = d->elems.n;
+    int nn = dsn->nnodes, ne = dsn->elems.n;
     /* pass 0 counts into first[n + 2], pass 1 places at first[n + 1] (the
      * count before node n, then past its last): ascending, each once */
-    int *first = ms_alloc(d->arena, ((size_t)nn + 2) * sizeof *first);
+    int *first = ms_alloc(dsn->arena, ((size_t)nn + 2) * sizeof *first);
     int *last = ms_xmalloc(((size_t)nn + 1) * sizeof *last);
     int *elem = NULL;
     memset(first, 0, ((size_t)nn + 2) * sizeof *first);
     for (int pass = 0; pass < 2; pass++) {
         for (int n = 0; n <= nn; n++) last[n] = -1;
         for (int i = 0; i < ne; i++) {
-            const ms_elem *e = &ms_design_elem(d, i)->e;
+            const ms_elem *e = &ms_design_elem(dsn, i)->e;
             for (int t = 0; t < e->nnode; t++) {
                 int n = e->node[t];
                 if (n <= 0 || n >= nn || last[n] == i) continue;
@@ -519,19 +519,19 @@ void ms_design_index_nodes(ms_design *d)
         }
         if (pass) break;
         for (int n = 2; n <= nn + 1; n++) first[n] += first[n - 1];
-        elem = ms_alloc(d->arena, ((size_t)first[nn + 1] + 1) * sizeof *elem);
+        elem = ms_alloc(dsn->arena, ((size_t)first[nn + 1] + 1) * sizeof *elem);
     }
     ms_free(last);
-    d->node_first = first;
-    d->node_elem = elem;
+    dsn->node_first = first;
+    dsn->node_elem = elem;
 }
 
-const int *ms_design_node_elems(const ms_design *d, int node, int *n)
+const int *ms_design_node_elems(const ms_design *dsn, int node, int *n)
 {
-    assert(d->node_first);   /* made when elaboration ends */
-    if (node <= 0 || node >= d->nnodes) { *n = 0; return d->node_elem; }
-    *n = d->node_first[node + 1] - d->node_first[node];
-    return d->node_elem + d->node_first[node];
+    assert(dsn->node_first);   /* made when elaboration ends */
+    if (node <= 0 || node >= dsn->nnodes) { *n = 0; return dsn->node_elem; }
+    *n = dsn->node_first[node + 1] - dsn->node_first[node];
+    return dsn->node_elem + dsn->node_first[node];
 }
 
 const int *ms_prep_node_elems(const ms_prep *pp, int node, int *n) { return ms_design_node_elems(pp->v->d, node, n); }

@@ -117,38 +117,38 @@ typedef struct ms_ifcond { const ms_expr *e; const ms_scope *s; int value; ms_lo
 
 ms_design *ms_design_new(void);
 void ms_design_free(ms_design **d);
-int  ms_design_node(ms_design *d, const char *name, const ms_loc *loc);   /* finds or adds; "0"/"gnd" = 0 */
-int  ms_design_find_node(const ms_design *d, const char *name);           /* -1 if absent */
-int  ms_design_find_elem(const ms_design *d, const char *name);           /* index or -1 */
+int  ms_design_node(ms_design *dsn, const char *name, const ms_loc *loc);   /* finds or adds; "0"/"gnd" = 0 */
+int  ms_design_find_node(const ms_design *dsn, const char *name);           /* -1 if absent */
+int  ms_design_find_elem(const ms_design *dsn, const char *name);           /* index or -1 */
 /* An element written in the deck whose card was rejected (its error told). */
-int  ms_design_failed_elem(const ms_design *d, const char *name);
-int  ms_design_find_model(const ms_design *d, const char *name);          /* index or -1 */
-void ms_design_add_model(ms_design *d, ms_modelcard *m);
-static inline ms_delem *ms_design_elem(const ms_design *d, int i) { return d->elems.v[i]; }
-static inline int ms_design_nelems(const ms_design *d) { return d->elems.n; }
+int  ms_design_failed_elem(const ms_design *dsn, const char *name);
+int  ms_design_find_model(const ms_design *dsn, const char *name);          /* index or -1 */
+void ms_design_add_model(ms_design *dsn, ms_modelcard *m);
+static inline ms_delem *ms_design_elem(const ms_design *dsn, int i) { return dsn->elems.v[i]; }
+static inline int ms_design_nelems(const ms_design *dsn) { return dsn->elems.n; }
 /* Once the last element is added (elaboration's end): the index of the
  * elements on each node, so that a neighbour is found without walking
  * the design. */
-void ms_design_index_nodes(ms_design *d);
+void ms_design_index_nodes(ms_design *dsn);
 /* The elements with a terminal on node, in ascending index order, each
  * once: *n of them (none on ground, node 0, which every circuit shares). */
-const int *ms_design_node_elems(const ms_design *d, int node, int *n);
+const int *ms_design_node_elems(const ms_design *dsn, int node, int *n);
 /* A new element of type t named name (lower case, hierarchical); its arrays
  * are sized for the type. Returns NULL if the name is taken (not added). */
-ms_delem *ms_design_add_elem(ms_design *d, const ms_elem_type *t, const char *name, ms_loc loc, int *node);
+ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *name, ms_loc loc, int *node);
 /* The number a value written {name} stands for: e itself if a number, or
  * the number that defines parameter name (through further names), with
  * that parameter's name in *via and its slot in *slot (-1: e itself);
  * NULL if it is no such chain. */
-const ms_expr *ms_design_number_of(const ms_design *d, const ms_expr *e, const ms_scope *s, const char **via, int *slot);
+const ms_expr *ms_design_number_of(const ms_design *dsn, const ms_expr *e, const ms_scope *s, const char **via, int *slot);
 /* Some value of the design (a parameter, an element, a model, an option,
  * the sweep) reads parameter `slot`. */
-int ms_design_reads(const ms_design *d, int slot);
+int ms_design_reads(const ms_design *dsn, int slot);
 /* Columns of the result: every output request's columns (printed first). */
-int ms_design_ncols(const ms_design *d);
+int ms_design_ncols(const ms_design *dsn);
 /* The .ac lines: how many, and the k-th (0: the first). */
-int ms_design_nsweeps(const ms_design *d);
-const ms_sweepspec *ms_design_sweep(const ms_design *d, int k);
+int ms_design_nsweeps(const ms_design *dsn);
+const ms_sweepspec *ms_design_sweep(const ms_design *dsn, int k);
 
 /* An override of a parameter: a number, or an expression evaluated in the
  * global scope. */
@@ -187,12 +187,12 @@ struct ms_values {
  * anything reads it). Errors are reported through cm's diagnostics;
  * returns the variant (check ->nerr) or NULL only if nothing could be
  * evaluated. Element checks and model checks run here. */
-ms_values *ms_design_eval(const ms_design *d, const ms_override *ov, int nov, ms_common *cm);
+ms_values *ms_design_eval(const ms_design *dsn, const ms_override *ov, int nov, ms_common *cm);
 /* The pieces of an evaluation, in the order it makes them; elaboration
  * uses them too, to check each piece of a design as soon as it exists (so
  * that errors come out in reading order). Each reports through ev->d and
  * returns the number of errors (the sweep: its point count, or -1). */
-void ms_eval_medium(const ms_design *d, ms_eval *ev, ms_medium *m, int *numdgt);
+void ms_eval_medium(const ms_design *dsn, ms_eval *ev, ms_medium *m, int *numdgt);
 /* The design's functions of .model cards (area(NAME)) for an evaluator; c
  * outlives it. */
 void ms_eval_calls(const ms_calls *c, ms_eval *ev);
@@ -211,7 +211,7 @@ void ms_values_plan(ms_values *v, ms_common *cm, ms_store *store, ms_ahead *a);
 void ms_values_free(ms_values **v);
 /* An evaluator over the variant's parameters, to evaluate further
  * expressions in the design's scopes (step values, measures). */
-void ms_values_evaluator(const ms_values *v, ms_eval *ev, ms_diag *d);
+void ms_values_evaluator(const ms_values *v, ms_eval *ev, ms_diag *dg);
 /* The value of a top-level parameter in this variant (slot from ms_scope_resolve). */
 static inline double ms_values_param(const ms_values *v, int slot) { return v->param[slot]; }
 

@@ -209,7 +209,7 @@ typedef struct ms_elem_type {
      * file=) for the parameters the card leaves out, by parameter id:
      * v[id] (prefilled NaN) and word[id] (a keyword, prefilled NULL). The
      * card's sval, given and ploc as bound. 0, or -1 after reporting. */
-    int (*file_values)(const char *const *sval, const unsigned char *given, const ms_loc *ploc, ms_diag *d,
+    int (*file_values)(const char *const *sval, const unsigned char *given, const ms_loc *ploc, ms_diag *dg,
                        double *v, const char **word);
     /* Validate one variant's values: MS_OK, or MS_ERR_INPUT after
      * reporting each error with ms_error. */

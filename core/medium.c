@@ -21,7 +21,7 @@ void ms_medium_resolve(ms_medium *m, int rho_given, int c_given)
     m->nu = m->eta / m->rho;
 }
 
-int ms_medium_lookup(const void *ctx, const char *name, double *out, const ms_loc *loc, ms_diag *d)
+int ms_medium_lookup(const void *ctx, const char *name, double *out, const ms_loc *loc, ms_diag *dg)
 {
     static const char *const names[] = {"rho", "c", "eta"};
     static const char *const what[] = {"density", "speed of sound", "viscosity"};
@@ -29,7 +29,7 @@ int ms_medium_lookup(const void *ctx, const char *name, double *out, const ms_lo
     for (int i = 0; i < 3; i++) {
         if (strcmp(name, names[i])) continue;
         if (!m) {
-            ms_error(d, loc, "'%s' is the medium's %s, which .options define: .options cannot read it", name, what[i]);
+            ms_error(dg, loc, "'%s' is the medium's %s, which .options define: .options cannot read it", name, what[i]);
             return -1;
         }
         *out = i == 0 ? m->rho : i == 1 ? m->c : m->eta;

@@ -9,6 +9,6 @@ void ms_medium_resolve(ms_medium *m, int rho_given, int c_given);
 /* The medium's values by name in expressions, after the deck's own
  * parameters: rho (kg/m^3), c (m/s), eta (Pa s); m NULL while the
  * .options that define them are evaluated (an error). An ms_eval fallback. */
-int ms_medium_lookup(const void *m, const char *name, double *out, const ms_loc *loc, ms_diag *d);
+int ms_medium_lookup(const void *m, const char *name, double *out, const ms_loc *loc, ms_diag *dg);
 
 #endif

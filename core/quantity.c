@@ -271,23 +271,23 @@ ms_listen ms_print_listen(const ms_print *p, const ms_values *v)
     return (ms_listen){l[0], l[1], l[2]};
 }
 
-void ms_print_listen_expr(ms_design *d, ms_print *p, const struct ms_expr *const e[3])
+void ms_print_listen_expr(ms_design *dsn, ms_print *p, const struct ms_expr *const e[3])
 {
     for (int i = 0; i < 3; i++) p->listen_e[i] = e[i];
-    if (p->listen_slot < 0) p->listen_slot = d->nlisten++;
+    if (p->listen_slot < 0) p->listen_slot = dsn->nlisten++;
 }
 
 int ms_print_eval_listen(ms_values *v, ms_eval *ev, ms_diag *dg)
 {
     int nerr = 0;
-    const ms_design *d = v->d;
-    for (int i = 0; i < d->prints.n; i++) {
-        const ms_print *p = d->prints.v[i];
+    const ms_design *dsn = v->d;
+    for (int i = 0; i < dsn->prints.n; i++) {
+        const ms_print *p = dsn->prints.v[i];
         if (p->listen_slot < 0) continue;
         double *l = v->listen + 3 * p->listen_slot, val[3] = {p->dist, p->angle * 180 / M_PI, p->phi * 180 / M_PI};
         for (int k = 0; k < 3; k++) {
             if (!p->listen_e[k]) continue;
-            if (ms_expr_eval(p->listen_e[k], d->global, ev, &val[k])) { nerr++; continue; }
+            if (ms_expr_eval(p->listen_e[k], dsn->global, ev, &val[k])) { nerr++; continue; }
             static const char *const what[3] = {"the distance must be a positive number (m)",
                                                 "the listening angle is a number of degrees from -180 to 180",
                                                 "the plane of the angle is a number of degrees from -360 to 360"};
@@ -906,7 +906,7 @@ static char *join_args(ms_arena *a, const char *prefix, const char *const *args,
 }
 
 
-ms_print *ms_print_bind(ms_design *d, const char *name, const char *const *args, const ms_loc *argloc, int nargs,
+ms_print *ms_print_bind(ms_design *dsn, const char *name, const char *const *args, const ms_loc *argloc, int nargs,
                         const ms_loc *loc, ms_diag *dg)
 {
     const ms_quantity *q = find_q(name);
@@ -914,37 +914,37 @@ ms_print *ms_print_bind(ms_design *d, const char *name, const char *const *args,
         ms_error(dg, loc, "unknown output quantity '%s'", name);
         return NULL;
     }
-    ms_print *p = ms_alloc(d->arena, sizeof *p);
+    ms_print *p = ms_alloc(dsn->arena, sizeof *p);
     p->loc = *loc;
-    p->col = join_args(d->arena, name, args, nargs);
+    p->col = join_args(dsn->arena, name, args, nargs);
     p->kind = (int)(q - quantities);
     p->part = q->part;
     p->elem = p->elem2 = -1;
     p->listen_slot = -1;
-    if (q->bind(d, p, args, argloc, nargs, dg)) return NULL;
+    if (q->bind(dsn, p, args, argloc, nargs, dg)) return NULL;
     return p;
 }
 
-ms_print *ms_print_bind_gd(ms_design *d, const char *inner, const char *const *args, const ms_loc *argloc, int nargs,
+ms_print *ms_print_bind_gd(ms_design *dsn, const char *inner, const char *const *args, const ms_loc *argloc, int nargs,
                            const ms_loc *loc, ms_diag *dg, int excess)
 {
-    ms_print *in = ms_print_bind(d, inner, args, argloc, nargs, loc, dg);
+    ms_print *in = ms_print_bind(dsn, inner, args, argloc, nargs, loc, dg);
     if (!in) return NULL;
     const char *g = excess ? "egd" : "gd";
     if (in->part == MS_PART_GD || in->part == MS_PART_EGD || quantities[in->kind].real) {
         ms_error(dg, loc, "%s() needs a complex quantity such as v(n), i(x) or spl(r)", g);
         return NULL;
     }
-    ms_print *p = ms_alloc(d->arena, sizeof *p);
+    ms_print *p = ms_alloc(dsn->arena, sizeof *p);
     p->listen_slot = -1;
     p->loc = *loc;
-    p->col = ms_sprintf(d->arena, "%s(%s)", g, in->col);
+    p->col = ms_sprintf(dsn->arena, "%s(%s)", g, in->col);
     p->kind = (int)(find_q(g) - quantities);
     p->part = excess ? MS_PART_EGD : MS_PART_GD;
     p->elem = -1;
     p->inner = in;
     if (excess) {   /* the magnitude beside the phase, for the minimum phase after the sweep */
-        ms_print *m = ms_alloc(d->arena, sizeof *m);
+        ms_print *m = ms_alloc(dsn->arena, sizeof *m);
         *m = *in;
         m->part = MS_PART_MAG;
         if (!in->ox && quantities[in->kind].ncols == 2) {   /* v(), i(): their one-column magnitudes */
@@ -952,19 +952,19 @@ ms_print *ms_print_bind_gd(ms_design *d, const char *inner, const char *const *a
             snprintf(name, sizeof name, "%sm", quantities[in->kind].name);
             m->kind = (int)(find_q(name) - quantities);
         }
-        m->col = ms_sprintf(d->arena, "|%s|", in->col);
-        ms_print_add(d, m, 0);
+        m->col = ms_sprintf(dsn->arena, "|%s|", in->col);
+        ms_print_add(dsn, m, 0);
         p->magcol = m;
     }
     return p;
 }
 
-ms_print *ms_print_expr(ms_design *d, const char *col, const ms_oexpr *e, const ms_loc *loc)
+ms_print *ms_print_expr(ms_design *dsn, const char *col, const ms_oexpr *e, const ms_loc *loc)
 {
-    ms_print *p = ms_alloc(d->arena, sizeof *p);
+    ms_print *p = ms_alloc(dsn->arena, sizeof *p);
     p->listen_slot = -1;
     p->loc = *loc;
-    p->col = ms_strdup(d->arena, col);
+    p->col = ms_strdup(dsn->arena, col);
     p->kind = (int)(find_q("<expr>") - quantities);
     p->part = e->cplx ? MS_PART_CPLX : MS_PART_RE;
     p->elem = -1;
@@ -996,15 +996,15 @@ const char *ms_print_unit(const ms_print *p) { return quantities[p->kind].unit; 
 
 void ms_print_check(const ms_values *v, ms_diag *dg)
 {
-    const ms_design *d = v->d;
+    const ms_design *dsn = v->d;
     ms_sol none = {v, NULL, 0, 0};   /* the probes of values only */
-    for (int i = 0; i < d->prints.n; i++) {
-        const ms_print *p = d->prints.v[i];
+    for (int i = 0; i < dsn->prints.n; i++) {
+        const ms_print *p = dsn->prints.v[i];
         if (quantities[p->kind].bind != bind_spl && quantities[p->kind].bind != bind_splmax) continue;
         for (int j = 0; j < p->nelem; j++) {
             const ms_elem *e = &v->el[p->elems[j]];
             double complex a = 0;
-            if (on_body(ms_design_elem(d, p->elems[j]))) continue;   /* its body's field holds near it */
+            if (on_body(ms_design_elem(dsn, p->elems[j]))) continue;   /* its body's field holds near it */
             double r = ms_print_listen(p, v).dist;
             if (e->type->probe(e, &none, MS_EQ_RADIUS, &a) || !(r < NEAR_RADII * creal(a))) continue;
             /* the low-frequency on-axis pressure of a baffled piston of radius a at r, over the far field's */
@@ -1018,18 +1018,18 @@ void ms_print_check(const ms_values *v, ms_diag *dg)
     }
 }
 
-void ms_print_add(ms_design *d, ms_print *p, int printed)
+void ms_print_add(ms_design *dsn, ms_print *p, int printed)
 {
-    ms_vec_push(d->arena, &d->prints, p);
-    if (p->part == MS_PART_GD) d->ngd++;
+    ms_vec_push(dsn->arena, &dsn->prints, p);
+    if (p->part == MS_PART_GD) dsn->ngd++;
     if (printed) {
         /* printed columns come first: move p before the unprinted ones */
-        for (int i = d->prints.n - 1; i > d->nprint; i--) d->prints.v[i] = d->prints.v[i - 1];
-        d->prints.v[d->nprint++] = p;
+        for (int i = dsn->prints.n - 1; i > dsn->nprint; i--) dsn->prints.v[i] = dsn->prints.v[i - 1];
+        dsn->prints.v[dsn->nprint++] = p;
     }
     int col = 0;
-    for (int i = 0; i < d->prints.n; i++) {
-        ms_print *q = d->prints.v[i];
+    for (int i = 0; i < dsn->prints.n; i++) {
+        ms_print *q = dsn->prints.v[i];
         q->col0 = col;
         col += ms_print_width(q);
     }
@@ -1037,7 +1037,7 @@ void ms_print_add(ms_design *d, ms_print *p, int printed)
 
 int ms_quantity_known(const char *name) { return name[0] != '@' && find_q(name) != NULL; }   /* @: as @name[q] */
 
-const ms_print *ms_print_add_measured(ms_design *d, ms_print *p)
+const ms_print *ms_print_add_measured(ms_design *dsn, ms_print *p)
 {
     if (p->part == MS_PART_CPLX && p->ox) p->part = MS_PART_RE;   /* the real part, as of v() */
     if (p->part == MS_PART_CPLX) {
@@ -1046,37 +1046,37 @@ const ms_print *ms_print_add_measured(ms_design *d, ms_print *p)
         p->kind = (int)(find_q(re) - quantities);
         p->part = MS_PART_RE;
     }
-    for (int i = 0; i < d->prints.n; i++) {
-        const ms_print *q = d->prints.v[i];
+    for (int i = 0; i < dsn->prints.n; i++) {
+        const ms_print *q = dsn->prints.v[i];
         if (q->kind == p->kind && !strcmp(q->col, p->col)) return q;
     }
-    ms_print_add(d, p, 0);
+    ms_print_add(dsn, p, 0);
     return p;
 }
 
-void ms_print_default(ms_design *d)
+void ms_print_default(ms_design *dsn)
 {
-    for (int n = 1; n < d->nnodes; n++) {
-        ms_print *p = ms_alloc(d->arena, sizeof *p);
+    for (int n = 1; n < dsn->nnodes; n++) {
+        ms_print *p = ms_alloc(dsn->arena, sizeof *p);
         p->listen_slot = -1;
-        const char *name = d->nodes.v[n];
-        p->col = join_args(d->arena, "v", &name, 1);
+        const char *name = dsn->nodes.v[n];
+        p->col = join_args(dsn->arena, "v", &name, 1);
         p->kind = 0;
         p->part = MS_PART_CPLX;
         p->n1 = n;
         p->elem = -1;
-        ms_print_add(d, p, 1);
+        ms_print_add(dsn, p, 1);
     }
 }
 
-const char *ms_print_header(const ms_design *d, int col)
+const char *ms_print_header(const ms_design *dsn, int col)
 {
-    for (int i = 0; i < d->nprint; i++) {
-        const ms_print *p = d->prints.v[i];
+    for (int i = 0; i < dsn->nprint; i++) {
+        const ms_print *p = dsn->prints.v[i];
         const ms_quantity *q = &quantities[p->kind];
         int w = ms_print_width(p);
         if (p->ox) {   /* an expression: E, or real(E) and imag(E), each the column ngspice would print for it */
-            if (col < w) return w == 1 ? p->col : ms_sprintf(d->arena, "%s(%s)", col ? "imag" : "real", p->col);
+            if (col < w) return w == 1 ? p->col : ms_sprintf(dsn->arena, "%s(%s)", col ? "imag" : "real", p->col);
             col -= w;
             continue;
         }
@@ -1084,7 +1084,7 @@ const char *ms_print_header(const ms_design *d, int col)
             if (q->ncols == 1) return p->col;
             /* complex: "v(a,b)" -> "vr(a,b)" / "vi(a,b)" */
             const char *paren = strchr(p->col, '(');
-            return ms_sprintf(d->arena, "%.*s%c%s", (int)(paren - p->col), p->col, col ? 'i' : 'r', paren);
+            return ms_sprintf(dsn->arena, "%.*s%c%s", (int)(paren - p->col), p->col, col ? 'i' : 'r', paren);
         }
         col -= w;
     }
@@ -1111,10 +1111,10 @@ static double group_delay(const ms_print *p, const ms_sol *s)
     return -cimag(dq / q);
 }
 
-void ms_print_eval(const ms_design *d, const ms_sol *s, double *row)
+void ms_print_eval(const ms_design *dsn, const ms_sol *s, double *row)
 {
-    for (int i = 0; i < d->prints.n; i++) {
-        const ms_print *p = d->prints.v[i];
+    for (int i = 0; i < dsn->prints.n; i++) {
+        const ms_print *p = dsn->prints.v[i];
         double complex v = ms_print_value(p, s);
         if (p->part == MS_PART_GD && s->dx) v = group_delay(p, s);   /* else the phase, for ms_print_post */
         *row++ = creal(v);
@@ -1159,12 +1159,12 @@ static void delay_of(const ms_sweep *sw, const double *ph, int npts, double *g)
  * egd columns: the same of the phase less the minimum phase of the
  * magnitude over the sweep (util/minphase.h, the sweep's ends continued
  * with their slopes), on a sweep of rising positive frequencies (else NaN). */
-void ms_print_post(const ms_design *d, const ms_sweep *sw, double *val, int npts, int phases)
+void ms_print_post(const ms_design *dsn, const ms_sweep *sw, double *val, int npts, int phases)
 {
-    int ncols = ms_design_ncols(d);
+    int ncols = ms_design_ncols(dsn);
     double *ph = NULL, *g = NULL, *lm = NULL, *mp = NULL;
-    for (int i = 0; i < d->prints.n; i++) {
-        const ms_print *p = d->prints.v[i];
+    for (int i = 0; i < dsn->prints.n; i++) {
+        const ms_print *p = dsn->prints.v[i];
         if (p->part != MS_PART_EGD && (p->part != MS_PART_GD || !phases)) continue;
         if (!ph) {
             size_t n = (size_t)(npts ? npts : 1);
@@ -1194,7 +1194,7 @@ static const ms_quantity *family(const ms_print *p)
     return q;
 }
 
-const char *ms_print_cplx_name(const ms_design *d, const ms_print *p)
+const char *ms_print_cplx_name(const ms_design *dsn, const ms_print *p)
 {
     if (p->ox) return p->ox->cplx ? p->col : NULL;
     const ms_quantity *q = family(p);
@@ -1202,7 +1202,7 @@ const char *ms_print_cplx_name(const ms_design *d, const ms_print *p)
     const char *paren = strchr(p->col, '(');
     const char *name = q->value == value_v ? "v" : q->value == value_i ? "i" : q->value == value_z ? "z"
                      : q->value == value_spl ? "spl" : q->name;
-    return ms_sprintf(d->arena, "%s%s", name, paren ? paren : "");
+    return ms_sprintf(dsn->arena, "%s%s", name, paren ? paren : "");
 }
 
 double complex ms_print_cplx(const ms_print *p, const ms_sol *s) { return quantities[p->kind].value(p, s); }

@@ -64,12 +64,12 @@ struct ms_print {
 
 /* Bind "name(args)" (arguments lower case) to the design's nodes and
  * elements. Returns the quantity (not yet a column) or NULL (reported). */
-ms_print *ms_print_bind(ms_design *d, const char *name, const char *const *args, const ms_loc *argloc, int nargs,
+ms_print *ms_print_bind(ms_design *dsn, const char *name, const char *const *args, const ms_loc *argloc, int nargs,
                         const ms_loc *loc, ms_diag *dg);
 /* gd(inner(args)): group delay of a complex quantity; egd (excess 1):
  * its excess group delay, the group delay of its phase less the minimum
  * phase of its magnitude. */
-ms_print *ms_print_bind_gd(ms_design *d, const char *inner, const char *const *args, const ms_loc *argloc,
+ms_print *ms_print_bind_gd(ms_design *dsn, const char *inner, const char *const *args, const ms_loc *argloc,
                            int nargs, const ms_loc *loc, ms_diag *dg, int excess);
 /* The function of an output expression of that name: its index, and
  * whether its value is real whatever its argument's (mag, db, ph, real,
@@ -79,21 +79,21 @@ int ms_oexpr_func(const char *name, int *real);
 /* A quantity whose value is the expression e (complex if e->cplx), its
  * column named col: one column for a real value, two for a complex one
  * (real(col), imag(col)). */
-ms_print *ms_print_expr(ms_design *d, const char *col, const ms_oexpr *e, const ms_loc *loc);
+ms_print *ms_print_expr(ms_design *dsn, const char *col, const ms_oexpr *e, const ms_loc *loc);
 /* A quantity's value as it prints: the complex value, or its part (dB,
  * magnitude, phase, ...) as a real number. */
 double complex ms_print_value(const ms_print *p, const ms_sol *s);
 /* Make a bound quantity a column of the result: printed (before every
  * unprinted one) or not (a quantity for measures). */
-void ms_print_add(ms_design *d, ms_print *p, int printed);
+void ms_print_add(ms_design *dsn, ms_print *p, int printed);
 /* A quantity for measures: one real column (v() and i() give their real
  * part, as in ngspice's .meas), shared with an equal one already there.
  * Returns the column's quantity. */
-const ms_print *ms_print_add_measured(ms_design *d, ms_print *p);
+const ms_print *ms_print_add_measured(ms_design *dsn, ms_print *p);
 /* name( starts an output quantity (v, vdb, spl, ...). */
 int ms_quantity_known(const char *name);
 /* Default output when nothing is printed: vr/vi of every node. */
-void ms_print_default(ms_design *d);
+void ms_print_default(ms_design *dsn);
 /* A variant's checks of its quantities' arguments against its values: a
  * listening distance in the near field of a radiator (under 2 radii) is a
  * warning. */
@@ -103,18 +103,18 @@ const char *ms_print_unit(const ms_print *p);
 /* Columns a quantity takes (2 for complex v()/i()). */
 int ms_print_width(const ms_print *p);
 /* Header of printed column col (0-based, freq not counted), in the arena. */
-const char *ms_print_header(const ms_design *d, int col);
+const char *ms_print_header(const ms_design *dsn, int col);
 /* Evaluate every column at a solved point into row[ms_design_ncols]. */
-void ms_print_eval(const ms_design *d, const ms_sol *s, double *row);
+void ms_print_eval(const ms_design *dsn, const ms_sol *s, double *row);
 /* After the sweep: turn egd columns (phase) into excess group delay, and
  * with phases gd columns (phase, where an element gave no frequency
  * derivative) into group delay. */
-void ms_print_post(const ms_design *d, const ms_sweep *sw, double *val, int npts, int phases);
+void ms_print_post(const ms_design *dsn, const ms_sweep *sw, double *val, int npts, int phases);
 /* A printed quantity's complex value, for time responses: its name there
  * (v(a) for vdb(a), vp(a), ...; i(x), z(v1), spl(...) as the pressure, an
  * output expression's column) in *name, NULL (and 0) for one with no
  * complex value (eta, pin, lw, swl, gd, a real expression, ...). */
-const char *ms_print_cplx_name(const ms_design *d, const ms_print *p);
+const char *ms_print_cplx_name(const ms_design *dsn, const ms_print *p);
 double complex ms_print_cplx(const ms_print *p, const ms_sol *s);
 /* The listening geometry of a quantity in a variant: distance (m), angle
  * and plane (rad): its numbers, or its expressions' values there. */
@@ -122,7 +122,7 @@ typedef struct ms_listen { double dist, angle, phi; } ms_listen;
 ms_listen ms_print_listen(const ms_print *p, const ms_values *v);
 /* After binding: the parse of each {expression} of p's r=, angle=, phi=
  * (listen_text), which gives p a listen slot of the design. */
-void ms_print_listen_expr(ms_design *d, ms_print *p, const struct ms_expr *const e[3]);
+void ms_print_listen_expr(ms_design *dsn, ms_print *p, const struct ms_expr *const e[3]);
 /* A variant's values of every quantity's expressions (into v->listen):
  * the errors (a distance not positive, an angle out of range, a point
  * behind the baffle of a flow in half space), reported. */

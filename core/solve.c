@@ -24,10 +24,10 @@ struct ms_ac_work {
     ms_stats st_;                /* this work's share of the statistics */
 };
 
-void ms_result_init(ms_result *r, const ms_design *d, const ms_topo *t, const ms_values *v, int want_x)
+void ms_result_init(ms_result *r, const ms_design *dsn, const ms_topo *t, const ms_values *v, int want_x)
 {
     r->npts = v->sweep.n;
-    r->ncols = ms_design_ncols(d);
+    r->ncols = ms_design_ncols(dsn);
     r->nfail = 0;
     r->noderiv = -1;
     size_t np = (size_t)(r->npts ? r->npts : 1), nv = np * (size_t)(r->ncols ? r->ncols : 1);
@@ -331,7 +331,7 @@ static void where_name(const ms_values *v, int u, char *buf, size_t cap)
 }
 
 /* The peak air speed in each port against .options vport: once per port and run. */
-static void port_speed(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d, unsigned char *told)
+static void port_speed(const ms_values *v, const ms_result *r, const char *variant, ms_diag *dg, unsigned char *told)
 {
     const ms_design *ds = v->d;
     for (int j = 0; j < ds->portwatch.n; j++) {
@@ -345,19 +345,19 @@ static void port_speed(const ms_values *v, const ms_result *r, const char *varia
         }
         if (at < 0 || !(M_SQRT2 * m > ds->vport)) continue;
         const ms_elem *e = &v->el[p->elem];
-        ms_warning(d, &e->loc, "port '%s': the air speed reaches %.3g m/s peak at %.6g Hz%s%s, above vport=%g m/s, "
+        ms_warning(dg, &e->loc, "port '%s': the air speed reaches %.3g m/s peak at %.6g Hz%s%s, above vport=%g m/s, "
                    "where ports are heard (chuffing): a larger port area, or a lower drive", e->name, M_SQRT2 * m,
                    v->sweep.f[at], variant ? " in variant " : "", variant ? variant : "", ds->vport);
         if (told) told[j] = 1;
     }
 }
 
-void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d, unsigned char *told)
+void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *dg, unsigned char *told)
 {
-    port_speed(v, r, variant, d, told);
+    port_speed(v, r, variant, dg, told);
     if (r->noderiv >= 0) {   /* once a run: the message is the same for every variant */
         const ms_elem *e = &v->el[r->noderiv];
-        ms_warning(d, &e->loc, "%s '%s' gives no frequency derivative (its values are a table of the sweep's points): "
+        ms_warning(dg, &e->loc, "%s '%s' gives no frequency derivative (its values are a table of the sweep's points): "
                    "the group delays gd() of this deck come from neighbouring points of the sweep and depend on its "
                    "spacing, not exact", e->type->name, e->name);
     }
@@ -368,24 +368,24 @@ void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, m
         double f = v->sweep.f[k];
         if ((r->flag[k] & MS_PT_DC) && ++nfail <= 5) {
             const ms_elem *e = &v->el[r->where[k]];
-            ms_error(d, &e->loc, "%s '%s' has no finite value at 0 Hz%s%s: its impedance is singular at DC (start the "
+            ms_error(dg, &e->loc, "%s '%s' has no finite value at 0 Hz%s%s: its impedance is singular at DC (start the "
                      "sweep above 0 Hz)", e->type->name, e->name, in, vn);
         } else if ((r->flag[k] & MS_PT_SINGULAR) && ++nfail <= 5)
-            ms_error(d, loc, "singular matrix at %.6g Hz%s%s: no solution printed for this point", f, in, vn);
+            ms_error(dg, loc, "singular matrix at %.6g Hz%s%s: no solution printed for this point", f, in, vn);
         char at[160];
         if ((r->flag[k] & MS_PT_NEARSING) && ++nnear <= 5) {
             where_name(v, r->where[k], at, sizeof at);
-            ms_warning(d, loc, "matrix is nearly singular at %.6g Hz%s%s (rcond %.2g%s): results there are unreliable",
+            ms_warning(dg, loc, "matrix is nearly singular at %.6g Hz%s%s (rcond %.2g%s): results there are unreliable",
                        f, in, vn, r->rcond[k], at);
         }
         if ((r->flag[k] & MS_PT_INACCURATE) && !(r->flag[k] & MS_PT_SINGULAR) && ++ninacc <= 5) {
             where_name(v, (r->flag[k] & MS_PT_NEARSING) ? -1 : r->where[k], at, sizeof at);
-            ms_warning(d, loc, "inaccurate solution at %.6g Hz%s%s (backward error %.2g%s)", f, in, vn, r->berr[k], at);
+            ms_warning(dg, loc, "inaccurate solution at %.6g Hz%s%s (backward error %.2g%s)", f, in, vn, r->berr[k], at);
         }
     }
-    if (nfail > 5) ms_error(d, loc, "%d more singular points%s%s", nfail - 5, in, vn);
-    if (nnear > 5) ms_warning(d, loc, "%d more nearly singular points%s%s", nnear - 5, in, vn);
-    if (ninacc > 5) ms_warning(d, loc, "%d more inaccurate points%s%s", ninacc - 5, in, vn);
+    if (nfail > 5) ms_error(dg, loc, "%d more singular points%s%s", nfail - 5, in, vn);
+    if (nnear > 5) ms_warning(dg, loc, "%d more nearly singular points%s%s", nnear - 5, in, vn);
+    if (ninacc > 5) ms_warning(dg, loc, "%d more inaccurate points%s%s", ninacc - 5, in, vn);
 }
 
 int ms_ac_block_size(const ms_common *cm)

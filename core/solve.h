@@ -38,7 +38,7 @@ typedef struct ms_result {
 
 /* Sizes r for the variant (with room for the unknowns if want_x); r is
  * zeroed or a result used before, whose arrays are reused when large enough. */
-void ms_result_init(ms_result *r, const ms_design *d, const ms_topo *t, const ms_values *v, int want_x);
+void ms_result_init(ms_result *r, const ms_design *dsn, const ms_topo *t, const ms_values *v, int want_x);
 void ms_result_free(ms_result *r);
 
 /* A thread's scratch: the value arrays, right-hand side, KLU numeric. */
@@ -57,7 +57,7 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
 void ms_ac_finish(const ms_values *v, ms_result *r);
 /* told: per port of the design, whether its air-speed warning was given in
  * this run (a stepped run warns once per port); NULL: always. */
-void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *d, unsigned char *told);
+void ms_ac_report(const ms_values *v, const ms_result *r, const char *variant, ms_diag *dg, unsigned char *told);
 
 /* The whole sweep of one variant, blocks on OpenMP threads. 0 or -1. */
 int ms_ac_solve(const ms_topo *t, ms_values *v, ms_result *r, int want_x, ms_common *cm);

@@ -19,6 +19,6 @@ typedef struct ms_sweepspec {
 
 /* Frequencies from the evaluated values v[nv]. Returns the point count (f
  * malloc'ed), or -1 after reporting the error at the card's locations. */
-int ms_sweep_points(const ms_sweepspec *sp, const double *v, double **f, ms_diag *d);
+int ms_sweep_points(const ms_sweepspec *sp, const double *v, double **f, ms_diag *dg);
 
 #endif

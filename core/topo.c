@@ -215,11 +215,11 @@ static int check(const ms_design *c, ms_diag *dg)
     return nerr;
 }
 
-ms_topo *ms_topo_build(const ms_design *d, ms_common *cm)
+ms_topo *ms_topo_build(const ms_design *dsn, ms_common *cm)
 {
-    if (check(d, cm->d)) return NULL;
-    check_dangling(d, cm->d);
-    int ne = d->elems.n;
+    if (check(dsn, cm->d)) return NULL;
+    check_dangling(dsn, cm->d);
+    int ne = dsn->elems.n;
     ms_topo *t = ms_xcalloc(1, sizeof *t);
     t->broff = ms_xmalloc(((size_t)ne + 1) * sizeof(int));
     t->slotoff = ms_xmalloc(((size_t)ne + 1) * sizeof(int));
@@ -229,25 +229,25 @@ ms_topo *ms_topo_build(const ms_design *d, ms_common *cm)
     for (int i = 0; i < ne; i++) {
         t->broff[i] = nb;
         t->slotoff[i] = ns;
-        nb += ms_design_elem(d, i)->e.type->nbr;
-        ns += ms_design_elem(d, i)->e.type->nslot;
+        nb += ms_design_elem(dsn, i)->e.type->nbr;
+        ns += ms_design_elem(dsn, i)->e.type->nslot;
     }
     t->broff[ne] = nb;
     t->slotoff[ne] = ns;
     t->nbranch = nb;
-    t->n = d->nnodes - 1 + nb;
+    t->n = dsn->nnodes - 1 + nb;
     t->br = ms_xmalloc(((size_t)nb + 1) * sizeof(int));
     t->slot = ms_xmalloc(((size_t)ns + GUARD) * sizeof(int));
-    assert(d->nnodes >= 1);   /* ground is node 0 */
-    for (int b = 0; b < nb; b++) t->br[b] = d->nnodes - 1 + b;
+    assert(dsn->nnodes >= 1);   /* ground is node 0 */
+    for (int b = 0; b < nb; b++) t->br[b] = dsn->nnodes - 1 + b;
     for (int i = 0; i < ns + GUARD; i++) t->slot[i] = UNSET;
     /* setup on copies of the templates whose references point to each other */
     ms_elem *el = ms_xcalloc((size_t)(ne ? ne : 1), sizeof *el);
     size_t nref = 0;
-    for (int i = 0; i < ne; i++) nref += (size_t)ms_type_nparams(ms_design_elem(d, i)->e.type);
+    for (int i = 0; i < ne; i++) nref += (size_t)ms_type_nparams(ms_design_elem(dsn, i)->e.type);
     ms_elem **refs = ms_xcalloc(nref + 1, sizeof *refs), **r = refs;
     for (int i = 0; i < ne; i++) {
-        const ms_delem *de = ms_design_elem(d, i);
+        const ms_delem *de = ms_design_elem(dsn, i);
         el[i] = de->e;
         el[i].br = t->br + t->broff[i];
         el[i].slot = t->slot + t->slotoff[i];

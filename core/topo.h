@@ -20,7 +20,7 @@ typedef struct ms_topo {
 } ms_topo;
 
 /* Checks, numbers, reserves and analyses. NULL after reporting errors. */
-ms_topo *ms_topo_build(const ms_design *d, ms_common *cm);
+ms_topo *ms_topo_build(const ms_design *dsn, ms_common *cm);
 /* Points the variant's elements at the topology's branches and slots. */
 void ms_topo_attach(const ms_topo *t, ms_values *v);
 void ms_topo_free(ms_topo **t);

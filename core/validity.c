@@ -72,14 +72,14 @@ static void range(const ms_validity *c, char *buf, size_t cap)
 
 void ms_check_validity(const ms_values *v, ms_diag *dg, unsigned char *told)
 {
-    const ms_design *d = v->d;
-    if (d->validity == 2) return;
+    const ms_design *dsn = v->d;
+    if (dsn->validity == 2) return;
     double fmin = INFINITY, fmax = -INFINITY;
     for (int k = 0; k < v->sweep.n; k++) {
         if (v->sweep.f[k] < fmin) fmin = v->sweep.f[k];
         if (v->sweep.f[k] > fmax) fmax = v->sweep.f[k];
     }
-    for (int i = 0; i < d->elems.n; i++) {
+    for (int i = 0; i < dsn->elems.n; i++) {
         const ms_elem *e = &v->el[i];
         if (!e->type->validity || (told && (told[i] & 1))) continue;
         ms_validity c[e->type->nvalid + 8];   /* room for a type that writes more than it declares */
@@ -102,7 +102,7 @@ void ms_check_validity(const ms_values *v, ms_diag *dg, unsigned char *told)
             if (o) snprintf(with, sizeof with, ", its resonance with %s '%s'", o->type->name, o->name);
             if (fw > 0 && c[j].fres > 0 && c[j].fres < MS_RES_FACTOR * fw && c[j].fres >= fmin && c[j].fres <= fmax) {
                 /* a resonance the model leaves out, where the element still radiates */
-                (d->validity ? ms_note : ms_warning)(dg, &e->loc, "%s '%s': %s, and it lies under %d times its working "
+                (dsn->validity ? ms_note : ms_warning)(dg, &e->loc, "%s '%s': %s, and it lies under %d times its working "
                                                      "frequency, %.4g Hz%s, where it is heard; %s, which holds %s",
                                                      e->type->name, e->name, c[j].why, MS_RES_FACTOR, fw, with,
                                                      c[j].what, r);
@@ -113,7 +113,7 @@ void ms_check_validity(const ms_values *v, ms_diag *dg, unsigned char *told)
             if (fw > 0 && ((fw < c[j].flo && fmax >= fw && fmin <= c[j].flo) ||
                            (fw > c[j].fhi && fmin <= fw && fmax >= c[j].fhi))) {
                 /* where the element works, its model does not hold: likely wrong numbers */
-                (d->validity ? ms_note : ms_warning)(dg, &e->loc, "%s '%s': %s, which holds %s, but it works at %.4g "
+                (dsn->validity ? ms_note : ms_warning)(dg, &e->loc, "%s '%s': %s, which holds %s, but it works at %.4g "
                                                      "Hz%s: %s", e->type->name, e->name, c[j].what, r, fw, with,
                                                      c[j].why[0] ? c[j].why : "the model is wrong where it matters");
                 said = 1;

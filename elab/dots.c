@@ -18,7 +18,7 @@ static const ms_dot *lookup(const char *name)
     return NULL;
 }
 
-void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d, int (*active)(void *, const nl_card *),
+void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *dg, int (*active)(void *, const nl_card *),
                   void *ctx)
 {
     if (phase == MS_DOT_BEFORE_ELEMENTS)   /* the names the top level's cards define, before anything reads them */
@@ -32,13 +32,13 @@ void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d, int (
             const nl_dotref *r = k->dots.v[i];
             const ms_dot *e = lookup(r->c->dot);
             int top = r->in == &k->top;   /* the .if blocks of a subcircuit body are the instances' to decide */
-            if (!e) ms_error(d, &r->c->loc, "unknown dot command '%s'", r->c->dot);
+            if (!e) ms_error(dg, &r->c->loc, "unknown dot command '%s'", r->c->dot);
             else if (!top && r->c->ifb && e->in_subckt != MS_DOT_PER_INSTANCE)
-                ms_error(d, &r->c->loc, "'%s' inside a .if block of a subcircuit is not supported", r->c->dot);
+                ms_error(dg, &r->c->loc, "'%s' inside a .if block of a subcircuit is not supported", r->c->dot);
             else if (top && !active(ctx, r->c)) continue;
-            else if (e->phase == MS_DOT_FIRST) { if (e->read) e->read(dsn, r->c, d); }
+            else if (e->phase == MS_DOT_FIRST) { if (e->read) e->read(dsn, r->c, dg); }
             else if (!top && !e->in_subckt)
-                ms_error(d, &r->c->loc, "'%s' is not allowed inside .subckt", r->c->dot);
+                ms_error(dg, &r->c->loc, "'%s' is not allowed inside .subckt", r->c->dot);
         }
     int maxorder = 0;
     for (int i = 0; registry[i]; i++)
@@ -49,12 +49,12 @@ void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d, int (
             const ms_dot *e = lookup(r->c->dot);
             if (e && e->phase == phase && e->order == order && e->read && (r->in == &k->top || e->in_subckt == 1) &&
                 (r->in != &k->top || active(ctx, r->c)))
-                e->read(dsn, r->c, d);
+                e->read(dsn, r->c, dg);
         }
     for (int i = 0; registry[i]; i++) {
         const ms_dot *e = registry[i];
         int first = 1;   /* aliases share their finish: run it once */
         for (int j = 0; j < i; j++) first &= registry[j]->finish != e->finish;
-        if (e->phase == phase && e->finish && first) e->finish(dsn, d);
+        if (e->phase == phase && e->finish && first) e->finish(dsn, dg);
     }
 }

@@ -8,7 +8,7 @@
  * place are reported, in the order written); then each entry of the phase,
  * by its order, as written; then the phase's finish checks. Cards inside
  * .if blocks are read when active(ctx, card) says so. */
-void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *d, int (*active)(void *, const nl_card *),
+void ms_dots_read(const nl_deck *k, ms_design *dsn, int phase, ms_diag *dg, int (*active)(void *, const nl_card *),
                   void *ctx);
 
 #endif

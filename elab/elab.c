@@ -975,21 +975,21 @@ static const char *article(const char *noun) { return strchr("aeiou", noun[0]) ?
 
 static void resolve_refs(elab *x)
 {
-    ms_design *d = x->d;
-    for (int i = 0; i < d->elems.n; i++) {
-        ms_delem *de = ms_design_elem(d, i);
+    ms_design *dsn = x->d;
+    for (int i = 0; i < dsn->elems.n; i++) {
+        ms_delem *de = ms_design_elem(dsn, i);
         const ms_elem *e = &de->e;
         for (const ms_param *p = e->type->params; p && p->name; p++) {
             if (!de->given[p->id]) continue;
             const char *name = de->sval[p->id];
             if (p->type == MS_P_ELEM) {
-                int r = ms_design_find_elem(d, name);
+                int r = ms_design_find_elem(dsn, name);
                 if (r < 0) {
-                    if (!ms_design_failed_elem(d, name))
+                    if (!ms_design_failed_elem(dsn, name))
                         ms_error(x->dg, &de->ploc[p->id], "%s '%s' of '%s' is not in the circuit", p->ref_what, name, e->name);
                     continue;
                 }
-                const ms_elem_type *rt = ms_design_elem(d, r)->e.type;
+                const ms_elem_type *rt = ms_design_elem(dsn, r)->e.type;
                 if (p->ref_type && rt != p->ref_type) {
                     ms_error(x->dg, &de->ploc[p->id], "'%s' of '%s' must be %s %s, not %s %s", name, e->name,
                              article(p->ref_type->name), p->ref_type->name, article(rt->name), rt->name);
@@ -997,12 +997,12 @@ static void resolve_refs(elab *x)
                 }
                 de->ref[p->id] = r;
             } else if (p->type == MS_P_MODEL) {
-                int m = ms_design_find_model(d, name);
+                int m = ms_design_find_model(dsn, name);
                 if (m < 0) {
                     ms_error(x->dg, &de->ploc[p->id], "no .model '%s' for '%s'", name, e->name);
                     continue;
                 }
-                const ms_modelcard *mc = d->models.v[m];
+                const ms_modelcard *mc = dsn->models.v[m];
                 if (p->model_type && mc->type != p->model_type) {
                     ms_error(x->dg, &de->ploc[p->id], "model '%s' of '%s' is %s %s, not %s %s", mc->name, e->name,
                              article(mc->type->name), mc->type->name, article(p->model_type->name), p->model_type->name);
@@ -1019,14 +1019,14 @@ static void resolve_refs(elab *x)
  * or more, stamping their mutual terms (elements/radcouple.c). */
 static void add_couplings(elab *x)
 {
-    ms_design *d = x->d;
-    int ne = d->elems.n;
-    for (int m = 0; m < d->models.n; m++) {
-        const ms_modelcard *mc = d->models.v[m];
+    ms_design *dsn = x->d;
+    int ne = dsn->elems.n;
+    for (int m = 0; m < dsn->models.n; m++) {
+        const ms_modelcard *mc = dsn->models.v[m];
         if (mc->type != &el_model_enclosure) continue;
         int rad[EL_BODY_MAX], n = 0;
         for (int i = 0; i < ne; i++) {
-            const ms_delem *de = ms_design_elem(d, i);
+            const ms_delem *de = ms_design_elem(dsn, i);
             if (el_radiator_body_model(de) != m) continue;
             if (n == EL_BODY_MAX) {
                 ms_error(x->dg, &de->e.loc, "radiator '%s': enclosure '%s' has %d radiators already, as many as one "
@@ -1036,11 +1036,11 @@ static void add_couplings(elab *x)
             rad[n++] = i;
         }
         if (n < 2) continue;
-        const char *name = ms_sprintf(d->arena, "coupling(%s)", mc->name);
-        ms_delem *de = ms_design_add_elem(d, &el_radcouple, name, mc->loc, NULL);
+        const char *name = ms_sprintf(dsn->arena, "coupling(%s)", mc->name);
+        ms_delem *de = ms_design_add_elem(dsn, &el_radcouple, name, mc->loc, NULL);
         if (!de) continue;
         for (int k = 0; k < n; k++) {
-            const ms_delem *r = ms_design_elem(d, rad[k]);
+            const ms_delem *r = ms_design_elem(dsn, rad[k]);
             de->ref[k] = rad[k];
             de->given[k] = 1;
             de->sval[k] = r->e.name;
@@ -1065,18 +1065,18 @@ ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *dg
     elab x = {.k = k, .d = ms_design_new(), .dg = dg, .t = ms_arena_new()};
     ms_strmap_init(&x.digested);
     ms_strmap_init(&x.defined);
-    ms_design *d = x.d;
-    d->title = ms_strdup(d->arena, k->title);
-    d->topfile = k->topfile;
-    d->digest = k->digest;
+    ms_design *dsn = x.d;
+    dsn->title = ms_strdup(dsn->arena, k->title);
+    dsn->topfile = k->topfile;
+    dsn->digest = k->digest;
     for (int i = 0; i < k->top.body.n; i++) {
         const nl_card *c = k->top.body.v[i];
-        if (c->k == NL_C_PARAM || c->k == NL_C_FUNC) define_params(&x, c, d->global);
+        if (c->k == NL_C_PARAM || c->k == NL_C_FUNC) define_params(&x, c, dsn->global);
     }
-    inst top = {.prefix = "", .def = &k->top, .scope = d->global, .scope_index = 0};
+    inst top = {.prefix = "", .def = &k->top, .scope = dsn->global, .scope_index = 0};
     ms_strmap_init(&top.ports);
     topctx tc = {&x, &top};
-    ms_dots_read(k, d, MS_DOT_BEFORE_ELEMENTS, dg, top_active, &tc);
+    ms_dots_read(k, dsn, MS_DOT_BEFORE_ELEMENTS, dg, top_active, &tc);
     check_models(&x);
     ms_vec memo = {0};
     double size = expansion_size(&k->top, 0, &memo, x.t);
@@ -1091,12 +1091,12 @@ ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *dg
     ms_strmap_free(&top.ports);
     resolve_refs(&x);
     if (!dg->nerr) add_couplings(&x);
-    ms_design_index_nodes(d);   /* every element is in */
+    ms_design_index_nodes(dsn);   /* every element is in */
     /* not expanded: the output lines would only report that the circuit has nothing */
-    if (size <= most) ms_dots_read(k, d, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
-    for (int k = 0; k < ms_design_nsweeps(d); k++) {
+    if (size <= most) ms_dots_read(k, dsn, MS_DOT_AFTER_ELEMENTS, dg, top_active, &tc);
+    for (int k = 0; k < ms_design_nsweeps(dsn); k++) {
         double *f;
-        ms_eval_sweep(ms_design_sweep(d, k), chk(&x), &f);
+        ms_eval_sweep(ms_design_sweep(dsn, k), chk(&x), &f);
         ms_free(f);
     }
     ms_strmap_free(&x.digested);
@@ -1105,24 +1105,24 @@ ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *dg
     ms_free(x.ck.val);
     ms_free(x.ck.state);
     ms_store_free(&x.ck.store);
-    if (dg->nerr) return d;   /* the final checks only for a deck without errors */
+    if (dg->nerr) return dsn;   /* the final checks only for a deck without errors */
     ms_loc where = {k->topfile, 1, 1};
-    if (!d->elems.n && !((flags & MS_ELAB_NO_ANALYSIS) && d->models.n)) {
+    if (!dsn->elems.n && !((flags & MS_ELAB_NO_ANALYSIS) && dsn->models.n)) {
         ms_error(dg, &where, "the deck has no elements");
-        return d;
+        return dsn;
     }
-    if (!d->sweep.given && !(flags & MS_ELAB_NO_ANALYSIS)) {
+    if (!dsn->sweep.given && !(flags & MS_ELAB_NO_ANALYSIS)) {
         ms_error(dg, &where, "no .ac analysis in the deck");
-        return d;
+        return dsn;
     }
-    if (!d->nprint) ms_print_default(d);
+    if (!dsn->nprint) ms_print_default(dsn);
     /* the air speed in every port, watched for the vport warning */
-    for (int i = 0; d->vport > 0 && i < d->elems.n; i++) {
-        const ms_elem *e = &ms_design_elem(d, i)->e;
+    for (int i = 0; dsn->vport > 0 && i < dsn->elems.n; i++) {
+        const ms_elem *e = &ms_design_elem(dsn, i)->e;
         if (!(e->type->flags & MS_EF_PORT)) continue;
         const char *args[1] = {e->name};
-        ms_print *p = ms_print_bind(d, "u", args, &e->loc, 1, &e->loc, dg);
-        if (p) ms_vec_push(d->arena, &d->portwatch, (void *)ms_print_add_measured(d, p));
+        ms_print *p = ms_print_bind(dsn, "u", args, &e->loc, 1, &e->loc, dg);
+        if (p) ms_vec_push(dsn->arena, &dsn->portwatch, (void *)ms_print_add_measured(dsn, p));
     }
-    return d;
+    return dsn;
 }

@@ -21,6 +21,6 @@ enum { MS_ELAB_NO_ANALYSIS = 1 };   /* reports on elements only (ts, modes): .ac
 /* The settings it reads: cm->max_expanded, the most elements and
  * subcircuit instances the deck may expand to (a deck above it is an error
  * before any expansion); cm NULL: the defaults. */
-ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *d);
+ms_design *ms_elab(const nl_deck *k, int flags, const ms_common *cm, ms_diag *dg);
 
 #endif

@@ -459,12 +459,12 @@ static int from_laplace_nodes(lower *L, int at, int vout, ms_vec *out)
     return 0;
 }
 
-int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(void *, const nl_item *), void *ctx,
+int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *dg, int (*nonzero)(void *, const nl_item *), void *ctx,
                     ms_lowered ***out, int *nout)
 {
     char letter = (char)tolower((unsigned char)c->it[0]->text[0]);
     if (!strchr("efghb", letter)) return 0;
-    lower L = {c, ms_strlower(a, c->it[0]->text), a, d, {0}, ""};
+    lower L = {c, ms_strlower(a, c->it[0]->text), a, dg, {0}, ""};
     int form = -1;   /* item index of POLY / VALUE / vol / cur / V / I */
     for (int i = 3; i < c->nit && form < 0; i++) {
         const nl_item *it = c->it[i];
@@ -477,7 +477,7 @@ int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(vo
     }
     if (form < 0) {
         if (letter != 'b') return 0;
-        ms_error(d, &c->it[0]->loc, "B source '%s' needs V={expression} or I={expression}", L.name);
+        ms_error(dg, &c->it[0]->loc, "B source '%s' needs V={expression} or I={expression}", L.name);
         return -1;
     }
     if (form == 5 && strchr("eg", letter) && !strcasecmp(c->it[form]->text, "laplace") && nl_is_word(c->it[1]) &&
@@ -490,7 +490,7 @@ int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(vo
         return 1;
     }
     if (c->nit < 3 || !nl_is_word(c->it[1]) || !nl_is_word(c->it[2]) || form != 3) {
-        ms_error(d, &c->it[0]->loc, "'%s' needs two nodes before '%s'", L.name, c->it[form]->text);
+        ms_error(dg, &c->it[0]->loc, "'%s' needs two nodes before '%s'", L.name, c->it[form]->text);
         return -1;
     }
     const char *kw = ms_strlower(a, c->it[form]->text);
@@ -511,7 +511,7 @@ int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(vo
         /* VALUE={e}, VALUE {e}, vol='e', V=e (a B source's expression may be bare words) */
         vout = letter == 'e' || (letter == 'b' && kw[0] == 'v');
         if ((!strcmp(kw, "vol") && letter != 'e') || (!strcmp(kw, "cur") && letter != 'g')) {
-            ms_error(d, &c->it[form]->loc, "'%s=' is for %s sources", kw, kw[0] == 'v' ? "E" : "G");
+            ms_error(dg, &c->it[form]->loc, "'%s=' is for %s sources", kw, kw[0] == 'v' ? "E" : "G");
             return -1;
         }
         L.what = letter == 'b' ? "the expression" : !strcmp(kw, "value") ? "VALUE" : ms_sprintf(a, "%s=", kw);
@@ -522,10 +522,10 @@ int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(vo
         else if (i < c->nit) {
             const char *txt = "";
             for (int q = i; q < c->nit; q++) txt = ms_sprintf(a, "%s%s", txt, nl_item_text(c->it[q]));
-            e = nl_parse_expr_string(a, d, txt, c->it[i]->loc);
+            e = nl_parse_expr_string(a, dg, txt, c->it[i]->loc);
             if (!e) return -1;
         } else {
-            ms_error(d, &c->it[form]->loc, "'%s' of '%s' needs an expression", c->it[form]->text, L.name);
+            ms_error(dg, &c->it[form]->loc, "'%s' of '%s' needs an expression", c->it[form]->text, L.name);
             return -1;
         }
         if (from_expr(&L, e) < 0) return -1;

@@ -12,7 +12,7 @@ typedef struct ms_lowered { nl_card *card; const struct ms_elem_type *type; } ms
  * (allocated in a, which must outlive the design's expressions); -1: an
  * error was reported. nonzero(ctx, item) says whether a POLY coefficient
  * that would multiply a nonlinear term is nonzero (1, 0, or -1 reported). */
-int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *d, int (*nonzero)(void *, const nl_item *), void *ctx,
+int ms_lower_source(const nl_card *c, ms_arena *a, ms_diag *dg, int (*nonzero)(void *, const nl_item *), void *ctx,
                     ms_lowered ***out, int *nout);
 
 #endif

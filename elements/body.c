@@ -105,7 +105,7 @@ const ms_param el_enclosure_keys[] = {
 };
 
 /* The card read and checked: errors at its keys. */
-static int read_card(const ms_modelval *m, card *c, ms_diag *d)
+static int read_card(const ms_modelval *m, card *c, ms_diag *dg)
 {
     memset(c, 0, sizeof *c);
     c->per_lambda = 6;
@@ -117,17 +117,17 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *d)
             const ms_ptable *tab = el_enclosure_keys;
             char list[160], hint[80];
             ms_ptable_list(tab, list, sizeof list);
-            ms_error(d, &kv->loc, "unknown parameter '%s' for a .model of type enclosure (%s)%s", kv->key, list,
+            ms_error(dg, &kv->loc, "unknown parameter '%s' for a .model of type enclosure (%s)%s", kv->key, list,
                      ms_ptable_hint(&tab, 1, kv->key, hint, sizeof hint));
             nerr++;
         } else if (p->type == MS_P_REAL && (!kv->isnum || ms_ptable_rule(p, kv->num) != MS_PR_OK || !isfinite(kv->num))) {
-            ms_error(d, &kv->vloc, "'%s' of enclosure '%s' must be a positive number (m%s), found '%s'", kv->key, m->name,
+            ms_error(dg, &kv->vloc, "'%s' of enclosure '%s' must be a positive number (m%s), found '%s'", kv->key, m->name,
                      strcmp(p->name, "per_lambda") ? "" : "; facets per wavelength", kv->text);
             nerr++;
         } else if (p->type == MS_P_REAL) {
             char owner[96];
             snprintf(owner, sizeof owner, "model '%s'", m->name);
-            ms_si_plausible(d, &kv->vloc, kv->key, owner, strcmp(kv->text, "{...}") ? kv->text : NULL, kv->num, p->unit,
+            ms_si_plausible(dg, &kv->vloc, kv->key, owner, strcmp(kv->text, "{...}") ? kv->text : NULL, kv->num, p->unit,
                             p->lo, p->hi);
         }
     }
@@ -136,11 +136,11 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *d)
     c->kv_mesh = key(m, "mesh");
     const ms_kv *kv;
     if (c->kv_shape && c->kv_mesh) {
-        ms_error(d, &c->kv_mesh->loc, "enclosure '%s': give shape= or mesh=, not both", m->name);
+        ms_error(dg, &c->kv_mesh->loc, "enclosure '%s': give shape= or mesh=, not both", m->name);
         return 1;
     }
     if (!c->kv_shape && !c->kv_mesh) {
-        ms_error(d, &m->loc, "enclosure '%s' needs shape=sphere, box or cylinder, or mesh=FILE.msh", m->name);
+        ms_error(dg, &m->loc, "enclosure '%s' needs shape=sphere, box or cylinder, or mesh=FILE.msh", m->name);
         return 1;
     }
     if (c->kv_mesh) {
@@ -148,7 +148,7 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *d)
         c->mesh = c->kv_mesh->text;
     } else if ((c->shape = ms_ptable_word_index(ms_ptable_find(el_enclosure_keys, "shape"), c->kv_shape->text)) < 0) {
         const char *near = ms_ptable_word_near(ms_ptable_find(el_enclosure_keys, "shape"), c->kv_shape->text);
-        ms_error(d, &c->kv_shape->vloc, "enclosure '%s': unknown shape '%s' (sphere, box or cylinder)%s%s%s", m->name,
+        ms_error(dg, &c->kv_shape->vloc, "enclosure '%s': unknown shape '%s' (sphere, box or cylinder)%s%s%s", m->name,
                  c->kv_shape->text, near ? ": did you mean '" : "", near ? near : "", near ? "'?" : "");
         return 1;
     }
@@ -159,14 +159,14 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *d)
                 int mine = 0;
                 for (int t = 0; need[c->shape][t]; t++) mine |= !strcmp(need[c->shape][t], need[s][q]);
                 if (!mine && (kv = key(m, need[s][q]))) {
-                    ms_error(d, &kv->loc, "enclosure '%s': '%s' is not a dimension of a %s", m->name, need[s][q],
+                    ms_error(dg, &kv->loc, "enclosure '%s': '%s' is not a dimension of a %s", m->name, need[s][q],
                              c->shape == S_MESH ? "mesh" : shapes[c->shape]);
                     nerr++;
                 }
             }
     for (int q = 0; need[c->shape][q]; q++) {
         if (!(kv = key(m, need[c->shape][q]))) {
-            ms_error(d, &m->loc, "enclosure '%s': a %s needs %s=", m->name, shapes[c->shape], need[c->shape][q]);
+            ms_error(dg, &m->loc, "enclosure '%s': a %s needs %s=", m->name, shapes[c->shape], need[c->shape][q]);
             nerr++;
             continue;
         }
@@ -181,21 +181,21 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *d)
         static const char *const allowed[4] = {"series or bem", "bem or edge", "bem or edge", "bem"};
         int ok = v >= 0 && (c->shape == S_SPHERE ? v != V_EDGE : c->shape == S_MESH ? v == V_BEM : v != V_SERIES);
         if (!ok) {
-            ms_error(d, &kv->vloc, "enclosure '%s': solver '%s' is not one of a %s (%s)", m->name, kv->text,
+            ms_error(dg, &kv->vloc, "enclosure '%s': solver '%s' is not one of a %s (%s)", m->name, kv->text,
                      c->shape == S_MESH ? "mesh" : shapes[c->shape], allowed[c->shape]);
             nerr++;
         } else c->solver = v;
     }
     if ((kv = key(m, "per_lambda")) && c->solver != V_BEM)
-        ms_warning(d, &kv->loc, "enclosure '%s': per_lambda= is for the BEM; the %s model has no mesh", m->name,
+        ms_warning(dg, &kv->loc, "enclosure '%s': per_lambda= is for the BEM; the %s model has no mesh", m->name,
                    solvers[c->solver]);
     return nerr;
 }
 
-static ms_status check(const ms_modelval *m, ms_diag *d)
+static ms_status check(const ms_modelval *m, ms_diag *dg)
 {
     card c;
-    return read_card(m, &c, d) ? MS_ERR_INPUT : MS_OK;
+    return read_card(m, &c, dg) ? MS_ERR_INPUT : MS_OK;
 }
 
 static const char *const file_keys[] = {"mesh", NULL};
@@ -219,18 +219,18 @@ static void face_size(const card *c, int f, double *hu, double *hv)
 }
 
 /* Radiator i's face (FLD_*), or -1 after an error. */
-static int place_face(const ms_modelval *m, const card *c, const el_place *p, const char *name, ms_diag *d)
+static int place_face(const ms_modelval *m, const card *c, const el_place *p, const char *name, ms_diag *dg)
 {
     int f = p->face ? word(p->face, faces, 6) : 0;
     if (f < 0) {
-        ms_error(d, &p->at_face, "radiator '%s': unknown face '%s' of enclosure '%s' (front, back, left, right, top or "
+        ms_error(dg, &p->at_face, "radiator '%s': unknown face '%s' of enclosure '%s' (front, back, left, right, top or "
                  "bottom)", name, p->face, m->name);
         return -1;
     }
     f = face_id[f];
     int front_only = c->solver == V_EDGE, poles = c->shape == S_CYLINDER || (c->shape == S_SPHERE && c->solver == V_BEM);
     if ((front_only && f != FLD_FRONT) || (poles && f != FLD_FRONT && f != FLD_BACK)) {
-        ms_error(d, &p->at_face, "radiator '%s': the %s %s of enclosure '%s' has radiators on its %s only", name,
+        ms_error(dg, &p->at_face, "radiator '%s': the %s %s of enclosure '%s' has radiators on its %s only", name,
                  c->shape == S_CYLINDER ? "cylinder" : shapes[c->shape],
                  c->solver == V_EDGE ? "edge model" : c->solver == V_BEM ? "BEM" : "series",
                  m->name, front_only ? "front" : "front and back");
@@ -248,7 +248,7 @@ typedef struct src {
 } src;
 
 /* Radiator q on its face and within it: 0 or errors. */
-static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *d)
+static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
 {
     const el_place *p = q->p;
     int nerr = 0;
@@ -257,26 +257,26 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *d)
     q->y = p->given_y ? p->y : 0;
     if (c->shape == S_MESH) {
         if (!p->face) {
-            ms_error(d, &p->at, "radiator '%s' on the mesh of enclosure '%s' needs face=, the name of its physical "
+            ms_error(dg, &p->at, "radiator '%s' on the mesh of enclosure '%s' needs face=, the name of its physical "
                      "surface", q->name, m->name);
             nerr++;
         }
         if (p->given_x || p->given_y) {
-            ms_error(d, p->given_x ? &p->at_x : &p->at_y, "radiator '%s': x= and y= have no meaning on a mesh "
+            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "radiator '%s': x= and y= have no meaning on a mesh "
                      "(its physical surface is where it is)", q->name);
             nerr++;
         }
         return nerr;
     }
-    if ((q->face = place_face(m, c, p, q->name, d)) < 0) return 1;
+    if ((q->face = place_face(m, c, p, q->name, dg)) < 0) return 1;
     if (c->shape == S_SPHERE) {
         if (p->given_x || p->given_y) {
-            ms_error(d, p->given_x ? &p->at_x : &p->at_y, "radiator '%s': on the sphere of enclosure '%s' a "
+            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "radiator '%s': on the sphere of enclosure '%s' a "
                      "radiator is the cap about its face's axis: x= and y= have no meaning", q->name, m->name);
             return 1;
         }
         if (q->a > c->r) {
-            ms_error(d, &p->at_a, "radiator '%s': a=%g m is larger than the radius of the sphere of enclosure "
+            ms_error(dg, &p->at_a, "radiator '%s': a=%g m is larger than the radius of the sphere of enclosure "
                      "'%s' (%g m)", q->name, q->a, m->name, c->r);
             return 1;
         }
@@ -286,7 +286,7 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *d)
     }
     if (c->shape == S_CYLINDER) {
         if (hypot(q->x, q->y) + q->a > c->r * (1 + 1e-9)) {
-            ms_error(d, &p->at, "radiator '%s' (a=%g m at x=%g, y=%g) is off the %s disc of enclosure '%s' "
+            ms_error(dg, &p->at, "radiator '%s' (a=%g m at x=%g, y=%g) is off the %s disc of enclosure '%s' "
                      "(radius %g m)", q->name, q->a, q->x, q->y, faces[q->face], m->name, c->r);
             nerr++;
         }
@@ -295,11 +295,11 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *d)
     double hu, hv;
     face_size(c, q->face, &hu, &hv);
     if (2 * q->a > 2 * fmin(hu, hv) * (1 + 1e-9)) {
-        ms_error(d, &p->at_a, "radiator '%s': a=%g m is larger than the %s face of enclosure '%s' (%g by %g m)",
+        ms_error(dg, &p->at_a, "radiator '%s': a=%g m is larger than the %s face of enclosure '%s' (%g by %g m)",
                  q->name, q->a, faces[q->face], m->name, 2 * hu, 2 * hv);
         nerr++;
     } else if (fabs(q->x) + q->a > hu * (1 + 1e-9) || fabs(q->y) + q->a > hv * (1 + 1e-9)) {
-        ms_error(d, &p->at, "radiator '%s' (a=%g m at x=%g, y=%g) is off the %s face of enclosure '%s' (%g by %g "
+        ms_error(dg, &p->at, "radiator '%s' (a=%g m at x=%g, y=%g) is off the %s face of enclosure '%s' (%g by %g "
                  "m, x within +-%g and y within +-%g for this radius)", q->name, q->a, q->x, q->y,
                  faces[q->face], m->name, 2 * hu, 2 * hv, hu - q->a, hv - q->a);
         nerr++;
@@ -308,11 +308,11 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *d)
 }
 
 /* Each radiator on its face, within it and clear of the others: 0 or errors. */
-static int place(const ms_modelval *m, const card *c, src *s, int n, ms_diag *d)
+static int place(const ms_modelval *m, const card *c, src *s, int n, ms_diag *dg)
 {
     int nerr = 0, bad[EL_BODY_MAX];
     for (int i = 0; i < n; i++) {
-        bad[i] = place_one(m, c, &s[i], d);
+        bad[i] = place_one(m, c, &s[i], dg);
         nerr += bad[i];
     }
     for (int i = 0; i < n; i++)
@@ -325,7 +325,7 @@ static int place(const ms_modelval *m, const card *c, src *s, int n, ms_diag *d)
                 overlap = acos(fmax(-1, fmin(1, cg))) < fld_cap_alpha(c->r, s[i].a) + fld_cap_alpha(c->r, s[j].a);
             } else overlap = s[i].face == s[j].face && hypot(s[i].x - s[j].x, s[i].y - s[j].y) < s[i].a + s[j].a;
             if (overlap) {
-                ms_error(d, &s[i].p->at, "radiator '%s' overlaps radiator '%s' on enclosure '%s'", s[i].name, s[j].name,
+                ms_error(dg, &s[i].p->at, "radiator '%s' overlaps radiator '%s' on enclosure '%s'", s[i].name, s[j].name,
                          m->name);
                 nerr++;
                 break;
@@ -337,21 +337,21 @@ static int place(const ms_modelval *m, const card *c, src *s, int n, ms_diag *d)
 /* ---- the mesh= file ---- */
 
 /* The Gmsh file as a field mesh, radiator i's physical surface group i + 1. */
-static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, fld_mesh *out, ms_diag *d)
+static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, fld_mesh *out, ms_diag *dg)
 {
     char *path = ms_path_beside(m->loc.file ? m->loc.file->path : NULL, c->mesh);
     fea_mesh fm = {0};
     char err[512];
     int rc = 0;
     if (fea_gmsh_read(path, &fm, err, sizeof err)) {
-        ms_error(d, &c->kv_mesh->vloc, "enclosure '%s': %s", m->name, err);
+        ms_error(dg, &c->kv_mesh->vloc, "enclosure '%s': %s", m->name, err);
         rc = -1;
     }
     int *grp = rc ? NULL : ms_xcalloc((size_t)(fm.ne ? fm.ne : 1), sizeof *grp);
     for (int i = 0; i < n && !rc; i++) {
         const fea_set *set = fea_mesh_find_set(&fm, s[i].p->face);
         if (!set || set->kind != FEA_SET_ELEMS) {
-            ms_error(d, &s[i].p->at_face, "radiator '%s': the mesh '%s' of enclosure '%s' has no physical surface '%s'",
+            ms_error(dg, &s[i].p->at_face, "radiator '%s': the mesh '%s' of enclosure '%s' has no physical surface '%s'",
                      s[i].name, c->mesh, m->name, s[i].p->face);
             rc = -1;
             break;
@@ -366,7 +366,7 @@ static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, f
             fld_mesh_add_facet(out, q[0], q[1], q[2], q[3], grp[e]);
         }
         if (fld_mesh_check_closed(out, err, sizeof err)) {
-            ms_error(d, &c->kv_mesh->vloc, "enclosure '%s': the mesh '%s' is no closed surface with outward normals: %s",
+            ms_error(dg, &c->kv_mesh->vloc, "enclosure '%s': the mesh '%s' is no closed surface with outward normals: %s",
                      m->name, c->mesh, err);
             fld_mesh_free(out);
             rc = -1;
@@ -374,7 +374,7 @@ static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, f
         for (int i = 0; i < n && !rc; i++) {
             double area = fld_mesh_group_area(out, i + 1), pa = M_PI * s[i].a * s[i].a;
             if (fabs(area - pa) > 0.05 * area)
-                ms_warning(d, &s[i].p->at_a, "radiator '%s': a=%g m gives an area of %g m^2; its surface '%s' has %g "
+                ms_warning(dg, &s[i].p->at_a, "radiator '%s': a=%g m gives an area of %g m^2; its surface '%s' has %g "
                            "m^2 (a=%g m), which is what radiates", s[i].name, s[i].a, pa, s[i].p->face, area,
                            sqrt(area / M_PI));
         }
@@ -405,7 +405,7 @@ static int inside(const card *c, const double x[3])
  * 0, or errors at the outputs. sol: a solution of a mesh's body (NULL: the
  * shape's own test). */
 static int check_points(const ms_values *v, const ms_modelval *m, const card *c, const int *elem, int n,
-                        const fld_sol *sol, ms_diag *d)
+                        const fld_sol *sol, ms_diag *dg)
 {
     int nerr = 0;
     const ms_design *dz = v->d;
@@ -424,7 +424,7 @@ static int check_points(const ms_values *v, const ms_modelval *m, const card *c,
         int in = sol ? fld_pressure(sol, 1, x, h, err, sizeof err) != 0 : inside(c, x);
         ms_free(h);
         if (in) {
-            ms_error(d, &p->loc, "'%s': the listening point (%.4g, %.4g, %.4g) m is inside enclosure '%s'", p->col, x[0],
+            ms_error(dg, &p->loc, "'%s': the listening point (%.4g, %.4g, %.4g) m is inside enclosure '%s'", p->col, x[0],
                      x[1], x[2], m->name);
             nerr++;
         }

@@ -83,7 +83,7 @@ double el_airload_back(const ms_elem *e, const ms_prep *pp, const int nodes[2], 
     return add;
 }
 
-double el_box_wq(const ms_elem *e, const ms_values *v, int fb_id, ms_diag *d, const char *what)
+double el_box_wq(const ms_elem *e, const ms_values *v, int fb_id, ms_diag *dg, const char *what)
 {
     if (e->given[fb_id]) return 2 * M_PI * e->p[fb_id];
     el_chamber c;
@@ -95,11 +95,11 @@ double el_box_wq(const ms_elem *e, const ms_values *v, int fb_id, ms_diag *d, co
             box = 1;
         }
     const char *verb = strchr(what, ' ') ? "hold" : "holds";
-    if (d && box)
-        ms_error(d, &e->loc, "%s '%s': %s %s at the box's tuning, and nothing tunes the box (no YPORT, YPASSIVE or "
+    if (dg && box)
+        ms_error(dg, &e->loc, "%s '%s': %s %s at the box's tuning, and nothing tunes the box (no YPORT, YPASSIVE or "
                  "YDRIVER on its node): give fb=", e->type->name, e->name, what, verb);
-    else if (d)
-        ms_error(d, &e->loc, "%s '%s': %s %s at the tuning of the box it belongs to, and no YCAVITY is on its nodes: "
+    else if (dg)
+        ms_error(dg, &e->loc, "%s '%s': %s %s at the tuning of the box it belongs to, and no YCAVITY is on its nodes: "
                  "give fb=", e->type->name, e->name, what, verb);
     return 0;
 }

@@ -28,7 +28,7 @@ double el_chamber_tuning(const ms_values *v, const el_chamber *c);
  * its fb= (the parameter fb_id) if given, else the tuning of the chamber
  * on its first node, failing that its second; 0 when nothing
  * gives it, with an error at e naming what (the Q's) if d is not NULL. */
-double el_box_wq(const ms_elem *e, const ms_values *v, int fb_id, ms_diag *d, const char *what);
+double el_box_wq(const ms_elem *e, const ms_values *v, int fb_id, ms_diag *dg, const char *what);
 
 /* YDRIVER's and YPASSIVE's mms= rule: a moving mass that includes the
  * free-air load m1 (kg, one side's) gets it back on a side whose node
@@ -45,7 +45,7 @@ double el_airload_back(const ms_elem *e, const ms_prep *pp, const int nodes[2], 
 /* The box-loss resistances of a YCAVITY (Rab in series, Ral across; 0:
  * none) and of a YPORT (Rap; -1: none, the viscous resistance stands):
  * 0, or -1 when the tuning they need is missing (reported to d if not NULL). */
-int el_cavity_losses(const ms_elem *cav, const ms_values *v, ms_diag *d, double *rab, double *ral);
-int el_port_loss(const ms_elem *port, const ms_values *v, ms_diag *d, double *rap);
+int el_cavity_losses(const ms_elem *cav, const ms_values *v, ms_diag *dg, double *rab, double *ral);
+int el_port_loss(const ms_elem *port, const ms_values *v, ms_diag *dg, double *rap);
 
 #endif

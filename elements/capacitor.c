@@ -44,10 +44,10 @@ static double capacitance(const ms_elem *e)
     return e->p[P_C] * (e->given[P_SCALE] ? e->p[P_SCALE] : 1) * (e->given[P_M] ? e->p[P_M] : 1);
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_C] || e->given[P_MODEL]) return MS_OK;
-    ms_error(d, &e->loc, "capacitor '%s' needs a capacitance: a value or a .model of type C", e->name);
+    ms_error(dg, &e->loc, "capacitor '%s' needs a capacitance: a value or a .model of type C", e->name);
     return MS_ERR_INPUT;
 }
 
@@ -146,7 +146,7 @@ const ms_elem_type el_capacitor = {
     .destroy = el_passive_destroy,
 };
 
-static ms_status model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *dg)
 {
     static const ms_param keys[] = {
         EL_MKEY("cap", "F", "capacitance, where the instance gives none"), EL_MKEY("cj", "F/m^2", "junction bottom capacitance"),
@@ -154,7 +154,7 @@ static ms_status model_check(const ms_modelval *m, ms_diag *d)
         EL_MKEY("di", "", "relative permittivity of the dielectric"), EL_MKEY("thick", "m", "thickness of the dielectric"),
         EL_MKEYS_TC, EL_MKEY_TNOM, EL_MKEY("bv_max", "V", "largest voltage (no effect in AC)"),
         {NULL}};
-    return el_model_check_keys(m, keys, d) ? MS_ERR_INPUT : MS_OK;
+    return el_model_check_keys(m, keys, dg) ? MS_ERR_INPUT : MS_OK;
 }
 
 const ms_model_type el_model_c = {

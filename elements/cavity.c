@@ -53,30 +53,30 @@ static int fill_of(const ms_elem *e, el_fill *f)
     return n;
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    int n = el_fill_check(e, d, P_FILL, -1, P_PHI, -1, -1, P_LAMT);
+    int n = el_fill_check(e, dg, P_FILL, -1, P_PHI, -1, -1, P_LAMT);
     if (e->given[P_FRAC] && !e->given[P_FILL]) {
-        ms_error(d, &e->ploc[P_FRAC], "cavity '%s': fillfrac= describes a fill, but the card has no fill=", e->name);
+        ms_error(dg, &e->ploc[P_FRAC], "cavity '%s': fillfrac= describes a fill, but the card has no fill=", e->name);
         n++;
     }
     if (e->given[P_FRAC] && e->p[P_FRAC] > 1) {
-        ms_error(d, &e->ploc[P_FRAC], "cavity '%s': fillfrac=%g is a fraction of the volume, at most 1", e->name,
+        ms_error(dg, &e->ploc[P_FRAC], "cavity '%s': fillfrac=%g is a fraction of the volume, at most 1", e->name,
                  e->p[P_FRAC]);
         n++;
     }
     if (e->given[P_FB] && !e->given[P_QL] && !e->given[P_QA]) {
-        ms_error(d, &e->ploc[P_FB], "cavity '%s': fb= is where ql= and qa= hold, and the card has neither", e->name);
+        ms_error(dg, &e->ploc[P_FB], "cavity '%s': fb= is where ql= and qa= hold, and the card has neither", e->name);
         n++;
     }
     return n ? MS_ERR_INPUT : MS_OK;
 }
 
-int el_cavity_losses(const ms_elem *e, const ms_values *v, ms_diag *d, double *rab, double *ral)
+int el_cavity_losses(const ms_elem *e, const ms_values *v, ms_diag *dg, double *rab, double *ral)
 {
     *rab = *ral = 0;
     if (!e->given[P_QL] && !e->given[P_QA]) return 0;
-    double wb = el_box_wq(e, v, P_FB, d, e->given[P_QL] ? (e->given[P_QA] ? "ql= and qa=" : "ql=") : "qa=");
+    double wb = el_box_wq(e, v, P_FB, dg, e->given[P_QL] ? (e->given[P_QA] ? "ql= and qa=" : "ql=") : "qa=");
     if (!(wb > 0)) return -1;
     double C = compliance(e);
     if (e->given[P_QA]) *rab = 1 / (wb * C * e->p[P_QA]);

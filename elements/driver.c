@@ -82,12 +82,12 @@ static int coil_model(const ms_elem *e) { return el_coil_model(e->sval[P_MODEL])
  * or mmd), area (sd or a) and coil (le, rle, model and its values) each
  * replace the file's as a whole, so a card can change one of them; a card
  * in the datasheet form takes none of the file's mechanical values. */
-static int file_values(const char *const *sval, const unsigned char *given, const ms_loc *ploc, ms_diag *d,
+static int file_values(const char *const *sval, const unsigned char *given, const ms_loc *ploc, ms_diag *dg,
                        double *v, const char **word)
 {
     if (!given[P_FILE]) return 0;
     ms_driverfile df;
-    if (ms_driverfile_read(&df, sval[P_FILE], d, &ploc[P_FILE])) return -1;
+    if (ms_driverfile_read(&df, sval[P_FILE], dg, &ploc[P_FILE])) return -1;
     static const int map[MS_DF_NYD] = {
         [MS_DF_RE] = P_RE, [MS_DF_LE] = P_LE, [MS_DF_BL] = P_BL, [MS_DF_MMS] = P_MMS, [MS_DF_MMD] = P_MMD,
         [MS_DF_CMS] = P_CMS, [MS_DF_RMS] = P_RMS, [MS_DF_SD] = P_SD, [MS_DF_L2] = P_L2, [MS_DF_R2] = P_R2,
@@ -153,21 +153,21 @@ static double mass(const ms_elem *e, const mechvals *m) { return m->mmd + (e->pr
 
 
 /* One form or the other, complete. */
-static int check_form(const ms_elem *e, ms_diag *d)
+static int check_form(const ms_elem *e, ms_diag *dg)
 {
     int im = first_given(e, mech_ids), is = first_given(e, sheet_ids);
     if (im >= 0 && is >= 0) {
         int later = e->ploc[mech_ids[im]].line > e->ploc[sheet_ids[is]].line ||
                     (e->ploc[mech_ids[im]].line == e->ploc[sheet_ids[is]].line &&
                      e->ploc[mech_ids[im]].col > e->ploc[sheet_ids[is]].col);
-        ms_error(d, &e->ploc[later ? mech_ids[im] : sheet_ids[is]], "driver '%s': %s= belongs to the mechanical form "
+        ms_error(dg, &e->ploc[later ? mech_ids[im] : sheet_ids[is]], "driver '%s': %s= belongs to the mechanical form "
                  "(bl, cms, rms, mms or mmd) and %s= to the datasheet form (fs, vas, two of qms, qes, qts): give one "
                  "form", e->name, mech_names[im], sheet_names[is]);
         return 1;
     }
     if (is < 0) {
         if (im < 0) {
-            ms_error(d, &e->loc, "driver '%s' needs bl, cms, rms and mms or mmd (or the datasheet form: fs, vas and "
+            ms_error(dg, &e->loc, "driver '%s' needs bl, cms, rms and mms or mmd (or the datasheet form: fs, vas and "
                      "two of qms, qes, qts)", e->name);
             return 1;
         }
@@ -176,57 +176,57 @@ static int check_form(const ms_elem *e, ms_diag *d)
         for (int i = 0; i < 3; i++)
             if (!e->given[need[i]]) {
                 const ms_param *q = ms_param_by_id(e->type, need[i]);
-                ms_error(d, &e->loc, "driver '%s' needs parameter '%s' (%s)", e->name, q->name, q->help);
+                ms_error(dg, &e->loc, "driver '%s' needs parameter '%s' (%s)", e->name, q->name, q->help);
                 n++;
             }
-        return n + el_either(e, d, P_MMS, P_MMD, "mms", "mmd");
+        return n + el_either(e, dg, P_MMS, P_MMD, "mms", "mmd");
     }
     int n = 0, nq = e->given[P_QMS] + e->given[P_QES] + e->given[P_QTS];
     for (int i = 0; i < 5; i += 4)
         if (!e->given[sheet_ids[i]]) {
-            ms_error(d, &e->loc, "driver '%s' needs %s (the datasheet form: fs, vas and two of qms, qes, qts)", e->name,
+            ms_error(dg, &e->loc, "driver '%s' needs %s (the datasheet form: fs, vas and two of qms, qes, qts)", e->name,
                      sheet_names[i]);
             n++;
         }
     if (nq != 2) {
-        ms_error(d, nq == 3 ? &e->ploc[P_QTS] : &e->loc, "driver '%s': give two of qms, qes and qts (%d given)",
+        ms_error(dg, nq == 3 ? &e->ploc[P_QTS] : &e->loc, "driver '%s': give two of qms, qes and qts (%d given)",
                  e->name, nq);
         return n + 1;
     }
     if (e->given[P_QTS] && !(e->p[P_QTS] < (e->given[P_QMS] ? e->p[P_QMS] : e->p[P_QES]))) {
-        ms_error(d, &e->ploc[P_QTS], "driver '%s': qts=%g must be below %s=%g (1/qts = 1/qms + 1/qes)", e->name,
+        ms_error(dg, &e->ploc[P_QTS], "driver '%s': qts=%g must be below %s=%g (1/qts = 1/qms + 1/qes)", e->name,
                  e->p[P_QTS], e->given[P_QMS] ? "qms" : "qes", e->given[P_QMS] ? e->p[P_QMS] : e->p[P_QES]);
         n++;
     }
     return n;
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    int n = check_form(e, d) + el_either(e, d, P_SD, P_A, "sd", "a");
+    int n = check_form(e, dg) + el_either(e, dg, P_SD, P_A, "sd", "a");
     int m = coil_model(e);
     if (m < 0) {
-        ms_error(d, &e->ploc[P_MODEL], "driver '%s': unknown coil model '%s' (rle, lr2 or semi)", e->name,
+        ms_error(dg, &e->ploc[P_MODEL], "driver '%s': unknown coil model '%s' (rle, lr2 or semi)", e->name,
                  e->sval[P_MODEL]);
         return MS_ERR_INPUT;
     }
     if (m == EL_COIL_LR2 && (!e->given[P_L2] || !e->given[P_R2])) {
-        ms_error(d, &e->loc, "driver '%s': model=lr2 needs l2 and r2", e->name);
+        ms_error(dg, &e->loc, "driver '%s': model=lr2 needs l2 and r2", e->name);
         n++;
     }
     if (m == EL_COIL_SEMI && (!e->given[P_KE] || !e->given[P_N] || e->p[P_N] >= 1)) {
-        ms_error(d, &e->loc, "driver '%s': model=semi needs ke and 0 < n < 1", e->name);
+        ms_error(dg, &e->loc, "driver '%s': model=semi needs ke and 0 < n < 1", e->name);
         n++;
     }
     mechvals mv;
     if (!n) mech(e, &mv);
     if (!n && e->given[P_MMS] && !(mv.mmd > 0)) {
-        ms_error(d, &e->ploc[P_MMS], "driver '%s': mms=%g is not above the air load 16 rho a^3/3 = %g", e->name,
+        ms_error(dg, &e->ploc[P_MMS], "driver '%s': mms=%g is not above the air load 16 rho a^3/3 = %g", e->name,
                  e->p[P_MMS], air_load2(e));
         n++;
     }
     if (!n && datasheet(e) && !(mv.mmd > 0)) {
-        ms_error(d, &e->ploc[P_FS], "driver '%s': fs, vas and the area give Mms = %g kg, not above the air load 16 rho "
+        ms_error(dg, &e->ploc[P_FS], "driver '%s': fs, vas and the area give Mms = %g kg, not above the air load 16 rho "
                  "a^3/3 = %g kg", e->name, mv.mms, air_load2(e));
         n++;
     }

@@ -69,30 +69,30 @@ static const ms_param params[] = {
 
 static int minimum(const ms_elem *e) { return e->sval[P_PHASE] && !strcmp(e->sval[P_PHASE], "minimum"); }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     int n = 0;
     const char *ph = e->sval[P_PHASE];
     if (e->given[P_FILE] == (e->given[P_FILES] || e->given[P_VFILES])) {
-        ms_error(d, e->given[P_FILE] ? &e->ploc[P_FILES] : &e->loc, "frd '%s' needs %s", e->name,
+        ms_error(dg, e->given[P_FILE] ? &e->ploc[P_FILES] : &e->loc, "frd '%s' needs %s", e->name,
                  e->given[P_FILE] ? "file= or a polar set (files=), not both" : "file= (a response) or files= (a polar set)");
         n++;
     } else if (e->given[P_VFILES] && !e->given[P_FILES]) {
-        ms_error(d, &e->ploc[P_VFILES], "frd '%s': vfiles= (the vertical set) needs files= (the horizontal set)", e->name);
+        ms_error(dg, &e->ploc[P_VFILES], "frd '%s': vfiles= (the vertical set) needs files= (the horizontal set)", e->name);
         n++;
     }
     if (ph && strcmp(ph, "file") && strcmp(ph, "minimum")) {
-        ms_error(d, &e->ploc[P_PHASE], "frd '%s': unknown phase '%s' (file or minimum)", e->name, ph);
+        ms_error(dg, &e->ploc[P_PHASE], "frd '%s': unknown phase '%s' (file or minimum)", e->name, ph);
         n++;
     }
     if (e->given[P_DELAY] && minimum(e)) {
-        ms_error(d, &e->ploc[P_DELAY], "frd '%s': delay= removes a time of flight from a measured phase, and a minimum "
+        ms_error(dg, &e->ploc[P_DELAY], "frd '%s': delay= removes a time of flight from a measured phase, and a minimum "
                  "phase has none (excess= adds a delay)", e->name);
         n++;
     }
     for (int id = P_LSLOPE; id <= P_HSLOPE; id++)
         if (e->given[id] && !minimum(e)) {
-            ms_error(d, &e->ploc[id], "frd '%s': %s= is a tail of the minimum phase: it needs phase=minimum", e->name,
+            ms_error(dg, &e->ploc[id], "frd '%s': %s= is a tail of the minimum phase: it needs phase=minimum", e->name,
                      id == P_LSLOPE ? "lslope" : "hslope");
             n++;
         }

@@ -38,29 +38,29 @@ static int flare_of(const ms_elem *e, el_flare *f, char *msg, size_t n)
     return el_flare_init(f, el_flare_kind(e->sval[P_FLARE]), e->p[P_S1], e->p[P_S2], e->p[P_L], t, msg, n);
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    int n = el_fill_check(e, d, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT);
+    int n = el_fill_check(e, dg, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT);
     if (!e->sval[P_FLARE]) return n ? MS_ERR_INPUT : MS_OK;   /* missing: reported where the card was read */
     int kind = el_flare_kind(e->sval[P_FLARE]);
     if (kind < 0) {
-        ms_error(d, &e->ploc[P_FLARE], "horn '%s': unknown flare '%s' (con, exp, hyp, tractrix or par)", e->name,
+        ms_error(dg, &e->ploc[P_FLARE], "horn '%s': unknown flare '%s' (con, exp, hyp, tractrix or par)", e->name,
                  e->sval[P_FLARE]);
         return MS_ERR_INPUT;
     }
     if (e->given[P_T] && kind != EL_FLARE_HYP) {
-        ms_error(d, &e->ploc[P_T], "horn '%s': t= is the T of flare=hyp, not of flare=%s", e->name, e->sval[P_FLARE]);
+        ms_error(dg, &e->ploc[P_T], "horn '%s': t= is the T of flare=hyp, not of flare=%s", e->name, e->sval[P_FLARE]);
         n++;
     }
     const char *m = e->sval[P_METHOD];
     if (m && strcmp(m, "auto") && strcmp(m, "ode")) {
-        ms_error(d, &e->ploc[P_METHOD], "horn '%s': unknown method '%s' (auto or ode)", e->name, m);
+        ms_error(dg, &e->ploc[P_METHOD], "horn '%s': unknown method '%s' (auto or ode)", e->name, m);
         n++;
     }
     el_flare f;
     char msg[256];
     if (flare_of(e, &f, msg, sizeof msg)) {
-        ms_error(d, &e->ploc[P_L], "horn '%s': %s", e->name, msg);
+        ms_error(dg, &e->ploc[P_L], "horn '%s': %s", e->name, msg);
         n++;
     }
     return n ? MS_ERR_INPUT : MS_OK;

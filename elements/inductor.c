@@ -31,10 +31,10 @@ static const el_tempids tids = {P_TC1, P_TC2, -1, P_TEMP, P_DTEMP};
 
 static double mult(const ms_elem *e) { return e->given[P_M] ? e->p[P_M] : 1; }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_L] || e->given[P_MODEL]) return MS_OK;
-    ms_error(d, &e->loc, "inductor '%s' needs an inductance: a value or a .model of type L", e->name);
+    ms_error(dg, &e->loc, "inductor '%s' needs an inductance: a value or a .model of type L", e->name);
     return MS_ERR_INPUT;
 }
 
@@ -104,12 +104,12 @@ const ms_elem_type el_inductor = {
     .quantities = el_q_current, .probe = probe, .destroy = el_passive_destroy,
 };
 
-static ms_status model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *dg)
 {
     static const ms_param keys[] = {
         EL_MKEY("ind", "H", "inductance, where the instance gives none"), EL_MKEY("l", "H", "the same as ind"),
         EL_MKEYS_TC, EL_MKEY_TNOM, {NULL}};
-    return el_model_check_keys(m, keys, d) ? MS_ERR_INPUT : MS_OK;
+    return el_model_check_keys(m, keys, dg) ? MS_ERR_INPUT : MS_OK;
 }
 
 const ms_model_type el_model_l = {

@@ -49,11 +49,11 @@ static double complex dtransfer(const ms_elem *e, double omega)
     return I * (dpoly(e, P_NUM, s) * d - n * dpoly(e, P_DEN, s)) / (d * d) * (e->given[P_M] ? e->p[P_M] : 1);
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     for (int k = 0; k < NCOEF && e->given[P_DEN + k]; k++)
         if (e->p[P_DEN + k] != 0) return MS_OK;
-    ms_error(d, &e->loc, "the LAPLACE transfer function of '%s' has a zero denominator", e->name);
+    ms_error(dg, &e->loc, "the LAPLACE transfer function of '%s' has a zero denominator", e->name);
     return MS_ERR_INPUT;
 }
 

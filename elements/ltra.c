@@ -68,7 +68,7 @@ const ms_elem_type el_ltra = {
     .quantities = el_q_current, .probe = el_probe_branch, .edges = el_line_edges, .destroy = destroy,
 };
 
-static ms_status model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *dg)
 {
 #define LINE(k, u, h) {.name = k, .type = MS_P_REAL, .unit = u, .help = h, .pos = -1, .flags = MS_PF_GE0}
 #define TRAN(k) EL_MKEY(k, "", "ngspice's transient control (no effect in AC)")
@@ -78,28 +78,28 @@ static ms_status model_check(const ms_modelval *m, ms_diag *d)
         EL_MKEY("len", "m", "the line's length"), TRAN("rel"), TRAN("abs"), TRAN("nosteplimit"), TRAN("nocontrol"),
         TRAN("lininterp"), TRAN("quadinterp"), TRAN("mixedinterp"), TRAN("compactrel"), TRAN("compactabs"),
         TRAN("truncnr"), TRAN("truncdontcut"), TRAN("steplimit"), TRAN("noprint"), {NULL}};
-    int n = el_model_check_keys(m, keys, d);
+    int n = el_model_check_keys(m, keys, dg);
     if (n) return MS_ERR_INPUT;
     double len = 0, g = 0, l = 0, c = 0;
     for (const ms_param *k = keys; k->name; k++) {
         double v;
         if (!el_model_num(m, k->name, &v) && ms_ptable_rule(k, v) == MS_PR_GE0) {
-            ms_error(d, &m->loc, "%s of LTRA model '%s' must not be negative (got %g)", k->name, m->name, v);
+            ms_error(dg, &m->loc, "%s of LTRA model '%s' must not be negative (got %g)", k->name, m->name, v);
             n++;
         }
     }
     if (el_model_num(m, "len", &len) || !(len > 0)) {
-        ms_error(d, &m->loc, "LTRA model '%s' needs its line's length, len= (positive)", m->name);
+        ms_error(dg, &m->loc, "LTRA model '%s' needs its line's length, len= (positive)", m->name);
         n++;
     }
     el_model_num(m, "g", &g);
     el_model_num(m, "l", &l);
     el_model_num(m, "c", &c);
     if (!n && g != 0 && (l != 0 || c != 0))
-        ms_note(d, &m->loc, "LTRA model '%s' has a nonzero G with L or C: ngspice 39 refuses such a line (\"Nonzero G "
+        ms_note(dg, &m->loc, "LTRA model '%s' has a nonzero G with L or C: ngspice 39 refuses such a line (\"Nonzero G "
                 "(except RG) line not supported yet\"); msspice computes it exactly", m->name);
     else if (!n && c == 0)
-        ms_note(d, &m->loc, "LTRA model '%s' has no C (an RL or RG line): ngspice 39 refuses such a line (\"lossy line "
+        ms_note(dg, &m->loc, "LTRA model '%s' has no C (an RL or RG line): ngspice 39 refuses such a line (\"lossy line "
                 "parallel capacitance not given\"); msspice computes it exactly", m->name);
     return n ? MS_ERR_INPUT : MS_OK;
 }

@@ -43,11 +43,11 @@ void el_passive_values(const ms_elem *e, el_pr *pr)
 }
 
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    int n = el_either(e, d, P_MMD, P_MMS, "mmd", "mms") + el_either(e, d, P_SD, P_A, "sd", "a");
+    int n = el_either(e, dg, P_MMD, P_MMS, "mmd", "mms") + el_either(e, dg, P_SD, P_A, "sd", "a");
     if (!n && e->given[P_MMS] && !(e->p[P_MMS] > air_load2(e))) {
-        ms_error(d, &e->ploc[P_MMS], "passive radiator '%s': mms=%g is not above the air load 16 rho a^3/3 = %g",
+        ms_error(dg, &e->ploc[P_MMS], "passive radiator '%s': mms=%g is not above the air load 16 rho a^3/3 = %g",
                  e->name, e->p[P_MMS], air_load2(e));
         n++;
     }

@@ -34,18 +34,18 @@ double el_temp_factor(const ms_elem *e, const ms_modelval *m, el_tempids ids)
     return 1 + tc1 * dt + tc2 * dt * dt;
 }
 
-int el_model_check_keys(const ms_modelval *m, const ms_param *keys, ms_diag *d)
+int el_model_check_keys(const ms_modelval *m, const ms_param *keys, ms_diag *dg)
 {
     int nerr = 0;
     for (int i = 0; i < m->n; i++) {
         if (!ms_ptable_find(keys, m->kv[i].key)) {
             char list[512], hint[80];
             ms_ptable_list(keys, list, sizeof list);
-            ms_error(d, &m->kv[i].loc, "unknown parameter '%s' for a .model of type %s (%s)%s", m->kv[i].key,
+            ms_error(dg, &m->kv[i].loc, "unknown parameter '%s' for a .model of type %s (%s)%s", m->kv[i].key,
                      m->type->name, list, ms_ptable_hint(&keys, 1, m->kv[i].key, hint, sizeof hint));
             nerr++;
         } else if (!m->kv[i].isnum) {
-            ms_error(d, &m->kv[i].vloc, "'%s' of model '%s' must be a number, found '%s'", m->kv[i].key, m->name, m->kv[i].text);
+            ms_error(dg, &m->kv[i].vloc, "'%s' of model '%s' must be a number, found '%s'", m->kv[i].key, m->name, m->kv[i].text);
             nerr++;
         }
     }

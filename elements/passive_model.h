@@ -34,7 +34,7 @@ int el_model_num(const ms_modelval *m, const char *key, double *out);
 double el_temp_factor(const ms_elem *e, const ms_modelval *m, el_tempids ids);
 /* A model card's keys against the type's table (util/ptable.h; NULL-name
  * terminated): each a number; errors at the keys, with a did-you-mean. */
-int el_model_check_keys(const ms_modelval *m, const ms_param *keys, ms_diag *d);
+int el_model_check_keys(const ms_modelval *m, const ms_param *keys, ms_diag *dg);
 /* A numeric key of an R, C, L or O .model card. */
 #define EL_MKEY(k, u, h) {.name = k, .type = MS_P_REAL, .unit = u, .help = h, .pos = -1}
 /* The keys R and C models share: the etching of their geometry, and the

@@ -85,29 +85,29 @@ int el_fill_of(const ms_elem *e, int sig, int mdl, int phi, int tort, int lam, i
     return 1;
 }
 
-int el_fill_check(const ms_elem *e, ms_diag *d, int sig, int mdl, int phi, int tort, int lam, int lamt)
+int el_fill_check(const ms_elem *e, ms_diag *dg, int sig, int mdl, int phi, int tort, int lam, int lamt)
 {
     int n = 0;
     const int ids[] = {mdl, phi, tort, lam, lamt};
     const char *names[] = {"fillmodel", "phi", "tort", "lambda", "lambdat"};
     for (int i = 0; i < 5; i++)
         if (ids[i] >= 0 && e->given[ids[i]] && !e->given[sig]) {
-            ms_error(d, &e->ploc[ids[i]], "%s '%s': %s= describes a fill, but the card has no fill=", e->type->name,
+            ms_error(dg, &e->ploc[ids[i]], "%s '%s': %s= describes a fill, but the card has no fill=", e->type->name,
                      e->name, names[i]);
             n++;
         }
     if (mdl >= 0 && e->given[mdl] && el_fill_model(e->sval[mdl], 0) < 0) {
-        ms_error(d, &e->ploc[mdl], "%s '%s': unknown fill model '%s' (miki, db or jca)", e->type->name, e->name,
+        ms_error(dg, &e->ploc[mdl], "%s '%s': unknown fill model '%s' (miki, db or jca)", e->type->name, e->name,
                  e->sval[mdl]);
         n++;
     }
     if (phi >= 0 && e->given[phi] && e->p[phi] > 1) {
-        ms_error(d, &e->ploc[phi], "%s '%s': the porosity phi=%g is a fraction, at most 1", e->type->name, e->name,
+        ms_error(dg, &e->ploc[phi], "%s '%s': the porosity phi=%g is a fraction, at most 1", e->type->name, e->name,
                  e->p[phi]);
         n++;
     }
     if (tort >= 0 && e->given[tort] && e->p[tort] < 1) {
-        ms_error(d, &e->ploc[tort], "%s '%s': the tortuosity tort=%g is at least 1", e->type->name, e->name,
+        ms_error(dg, &e->ploc[tort], "%s '%s': the tortuosity tort=%g is at least 1", e->type->name, e->name,
                  e->p[tort]);
         n++;
     }
@@ -115,7 +115,7 @@ int el_fill_check(const ms_elem *e, ms_diag *d, int sig, int mdl, int phi, int t
     const int only[] = {phi, tort, lam, lamt};
     for (int i = 0; i < 4 && e->given[sig] && !jca && mdl >= 0; i++)
         if (only[i] >= 0 && e->given[only[i]]) {
-            ms_error(d, &e->ploc[only[i]], "%s '%s': %s= belongs to fillmodel=jca", e->type->name, e->name,
+            ms_error(dg, &e->ploc[only[i]], "%s '%s': %s= belongs to fillmodel=jca", e->type->name, e->name,
                      names[i + 1]);
             n++;
         }

@@ -67,6 +67,6 @@ int el_fill_validity(const el_fill *f, const ms_medium *m, ms_validity *out);
 int el_fill_of(const ms_elem *e, int sig, int mdl, int phi, int tort, int lam, int lamt, int def, el_fill *f);
 /* Checks those parameters: the model word, phi in (0, 1], tort >= 1,
  * values without fill=; returns the errors. */
-int el_fill_check(const ms_elem *e, ms_diag *d, int sig, int mdl, int phi, int tort, int lam, int lamt);
+int el_fill_check(const ms_elem *e, ms_diag *dg, int sig, int mdl, int phi, int tort, int lam, int lamt);
 
 #endif

@@ -34,20 +34,20 @@ static double complex z(const ms_elem *e, double w)
     return R + I * w * el_port_mass(e);
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_FB] && !e->given[P_QP]) {
-        ms_error(d, &e->ploc[P_FB], "port '%s': fb= is where qp= holds, and the card has no qp=", e->name);
+        ms_error(dg, &e->ploc[P_FB], "port '%s': fb= is where qp= holds, and the card has no qp=", e->name);
         return MS_ERR_INPUT;
     }
     return MS_OK;
 }
 
-int el_port_loss(const ms_elem *e, const ms_values *v, ms_diag *d, double *rap)
+int el_port_loss(const ms_elem *e, const ms_values *v, ms_diag *dg, double *rap)
 {
     *rap = -1;
     if (!e->given[P_QP]) return 0;
-    double wb = el_box_wq(e, v, P_FB, d, "qp=");
+    double wb = el_box_wq(e, v, P_FB, dg, "qp=");
     if (!(wb > 0)) return -1;
     *rap = wb * el_port_mass(e) / e->p[P_QP];
     return 0;

@@ -52,20 +52,20 @@ static int model(const ms_elem *e)
     return -1;
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_ENCL] && e->given[P_MODEL]) {
-        ms_error(d, &e->ploc[P_MODEL], "radiator '%s': model= is the load of a piston in a baffle or a tube; on "
+        ms_error(dg, &e->ploc[P_MODEL], "radiator '%s': model= is the load of a piston in a baffle or a tube; on "
                  "enclosure '%s' the load is the enclosure's", e->name, e->sval[P_ENCL]);
         return MS_ERR_INPUT;
     }
     if (e->given[P_FACE] && !e->given[P_ENCL]) {
-        ms_error(d, &e->ploc[P_FACE], "radiator '%s': face= places it on an enclosure, and it names none (enclosure=)",
+        ms_error(dg, &e->ploc[P_FACE], "radiator '%s': face= places it on an enclosure, and it names none (enclosure=)",
                  e->name);
         return MS_ERR_INPUT;
     }
     if (model(e) < 0) {
-        ms_error(d, &e->ploc[P_MODEL], "radiator '%s': unknown model '%s' (baffle, tube or exact)", e->name,
+        ms_error(dg, &e->ploc[P_MODEL], "radiator '%s': unknown model '%s' (baffle, tube or exact)", e->name,
                  e->sval[P_MODEL]);
         return MS_ERR_INPUT;
     }

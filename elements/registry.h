@@ -51,7 +51,7 @@ void el_load_cpar(ms_stamp *s, const int *slots, double omega, double cpar);
 void el_dload_cpar(ms_stamp *s, const int *slots, double cpar);
 /* One of two alternative parameters, exactly: 0, or 1 after an error
  * ("<type> '<name>': give n1 or n2, not both" / "needs n1 or n2"). */
-int el_either(const ms_elem *e, ms_diag *d, int p1, int p2, const char *n1, const char *n2);
+int el_either(const ms_elem *e, ms_diag *dg, int p1, int p2, const char *n1, const char *n2);
 /* A piston's area and radius from its sd= or a= (whichever is given). */
 double el_piston_area(const ms_elem *e, int sd, int a);
 double el_piston_radius(const ms_elem *e, int sd, int a);

@@ -48,18 +48,18 @@ static double resistance(const ms_elem *e)
     return r;
 }
 
-static void no_resistance(const ms_elem *e, ms_diag *d)
+static void no_resistance(const ms_elem *e, ms_diag *dg)
 {
-    ms_warning(d, &e->loc, "resistor '%s' has no resistance: ngspice 39 gives it 1 mOhm (\"resistance to low, set to 1 "
+    ms_warning(dg, &e->loc, "resistor '%s' has no resistance: ngspice 39 gives it 1 mOhm (\"resistance to low, set to 1 "
                "mOhm\"), and so does msspice", e->name);
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_AC] || e->given[P_MODEL]) return MS_OK;
-    if (!e->given[P_R]) no_resistance(e, d);
+    if (!e->given[P_R]) no_resistance(e, dg);
     else if (e->p[P_R] == 0)
-        ms_warning(d, &e->ploc[P_R], "resistor '%s' of 0 ohm is 1 mOhm, as ngspice 39 reads it", e->name);
+        ms_warning(dg, &e->ploc[P_R], "resistor '%s' of 0 ohm is 1 mOhm, as ngspice 39 reads it", e->name);
     return MS_OK;
 }
 
@@ -114,7 +114,7 @@ const ms_elem_type el_resistor = {
     .destroy = el_passive_destroy,
 };
 
-static ms_status model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *dg)
 {
     static const ms_param keys[] = {
         EL_MKEY("r", "ohm", "resistance, where the instance gives none"), EL_MKEY("res", "ohm", "the same as r"),
@@ -124,7 +124,7 @@ static ms_status model_check(const ms_modelval *m, ms_diag *d)
         EL_MKEY("lf", "", "flicker noise length exponent (no effect in AC)"), EL_MKEY("wf", "", "flicker noise width exponent (no effect in AC)"),
         EL_MKEY("ef", "", "flicker noise frequency exponent (no effect in AC)"), EL_MKEY("bv_max", "V", "largest voltage (no effect in AC)"),
         {NULL}};
-    return el_model_check_keys(m, keys, d) ? MS_ERR_INPUT : MS_OK;
+    return el_model_check_keys(m, keys, dg) ? MS_ERR_INPUT : MS_OK;
 }
 
 const ms_model_type el_model_r = {

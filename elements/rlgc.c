@@ -20,20 +20,20 @@ static const ms_param params[] = {
     {0},
 };
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_N] && e->p[P_N] != 1) {
-        ms_error(d, &e->ploc[P_N], "W line '%s' has N=%g conductors: msspice reads a single line (N=1) only", e->name,
+        ms_error(dg, &e->ploc[P_N], "W line '%s' has N=%g conductors: msspice reads a single line (N=1) only", e->name,
                  e->p[P_N]);
         return MS_ERR_INPUT;
     }
     if (!e->given[P_MODEL]) {
-        ms_error(d, &e->loc, "W line '%s' needs RLGCmodel= (HSPICE's W element; ngspice's W, a current-controlled "
+        ms_error(dg, &e->loc, "W line '%s' needs RLGCmodel= (HSPICE's W element; ngspice's W, a current-controlled "
                  "switch, switches at its operating point, which msspice does not compute)", e->name);
         return MS_ERR_INPUT;
     }
     if (!e->given[P_LEN]) {
-        ms_error(d, &e->loc, "W line '%s' needs L= (its length)", e->name);
+        ms_error(dg, &e->loc, "W line '%s' needs L= (its length)", e->name);
         return MS_ERR_INPUT;
     }
     return MS_OK;
@@ -87,24 +87,24 @@ const ms_elem_type el_rlgc = {
     .quantities = el_q_current, .probe = el_probe_branch, .edges = el_line_edges, .destroy = destroy,
 };
 
-static ms_status model_check(const ms_modelval *m, ms_diag *d)
+static ms_status model_check(const ms_modelval *m, ms_diag *dg)
 {
     static const char *const keys[] = {"modeltype", "n", "lo", "co", "ro", "go", "rs", "gd", NULL};
     int n = 0;
     for (int i = 0; i < m->n; i++)   /* MODELTYPE=RLGC is a word */
         if (!strcmp(m->kv[i].key, "modeltype") && strcasecmp(m->kv[i].text, "rlgc")) {
-            ms_error(d, &m->kv[i].vloc, "W model '%s': MODELTYPE=%s is not read (only RLGC)", m->name, m->kv[i].text);
+            ms_error(dg, &m->kv[i].vloc, "W model '%s': MODELTYPE=%s is not read (only RLGC)", m->name, m->kv[i].text);
             n++;
         }
     for (int i = 0; i < m->n; i++) {
         int ok = 0;
         for (int j = 0; keys[j] && !ok; j++) ok = !strcmp(keys[j], m->kv[i].key);
         if (!ok) {
-            ms_error(d, &m->kv[i].loc, "unknown parameter '%s' for a .model of type W (MODELTYPE N LO CO RO GO RS GD)",
+            ms_error(dg, &m->kv[i].loc, "unknown parameter '%s' for a .model of type W (MODELTYPE N LO CO RO GO RS GD)",
                      m->kv[i].key);
             n++;
         } else if (strcmp(m->kv[i].key, "modeltype") && !m->kv[i].isnum) {
-            ms_error(d, &m->kv[i].vloc, "'%s' of model '%s' must be a number, found '%s'", m->kv[i].key, m->name,
+            ms_error(dg, &m->kv[i].vloc, "'%s' of model '%s' must be a number, found '%s'", m->kv[i].key, m->name,
                      m->kv[i].text);
             n++;
         }
@@ -112,13 +112,13 @@ static ms_status model_check(const ms_modelval *m, ms_diag *d)
     if (n) return MS_ERR_INPUT;
     double v;
     if (!el_model_num(m, "n", &v) && v != 1) {
-        ms_error(d, &m->loc, "W model '%s' has N=%g conductors: msspice reads a single line (N=1) only", m->name, v);
+        ms_error(dg, &m->loc, "W model '%s' has N=%g conductors: msspice reads a single line (N=1) only", m->name, v);
         n++;
     }
     static const char *const fd[] = {"rs", "gd"};
     for (int k = 0; k < 2; k++)
         if (!el_model_num(m, fd[k], &v) && v != 0) {
-            ms_error(d, &m->loc, "W model '%s': %s=%g is a loss that changes with frequency (%s), not read: msspice "
+            ms_error(dg, &m->loc, "W model '%s': %s=%g is a loss that changes with frequency (%s), not read: msspice "
                      "reads lines whose Ro, Lo, Go, Co are constant", m->name, fd[k], v,
                      k ? "dielectric loss, G = Go + f Gd" : "skin effect, R = Ro + (1 + j) sqrt(f) Rs");
             n++;
@@ -126,11 +126,11 @@ static ms_status model_check(const ms_modelval *m, ms_diag *d)
     static const char *const pos[] = {"lo", "co", "ro", "go"};
     for (int k = 0; k < 4; k++)
         if (!el_model_num(m, pos[k], &v) && v < 0) {
-            ms_error(d, &m->loc, "%s of W model '%s' must not be negative (got %g)", pos[k], m->name, v);
+            ms_error(dg, &m->loc, "%s of W model '%s' must not be negative (got %g)", pos[k], m->name, v);
             n++;
         }
     if (el_model_num(m, "lo", &v) || el_model_num(m, "co", &v)) {
-        ms_error(d, &m->loc, "W model '%s' needs Lo= and Co= (per unit length)", m->name);
+        ms_error(dg, &m->loc, "W model '%s' needs Lo= and Co= (per unit length)", m->name);
         n++;
     }
     return n ? MS_ERR_INPUT : MS_OK;

@@ -19,11 +19,11 @@
 
 static fea_card card_of(const ms_modelval *m) { return (fea_card){m->name, m->loc, m->n, m->kv}; }
 
-static ms_status check(const ms_modelval *m, ms_diag *d)
+static ms_status check(const ms_modelval *m, ms_diag *dg)
 {
     fea_model fm;
     fea_card c = card_of(m);
-    int r = fea_model_configure(&fm, &c, d);
+    int r = fea_model_configure(&fm, &c, dg);
     fea_model_free(&fm);
     return r ? MS_ERR_INPUT : MS_OK;
 }
@@ -31,16 +31,16 @@ static ms_status check(const ms_modelval *m, ms_diag *d)
 /* area(NAME): the mesh's radiating area, remembered per distinct card in
  * the run's store (a box stepped beside it evaluates the same card in every
  * variant; a diaphragm stepped over many radii builds each mesh once). */
-static int area(const ms_modelval *m, ms_diag *d, ms_store *store, double *out)
+static int area(const ms_modelval *m, ms_diag *dg, ms_store *store, double *out)
 {
     fea_model fm;
     fea_card c = card_of(m);
-    if (fea_model_configure(&fm, &c, d)) { fea_model_free(&fm); return -1; }
+    if (fea_model_configure(&fm, &c, dg)) { fea_model_free(&fm); return -1; }
     uint64_t key = fea_model_key(&fm);
     const double *known = store ? ms_store_get(store, MS_STORE_AREA, key) : NULL;
     int r = 0;
     if (known) *out = *known;
-    else if (!(r = fea_model_area(&fm, d, &m->loc, out)) && store) {
+    else if (!(r = fea_model_area(&fm, dg, &m->loc, out)) && store) {
         double *a = ms_xmalloc(sizeof *a);
         *a = *out;
         ms_store_put(store, MS_STORE_AREA, key, a, ms_free, 0);
@@ -103,13 +103,13 @@ static void free_job(void *p)
     ms_free(j);
 }
 
-static int solve(void *arg, ms_diag *d, void **data, size_t *n)
+static int solve(void *arg, ms_diag *dg, void **data, size_t *n)
 {
     solve_job *j = arg;
     size_t ny = sizeof(double complex) * 4 * (size_t)j->nf;
     char *out = ms_xcalloc(1, sizeof(solved) + ny);
     fea_ports p = {(double complex *)(out + sizeof(solved)), {0}};   /* solved's size keeps y aligned */
-    int r = fea_model_mobility(j->fm, j->f, j->nf, j->cache_dir, &p, d, &j->loc);
+    int r = fea_model_mobility(j->fm, j->f, j->nf, j->cache_dir, &p, dg, &j->loc);
     solved h = {j->zk, {p.x0[0], p.x0[1], p.x0[2], p.x0[3]}};
     memcpy(out, &h, sizeof h);
     *data = out;

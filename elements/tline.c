@@ -20,15 +20,15 @@ static const ms_param params[] = {
     {0},
 };
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     int n = 0;
     if (!e->given[P_Z0]) {
-        ms_error(d, &e->loc, "transmission line '%s' needs its characteristic impedance Z0=", e->name);
+        ms_error(dg, &e->loc, "transmission line '%s' needs its characteristic impedance Z0=", e->name);
         n++;
     }
     if (!e->given[P_TD] && !e->given[P_F]) {
-        ms_error(d, &e->loc, "transmission line '%s' needs TD= (its delay), or F= and NL= (its length in wavelengths at F)",
+        ms_error(dg, &e->loc, "transmission line '%s' needs TD= (its delay), or F= and NL= (its length in wavelengths at F)",
                  e->name);
         n++;
     }

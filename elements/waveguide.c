@@ -24,9 +24,9 @@ static int fill_of(const ms_elem *e, el_fill *f)
     return el_fill_of(e, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT, EL_FILL_MIKI, f);
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    return el_fill_check(e, d, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT) ? MS_ERR_INPUT : MS_OK;
+    return el_fill_check(e, dg, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT) ? MS_ERR_INPUT : MS_OK;
 }
 
 static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)

@@ -21,11 +21,11 @@ static const ms_param params[] = {
     {0},
 };
 
-int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *d)
+int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *dg)
 {
     if (!e->given[airload_id] || !strcmp(e->sval[airload_id], "piston") || !strcmp(e->sval[airload_id], "rayleigh"))
         return 0;
-    ms_error(d, &e->ploc[airload_id], "%s '%s': airload=%s: the air load is piston (the circuit's, the default) or "
+    ms_error(dg, &e->ploc[airload_id], "%s '%s': airload=%s: the air load is piston (the circuit's, the default) or "
              "rayleigh (the modal radiation matrix)", e->type->prefix, e->name, e->sval[airload_id]);
     return 1;
 }
@@ -94,9 +94,9 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
     return el_probe_branch(e, s, q, out);
 }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    return el_zfea_check_airload(e, P_AIRLOAD, d) || el_zfea_check_place(e, P_PLACE, P_AIRLOAD, d) ? MS_ERR_INPUT : MS_OK;
+    return el_zfea_check_airload(e, P_AIRLOAD, dg) || el_zfea_check_place(e, P_PLACE, P_AIRLOAD, dg) ? MS_ERR_INPUT : MS_OK;
 }
 
 static ms_status derive(ms_elem *e, const ms_prep *pp)

@@ -10,7 +10,7 @@
 int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload_id,
                    void (*forces)(const ms_elem *, const ms_sol *, double complex F[2]));
 /* check's share: airload= is piston or rayleigh. Errors. */
-int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *d);
+int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *dg);
 /* the parameter's help, for both types' tables */
 #define EL_ZFEA_AIRLOAD_HELP "the air in front of the surface: piston (default: the circuit's loads on the surface " \
     "port, acting on its mean velocity; on an enclosure, the enclosure's self term of the piston of its area, in the " \

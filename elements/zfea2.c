@@ -29,11 +29,11 @@ static const ms_param params[] = {
 
 static int oneport(const ms_elem *e) { return e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0; }
 
-static ms_status check(const ms_elem *e, ms_diag *d)
+static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    if (el_zfea_check_airload(e, P_AIRLOAD, d) || el_zfea_check_place(e, P_PLACE, P_AIRLOAD, d)) return MS_ERR_INPUT;
+    if (el_zfea_check_airload(e, P_AIRLOAD, dg) || el_zfea_check_place(e, P_PLACE, P_AIRLOAD, dg)) return MS_ERR_INPUT;
     if (e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0 && e->p[P_ONEPORT] != 1) {
-        ms_error(d, &e->ploc[P_ONEPORT], "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
+        ms_error(dg, &e->ploc[P_ONEPORT], "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
                  "not %g", e->name, e->p[P_ONEPORT]);
         return MS_ERR_INPUT;
     }

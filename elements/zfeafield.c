@@ -82,9 +82,9 @@ static int names(const ms_print *p, int index)
 /* an output of the design radiates e */
 static int radiated(const ms_elem *e, const ms_prep *pp)
 {
-    const ms_design *d = pp->v->d;
-    for (int i = 0; i < d->prints.n; i++)
-        if (names(d->prints.v[i], e->index)) return 1;
+    const ms_design *dsn = pp->v->d;
+    for (int i = 0; i < dsn->prints.n; i++)
+        if (names(dsn->prints.v[i], e->index)) return 1;
     return 0;
 }
 
@@ -248,20 +248,20 @@ int el_zfea_place(const ms_elem *e, el_place *out)
     return 0;
 }
 
-int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *d)
+int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *dg)
 {
     static const char *const key[3] = {"face", "x", "y"};
     if (!e->given[id]) {
         for (int i = 0; i < 3; i++)
             if (e->given[id + 1 + i]) {
-                ms_error(d, &e->ploc[id + 1 + i], "%s '%s': %s= places it on an enclosure, and it names none "
+                ms_error(dg, &e->ploc[id + 1 + i], "%s '%s': %s= places it on an enclosure, and it names none "
                          "(enclosure=)", e->type->prefix, e->name, key[i]);
                 return 1;
             }
         return 0;
     }
     if (e->given[airload_id] && !strcmp(e->sval[airload_id], "rayleigh")) {
-        ms_error(d, &e->ploc[airload_id], "%s '%s': airload=rayleigh is the modal radiation matrix of an infinite "
+        ms_error(dg, &e->ploc[airload_id], "%s '%s': airload=rayleigh is the modal radiation matrix of an infinite "
                  "baffle (the Rayleigh integral); on enclosure '%s' the air load is the enclosure's piston term "
                  "(airload=piston, the default)", e->type->prefix, e->name, e->sval[id]);
         return 1;

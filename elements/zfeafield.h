@@ -46,7 +46,7 @@ typedef struct el_zfea_priv {
      "(default 0)", -1, 0, 0, .lo = 1e-4, .hi = 10}
 /* check's share: face=, x= and y= need enclosure=, which takes
  * airload=piston only. Errors. */
-int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *d);
+int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *dg);
 /* Where the diaphragm sits (body.h's el_place; a = 0 until the body sets
  * it from the area): 0, or -1 on no enclosure. */
 int el_zfea_place(const ms_elem *e, el_place *out);

@@ -6,7 +6,7 @@
 #include "../util/xalloc.h"
 
 
-int fea_check_extent(const fea_model *fm, ms_diag *d, const ms_loc *loc)
+int fea_check_extent(const fea_model *fm, ms_diag *dg, const ms_loc *loc)
 {
     if (fm->scale_given || !fm->mesh.ne) return 0;
     double lo[3], hi[3], span = 0;
@@ -26,7 +26,7 @@ int fea_check_extent(const fea_model *fm, ms_diag *d, const ms_loc *loc)
             break;
         }
     }
-    ms_error(d, loc, "model '%s': the mesh spans %.4g m (x %.4g to %.4g, y %.4g to %.4g, z %.4g to %.4g, its "
+    ms_error(dg, loc, "model '%s': the mesh spans %.4g m (x %.4g to %.4g, y %.4g to %.4g, z %.4g to %.4g, its "
              "coordinates read as metres), outside a diaphragm's 0.5 mm to 2 m: %s; scale=1 says it is in metres",
              fm->card.name, span, lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], hint);
     return -1;
@@ -58,7 +58,7 @@ static int cmp_ekey(const void *a, const void *b)
     return p->e - q->e;
 }
 
-int fea_check_duplicates(const fea_model *fm, ms_diag *d, const ms_loc *loc)
+int fea_check_duplicates(const fea_model *fm, ms_diag *dg, const ms_loc *loc)
 {
     const fea_mesh *m = &fm->mesh;
     ekey *k = ms_xmalloc(sizeof *k * (size_t)(m->ne ? m->ne : 1));
@@ -78,7 +78,7 @@ int fea_check_duplicates(const fea_model *fm, ms_diag *d, const ms_loc *loc)
         char ga[200], gb[200];
         groups_of(m, a, ga, sizeof ga);
         groups_of(m, b, gb, sizeof gb);
-        ms_error(d, loc, "model '%s': elements %d (in %s) and %d (in %s) lie on the same nodes, and %d more pairs "
+        ms_error(dg, loc, "model '%s': elements %d (in %s) and %d (in %s) lie on the same nodes, and %d more pairs "
                  "like them: the mesh holds a surface twice (two surfaces meshed over each other, or physical groups "
                  "that overlap in different entities): mesh each surface once and put it in every group it belongs to",
                  fm->card.name, a + 1, ga, b + 1, gb, ndup - 1);
@@ -115,7 +115,7 @@ static int count_held(const fea_model *fm, const fea_set *set, const fea_fix *fx
     return held;
 }
 
-int fea_check_drive(const fea_model *fm, const fea_set *drive, const fea_set *rad, ms_diag *d, const ms_loc *loc)
+int fea_check_drive(const fea_model *fm, const fea_set *drive, const fea_set *rad, ms_diag *dg, const ms_loc *loc)
 {
     fea_fix fx[16];
     for (int i = 0; i < fm->nfix; i++) {
@@ -128,18 +128,18 @@ int fea_check_drive(const fea_model *fm, const fea_set *drive, const fea_set *ra
     if (drive) {
         int held = count_held(fm, drive, fx, fm->nfix, &total, who, sizeof who);
         if (total && held == total) {
-            ms_error(d, loc, "model '%s': drive=%s lies where %s holds it along z (all of its %d nodes): the force "
+            ms_error(dg, loc, "model '%s': drive=%s lies where %s holds it along z (all of its %d nodes): the force "
                      "would act on nothing; drive a group that can move", fm->card.name, fm->drive, who, total);
             return -1;
         }
         if (held && drive->kind != FEA_SET_ELEMS)   /* a pressure's share at a support is its reaction, as meant */
-            ms_warning(d, loc, "model '%s': %d of the %d nodes of drive=%s are held along z by %s: their share of the "
+            ms_warning(dg, loc, "model '%s': %d of the %d nodes of drive=%s are held along z by %s: their share of the "
                        "force is lost", fm->card.name, held, total, fm->drive, who);
     }
     if (rad) {
         int held = count_held(fm, rad, fx, fm->nfix, &total, who, sizeof who);
         if (total && held == total) {
-            ms_error(d, loc, "model '%s': radiate=%s cannot move: %s holds all of its %d nodes along z", fm->card.name,
+            ms_error(dg, loc, "model '%s': radiate=%s cannot move: %s holds all of its %d nodes along z", fm->card.name,
                      fm->radiate, who, total);
             return -1;
         }
@@ -160,7 +160,7 @@ static double longest(const fea_mesh *m, int e)
     return h;
 }
 
-void fea_check_resolution(const fea_model *fm, double fmax, ms_diag *d, const ms_loc *loc)
+void fea_check_resolution(const fea_model *fm, double fmax, ms_diag *dg, const ms_loc *loc)
 {
     const fea_mesh *m = &fm->mesh;
     if (!(fmax > 0) || !m->ne) return;
@@ -187,7 +187,7 @@ void fea_check_resolution(const fea_model *fm, double fmax, ms_diag *d, const ms
         char high[48];   /* 250/N^2 %: bench/fea/resolution.py, a simply supported plate against Navier */
         if (worst >= 2) snprintf(high, sizeof high, "about %.0f %%", 250 / (worst * worst));
         else snprintf(high, sizeof high, "more than 60 %%");
-        ms_warning(d, loc, "model '%s': the mesh is coarse for the sweep's top frequency, %.6g Hz: the bending wave is "
+        ms_warning(dg, loc, "model '%s': the mesh is coarse for the sweep's top frequency, %.6g Hz: the bending wave is "
                    "%.3g mm long there in %s and its elements reach %.3g mm, %.2g a wavelength, where a flat plate's "
                    "modes come out %s high (28 %% at 3 a wavelength, 7 %% at 6): refine the mesh, "
                    "or end the sweep lower", fm->card.name, fmax, 1e3 * lam[r], where, 1e3 * hw, worst, high);
@@ -195,13 +195,13 @@ void fea_check_resolution(const fea_model *fm, double fmax, ms_diag *d, const ms
     ms_free(lam);
 }
 
-void fea_check_basis(const fea_model *fm, double ftop_modes, double fmax, ms_diag *d, const ms_loc *loc)
+void fea_check_basis(const fea_model *fm, double ftop_modes, double fmax, ms_diag *dg, const ms_loc *loc)
 {
     if (!(fmax > 0) || ftop_modes >= 1.25 * fmax) return;
     char why[96];
     if (fm->nmodes) snprintf(why, sizeof why, "nmodes=%d", fm->nmodes);
     else snprintf(why, sizeof why, "modesfactor=%g", fm->modes_factor);
-    ms_warning(d, loc, "model '%s': the modal basis (%s) reaches %.6g Hz, too little for the sweep's top, %.6g Hz: "
+    ms_warning(dg, loc, "model '%s': the modal basis (%s) reaches %.6g Hz, too little for the sweep's top, %.6g Hz: "
                "near and above the basis's top the left-out modes count only as a static residual, which misses "
                "their resonances (121 %% off at the top of a microspeaker's sweep with its basis just there, 1.7 %% "
                "with 1.25 times it): let the basis reach 1.25 times the top or more (without nmodes=, every mode "

@@ -107,7 +107,7 @@ static char *dupn(const char *s, size_t n)
     return p;
 }
 
-void fea_kv_plausible(ms_diag *d, const ms_kv *kv, const char *k, const char *model, const char *unit, double lo,
+void fea_kv_plausible(ms_diag *dg, const ms_kv *kv, const char *k, const char *model, const char *unit, double lo,
                       double hi, double typ)
 {
     if (!ms_si_implausible(kv->num, lo, hi)) return;
@@ -117,12 +117,12 @@ void fea_kv_plausible(ms_diag *d, const ms_kv *kv, const char *k, const char *mo
     const char *text = strcmp(kv->text, "{...}") ? kv->text : NULL, *trap;
     double tv;
     if (text && !(ms_parse_number(text, &tv, &trap) == 1 && tv == kv->num)) text = NULL;
-    ms_si_plausible_typ(d, &kv->vloc, k, owner, text, text ? kv->via : NULL, kv->num, unit, lo, hi, typ);
+    ms_si_plausible_typ(dg, &kv->vloc, k, owner, text, text ? kv->via : NULL, kv->num, unit, lo, hi, typ);
 }
 
-void fea_kv_via_note(ms_diag *d, const ms_kv *kv)
+void fea_kv_via_note(ms_diag *dg, const ms_kv *kv)
 {
-    if (kv->via) ms_note(d, &kv->vloc, "'%s' is the value of parameter '%s'", kv->text, kv->via);
+    if (kv->via) ms_note(dg, &kv->vloc, "'%s' is the value of parameter '%s'", kv->text, kv->via);
 }
 
 static void defaults(fea_model *fm)
@@ -168,37 +168,37 @@ static int parse_dofs(const char *s, unsigned *dofs)
 /* A rectangular or racetrack speaker's dimensions: the rim's corner
  * radius above the surround's width, the coil line inside the rim, points
  * round enough for its four sides. */
-static int rectspeaker_check(fea_model *fm, ms_diag *d)
+static int rectspeaker_check(fea_model *fm, ms_diag *dg)
 {
     const char *name = fm->card.name;
     if (!(fm->lx > 0 && fm->ly > 0)) {
-        ms_error(d, &fm->card.loc, "model '%s': geometry=%s needs lx= and ly= (the rim's length and width)", name,
+        ms_error(dg, &fm->card.loc, "model '%s': geometry=%s needs lx= and ly= (the rim's length and width)", name,
                  fm->geometry == FEA_GEO_RACETRACK ? "racetrack" : "rectspeaker");
         return 1;
     }
     if (fm->geometry == FEA_GEO_RACETRACK) {
         if (fea_card_has(&fm->card, "rcorner")) {
-            ms_error(d, &fm->card.loc, "model '%s': a racetrack's ends are half circles (rcorner = ly/2): rcorner= is "
+            ms_error(dg, &fm->card.loc, "model '%s': a racetrack's ends are half circles (rcorner = ly/2): rcorner= is "
                      "geometry=rectspeaker's", name);
             return 1;
         }
         fm->rcorner = 0.5 * fmin(fm->lx, fm->ly);
     } else if (!fea_card_has(&fm->card, "rcorner")) fm->rcorner = fmin(1.5 * fm->g.d, 0.5 * fmin(fm->lx, fm->ly));
     if (!(fm->rcorner > fm->g.d) || fm->rcorner > 0.5 * fmin(fm->lx, fm->ly) * (1 + 1e-12)) {
-        ms_error(d, &fm->card.loc, "model '%s': the rim's corner radius %g m must lie above the surround's width d=%g m "
+        ms_error(dg, &fm->card.loc, "model '%s': the rim's corner radius %g m must lie above the surround's width d=%g m "
                  "(the coil line's corners are rounded to rcorner - d) and at most half the rim's width", name,
                  fm->rcorner, fm->g.d);
         return 1;
     }
     if (fm->g.ncirc < 8 || fm->g.ncirc % 2) {
-        ms_error(d, &fm->card.loc, "model '%s': ncirc=%d: a rectangular speaker needs an even count of points round, "
+        ms_error(dg, &fm->card.loc, "model '%s': ncirc=%d: a rectangular speaker needs an even count of points round, "
                  "8 or more", name, fm->g.ncirc);
         return 1;
     }
     return 0;
 }
 
-int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
+int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *dg)
 {
     defaults(fm);
     fm->card = *cd;
@@ -215,12 +215,12 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
         if (kd && kd->id < 0) {   /* a key that takes a word */
             int w = -1 - kd->id;
             if (kv->isnum && w != W_MESH) {
-                ms_error(d, &kv->vloc, "'%s' takes a word, not a number", k);
+                ms_error(dg, &kv->vloc, "'%s' takes a word, not a number", k);
                 nerr++;
                 continue;
             }
             const char *v = kv->text;
-            int i = kd->words ? ms_ptable_word(d, &kv->vloc, kd, v, w == W_GEOMETRY ? "; or mesh=FILE" : NULL) : 0;
+            int i = kd->words ? ms_ptable_word(dg, &kv->vloc, kd, v, w == W_GEOMETRY ? "; or mesh=FILE" : NULL) : 0;
             if (i < 0) { nerr++; continue; }
             if (w == W_GEOMETRY) {
                 static const int geo[] = {FEA_GEO_MICRO, FEA_GEO_RECTSPK, FEA_GEO_RACETRACK, FEA_GEO_DISC, FEA_GEO_RECT};
@@ -238,11 +238,11 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
                 const char *colon = strrchr(v, ':');
                 unsigned dofs;
                 if (!colon || colon == v || parse_dofs(colon + 1, &dofs)) {
-                    ms_error(d, &kv->vloc, "fix=GROUP:DOFS with DOFS digits 1-6 (as fix=rim:123456), or fix=none, found '%s'", v);
+                    ms_error(dg, &kv->vloc, "fix=GROUP:DOFS with DOFS digits 1-6 (as fix=rim:123456), or fix=none, found '%s'", v);
                     nerr++;
                     continue;
                 }
-                if (fm->nfix == 16) { ms_error(d, &kv->loc, "at most 16 fix= entries"); nerr++; continue; }
+                if (fm->nfix == 16) { ms_error(dg, &kv->loc, "at most 16 fix= entries"); nerr++; continue; }
                 fea_fixspec *fx = &fm->fix[fm->nfix++];
                 fx->group = dupn(v, (size_t)(colon - v));
                 fx->dofs = dofs;
@@ -266,7 +266,7 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
             continue;
         }
         /* materials: the film, its layers, its law, any group's (fea/material.c) */
-        int mr = fea_material_key(fm, kv, d);
+        int mr = fea_material_key(fm, kv, dg);
         if (mr <= 0) {
             if (mr < 0) nerr++;
             continue;
@@ -276,29 +276,29 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
             fea_material_keys(mat, 64);
             const ms_ptable *tabs[] = {keys, mat};
             const char *near = strchr(k, '.') ? NULL : ms_ptable_nearest(tabs, 2, k);
-            if (near) ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s': did you mean '%s'?", k, card->name, near);
+            if (near) ms_error(dg, &kv->loc, "unknown parameter '%s' for shell63 model '%s': did you mean '%s'?", k, card->name, near);
             else if (strchr(k, '.'))
-                ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s' (a group's material: KEY.GROUP "
+                ms_error(dg, &kv->loc, "unknown parameter '%s' for shell63 model '%s' (a group's material: KEY.GROUP "
                          "with KEY one of t e nu rho ey gxy theta axes, or a layer's tK eK nuK rhoK eyK gxyK thetaK)",
                          k, card->name);
-            else ms_error(d, &kv->loc, "unknown parameter '%s' for shell63 model '%s'", k, card->name);
+            else ms_error(dg, &kv->loc, "unknown parameter '%s' for shell63 model '%s'", k, card->name);
             nerr++;
             continue;
         }
         const char *text = strcmp(kv->text, "{...}") ? kv->text : NULL;
-        if (text && ms_si_text(d, &kv->vloc, k, text, kd->unit) < 0) { fea_kv_via_note(d, kv); nerr++; continue; }
-        if (!kv->isnum) { ms_error(d, &kv->vloc, "'%s' (%s) needs a number, found '%s'", k, kd->help, kv->text); nerr++; continue; }
+        if (text && ms_si_text(dg, &kv->vloc, k, text, kd->unit) < 0) { fea_kv_via_note(dg, kv); nerr++; continue; }
+        if (!kv->isnum) { ms_error(dg, &kv->vloc, "'%s' (%s) needs a number, found '%s'", k, kd->help, kv->text); nerr++; continue; }
         double v = kv->num;
-        fea_kv_plausible(d, kv, k, card->name, kd->unit, kd->lo, kd->hi, kd->typ);
+        fea_kv_plausible(dg, kv, k, card->name, kd->unit, kd->lo, kd->hi, kd->typ);
         ms_prule rule = ms_ptable_rule(kd, v);
         if (rule != MS_PR_OK && rule != MS_PR_INT) {
             char must[48];
-            ms_error(d, &kv->vloc, "'%s' (%s) must be %s (got %g)", k, kd->help, ms_ptable_rule_text(kd, rule, must, sizeof must), v);
+            ms_error(dg, &kv->vloc, "'%s' (%s) must be %s (got %g)", k, kd->help, ms_ptable_rule_text(kd, rule, must, sizeof must), v);
             nerr++;
             continue;
         }
-        if (!strcmp(k, "nucoil") && v >= 0.5) { ms_error(d, &kv->vloc, "'%s' must be below 0.5 (got %g)", k, v); nerr++; continue; }
-        if (rule == MS_PR_INT) { ms_error(d, &kv->vloc, "'%s' must be an integer (got %g)", k, v); nerr++; continue; }
+        if (!strcmp(k, "nucoil") && v >= 0.5) { ms_error(dg, &kv->vloc, "'%s' must be below 0.5 (got %g)", k, v); nerr++; continue; }
+        if (rule == MS_PR_INT) { ms_error(dg, &kv->vloc, "'%s' must be an integer (got %g)", k, v); nerr++; continue; }
         if (kd->type == MS_P_INT) *(int *)((char *)fm + kd->id) = (int)v;
         else *(double *)((char *)fm + kd->id) = v;
         if (!strcmp(k, "scale")) fm->scale_given = 1;
@@ -327,7 +327,7 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
             }
         }
         if (missing[0]) {
-            ms_error(d, &card->loc, "model '%s': a %s has no default material: give %s (the PEI film is the default "
+            ms_error(dg, &card->loc, "model '%s': a %s has no default material: give %s (the PEI film is the default "
                      "of the microspeakers only: geometry=microspeaker, rectspeaker, racetrack)", card->name,
                      fm->geometry == FEA_GEO_DISC ? "disc" : fm->geometry == FEA_GEO_RECT ? "rectangle" : "mesh", missing);
             nerr++;
@@ -336,7 +336,7 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
         fm->no_damping = !have_damp && !fea_card_has(card, "zeta") && !fea_card_has(card, "zeta2") && !fea_card_has(card, "eta") &&
                          !fea_card_has(card, "alpha") && !fea_card_has(card, "beta") && !(fm->visco.given & 0x17);
     }
-    nerr += fea_material_finish(fm, d);
+    nerr += fea_material_finish(fm, dg);
     /* a viscoelastic film brings its own loss: the microspeaker's default
      * damping bands (the film's) stand down unless the card asks for them */
     if (fm->visco.kind && !have_damp && !fea_card_has(card, "zeta") && !fea_card_has(card, "zeta2") && !fea_card_has(card, "eta") &&
@@ -345,11 +345,11 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
         fm->damp.eta = 0;
     }
     if (fm->fix_none && fm->nfix) {
-        ms_error(d, &none_loc, "model '%s': fix=none (a free body) with other fix= constraints", card->name);
+        ms_error(dg, &none_loc, "model '%s': fix=none (a free body) with other fix= constraints", card->name);
         nerr++;
     }
     if (have_support && (!speaker || have_fix)) {
-        ms_error(d, &support_loc, "model '%s': support= chooses the coil's default constraints of a microspeaker "
+        ms_error(dg, &support_loc, "model '%s': support= chooses the coil's default constraints of a microspeaker "
                  "geometry; %s", card->name, speaker ? "with fix= give them all yourself" : "this geometry has no coil");
         nerr++;
     }
@@ -378,13 +378,13 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
     }
     if (!fm->drive) fm->drive = ms_xstrdup(speaker ? "drive" : "all");
     if (!fm->radiate) fm->radiate = ms_xstrdup(speaker ? "diaphragm" : "all");
-    if (fm->geometry == FEA_GEO_RECTSPK || fm->geometry == FEA_GEO_RACETRACK) nerr += rectspeaker_check(fm, d);
+    if (fm->geometry == FEA_GEO_RECTSPK || fm->geometry == FEA_GEO_RACETRACK) nerr += rectspeaker_check(fm, dg);
     if (fm->geometry == FEA_GEO_MICRO && !(fm->g.R > (fm->g.rc > 0 ? fm->g.rc : fm->g.R - fm->g.d))) {
-        ms_error(d, &card->loc, "model '%s': the coil radius must be below the outer radius", card->name);
+        ms_error(dg, &card->loc, "model '%s': the coil radius must be below the outer radius", card->name);
         nerr++;
     }
     if (fm->geometry == FEA_GEO_MICRO && fm->g.rc <= 0 && !(fm->g.d < fm->g.R)) {
-        ms_error(d, &card->loc, "model '%s': roll width d=%g must be below the radius r=%g", card->name, fm->g.d, fm->g.R);
+        ms_error(dg, &card->loc, "model '%s': roll width d=%g must be below the radius r=%g", card->name, fm->g.d, fm->g.R);
         nerr++;
     }
     if (fea_card_has(card, "nsec") && !fea_card_has(card, "ncirc")) fm->g.ncirc = 4 * fm->g.nc;   /* the default 96 is nsec 12's */
@@ -392,20 +392,20 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *d)
         int n = 4 * fm->g.nc;
         while (n < fm->g.ncirc) n *= 2;
         if (n != fm->g.ncirc) {
-            ms_error(d, &card->loc, "model '%s': ncirc=%d must be 4 nsec = %d times a power of 2 (%d, %d, %d, ...)", card->name,
+            ms_error(dg, &card->loc, "model '%s': ncirc=%d must be 4 nsec = %d times a power of 2 (%d, %d, %d, ...)", card->name,
                      fm->g.ncirc, 4 * fm->g.nc, 4 * fm->g.nc, 8 * fm->g.nc, 16 * fm->g.nc);
             nerr++;
         }
     }
-    if (fm->geometry == FEA_GEO_DISC && !(fm->a > 0)) { ms_error(d, &card->loc, "model '%s': geometry=disc needs a=", card->name); nerr++; }
+    if (fm->geometry == FEA_GEO_DISC && !(fm->a > 0)) { ms_error(dg, &card->loc, "model '%s': geometry=disc needs a=", card->name); nerr++; }
     else if (fm->ring > 0 && (fm->geometry != FEA_GEO_DISC || !(fm->ring < fm->a))) {
-        if (fm->geometry != FEA_GEO_DISC) ms_error(d, &card->loc, "model '%s': ring= is a group of geometry=disc only", card->name);
-        else ms_error(d, &card->loc, "model '%s': ring=%g must be below the disc's radius a=%g", card->name, fm->ring, fm->a);
+        if (fm->geometry != FEA_GEO_DISC) ms_error(dg, &card->loc, "model '%s': ring= is a group of geometry=disc only", card->name);
+        else ms_error(dg, &card->loc, "model '%s': ring=%g must be below the disc's radius a=%g", card->name, fm->ring, fm->a);
         nerr++;
     }
-    if (fm->geometry == FEA_GEO_RECT && !(fm->lx > 0 && fm->ly > 0)) { ms_error(d, &card->loc, "model '%s': geometry=rect needs lx= and ly=", card->name); nerr++; }
+    if (fm->geometry == FEA_GEO_RECT && !(fm->lx > 0 && fm->ly > 0)) { ms_error(dg, &card->loc, "model '%s': geometry=rect needs lx= and ly=", card->name); nerr++; }
     if (fm->scale_given && fm->geometry != FEA_GEO_MESH) {
-        ms_error(d, &card->loc, "model '%s': scale= is the unit of a mesh= file; a built-in geometry's keys are in m",
+        ms_error(dg, &card->loc, "model '%s': scale= is the unit of a mesh= file; a built-in geometry's keys are in m",
                  card->name);
         nerr++;
     }

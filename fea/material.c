@@ -107,12 +107,12 @@ static int parse_prop(const char *s, size_t n, int *layer)
 }
 
 /* The material spec of a group, made on its first key. NULL (reported) past six groups. */
-static fea_matspec *group_spec(fea_model *fm, const char *group, const ms_kv *kv, ms_diag *d)
+static fea_matspec *group_spec(fea_model *fm, const char *group, const ms_kv *kv, ms_diag *dg)
 {
     int g = 0;
     while (g < fm->ngmat && strcmp(fm->gmat[g].group, group)) g++;
     if (g == fm->ngmat) {
-        if (g == 6) { ms_error(d, &kv->loc, "at most 6 groups with their own material"); return NULL; }
+        if (g == 6) { ms_error(dg, &kv->loc, "at most 6 groups with their own material"); return NULL; }
         fm->gmat[g].group = ms_xstrdup(group);
         fm->gmat[g].reg = 2 + g;
         fm->gmat[g].loc = kv->loc;
@@ -123,19 +123,19 @@ static fea_matspec *group_spec(fea_model *fm, const char *group, const ms_kv *kv
     return &fm->spec[2 + g];
 }
 
-static int number(const ms_kv *kv, const char *model, const propdef *p, ms_diag *d)
+static int number(const ms_kv *kv, const char *model, const propdef *p, ms_diag *dg)
 {
     const char *text = strcmp(kv->text, "{...}") ? kv->text : NULL;
-    if (text && ms_si_text(d, &kv->vloc, kv->key, text, p->unit) < 0) { fea_kv_via_note(d, kv); return -1; }
+    if (text && ms_si_text(dg, &kv->vloc, kv->key, text, p->unit) < 0) { fea_kv_via_note(dg, kv); return -1; }
     if (!kv->isnum || !isfinite(kv->num)) {
-        ms_error(d, &kv->vloc, "'%s' (%s) needs a number, found '%s'", kv->key, p->help, kv->text);
+        ms_error(dg, &kv->vloc, "'%s' (%s) needs a number, found '%s'", kv->key, p->help, kv->text);
         return -1;
     }
-    fea_kv_plausible(d, kv, kv->key, model, p->unit, p->lo, p->hi, p->typ);
+    fea_kv_plausible(dg, kv, kv->key, model, p->unit, p->lo, p->hi, p->typ);
     return 0;
 }
 
-int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
+int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *dg)
 {
     const char *k = kv->key, *dot = strchr(k, '.'), *model = fm->card.name;
     size_t n = dot ? (size_t)(dot - k) : strlen(k);
@@ -144,7 +144,7 @@ int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
         const char *vk = i == V_TABLE ? "etable" : i == V_FREF ? "fref" : vprops[i].name;
         if (strlen(vk) != n || strncmp(vk, k, n)) continue;
         if (dot) {
-            ms_error(d, &kv->loc, "'%s': the viscoelastic law is the film's (%s=), not a group's", k, vk);
+            ms_error(dg, &kv->loc, "'%s': the viscoelastic law is the film's (%s=), not a group's", k, vk);
             return -1;
         }
         fea_visco *v = &fm->visco;
@@ -158,10 +158,10 @@ int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
         propdef fr = fref;
         fr.help = "the modes' frequency";
         const propdef *p = i == V_FREF ? &fr : &vprops[i];
-        if (number(kv, model, p, d)) return -1;
+        if (number(kv, model, p, dg)) return -1;
         double x = kv->num;
         if ((i == V_ALPHA && !(x > 0 && x <= 1)) || (i != V_ALPHA && !(x > 0))) {
-            ms_error(d, &kv->vloc, "'%s' (%s) must be %s (got %g)", k, p->help, i == V_ALPHA ? "in (0, 1]" : "positive", x);
+            ms_error(dg, &kv->vloc, "'%s' (%s) must be %s (got %g)", k, p->help, i == V_ALPHA ? "in (0, 1]" : "positive", x);
             return -1;
         }
         if (i == V_E0) v->e0 = x; else if (i == V_EINF) v->einf = x; else if (i == V_TAU) v->tau = x;
@@ -169,10 +169,10 @@ int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
         return 0;
     }
     if (n == 4 && !strncmp(k, "axes", 4)) {
-        fea_matspec *sp = dot ? group_spec(fm, dot + 1, kv, d) : &fm->spec[0];
+        fea_matspec *sp = dot ? group_spec(fm, dot + 1, kv, dg) : &fm->spec[0];
         if (!sp) return -1;
         if (kv->isnum || (strcasecmp(kv->text, "x") && strcasecmp(kv->text, "radial"))) {
-            ms_error(d, &kv->vloc, "'%s' takes x (the global x axis) or radial, found '%s'", k, kv->text);
+            ms_error(dg, &kv->vloc, "'%s' takes x (the global x axis) or radial, found '%s'", k, kv->text);
             return -1;
         }
         sp->axes = strcasecmp(kv->text, "x") ? FEA_AXES_RADIAL : FEA_AXES_X;
@@ -182,16 +182,16 @@ int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
     int layer, p = parse_prop(k, n, &layer);
     if (p < 0) return 1;   /* not a material key */
     if (dot && !dot[1]) return 1;
-    fea_matspec *sp = dot ? group_spec(fm, dot + 1, kv, d) : &fm->spec[0];
+    fea_matspec *sp = dot ? group_spec(fm, dot + 1, kv, dg) : &fm->spec[0];
     if (!sp) return -1;
     propdef pd = props[p];
     if (layer && p == FEA_MP_T) pd.lo = 1e-07;
     else if (!layer && p == FEA_MP_T) pd.lo = 1e-06;
     if (!layer && !dot) pd.help = film_help[p];
-    if (number(kv, model, &pd, d)) return -1;
+    if (number(kv, model, &pd, dg)) return -1;
     double x = kv->num;
     if (p == FEA_MP_NU ? !(x > -1 && x < 1e3) : p != FEA_MP_THETA && !(x > 0)) {
-        ms_error(d, &kv->vloc, "'%s' (%s) must be %s (got %g)", k, pd.help, p == FEA_MP_NU ? "above -1" : "positive", x);
+        ms_error(dg, &kv->vloc, "'%s' (%s) must be %s (got %g)", k, pd.help, p == FEA_MP_NU ? "above -1" : "positive", x);
         return -1;
     }
     if (!sp->loc.file && !sp->loc.line) sp->loc = kv->loc;   /* its first key: where its messages point */
@@ -202,7 +202,7 @@ int fea_material_key(fea_model *fm, const ms_kv *kv, ms_diag *d)
 
 /* The plies of a spec's laminate onto m; errors for missing or conflicting
  * keys. */
-static int laminate(const fea_matspec *sp, const char *what, const char *model, fea_material *m, ms_diag *d)
+static int laminate(const fea_matspec *sp, const char *what, const char *model, fea_material *m, ms_diag *dg)
 {
     int nl = 0;
     for (int k = 0; k < FEA_MAX_LAYERS; k++) if (sp->lgiven[k]) nl = k + 1;
@@ -210,7 +210,7 @@ static int laminate(const fea_matspec *sp, const char *what, const char *model, 
     unsigned sheetkeys = (1u << FEA_MP_T) | (1u << FEA_MP_E) | (1u << FEA_MP_NU) | (1u << FEA_MP_RHO) |
                          (1u << FEA_MP_EY) | (1u << FEA_MP_GXY) | (1u << FEA_MP_THETA);
     if (sp->given & sheetkeys) {
-        ms_error(d, &sp->loc, "model '%s': %s is given as a laminate (t1=, e1=, ...) and as a sheet (t=, e=, ...): "
+        ms_error(dg, &sp->loc, "model '%s': %s is given as a laminate (t1=, e1=, ...) and as a sheet (t=, e=, ...): "
                  "one or the other", model, what);
         return 1;
     }
@@ -227,7 +227,7 @@ static int laminate(const fea_matspec *sp, const char *what, const char *model, 
                 snprintf(miss + l, sizeof miss - l, "%s%s%d=", l ? ", " : "", props[need[q]].name, k + 1);
             }
         if (miss[0]) {
-            ms_error(d, &sp->loc, "model '%s': layer %d of %s needs %s (each layer its thickness, modulus and "
+            ms_error(dg, &sp->loc, "model '%s': layer %d of %s needs %s (each layer its thickness, modulus and "
                      "density)", model, k + 1, what, miss);
             nerr++;
             continue;
@@ -241,7 +241,7 @@ static int laminate(const fea_matspec *sp, const char *what, const char *model, 
         L->g12 = g & (1u << FEA_MP_GXY) ? v[FEA_MP_GXY] : L->e1 / (2 * (1 + L->nu12));
         L->theta = g & (1u << FEA_MP_THETA) ? v[FEA_MP_THETA] : 0;
         if (!(1 - L->nu12 * L->nu12 * L->e2 / L->e1 > 0) || (L->e1 == L->e2 && !(L->nu12 < 0.5))) {
-            ms_error(d, &sp->loc, "model '%s': layer %d of %s: nu%d=%g is not a stable Poisson's ratio for e%d=%g, "
+            ms_error(dg, &sp->loc, "model '%s': layer %d of %s: nu%d=%g is not a stable Poisson's ratio for e%d=%g, "
                      "ey%d=%g (nu^2 ey/e < 1; below 0.5 for an isotropic layer)", model, k + 1, what, k + 1, L->nu12,
                      k + 1, L->e1, k + 1, L->e2);
             nerr++;
@@ -251,7 +251,7 @@ static int laminate(const fea_matspec *sp, const char *what, const char *model, 
 }
 
 /* A sheet's keys onto m (whose other properties stay). */
-static int sheet(const fea_matspec *sp, const char *what, const char *model, fea_material *m, ms_diag *d)
+static int sheet(const fea_matspec *sp, const char *what, const char *model, fea_material *m, ms_diag *dg)
 {
     const double *v = sp->v;
     unsigned g = sp->given;
@@ -266,7 +266,7 @@ static int sheet(const fea_matspec *sp, const char *what, const char *model, fea
     }
     if (g & (1u << FEA_MP_THETA)) m->theta = v[FEA_MP_THETA];
     if (m->ortho ? !(1 - m->nu * m->nu * m->ey / m->E > 0) : !(m->nu < 0.5)) {
-        ms_error(d, &sp->loc, "model '%s': %s: nu=%g is not a stable Poisson's ratio%s", model, what, m->nu,
+        ms_error(dg, &sp->loc, "model '%s': %s: nu=%g is not a stable Poisson's ratio%s", model, what, m->nu,
                  m->ortho ? " for its e and ey (nu^2 ey/e < 1)" : " (below 0.5)");
         return 1;
     }
@@ -280,32 +280,32 @@ static int any_layer(const fea_matspec *sp)
 }
 
 /* The viscoelastic law: its kind, its table, its reference modulus. */
-static int visco_finish(fea_model *fm, ms_diag *d)
+static int visco_finish(fea_model *fm, ms_diag *dg)
 {
     fea_visco *v = &fm->visco;
     const char *model = fm->card.name;
     unsigned zk = (1u << V_E0) | (1u << V_EINF) | (1u << V_TAU) | (1u << V_ALPHA);
     if (!(v->given & ~(1u << V_FREF))) {
-        if (v->given) { ms_error(d, &v->loc, "model '%s': fref= without a viscoelastic law (e0=, einf=, tau= or etable=)", model); return 1; }
+        if (v->given) { ms_error(dg, &v->loc, "model '%s': fref= without a viscoelastic law (e0=, einf=, tau= or etable=)", model); return 1; }
         return 0;
     }
     if (!(v->given & (1u << V_FREF))) v->fref = 1000;
     if ((v->given & (1u << V_TABLE)) && (v->given & zk)) {
-        ms_error(d, &v->loc, "model '%s': a viscoelastic film by its table (etable=) or by the Zener model (e0= einf= "
+        ms_error(dg, &v->loc, "model '%s': a viscoelastic film by its table (etable=) or by the Zener model (e0= einf= "
                  "tau= order=), not both", model);
         return 1;
     }
     if (v->given & (1u << V_TABLE)) {
         v->kind = FEA_VISCO_TABLE;
-        if (ms_curve_read(&v->tab, v->file, NULL, NULL, d, &v->loc)) return 1;
+        if (ms_curve_read(&v->tab, v->file, NULL, NULL, dg, &v->loc)) return 1;
         if (!v->tab.phase) {
-            ms_error(d, &v->loc, "model '%s': etable=%s needs three columns: frequency (Hz), storage modulus E' (Pa) "
+            ms_error(dg, &v->loc, "model '%s': etable=%s needs three columns: frequency (Hz), storage modulus E' (Pa) "
                      "and loss factor eta", model, v->file);
             return 1;
         }
         for (int i = 0; i < v->tab.n; i++)
             if (!(v->tab.mag[i] > 0) || !(v->tab.phase[i] >= 0)) {
-                ms_error(d, &v->loc, "model '%s': etable=%s at %g Hz: E' must be positive and eta not negative", model,
+                ms_error(dg, &v->loc, "model '%s': etable=%s at %g Hz: E' must be positive and eta not negative", model,
                          v->file, v->tab.f[i]);
                 return 1;
             }
@@ -313,7 +313,7 @@ static int visco_finish(fea_model *fm, ms_diag *d)
         fea_visco_range(v, &flo, &fhi);
         if (v->fref < flo || v->fref > fhi) {
             if (v->given & (1u << V_FREF)) {
-                ms_error(d, &v->loc, "model '%s': fref=%g Hz lies outside etable's %g to %g Hz", model, v->fref, flo, fhi);
+                ms_error(dg, &v->loc, "model '%s': fref=%g Hz lies outside etable's %g to %g Hz", model, v->fref, flo, fhi);
                 return 1;
             }
             v->fref = sqrt(flo * fhi);
@@ -328,13 +328,13 @@ static int visco_finish(fea_model *fm, ms_diag *d)
                 snprintf(miss + l, sizeof miss - l, "%s%s=", l ? ", " : "", vprops[need[q]].name);
             }
         if (miss[0]) {
-            ms_error(d, &v->loc, "model '%s': the fractional Zener film needs %s (e0, einf, tau; order 1 if left out)",
+            ms_error(dg, &v->loc, "model '%s': the fractional Zener film needs %s (e0, einf, tau; order 1 if left out)",
                      model, miss);
             return 1;
         }
         if (!(v->given & (1u << V_ALPHA))) v->alpha = 1;
         if (!(v->einf >= v->e0)) {
-            ms_error(d, &v->loc, "model '%s': einf=%g must not be below e0=%g (the modulus rises with frequency)", model,
+            ms_error(dg, &v->loc, "model '%s': einf=%g must not be below e0=%g (the modulus rises with frequency)", model,
                      v->einf, v->e0);
             return 1;
         }
@@ -343,23 +343,23 @@ static int visco_finish(fea_model *fm, ms_diag *d)
     return 0;
 }
 
-int fea_material_finish(fea_model *fm, ms_diag *d)
+int fea_material_finish(fea_model *fm, ms_diag *dg)
 {
     const char *model = fm->card.name;
-    int nerr = visco_finish(fm, d);
+    int nerr = visco_finish(fm, dg);
     fea_matspec *sp = &fm->spec[0];
     fea_material *film = &fm->mat[0];
     if (fm->visco.kind) {
         if ((sp->given & (1u << FEA_MP_E)) || (sp->given & ((1u << FEA_MP_EY) | (1u << FEA_MP_GXY))) || any_layer(sp)) {
-            ms_error(d, &fm->visco.loc, "model '%s': a viscoelastic film (its law gives E*(f)) takes no e=, ey=, gxy= or "
+            ms_error(dg, &fm->visco.loc, "model '%s': a viscoelastic film (its law gives E*(f)) takes no e=, ey=, gxy= or "
                      "layers", model);
             nerr++;
         }
         film->E = fm->visco.eref;
         film->visco = 1;
     }
-    if (any_layer(sp)) nerr += laminate(sp, "the film", model, film, d);
-    else nerr += sheet(sp, "the film", model, film, d);
+    if (any_layer(sp)) nerr += laminate(sp, "the film", model, film, dg);
+    else nerr += sheet(sp, "the film", model, film, dg);
     if (sp->axes_given) film->axes = sp->axes;
     for (int g = 0; g < fm->ngmat; g++) {
         fea_matspec *gs = &fm->spec[2 + g];
@@ -367,16 +367,16 @@ int fea_material_finish(fea_model *fm, ms_diag *d)
         char what[96];
         snprintf(what, sizeof what, "group '%s'", fm->gmat[g].group);
         *m = *film;   /* the properties a group leaves out are the film's */
-        if (any_layer(gs)) { m->visco = 0; nerr += laminate(gs, what, model, m, d); }
+        if (any_layer(gs)) { m->visco = 0; nerr += laminate(gs, what, model, m, dg); }
         else if (gs->given) {
             if (film->nlayer) {
-                ms_error(d, &gs->loc, "model '%s': %s changes a sheet's property of a laminate film: give its own "
+                ms_error(dg, &gs->loc, "model '%s': %s changes a sheet's property of a laminate film: give its own "
                          "layers (t1.%s=, ...)", model, what, fm->gmat[g].group);
                 nerr++;
                 continue;
             }
             if (gs->given & (1u << FEA_MP_E)) m->visco = 0;   /* a modulus of its own: elastic */
-            nerr += sheet(gs, what, model, m, d);
+            nerr += sheet(gs, what, model, m, dg);
         }
         if (gs->axes_given) m->axes = gs->axes;
     }

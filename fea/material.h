@@ -61,10 +61,10 @@ void fea_visco_range(const fea_visco *v, double *flo, double *fhi);
 struct fea_model;
 /* A key of the card, if it is a material's: 0 read, -1 after reporting an
  * error, 1 not a material key. */
-int fea_material_key(struct fea_model *fm, const ms_kv *kv, ms_diag *d);
+int fea_material_key(struct fea_model *fm, const ms_kv *kv, ms_diag *dg);
 /* After the card's keys: the film's and each group's material (a group
  * leaves out what the film has), and the viscoelastic law. Returns errors. */
-int fea_material_finish(struct fea_model *fm, ms_diag *d);
+int fea_material_finish(struct fea_model *fm, ms_diag *dg);
 void fea_material_free(struct fea_model *fm);
 
 /* The material keys of a card as parameter-table entries, into out (room

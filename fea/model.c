@@ -27,7 +27,7 @@
 #include "../util/strdist.h"
 /* ---- build -------------------------------------------------------------- */
 
-static const fea_set *need_set(fea_model *fm, const char *name, ms_diag *d, const ms_loc *loc, const char *what)
+static const fea_set *need_set(fea_model *fm, const char *name, ms_diag *dg, const ms_loc *loc, const char *what)
 {
     const fea_set *s = fea_mesh_find_set(&fm->mesh, name);
     if (!s) {
@@ -48,7 +48,7 @@ static const fea_set *need_set(fea_model *fm, const char *name, ms_diag *d, cons
             snprintf(unn + l, sizeof unn - l, ", which no key can name: name them in Gmsh, as Physical "
                      "Curve(\"%s\") = {...} or Physical Surface(\"%s\") = {...}", name, name);
         }
-        ms_error(d, loc, "model '%s': no group '%s' for %s in the mesh (groups: %s%s)", fm->card.name, name, what,
+        ms_error(dg, loc, "model '%s': no group '%s' for %s in the mesh (groups: %s%s)", fm->card.name, name, what,
                  have[0] ? have : "none", unn);
     }
     return s;
@@ -66,15 +66,15 @@ static void blas_single_thread(void)
 
 /* Each group's material onto its elements; two groups that both give one
  * to an element are an error. */
-static int group_materials(fea_model *fm, ms_diag *d)
+static int group_materials(fea_model *fm, ms_diag *dg)
 {
     int *owner = ms_xmalloc(sizeof(int) * (size_t)(fm->mesh.ne ? fm->mesh.ne : 1)), rc = 0;
     for (int e = 0; e < fm->mesh.ne; e++) owner[e] = -1;
     for (int g = 0; g < fm->ngmat && !rc; g++) {
-        const fea_set *gs = need_set(fm, fm->gmat[g].group, d, &fm->gmat[g].loc, "a material");
+        const fea_set *gs = need_set(fm, fm->gmat[g].group, dg, &fm->gmat[g].loc, "a material");
         if (!gs) { rc = -1; break; }
         if (gs->kind != FEA_SET_ELEMS) {
-            ms_error(d, &fm->gmat[g].loc, "model '%s': group '%s' is not a surface group", fm->card.name, fm->gmat[g].group);
+            ms_error(dg, &fm->gmat[g].loc, "model '%s': group '%s' is not a surface group", fm->card.name, fm->gmat[g].group);
             rc = -1;
             break;
         }
@@ -86,7 +86,7 @@ static int group_materials(fea_model *fm, ms_diag *d)
             fm->mesh.reg[e] = fm->gmat[g].reg;
         }
         if (shared) {
-            ms_error(d, &fm->gmat[g].loc, "model '%s': groups '%s' and '%s' share %d elements and each gives them a "
+            ms_error(dg, &fm->gmat[g].loc, "model '%s': groups '%s' and '%s' share %d elements and each gives them a "
                      "material of its own: one material an element (make the groups apart, or give the shared part "
                      "a group of its own)", fm->card.name, fm->gmat[other].group, fm->gmat[g].group, shared);
             rc = -1;
@@ -98,7 +98,7 @@ static int group_materials(fea_model *fm, ms_diag *d)
 
 /* The mesh of the card (built once): scaled, checked (duplicates, span,
  * orientation), each group's material on its elements. */
-static int build_mesh(fea_model *fm, ms_diag *d, const ms_loc *loc)
+static int build_mesh(fea_model *fm, ms_diag *dg, const ms_loc *loc)
 {
     if (fm->mesh_built) return 0;
     char err[512];
@@ -115,15 +115,15 @@ static int build_mesh(fea_model *fm, ms_diag *d, const ms_loc *loc)
     }
     default:
         if (fea_gmsh_read(fm->meshfile, &fm->mesh, err, sizeof err)) {
-            ms_error(d, loc, "model '%s': %s", fm->card.name, err);
+            ms_error(dg, loc, "model '%s': %s", fm->card.name, err);
             return -1;
         }
     }
-    if (fm->mesh.ne == 0) { ms_error(d, loc, "model '%s': the mesh has no shell elements", fm->card.name); return -1; }
+    if (fm->mesh.ne == 0) { ms_error(dg, loc, "model '%s': the mesh has no shell elements", fm->card.name); return -1; }
     if (fm->geometry == FEA_GEO_MESH) {
         for (int i = 0; i < 3 * fm->mesh.nn; i++) fm->mesh.xyz[i] *= fm->scale;
         if (fm->mesh.nhigh)
-            ms_note(d, loc, "model '%s': %d higher-order elements of the mesh are read by their corner nodes (the shell "
+            ms_note(dg, loc, "model '%s': %d higher-order elements of the mesh are read by their corner nodes (the shell "
                     "is a flat 3- or 4-node facet: a curved mesh's facets follow its corners)", fm->card.name,
                     fm->mesh.nhigh);
     }
@@ -134,30 +134,30 @@ static int build_mesh(fea_model *fm, ms_diag *d, const ms_loc *loc)
         fea_frame fr;
         int r = fea_shell_frame((const double (*)[3])x, nn, &fr);
         if (r) {
-            ms_error(d, loc, "model '%s': element %d is %s", fm->card.name, e + 1,
+            ms_error(dg, loc, "model '%s': element %d is %s", fm->card.name, e + 1,
                      r == -2 ? "inverted or not convex" : "degenerate (zero area or collinear nodes)");
             return -1;
         }
     }
-    if (fea_check_duplicates(fm, d, loc) || fea_check_extent(fm, d, loc)) return -1;
+    if (fea_check_duplicates(fm, dg, loc) || fea_check_extent(fm, dg, loc)) return -1;
     int bad = 0, orient = fea_mesh_check_orientation(&fm->mesh, &bad);
     if (orient) {
-        ms_error(d, loc, "model '%s': element %d's normal is flipped against its neighbours (a flipped normal "
+        ms_error(dg, loc, "model '%s': element %d's normal is flipped against its neighbours (a flipped normal "
                  "reverses its pressure and its share of the mean velocity)", fm->card.name, bad + 1);
         return -1;
     }
-    if (group_materials(fm, d)) return -1;
+    if (group_materials(fm, dg)) return -1;
     fm->mesh_built = 1;
     return 0;
 }
 
-int fea_model_area(fea_model *fm, ms_diag *d, const ms_loc *loc, double *area)
+int fea_model_area(fea_model *fm, ms_diag *dg, const ms_loc *loc, double *area)
 {
-    if (build_mesh(fm, d, loc)) return -1;
-    const fea_set *rad = need_set(fm, fm->radiate, d, loc, "radiate=");
+    if (build_mesh(fm, dg, loc)) return -1;
+    const fea_set *rad = need_set(fm, fm->radiate, dg, loc, "radiate=");
     if (!rad) return -1;
     if (rad->kind != FEA_SET_ELEMS) {
-        ms_error(d, loc, "model '%s': radiate=%s must be a surface group", fm->card.name, fm->radiate);
+        ms_error(dg, loc, "model '%s': radiate=%s must be a surface group", fm->card.name, fm->radiate);
         return -1;
     }
     *area = fea_set_area(&fm->mesh, rad);
@@ -175,12 +175,12 @@ static void cholmod_failed(int status, const char *file, int line, const char *m
 
 /* The mesh's warped elements: said whenever its impedance is used, from the
  * build or from the cache entry, which keeps the count. */
-static void warn_warped(const fea_model *fm, int nwarp, ms_diag *d, const ms_loc *loc)
+static void warn_warped(const fea_model *fm, int nwarp, ms_diag *dg, const ms_loc *loc)
 {
-    if (nwarp) ms_warning(d, loc, "model '%s': %d elements are warped more than 5 %%", fm->card.name, nwarp);
+    if (nwarp) ms_warning(dg, loc, "model '%s': %d elements are warped more than 5 %%", fm->card.name, nwarp);
 }
 
-int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
+int fea_model_build(fea_model *fm, ms_diag *dg, const ms_loc *loc)
 {
     if (fm->built) return 0;
     blas_single_thread();
@@ -194,11 +194,11 @@ int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
     }
     fm->cm.print = 0;
     fm->cm.error_handler = cholmod_failed;
-    if (build_mesh(fm, d, loc)) return -1;
+    if (build_mesh(fm, dg, loc)) return -1;
     int bad = 0;
     fea_fix fx[16];
     for (int i = 0; i < fm->nfix; i++) {
-        fx[i].set = need_set(fm, fm->fix[i].group, d, &fm->fix[i].loc, "fix=");
+        fx[i].set = need_set(fm, fm->fix[i].group, dg, &fm->fix[i].loc, "fix=");
         fx[i].dofs = fm->fix[i].dofs;
         if (!fx[i].set) return -1;
     }
@@ -206,30 +206,30 @@ int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc)
      * the mesh lacks is left out then; a group the card names must exist */
     int skip_drive = fm->modes_only && !fea_card_has(&fm->card, "drive") && !fea_mesh_find_set(&fm->mesh, fm->drive);
     int skip_rad = fm->modes_only && !fea_card_has(&fm->card, "radiate") && !fea_mesh_find_set(&fm->mesh, fm->radiate);
-    const fea_set *drive = skip_drive ? NULL : need_set(fm, fm->drive, d, loc, "drive=");
-    const fea_set *rad = skip_rad ? NULL : need_set(fm, fm->radiate, d, loc, "radiate=");
+    const fea_set *drive = skip_drive ? NULL : need_set(fm, fm->drive, dg, loc, "drive=");
+    const fea_set *rad = skip_rad ? NULL : need_set(fm, fm->radiate, dg, loc, "radiate=");
     if ((!drive && !skip_drive) || (!rad && !skip_rad)) return -1;
     if (rad && rad->kind != FEA_SET_ELEMS) {
-        ms_error(d, loc, "model '%s': radiate=%s must be a surface group", fm->card.name, fm->radiate);
+        ms_error(dg, loc, "model '%s': radiate=%s must be a surface group", fm->card.name, fm->radiate);
         return -1;
     }
-    if (fea_check_drive(fm, drive, rad, d, loc)) return -1;
+    if (fea_check_drive(fm, drive, rad, dg, loc)) return -1;
     fm->nmat = 2 + fm->ngmat;
     int r = fea_assemble(&fm->mesh, fm->mat, fm->nmat, fx, fm->nfix, drive, fm->force, rad, &fm->cm, &fm->sys, &bad);
     if (r) {
-        ms_error(d, loc, "model '%s': element %d is %s", fm->card.name, bad + 1,
+        ms_error(dg, loc, "model '%s': element %d is %s", fm->card.name, bad + 1,
                  r == -2 ? "inverted or not convex" : "degenerate (zero area or collinear nodes)");
         return -1;
     }
     if (fm->asym != 0) fea_drive_vector(&fm->mesh, drive, fm->force, fm->asym, fm->asym_angle * M_PI / 180, &fm->sys);
-    warn_warped(fm, fm->sys.nwarp, d, loc);
+    warn_warped(fm, fm->sys.nwarp, dg, loc);
     fm->built = 1;
     return 0;
 }
 
 #define MAX_MODES 1500   /* the modal basis: beyond it the direct method is the cheaper one */
 
-int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc *loc)
+int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *dg, const ms_loc *loc)
 {
     char err[256];
     fea_modes_free(&fm->modes);
@@ -239,7 +239,7 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc 
          * more, as the count below would choose them (and whether or not it
          * could: the same basis every time) */
         if (fea_eigen(&fm->sys, fm->sys.n, sigma, &fm->modes, err, sizeof err)) {
-            ms_error(d, loc, "model '%s': %s", fm->card.name, err);
+            ms_error(dg, loc, "model '%s': %s", fm->card.name, err);
             return -1;
         }
         int k = 0;
@@ -253,7 +253,7 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc 
          * extrapolation below only where the count fails (fmax on an eigenvalue, to rounding) */
         int below = fea_count_below(&fm->sys, pow(2 * M_PI * fmax, 2));
         if (below == -2) {
-            ms_error(d, loc, "model '%s': counting its modes below %.6g Hz (the inertia of MUMPS's LDL' of "
+            ms_error(dg, loc, "model '%s': counting its modes below %.6g Hz (the inertia of MUMPS's LDL' of "
                      "K - w^2 M) failed", fm->card.name, fmax);
             return -1;
         }
@@ -262,13 +262,13 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc 
     }
     for (;;) {
         if (fea_eigen(&fm->sys, n, sigma, &fm->modes, err, sizeof err)) {
-            ms_error(d, loc, "model '%s': %s", fm->card.name, err);
+            ms_error(dg, loc, "model '%s': %s", fm->card.name, err);
             return -1;
         }
         double top = fm->modes.n ? sqrt(fabs(fm->modes.lambda[fm->modes.n - 1])) / (2 * M_PI) : 0;
         if (fmax <= 0 || top >= fmax || n >= fm->sys.n - 1) break;
         if (n >= MAX_MODES) {   /* a sum cut short would be silently wrong near the top of the sweep */
-            ms_error(d, loc, "model '%s': %d modes reach %.6g Hz only, below the %.6g Hz the modal sum needs, and more "
+            ms_error(dg, loc, "model '%s': %d modes reach %.6g Hz only, below the %.6g Hz the modal sum needs, and more "
                      "than %d modes are not computed: use method=direct, or a coarser mesh", fm->card.name, fm->modes.n,
                      top, fmax, MAX_MODES);
             fea_modes_free(&fm->modes);
@@ -290,30 +290,30 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc 
 
 
 static int mobility(fea_model *fm, const double *f, int nf, const char *path, uint64_t key,
-                    const ms_bytes *ck, fea_ports *out, ms_diag *d, const ms_loc *loc);
+                    const ms_bytes *ck, fea_ports *out, ms_diag *dg, const ms_loc *loc);
 
 /* A structure its constraints do not hold (K singular, so no static
  * receptance) responds with its rigid-body motions: a mass line at low
  * frequency. Said unless fix=none says it is meant. */
-static void warn_unheld(const fea_model *fm, const double x0[4], ms_diag *d)
+static void warn_unheld(const fea_model *fm, const double x0[4], ms_diag *dg)
 {
     if (isfinite(x0[0]) || fm->fix_none) return;
     if (fm->nfix == 0)
-        ms_warning(d, &fm->card.loc, "model '%s': no fix=, so the body is free: its rigid-body modes (0 Hz) are in "
+        ms_warning(dg, &fm->card.loc, "model '%s': no fix=, so the body is free: its rigid-body modes (0 Hz) are in "
                    "the response (a mass line at low frequency); write fix=none where a free body is meant, or "
                    "fix=GROUP:DOFS to hold it", fm->card.name);
     else
-        ms_warning(d, &fm->card.loc, "model '%s': the constraints (fix=) leave rigid-body motions free (the "
+        ms_warning(dg, &fm->card.loc, "model '%s': the constraints (fix=) leave rigid-body motions free (the "
                    "stiffness matrix is singular): they are in the response (a mass line at low frequency); hold "
                    "more DOFs, or write fix=none where a free body is meant", fm->card.name);
 }
 
-int fea_model_sweep_modes(fea_model *fm, double fmax, ms_diag *d, const ms_loc *loc)
+int fea_model_sweep_modes(fea_model *fm, double fmax, ms_diag *dg, const ms_loc *loc)
 {
     double want = fm->nmodes ? 0 : fm->modes_factor * (fmax > fm->ftop ? fmax : fm->ftop);
     if (fm->modes.n && fm->modes_fmax == want) return 0;
     if (fm->phase) fm->phase(fm->phase_ctx, "modes");
-    return fea_model_modes(fm, fm->nmodes ? fm->nmodes : 12, want, d, loc);
+    return fea_model_modes(fm, fm->nmodes ? fm->nmodes : 12, want, dg, loc);
 }
 
 void fea_surface_free(fea_surface *sf)
@@ -327,20 +327,20 @@ void fea_surface_free(fea_surface *sf)
     memset(sf, 0, sizeof *sf);
 }
 
-int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, ms_diag *d, const ms_loc *loc)
+int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, ms_diag *dg, const ms_loc *loc)
 {
     memset(out, 0, sizeof *out);
     if (fm->method == FEA_DIRECT || fm->visco.kind) {
-        ms_error(d, loc, "model '%s': the radiating surface's own field needs the modal method and an elastic or "
+        ms_error(dg, loc, "model '%s': the radiating surface's own field needs the modal method and an elastic or "
                  "hysteretic film (its velocity is kept as a few mode shapes): leave method= and the viscoelastic "
                  "law out, or radiate the diaphragm as a piston (a YRADIATOR on the surface port)", fm->card.name);
         return -1;
     }
-    if (fea_model_build(fm, d, &fm->card.loc)) return -1;
+    if (fea_model_build(fm, dg, &fm->card.loc)) return -1;
     double ftop = 0;
     for (int i = 0; i < nf; i++) if (f[i] > ftop) ftop = f[i];
-    if (fea_model_sweep_modes(fm, ftop, d, loc)) return -1;
-    const fea_set *rad = need_set(fm, fm->radiate, d, loc, "radiate=");
+    if (fea_model_sweep_modes(fm, ftop, dg, loc)) return -1;
+    const fea_set *rad = need_set(fm, fm->radiate, dg, loc, "radiate=");
     if (!rad) return -1;
     const fea_system *s = &fm->sys;
     int n = s->n, nm = fm->modes.n, nl = 2, nb = nm + nl;
@@ -351,7 +351,7 @@ int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, 
     double complex *h = ms_xmalloc(sizeof *h * (size_t)(nf ? nf : 1) * nb);
     char err[256];
     if (fea_response_basis(s, &fm->modes, &fm->damp, f, nf, L, nl, res, h, g, err, sizeof err)) {
-        ms_error(d, loc, "model '%s': %s", fm->card.name, err);
+        ms_error(dg, loc, "model '%s': %s", fm->card.name, err);
         ms_free(wc); ms_free(res); ms_free(g); ms_free(h);
         return -1;
     }
@@ -412,11 +412,11 @@ int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, 
     return 0;
 }
 
-int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache_dir, fea_ports *out, ms_diag *d,
+int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache_dir, fea_ports *out, ms_diag *dg,
                        const ms_loc *loc)
 {
     if (fm->no_damping) {
-        ms_error(d, &fm->card.loc, "model '%s': an impedance needs damping, and only geometry=microspeaker has a "
+        ms_error(dg, &fm->card.loc, "model '%s': an impedance needs damping, and only geometry=microspeaker has a "
                  "default (its film's zeta 0.16 / 0.07): give zeta= (modal damping ratio), eta= (hysteretic loss "
                  "factor) or alpha=/beta= (Rayleigh)", fm->card.name);
         return -1;
@@ -426,7 +426,7 @@ int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache
         fea_visco_range(&fm->visco, &flo, &fhi);
         for (int i = 0; i < nf; i++)
             if (f[i] < flo || f[i] > fhi) {
-                ms_error(d, &fm->visco.loc, "model '%s': etable=%s holds %g to %g Hz, and the sweep reaches %g Hz",
+                ms_error(dg, &fm->visco.loc, "model '%s': etable=%s holds %g to %g Hz, and the sweep reaches %g Hz",
                          fm->card.name, fm->visco.file, flo, fhi, f[i]);
                 return -1;
             }
@@ -434,10 +434,10 @@ int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache
     ms_bytes ck;
     uint64_t key;
     char *path = fea_cache_entry(fm, f, nf, cache_dir, &ck, &key);
-    int r = mobility(fm, f, nf, path, key, &ck, out, d, loc);
+    int r = mobility(fm, f, nf, path, key, &ck, out, dg, loc);
     ms_free(path);
     ms_free(ck.b);
-    if (r >= 0) warn_unheld(fm, out->x0, d);
+    if (r >= 0) warn_unheld(fm, out->x0, dg);
     return r;
 }
 
@@ -445,33 +445,33 @@ int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache
  * entry holds the 4 nf mobilities, X0 as two complex numbers, and the modal
  * basis's top frequency (for its check on a cached result). */
 static int mobility(fea_model *fm, const double *f, int nf, const char *path, uint64_t key, const ms_bytes *ck,
-                    fea_ports *out, ms_diag *d, const ms_loc *loc)
+                    fea_ports *out, ms_diag *dg, const ms_loc *loc)
 {
     int nv = 4 * nf + 3;
     double fmax = 0;
     for (int i = 0; i < nf; i++) if (f[i] > fmax) fmax = f[i];
     /* the mesh's checks hold for a cached result as for a computed one */
-    if (build_mesh(fm, d, &fm->card.loc)) return -1;
-    fea_check_resolution(fm, fmax, d, &fm->card.loc);
+    if (build_mesh(fm, dg, &fm->card.loc)) return -1;
+    fea_check_resolution(fm, fmax, dg, &fm->card.loc);
     double complex *buf = ms_xmalloc(sizeof *buf * (size_t)nv);
     const char *why = NULL;
     int nwarp = 0;
     int cr = !path ? -1 : fea_cache_read(path, key, ck, nv, buf, &nwarp, &why);
     if (cr == 0) {
-        warn_warped(fm, nwarp, d, &fm->card.loc);
+        warn_warped(fm, nwarp, dg, &fm->card.loc);
         memcpy(out->y, buf, sizeof *buf * (size_t)(4 * nf));
         out->x0[0] = creal(buf[4 * nf]); out->x0[1] = cimag(buf[4 * nf]);
         out->x0[2] = creal(buf[4 * nf + 1]); out->x0[3] = cimag(buf[4 * nf + 1]);
-        fea_check_basis(fm, creal(buf[4 * nf + 2]), fmax, d, &fm->card.loc);
+        fea_check_basis(fm, creal(buf[4 * nf + 2]), fmax, dg, &fm->card.loc);
         ms_free(buf);
         return 0;
     }
     if (cr == 1)
-        ms_warning(d, &fm->card.loc, "model '%s': the FEA cache entry %s is damaged (%s): computed again and "
+        ms_warning(dg, &fm->card.loc, "model '%s': the FEA cache entry %s is damaged (%s): computed again and "
                    "replaced", fm->card.name, path, why);
 
     if (fm->phase) fm->phase(fm->phase_ctx, "mesh and matrices");
-    if (fea_model_build(fm, d, &fm->card.loc)) { ms_free(buf); return -1; }   /* mesh problems point at the .model card */
+    if (fea_model_build(fm, dg, &fm->card.loc)) { ms_free(buf); return -1; }   /* mesh problems point at the .model card */
     const fea_system *s = &fm->sys;
     double basis_top = INFINITY;   /* the direct method: no basis */
     fea_damping dmp = fm->damp;
@@ -480,7 +480,7 @@ static int mobility(fea_model *fm, const double *f, int nf, const char *path, ui
         dmp.visco = &fm->visco;
         if (s->Kv && method == FEA_MODAL) {   /* a viscoelastic film beside elastic parts: only the direct method is exact */
             if (fm->method_given) {
-                ms_error(d, &fm->card.loc, "model '%s': method=modal cannot hold a viscoelastic film beside elastic "
+                ms_error(dg, &fm->card.loc, "model '%s': method=modal cannot hold a viscoelastic film beside elastic "
                          "parts (its stiffness K_e + kappa(f) Kv is not one matrix times a number): leave method= out "
                          "(the direct method is used) or write method=direct", fm->card.name);
                 ms_free(buf);
@@ -506,12 +506,12 @@ static int mobility(fea_model *fm, const double *f, int nf, const char *path, ui
         /* the modal basis covers modesfactor x ftop, the same for every sweep
          * within ftop, so that a frequency's Z does not depend on the others
          * in the sweep; a sweep above ftop raises it (and then its Z differs) */
-        if (fea_model_sweep_modes(fm, fmax, d, loc)) {
+        if (fea_model_sweep_modes(fm, fmax, dg, loc)) {
             ms_free(wc); ms_free(x); ms_free(buf);
             return -1;
         }
         basis_top = fm->modes.n ? sqrt(fabs(fm->modes.lambda[fm->modes.n - 1])) / (2 * M_PI) : 0;
-        fea_check_basis(fm, basis_top, fmax, d, &fm->card.loc);
+        fea_check_basis(fm, basis_top, fmax, dg, &fm->card.loc);
         if (fm->phase) fm->phase(fm->phase_ctx, "response");
         r = fea_response_modal(s, &fm->modes, &dmp, f, nf, L, 2, L, 2, 1, x, err, sizeof err);
     }
@@ -520,7 +520,7 @@ static int mobility(fea_model *fm, const double *f, int nf, const char *path, ui
         for (int q = 0; q < 4; q++) out->x0[q] = NAN;
     ms_free(wc);
     if (r) {
-        ms_error(d, &fm->card.loc, "model '%s': %s", fm->card.name, err);
+        ms_error(dg, &fm->card.loc, "model '%s': %s", fm->card.name, err);
         ms_free(x); ms_free(buf);
         return -1;
     }

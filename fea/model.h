@@ -75,16 +75,16 @@ typedef struct fea_model {
 } fea_model;
 
 /* Read the card (errors at its key/value locations). 0 or errors. */
-int fea_model_configure(fea_model *fm, const fea_card *card, ms_diag *d);
+int fea_model_configure(fea_model *fm, const fea_card *card, ms_diag *dg);
 /* A card value's checks, for every key reader: a warning where |value| is
  * outside lo..hi (the suggestion nearest typ, when typ > 0), and the note
  * naming the parameter a {name} value came from. */
-void fea_kv_plausible(ms_diag *d, const ms_kv *kv, const char *k, const char *model, const char *unit, double lo,
+void fea_kv_plausible(ms_diag *dg, const ms_kv *kv, const char *k, const char *model, const char *unit, double lo,
                       double hi, double typ);
-void fea_kv_via_note(ms_diag *d, const ms_kv *kv);
+void fea_kv_via_note(ms_diag *dg, const ms_kv *kv);
 /* The radiating area of a configured model, from its mesh alone (the
  * matrices are not assembled): the area its Z(f) divides by. 0 or -1. */
-int fea_model_area(fea_model *fm, ms_diag *d, const ms_loc *loc, double *area);
+int fea_model_area(fea_model *fm, ms_diag *dg, const ms_loc *loc, double *area);
 /* A shell63 card's keys: the model's own table (*model) and the material
  * keys into material (room for max; fea_material_keys), for the listing of
  * msspice elements and the did-you-mean. The count of material keys. */
@@ -95,9 +95,9 @@ int fea_card_has(const fea_card *card, const char *key);
  * evaluated values and the mesh file's contents. */
 uint64_t fea_model_key(const fea_model *fm);
 /* Mesh and assemble. 0 or errors (at loc). */
-int fea_model_build(fea_model *fm, ms_diag *d, const ms_loc *loc);
+int fea_model_build(fea_model *fm, ms_diag *dg, const ms_loc *loc);
 /* n lowest modes (in fm->modes). */
-int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *d, const ms_loc *loc);
+int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *dg, const ms_loc *loc);
 /* The two ports of a model: the drive set (the coil: a force F_c on it,
  * its mean velocity u_c, both with the drive's weights) and the radiating
  * surface (the resultant F_r of a uniform pressure on it, its area-weighted
@@ -110,14 +110,14 @@ typedef struct fea_ports { double complex *y; double x0[4]; } fea_ports;
 /* The mobility at each frequency into out->y (4 nf values, allocated by the
  * caller), and x0; uses and fills the disk cache in cache_dir (NULL: none).
  * Returns 0 (from the cache), 1 (computed) or -1 (reported). */
-int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache_dir, fea_ports *out, ms_diag *d,
+int fea_model_mobility(fea_model *fm, const double *f, int nf, const char *cache_dir, fea_ports *out, ms_diag *dg,
                        const ms_loc *loc);
 /* 1 if the cache holds a whole entry for the model's mobility over f (so
  * that fea_model_mobility reads it, computing nothing), else 0. */
 int fea_model_cached(const fea_model *fm, const double *f, int nf, const char *cache_dir);
 /* The modal basis a sweep up to fmax has (modesfactor x the top
  * frequency, or nmodes=), computed unless the model has it. 0 or -1. */
-int fea_model_sweep_modes(fea_model *fm, double fmax, ms_diag *d, const ms_loc *loc);
+int fea_model_sweep_modes(fea_model *fm, double fmax, ms_diag *dg, const ms_loc *loc);
 /* The radiating surface's motion over a sweep, in the few vectors it is a
  * sum of: the displacement along z (the baffle's normal) of each basis
  * vector psi_b (the modes either port's load moves, then the two loads'
@@ -140,7 +140,7 @@ typedef struct fea_surface {
     double *g, *w;               /* nb nl; nl nb */
     double area;                 /* the radiating area u_mean is the mean over */
 } fea_surface;
-int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, ms_diag *d, const ms_loc *loc);
+int fea_model_surface(fea_model *fm, const double *f, int nf, fea_surface *out, ms_diag *dg, const ms_loc *loc);
 void fea_surface_free(fea_surface *sf);
 void fea_model_free(fea_model *fm);
 

@@ -24,12 +24,12 @@ static double resistance(const fea_damping *dp, double k, double m, double f)
     }
 }
 
-int fea_model_twin(fea_model *fm, fea_twin *tw, ms_diag *d, const ms_loc *loc)
+int fea_model_twin(fea_model *fm, fea_twin *tw, ms_diag *dg, const ms_loc *loc)
 {
     memset(tw, 0, sizeof *tw);
     const fea_system *s = &fm->sys;
     if (!(s->F > 0) || !(s->area > 0)) {
-        ms_error(d, loc, "model '%s': a lumped twin needs a drive and a radiating set (drive=, radiate=)", fm->card.name);
+        ms_error(dg, loc, "model '%s': a lumped twin needs a drive and a radiating set (drive=, radiate=)", fm->card.name);
         return -1;
     }
     int n = s->n;

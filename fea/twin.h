@@ -32,6 +32,6 @@ typedef struct fea_twin {
 /* The model built, its modes computed (fea_model_build, fea_model_modes). 0;
  * 1 when none of the modes found moves the drive set (not reported: more
  * modes may); -1 after reporting (a model without a drive or a radiating set). */
-int fea_model_twin(fea_model *fm, fea_twin *tw, ms_diag *d, const ms_loc *loc);
+int fea_model_twin(fea_model *fm, fea_twin *tw, ms_diag *dg, const ms_loc *loc);
 
 #endif

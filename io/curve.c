@@ -57,12 +57,12 @@ static int fields(const char *line, double *v, int *bad)
     }
 }
 
-static int read_text(ms_curve *c, const char *path, ms_diag *d, const ms_srcfile *src)
+static int read_text(ms_curve *c, const char *path, ms_diag *dg, const ms_srcfile *src)
 {
     FILE *f = ms_xfopen(path, "r");
     if (!f) {
         ms_loc at = {src->parent, src->parent_line, src->parent_col};
-        ms_error(d, src->parent ? &at : NULL, "cannot open '%s': %s", path, strerror(errno));
+        ms_error(dg, src->parent ? &at : NULL, "cannot open '%s': %s", path, strerror(errno));
         return -1;
     }
     char *line = NULL;
@@ -81,27 +81,27 @@ static int read_text(ms_curve *c, const char *path, ms_diag *d, const ms_srcfile
         if (k < 0) {
             if (c->n == 0) continue;   /* a header line */
             at.col += bad - 1;
-            ms_error(d, &at, "expected numbers (frequency, magnitude[, phase]), found '%.20s'", s + bad - 1);
+            ms_error(dg, &at, "expected numbers (frequency, magnitude[, phase]), found '%.20s'", s + bad - 1);
             rc = -1;
             break;
         }
-        if (k < 2) { ms_error(d, &at, "one number: a line holds frequency, magnitude and optionally the phase"); rc = -1; break; }
+        if (k < 2) { ms_error(dg, &at, "one number: a line holds frequency, magnitude and optionally the phase"); rc = -1; break; }
         int cols = k >= 3 ? 3 : 2;
         if (c->n == 0) ncols = cols;
         else if (cols != ncols) {
-            ms_error(d, &at, "%s phase here, unlike line %d: every line has a phase or none does",
+            ms_error(dg, &at, "%s phase here, unlike line %d: every line has a phase or none does",
                      cols == 3 ? "a" : "no", lastline);
             rc = -1;
             break;
         }
         if (!(v[0] > 0) || !isfinite(v[0]) || !isfinite(v[1]) || (cols == 3 && !isfinite(v[2]))) {
-            ms_error(d, &at, v[0] > 0 || !isfinite(v[0]) ? "a value that is not a finite number"
+            ms_error(dg, &at, v[0] > 0 || !isfinite(v[0]) ? "a value that is not a finite number"
                                                           : "frequency %g Hz: frequencies are positive", v[0]);
             rc = -1;
             break;
         }
         if (c->n > 0 && !(v[0] > c->f[c->n - 1])) {
-            ms_error(d, &at, "frequency %g Hz does not rise above line %d's %g Hz: frequencies increase line by line",
+            ms_error(dg, &at, "frequency %g Hz does not rise above line %d's %g Hz: frequencies increase line by line",
                      v[0], lastline, c->f[c->n - 1]);
             rc = -1;
             break;
@@ -119,11 +119,11 @@ static int read_text(ms_curve *c, const char *path, ms_diag *d, const ms_srcfile
         lastline = lineno;
     }
     if (rc == 0 && ferror(f)) {
-        ms_error(d, &(ms_loc){src, lineno + 1, 1}, "read error: %s", strerror(errno));
+        ms_error(dg, &(ms_loc){src, lineno + 1, 1}, "read error: %s", strerror(errno));
         rc = -1;
     }
     if (rc == 0 && c->n < 2) {
-        ms_error(d, &(ms_loc){src, lineno ? lineno : 1, 1}, "%s: a curve needs at least two lines of numbers",
+        ms_error(dg, &(ms_loc){src, lineno ? lineno : 1, 1}, "%s: a curve needs at least two lines of numbers",
                  c->n ? "one line of numbers" : "no numbers");
         rc = -1;
     }
@@ -132,20 +132,20 @@ static int read_text(ms_curve *c, const char *path, ms_diag *d, const ms_srcfile
     return rc;
 }
 
-static int read_csv(ms_curve *c, const char *path, const char *magcol, const char *phasecol, ms_diag *d,
+static int read_csv(ms_curve *c, const char *path, const char *magcol, const char *phasecol, ms_diag *dg,
                     const ms_srcfile *src)
 {
     ms_table t;
-    if (ms_table_read(&t, path, d->out ? d->out : stderr)) { d->nerr++; ms_table_free(&t); return -1; }
+    if (ms_table_read(&t, path, dg->out ? dg->out : stderr)) { dg->nerr++; ms_table_free(&t); return -1; }
     int fc = ms_table_col(&t, "freq");
     int mc = magcol ? ms_table_col(&t, magcol) : 1;
     int pc = phasecol ? ms_table_col(&t, phasecol) : t.ncols > 2 ? 2 : -1;
     ms_loc top = {src, 1, 1};
     int rc = 0;
-    if (fc < 0) { ms_error(d, &top, "no column 'freq'"); rc = -1; }
-    else if (mc < 0 || mc >= t.ncols) { ms_error(d, &top, "no column '%s'", magcol ? magcol : "(second)"); rc = -1; }
-    else if (phasecol && pc < 0) { ms_error(d, &top, "no column '%s'", phasecol); rc = -1; }
-    else if (t.nrows < 2) { ms_error(d, &top, "a curve needs at least two rows"); rc = -1; }
+    if (fc < 0) { ms_error(dg, &top, "no column 'freq'"); rc = -1; }
+    else if (mc < 0 || mc >= t.ncols) { ms_error(dg, &top, "no column '%s'", magcol ? magcol : "(second)"); rc = -1; }
+    else if (phasecol && pc < 0) { ms_error(dg, &top, "no column '%s'", phasecol); rc = -1; }
+    else if (t.nrows < 2) { ms_error(dg, &top, "a curve needs at least two rows"); rc = -1; }
     if (rc == 0) {
         c->n = t.nrows;
         c->f = ms_xmalloc((size_t)c->n * sizeof *c->f);
@@ -157,10 +157,10 @@ static int read_csv(ms_curve *c, const char *path, const char *magcol, const cha
             if (pc >= 0) c->phase[i] = r[pc];
             ms_loc at = {src, i + 2, 1};
             if (!(r[fc] > 0) || !isfinite(r[fc]) || !isfinite(r[mc]) || (pc >= 0 && !isfinite(r[pc]))) {
-                ms_error(d, &at, "a frequency that is not positive, or a value that is not a finite number");
+                ms_error(dg, &at, "a frequency that is not positive, or a value that is not a finite number");
                 rc = -1;
             } else if (i > 0 && !(r[fc] > c->f[i - 1])) {
-                ms_error(d, &at, "frequency %g Hz does not rise above the previous row's %g Hz", r[fc], c->f[i - 1]);
+                ms_error(dg, &at, "frequency %g Hz does not rise above the previous row's %g Hz", r[fc], c->f[i - 1]);
                 rc = -1;
             }
         }
@@ -221,14 +221,14 @@ int ms_curve_eval_d(const ms_curve *c, int logmag, const double *f, int n, doubl
     return rc;
 }
 
-int ms_curve_read(ms_curve *c, const char *path, const char *magcol, const char *phasecol, ms_diag *d,
+int ms_curve_read(ms_curve *c, const char *path, const char *magcol, const char *phasecol, ms_diag *dg,
                   const ms_loc *from)
 {
     memset(c, 0, sizeof *c);
     ms_srcfile src = {path, from ? from->file : NULL, from ? from->line : 0, from ? from->col : 0};
     size_t n = strlen(path);
-    int rc = n > 4 && !strcasecmp(path + n - 4, ".csv") ? read_csv(c, path, magcol, phasecol, d, &src)
-                                                         : read_text(c, path, d, &src);
+    int rc = n > 4 && !strcasecmp(path + n - 4, ".csv") ? read_csv(c, path, magcol, phasecol, dg, &src)
+                                                         : read_text(c, path, dg, &src);
     if (rc) ms_curve_free(c);
     return rc;
 }

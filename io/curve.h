@@ -28,7 +28,7 @@ typedef struct ms_curve {
  * and the third column if it has one). Errors point into the file, "path:
  * line:col: error: ...", followed by "included from" the location `from`
  * (the card naming the file; NULL: none). 0, or -1 after reporting. */
-int ms_curve_read(ms_curve *c, const char *path, const char *magcol, const char *phasecol, ms_diag *d,
+int ms_curve_read(ms_curve *c, const char *path, const char *magcol, const char *phasecol, ms_diag *dg,
                   const ms_loc *from);
 void ms_curve_free(ms_curve *c);
 /* The curve at frequencies f[0..n-1], each within its range: natural cubic

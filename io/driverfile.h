@@ -45,6 +45,6 @@ typedef struct ms_driverfile {
  * warning. Afterwards the driver has re, bl, cms, rms, sd, and mms or mmd
  * (Mms if the file gives both), all positive, le >= 0; l2 and r2 both or
  * neither. 0, or -1 after reporting. */
-int ms_driverfile_read(ms_driverfile *df, const char *path, ms_diag *d, const ms_loc *from);
+int ms_driverfile_read(ms_driverfile *df, const char *path, ms_diag *dg, const ms_loc *from);
 
 #endif

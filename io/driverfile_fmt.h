@@ -21,7 +21,7 @@ typedef struct df_format {
     /* 1 if the text is of this format (path for its extension) */
     int (*sniff)(const df_text *t);
     /* the values into df (NaN prefilled); 0, or -1 after reporting */
-    int (*read)(ms_driverfile *df, const df_text *t, ms_diag *d);
+    int (*read)(ms_driverfile *df, const df_text *t, ms_diag *dg);
 } df_format;
 
 extern const df_format ms_df_hornresp, ms_df_winisd, ms_df_klippel, ms_df_sdrv;
@@ -34,9 +34,9 @@ char *df_trim(char *s);
 int df_parse(const char *s, size_t n, double *x);
 /* The number s (in line `line`, at column col), as df_parse reads it. 0, or
  * -1 after "KEY = 'text' is not a number". */
-int df_number(const df_text *t, int line, int col, const char *key, const char *s, double *x, ms_diag *d);
+int df_number(const df_text *t, int line, int col, const char *key, const char *s, double *x, ms_diag *dg);
 /* Records x * f->scale as the value of f (an error if it was read already). */
-int df_set(ms_driverfile *df, const df_text *t, int line, const df_field *f, double x, ms_diag *d);
+int df_set(ms_driverfile *df, const df_text *t, int line, const df_field *f, double x, ms_diag *dg);
 /* The field of that name (case ignored) in a NULL-key terminated table. */
 const df_field *df_find(const df_field *tab, const char *key);
 /* Notes a field that gives no value here (for the import's comment). */
@@ -45,6 +45,6 @@ void df_ignore(ms_driverfile *df, const char *key);
  * that the file lacks, naming it as the table does ("no 'BL' (T m) in
  * the WinISD file", or in `where` if not NULL), at `line`. 0, or -1 after reporting. */
 int df_require(const ms_driverfile *df, const df_text *t, int line, const df_field *tab, const char *where,
-               ms_diag *d);
+               ms_diag *dg);
 
 #endif

@@ -69,20 +69,20 @@ static int is_param_file(const df_text *t)
 static int sniff(const df_text *t) { return is_record(t) || is_param_file(t); }
 
 /* A flag line: a coil model YDRIVER does not have is refused. */
-static int flag(const df_text *t, int line, const char *key, const char *val, ms_diag *d)
+static int flag(const df_text *t, int line, const char *key, const char *val, ms_diag *dg)
 {
     int semi = !strcasecmp(key, "Semi-Inductance Model Flag") || !strcasecmp(key, "SemiInductance");
     int lossy = !strcasecmp(key, "LossyLe");
     if ((semi || lossy) && atof(val) != 0) {
         ms_loc at = df_at(t, line, 1);
-        ms_error(d, &at, "Hornresp's %s model (%s = %s) is not one of YDRIVER's coil models (rle, lr2, semi): "
+        ms_error(dg, &at, "Hornresp's %s model (%s = %s) is not one of YDRIVER's coil models (rle, lr2, semi): "
                  "clear the flag to import Le", semi ? "semi-inductance" : "lossy Le", key, val);
         return -1;
     }
     return 0;
 }
 
-static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
+static int read(ms_driverfile *df, const df_text *t, ms_diag *dg)
 {
     int record = is_record(t), in_trad = !record, tline = 0, rc = 0;
     char section[128] = "";
@@ -101,7 +101,7 @@ static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
         if (!in_trad) {
             /* the record's other sections are the horn's and the source's, not the driver's */
             if (record && strcmp(section, "STATUS FLAGS:") && strncmp(section, "ADVANCED DRIVER", 15)) continue;
-            if (flag(t, i + 1, key, val, d)) rc = -1;
+            if (flag(t, i + 1, key, val, dg)) rc = -1;
             else if (atof(val) != 0) df_ignore(df, key);
             continue;
         }
@@ -110,19 +110,19 @@ static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
             if (!strcmp(q->key, key)) f = q;     /* Hornresp's keys are case sensitive: Re and Re' */
         if (!f) { df_ignore(df, key); continue; }
         double x;
-        if (df_number(t, i + 1, (int)(val - t->line[i]) + 1, key, val, &x, d) || df_set(df, t, i + 1, f, x, d)) rc = -1;
+        if (df_number(t, i + 1, (int)(val - t->line[i]) + 1, key, val, &x, dg) || df_set(df, t, i + 1, f, x, dg)) rc = -1;
     }
     if (rc) return rc;
     if (record && !tline) {
         ms_loc at = df_at(t, 1, 1);
-        ms_error(d, &at, "no section |%s in the Hornresp record", TRAD);
+        ms_error(dg, &at, "no section |%s in the Hornresp record", TRAD);
         return -1;
     }
-    if (df_require(df, t, record ? tline : 1, fields, record ? "|" "TRADITIONAL DRIVER PARAMETER VALUES:" : NULL, d))
+    if (df_require(df, t, record ? tline : 1, fields, record ? "|" "TRADITIONAL DRIVER PARAMETER VALUES:" : NULL, dg))
         return -1;
     if (!isnan(df->v[MS_DF_ND]) && df->v[MS_DF_ND] != 1) {
         ms_loc at = df_at(t, df->line[MS_DF_ND], 1);
-        ms_error(d, &at, "Nd = %g: one driver is imported; place several with X", df->v[MS_DF_ND]);
+        ms_error(dg, &at, "Nd = %g: one driver is imported; place several with X", df->v[MS_DF_ND]);
         return -1;
     }
     return 0;

@@ -127,7 +127,7 @@ static int split(char *s, char **key, char **val, int *vcol, char **unit)
     return 0;
 }
 
-static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
+static int read(ms_driverfile *df, const df_text *t, ms_diag *dg)
 {
     int first = 0;
     while (first < t->n && !*df_trim(t->line[first])) first++;
@@ -143,7 +143,7 @@ static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
         const df_field *f = df_find(fields, kn);
         if (!f) { df_ignore(df, kn); continue; }
         double x, scale = 1;
-        if (df_number(t, i + 1, vcol, f->key, val, &x, d)) return -1;
+        if (df_number(t, i + 1, vcol, f->key, val, &x, dg)) return -1;
         kind k = kinds[f - fields];
         if (k != K_NONE) {
             char nu[32];
@@ -153,21 +153,21 @@ static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
                 if (q->k == k && !strcmp(q->u, nu)) m = q;
             if (!m) {
                 ms_loc at = df_at(t, i + 1, *u ? (int)(u - t->line[i]) + 1 : vcol);
-                if (*u) ms_error(d, &at, "%s: '%.20s' is not a unit of %s (Klippel writes %s)", f->key, u,
+                if (*u) ms_error(dg, &at, "%s: '%.20s' is not a unit of %s (Klippel writes %s)", f->key, u,
                                  kind_name[k], f->unit);
-                else ms_error(d, &at, "%s has no unit: Klippel's table gives one on each line (%s)", f->key, f->unit);
+                else ms_error(dg, &at, "%s has no unit: Klippel's table gives one on each line (%s)", f->key, f->unit);
                 return -1;
             }
             scale = m->f;
         }
         df_field one = {f->key, f->id, scale, f->unit};
-        if (df_set(df, t, i + 1, &one, x, d)) return -1;
+        if (df_set(df, t, i + 1, &one, x, dg)) return -1;
     }
     if (!isnan(df->v[MS_DF_MMS]) && !isnan(df->v[MS_DF_MMD])) {
         df->v[MS_DF_MMD] = NAN;      /* Mms, the fitted mass, is used */
         df_ignore(df, "Mmd (Sd)");
     }
-    return df_require(df, t, first + 1, fields, NULL, d);
+    return df_require(df, t, first + 1, fields, NULL, dg);
 }
 
 const df_format ms_df_klippel = {"Klippel LPM table", sniff, read};

@@ -152,9 +152,9 @@ static int sniff(const df_text *t)
     return 0;
 }
 
-static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
+static int read(ms_driverfile *df, const df_text *t, ms_diag *dg)
 {
-    js j = {t, d, 0, 0};
+    js j = {t, dg, 0, 0};
     peek(&j);
     if (j.ln < t->n && !strncmp(t->line[j.ln] + j.col, "\xef\xbb\xbf", 3)) j.col += 3;
     if (peek(&j) != '{') return fail(&j, "expected '{': a .sdrv file is one JSON object");
@@ -176,11 +176,11 @@ static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
                 if (c < 0) return fail(&j, "");
                 if (c != '-' && !isdigit(c)) {
                     ms_loc at = df_at(t, vl + 1, vc + 1);
-                    ms_error(d, &at, "\"%s\" must be a number (%s%s)", key, *f->unit ? "SI: " : "",
+                    ms_error(dg, &at, "\"%s\" must be a number (%s%s)", key, *f->unit ? "SI: " : "",
                              *f->unit ? f->unit : "no unit");
                     return -1;
                 }
-                if (number(&j, &x) || df_set(df, t, vl + 1, f, x, d)) return -1;
+                if (number(&j, &x) || df_set(df, t, vl + 1, f, x, dg)) return -1;
             } else {
                 if (c != '"' && c != '{' && c != '[') df_ignore(df, key);
                 if (value(&j, 1)) return -1;
@@ -191,7 +191,7 @@ static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
             j.col++;
         }
     if (peek(&j) >= 0) return fail(&j, "text after the object");
-    return df_require(df, t, 1, fields, NULL, d);
+    return df_require(df, t, 1, fields, NULL, dg);
 }
 
 const df_format ms_df_sdrv = {".sdrv file", sniff, read};

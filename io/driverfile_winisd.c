@@ -35,7 +35,7 @@ static int sniff(const df_text *t)
     return mms && bl;
 }
 
-static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
+static int read(ms_driverfile *df, const df_text *t, ms_diag *dg)
 {
     for (int i = 0; i < t->n; i++) {
         char *s = df_trim(t->line[i]);
@@ -43,7 +43,7 @@ static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
         char *eq = strchr(s, '=');
         if (!eq) {
             ms_loc at = df_at(t, i + 1, (int)(s - t->line[i]) + 1);
-            ms_error(d, &at, "expected Key=Value, found '%.40s'", s);
+            ms_error(dg, &at, "expected Key=Value, found '%.40s'", s);
             return -1;
         }
         *eq = 0;
@@ -54,10 +54,10 @@ static int read(ms_driverfile *df, const df_text *t, ms_diag *d)
         const df_field *f = df_find(fields, key);
         if (!f) { df_ignore(df, key); continue; }
         double x;
-        if (df_number(t, i + 1, (int)(val - t->line[i]) + 1, key, val, &x, d) || df_set(df, t, i + 1, f, x, d))
+        if (df_number(t, i + 1, (int)(val - t->line[i]) + 1, key, val, &x, dg) || df_set(df, t, i + 1, f, x, dg))
             return -1;
     }
-    return df_require(df, t, 1, fields, NULL, d);
+    return df_require(df, t, 1, fields, NULL, dg);
 }
 
 const df_format ms_df_winisd = {"WinISD file", sniff, read};

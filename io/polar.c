@@ -128,16 +128,16 @@ static int by_plane_angle(const void *a, const void *b)
     return strcmp(x->path, y->path);   /* one direction written twice: the first name, whatever the order found */
 }
 
-int ms_polar_find(ms_polar_set *set, const char *pattern, int plane, const char *who, ms_diag *d, const ms_loc *from)
+int ms_polar_find(ms_polar_set *set, const char *pattern, int plane, const char *who, ms_diag *dg, const ms_loc *from)
 {
     glob_t g;
     int rc = glob(pattern, 0, NULL, &g);
     if (rc == GLOB_NOMATCH || (rc == 0 && g.gl_pathc == 0)) {
-        ms_error(d, from, "%s: no file matches '%s'", who, pattern);
+        ms_error(dg, from, "%s: no file matches '%s'", who, pattern);
         if (rc == 0) globfree(&g);
         return -1;
     }
-    if (rc) { ms_error(d, from, "%s: cannot read the files of '%s'", who, pattern); return -1; }
+    if (rc) { ms_error(dg, from, "%s: cannot read the files of '%s'", who, pattern); return -1; }
     /* the pattern's file name: its one '*', if it has one and no other wildcard */
     const char *pb = strrchr(pattern, '/');
     pb = pb ? pb + 1 : pattern;
@@ -154,7 +154,7 @@ int ms_polar_find(ms_polar_set *set, const char *pattern, int plane, const char 
         int p;
         const char *why;
         if (parse(base, one ? pre : 0, one && len >= suf ? len - suf : len, &a, &p, &why, &w)) {
-            ms_error(d, from, "%s: '%s' of the set '%s' %s", who, path, pattern, why);
+            ms_error(dg, from, "%s: '%s' of the set '%s' %s", who, path, pattern, why);
             bad = 1;
             continue;
         }
@@ -170,7 +170,7 @@ int ms_polar_find(ms_polar_set *set, const char *pattern, int plane, const char 
             set->n--;
             i--;
         } else if (set->file[i].plane == set->file[i - 1].plane && set->file[i].angle == set->file[i - 1].angle) {
-            ms_error(d, from, "%s: '%s' and '%s' are both the %s response at %g degrees", who, set->file[i - 1].path,
+            ms_error(dg, from, "%s: '%s' and '%s' are both the %s response at %g degrees", who, set->file[i - 1].path,
                      set->file[i].path, set->file[i].plane == MS_PLANE_H ? "horizontal" : "vertical", set->file[i].angle);
             bad = 1;
         }

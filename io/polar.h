@@ -41,7 +41,7 @@ typedef struct ms_polar_set {
  * files), plane the one of names without a plane word. Errors at `from`
  * (the card naming the pattern), after who ("frd 'w'"). 0, or -1 after
  * reporting. */
-int ms_polar_find(ms_polar_set *set, const char *pattern, int plane, const char *who, ms_diag *d, const ms_loc *from);
+int ms_polar_find(ms_polar_set *set, const char *pattern, int plane, const char *who, ms_diag *dg, const ms_loc *from);
 void ms_polar_free(ms_polar_set *set);
 
 /* The angle and plane a name gives (the helpers of ms_polar_find, for

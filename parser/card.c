@@ -9,27 +9,27 @@ int nl_is_key(const nl_card *c, int i)
     return i + 1 < c->nit && nl_is_word(c->it[i]) && c->it[i + 1]->k == NL_I_EQ;
 }
 
-const ms_expr *nl_item_expr(const nl_item *it, ms_arena *a, ms_diag *d)
+const ms_expr *nl_item_expr(const nl_item *it, ms_arena *a, ms_diag *dg)
 {
     if (it->k == NL_I_EXPR) return it->expr;
     if (it->k != NL_I_WORD) {
-        ms_error(d, &it->loc, "expected a value, found '%s'", nl_item_text(it));
+        ms_error(dg, &it->loc, "expected a value, found '%s'", nl_item_text(it));
         return NULL;
     }
     double v;
     const char *trap;
     int r = ms_parse_number_range(it->text, &v, &trap);
     if (r < 0) {
-        ms_error(d, &it->loc, "number '%s' is out of range", it->text);
+        ms_error(dg, &it->loc, "number '%s' is out of range", it->text);
         return NULL;
     }
     if (r) {
-        if (trap) ms_warning(d, &it->loc, "'%s': %s", it->text, trap);
+        if (trap) ms_warning(dg, &it->loc, "'%s': %s", it->text, trap);
         ms_expr *e = ms_expr_num(a, v, it->loc);
         e->text = ms_strdup(a, it->text);   /* as written, for unit checks and messages */
         return e;
     }
-    return nl_parse_expr_string(a, d, it->text, it->loc);
+    return nl_parse_expr_string(a, dg, it->text, it->loc);
 }
 
 static int touching(const nl_item *a, const nl_item *b)
@@ -40,7 +40,7 @@ static int touching(const nl_item *a, const nl_item *b)
 
 static int is_op(char ch) { return ch && strchr("+-*/^", ch); }
 
-const ms_expr *nl_items_expr(const nl_card *c, int *pi, ms_arena *a, ms_diag *d)
+const ms_expr *nl_items_expr(const nl_card *c, int *pi, ms_arena *a, ms_diag *dg)
 {
     int i = *pi, j = i + 1, depth = c->it[i]->k == NL_I_LPAREN;
     if (c->it[i]->k == NL_I_WORD || c->it[i]->k == NL_I_LPAREN)
@@ -54,7 +54,7 @@ const ms_expr *nl_items_expr(const nl_card *c, int *pi, ms_arena *a, ms_diag *d)
         }
     if (j == i + 1) {
         *pi = j;
-        return nl_item_expr(c->it[i], a, d);
+        return nl_item_expr(c->it[i], a, dg);
     }
     size_t n = 1;
     for (int k = i; k < j; k++) n += strlen(nl_item_text(c->it[k]));
@@ -62,5 +62,5 @@ const ms_expr *nl_items_expr(const nl_card *c, int *pi, ms_arena *a, ms_diag *d)
     s[0] = 0;
     for (int k = i; k < j; k++) strcat(s, nl_item_text(c->it[k]));
     *pi = j;
-    return nl_parse_expr_string(a, d, s, c->it[i]->loc);
+    return nl_parse_expr_string(a, dg, s, c->it[i]->loc);
 }

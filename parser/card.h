@@ -75,7 +75,7 @@ int nl_parse_buffer(nl_parse *p, const char *buf, size_t len);
 
 /* Parse a bare expression such as "2*rval+1" given as an item's text; loc is
  * the location of the text's first character. NULL after reporting errors. */
-const ms_expr *nl_parse_expr_string(ms_arena *a, ms_diag *d, const char *s, ms_loc loc);
+const ms_expr *nl_parse_expr_string(ms_arena *a, ms_diag *dg, const char *s, ms_loc loc);
 
 /* ---- reading items (the helpers every card reader shares) ---- */
 
@@ -87,10 +87,10 @@ static inline int nl_is_value(const nl_item *it) { return it->k == NL_I_WORD || 
 int nl_is_key(const nl_card *c, int i);
 /* An item as an expression: {..}, '..', a number (warning on the SPICE
  * suffix traps) or a bare expression. NULL after reporting an error. */
-const ms_expr *nl_item_expr(const nl_item *it, ms_arena *a, ms_diag *d);
+const ms_expr *nl_item_expr(const nl_item *it, ms_arena *a, ms_diag *dg);
 /* The value at item *pi as an expression, a bare one possibly split into
  * items by the scanner (1/sqrt(2): the items that touch, or that an
  * operator joins, up to an '='); *pi moves past it. NULL after reporting. */
-const ms_expr *nl_items_expr(const nl_card *c, int *pi, ms_arena *a, ms_diag *d);
+const ms_expr *nl_items_expr(const nl_card *c, int *pi, ms_arena *a, ms_diag *dg);
 
 #endif

@@ -320,18 +320,18 @@ static nl_deck *deck_new(void)
     return k;
 }
 
-nl_deck *nl_deck_load(const char *path, ms_diag *d)
+nl_deck *nl_deck_load(const char *path, ms_diag *dg)
 {
-    loader L = {deck_new(), d, 0, NULL, 0};
+    loader L = {deck_new(), dg, 0, NULL, 0};
     nl_subckt *cur = &L.k->top;
     load_file(&L, path, NULL, &cur, 0, NULL, NULL, NL_MODE_TOP);
     check_open(&L, cur);
     return L.k;
 }
 
-nl_deck *nl_deck_load_string(const char *name, const char *text, ms_diag *d)
+nl_deck *nl_deck_load_string(const char *name, const char *text, ms_diag *dg)
 {
-    loader L = {deck_new(), d, 0, NULL, 0};
+    loader L = {deck_new(), dg, 0, NULL, 0};
     nl_subckt *cur = &L.k->top;
     ms_srcfile *sf = ms_alloc(L.k->keep, sizeof *sf);
     sf->path = ms_strdup(L.k->keep, name);

@@ -37,9 +37,9 @@ typedef struct nl_deck {
 /* Reads the deck at path with its includes. Errors are reported through d;
  * the deck is returned even then (so that elaboration can report more), and
  * the caller tests d->nerr. */
-nl_deck *nl_deck_load(const char *path, ms_diag *d);
+nl_deck *nl_deck_load(const char *path, ms_diag *dg);
 /* Same, from a string (unit tests); name is used in diagnostics. */
-nl_deck *nl_deck_load_string(const char *name, const char *text, ms_diag *d);
+nl_deck *nl_deck_load_string(const char *name, const char *text, ms_diag *dg);
 void nl_deck_free(nl_deck **k);
 /* Frees the cards once the design is made (it keeps only what `keep`
  * holds): a large deck's lines need not stay in memory while it runs. */

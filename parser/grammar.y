@@ -236,13 +236,13 @@ int nl_parse_buffer(nl_parse *p, const char *buf, size_t len)
     return p->diag->nerr - before;
 }
 
-const ms_expr *nl_parse_expr_string(ms_arena *a, ms_diag *d, const char *s, ms_loc loc)
+const ms_expr *nl_parse_expr_string(ms_arena *a, ms_diag *dg, const char *s, ms_loc loc)
 {
     /* Locations continue from the item's own place in the netlist. */
-    nl_parse p = { .arena = a, .diag = d, .file = loc.file, .mode = NL_MODE_EXPR,
+    nl_parse p = { .arena = a, .diag = dg, .file = loc.file, .mode = NL_MODE_EXPR,
                    .line0 = loc.line, .col0 = loc.col };
-    int before = d->nerr;
+    int before = dg->nerr;
     nl_lex_run(&p, s, strlen(s));
-    if (d->nerr != before || !p.expr) return NULL;
+    if (dg->nerr != before || !p.expr) return NULL;
     return p.expr;
 }

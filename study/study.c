@@ -5,11 +5,11 @@
 #include "../analyses/optimize.h"
 #include "../util/xalloc.h"
 
-ms_status ms_study_variants(ms_study *s, const ms_design *d, const ms_override *base, int nbase, ms_common *cm)
+ms_status ms_study_variants(ms_study *s, const ms_design *dsn, const ms_override *base, int nbase, ms_common *cm)
 {
     memset(s, 0, sizeof *s);
-    s->d = d, s->base = base, s->nbase = nbase, s->cm = cm;
-    if (ms_step_variants(d, base, nbase, &s->V, cm)) return ms_common_fail(cm, MS_ERR_INPUT);
+    s->d = dsn, s->base = base, s->nbase = nbase, s->cm = cm;
+    if (ms_step_variants(dsn, base, nbase, &s->V, cm)) return ms_common_fail(cm, MS_ERR_INPUT);
     ms_plan_make(&s->P, &s->V, base, nbase);
     s->count = s->V.n;
     return MS_OK;
@@ -75,12 +75,12 @@ static ms_status optimize(ms_study *s, const ms_study_opts *o)
 
 ms_status ms_study_plan(ms_study *s, const ms_study_opts *o)
 {
-    const ms_design *d = s->d;
+    const ms_design *dsn = s->d;
     ms_common *cm = s->cm;
     /* MPI ranks share the variants of .step and .doe, and an .optimize search's batches of evaluations;
      * a run that needs every variant in one process (the --doe analysis, raw output) or a shard runs
      * whole on rank 0 */
-    int opt = ms_optimize_given(d), nrank = ms_mpi_size();
+    int opt = ms_optimize_given(dsn), nrank = ms_mpi_size();
     s->spread = nrank > 1 && !opt && !o->whole && !o->shard_n;
     if (o->shard_n && (opt || o->whole)) {   /* before any work */
         ms_error(cm->d, NULL, "--shard: %s", opt ? "an .optimize run is one search, not slices of variants" : o->shard_why);
@@ -92,12 +92,12 @@ ms_status ms_study_plan(ms_study *s, const ms_study_opts *o)
                 "evaluations of .optimize", o->whole ? o->whole_why : "a shard");
     }
     s->count = slice(s->V.n, o->shard_k, o->shard_n, &s->first);
-    if (ms_meas_uses_ref(d) && !opt && !s->spread) {
+    if (ms_meas_uses_ref(dsn) && !opt && !s->spread) {
         /* the reference's FEA model beside the first variants', in worker processes */
         ms_run *both = ms_xmalloc(sizeof *both * (size_t)(s->count + 1));
         both[0] = (ms_run){s->base, s->nbase, NULL};
         memcpy(both + 1, s->P.runs + s->first, sizeof *both * (size_t)s->count);
-        ms_batch_ahead(d, both, 1 + s->count, cm);
+        ms_batch_ahead(dsn, both, 1 + s->count, cm);
         ms_free(both);
     }
     ms_status rc = reference(s);   /* ref(): the deck's own values, once */
@@ -143,24 +143,24 @@ static ms_status confirm_sink(void *ctx, int i, const ms_values *v, const ms_res
 ms_status ms_study_doe(const ms_study *s, const double *y, const unsigned char *ok, ms_doe_analysis *a, double *conf,
                        unsigned char *conf_ok)
 {
-    const ms_design *d = s->d;
-    int nm = ms_meas_count(d), nbase = s->nbase;
-    ms_doe_analyze(d, y, ok, nm, a);
+    const ms_design *dsn = s->d;
+    int nm = ms_meas_count(dsn), nbase = s->nbase;
+    ms_doe_analyze(dsn, y, ok, nm, a);
     int nf = a->nf, nov = nbase + nf;
     ms_override *ovs = ms_xcalloc((size_t)nm * (size_t)nov + 1, sizeof *ovs);
     ms_run *runs = ms_xcalloc((size_t)nm + 1, sizeof *runs);
     for (int j = 0; j < nm; j++) {
         ms_override *o = ovs + (size_t)j * nov;
         memcpy(o, s->base, (size_t)nbase * sizeof *o);
-        ms_doe_optimum(d, &s->V, a, j, o + nbase);
+        ms_doe_optimum(dsn, &s->V, a, j, o + nbase);
         runs[j] = (ms_run){o, nov, NULL};
     }
-    confirmctx c = {d, s->cm, s->ref, conf, ms_xcalloc((size_t)nm + 1, sizeof(double)), conf_ok,
+    confirmctx c = {dsn, s->cm, s->ref, conf, ms_xcalloc((size_t)nm + 1, sizeof(double)), conf_ok,
                     ms_xcalloc((size_t)nm + 1, 1)};
     int all = 1;
     ms_status rc = MS_OK;
     for (int j = 0; j < nm; j++) all &= a->best[j * nf] >= 0;
-    if (all && nm) rc = ms_batch(d, runs, nm, 0, NULL, confirm_sink, &c, s->cm);
+    if (all && nm) rc = ms_batch(dsn, runs, nm, 0, NULL, confirm_sink, &c, s->cm);
     ms_free(c.mv);
     ms_free(c.mok);
     ms_free(runs);

@@ -57,7 +57,7 @@ typedef struct ms_study_sink {
 /* The variants of design d over the overrides base[0..nbase-1] (kept, not
  * copied): MS_OK, or MS_ERR_INPUT after reporting; *s is to be freed
  * either way. */
-ms_status ms_study_variants(ms_study *s, const ms_design *d, const ms_override *base, int nbase, ms_common *cm);
+ms_status ms_study_variants(ms_study *s, const ms_design *dsn, const ms_override *base, int nbase, ms_common *cm);
 /* The rest of the plan: the slice, the reference's measures, an .optimize
  * search (on every MPI rank: the others serve rank 0's batches, and are
  * idle after it) whose start and optimum become the variants. MS_OK, or

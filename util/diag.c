@@ -5,49 +5,49 @@
 #include "hash.h"
 #include "xalloc.h"
 
-void ms_diag_init(ms_diag *d)
+void ms_diag_init(ms_diag *dg)
 {
-    d->out = stderr;
-    d->nerr = d->nwarn = d->suppressed = d->nseen = d->quiet = 0;
-    d->seen = NULL;
-    d->capseen = 0;
-    d->max_errors = 50;
-    d->recording = 0;
-    d->log = (ms_buf){0};
+    dg->out = stderr;
+    dg->nerr = dg->nwarn = dg->suppressed = dg->nseen = dg->quiet = 0;
+    dg->seen = NULL;
+    dg->capseen = 0;
+    dg->max_errors = 50;
+    dg->recording = 0;
+    dg->log = (ms_buf){0};
 }
 
-void ms_diag_record(ms_diag *d)
+void ms_diag_record(ms_diag *dg)
 {
-    ms_diag_init(d);
-    d->recording = 1;
+    ms_diag_init(dg);
+    dg->recording = 1;
 }
 
-void ms_diag_free(ms_diag *d)
+void ms_diag_free(ms_diag *dg)
 {
-    ms_free(d->seen);
-    d->seen = NULL;
-    d->nseen = d->capseen = 0;
-    ms_buf_free(&d->log);
+    ms_free(dg->seen);
+    dg->seen = NULL;
+    dg->nseen = dg->capseen = 0;
+    ms_buf_free(&dg->log);
 }
 
 /* A record: the kind's letter, whether it has a location, the location (its file's address, line and
  * column), the message's length and text. */
 typedef struct record { char kind, hasloc; const ms_srcfile *file; int line, col; size_t len; } record;
 
-static void log_record(ms_diag *d, const ms_loc *loc, char kind, const char *fmt, va_list ap)
+static void log_record(ms_diag *dg, const ms_loc *loc, char kind, const char *fmt, va_list ap)
 {
     char *text;
     int n = vasprintf(&text, fmt, ap);
     if (n < 0) ms_oom();
     record r = {kind, loc != NULL, loc ? loc->file : NULL, loc ? loc->line : 0, loc ? loc->col : 0, (size_t)n};
-    ms_buf_put(&d->log, (const char *)&r, sizeof r);
-    ms_buf_put(&d->log, text, (size_t)n);
+    ms_buf_put(&dg->log, (const char *)&r, sizeof r);
+    ms_buf_put(&dg->log, text, (size_t)n);
     free(text);
-    if (kind == 'e') d->nerr++;
-    else if (kind == 'w') d->nwarn++;
+    if (kind == 'e') dg->nerr++;
+    else if (kind == 'w') dg->nwarn++;
 }
 
-void ms_diag_replay(ms_diag *d, const char *log, size_t n)
+void ms_diag_replay(ms_diag *dg, const char *log, size_t n)
 {
     for (size_t at = 0; at + sizeof(record) <= n;) {
         record r;
@@ -59,36 +59,36 @@ void ms_diag_replay(ms_diag *d, const char *log, size_t n)
         text[r.len] = 0;
         at += r.len;
         ms_loc loc = {r.file, r.line, r.col}, *lp = r.hasloc ? &loc : NULL;
-        if (r.kind == 'e') ms_error(d, lp, "%s", text);
-        else if (r.kind == 'w') ms_warning(d, lp, "%s", text);
-        else ms_note(d, lp, "%s", text);
+        if (r.kind == 'e') ms_error(dg, lp, "%s", text);
+        else if (r.kind == 'w') ms_warning(dg, lp, "%s", text);
+        else ms_note(dg, lp, "%s", text);
         ms_free(text);
     }
 }
 
 /* Adds h (never 0) to the open-addressing set; 1 if it was there. */
-static int seen_add(ms_diag *d, unsigned long long h)
+static int seen_add(ms_diag *dg, unsigned long long h)
 {
-    if (2 * (d->nseen + 1) > d->capseen) {
-        int cap = d->capseen ? 2 * d->capseen : 256;
+    if (2 * (dg->nseen + 1) > dg->capseen) {
+        int cap = dg->capseen ? 2 * dg->capseen : 256;
         unsigned long long *s = ms_xcalloc((size_t)cap, sizeof *s);
-        for (int i = 0; i < d->capseen; i++)
-            if (d->seen[i])
-                for (unsigned long long j = d->seen[i];; j++)
-                    if (!s[j & (unsigned long long)(cap - 1)]) { s[j & (unsigned long long)(cap - 1)] = d->seen[i]; break; }
-        ms_free(d->seen);
-        d->seen = s;
-        d->capseen = cap;
+        for (int i = 0; i < dg->capseen; i++)
+            if (dg->seen[i])
+                for (unsigned long long j = dg->seen[i];; j++)
+                    if (!s[j & (unsigned long long)(cap - 1)]) { s[j & (unsigned long long)(cap - 1)] = dg->seen[i]; break; }
+        ms_free(dg->seen);
+        dg->seen = s;
+        dg->capseen = cap;
     }
-    unsigned long long mask = (unsigned long long)(d->capseen - 1);
+    unsigned long long mask = (unsigned long long)(dg->capseen - 1);
     for (unsigned long long j = h;; j++) {
-        if (d->seen[j & mask] == h) return 1;
-        if (!d->seen[j & mask]) { d->seen[j & mask] = h; d->nseen++; return 0; }
+        if (dg->seen[j & mask] == h) return 1;
+        if (!dg->seen[j & mask]) { dg->seen[j & mask] = h; dg->nseen++; return 0; }
     }
 }
 
 /* FNV-1a of the location and the whole formatted message; 1 if already reported. */
-static int repeated(ms_diag *d, const ms_loc *loc, const char *kind, const char *fmt, va_list ap)
+static int repeated(ms_diag *dg, const ms_loc *loc, const char *kind, const char *fmt, va_list ap)
 {
     char *buf;
     va_list aq;
@@ -101,13 +101,13 @@ static int repeated(ms_diag *d, const ms_loc *loc, const char *kind, const char 
     unsigned long long h = ms_hash(ms_hash_str(MS_HASH_INIT, path), pos, sizeof pos);
     h = ms_hash(ms_hash_str(h, kind), buf, (size_t)n);
     ms_free(buf);
-    return seen_add(d, h ? h : 1);
+    return seen_add(dg, h ? h : 1);
 }
 
-static void emit(ms_diag *d, const ms_loc *loc, const char *kind, const char *fmt, va_list ap)
+static void emit(ms_diag *dg, const ms_loc *loc, const char *kind, const char *fmt, va_list ap)
 {
-    if (d->quiet) return;
-    FILE *f = d->out ? d->out : stderr;
+    if (dg->quiet) return;
+    FILE *f = dg->out ? dg->out : stderr;
     if (loc && loc->file)
         fprintf(f, "%s:%d:%d: ", loc->file->path, loc->line, loc->col);
     else
@@ -120,63 +120,63 @@ static void emit(ms_diag *d, const ms_loc *loc, const char *kind, const char *fm
             fprintf(f, "  included from %s:%d:%d\n", s->parent->path, s->parent_line, s->parent_col);
 }
 
-void ms_error(ms_diag *d, const ms_loc *loc, const char *fmt, ...)
+void ms_error(ms_diag *dg, const ms_loc *loc, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    if (d->recording) {
-        log_record(d, loc, 'e', fmt, ap);
+    if (dg->recording) {
+        log_record(dg, loc, 'e', fmt, ap);
         va_end(ap);
         return;
     }
-    int rep = repeated(d, loc, "error", fmt, ap);
+    int rep = repeated(dg, loc, "error", fmt, ap);
     va_end(ap);
-    d->nerr++;
+    dg->nerr++;
     if (rep) return;
-    if (d->max_errors && d->nerr > d->max_errors) { d->suppressed++; return; }
+    if (dg->max_errors && dg->nerr > dg->max_errors) { dg->suppressed++; return; }
     va_start(ap, fmt);
-    emit(d, loc, "error", fmt, ap);
+    emit(dg, loc, "error", fmt, ap);
     va_end(ap);
 }
 
-void ms_warning(ms_diag *d, const ms_loc *loc, const char *fmt, ...)
+void ms_warning(ms_diag *dg, const ms_loc *loc, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    if (d->recording) {
-        log_record(d, loc, 'w', fmt, ap);
+    if (dg->recording) {
+        log_record(dg, loc, 'w', fmt, ap);
         va_end(ap);
         return;
     }
-    int rep = repeated(d, loc, "warning", fmt, ap);
+    int rep = repeated(dg, loc, "warning", fmt, ap);
     va_end(ap);
     if (rep) return;
-    d->nwarn++;
+    dg->nwarn++;
     va_start(ap, fmt);
-    emit(d, loc, "warning", fmt, ap);
+    emit(dg, loc, "warning", fmt, ap);
     va_end(ap);
 }
 
-void ms_note(ms_diag *d, const ms_loc *loc, const char *fmt, ...)
+void ms_note(ms_diag *dg, const ms_loc *loc, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    if (d->recording) {
-        log_record(d, loc, 'n', fmt, ap);
+    if (dg->recording) {
+        log_record(dg, loc, 'n', fmt, ap);
         va_end(ap);
         return;
     }
-    int rep = repeated(d, loc, "note", fmt, ap);
+    int rep = repeated(dg, loc, "note", fmt, ap);
     va_end(ap);
     if (rep) return;
     va_start(ap, fmt);
-    emit(d, loc, "note", fmt, ap);
+    emit(dg, loc, "note", fmt, ap);
     va_end(ap);
 }
 
-void ms_diag_finish(ms_diag *d)
+void ms_diag_finish(ms_diag *dg)
 {
-    if (d->suppressed)
-        fprintf(d->out ? d->out : stderr, "msspice: %d more error%s not shown\n",
-                d->suppressed, d->suppressed == 1 ? "" : "s");
+    if (dg->suppressed)
+        fprintf(dg->out ? dg->out : stderr, "msspice: %d more error%s not shown\n",
+                dg->suppressed, dg->suppressed == 1 ? "" : "s");
 }

@@ -34,20 +34,20 @@ typedef struct ms_diag {
     ms_buf log;
 } ms_diag;
 
-void ms_diag_init(ms_diag *d);
+void ms_diag_init(ms_diag *dg);
 /* Releases the set of reported messages (the counts stay). */
-void ms_diag_free(ms_diag *d);
-void ms_error(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-void ms_warning(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
-void ms_note(ms_diag *d, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+void ms_diag_free(ms_diag *dg);
+void ms_error(ms_diag *dg, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+void ms_warning(ms_diag *dg, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+void ms_note(ms_diag *dg, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
 /* A recording diagnostics set (ms_diag_free releases its log). */
-void ms_diag_record(ms_diag *d);
+void ms_diag_record(ms_diag *dg);
 /* The messages of a recording's log (n bytes), reported to d in their
  * order, as if they were reported to d at first. The log's locations point
  * into the files of the process that recorded it: a process forked from
  * this one, whose memory they share. */
-void ms_diag_replay(ms_diag *d, const char *log, size_t n);
+void ms_diag_replay(ms_diag *dg, const char *log, size_t n);
 /* Print the "too many errors" tail if errors were suppressed. */
-void ms_diag_finish(ms_diag *d);
+void ms_diag_finish(ms_diag *dg);
 
 #endif

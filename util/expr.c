@@ -286,13 +286,13 @@ typedef struct frame { const fdef *f; const double *arg; } frame;
 
 static int eval(const ms_expr *e, const ms_scope *s, const frame *fr, ms_eval *ev, double *out);
 
-void ms_eval_init(ms_eval *ev, const ms_params *P, double *val, unsigned char *state, ms_diag *d)
+void ms_eval_init(ms_eval *ev, const ms_params *P, double *val, unsigned char *state, ms_diag *dg)
 {
     memset(ev, 0, sizeof *ev);
     ev->P = P;
     ev->val = val;
     ev->state = state;
-    ev->d = d;
+    ev->d = dg;
     if (state) memset(state, S_NEW, (size_t)P->slots.n);
 }
 

@@ -90,7 +90,7 @@ typedef struct ms_eval {
     void *ctx;
     /* Names tried after the scopes (the medium's rho and c): as lookup, with
      * its own context; NULL: none. */
-    int (*fallback)(const void *ctx, const char *name, double *out, const ms_loc *loc, ms_diag *d);
+    int (*fallback)(const void *ctx, const char *name, double *out, const ms_loc *loc, ms_diag *dg);
     const void *fctx;
     /* Functions tried after the user's and the built-in ones (area(model)):
      * call is the ME_CALL node; 0 found, 1 not one of them, -1 reported. */
@@ -99,7 +99,7 @@ typedef struct ms_eval {
 } ms_eval;
 
 /* val and state hold ms_params_count(P) entries each (may be NULL if 0). */
-void ms_eval_init(ms_eval *ev, const ms_params *P, double *val, unsigned char *state, ms_diag *d);
+void ms_eval_init(ms_eval *ev, const ms_params *P, double *val, unsigned char *state, ms_diag *dg);
 /* Fixes a slot's value (an override) before anything reads it. */
 void ms_eval_fix(ms_eval *ev, int slot, double v);
 /* An override by an expression evaluated in scope s, which must not read

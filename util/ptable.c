@@ -56,7 +56,7 @@ const char *ms_ptable_word_near(const ms_ptable *p, const char *text)
     return ms_nearest(text, p->words, n);
 }
 
-int ms_ptable_word(ms_diag *d, const ms_loc *loc, const ms_ptable *p, const char *text, const char *also)
+int ms_ptable_word(ms_diag *dg, const ms_loc *loc, const ms_ptable *p, const char *text, const char *also)
 {
     int i = ms_ptable_word_index(p, text);
     if (i >= 0) return i;
@@ -66,8 +66,8 @@ int ms_ptable_word(ms_diag *d, const ms_loc *loc, const ms_ptable *p, const char
         snprintf(list + l, sizeof list - l, "%s%s", j ? ", " : "", p->words[j]);
     }
     const char *near = ms_ptable_word_near(p, text);
-    if (near) ms_error(d, loc, "unknown %s '%s' (%s%s): did you mean '%s'?", p->name, text, list, also ? also : "", near);
-    else ms_error(d, loc, "unknown %s '%s' (%s%s)", p->name, text, list, also ? also : "");
+    if (near) ms_error(dg, loc, "unknown %s '%s' (%s%s): did you mean '%s'?", p->name, text, list, also ? also : "", near);
+    else ms_error(dg, loc, "unknown %s '%s' (%s%s)", p->name, text, list, also ? also : "");
     return -1;
 }
 

@@ -72,7 +72,7 @@ int ms_ptable_word_index(const ms_ptable *p, const char *text);
 const char *ms_ptable_word_near(const ms_ptable *p, const char *text);
 /* text as one of p's words: its index, or -1 after reporting at loc
  * "unknown NAME 'text' (w1, w2, ...ALSO)" and a did-you-mean. */
-int ms_ptable_word(ms_diag *d, const ms_loc *loc, const ms_ptable *p, const char *text, const char *also);
+int ms_ptable_word(ms_diag *dg, const ms_loc *loc, const ms_ptable *p, const char *text, const char *also);
 
 /* What a value of p must be and is not: the rules of its flags and kind. */
 typedef enum { MS_PR_OK, MS_PR_FINITE, MS_PR_GT0, MS_PR_GE0, MS_PR_NZ, MS_PR_ABOVE, MS_PR_INT } ms_prule;

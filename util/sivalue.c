@@ -71,7 +71,7 @@ static void fmt_both(char *buf, size_t cap, double v)
 
 static const char *unit_or(const char *unit) { return unit && *unit ? unit : "dimensionless"; }
 
-int ms_si_text(ms_diag *d, const ms_loc *loc, const char *pname, const char *text, const char *unit)
+int ms_si_text(ms_diag *dg, const ms_loc *loc, const char *pname, const char *text, const char *unit)
 {
     double num;
     int n = ms_number_prefix(text, &num);
@@ -89,22 +89,22 @@ int ms_si_text(ms_diag *d, const ms_loc *loc, const char *pname, const char *tex
     if (!unit) {   /* no unit to hold it to (an expression): a unit word that makes the text no number */
         char sp[160];
         if (!w || ms_parse_number(text, &num, &(const char *){NULL}) || !ms_si_spelling(text, sp, sizeof sp)) return 0;
-        ms_error(d, loc, "'%s' is not a number (SPICE reads no unit after a number): in SI, %s", text, sp);
+        ms_error(dg, loc, "'%s' is not a number (SPICE reads no unit after a number): in SI, %s", text, sp);
         return -1;
     }
     if (!w) {
         if (slash && !lookup(slash + 1)) return 0;   /* "2/n": an expression */
         if (len && !slash)
-            ms_error(d, loc, "'%s': '%.*s' is the %s suffix, and the trailing '%s' is not read: values are SI numbers "
+            ms_error(dg, loc, "'%s': '%.*s' is the %s suffix, and the trailing '%s' is not read: values are SI numbers "
                      "(%s) with SPICE scale suffixes (f p n u m k meg g t)", text, len, t, ms_scale_name(t), t + len,
                      unit_or(unit));
         else
-            ms_error(d, loc, "'%s': trailing '%s' is not read: values are SI numbers (%s) with SPICE scale suffixes "
+            ms_error(dg, loc, "'%s': trailing '%s' is not read: values are SI numbers (%s) with SPICE scale suffixes "
                      "(f p n u m k meg g t)", text, t, unit_or(unit));
         return -1;
     }
     if (strcmp(w->unit, unit ? unit : "")) {
-        ms_error(d, loc, "'%s': '%s' is a unit of %s, but '%s' is %s%s (values are SI numbers with SPICE scale "
+        ms_error(dg, loc, "'%s': '%s' is a unit of %s, but '%s' is %s%s (values are SI numbers with SPICE scale "
                  "suffixes)", text, what, w->unit, pname, unit && *unit ? "in " : "", unit_or(unit));
         return -1;
     }
@@ -113,19 +113,19 @@ int ms_si_text(ms_diag *d, const ms_loc *loc, const char *pname, const char *tex
     char hint[96];
     fmt_both(hint, sizeof hint, intended);
     if (slash) {
-        ms_error(d, loc, "'%s' is not a number (a unit after a number is not read): values are SI numbers (%s); "
+        ms_error(dg, loc, "'%s' is not a number (a unit after a number is not read): values are SI numbers (%s); "
                  "%.*s %s is %s", text, unit, n, text, t, hint);
         return -1;
     }
     double read = num * scale;
     if (fabs(read - intended) <= 1e-12 * fabs(intended)) {
-        ms_note(d, loc, "'%s' reads as %g %s", text, read, unit);
+        ms_note(dg, loc, "'%s' reads as %g %s", text, read, unit);
         return 0;
     }
     const char *sname = len ? ms_scale_name(t) : NULL;
     char as[64] = "";
     if (sname) snprintf(as, sizeof as, " (%.*s is %s)", len, t, sname);
-    ms_error(d, loc, "'%s' reads as %g %s%s, not as %.*s %s: values are SI numbers (%s); %.*s %s is %s", text, read,
+    ms_error(dg, loc, "'%s' reads as %g %s%s, not as %.*s %s: values are SI numbers (%s); %.*s %s is %s", text, read,
              unit, as, n, text, t, unit, n, text, t, hint);
     return -1;
 }
@@ -152,7 +152,7 @@ int ms_si_spelling(const char *text, char *buf, size_t cap)
     return 1;
 }
 
-int ms_si_unitless(ms_diag *d, const ms_loc *loc, const char *where, const char *text)
+int ms_si_unitless(ms_diag *dg, const ms_loc *loc, const char *where, const char *text)
 {
     double num, read;
     const char *trap;
@@ -172,7 +172,7 @@ int ms_si_unitless(ms_diag *d, const ms_loc *loc, const char *where, const char 
     char sp[128];
     if (w && ms_si_spelling(text, sp, sizeof sp))
         snprintf(hint, sizeof hint, ", not %.*s %s: in SI, %s", n, text, what == t ? t : what, sp);
-    ms_warning(d, loc, "%s: '%s' reads as %g (%sthe letters '%s' after it are ignored)%s", where, text, read, as,
+    ms_warning(dg, loc, "%s: '%s' reads as %g (%sthe letters '%s' after it are ignored)%s", where, text, read, as,
                t + len, hint);
     return 1;
 }
@@ -183,36 +183,36 @@ int ms_si_implausible(double v, double lo, double hi)
     return !((lo == 0 && hi == 0) || v == 0 || !isfinite(v) || (a >= lo && (hi == 0 || a <= hi)));
 }
 
-void ms_si_plausible(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text, double v,
+void ms_si_plausible(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *text, double v,
                      const char *unit, double lo, double hi)
 {
-    ms_si_plausible_via(d, loc, pname, owner, text, NULL, v, unit, lo, hi);
+    ms_si_plausible_via(dg, loc, pname, owner, text, NULL, v, unit, lo, hi);
 }
 
-static void plausible(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text,
+static void plausible(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *text,
                       const char *via, double v, const char *unit, double lo, double hi, const char *keyed,
                       double typ);
 
-void ms_si_plausible_via(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text,
+void ms_si_plausible_via(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *text,
                          const char *via, double v, const char *unit, double lo, double hi)
 {
-    plausible(d, loc, pname, owner, text, via, v, unit, lo, hi, NULL, 0);
+    plausible(dg, loc, pname, owner, text, via, v, unit, lo, hi, NULL, 0);
 }
 
-void ms_si_plausible_typ(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text,
+void ms_si_plausible_typ(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *text,
                          const char *via, double v, const char *unit, double lo, double hi, double typ)
 {
-    plausible(d, loc, pname, owner, text, via, v, unit, lo, hi, NULL, typ);
+    plausible(dg, loc, pname, owner, text, via, v, unit, lo, hi, NULL, typ);
 }
 
-void ms_si_plausible_arg(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *what,
+void ms_si_plausible_arg(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *what,
                          const char *text, double v, const char *unit, double lo, double hi)
 {
-    plausible(d, loc, pname, owner, text, NULL, v, unit, lo, hi, what, 0);
+    plausible(dg, loc, pname, owner, text, NULL, v, unit, lo, hi, what, 0);
 }
 
 /* keyed: the hint as "a WHAT of 2 m is r=2" (an argument's value); typ: see ms_si_plausible_typ */
-static void plausible(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text,
+static void plausible(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *text,
                       const char *via, double v, const char *unit, double lo, double hi, const char *keyed,
                       double typ)
 {
@@ -264,5 +264,5 @@ static void plausible(ms_diag *d, const ms_loc *loc, const char *pname, const ch
             snprintf(hint, sizeof hint, ": did you mean %s (%g%s%s)?", s, best, sp, u);
         }
     }
-    ms_warning(d, loc, "%s, %s%s", as, range, hint);
+    ms_warning(dg, loc, "%s, %s%s", as, range, hint);
 }

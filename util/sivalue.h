@@ -15,14 +15,14 @@
  * a length). Texts that are not numbers, or are plain SPICE numbers, pass.
  * unit NULL: no unit to hold it to; only a unit word that makes the text no
  * number at all ("132cm2") is an error, with the SI spelling. */
-int ms_si_text(ms_diag *d, const ms_loc *loc, const char *pname, const char *text, const char *unit);
+int ms_si_text(ms_diag *dg, const ms_loc *loc, const char *pname, const char *text, const char *unit);
 
 /* A number with letters after it where no unit holds it (a .param value,
  * read by SPICE's rule: the number, its scale suffix, the rest ignored):
  * a warning "where: '8L' reads as 8 (...), not 8 L: in SI, 8 L is 8m
  * (m^3)" unless the letters are a unit that this reading gets right (1kHz,
  * 8ohm, 35mm). 1 if a warning was given. */
-int ms_si_unitless(ms_diag *d, const ms_loc *loc, const char *where, const char *text);
+int ms_si_unitless(ms_diag *dg, const ms_loc *loc, const char *where, const char *text);
 
 /* The SI unit that a unit word ("cm", "L", "deg") is a unit of, or NULL. */
 const char *ms_si_unit_of(const char *word);
@@ -38,22 +38,22 @@ int ms_si_implausible(double v, double lo, double hi);
  * (NULL for an expression): outside [lo, hi] (on |v|; lo and hi both 0:
  * no range; 0 itself is not checked) a warning with the value as read, the
  * meaning of its suffix and the likely intended value. */
-void ms_si_plausible(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text, double v,
+void ms_si_plausible(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *text, double v,
                      const char *unit, double lo, double hi);
 
 /* The same for a value written {via}, via a parameter whose number is text. */
-void ms_si_plausible_via(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text,
+void ms_si_plausible_via(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *text,
                          const char *via, double v, const char *unit, double lo, double hi);
 
 /* The same for an argument pname=text of a quantity or measure (owner, as
  * "spl(front)"), a WHAT ("listening distance"): the hint reads "a
  * listening distance of 2 m is r=2". */
-void ms_si_plausible_arg(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *what,
+void ms_si_plausible_arg(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *what,
                          const char *text, double v, const char *unit, double lo, double hi);
 
 /* ms_si_plausible_via where typ > 0 is a typical value: of the powers of
  * 1000 that would make v plausible, the one nearest typ is suggested. */
-void ms_si_plausible_typ(ms_diag *d, const ms_loc *loc, const char *pname, const char *owner, const char *text,
+void ms_si_plausible_typ(ms_diag *dg, const ms_loc *loc, const char *pname, const char *owner, const char *text,
                          const char *via, double v, const char *unit, double lo, double hi, double typ);
 
 /* v with a SPICE scale suffix ("20m", "2.7k", "1.5meg"), up to 6 digits. */
