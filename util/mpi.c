@@ -122,20 +122,26 @@ int ms_mpi_run(int n, ms_chunk_work work, ms_chunk_write write, void *ctx)
     int chunk = n / (16 * size);
     if (chunk < 1) chunk = 1;
     int nchunks = (n + chunk - 1) / chunk, rc = 0;
-    /* the next chunk's number: a counter in rank 0's memory, fetched and incremented by any rank */
+    /* each rank's first chunk is its own number, so that every rank works
+     * however late it starts (rank 0's passive-target lock can keep a
+     * slower rank from the counter for a short sweep); then the next
+     * chunk's number: a counter in rank 0's memory, fetched and
+     * incremented by any rank */
     int *counter;
     MPI_Win win;
     MPI_Win_allocate(rank ? 0 : (MPI_Aint)sizeof(int), sizeof(int), MPI_INFO_NULL, MPI_COMM_WORLD, &counter, &win);
-    if (!rank) *counter = 0;
+    if (!rank) *counter = size;
     MPI_Barrier(MPI_COMM_WORLD);
     ms_chunk_out *slots = rank ? NULL : ms_xcalloc((size_t)nchunks, sizeof *slots);
     char *have = rank ? NULL : ms_xcalloc((size_t)nchunks, 1);
     int next = 0, one = 1;
-    for (;;) {
-        int c;
-        MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, win);
-        MPI_Fetch_and_op(&one, &c, MPI_INT, 0, 0, MPI_SUM, win);
-        MPI_Win_unlock(0, win);
+    for (int turn = 0;; turn++) {
+        int c = rank;
+        if (turn) {
+            MPI_Win_lock(MPI_LOCK_SHARED, 0, 0, win);
+            MPI_Fetch_and_op(&one, &c, MPI_INT, 0, 0, MPI_SUM, win);
+            MPI_Win_unlock(0, win);
+        }
         if (c >= nchunks) break;
         ms_chunk_out o = {0};
         int first = c * chunk, count = first + chunk > n ? n - first : chunk;
