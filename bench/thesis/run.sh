@@ -6,8 +6,13 @@
 #                analysis, and the reference design alone, .doe removed)
 #   table8       netlists/vented-fea-opt.cir (Table 8's SQP search) and the
 #                lumped netlists/microspeaker-vented-opt.cir beside it
-#   eq71         netlists/microspeaker-eq71.cir (section 5's eq. 71 by
-#                DIRECT on the FEA model, 150 evaluations)
+#   eq71         netlists/microspeaker-eq71.cir (section 5's eq. 71 on the FEA
+#                model: a CMA-ES global phase, 8 x 8 evaluations, then the
+#                deck's SQP from its best point; and DIRECT, 150 evaluations)
+#   fea-pareto   netlists/microspeaker-fea-pareto.cir (eq. 63's f0, SPL-bar
+#                and STD as a front, NSGA-II 32 x 11, two-port only) and
+#                Table 6's optima and the L9's placed against it
+#                (bench/thesis/front63.py)
 #   corrugation  netlists/microspeaker-corrugation.cir (Table 7; 20-30 min
 #                and 5 GB the first time: five fine corrugated meshes)
 # Each study's measures go to OUT (KEEP=DIR, or a scratch directory), its
@@ -29,7 +34,7 @@ MSSPICE=${MSSPICE:-$top/build/msspice}
 scratch
 export MSSPICE_CACHE=${MSSPICE_CACHE:-$tmp/cache}
 cd "$top"
-studies=${*:-taguchi table8 eq71 corrugation}
+studies=${*:-taguchi table8 eq71 fea-pareto corrugation}
 
 timed() {   # $1 = the time file, then the command
     t=$1; shift
@@ -53,12 +58,46 @@ for s in $studies; do
                 --opt "$tmp/table8-hist-lumped.csv" --meas "$tmp/table8-lumped.csv" -o /dev/null \
                 2> "$tmp/table8-lumped.err"; } ;;
         eq71)
-            timed "$tmp/eq71-$p.time" "$MSSPICE" run netlists/microspeaker-eq71.cir -D oneport=$o \
-                --opt "$tmp/eq71-hist-$p.csv" --meas "$tmp/eq71-$p.csv" -o /dev/null 2> "$tmp/eq71-$p.err" ;;
+            # the global phase: the deck's search replaced by CMA-ES over the same bounds
+            sed 's/^\.optimize sqp \(.*\) xtol=[^ ]*$/.optimize cmaes \1 pop=8 gen=7/' \
+                netlists/microspeaker-eq71.cir > "$tmp/eq71-cmaes.cir"
+            timed "$tmp/eq71-global-$p.time" "$MSSPICE" run "$tmp/eq71-cmaes.cir" -j 2 -D oneport=$o \
+                --opt "$tmp/eq71-global-hist-$p.csv" --meas "$tmp/eq71-global-$p.csv" --digits 16 -o /dev/null \
+                2> "$tmp/eq71-global-$p.err"
+            # the local phase: the deck's SQP from the global phase's best point
+            best=$(awk -F, 'NR == 3 {printf "-D hd=%s -D hr=%s -D dd=%s -D tt=%s", $2, $3, $4, $5}' \
+                "$tmp/eq71-global-$p.csv")
+            timed "$tmp/eq71-$p.time" "$MSSPICE" run netlists/microspeaker-eq71.cir -j 2 -D oneport=$o $best \
+                --opt "$tmp/eq71-hist-$p.csv" --meas "$tmp/eq71-$p.csv" -o /dev/null 2> "$tmp/eq71-$p.err"
+            sed 's/^\.optimize sqp \(.*\) xtol=[^ ]*$/.optimize direct \1 maxeval=150/' \
+                netlists/microspeaker-eq71.cir > "$tmp/eq71-direct.cir"
+            timed "$tmp/eq71-direct-$p.time" "$MSSPICE" run "$tmp/eq71-direct.cir" -D oneport=$o \
+                --opt "$tmp/eq71-direct-hist-$p.csv" --meas "$tmp/eq71-direct-$p.csv" -o /dev/null \
+                2> "$tmp/eq71-direct-$p.err" ;;
+        fea-pareto)
+            [ $p = 2 ] || continue
+            timed "$tmp/fea-pareto.time" "$MSSPICE" run netlists/microspeaker-fea-pareto.cir -j 2 \
+                --opt "$tmp/fea-pareto-all.csv" --meas "$tmp/fea-pareto-front.csv" -o /dev/null \
+                2> "$tmp/fea-pareto.err"
+            # the designs placed against the front: the deck without its search, one run each
+            sed '/^\.optimize/d; /^\.constraint/d' netlists/microspeaker-fea-pareto.cir > "$tmp/fea-pareto-one.cir"
+            : > "$tmp/fea-pareto-placed.csv"
+            while IFS=: read -r label hd hr dd tt; do
+                "$MSSPICE" run "$tmp/fea-pareto-one.cir" -D hd=$hd -D hr=$hr -D dd=$dd -D tt=$tt \
+                    --meas "$tmp/one.csv" -o /dev/null 2> /dev/null || die "a placed design failed"
+                [ -s "$tmp/fea-pareto-placed.csv" ] ||
+                    sed -n '1s/^/label,hd,hr,dd,tt,/p' "$tmp/one.csv" > "$tmp/fea-pareto-placed.csv"
+                sed -n "2s/^/$label,$hd,$hr,$dd,$tt,/p" "$tmp/one.csv" >> "$tmp/fea-pareto-placed.csv"
+            done <<'EOD'
+run 7 (Table 6's optimum):0.75e-3:0.2e-3:4e-3:29e-6
+run 5 (the L9's optimum here):0.5e-3:0.4e-3:4e-3:28e-6
+the L9's predicted optimum:0.75e-3:0.4e-3:4e-3:30e-6
+EOD
+            ;;
         corrugation)
             timed "$tmp/corrugation-$p.time" "$MSSPICE" run netlists/microspeaker-corrugation.cir -D oneport=$o \
                 --meas "$tmp/corrugation-$p.csv" -o "$tmp/corrugation-sweep-$p.csv" 2> "$tmp/corrugation-$p.err" ;;
-        *) die "unknown study '$s' (taguchi table8 eq71 corrugation)" ;;
+        *) die "unknown study '$s' (taguchi table8 eq71 fea-pareto corrugation)" ;;
         esac
     done
 done

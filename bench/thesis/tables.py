@@ -6,6 +6,7 @@ Usage: /usr/bin/python3 bench/thesis/tables.py DIR [STUDY ...]
 """
 import csv
 import os
+import subprocess
 import sys
 
 COUPLING = {"2": "two-port", "1": "one-port"}
@@ -127,17 +128,20 @@ def table8(d):
 
 
 def eq71(d):
-    print("### Eq. 71 by DIRECT on the FEA model\n")
+    print("### Eq. 71 on the FEA model: CMA-ES, then SQP from its best; DIRECT beside them\n")
     body = []
     for p in "21":
-        r = rows(os.path.join(d, "eq71-%s.csv" % p))
-        hist = evaluations(os.path.join(d, "eq71-hist-%s.csv" % p))
-        for x, what in ((r[0], "start"), (r[-1], "optimum")):
-            body.append([COUPLING[p] + ", " + what, "%.4f" % (x["hd"] * 1e3), "%.4f" % (x["hr"] * 1e3),
-                         "%.3f" % (x["dd"] * 1e3), "%.2f" % (x["tt"] * 1e6), "%.1f" % x["f0"],
-                         "%.2f" % x["spl_mean"], "%.3f" % x["spl_std"], "%.3f" % x["e71"],
-                         "%d" % hist if what == "optimum" else "",
-                         timing(d, "eq71-" + p) if what == "optimum" else ""])
+        for phase, what in (("eq71-global", "CMA-ES"), ("eq71", "SQP from it"), ("eq71-direct", "DIRECT")):
+            r = rows(os.path.join(d, "%s-%s.csv" % (phase, p)))
+            hist = evaluations(os.path.join(d, "%s-hist-%s.csv" % (phase, p)))
+            for x, label in ((r[0], "start"), (r[-1], what)):
+                if label == "start" and phase != "eq71-global":
+                    continue
+                body.append([COUPLING[p] + ", " + label, "%.4f" % (x["hd"] * 1e3), "%.4f" % (x["hr"] * 1e3),
+                             "%.4f" % (x["dd"] * 1e3), "%.3f" % (x["tt"] * 1e6), "%.1f" % x["f0"],
+                             "%.2f" % x["spl_mean"], "%.3f" % x["spl_std"], "%.5f" % x["e71"],
+                             "%d" % hist if label != "start" else "",
+                             timing(d, "%s-%s" % (phase, p)) if label != "start" else ""])
     table(["", "H (mm)", "h (mm)", "d (mm)", "t (um)", "f0 (Hz)", "SPL-bar (dB)", "STD (dB)", "E",
            "evaluations", "time, peak RSS"], body)
 
@@ -158,7 +162,16 @@ def corrugation(d):
           % (timing(d, "corrugation-2"), timing(d, "corrugation-1")))
 
 
+def fea_pareto(d):
+    print("### Eq. 63's front on the FEA model\n")
+    print("Time: %s.\n" % timing(d, "fea-pareto"))
+    sys.stdout.flush()
+    subprocess.run([sys.executable, os.path.join(os.path.dirname(os.path.abspath(__file__)), "front63.py"),
+                    os.path.join(d, "fea-pareto-all.csv"), os.path.join(d, "fea-pareto-front.csv"),
+                    os.path.join(d, "fea-pareto-placed.csv")], check=True)
+
+
 if __name__ == "__main__":
     d = sys.argv[1]
-    for s in sys.argv[2:] or ["taguchi", "table8", "eq71", "corrugation"]:
-        globals()[s](d)
+    for s in sys.argv[2:] or ["taguchi", "table8", "eq71", "fea-pareto", "corrugation"]:
+        globals()[s.replace("-", "_")](d)
