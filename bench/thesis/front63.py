@@ -16,7 +16,8 @@ e of max over objectives k of (e_k - p_k)/range_k (each objective minimised,
 range_k the front's extent), negative where some evaluation is better in
 every objective by at least |eps| of the front's extent, positive where the
 design is non-dominated (eps is then how far every evaluation stays from
-dominating it). Then eq. 63 with Table 5's weights, against the start
+dominating it), and how many of the front's points the design itself
+dominates (a design no evaluation reached). Then eq. 63 with Table 5's weights, against the start
 (Table 3's design, the reference), maximised over the front's points (f1
 from FRONT.csv), beside each placed design's cost."""
 import csv
@@ -97,17 +98,18 @@ def place(r):
     ndom = sum(dominates(F[i], p) for i in other)
     q = feas[best]
     diff = ", ".join("%s %+.4g %s" % (n, float(q[n]) - float(r[n]), u) for n, u in zip(OBJ, UNIT))
-    return eps, ndom, q, diff
+    beats = sum(dominates(p, key(evaluation(f))) for f in front)
+    return eps, ndom, beats, q, diff
 
 
 print("\n| design | H (mm) | h (mm) | d (mm) | t (um) | f0 (Hz) | f1 (Hz) | SPL-bar (dB) | STD (dB) | "
-      "dominated by | eps | nearest evaluation (its measures minus the design's) |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|")
+      "dominated by | eps | nearest evaluation (its measures minus the design's) | front points it dominates |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---|---:|")
 for r in [dict(start, label="start (Table 3)")] + placed:
-    eps, ndom, q, diff = place(r)
-    print("| %s | %s | %.1f | %.0f | %.2f | %.3f | %d | %+.3f | %s |" % (
+    eps, ndom, beats, q, diff = place(r)
+    print("| %s | %s | %.1f | %.0f | %.2f | %.3f | %d | %+.3f | %s | %d |" % (
         r["label"], dims(r), float(r["f0"]), float(r["f1"]), float(r["spl_mean"]), float(r["spl_std"]),
-        ndom, eps, diff))
+        ndom, eps, diff, beats))
 
 print("\n| weights | best front point: H, h, d, t | f0 (Hz) | f1 (Hz) | SPL-bar (dB) | STD (dB) | cost | "
       + " | ".join("cost of %s" % r["label"] for r in placed) + " |")
