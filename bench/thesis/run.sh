@@ -23,7 +23,7 @@
 # depend on how the circuit couples it, so the one-port runs solve no FEA
 # the two-port runs solved.
 #
-#   sh bench/thesis/run.sh                    every study (about an hour)
+#   sh bench/thesis/run.sh                    every study (two hours or more)
 #   KEEP=DIR sh bench/thesis/run.sh taguchi   one study, its files kept in DIR
 # A benchmark, not a test: it fails only if a run fails.
 set -u

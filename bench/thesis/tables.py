@@ -132,6 +132,8 @@ def eq71(d):
     body = []
     for p in "21":
         for phase, what in (("eq71-global", "CMA-ES"), ("eq71", "SQP from it"), ("eq71-direct", "DIRECT")):
+            if not os.path.exists(os.path.join(d, "%s-%s.csv" % (phase, p))):
+                continue   # a run the study did not make
             r = rows(os.path.join(d, "%s-%s.csv" % (phase, p)))
             hist = evaluations(os.path.join(d, "%s-hist-%s.csv" % (phase, p)))
             for x, label in ((r[0], "start"), (r[-1], what)):
