@@ -23,12 +23,12 @@ from FRONT.csv), beside each placed design's cost."""
 import csv
 import sys
 
+from eq63 import WEIGHTS, dominates
+
 OBJ = ("f0", "spl_mean", "spl_std")
 SENSE = (1, -1, 1)            # minimised after the sign
 UNIT = ("Hz", "dB", "dB")
 MEAS = ("f0", "f1", "spl_mean", "spl_std")
-WEIGHTS = {"1 (equal)": (0.25, 0.25, 0.25, 0.25), "2 (f0)": (0.35, 0.15, 0.25, 0.25),
-           "3 (SPL)": (0.25, 0.15, 0.35, 0.25), "4 (STD low)": (0.8 / 3, 0.8 / 3, 0.8 / 3, 0.2)}
 
 
 def table(path):
@@ -38,10 +38,6 @@ def table(path):
 
 def key(r):
     return [s * float(r[k]) for s, k in zip(SENSE, OBJ)]
-
-
-def dominates(a, b):
-    return all(x <= y for x, y in zip(a, b)) and any(x < y for x, y in zip(a, b))
 
 
 def cost(r, ref, w):

@@ -12,23 +12,19 @@ the front's extent (rank 1) in each measure."""
 import csv
 import sys
 
+from eq63 import WEIGHTS, dominates
+
 rows = [r for r in csv.DictReader(open(sys.argv[1]))]
 keys = ("f0", "f1", "spl_mean", "spl_std")
 ref = [float(rows[0][k]) for k in keys]
 feas = [r for r in rows if r["feasible"] == "1"]
 val = [[float(r[k]) for k in keys] for r in feas]
 sense = (-1, 1, 1, -1)   # f0 and STD are minimised
-weights = {"1 (equal)": (0.25, 0.25, 0.25, 0.25), "2 (f0)": (0.35, 0.15, 0.25, 0.25),
-           "3 (SPL)": (0.25, 0.15, 0.35, 0.25), "4 (STD low)": (0.8 / 3, 0.8 / 3, 0.8 / 3, 0.2)}
 
 
 def dominated(v):
-    g = [s * x for s, x in zip(sense, v)]
-    for w in val:
-        h = [s * x for s, x in zip(sense, w)]
-        if all(a >= b for a, b in zip(h, g)) and any(a > b for a, b in zip(h, g)):
-            return True
-    return False
+    g = [-s * x for s, x in zip(sense, v)]
+    return any(dominates([-s * x for s, x in zip(sense, w)], g) for w in val)
 
 
 print("| weights | Mmd (mg) | Cms (mm/N) | V (cm^3) | f0 (Hz) | f1 (Hz) | SPL-bar (dB) | STD (dB) | cost | rank |")
@@ -36,7 +32,7 @@ print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 r0 = rows[0]
 print("| reference (the deck) | %.2f | %.3f | %.3f | %.1f | %.0f | %.2f | %.3f | 0 | %s |" % (
     float(r0["mmd"]) * 1e6, float(r0["cms"]) * 1e3, float(r0["vbc"]) * 1e6, *ref, r0["rank"]))
-for name, w in weights.items():
+for name, w in WEIGHTS.items():
     cost = [sum(s * wi * (x - x0) / x0 for s, wi, x, x0 in zip(sense, w, v, ref)) for v in val]
     i = max(range(len(val)), key=lambda k: cost[k])
     r = feas[i]
