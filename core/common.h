@@ -11,6 +11,9 @@ typedef struct ms_stats {
     long variants;               /* variants solved */
     long points;                 /* frequency points solved */
     long factor, refactor, repivot;  /* KLU full factorizations, refactorizations, re-pivoted points */
+    /* the reduced-basis sweep (core/mor.h): points its projection solved and
+     * certified, points it handed to a direct solve, basis vectors built */
+    long mor_certified, mor_fallback, mor_vectors;
     long fea_solves;             /* FEA impedance sweeps computed (not from the cache) */
     long field_solves;           /* enclosures' sound fields computed (not from a store or the cache) */
     double rcond_min;            /* worst reciprocal pivot ratio seen (1 if none) */

@@ -86,6 +86,7 @@ typedef struct ms_design {
     ms_optvalue opt_rshunt, opt_cshunt, opt_rseries, opt_scale;
     int fullspace;
     int validity;                /* .options validity=warn (0), note (1), off (2) */
+    int acsolver;                /* .options acsolver: MS_ACSOLVER_* */
     /* .ac: the first line's sweep, and those of the lines after it (ngspice
      * runs each in turn: they are variants, numbered by the parameter
      * acslot, which no netlist can name; -1 with one .ac) */
@@ -112,6 +113,9 @@ typedef struct ms_design {
     /* .if conditions as elaboration decided them: a variant must decide the same */
     ms_vec ifconds;              /* ms_ifcond * */
 } ms_design;
+
+/* .options acsolver=auto|klu|mor: how the AC sweep solves (core/mor.h) */
+enum { MS_ACSOLVER_AUTO, MS_ACSOLVER_KLU, MS_ACSOLVER_MOR };
 
 typedef struct ms_ifcond { const ms_expr *e; const ms_scope *s; int value; ms_loc loc; } ms_ifcond;
 

@@ -1,4 +1,6 @@
 #include "solve.h"
+#include "solve_int.h"
+#include "mor.h"
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,20 +11,9 @@
 #include <omp.h>
 #endif
 
-#define RESID_TOL 1e-10      /* relative residual that triggers re-pivoting */
 #define RCOND_WARN 1e-14     /* KLU's pivot-ratio estimate below this: warn */
 #define DEN_FLOOR 1e-8       /* rows below this share of the largest: measured normwise */
 
-struct ms_ac_work {
-    klu_common kc;
-    ms_stamp st;
-    ms_stamp dst, tmp;           /* dA/domega, db/domega: for group delays; tmp: el_dload_closed's */
-    double complex *dx, *scratch;
-    double complex *x, *r;
-    double *den;
-    int timing;
-    ms_stats st_;                /* this work's share of the statistics */
-};
 
 void ms_result_init(ms_result *r, const ms_design *dsn, const ms_topo *t, const ms_values *v, int want_x)
 {
@@ -83,6 +74,7 @@ void ms_ac_work_free(ms_ac_work **w)
     ms_stamp_release(&(*w)->dst);
     ms_stamp_release(&(*w)->tmp);
     ms_free((*w)->x); ms_free((*w)->r); ms_free((*w)->den); ms_free((*w)->dx); ms_free((*w)->scratch);
+    ms_mor_free(&(*w)->mor);
     ms_free(*w);
     *w = NULL;
 }
@@ -95,6 +87,9 @@ void ms_ac_work_stats(const ms_ac_work *w, ms_common *cm)
     s->factor += a->factor;
     s->refactor += a->refactor;
     s->repivot += a->repivot;
+    s->mor_certified += a->mor_certified;
+    s->mor_fallback += a->mor_fallback;
+    s->mor_vectors += a->mor_vectors;
     if (a->rcond_min < s->rcond_min) s->rcond_min = a->rcond_min;
     if (a->berr_max > s->berr_max) s->berr_max = a->berr_max;
     s->t_load += a->t_load;
@@ -104,7 +99,7 @@ void ms_ac_work_stats(const ms_ac_work *w, ms_common *cm)
 
 /* Loads every element; returns -1, or at 0 Hz the first element whose
  * values there are not finite (an impedance singular at DC). */
-static int load(const ms_values *v, ms_stamp *st, double omega, int k)
+int ms_ac_load(const ms_values *v, ms_stamp *st, double omega, int k)
 {
     ms_stamp_clear(st);
     for (int i = 0; i < v->d->elems.n; i++) {
@@ -125,7 +120,7 @@ static int load(const ms_values *v, ms_stamp *st, double omega, int k)
  * number needs no hypot). Complex values as (re, im) pairs of doubles, so
  * that the loop is plain arithmetic; the value decides re-pivoting and
  * warnings only, never an output digit. */
-static double backward_error(const ms_pattern *p, const double *A, const double *x, const double *b, double *r,
+double ms_ac_berr(const ms_pattern *p, const double *A, const double *x, const double *b, double *r,
                              double *den, int *row)
 {
     int n = p->n;
@@ -177,7 +172,7 @@ static int weakest_pivot(const ms_topo *t, const klu_numeric *num)
 }
 
 /* Full factorization with pivoting; NULL if the matrix is singular. */
-static klu_numeric *factor(const ms_pattern *p, double *Ax, klu_symbolic *sym, klu_common *kc)
+klu_numeric *ms_ac_factor(const ms_pattern *p, double *Ax, klu_symbolic *sym, klu_common *kc)
 {
     klu_numeric *num = klu_z_factor(p->Ap, p->Ai, Ax, sym, kc);
     ms_klu_check(kc);
@@ -186,30 +181,36 @@ static klu_numeric *factor(const ms_pattern *p, double *Ax, klu_symbolic *sym, k
 }
 
 /* x = A^-1 x; 0 if KLU refused (a status other than out of memory, which ends the run). */
-static int solve(const ms_topo *t, klu_numeric *num, double complex *x, klu_common *kc)
+int ms_ac_ksolve(const ms_topo *t, klu_numeric *num, double complex *x, klu_common *kc)
 {
     int ok = klu_z_solve(t->sym, num, t->n, 1, (double *)x, kc);
     ms_klu_check(kc);
     return ok;
 }
 
-/* dx/domega at a solved point: A dx = db - dA x, the derivatives of the
- * elements' stamps (ac_dload) with the same factorization. -1 and the
- * element in *which if one gives none. */
-static int derivative(const ms_topo *t, const ms_values *v, klu_numeric *num, double omega, int k, ms_ac_work *w,
-                      int *which)
+int ms_ac_dload(const ms_values *v, ms_stamp *d, double omega, int k, int *which)
 {
-    ms_stamp *d = &w->dst;
     ms_stamp_clear(d);
     for (int i = 0; i < v->d->elems.n; i++) {
         const ms_elem *e = &v->el[i];
         if (!e->type->ac_dload || e->type->ac_dload(e, d, omega, k)) { *which = i; return -1; }
     }
+    return 0;
+}
+
+/* dx/domega at a solved point: A dx = db - dA x, the derivatives of the
+ * elements' stamps (ac_dload) with the same factorization. -1 and the
+ * element in *which if one gives none. */
+int ms_ac_derivative(const ms_topo *t, const ms_values *v, klu_numeric *num, double omega, int k, ms_ac_work *w,
+                      int *which)
+{
+    ms_stamp *d = &w->dst;
+    if (ms_ac_dload(v, d, omega, k, which)) return -1;
     const ms_pattern *p = &t->pat;
     memcpy(w->dx, d->b, (size_t)t->n * sizeof *w->dx);
     for (int j = 0; j < t->n; j++)
         for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++) w->dx[p->Ai[q]] -= d->Ax[q] * w->x[j];
-    return solve(t, num, w->dx, &w->kc) ? 0 : -1;
+    return ms_ac_ksolve(t, num, w->dx, &w->kc) ? 0 : -1;
 }
 
 /* Point k loaded, factored and solved (into w->x) with the pivot order
@@ -231,15 +232,15 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
             else { ms_klu_check(kc); klu_z_free_numeric(num, kc); }
         }
         if (!*num) {
-            *num = factor(p, Ax, t->sym, kc);
+            *num = ms_ac_factor(p, Ax, t->sym, kc);
             sa->factor++;
             sa->repivot += tries;
             fresh = 1;
         }
         if (!*num) return -1;
         memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
-        if (!solve(t, *num, w->x, kc)) return -1;
-        *berr = backward_error(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
+        if (!ms_ac_ksolve(t, *num, w->x, kc)) return -1;
+        *berr = ms_ac_berr(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
         if (*berr <= RESID_TOL || fresh) break;
         klu_z_free_numeric(num, kc);   /* stale pivots: factor this point afresh */
     }
@@ -250,7 +251,7 @@ static int point(const ms_topo *t, const ms_values *v, int k, ms_ac_work *w, klu
 {
     ms_stats *sa = &w->st_;
     double t0 = w->timing ? ms_now() : 0;
-    int dcbad = load(v, &w->st, 2 * M_PI * v->sweep.f[k], k);
+    int dcbad = ms_ac_load(v, &w->st, 2 * M_PI * v->sweep.f[k], k);
     double t1 = w->timing ? ms_now() : 0;
     sa->t_load += t1 - t0;
     sa->points++;
@@ -260,49 +261,58 @@ static int point(const ms_topo *t, const ms_values *v, int k, ms_ac_work *w, klu
     return rc;
 }
 
-void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_work *w, ms_result *r)
+void ms_ac_emit(const ms_topo *t, const ms_values *v, int k, ms_ac_work *w, klu_numeric *num, double berr, int row,
+                ms_result *r)
 {
     int n = t->n, ncols = r->ncols;
     klu_common *kc = &w->kc;
     ms_stats *sa = &w->st_;
     double complex *x = w->x;
+    double omega = 2 * M_PI * v->sweep.f[k], t0 = 0, t1 = w->timing ? ms_now() : 0;
+    r->berr[k] = berr;
+    r->where[k] = row;
+    if (num) {
+        if (!klu_z_rcond(t->sym, num, kc)) kc->rcond = 0;
+        r->rcond[k] = kc->rcond;
+        if (kc->rcond < RCOND_WARN) { r->flag[k] |= MS_PT_NEARSING; r->where[k] = weakest_pivot(t, num); }
+        if (kc->rcond < sa->rcond_min) sa->rcond_min = kc->rcond;
+    } else
+        r->rcond[k] = NAN;   /* no factorization at this point */
+    if (!(berr <= RESID_TOL)) r->flag[k] |= MS_PT_INACCURATE;
+    if (berr > sa->berr_max) sa->berr_max = berr;
+    const double complex *dx = NULL;
+    if (v->d->ngd && !v->impulse) {   /* the impulse grid prints nothing */
+        int which = -1;
+        if (num && !ms_ac_derivative(t, v, num, omega, k, w, &which)) dx = w->dx;
+        else { r->flag[k] |= MS_PT_NODERIV; r->noderiv = which; }
+    }
+    if (w->timing) { t0 = ms_now(); sa->t_factor += t0 - t1; }
+    ms_sol sol = {v, x, omega, k, dx, n, w->scratch};
+    if (!v->impulse) ms_print_eval(v->d, &sol, r->val + (size_t)k * (size_t)ncols);   /* the impulse grid: x only */
+    else for (int j = 0; j < ncols; j++) r->val[(size_t)k * (size_t)ncols + j] = 0;
+    if (r->x) memcpy(r->x + (size_t)k * (size_t)n, x, (size_t)n * sizeof *x);
+    if (w->timing) sa->t_quant += ms_now() - t0;
+}
+
+void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_work *w, ms_result *r)
+{
+    if (ms_mor_chosen(t, v)) { ms_mor_block(t, v, k0, k1, w, r); return; }
     klu_numeric *num = NULL;
-    double t0 = 0, t1 = 0, berr = 0;
+    double berr = 0;
     int row = -1;
     /* a block that starts inside a segment takes the pivots that the
      * segment's earlier points leave, so that its points' results are
      * those of any other blocking */
     for (int k = k0 - k0 % MS_AC_SEGMENT; k < k0; k++) point(t, v, k, w, &num, &berr, &row);
     for (int k = k0; k < k1; k++) {
-        if (k % MS_AC_SEGMENT == 0 && num) klu_z_free_numeric(&num, kc);
-        double omega = 2 * M_PI * v->sweep.f[k];
+        if (k % MS_AC_SEGMENT == 0 && num) klu_z_free_numeric(&num, &w->kc);
         row = -1;
         int st = point(t, v, k, w, &num, &berr, &row);
         if (st == 1) { r->flag[k] |= MS_PT_SINGULAR | MS_PT_DC; r->where[k] = row; continue; }
         if (st < 0) { r->flag[k] |= MS_PT_SINGULAR; continue; }
-        if (w->timing) t1 = ms_now();
-        if (!klu_z_rcond(t->sym, num, kc)) kc->rcond = 0;
-        r->rcond[k] = kc->rcond;
-        r->berr[k] = berr;
-        r->where[k] = row;
-        if (kc->rcond < RCOND_WARN) { r->flag[k] |= MS_PT_NEARSING; r->where[k] = weakest_pivot(t, num); }
-        if (!(berr <= RESID_TOL)) r->flag[k] |= MS_PT_INACCURATE;
-        if (kc->rcond < sa->rcond_min) sa->rcond_min = kc->rcond;
-        if (berr > sa->berr_max) sa->berr_max = berr;
-        const double complex *dx = NULL;
-        if (v->d->ngd && !v->impulse) {   /* the impulse grid prints nothing */
-            int which = -1;
-            if (!derivative(t, v, num, omega, k, w, &which)) dx = w->dx;
-            else { r->flag[k] |= MS_PT_NODERIV; r->noderiv = which; }
-        }
-        if (w->timing) { t0 = ms_now(); sa->t_factor += t0 - t1; }
-        ms_sol sol = {v, x, omega, k, dx, n, w->scratch};
-        if (!v->impulse) ms_print_eval(v->d, &sol, r->val + (size_t)k * (size_t)ncols);   /* the impulse grid: x only */
-        else for (int j = 0; j < ncols; j++) r->val[(size_t)k * (size_t)ncols + j] = 0;
-        if (r->x) memcpy(r->x + (size_t)k * (size_t)n, x, (size_t)n * sizeof *x);
-        if (w->timing) sa->t_quant += ms_now() - t0;
+        ms_ac_emit(t, v, k, w, num, berr, row, r);
     }
-    if (num) klu_z_free_numeric(&num, kc);
+    if (num) klu_z_free_numeric(&num, &w->kc);
 }
 
 void ms_ac_finish(const ms_values *v, ms_result *r)
