@@ -12,9 +12,11 @@ void zgesv_(const int *n, const int *nrhs, double complex *a, const int *lda, in
 
 #define MOR_MIN_N 2000           /* auto: unknowns from which a basis pays for its factorizations */
 #define MOR_MIN_PTS (2 * MS_AC_SEGMENT)  /* auto: and points */
+#define MOR_MIN_FILL 4.0         /* auto: and entries of L and U per entry of A */
 #define MOR_CAP 48               /* real basis vectors of a segment at most */
 #define MOR_MOMENTS 8
 #define MOR_GREEDY 3             /* and at a point solved directly */
+#define MOR_REFINE 2             /* refinement steps with the segment's factorization per try */
 #define MOR_ENRICH 2             /* residual corrections a point may add before it is solved directly */
 #define MOR_DROP 1e-10           /* a vector whose part outside the basis is below this share of it adds nothing */
 #define MOR_ESIG 1e-14           /* an entry of A(s) - A0 - omega A1 above this share of its terms is not affine */
@@ -75,7 +77,10 @@ int ms_mor_chosen(const ms_topo *t, const ms_values *v)
 {
     if (v->d->ngd && !v->impulse) return 0;
     if (v->d->acsolver == MS_ACSOLVER_MOR) return 1;
-    return v->d->acsolver == MS_ACSOLVER_AUTO && t->n >= MOR_MIN_N && v->sweep.n >= MOR_MIN_PTS;
+    /* auto: where a factorization is dear, its fill in L and U (KLU's
+     * estimate) several times the matrix's entries: a 2D grid, not a ladder */
+    return v->d->acsolver == MS_ACSOLVER_AUTO && t->n >= MOR_MIN_N && v->sweep.n >= MOR_MIN_PTS &&
+           t->sym->lnz + t->sym->unz >= MOR_MIN_FILL * t->pat.nnz;
 }
 
 static double complex dot(const double *a, const double complex *b, int n)
@@ -266,16 +271,19 @@ static void mor_point(struct ms_mor *mo, const ms_topo *t, const ms_values *v, i
         berr = ms_ac_berr(p, (const double *)w->st.Ax, (const double *)w->x, (const double *)w->st.b,
                           (double *)w->r, w->den, &row);
         if (berr <= MS_MOR_TOL || !mo->fe) break;
-        /* x + F^-1 (b - A x) */
+        /* x + F^-1 (b - A x), MOR_REFINE times: the correction joins the basis */
         double complex *d = w->dx;
-        for (int i = 0; i < t->n; i++) d[i] = -w->r[i];
-        if (!ms_ac_ksolve(t, mo->fe, d, &w->kc)) break;
-        for (int i = 0; i < t->n; i++) w->x[i] += d[i];
-        berr = ms_ac_berr(p, (const double *)w->st.Ax, (const double *)w->x, (const double *)w->st.b,
-                          (double *)w->r, w->den, &row);
+        memset(mo->z, 0, (size_t)t->n * sizeof *mo->z);
+        for (int j = 0; j < MOR_REFINE && !(berr <= MS_MOR_TOL); j++) {
+            for (int i = 0; i < t->n; i++) d[i] = -w->r[i];
+            if (!ms_ac_ksolve(t, mo->fe, d, &w->kc)) break;
+            for (int i = 0; i < t->n; i++) w->x[i] += d[i], mo->z[i] += d[i];
+            berr = ms_ac_berr(p, (const double *)w->st.Ax, (const double *)w->x, (const double *)w->st.b,
+                              (double *)w->r, w->den, &row);
+        }
         if (berr <= MS_MOR_TOL || it == MOR_ENRICH || mo->m == MOR_CAP) break;
         int m0 = mo->m;
-        add_complex(mo, p, d, sa);
+        add_complex(mo, p, mo->z, sa);
         if (mo->m == m0) break;
     }
     if (berr <= MS_MOR_TOL) {
@@ -306,6 +314,10 @@ static void segment(struct ms_mor *mo, const ms_topo *t, const ms_values *v, int
     w->st_.t_load += t1 - t0;
     if (dcbad >= 0) return;   /* no basis: the segment's points start it */
     mo->fe = expand(mo, t, v, e, w, 1, &berr, &row);
+    if (mo->fe) {   /* the worst rcond of the run's factorizations, this one's too */
+        if (!klu_z_rcond(t->sym, mo->fe, &w->kc)) w->kc.rcond = 0;
+        if (w->kc.rcond < w->st_.rcond_min) w->st_.rcond_min = w->kc.rcond;
+    }
     if (w->timing) w->st_.t_factor += ms_now() - t1;
 }
 

@@ -14,7 +14,7 @@
 #define MS_MOR_H
 #include "solve.h"
 
-#define MS_MOR_TOL 1e-13         /* a projected point's backward error at most */
+#define MS_MOR_TOL 1e-14         /* a projected point's backward error at most */
 
 struct ms_mor;
 
