@@ -1,7 +1,9 @@
 #!/bin/sh
 # Benchmark: msspice against ngspice on two generated AC decks of 10,000
 # nodes each (a 100x100 RC grid and a 10,000-section RC ladder), 200
-# frequency points apiece.
+# frequency points apiece. msspice runs as the deck is (.options
+# acsolver=auto: the reduced basis on the grid, KLU on the ladder) and, as
+# "msspice-klu", with .options acsolver=klu added (KLU point by point).
 #
 #   sh bench/run.sh            (or: make bench)
 #   RUNS=3 sh bench/run.sh     timed runs per program and deck (default 5)
@@ -14,7 +16,7 @@
 # round runs each configuration once, the order rotating from round to round)
 # so that machine noise falls on all of them alike. The figures are medians:
 # wall time, CPU time and peak RSS (from /usr/bin/time). msspice runs with
-# OMP_NUM_THREADS=2 and =1; ngspice runs as installed, its output to
+# OMP_NUM_THREADS=2 and =1, in both solver settings; ngspice runs as installed, its output to
 # /dev/null. A benchmark, not a test: it fails only if a program fails or the
 # values disagree, never on speed.
 set -u
@@ -42,6 +44,7 @@ MSSPICE=$tmp/msspice
 decks="grid ladder"
 python3 "$top/bench/gen-rcgrid.py" -o "$tmp/grid.cir" || exit 2
 python3 "$top/bench/gen-ladder.py" -o "$tmp/ladder.cir" || exit 2
+for d in $decks; do sed 's/^\.ac /.options acsolver=klu\n.ac /' "$tmp/$d.cir" > "$tmp/$d.klu.cir" || exit 2; done
 
 echo "msspice: $msspice_src"
 echo "ngspice: $("$NGSPICE" -v 2>/dev/null | grep -m1 -o 'ngspice-[0-9][0-9.]*')"
@@ -60,13 +63,18 @@ for d in $decks; do
     echo " $d:"
     python3 "$top/bench/compare.py" "$tmp/$d.ms.csv" "$tmp/$d.ng.txt" --rtol 1e-5 ||
         die "msspice and ngspice disagree on $d (outputs kept in $tmp if KEEP is set)"
+    "$MSSPICE" run "$tmp/$d.klu.cir" -o "$tmp/$d.klu.csv" 2> "$tmp/$d.klu.err" ||
+        { cat "$tmp/$d.klu.err" >&2; die "msspice (acsolver=klu) failed on $d"; }
+    echo " $d, msspice-klu:"
+    python3 "$top/bench/compare.py" "$tmp/$d.klu.csv" "$tmp/$d.ng.txt" --rtol 1e-5 ||
+        die "msspice (acsolver=klu) and ngspice disagree on $d"
 done
 echo
 
 # --- timing --------------------------------------------------------------------
 # One configuration: "PROG THREADS"; ngspice's thread count is "-".
-configs="ngspice:- msspice:2 msspice:1"
-nconf=3
+configs="ngspice:- msspice:2 msspice:1 msspice-klu:2 msspice-klu:1"
+nconf=5
 raw=$tmp/times.tsv
 printf 'round\tdeck\tprogram\tthreads\twall_s\tcpu_s\tpeak_rss_kib\n' > "$raw"
 
@@ -77,8 +85,10 @@ run_one() {   # $1 round, $2 deck, $3 program, $4 threads
     if [ "$3" = ngspice ]; then
         "$TIME" -f '%e %M %U %S' -o "$tmp/time.out" "$NGSPICE" -b "$tmp/$2.cir" > /dev/null 2>&1
     else
+        deck=$tmp/$2.cir
+        [ "$3" = msspice-klu ] && deck=$tmp/$2.klu.cir
         OMP_NUM_THREADS=$4 "$TIME" -f '%e %M %U %S' -o "$tmp/time.out" \
-            "$MSSPICE" run "$tmp/$2.cir" -o "$tmp/$2.timed.csv" > /dev/null 2>&1
+            "$MSSPICE" run "$deck" -o "$tmp/$2.timed.csv" > /dev/null 2>&1
     fi
     st=$?
     t1=$(now)
@@ -89,7 +99,7 @@ run_one() {   # $1 round, $2 deck, $3 program, $4 threads
     cpu=$(tail -n 1 "$tmp/time.out" | awk '{printf "%.2f", $3 + $4}')
     wall=$(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.4f", b - a}')
     printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$1" "$2" "$3" "$4" "$wall" "$cpu" "$rss" >> "$raw"
-    printf '  round %s  %-6s  %-7s threads %s  wall %8.3f s  cpu %7.2f s  %7s KiB\n' "$1" "$2" "$3" "$4" "$wall" "$cpu" "$rss"
+    printf '  round %s  %-6s  %-11s threads %s  wall %8.3f s  cpu %7.2f s  %7s KiB\n' "$1" "$2" "$3" "$4" "$wall" "$cpu" "$rss"
 }
 
 echo "timed runs:"
@@ -127,15 +137,16 @@ for key in {(r["deck"], r["program"], r["threads"]) for r in rows}:
 print(f"medians of {runs} runs; ratio = ngspice / msspice (above 1: msspice is faster or smaller);")
 print("CPU = user + system time, less disturbed than wall time by other load on the machine")
 print()
-print("| deck   | program | threads | wall (s) | wall min-max (s) | CPU (s) | peak RSS (MiB) | wall ratio | RSS ratio |")
-print("|--------|---------|---------|---------:|-----------------:|--------:|---------------:|-----------:|----------:|")
+print("| deck   | program     | threads | wall (s) | wall min-max (s) | CPU (s) | peak RSS (MiB) | wall ratio | RSS ratio |")
+print("|--------|-------------|---------|---------:|-----------------:|--------:|---------------:|-----------:|----------:|")
 for deck in ("grid", "ladder"):
     ng = med[(deck, "ngspice", "-")]
-    print(f"| {deck:6s} | ngspice | -       | {ng[0]:8.3f} | {ng[3]:7.3f}-{ng[4]:<8.3f} | {ng[1]:7.2f} | {ng[2]:14.1f} |            |           |")
-    for t in ("2", "1"):
-        ms = med[(deck, "msspice", t)]
-        print(f"| {deck:6s} | msspice | {t:7s} | {ms[0]:8.3f} | {ms[3]:7.3f}-{ms[4]:<8.3f} | {ms[1]:7.2f} | {ms[2]:14.1f} | "
-              f"{ng[0] / ms[0]:9.2f}x | {ng[2] / ms[2]:8.2f}x |")
+    print(f"| {deck:6s} | ngspice     | -       | {ng[0]:8.3f} | {ng[3]:7.3f}-{ng[4]:<8.3f} | {ng[1]:7.2f} | {ng[2]:14.1f} |            |           |")
+    for prog in ("msspice", "msspice-klu"):
+        for t in ("2", "1"):
+            ms = med[(deck, prog, t)]
+            print(f"| {deck:6s} | {prog:11s} | {t:7s} | {ms[0]:8.3f} | {ms[3]:7.3f}-{ms[4]:<8.3f} | {ms[1]:7.2f} | "
+                  f"{ms[2]:14.1f} | {ng[0] / ms[0]:9.2f}x | {ng[2] / ms[2]:8.2f}x |")
 print()
 print("targets (median wall time and peak RSS, each judged at both thread counts):")
 def verdict(ok): return "met" if ok else "NOT met"
@@ -143,7 +154,7 @@ for t in ("2", "1"):
     g = med[("grid", "ngspice", "-")][0] / med[("grid", "msspice", t)][0]
     l = med[("ladder", "ngspice", "-")][0] / med[("ladder", "msspice", t)][0]
     mem = all(med[(d, "msspice", t)][2] <= med[(d, "ngspice", "-")][2] for d in ("grid", "ladder"))
-    print(f"  threads {t}: grid >= 12x faster: {g:.2f}x, {verdict(g >= 12)}; "
+    print(f"  threads {t}: grid >= 20x faster: {g:.2f}x, {verdict(g >= 20)}; "
           f"ladder no slower: {l:.2f}x, {verdict(l >= 1)}; "
           f"peak RSS no higher on both decks: {verdict(mem)}")
 PY
