@@ -14,7 +14,7 @@ void zgesv_(const int *n, const int *nrhs, double complex *a, const int *lda, in
 #define MOR_MIN_PTS (2 * MS_AC_SEGMENT)  /* auto: and points */
 #define MOR_MIN_FILL 4.0         /* auto: and entries of L and U per entry of A */
 #define MOR_CAP 48               /* real basis vectors of a segment at most */
-#define MOR_MOMENTS 8
+#define MOR_MOMENTS 8            /* derivative vectors at a segment's expansion point */
 #define MOR_GREEDY 3             /* and at a point solved directly */
 #define MOR_REFINE 2             /* refinement steps with the segment's factorization per try */
 #define MOR_ENRICH 2             /* residual corrections a point may add before it is solved directly */
@@ -263,15 +263,17 @@ static void mor_point(struct ms_mor *mo, const ms_topo *t, const ms_values *v, i
         if (emit) { r->flag[k] |= MS_PT_SINGULAR | MS_PT_DC; r->where[k] = dcbad; }
         return;
     }
-    /* the residual r = A x - b, preconditioned by the expansion point's
-     * factorization, joins the basis while the point fails (a step of
-     * GMRES-like refinement, one solve instead of a factorization) */
+    /* a point the projection leaves above the tolerance (its componentwise
+     * error, which the basis's roundoff bounds where x is small against
+     * its largest entries) is refined with the expansion point's
+     * factorization, a solve instead of a factorization; the correction
+     * joins the basis and the point is projected again */
     for (int it = 0; it <= MOR_ENRICH; it++) {
         if (reduced(mo, p, omega, w)) break;
         berr = ms_ac_berr(p, (const double *)w->st.Ax, (const double *)w->x, (const double *)w->st.b,
                           (double *)w->r, w->den, &row);
         if (berr <= MS_MOR_TOL || !mo->fe) break;
-        /* x + F^-1 (b - A x), MOR_REFINE times: the correction joins the basis */
+        /* x += F^-1 (b - A x), MOR_REFINE times */
         double complex *d = w->dx;
         memset(mo->z, 0, (size_t)t->n * sizeof *mo->z);
         for (int j = 0; j < MOR_REFINE && !(berr <= MS_MOR_TOL); j++) {
