@@ -5,8 +5,10 @@
  * segment then solves the small system V^T A(s) V y = V^T b(s) of its own
  * assembled A(s), and x = V y stands only if the full system's backward
  * error max_i |(A x - b)_i| / (|A||x| + |b|)_i is at most MS_MOR_TOL. A
- * point above it is solved directly (a fresh KLU factorization) and its
- * solution and derivatives join the basis for the segment's later points.
+ * point above it is refined with the middle point's factorization (the
+ * correction joins the basis), and if still above, solved directly (a
+ * fresh KLU factorization), its solution and derivatives joining the basis
+ * for the segment's later points.
  * A segment's points are taken in order from its first, whatever the
  * blocking, so each point's result depends on neither the block size nor
  * the thread count. */
