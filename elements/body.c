@@ -735,7 +735,11 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
         ms_bytes_put(&ck, sh[q].val, sizeof(double) * (size_t)sh[q].nb * (size_t)sh[q].nn);
     }
     uint64_t key = ms_hash(MS_HASH_INIT, ck.b, ck.n);
-    el_body *b = ms_store_get(pp->store, MS_STORE_FIELD, key);
+    /* in the run's store also the sources' elements: two equal cards with
+     * equal radiators are two bodies, each knowing its own (the disk's
+     * entry, of the solution alone, is shared) */
+    uint64_t skey = ms_hash(key, idx, sizeof(int) * (size_t)n);
+    el_body *b = ms_store_get(pp->store, MS_STORE_FIELD, skey);
     if (b) { SH_FREE(); ms_free(ck.b); return b; }
     b = ms_xcalloc(1, sizeof *b);
     b->n = N;
@@ -820,7 +824,7 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
         return NULL;
     }
     (void)loc;
-    ms_store_put(pp->store, MS_STORE_FIELD, key, b, body_free, 0);
+    ms_store_put(pp->store, MS_STORE_FIELD, skey, b, body_free, 0);
     for (int k = 0; c.shape == S_MESH && k < b->nf; k++)
         if (b->sol[k]) return check_points(v, m, &c, idx, n, b->sol[k], pp->d) ? NULL : b;
     return b;
@@ -834,6 +838,8 @@ int el_body_index(const el_body *b, const ms_elem *e)
 }
 
 int el_body_count(const el_body *b) { return b->n; }
+
+int el_body_elem(const el_body *b, int j) { return j >= 0 && j < b->n ? b->elem[j] : -1; }
 
 const double complex *el_body_z(const el_body *b, int k) { return b->Z + (size_t)k * (size_t)(b->n * b->n); }
 

@@ -40,6 +40,8 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
 /* The source index of radiator e (its design index) in the body, or -1. */
 int el_body_index(const el_body *b, const ms_elem *e);
 int el_body_count(const el_body *b);
+/* Source j's element (its design index), or -1 (a diaphragm's velocity shape). */
+int el_body_elem(const el_body *b, int j);
 /* n x n at point k (row-major; 0 at a point of 0 Hz). */
 const double complex *el_body_z(const el_body *b, int k);
 /* The power matrix at point k: Re(U^H W U) is the power the flows U radiate
