@@ -11,6 +11,7 @@
 #include "../core/store.h"
 #include "../elements/body.h"
 #include "../elements/registry.h"
+#include "../elements/zfeafield.h"
 #include "../util/path.h"
 #include "../util/sivalue.h"
 #include "../util/strdist.h"
@@ -1034,6 +1035,33 @@ static void add_couplings(elab *x)
                 break;
             }
             rad[n++] = i;
+        }
+        int first = -1;
+        for (int i = 0; i < ne; i++) {   /* a diaphragm on it and its radiators */
+            const ms_delem *dia = ms_design_elem(dsn, i);
+            if (el_zfea_body_model(dia) != m) continue;
+            if (first < 0) first = i;
+            else ms_warning(x->dg, &dia->e.loc, "%s '%s' and %s '%s' on enclosure '%s': the mutual terms of two "
+                            "diaphragms are not in the circuit (each has its own air load and the body's radiators' "
+                            "pressure on it; their fields interfere in every output)", dia->e.type->prefix,
+                            dia->e.name, ms_design_elem(dsn, first)->e.type->prefix,
+                            ms_design_elem(dsn, first)->e.name, mc->name);
+            if (!n) continue;
+            const char *name = ms_sprintf(dsn->arena, "coupling(%s,%s)", mc->name, dia->e.name);
+            ms_delem *de = ms_design_add_elem(dsn, &el_feacouple, name, mc->loc, NULL);
+            if (!de) continue;
+            de->ref[0] = i;
+            de->given[0] = 1;
+            de->sval[0] = dia->e.name;
+            de->ploc[0] = dia->e.loc;
+            for (int k = 0; k < n; k++) {
+                const ms_delem *r = ms_design_elem(dsn, rad[k]);
+                de->ref[k + 1] = rad[k];
+                de->given[k + 1] = 1;
+                de->sval[k + 1] = r->e.name;
+                de->ploc[k + 1] = r->e.loc;
+            }
+            push_step(x, -1, de->e.index);
         }
         if (n < 2) continue;
         const char *name = ms_sprintf(dsn->arena, "coupling(%s)", mc->name);

@@ -24,6 +24,8 @@ extern const ms_model_type el_model_shell63, el_model_r, el_model_c, el_model_l,
 extern const ms_elem_type el_laplace_v, el_laplace_i;
 /* written by elaboration for the radiators of one enclosure: their mutual terms (elements/radcouple.c) */
 extern const ms_elem_type el_radcouple;
+/* written by elaboration for a FEA diaphragm and the radiators of its enclosure (elements/feacouple.c) */
+extern const ms_elem_type el_feacouple;
 
 /* Shared stamps of the element files. */
 /* Branch current i through terminals (np, nm) with branch unknown br:

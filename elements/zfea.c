@@ -44,7 +44,14 @@ int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload_id,
 
 void el_zfea_destroy(ms_elem *e)
 {
-    if (e->priv) ms_free(((el_zfea_priv *)e->priv)->own);
+    el_zfea_priv *pv = e->priv;
+    if (pv) {
+        ms_free(pv->own);
+        ms_free(pv->mj);
+        ms_free(pv->mr);
+        ms_free(pv->mx);
+        ms_free(pv->mu);
+    }
     ms_free(e->priv);
     e->priv = NULL;
 }
@@ -76,8 +83,10 @@ void el_zfea_warn_one(const ms_elem *e, const ms_prep *pp, el_fea_ports *t, int 
 static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
 {
     const double complex *y = el_zfea_at(e, s->k);
-    double complex u = s->x[e->br[0]];
-    F[0] = u / (el_zfea_table(e)->port_coil ? y[0] : y[2]);
+    int p = el_zfea_table(e)->port_coil ? 0 : 1;
+    double complex u[2] = {0, 0};
+    el_zfea_mutual(e, s, u, NULL);   /* what the body's radiators move it by */
+    F[0] = (s->x[e->br[0]] - u[p]) / y[2 * p];
     F[1] = 0;
 }
 
@@ -96,7 +105,7 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
 
 static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    return el_zfea_check_airload(e, P_AIRLOAD, dg) || el_zfea_check_place(e, P_PLACE, P_AIRLOAD, dg) ? MS_ERR_INPUT : MS_OK;
+    return el_zfea_check_airload(e, P_AIRLOAD, dg) || el_zfea_check_place(e, P_PLACE, dg) ? MS_ERR_INPUT : MS_OK;
 }
 
 static ms_status derive(ms_elem *e, const ms_prep *pp)

@@ -31,7 +31,7 @@ static int oneport(const ms_elem *e) { return e->given[P_ONEPORT] && e->p[P_ONEP
 
 static ms_status check(const ms_elem *e, ms_diag *dg)
 {
-    if (el_zfea_check_airload(e, P_AIRLOAD, dg) || el_zfea_check_place(e, P_PLACE, P_AIRLOAD, dg)) return MS_ERR_INPUT;
+    if (el_zfea_check_airload(e, P_AIRLOAD, dg) || el_zfea_check_place(e, P_PLACE, dg)) return MS_ERR_INPUT;
     if (e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0 && e->p[P_ONEPORT] != 1) {
         ms_error(dg, &e->ploc[P_ONEPORT], "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
                  "not %g", e->name, e->p[P_ONEPORT]);
@@ -59,6 +59,7 @@ static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     if (el_zfea_derive(e, pp, P_MODEL, P_AIRLOAD, forces)) return MS_ERR_INPUT;
     el_fea_ports *t = el_zfea_table(e);
+    ((el_zfea_priv *)e->priv)->oneport = oneport(e);
     if (oneport(e)) {
         if (!t->warned) el_zfea_warn_one(e, pp, t, P_MODEL, 0, -1);
     } else if (t->port_coil && !t->warned_port) {
@@ -118,7 +119,9 @@ static int probe(const ms_elem *e, const ms_sol *s, int q, double complex *out)
     admittance(e, s->k, yc);
     double complex vc = ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]);
     double complex vr = ms_sol_v(s, e->node[2]) - ms_sol_v(s, e->node[3]);
-    *out = yc[0] * vc + yc[1] * vr;
+    double complex u[2] = {0, 0};
+    el_zfea_mutual(e, s, u, NULL);   /* what the body's radiators move it by */
+    *out = yc[0] * vc + yc[1] * vr + (oneport(e) ? u[el_zfea_table(e)->port_coil ? 0 : 1] : u[0]);
     return 0;
 }
 

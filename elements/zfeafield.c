@@ -156,13 +156,49 @@ static el_zfea_field *build(const fea_surface *sf, const ms_medium *med, const m
     return f;
 }
 
-/* One frequency of the air load: with Z the Rayleigh matrix of the basis
- * (and of the uniform velocity, row nb: the resultant force), the air's
- * generalized force on basis vector i is -j w sum_b Z_ib a_b (a the
- * displacement coefficients); on a mode its own row, on the surface's
- * residual the resultant (the air's pressure, spread as the uniform
- * pressure that residual is the response to), none on the coil's. So
- *   (I + j w diag(h) Zg) a_j = diag(h) g_j,   Y_ij = j w w_i . a_j. */
+/* One frequency of an air load in the element: with zrow[i] the air's
+ * impedance row of basis vector i (NULL: none on it) the air's generalized
+ * force on i is -j w sum_b zrow[i][b] a_b (a the displacement
+ * coefficients), and fx (nx rows of nb) more generalized forces, so
+ *   (I + j w diag(h) Zg) [a_j | x_m] = diag(h) [g_j | fx_m],
+ *   Y_ij = j w w_i . a_j,   the ports' velocities of x_m: j w w_i . x_m.
+ * coef (nl nb), y (4), xc (nx nb) and xy (nx 2) of point k; the LAPACK info. */
+static int loaded(const fea_surface *sf, int k, double w, const double complex *const *zrow, int nx,
+                  const double complex *fx, double complex *coef, double complex *y, double complex *xc,
+                  double complex *xy)
+{
+    int nb = sf->nb, nl = sf->nl, nc = nl + nx;
+    double complex *A = ms_xmalloc(sizeof *A * (size_t)nb * nb), *B = ms_xmalloc(sizeof *B * (size_t)nb * nc);
+    int *ipiv = ms_xmalloc(sizeof(int) * (size_t)nb);
+    const double complex *h = sf->h + (size_t)k * nb;
+    for (int i = 0; i < nb; i++) {
+        for (int b = 0; b < nb; b++)   /* column-major for LAPACK */
+            A[(size_t)b * nb + i] = (i == b) + (zrow[i] ? I * w * h[i] * zrow[i][b] : 0);
+        for (int j = 0; j < nl; j++) B[(size_t)j * nb + i] = h[i] * sf->g[(size_t)i * nl + j];
+        for (int m = 0; m < nx; m++) B[(size_t)(nl + m) * nb + i] = h[i] * fx[(size_t)m * nb + i];
+    }
+    int info = 0, n = nb, nr = nc;
+    MS_LAPACK(zgetrf_(&n, &n, A, &n, ipiv, &info));   /* the frequencies may run on threads: util/lapack.h */
+    if (!info) MS_LAPACK(zgetrs_("N", &n, &nr, A, &n, ipiv, B, &n, &info, 1));
+    for (int j = 0; j < nl; j++)
+        for (int b = 0; b < nb; b++) coef[(size_t)j * nb + b] = B[(size_t)j * nb + b];
+    for (int i = 0; i < nl; i++)
+        for (int j = 0; j < nc; j++) {
+            double complex u = 0;
+            for (int b = 0; b < nb; b++) u += sf->w[(size_t)i * nb + b] * B[(size_t)j * nb + b];
+            if (j < nl) y[2 * i + j] = I * w * u;
+            else xy[(size_t)(j - nl) * 2 + i] = I * w * u;
+        }
+    for (int m = 0; m < nx; m++)
+        for (int b = 0; b < nb; b++) xc[(size_t)m * nb + b] = B[(size_t)(nl + m) * nb + b];
+    ms_free(A); ms_free(B); ms_free(ipiv);
+    return info;
+}
+
+/* The baffle's: Z the Rayleigh matrix of the basis and of the uniform
+ * velocity (row nb: the resultant force); on a mode its own row, on the
+ * surface's residual the resultant (the air's pressure, spread as the
+ * uniform pressure that residual is the response to), none on the coil's. */
 typedef struct airctx { const el_zfea_field *f; el_zfea_air *air; int *bad; } airctx;
 
 static void air_point(const fld_sol *so, int k, void *ctx)
@@ -170,31 +206,18 @@ static void air_point(const fld_sol *so, int k, void *ctx)
     const airctx *ac = ctx;
     const fea_surface *sf = ac->f->sf;
     int nb = sf->nb, nl = sf->nl, ns = nb + 1;
-    double w = so->omega;
-    double complex *Z = ms_xmalloc(sizeof *Z * (size_t)ns * ns), *A = ms_xmalloc(sizeof *A * (size_t)nb * nb);
-    double complex *B = ms_xmalloc(sizeof *B * (size_t)nb * nl);
-    int *ipiv = ms_xmalloc(sizeof(int) * (size_t)nb);
+    double complex *Z = ms_xmalloc(sizeof *Z * (size_t)ns * ns);
+    const double complex **zrow = ms_xmalloc(sizeof *zrow * (size_t)nb);
     fld_z(so, Z);
-    const double complex *h = sf->h + (size_t)k * nb;
     for (int i = 0; i < nb; i++) {
         int row = i < nb - nl ? i : i == nb - 1 ? nb : -1;   /* a mode, the surface's residual, the coil's */
-        for (int b = 0; b < nb; b++)   /* column-major for LAPACK */
-            A[(size_t)b * nb + i] = (i == b) + (row >= 0 ? I * w * h[i] * Z[(size_t)row * ns + b] : 0);
-        for (int j = 0; j < nl; j++) B[(size_t)j * nb + i] = h[i] * sf->g[(size_t)i * nl + j];
+        zrow[i] = row >= 0 ? Z + (size_t)row * ns : NULL;
     }
-    int info = 0, n = nb, nr = nl;
-    MS_LAPACK(zgetrf_(&n, &n, A, &n, ipiv, &info));   /* the frequencies run on threads: util/lapack.h */
-    if (!info) MS_LAPACK(zgetrs_("N", &n, &nr, A, &n, ipiv, B, &n, &info, 1));
-    if (info) ac->bad[k] = 1;
-    for (int j = 0; j < nl; j++)
-        for (int b = 0; b < nb; b++) ac->air->coef[((size_t)k * nl + j) * nb + b] = B[(size_t)j * nb + b];
-    for (int i = 0; i < nl; i++)
-        for (int j = 0; j < nl; j++) {
-            double complex u = 0;
-            for (int b = 0; b < nb; b++) u += sf->w[(size_t)i * nb + b] * B[(size_t)j * nb + b];
-            ac->air->y[(size_t)k * 4 + 2 * i + j] = I * w * u;
-        }
-    ms_free(Z); ms_free(A); ms_free(B); ms_free(ipiv);
+    if (loaded(sf, k, so->omega, zrow, 0, NULL, ac->air->coef + (size_t)k * nl * nb, ac->air->y + (size_t)k * 4, NULL,
+               NULL))
+        ac->bad[k] = 1;
+    ms_free(Z);
+    ms_free(zrow);
 }
 
 static const el_zfea_air *air_load(el_zfea_field *f, const ms_elem *e, const ms_prep *pp)
@@ -248,7 +271,13 @@ int el_zfea_place(const ms_elem *e, el_place *out)
     return 0;
 }
 
-int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *dg)
+int el_zfea_body_model(const ms_delem *de)
+{
+    int id = (de->e.type->flags & MS_EF_FEA) ? param_id(&de->e, "enclosure") : -1;
+    return id >= 0 && de->given[id] ? de->ref[id] : -1;
+}
+
+int el_zfea_check_place(const ms_elem *e, int id, ms_diag *dg)
 {
     static const char *const key[3] = {"face", "x", "y"};
     if (!e->given[id]) {
@@ -259,12 +288,6 @@ int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *dg)
                 return 1;
             }
         return 0;
-    }
-    if (e->given[airload_id] && !strcmp(e->sval[airload_id], "rayleigh")) {
-        ms_error(dg, &e->ploc[airload_id], "%s '%s': airload=rayleigh is the modal radiation matrix of an infinite "
-                 "baffle (the Rayleigh integral); on enclosure '%s' the air load is the enclosure's piston term "
-                 "(airload=piston, the default)", e->type->prefix, e->name, e->sval[id]);
-        return 1;
     }
     return 0;
 }
@@ -306,12 +329,19 @@ int el_zfea_vshape(const ms_elem *e, const ms_prep *pp, fld_vshape *out, double 
     return 0;
 }
 
-/* The piston's self term Z_jj (acoustic) on the surface port as the
- * mechanical S^2 Z_jj against u_mean, what a YRADIATOR of the same area
- * there puts on it through a transformer of ratio S: with D = diag(0, Zm)
- * the loaded mobility Y' = (I + Y D)^{-1} Y, and the basis vectors' forces
- * F + [0; -Zm u_r] = M F, M = [1 0; -Zm Y'_rc 1 - Zm Y'_rr]. */
-static int body_derive(ms_elem *e, const ms_prep *pp, int model_id, const char *encl)
+/* The air on a body, in the element. airload=piston: the piston's self
+ * term Z_jj (acoustic) on the surface port as the mechanical S^2 Z_jj
+ * against u_mean, what a YRADIATOR of the same area there puts on it
+ * through a transformer of ratio S: with D = diag(0, Zm) the loaded
+ * mobility Y' = (I + Y D)^{-1} Y, and the basis vectors' forces
+ * F + [0; -Zm u_r] = M F, M = [1 0; -Zm Y'_rc 1 - Zm Y'_rr]. The flow U_m of
+ * the body's radiator m presses on the surface with the mean pressure
+ * Z_jm U_m: the force -S Z_jm U_m on the surface port, through Y' and M.
+ * airload=rayleigh: the body's modal matrix of the shapes (loaded(): a
+ * mode's row Z_(s0+i, s0+b), the surface residual's the resultant
+ * S Z_(j, s0+b)), and the radiators' pressures projected on the same rows
+ * as generalized forces -Z_(s0+i, m) U_m, -S Z_(j, m) U_m. */
+static int body_derive(ms_elem *e, const ms_prep *pp, int model_id, const char *encl, int airload)
 {
     el_zfea_priv *pv = e->priv;
     const el_body *b = el_body_solve(pp, encl, &e->loc);
@@ -321,28 +351,84 @@ static int body_derive(ms_elem *e, const ms_prep *pp, int model_id, const char *
     pv->body = b;
     pv->j = el_body_index(b, e);
     pv->s0 = el_body_shape0(b, pv->j);
-    int nf = sf->nf, nl = sf->nl, nb = sf->nb, N = el_body_count(b);
+    int nf = sf->nf, nl = sf->nl, nb = sf->nb, N = el_body_count(b), j = pv->j, s0 = pv->s0;
     double S = pv->t->area;
-    pv->own = ms_xcalloc((size_t)(nf ? nf : 1) * (4 + (size_t)nl * nb), sizeof *pv->own);
-    double complex *y1 = pv->own, *c1 = pv->own + (size_t)(nf ? nf : 1) * 4;
-    for (int k = 0; k < nf; k++) {
+    /* the body's radiators (its other diaphragms' pistons are not coupled) */
+    pv->mj = ms_xmalloc(sizeof(int) * (size_t)(N ? N : 1));
+    pv->mr = ms_xmalloc(sizeof *pv->mr * (size_t)(N ? N : 1));
+    pv->nm = 0;
+    for (int i = 0; i < N; i++)
+        if (i != j && el_body_shape0(b, i) < 0 && el_body_elem(b, i) >= 0) {
+            pv->mj[pv->nm] = i;
+            pv->mr[pv->nm++] = &pp->v->el[el_body_elem(b, i)];
+        }
+    int nm = pv->nm, nfk = nf ? nf : 1;
+    pv->own = ms_xcalloc((size_t)nfk * (4 + (size_t)nl * nb), sizeof *pv->own);
+    pv->mx = ms_xcalloc((size_t)nfk * (size_t)(nm ? nm : 1) * nb, sizeof *pv->mx);
+    pv->mu = ms_xcalloc((size_t)nfk * (size_t)(nm ? nm : 1) * 2, sizeof *pv->mu);
+    double complex *y1 = pv->own, *c1 = pv->own + (size_t)nfk * 4;
+    const double complex **zrow = ms_xmalloc(sizeof *zrow * (size_t)nb);
+    double complex *res = ms_xmalloc(sizeof *res * (size_t)nb), *fx = ms_xmalloc(sizeof *fx * (size_t)(nm ? nm : 1) * nb);
+    const ms_sweep *sw = ms_prep_sweep(pp);
+    int rc = 0;
+    for (int k = 0; k < nf && !rc; k++) {
+        const double complex *Z = el_body_z(b, k);
+        double complex *mx = pv->mx + (size_t)k * nm * nb, *mu = pv->mu + (size_t)k * nm * 2;
+        if (airload) {
+            for (int q = 0; q < nb; q++) res[q] = S * Z[(size_t)j * N + s0 + q];
+            for (int i = 0; i < nb; i++) {
+                int mode = i < nb - nl, surf = i == nb - 1;
+                zrow[i] = mode ? Z + (size_t)(s0 + i) * N + s0 : surf ? res : NULL;
+                for (int m = 0; m < nm; m++)
+                    fx[(size_t)m * nb + i] = mode ? -Z[(size_t)(s0 + i) * N + pv->mj[m]]
+                                           : surf ? -S * Z[(size_t)j * N + pv->mj[m]] : 0;
+            }
+            if (loaded(sf, k, 2 * M_PI * sw->f[k], zrow, nm, fx, c1 + (size_t)k * nl * nb, y1 + 4 * (size_t)k, mx, mu)) {
+                ms_error(pp->d, &e->loc, "%s '%s': airload=rayleigh on enclosure '%s': the loaded modal system is "
+                         "singular at %g Hz", e->type->prefix, e->name, encl, sw->f[k]);
+                rc = -1;
+            }
+            continue;
+        }
         const double complex *y = pv->t->ports.y + (size_t)k * 4;
-        double complex Zm = S * S * el_body_z(b, k)[(size_t)pv->j * N + pv->j], d = 1 + y[3] * Zm, *yl = y1 + 4 * (size_t)k;
+        double complex Zm = S * S * Z[(size_t)j * N + j], d = 1 + y[3] * Zm, *yl = y1 + 4 * (size_t)k;
         yl[0] = y[0] - y[1] * Zm * y[2] / d;
         yl[1] = y[1] / d;
         yl[2] = y[2] / d;
         yl[3] = y[3] / d;
         double complex M[2][2] = {{1, 0}, {-Zm * yl[2], 1 - Zm * yl[3]}};
-        for (int j = 0; j < nl; j++)
+        for (int jl = 0; jl < nl; jl++)
             for (int q = 0; q < nb; q++) {
                 double complex v = 0;
-                for (int i = 0; i < nl; i++) v += sf->h[(size_t)k * nb + q] * sf->g[(size_t)q * nl + i] * M[i][j];
-                c1[((size_t)k * nl + j) * nb + q] = v;
+                for (int i = 0; i < nl; i++) v += sf->h[(size_t)k * nb + q] * sf->g[(size_t)q * nl + i] * M[i][jl];
+                c1[((size_t)k * nl + jl) * nb + q] = v;
             }
+        for (int m = 0; m < nm; m++) {   /* the force -S Z_jm on the surface port */
+            double complex Fm = -S * Z[(size_t)j * N + pv->mj[m]];
+            mu[2 * m] = yl[1] * Fm;
+            mu[2 * m + 1] = yl[3] * Fm;
+            for (int q = 0; q < nb; q++) mx[(size_t)m * nb + q] = c1[((size_t)k * nl + 1) * nb + q] * Fm;
+        }
     }
+    ms_free(zrow);
+    ms_free(res);
+    ms_free(fx);
+    if (rc) return -1;
     pv->y = y1;
     pv->coef = c1;
     return 0;
+}
+
+void el_zfea_mutual(const ms_elem *e, const ms_sol *s, double complex u[2], double complex *x)
+{
+    const el_zfea_priv *pv = e->priv;
+    int nb = pv->t->surface->nb;
+    for (int m = 0; m < (pv->body ? pv->nm : 0); m++) {
+        double complex U = s->x[pv->mr[m]->br[0]];
+        const double complex *mu = pv->mu + ((size_t)s->k * pv->nm + m) * 2, *mx = pv->mx + ((size_t)s->k * pv->nm + m) * nb;
+        if (u) u[0] += mu[0] * U, u[1] += mu[1] * U;
+        for (int b = 0; x && b < nb; b++) x[b] += mx[b] * U;
+    }
 }
 
 int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload)
@@ -350,7 +436,7 @@ int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airloa
     el_zfea_priv *pv = e->priv;
     pv->y = pv->t->ports.y;
     el_place pl;
-    if (!el_zfea_place(e, &pl)) return body_derive(e, pp, model_id, pl.enclosure);
+    if (!el_zfea_place(e, &pl)) return body_derive(e, pp, model_id, pl.enclosure, airload);
     if (!airload && !radiated(e, pp)) return 0;
     if (e->med->fullspace) {
         ms_error(pp->d, &e->loc, "%s '%s' radiates its own field from an infinite baffle (the Rayleigh integral), "
@@ -391,13 +477,13 @@ static double complex *amplitudes(const ms_elem *e, const ms_sol *s, double comp
     double complex F[2];
     pv->forces(e, s, F);
     const double complex *y = pv->y + (size_t)s->k * 4;
-    *q = pv->t->area * (y[2] * F[0] + y[3] * F[1]);
+    double complex u[2] = {0, y[2] * F[0] + y[3] * F[1]};
     double complex *a = ms_xcalloc((size_t)sf->nb + 1, sizeof *a);   /* the uniform source at rest */
-    for (int b = 0; b < sf->nb; b++) {
-        double complex v = 0;
-        for (int j = 0; j < sf->nl; j++) v += pv->coef[((size_t)s->k * sf->nl + j) * sf->nb + b] * F[j];
-        a[b] = I * s->omega * v;
-    }
+    for (int b = 0; b < sf->nb; b++)
+        for (int j = 0; j < sf->nl; j++) a[b] += pv->coef[((size_t)s->k * sf->nl + j) * sf->nb + b] * F[j];
+    el_zfea_mutual(e, s, u, a);   /* the body's radiators' pressure on it */
+    *q = pv->t->area * u[1];
+    for (int b = 0; b < sf->nb; b++) a[b] *= I * s->omega;
     return a;
 }
 
@@ -410,7 +496,9 @@ int el_zfea_field_probe(const ms_elem *e, const ms_sol *s, int q, double complex
     double complex F[2];
     pv->forces(e, s, F);
     const double complex *y = pv->y + (size_t)s->k * 4;
-    *out = pv->t->area * (y[2] * F[0] + y[3] * F[1]);
+    double complex u[2] = {0, y[2] * F[0] + y[3] * F[1]};
+    el_zfea_mutual(e, s, u, NULL);
+    *out = pv->t->area * u[1];
     return 0;
 }
 

@@ -32,6 +32,13 @@ typedef struct el_zfea_priv {
     const el_body *body;
     int j, s0;
     double complex *own;
+    /* the body's nm radiators (their sources mj, their elements mr) press on
+     * it: per unit flow of each, the basis vectors' displacements mx (nf nm
+     * nb) and the ports' velocities mu (nf nm 2) they add */
+    int nm, *mj;
+    const ms_elem **mr;
+    double complex *mx, *mu;
+    int oneport;                 /* a YZFEA2 with oneport=1 */
 } el_zfea_priv;
 
 /* The placement keys of both types (their ids from `id` on), and their help. */
@@ -44,9 +51,14 @@ typedef struct el_zfea_priv {
      "(default 0)", -1, 0, 0, .lo = 1e-4, .hi = 10},                                                                 \
     {"y", (id) + 3, MS_P_REAL, "m", "on an enclosure: its centre from the face's centre, along the face's v axis "    \
      "(default 0)", -1, 0, 0, .lo = 1e-4, .hi = 10}
-/* check's share: face=, x= and y= need enclosure=, which takes
- * airload=piston only. Errors. */
-int el_zfea_check_place(const ms_elem *e, int id, int airload_id, ms_diag *dg);
+/* check's share: face=, x= and y= need enclosure=. Errors. */
+int el_zfea_check_place(const ms_elem *e, int id, ms_diag *dg);
+/* The enclosure a YZFEA or YZFEA2 of the design sits on (its model index), or -1. */
+int el_zfea_body_model(const ms_delem *de);
+/* The velocities u (coil, surface; NULL: not wanted) and the basis vectors'
+ * displacements x (NULL: not wanted) the pressure of the body's radiators
+ * adds to the diaphragm's at the solved point (added in). */
+void el_zfea_mutual(const ms_elem *e, const ms_sol *s, double complex u[2], double complex *x);
 /* Where the diaphragm sits (body.h's el_place; a = 0 until the body sets
  * it from the area): 0, or -1 on no enclosure. */
 int el_zfea_place(const ms_elem *e, el_place *out);
