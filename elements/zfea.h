@@ -14,7 +14,8 @@ int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *dg);
 /* the parameter's help, for both types' tables */
 #define EL_ZFEA_AIRLOAD_HELP "the air in front of the surface: piston (default: the circuit's loads on the surface " \
     "port, acting on its mean velocity; on an enclosure, the enclosure's self term of the piston of its area, in the " \
-    "element) or rayleigh (the half space's modal radiation matrix of the FEA's basis, in the element; a baffle's only)"
+    "element) or rayleigh (the modal radiation matrix of the FEA's basis, in the element: the half space's in a baffle, " \
+    "the enclosure's BEM on one)"
 void el_zfea_destroy(ms_elem *e);
 static inline el_fea_ports *el_zfea_table(const ms_elem *e) { return ((const el_zfea_priv *)e->priv)->t; }
 /* plan: the solve of the element's model= card (parameter 0 of both types) ahead. */
