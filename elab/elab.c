@@ -1036,17 +1036,9 @@ static void add_couplings(elab *x)
             }
             rad[n++] = i;
         }
-        int first = -1;
-        for (int i = 0; i < ne; i++) {   /* a diaphragm on it and its radiators */
+        for (int i = 0; i < ne && n; i++) {   /* a diaphragm on it and its radiators */
             const ms_delem *dia = ms_design_elem(dsn, i);
             if (el_zfea_body_model(dia) != m) continue;
-            if (first < 0) first = i;
-            else ms_warning(x->dg, &dia->e.loc, "%s '%s' and %s '%s' on enclosure '%s': the mutual terms of two "
-                            "diaphragms are not in the circuit (each has its own air load and the body's radiators' "
-                            "pressure on it; their fields interfere in every output)", dia->e.type->prefix,
-                            dia->e.name, ms_design_elem(dsn, first)->e.type->prefix,
-                            ms_design_elem(dsn, first)->e.name, mc->name);
-            if (!n) continue;
             const char *name = ms_sprintf(dsn->arena, "coupling(%s,%s)", mc->name, dia->e.name);
             ms_delem *de = ms_design_add_elem(dsn, &el_feacouple, name, mc->loc, NULL);
             if (!de) continue;

@@ -361,6 +361,12 @@ static int body_derive(ms_elem *e, const ms_prep *pp, int model_id, const char *
         if (i != j && el_body_shape0(b, i) < 0 && el_body_elem(b, i) >= 0) {
             pv->mj[pv->nm] = i;
             pv->mr[pv->nm++] = &pp->v->el[el_body_elem(b, i)];
+        } else if (i < j && el_body_shape0(b, i) >= 0) {   /* once a pair, at the later one */
+            const ms_elem *o = &pp->v->el[el_body_elem(b, i)];
+            ms_warning(pp->d, &e->loc, "%s '%s' and %s '%s' on enclosure '%s': the mutual terms of two diaphragms "
+                       "are not in the circuit (each has its own air load and the body's radiators' pressure on it; "
+                       "their fields interfere in every output)", e->type->prefix, e->name, o->type->prefix, o->name,
+                       encl);
         }
     int nm = pv->nm, nfk = nf ? nf : 1;
     pv->own = ms_xcalloc((size_t)nfk * (4 + (size_t)nl * nb), sizeof *pv->own);
