@@ -17,6 +17,7 @@ struct fld_tri2d {
     int nt, capt;
     tri *t;
     double eps;             /* orientation tolerance: 1e-12 of the squared extent */
+    double tol;             /* length tolerance: 1e-12 of the extent */
 };
 
 static double orient(const double *a, const double *b, const double *c)
@@ -81,6 +82,25 @@ static int in_tri(const double *a, const double *b, const double *c, const doubl
 
 static int same(const double *a, const double *b) { return a[0] == b[0] && a[1] == b[1]; }
 
+/* q within tol (a length) of the triangle a, b, c (counter-clockwise): each
+ * edge's line at most tol away on its outer side, and q inside the box of the
+ * corners grown by tol, so that a flat triangle does not reach along its lines */
+static int near_tri(const double *a, const double *b, const double *c, const double *q, double tol)
+{
+    const double *v[3] = {a, b, c};
+    for (int k = 0; k < 3; k++) {
+        const double *p = v[k], *r = v[(k + 1) % 3];
+        if (orient(p, r, q) < -tol * hypot(r[0] - p[0], r[1] - p[1])) return 0;
+    }
+    for (int d = 0; d < 2; d++) {
+        double lo = fmin(a[d], fmin(b[d], c[d])), hi = fmax(a[d], fmax(b[d], c[d]));
+        if (q[d] < lo - tol || q[d] > hi + tol) return 0;
+    }
+    return 1;
+}
+
+static int splice(int **poly, int *n, int ipick, const int *h, int nh, int im);
+
 /* Merge hole h (clockwise) into the polygon poly (counter-clockwise), by a
  * bridge from the hole's rightmost vertex to a visible polygon vertex. */
 static int bridge(const fld_tri2d *t, int **poly, int *n, const int *h, int nh)
@@ -105,7 +125,12 @@ static int bridge(const fld_tri2d *t, int **poly, int *n, const int *h, int nh)
     if (ebest < 0) return -1;
     const double I2[2] = {best, M[1]};
     int ia = ebest, ib = (ebest + 1) % *n;
-    int ip = P(t, (*poly)[ia])[0] > P(t, (*poly)[ib])[0] ? ia : ib;
+    const double *Pa = P(t, (*poly)[ia]), *Pb = P(t, (*poly)[ib]);
+    /* the ray meets the edge at its end (a vertex on the ray, or within rounding
+     * of it, as when M lies on a grid line): that vertex is seen from M */
+    if (hypot(Pa[0] - best, Pa[1] - M[1]) <= t->tol) return splice(poly, n, ia, h, nh, im);
+    if (hypot(Pb[0] - best, Pb[1] - M[1]) <= t->tol) return splice(poly, n, ib, h, nh, im);
+    int ip = Pa[0] > Pb[0] ? ia : ib;
     /* a reflex vertex inside the triangle M, I, P would hide P: take the one seen at the smallest angle */
     const double *Pp = P(t, (*poly)[ip]);
     double bestang = INFINITY, bestd = INFINITY;
@@ -116,12 +141,17 @@ static int bridge(const fld_tri2d *t, int **poly, int *n, const int *h, int nh)
         if (i == ip) continue;
         const double *q = P(t, (*poly)[i]), *qp = P(t, (*poly)[(i + *n - 1) % *n]), *qn = P(t, (*poly)[(i + 1) % *n]);
         if (orient(qp, q, qn) > 0) continue;    /* convex: cannot hide */
-        if (!in_tri(A, B, C, q, t->eps)) continue;
+        if (!near_tri(A, B, C, q, t->tol)) continue;
         if (same(q, M)) continue;
         double dx = q[0] - M[0], dy = q[1] - M[1], ang = fabs(atan2(dy, dx)), d = hypot(dx, dy);
         if (ang < bestang - 1e-12 || (ang < bestang + 1e-12 && d < bestd)) { bestang = ang; bestd = d; ipick = i; }
     }
-    /* poly[0..ipick], hole from im around to im, then the bridge back to poly[ipick] */
+    return splice(poly, n, ipick, h, nh, im);
+}
+
+/* poly[0..ipick], hole h from im around to im, then the bridge back to poly[ipick] */
+static int splice(int **poly, int *n, int ipick, const int *h, int nh, int im)
+{
     int nn = *n + nh + 2;
     int *q = ms_xmalloc(sizeof(int) * (size_t)nn), k = 0;
     for (int i = 0; i <= ipick; i++) q[k++] = (*poly)[i];
@@ -270,6 +300,7 @@ fld_tri2d *fld_tri2d_new(const double *xy, int np, const int *const *loop, const
     }
     double ext = fmax(hi[0] - lo[0], hi[1] - lo[1]);
     t->eps = 1e-12 * ext * ext;
+    t->tol = 1e-12 * ext;
     int n = len[0];
     int *poly = ms_xmalloc(sizeof(int) * (size_t)n);
     memcpy(poly, loop[0], sizeof(int) * (size_t)n);
