@@ -490,6 +490,48 @@ static void test_mesh(void)
     CHECK("mesh.box.areas", worst_area < 1e-12, "volume or area off by %g", worst_area);
     CHECK("mesh.box.size", worst_ratio < 1.25, "largest facet %.3g of the target size", worst_ratio);
 
+    /* one patch placed all over boxes of many sizes, at the element sizes of the
+     * BEM's frequency ladder (a quarter of the smallest side, down by 2^(1/8)):
+     * centred (its rim on the grid lines of a face with an even number of cells),
+     * on an axis, near a corner, anywhere; on the front and on a side */
+    {
+        int cases = 0, bad = 0;
+        double worst_total = 0, worst_patch = 0;
+        char first[512] = "";
+        const double ws[] = {0.1, 0.14, 0.2, 0.24, 0.25, 0.3, 0.37}, ar[] = {1, 1.37};
+        const double fa[] = {0.03, 0.0975, 0.3}, fx[] = {0, 0.5, -0.97, 0.31}, fy[] = {0, 0, 0.97, -0.73};
+        for (int iw = 0; iw < 7; iw++)
+            for (int ia = 0; ia < 2; ia++) {
+                double bw = ws[iw], bh = ws[iw] * ar[ia], bd = ws[iw] / 2, h0 = fmin(bw, fmin(bh, bd)) / 4;
+                for (int L = 0; L < 6; L++) {
+                    double h = h0 * pow(2, -L / 8.0);
+                    for (int ir = 0; ir < 3; ir++)
+                        for (int io = 0; io < 4; io++)
+                            for (int side = 0; side < 2; side++) {
+                                double su = side ? bd : bw, a = fa[ir] * fmin(su, bh);
+                                fld_patch q = {side ? FLD_RIGHT : FLD_FRONT, fx[io] * (su / 2 - 1.01 * a),
+                                               fy[io] * (bh / 2 - 1.01 * a), a};
+                                cases++;
+                                if (fld_mesh_box(&m, bw, bh, bd, &q, 1, h, err, sizeof err) ||
+                                    fld_mesh_check_closed(&m, err, sizeof err)) {
+                                    if (!bad++)
+                                        snprintf(first, sizeof first, "box %g x %g x %g, h %g, radius %g at %g, %g: %s", bw, bh,
+                                                 bd, h, a, q.x, q.y, err);
+                                    continue;
+                                }
+                                double S = 2 * (bw * bh + bw * bd + bh * bd);
+                                worst_total = worse(worst_total, fabs((fld_mesh_group_area(&m, 0) + fld_mesh_group_area(&m, 1)) / S - 1));
+                                worst_total = worse(worst_total, fabs(fld_mesh_volume(&m) / (bw * bh * bd) - 1));
+                                worst_patch = worse(worst_patch, fabs(fld_mesh_group_area(&m, 1) / (M_PI * a * a) - 1));
+                                fld_mesh_free(&m);
+                            }
+                }
+            }
+        CHECK("mesh.box.sweep", bad == 0, "%d of %d placements failed, the first: %s", bad, cases, first);
+        CHECK("mesh.box.sweep.areas", worst_total < 1e-9 && worst_patch < 1e-12,
+              "surface or volume off by %g, a patch's area by %g", worst_total, worst_patch);
+    }
+
     /* cylinder: patches on both ends; the polygon keeps the circle's area, so the volume is pi r^2 l */
     fld_patch pc[2] = {{FLD_FRONT, 0.02, 0, 0.05}, {FLD_BACK, -0.01, 0.03, 0.03}};
     closed = 1;
