@@ -546,6 +546,33 @@ static void test_mesh(void)
         worst_area = worse(worst_area, fabs(fld_mesh_group_area(&m, 2) / (M_PI * 0.03 * 0.03) - 1));
         fld_mesh_free(&m);
     }
+    /* the same on the cylinder's ends: a patch centred, on an axis and anywhere, of several radii,
+     * on cylinders of several radii at six sizes of the ladder */
+    {
+        int cases = 0, bad = 0;
+        double worst = 0;
+        char first[512] = "";
+        for (int ir = 0; ir < 4; ir++)
+            for (int L = 0; L < 6; L++)
+                for (int ia = 0; ia < 3; ia++)
+                    for (int io = 0; io < 3; io++) {
+                        double r = 0.05 + 0.045 * ir, h = fmin(r, 0.2) / 4 * pow(2, -L / 8.0), a = r * (0.08 + 0.25 * ia);
+                        double room = r - 1.01 * a;
+                        fld_patch q = {io == 2 ? FLD_BACK : FLD_FRONT, (io == 0 ? 0 : io == 1 ? 0.5 : -0.3) * room,
+                                       (io == 2 ? 0.6 : 0) * room, a};
+                        cases++;
+                        if (fld_mesh_cylinder(&m, r, 0.2, &q, 1, h, err, sizeof err) || fld_mesh_check_closed(&m, err, sizeof err)) {
+                            if (!bad++)
+                                snprintf(first, sizeof first, "radius %g, h %g, patch %g at %g, %g: %s", r, h, a, q.x, q.y, err);
+                            continue;
+                        }
+                        worst = worse(worst, fabs(fld_mesh_volume(&m) / (M_PI * r * r * 0.2) - 1));
+                        worst = worse(worst, fabs(fld_mesh_group_area(&m, 1) / (M_PI * a * a) - 1));
+                        fld_mesh_free(&m);
+                    }
+        CHECK("mesh.cylinder.sweep", bad == 0, "%d of %d placements failed, the first: %s", bad, cases, first);
+        CHECK("mesh.cylinder.sweep.areas", worst < 1e-9, "volume or a patch's area off by %g", worst);
+    }
     CHECK("mesh.cylinder.closed", closed, "%s", err);
     CHECK("mesh.cylinder.areas", worst_area < 1e-12, "volume or area off by %g", worst_area);
 
