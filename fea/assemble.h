@@ -24,6 +24,7 @@ typedef struct fea_system {
     int nwarp;                 /* elements warped more than 5 % */
     cholmod_factor *Ls;        /* factor of K - sigma M, kept by fea_eigen for reuse */
     double sigma;
+    int lanczos;               /* modes by ARPACK's single-vector Lanczos, not the block solver (eigen=lanczos) */
     cholmod_common *cm;
 } fea_system;
 

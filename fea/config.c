@@ -28,9 +28,10 @@
 static const char *const geometries[] = {"microspeaker", "rectspeaker", "racetrack", "disc", "rect", NULL};
 static const char *const dampings[] = {"band", "structural", "hysteretic", "rayleigh", NULL};
 static const char *const methods[] = {"modal", "direct", NULL};
+static const char *const eigens[] = {"block", "lanczos", NULL};
 static const char *const supports[] = {"guided", "gap", "free", NULL};
 static const char *const ports[] = {"mean", "coil", NULL};
-enum { W_GEOMETRY, W_MESH, W_FIX, W_DRIVE, W_RADIATE, W_DAMPING, W_METHOD, W_PORT, W_SUPPORT };
+enum { W_GEOMETRY, W_MESH, W_FIX, W_DRIVE, W_RADIATE, W_DAMPING, W_METHOD, W_PORT, W_SUPPORT, W_EIGEN };
 static const ms_ptable keys[] = {
     NUMK("r", g.R, MS_PF_GT0, 0, "outer radius (microspeaker)", "m", 0.001, 0.5, 0),
     NUMK("t", mat[0].t, MS_PF_GT0, 0, "diaphragm thickness", "m", 1e-06, 0.005, 0),
@@ -87,6 +88,7 @@ static const ms_ptable keys[] = {
     WORDK("radiate", W_RADIATE, MS_P_WORD, NULL, "the radiating group"),
     WORDK("damping", W_DAMPING, MS_P_WORD, dampings, "damping law"),
     WORDK("method", W_METHOD, MS_P_WORD, methods, "harmonic solution"),
+    WORDK("eigen", W_EIGEN, MS_P_WORD, eigens, "modal: the eigensolver (block Lanczos, or ARPACK's Lanczos)"),
     WORDK("port", W_PORT, MS_P_WORD, ports, "the coil port's velocity"),
     WORDK("support", W_SUPPORT, MS_P_WORD, supports, "the coil's default constraints"),
     {NULL},
@@ -257,7 +259,8 @@ int fea_model_configure(fea_model *fm, const fea_card *cd, ms_diag *dg)
             } else if (w == W_METHOD) {
                 fm->method_given = 1;
                 fm->method = i ? FEA_DIRECT : FEA_MODAL;
-            } else if (w == W_SUPPORT) {
+            } else if (w == W_EIGEN) fm->eigen_lanczos = i;
+            else if (w == W_SUPPORT) {
                 static const int sup[] = {FEA_SUPPORT_GUIDED, FEA_SUPPORT_GAP, FEA_SUPPORT_FREE};
                 have_support = 1;
                 support_loc = kv->vloc;

@@ -91,6 +91,13 @@ extern void dseupd_(const a_int *rvec, const char *howmny, a_int *select, double
                     a_int *ipntr, double *workd, double *workl, const a_int *lworkl, a_int *info, size_t lhowmny,
                     size_t lbmat, size_t lwhich);
 
+void fea_mode_sign(double *ph, int n)
+{
+    int im = 0;
+    for (int k = 1; k < n; k++) if (fabs(ph[k]) > fabs(ph[im]) + 1e-12 * fabs(ph[im])) im = k;
+    if (ph[im] < 0) for (int k = 0; k < n; k++) ph[k] = -ph[k];
+}
+
 void fea_modes_free(fea_modes *m)
 {
     ms_free(m->lambda);
@@ -194,9 +201,7 @@ static int eigen_dense(fea_system *s, int nev, double sigma, fea_modes *out, cha
         out->lambda[i] = sigma + 1 / mu[k];
         double *ph = out->phi + (size_t)i * n, sc = 1 / sqrt(mu[k]);   /* phi^T M phi = mu phi^T B phi = mu */
         for (int q = 0; q < n; q++) ph[q] = A[(size_t)k * n + q] * sc;
-        int im = 0;   /* the sign convention of the iterative solver: largest component positive */
-        for (int q = 1; q < n; q++) if (fabs(ph[q]) > fabs(ph[im]) + 1e-12 * fabs(ph[im])) im = q;
-        if (ph[im] < 0) for (int q = 0; q < n; q++) ph[q] = -ph[q];
+        fea_mode_sign(ph, n);
     }
     ms_free(A);
     ms_free(mu);
@@ -215,6 +220,9 @@ int fea_eigen(fea_system *s, int nev, double sigma, fea_modes *out, char *err, s
     if (2 * nev + 20 > n / 2 && n <= 2500) return eigen_dense(s, nev, sigma, out, err, errlen);
     if (nev > n - 1) nev = n - 1;
     if (shift_factor(s, sigma, err, errlen)) return -1;
+    /* the block solver unless the model asks for ARPACK's; ARPACK's where
+     * the block solver has no room or does not converge in it */
+    if (!s->lanczos && !fea_eigen_block(s, nev, sigma, out)) return 0;
     cholmod_factor *L = s->Ls;
     int ncv = 2 * nev + 20;
     if (ncv > n) ncv = n;
@@ -272,10 +280,7 @@ int fea_eigen(fea_system *s, int nev, double sigma, fea_modes *out, char *err, s
                 out->lambda[i] = d[ord[i]];
                 double *ph = out->phi + (size_t)i * n;
                 memcpy(ph, z + (size_t)ord[i] * n, sizeof(double) * (size_t)n);
-                /* sign convention: largest component positive (deterministic output) */
-                int im = 0;
-                for (int k = 1; k < n; k++) if (fabs(ph[k]) > fabs(ph[im]) + 1e-12 * fabs(ph[im])) im = k;
-                if (ph[im] < 0) for (int k = 0; k < n; k++) ph[k] = -ph[k];
+                fea_mode_sign(ph, n);
             }
             ms_free(ord); ms_free(d); ms_free(z);
         }

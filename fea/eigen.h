@@ -20,6 +20,12 @@ int fea_eigen(fea_system *s, int nev, double sigma, fea_modes *out, char *err, s
  * (LAPACK) and keeps those it needs: a fraction of a second. */
 #define FEA_DENSE_ALL 600
 void fea_modes_free(fea_modes *m);
+/* The nev lowest modes by block Lanczos (fea/krylov.c) on the factor of
+ * K - sigma M in s->Ls: 0, or 1 when it has no room in the model or does
+ * not converge (out left empty), and fea_eigen then takes ARPACK's. */
+int fea_eigen_block(fea_system *s, int nev, double sigma, fea_modes *out);
+/* A mode's sign convention: its largest component positive (deterministic output). */
+void fea_mode_sign(double *ph, int n);
 /* The number of eigenvalues of K x = lambda M x below lambda (Sylvester's
  * inertia: the negative pivots of MUMPS's multifrontal LDL' of K - lambda M,
  * 1x1 and 2x2 pivots, INFOG(12)); -1 if the factorization warns (a pivot

@@ -19,20 +19,73 @@ double fea_damping_zeta(const fea_damping *d, double f)
     return d->nband ? d->zeta[d->nband - 1] : 0;
 }
 
-int fea_static(const fea_system *s, const double *b, double *x)
+/* K x = b by iterative refinement on the factor of K - sigma M the modes
+ * were found with: x += (K - sigma M)^-1 (b - K x). Each step shrinks the
+ * error by sigma/(lambda_1 - sigma), about 1e-6 for a held structure and
+ * sigma = -(2 pi 1 Hz)^2, until the residual's rounding (K's condition)
+ * stops it, near 1e-10 relative on a thin shell: a few solves in place of
+ * a factorization of K. A free structure (lambda_1 = 0) does not converge:
+ * 1 then, and K's own factor says whether it is singular. */
+static int refined_static(const fea_system *s, const double *b, double *x)
 {
     cholmod_common *cm = s->cm;
+    size_t n = (size_t)s->n;
+    double one[2] = {1, 0}, mone[2] = {-1, 0}, dlast = INFINITY;
+    cholmod_dense *R = cholmod_allocate_dense(n, 1, n, CHOLMOD_REAL, cm);
+    if (!R) return 1;
+    memcpy(R->x, b, sizeof(double) * n);
+    memset(x, 0, sizeof(double) * n);
+    cholmod_dense xv = *R;   /* x as a dense view, for the product K x */
+    xv.x = x;
+    int st = 1;
+    for (int it = 0; it < 12; it++) {
+        cholmod_dense *X = cholmod_solve(CHOLMOD_A, s->Ls, R, cm);
+        if (!X) break;
+        const double *dx = X->x;
+        double d = 0, xmax = 0;
+        for (size_t i = 0; i < n; i++) {
+            x[i] += dx[i];
+            if (fabs(dx[i]) > d) d = fabs(dx[i]);
+            if (fabs(x[i]) > xmax) xmax = fabs(x[i]);
+        }
+        cholmod_free_dense(&X, cm);
+        /* done: the step is at rounding, or has stopped shrinking near it; not held: stopped above it */
+        int stalled = it > 1 && !(d < 0.1 * dlast);
+        if (d <= 1e-15 * xmax || (stalled && d <= 1e-8 * xmax)) { st = 0; break; }
+        if (stalled) break;
+        dlast = d;
+        memcpy(R->x, b, sizeof(double) * n);   /* R = b - K x */
+        cholmod_sdmult(s->K, 0, mone, one, &xv, R, cm);
+    }
+    cholmod_free_dense(&R, cm);
+    return st;
+}
+
+int fea_static_loads(const fea_system *s, int nl, const double *const *b, double *const *x)
+{
+    cholmod_common *cm = s->cm;
+    int j = 0;
+    if (s->Ls && s->n > 0)
+        while (j < nl && !refined_static(s, b[j], x[j])) j++;
+    if (j == nl) return 0;
     cholmod_factor *L = cholmod_analyze(s->K, cm);
     cholmod_factorize(s->K, L, cm);
     if (cm->status != CHOLMOD_OK || L->minor < (size_t)s->n) { cholmod_free_factor(&L, cm); return -1; }
     cholmod_dense *B = cholmod_allocate_dense((size_t)s->n, 1, (size_t)s->n, CHOLMOD_REAL, cm);
-    memcpy(B->x, b, sizeof(double) * (size_t)s->n);
-    cholmod_dense *X = cholmod_solve(CHOLMOD_A, L, B, cm);
-    memcpy(x, X->x, sizeof(double) * (size_t)s->n);
-    cholmod_free_dense(&X, cm);
+    for (; j < nl; j++) {   /* one load at a time: each x as from a factor of its own */
+        memcpy(B->x, b[j], sizeof(double) * (size_t)s->n);
+        cholmod_dense *X = cholmod_solve(CHOLMOD_A, L, B, cm);
+        memcpy(x[j], X->x, sizeof(double) * (size_t)s->n);
+        cholmod_free_dense(&X, cm);
+    }
     cholmod_free_dense(&B, cm);
     cholmod_free_factor(&L, cm);
     return 0;
+}
+
+int fea_static(const fea_system *s, const double *b, double *x)
+{
+    return fea_static_loads(s, 1, &b, &x);
 }
 
 /* (K - sigma M)^-1 b with the factor the modes were found with: for the

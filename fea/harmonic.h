@@ -81,5 +81,8 @@ int fea_response_basis(const fea_system *s, const fea_modes *md, const fea_dampi
                        size_t errlen);
 /* x = K^-1 b (static), for tests and the residual; 0 or -1. */
 int fea_static(const fea_system *s, const double *b, double *x);
+/* x[j] = K^-1 b[j] for nl loads: by refinement on s->Ls where the modes
+ * left it (to about 1e-10 relative), else on one factorization of K; 0 or -1. */
+int fea_static_loads(const fea_system *s, int nl, const double *const *b, double *const *x);
 
 #endif

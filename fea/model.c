@@ -221,6 +221,7 @@ int fea_model_build(fea_model *fm, ms_diag *dg, const ms_loc *loc)
                  r == -2 ? "inverted or not convex" : "degenerate (zero area or collinear nodes)");
         return -1;
     }
+    fm->sys.lanczos = fm->eigen_lanczos;
     if (fm->asym != 0) fea_drive_vector(&fm->mesh, drive, fm->force, fm->asym, fm->asym_angle * M_PI / 180, &fm->sys);
     warn_warped(fm, fm->sys.nwarp, dg, loc);
     fm->built = 1;

@@ -52,6 +52,7 @@ typedef struct fea_model {
     fea_damping damp;
     int method, nmodes;
     int method_given;           /* the card chose it */
+    int eigen_lanczos;          /* eigen=lanczos: ARPACK's single-vector Lanczos, not the block solver */
     double modes_factor;        /* modal: modes up to this times the top frequency */
     double ftop;                /* modal: the top frequency the basis is for, unless the sweep goes higher */
     int port_coil;              /* the one-port at the coil's velocity (1/Y_cc) instead of u_mean (1/Y_rc) */

@@ -11,16 +11,17 @@ void fea_coil_weights(const fea_system *s, double *wc)
 
 void fea_static_ports(const fea_system *s, const double *const *L, double X0[4])
 {
-    double *x = ms_xmalloc(sizeof(double) * (size_t)(s->n ? s->n : 1));
-    for (int j = 0; j < 2; j++) {
-        int bad = fea_static(s, L[j], x);
+    size_t n = (size_t)(s->n ? s->n : 1);
+    double *x[2] = {ms_xmalloc(sizeof(double) * n), ms_xmalloc(sizeof(double) * n)};
+    int bad = fea_static_loads(s, 2, L, x);
+    for (int j = 0; j < 2; j++)
         for (int i = 0; i < 2; i++) {
             double v = 0;
-            for (int k = 0; k < s->n && !bad; k++) v += L[i][k] * x[k];
+            for (int k = 0; k < s->n && !bad; k++) v += L[i][k] * x[j][k];
             X0[2 * i + j] = bad ? NAN : v;
         }
-    }
-    ms_free(x);
+    ms_free(x[0]);
+    ms_free(x[1]);
 }
 
 double *fea_mass_z(const fea_system *s)
