@@ -24,6 +24,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#include <sys/mman.h>
 
 extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,
                    const double *a, const int *lda, const double *b, const int *ldb, const double *beta, double *c,
@@ -44,9 +45,24 @@ typedef struct kry {
     const cholmod_sparse *M;
     cholmod_factor *L;
     cholmod_common *cm;
-    double *V, *MV;           /* n x kmax: the M-orthonormal basis and M times it */
+    double *V, *MV;           /* n x (kmax + b): the M-orthonormal basis and M times it, and the next block */
     double *H;                /* kmax x kmax, column-major: V^T M OP V */
+    cholmod_dense *X, *Yw, *Ew;   /* the solve's result and workspace, kept from one block to the next */
 } kry;
+
+/* The basis's storage, in huge pages where the kernel gives them on asking
+ * (transparent huge pages in madvise mode): the basis is written once, a
+ * column at a time, and a fault per 4 KiB page cost more than the copies. */
+static double *basis_alloc(size_t count)
+{
+    size_t bytes = sizeof(double) * count, huge = (size_t)2 << 20;
+    double *p = ms_xmalloc(bytes);
+#ifdef MADV_HUGEPAGE
+    uintptr_t a = ((uintptr_t)p + huge - 1) & ~(uintptr_t)(huge - 1), e = ((uintptr_t)p + bytes) & ~(uintptr_t)(huge - 1);
+    if (e > a) madvise((void *)a, e - a, MADV_HUGEPAGE);   /* advice only: without it, plain pages */
+#endif
+    return p;
+}
 
 static cholmod_dense dense_view(double *x, int n, int ncol)
 {
@@ -74,10 +90,8 @@ static void mass_times(kry *k, double *X, double *Y, int b)
 static int shifted_solve(kry *k, double *B, double *W, int b)
 {
     cholmod_dense rhs = dense_view(B, k->n, b);
-    cholmod_dense *X = cholmod_solve(CHOLMOD_A, k->L, &rhs, k->cm);
-    if (!X) return -1;
-    memcpy(W, X->x, sizeof(double) * (size_t)k->n * (size_t)b);
-    cholmod_free_dense(&X, k->cm);
+    if (!cholmod_solve2(CHOLMOD_A, k->L, &rhs, NULL, &k->X, NULL, &k->Yw, &k->Ew, k->cm)) return -1;
+    memcpy(W, k->X->x, sizeof(double) * (size_t)k->n * (size_t)b);
     return 0;
 }
 
@@ -193,23 +207,25 @@ int fea_eigen_block(fea_system *s, int nev, double sigma, fea_modes *out)
     int kmax = (4 * nev + 80 + b - 1) / b * b;
     if (nev < 1 || kmax > n / 2 || 2.0 * sizeof(double) * n * kmax > KRYLOV_MEM) return 1;
     kry k = {.n = n, .b = b, .kmax = kmax, .M = s->M, .L = s->Ls, .cm = s->cm};
-    k.V = ms_xmalloc(sizeof(double) * (size_t)n * (size_t)kmax);
-    k.MV = ms_xmalloc(sizeof(double) * (size_t)n * (size_t)kmax);
+    k.V = basis_alloc((size_t)n * (size_t)(kmax + b));
+    k.MV = basis_alloc((size_t)n * (size_t)(kmax + b));
     k.H = ms_xcalloc((size_t)kmax * (size_t)kmax, sizeof(double));
-    double *W = ms_xmalloc(sizeof(double) * (size_t)n * (size_t)b), *MW = ms_xmalloc(sizeof(double) * (size_t)n * (size_t)b);
     double *C = ms_xmalloc(sizeof(double) * (size_t)kmax * (size_t)b), *R = ms_xmalloc(sizeof(double) * (size_t)b * b);
     double *G = ms_xmalloc(sizeof(double) * ((size_t)b * b + (size_t)kmax * b + (size_t)b));
     double *Y = ms_xmalloc(sizeof(double) * (size_t)kmax * (size_t)kmax), *th = ms_xmalloc(sizeof(double) * (size_t)kmax);
     int rc = 1, m = 0;
+    /* each block is made in the columns after the basis's m (W, with MW = M W
+     * beside it in MV), and joins the basis where it is */
+    double *W = k.V, *MW = k.MV;
     /* the first block: OP of the start vectors, which leaves out the massless directions */
     start_block(W, n, b);
     mass_times(&k, W, MW, b);
     if (shifted_solve(&k, MW, W, b) || orthonormalize(&k, 0, W, MW, C, R, G)) goto done;
     int check = 2 * nev + 20;   /* the first Ritz test where ARPACK's space would be full */
     for (;;) {
-        memcpy(k.V + (size_t)m * n, W, sizeof(double) * (size_t)n * (size_t)b);
-        memcpy(k.MV + (size_t)m * n, MW, sizeof(double) * (size_t)n * (size_t)b);
         m += b;
+        W = k.V + (size_t)m * n;
+        MW = k.MV + (size_t)m * n;
         /* the next block: OP of the newest one, against the whole basis */
         if (shifted_solve(&k, k.MV + (size_t)(m - b) * n, W, b) || orthonormalize(&k, m, W, MW, C, R, G)) goto done;
         for (int j = 0; j < b; j++) {
@@ -253,6 +269,7 @@ int fea_eigen_block(fea_system *s, int nev, double sigma, fea_modes *out)
     rc = 0;
 done:
     ms_free(k.V); ms_free(k.MV); ms_free(k.H);
-    ms_free(W); ms_free(MW); ms_free(C); ms_free(R); ms_free(G); ms_free(Y); ms_free(th);
+    cholmod_free_dense(&k.X, s->cm); cholmod_free_dense(&k.Yw, s->cm); cholmod_free_dense(&k.Ew, s->cm);
+    ms_free(C); ms_free(R); ms_free(G); ms_free(Y); ms_free(th);
     return rc;
 }

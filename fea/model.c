@@ -249,10 +249,11 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *dg, const ms_loc
         fm->modes_fmax = fmax;
         return 0;
     }
+    int below = -1;
     if (fmax > 0) {
         /* exactly the modes below fmax, counted by the inertia of K - (2 pi fmax)^2 M, and two past it; the
          * extrapolation below only where the count fails (fmax on an eigenvalue, to rounding) */
-        int below = fea_count_below(&fm->sys, pow(2 * M_PI * fmax, 2));
+        below = fea_count_below(&fm->sys, pow(2 * M_PI * fmax, 2));
         if (below == -2) {
             ms_error(dg, loc, "model '%s': counting its modes below %.6g Hz (the inertia of MUMPS's LDL' of "
                      "K - w^2 M) failed", fm->card.name, fmax);
@@ -265,6 +266,18 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *dg, const ms_loc
         if (fea_eigen(&fm->sys, n, sigma, &fm->modes, err, sizeof err)) {
             ms_error(dg, loc, "model '%s': %s", fm->card.name, err);
             return -1;
+        }
+        if (fmax > 0 && below >= 0 && !fm->sys.lanczos) {
+            /* the block solver's modes below fmax are the count's, or ARPACK's are taken */
+            int k = 0;
+            while (k < fm->modes.n && fm->modes.lambda[k] < pow(2 * M_PI * fmax, 2)) k++;
+            if (k != below) {
+                fea_modes_free(&fm->modes);
+                fm->sys.lanczos = 1;
+                int r = fea_eigen(&fm->sys, n, sigma, &fm->modes, err, sizeof err);
+                fm->sys.lanczos = fm->eigen_lanczos;
+                if (r) { ms_error(dg, loc, "model '%s': %s", fm->card.name, err); return -1; }
+            }
         }
         double top = fm->modes.n ? sqrt(fabs(fm->modes.lambda[fm->modes.n - 1])) / (2 * M_PI) : 0;
         if (fmax <= 0 || top >= fmax || n >= fm->sys.n - 1) break;
