@@ -208,7 +208,7 @@ static int eigen_dense(fea_system *s, int nev, double sigma, fea_modes *out, cha
     return 0;
 }
 
-int fea_eigen(fea_system *s, int nev, double sigma, fea_modes *out, char *err, size_t errlen)
+static int eigen_run(fea_system *s, int nev, double sigma, fea_modes *out, char *err, size_t errlen)
 {
     cholmod_common *cm = s->cm;
     int n = s->n;
@@ -288,4 +288,11 @@ int fea_eigen(fea_system *s, int nev, double sigma, fea_modes *out, char *err, s
     }
     ms_free(resid); ms_free(v); ms_free(workd); ms_free(workl); ms_free(tmp);
     return rc;
+}
+
+int fea_eigen(fea_system *s, int nev, double sigma, fea_modes *out, char *err, size_t errlen)
+{
+    int r = eigen_run(s, nev, sigma, out, err, errlen);
+    s->lambda_min = !r && out->n ? out->lambda[0] : 0;
+    return r;
 }

@@ -21,11 +21,13 @@ double fea_damping_zeta(const fea_damping *d, double f)
 
 /* K x = b by iterative refinement on the factor of K - sigma M the modes
  * were found with: x += (K - sigma M)^-1 (b - K x). Each step shrinks the
- * error by sigma/(lambda_1 - sigma), about 1e-6 for a held structure and
+ * error by |sigma|/(lambda_1 - sigma), about 1e-6 for the microspeaker and
  * sigma = -(2 pi 1 Hz)^2, until the residual's rounding (K's condition)
  * stops it, near 1e-10 relative on a thin shell: a few solves in place of
- * a factorization of K. A free structure (lambda_1 = 0) does not converge:
- * 1 then, and K's own factor says whether it is singular. */
+ * a factorization of K. Only where the lowest mode is well clear of sigma
+ * (at least 1000 |sigma|, 32 Hz): a structure with rigid-body modes keeps
+ * K's own factor, which says that it is singular. 0, or 1 when it does
+ * not converge. */
 static int refined_static(const fea_system *s, const double *b, double *x)
 {
     cholmod_common *cm = s->cm;
@@ -65,7 +67,7 @@ int fea_static_loads(const fea_system *s, int nl, const double *const *b, double
 {
     cholmod_common *cm = s->cm;
     int j = 0;
-    if (s->Ls && s->n > 0)
+    if (s->Ls && s->n > 0 && s->lambda_min >= 1000 * fabs(s->sigma))
         while (j < nl && !refined_static(s, b[j], x[j])) j++;
     if (j == nl) return 0;
     cholmod_factor *L = cholmod_analyze(s->K, cm);
