@@ -252,6 +252,12 @@ int fea_eigen_block(fea_system *s, int nev, double sigma, fea_modes *out)
         if (m + b > kmax) goto done;   /* not converged in the room given: the caller's fallback */
         check = m + 2 * b;
     }
+    /* the small eigenproblem rounds at eps theta_max: where the accepted
+     * theta span more than 1e5 (rigid-body modes beside elastic ones, or a
+     * low first mode under a high top: (lambda_nev - sigma) > 1e5
+     * (lambda_1 - sigma)), the highest modes would be blurred beyond
+     * 1e-10, and their shapes mixed: ARPACK's then */
+    if (th[m - 1] > 1e5 * th[m - nev]) goto done;
     /* x = V y for the nev largest theta, lambda = sigma + 1/theta, ascending */
     out->n = nev;
     out->ndof = n;

@@ -6,7 +6,8 @@
 # the shipped microspeaker's Z(f) and SPL to 1e-7 (msspice diff). Three
 # kinds of structure: the microspeaker (clamped rim, coil held sideways:
 # degenerate pairs), a clamped disc, and a free rectangular plate (six
-# rigid-body modes near 0 Hz, which agree to 1e-6 of the first elastic one).
+# rigid-body modes near 0 Hz beside elastic ones: the block solver hands it
+# to ARPACK's, and the two agree to 1e-6 of the first elastic frequency).
 # A bad eigen= word is an error that names the choices.
 set -u
 MSSPICE=${MSSPICE:-build/msspice}
