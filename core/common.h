@@ -10,6 +10,7 @@
 typedef struct ms_stats {
     long variants;               /* variants solved */
     long points;                 /* frequency points solved */
+    long dense;                  /* points solved by the dense LU of a small system (core/dense.h) */
     long factor, refactor, repivot;  /* KLU full factorizations, refactorizations, re-pivoted points */
     long fea_solves;             /* FEA impedance sweeps computed (not from the cache) */
     long field_solves;           /* enclosures' sound fields computed (not from a store or the cache) */
@@ -30,6 +31,7 @@ typedef struct ms_common {
     int progress;                /* a progress line on standard error, when it is a terminal */
     int timing;                  /* fill the t_ figures of the statistics */
     int block;                   /* points per full factorization (0: MS_AC_BLOCK) */
+    int klu_only;                /* the AC solve by KLU whatever the size ($MSSPICE_KLU=1; core/dense.h) */
     char *cache_dir;             /* the FEA disk cache's directory (malloc'ed; NULL: no disk cache) */
     long max_expanded;           /* the most elements and subcircuit instances a deck may expand to
                                   * (0: MS_MAX_EXPANDED); read by the deck's elaboration */

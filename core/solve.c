@@ -4,6 +4,7 @@
 #include <string.h>
 #include "../util/xalloc.h"
 #include "common.h"
+#include "dense.h"
 #include "quantity.h"
 #ifdef _OPENMP
 #include <omp.h>
@@ -21,6 +22,9 @@ struct ms_ac_work {
     double complex *x, *r;
     double *den;
     int timing;
+    int dense;                   /* a small system: refactorizations dense (core/dense.h) */
+    int pt_dense;                /* the point's factors are the dense ones (not KLU's) */
+    ms_dense dn;
     ms_stats st_;                /* this work's share of the statistics */
 };
 
@@ -72,6 +76,8 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
     w->r = ms_xmalloc(n * sizeof *w->r);
     w->den = ms_xmalloc(n * sizeof *w->den);
     w->timing = cm->timing;
+    w->dense = t->n <= MS_DENSE_MAX && !cm->klu_only;
+    if (w->dense) ms_dense_init(&w->dn, t->n, t->pat.Ap, t->pat.Ai);
     w->st_.rcond_min = 1;
     return w;
 }
@@ -82,6 +88,7 @@ void ms_ac_work_free(ms_ac_work **w)
     ms_stamp_release(&(*w)->st);
     ms_stamp_release(&(*w)->dst);
     ms_stamp_release(&(*w)->tmp);
+    if ((*w)->dense) ms_dense_free(&(*w)->dn);
     ms_free((*w)->x); ms_free((*w)->r); ms_free((*w)->den); ms_free((*w)->dx); ms_free((*w)->scratch);
     ms_free(*w);
     *w = NULL;
@@ -92,6 +99,7 @@ void ms_ac_work_stats(const ms_ac_work *w, ms_common *cm)
     ms_stats *s = &cm->st;
     const ms_stats *a = &w->st_;
     s->points += a->points;
+    s->dense += a->dense;
     s->factor += a->factor;
     s->refactor += a->refactor;
     s->repivot += a->repivot;
@@ -193,6 +201,13 @@ static int solve(const ms_topo *t, klu_numeric *num, double complex *x, klu_comm
     return ok;
 }
 
+/* x = A^-1 x with the point's factors, dense or KLU's. */
+static int point_solve(const ms_topo *t, ms_ac_work *w, klu_numeric *num, double complex *x)
+{
+    if (w->pt_dense) { ms_dense_solve(&w->dn, x); return 1; }
+    return solve(t, num, x, &w->kc);
+}
+
 /* dx/domega at a solved point: A dx = db - dA x, the derivatives of the
  * elements' stamps (ac_dload) with the same factorization. -1 and the
  * element in *which if one gives none. */
@@ -209,7 +224,7 @@ static int derivative(const ms_topo *t, const ms_values *v, klu_numeric *num, do
     memcpy(w->dx, d->b, (size_t)t->n * sizeof *w->dx);
     for (int j = 0; j < t->n; j++)
         for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++) w->dx[p->Ai[q]] -= d->Ax[q] * w->x[j];
-    return solve(t, num, w->dx, &w->kc) ? 0 : -1;
+    return point_solve(t, w, num, w->dx) ? 0 : -1;
 }
 
 /* Point k loaded, factored and solved (into w->x) with the pivot order
@@ -226,7 +241,11 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
     double *Ax = (double *)w->st.Ax;
     int fresh = 0;
     for (int tries = 0; tries < 2; tries++) {
-        if (*num) {
+        w->pt_dense = 0;
+        if (*num && w->dense) {   /* a small system: the refactorization dense, in KLU's pivot order */
+            if (!ms_dense_factor(&w->dn, Ax)) sa->refactor++, sa->dense++, w->pt_dense = 1;
+            else klu_z_free_numeric(num, kc);
+        } else if (*num) {
             if (klu_z_refactor(p->Ap, p->Ai, Ax, t->sym, *num, kc)) sa->refactor++;
             else { ms_klu_check(kc); klu_z_free_numeric(num, kc); }
         }
@@ -235,10 +254,11 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
             sa->factor++;
             sa->repivot += tries;
             fresh = 1;
+            if (*num && w->dense) ms_dense_order(&w->dn, (*num)->Pnum, t->sym->Q);
         }
         if (!*num) return -1;
         memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
-        if (!solve(t, *num, w->x, kc)) return -1;
+        if (!point_solve(t, w, *num, w->x)) return -1;
         *berr = backward_error(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
         if (*berr <= RESID_TOL || fresh) break;
         klu_z_free_numeric(num, kc);   /* stale pivots: factor this point afresh */
@@ -281,13 +301,17 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
         if (st == 1) { r->flag[k] |= MS_PT_SINGULAR | MS_PT_DC; r->where[k] = row; continue; }
         if (st < 0) { r->flag[k] |= MS_PT_SINGULAR; continue; }
         if (w->timing) t1 = ms_now();
-        if (!klu_z_rcond(t->sym, num, kc)) kc->rcond = 0;
-        r->rcond[k] = kc->rcond;
+        double rc = w->dn.rcond;
+        if (!w->pt_dense) rc = klu_z_rcond(t->sym, num, kc) ? kc->rcond : 0;
+        r->rcond[k] = rc;
         r->berr[k] = berr;
         r->where[k] = row;
-        if (kc->rcond < RCOND_WARN) { r->flag[k] |= MS_PT_NEARSING; r->where[k] = weakest_pivot(t, num); }
+        if (rc < RCOND_WARN) {
+            r->flag[k] |= MS_PT_NEARSING;
+            r->where[k] = w->pt_dense ? w->dn.weakest : weakest_pivot(t, num);
+        }
         if (!(berr <= RESID_TOL)) r->flag[k] |= MS_PT_INACCURATE;
-        if (kc->rcond < sa->rcond_min) sa->rcond_min = kc->rcond;
+        if (rc < sa->rcond_min) sa->rcond_min = rc;
         if (berr > sa->berr_max) sa->berr_max = berr;
         const double complex *dx = NULL;
         if (v->d->ngd && !v->impulse) {   /* the impulse grid prints nothing */

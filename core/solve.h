@@ -2,7 +2,8 @@
  * The points are taken in segments of MS_AC_SEGMENT counted from the
  * sweep's first: a full KLU factorization at a segment's first point
  * chooses the pivot order, its other points refactor with it (a point
- * those pivots fail factors afresh for itself). The points are solved in
+ * those pivots fail factors afresh for itself; a small system refactors
+ * dense in those pivots, core/dense.h). The points are solved in
  * blocks, each on any thread in any order; a block that starts inside a
  * segment factors the segment's first point first, so a point's result
  * depends on neither the block size nor the thread count, nor on which

@@ -1,0 +1,217 @@
+#include "dense.h"
+#include <assert.h>
+#include <float.h>
+#include <math.h>
+#include <string.h>
+#include "../util/xalloc.h"
+
+void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai)
+{
+    size_t m = (size_t)(n > 0 ? n : 1);
+    assert(n <= MS_DENSE_MAX);
+    d->n = n;
+    d->nnz = Ap[n];
+    d->Ap = Ap;
+    d->Ai = Ai;
+    d->a = ms_xmalloc(2 * m * m * sizeof *d->a);
+    d->inv = ms_xmalloc(2 * m * sizeof *d->inv);
+    d->y = ms_xmalloc(2 * m * sizeof *d->y);
+    d->rs = ms_xmalloc(m * sizeof *d->rs);
+    d->u2 = ms_xmalloc(m * sizeof *d->u2);
+    d->rowof = ms_xmalloc(m * sizeof *d->rowof);
+    d->colof = ms_xmalloc(m * sizeof *d->colof);
+    d->top = ms_xmalloc(m * sizeof *d->top);
+    d->up = ms_xmalloc((m + 1) * sizeof *d->up);
+    d->upj = ms_xmalloc(m * m * sizeof *d->upj);
+    d->ext = ms_xmalloc(m * sizeof *d->ext);
+    d->pos = ms_xmalloc((size_t)(d->nnz > 0 ? d->nnz : 1) * sizeof *d->pos);
+    d->rcond = 0;
+    d->weakest = -1;
+    ms_dense_order(d, NULL, NULL);
+}
+
+void ms_dense_free(ms_dense *d)
+{
+    ms_free(d->a); ms_free(d->inv); ms_free(d->y); ms_free(d->rs); ms_free(d->u2);
+    ms_free(d->rowof); ms_free(d->colof); ms_free(d->top); ms_free(d->ext); ms_free(d->up); ms_free(d->upj); ms_free(d->pos);
+    memset(d, 0, sizeof *d);
+}
+
+void ms_dense_order(ms_dense *d, const int *P, const int *Q)
+{
+    int n = d->n, *top = d->top, *ext = d->ext;
+    /* the inverse permutations: in top and ext, filled just after */
+    int *rinv = ext, *cinv = top;
+    for (int i = 0; i < n; i++) {
+        d->rowof[i] = P ? P[i] : i;
+        d->colof[i] = Q ? Q[i] : i;
+    }
+    for (int i = 0; i < n; i++) { rinv[d->rowof[i]] = i; cinv[d->colof[i]] = i; }
+    for (int j = 0; j < n; j++)
+        for (int q = d->Ap[j]; q < d->Ap[j + 1]; q++) d->pos[q] = cinv[j] * n + rinv[d->Ai[q]];
+    for (int j = 0; j < n; j++) top[j] = ext[j] = j;   /* the diagonal at least */
+    for (int q = 0; q < d->nnz; q++) {
+        int jj = d->pos[q] / n, ii = d->pos[q] % n;
+        if (ii > ext[jj]) ext[jj] = ii;
+        if (ii < top[jj]) top[jj] = ii;
+    }
+    /* the fill: step k changes rows k+1 .. ext[k] of each later column
+     * whose rows reach k (no column's first row moves up) */
+    int nu = 0;
+    for (int k = 0; k < n; k++) {
+        d->up[k] = nu;
+        if (ext[k] == k) continue;   /* no multipliers */
+        for (int j = k + 1; j < n; j++)
+            if (top[j] <= k && ext[j] >= k) {
+                if (ext[j] < ext[k]) ext[j] = ext[k];
+                d->upj[nu++] = j;
+            }
+    }
+    d->up[n] = nu;
+}
+
+static int in_range(double sq) { return sq >= DBL_MIN && sq <= DBL_MAX; }
+
+/* 1 / (re + i im), sq = re^2 + im^2: conj / sq (one division on the
+ * factorization's critical path), by Smith's rule where sq leaves the
+ * range of doubles; p is not zero. */
+static void recip(double re, double im, double sq, double *out)
+{
+    if (in_range(sq)) {
+        double s = 1 / sq;
+        out[0] = re * s;
+        out[1] = -im * s;
+    } else if (fabs(re) >= fabs(im)) {
+        double r = im / re, den = re + im * r;
+        out[0] = 1 / den;
+        out[1] = -r / den;
+    } else {
+        double r = re / im, den = re * r + im;
+        out[0] = r / den;
+        out[1] = -1 / den;
+    }
+}
+
+/* The largest modulus of row i (columns top to ext), by hypot. */
+static double row_max(const ms_dense *d, int i)
+{
+    double m = 0;
+    for (int j = 0; j < d->n; j++)
+        if (d->top[j] <= i && i <= d->ext[j]) {
+            const double *e = d->a + 2 * ((size_t)j * (size_t)d->n + (size_t)i);
+            double h = hypot(e[0], e[1]);
+            if (h > m) m = h;
+        }
+    return m;
+}
+
+int ms_dense_factor(ms_dense *d, const double *Ax)
+{
+    int n = d->n;
+    double *a = d->a, *rm = d->rs;
+    const int *top = d->top, *ext = d->ext;
+    size_t ld = (size_t)n;
+    for (int j = 0; j < n; j++) {   /* the profile alone is read (a few entries a column: no memset call) */
+        double *c = a + 2 * (size_t)j * ld;
+        for (int i = 2 * top[j]; i <= 2 * ext[j] + 1; i++) c[i] = 0;
+    }
+    for (int q = 0; q < d->nnz; q++) {
+        double *e = a + 2 * (size_t)d->pos[q];
+        e[0] += Ax[2 * q];
+        e[1] += Ax[2 * q + 1];
+    }
+    /* each row's largest squared modulus: the scale of KLU's rows */
+    for (int i = 0; i < n; i++) rm[i] = 0;
+    for (int j = 0; j < n; j++) {
+        const double *c = a + 2 * (size_t)j * ld;
+        for (int i = top[j]; i <= ext[j]; i++) {
+            double sq = c[2 * i] * c[2 * i] + c[2 * i + 1] * c[2 * i + 1];
+            if (sq > rm[i]) rm[i] = sq;
+        }
+    }
+    /* a square out of the range of doubles: the moduli by hypot */
+    int rwide = 0, wide = 0;
+    for (int i = 0; i < n; i++) rwide |= !in_range(rm[i]);
+    if (rwide)
+        for (int i = 0; i < n; i++) rm[i] = row_max(d, i);
+    for (int k = 0; k < n; k++) {
+        double *ck = a + 2 * (size_t)k * ld;
+        double pr = ck[2 * k], pi = ck[2 * k + 1], sq = pr * pr + pi * pi;
+        if (!in_range(sq)) {
+            if ((pr == 0 && pi == 0) || !isfinite(pr) || !isfinite(pi)) return -1;
+            wide = 1;
+        }
+        d->u2[k] = sq;
+        int last = ext[k];
+        double *iv = d->inv + 2 * k;
+        recip(pr, pi, sq, iv);
+        if (last == k) continue;   /* no multipliers: nothing to update */
+        for (int i = k + 1; i <= last; i++) {
+            double re = ck[2 * i], im = ck[2 * i + 1];
+            ck[2 * i] = re * iv[0] - im * iv[1];
+            ck[2 * i + 1] = re * iv[1] + im * iv[0];
+        }
+        for (int q = d->up[k]; q < d->up[k + 1]; q++) {
+            double *cj = a + 2 * (size_t)d->upj[q] * ld, ur = cj[2 * k], ui = cj[2 * k + 1];
+            if (ur == 0 && ui == 0) continue;
+            for (int i = k + 1; i <= last; i++) {
+                double lr = ck[2 * i], li = ck[2 * i + 1];
+                cj[2 * i] -= lr * ur - li * ui;
+                cj[2 * i + 1] -= lr * ui + li * ur;
+            }
+        }
+    }
+    /* Without pivoting, scaling row k by r(k) scales U's row k by it and
+     * leaves the rest of the arithmetic alone: the scaled matrix's pivots
+     * are U(k,k) / (row k's largest modulus), whose ratio is KLU's rcond. */
+    double umin = INFINITY, umax = 0;
+    int kmin = 0;
+    for (int k = 0; k < n; k++) {
+        double s;
+        if (!wide && !rwide) s = d->u2[k] / rm[k];
+        else {
+            const double *e = a + 2 * ((size_t)k * ld + (size_t)k);
+            s = hypot(e[0], e[1]) / (rwide ? rm[k] : sqrt(rm[k]));
+        }
+        if (s < umin) umin = s, kmin = k;
+        if (s > umax) umax = s;
+    }
+    if (!(umax > 0) || !isfinite(umax)) return -1;   /* a zero row, or one not a number */
+    d->rcond = wide || rwide ? umin / umax : sqrt(umin / umax);
+    d->weakest = n ? d->colof[kmin] : -1;
+    return 0;
+}
+
+void ms_dense_solve(ms_dense *d, double complex *xc)
+{
+    int n = d->n;
+    const double *a = d->a;
+    double *x = (double *)xc, *y = d->y;
+    size_t ld = (size_t)n;
+    for (int i = 0; i < n; i++) {   /* the right-hand side in the pivot order */
+        int r = d->rowof[i];
+        y[2 * i] = x[2 * r];
+        y[2 * i + 1] = x[2 * r + 1];
+    }
+    for (int k = 0; k < n; k++) {
+        double yr = y[2 * k], yi = y[2 * k + 1];
+        if (yr == 0 && yi == 0) continue;
+        const double *ck = a + 2 * (size_t)k * ld;
+        for (int i = k + 1; i <= d->ext[k]; i++) {
+            y[2 * i] -= ck[2 * i] * yr - ck[2 * i + 1] * yi;
+            y[2 * i + 1] -= ck[2 * i] * yi + ck[2 * i + 1] * yr;
+        }
+    }
+    for (int k = n - 1; k >= 0; k--) {
+        const double *iv = d->inv + 2 * k, *ck = a + 2 * (size_t)k * ld;
+        double re = y[2 * k], im = y[2 * k + 1];
+        double yr = re * iv[0] - im * iv[1], yi = re * iv[1] + im * iv[0];
+        y[2 * k] = yr; y[2 * k + 1] = yi;
+        if (yr == 0 && yi == 0) continue;
+        for (int i = d->top[k]; i < k; i++) {
+            y[2 * i] -= ck[2 * i] * yr - ck[2 * i + 1] * yi;
+            y[2 * i + 1] -= ck[2 * i] * yi + ck[2 * i + 1] * yr;
+        }
+    }
+    for (int j = 0; j < n; j++) { x[2 * d->colof[j]] = y[2 * j]; x[2 * d->colof[j] + 1] = y[2 * j + 1]; }
+}

@@ -1,0 +1,45 @@
+/* Dense refactorization of a small complex system in a pivot order found
+ * before (KLU's, at a segment's first point): for the AC solve of circuits
+ * of a few tens of unknowns, where a sparse refactorization's per-call
+ * work (its scaling pass, its pattern walks, its separate condition
+ * estimate, its block bookkeeping) costs more than the arithmetic. The
+ * same solution as klu_z_refactor, up to rounding, and its pivot ratio
+ * (of the rows scaled by their largest modulus, KLU's default scaling):
+ * the matrix taken in the pivot order P A Q, no pivoting; each column's
+ * work kept to the rows that can be nonzero (its profile with the fill,
+ * found once per order). */
+#ifndef MS_DENSE_H
+#define MS_DENSE_H
+#include <complex.h>
+
+#define MS_DENSE_MAX 40          /* unknowns up to which the AC refactorizations are dense */
+
+typedef struct ms_dense {
+    int n, nnz;
+    double *a;                   /* n x n, column-major, (re, im) pairs: the factors */
+    double *inv;                 /* n: 1 / U(k,k), (re, im) pairs */
+    double *rs;                  /* n: the largest squared modulus in permuted row i */
+    double *u2;                  /* n: |U(k,k)|^2 */
+    double *y;                   /* n: the solve's work, (re, im) pairs */
+    int *pos;                    /* nnz: where entry q of the pattern goes in a */
+    int *rowof, *colof;          /* n: the original row of permuted row i, column of permuted column j */
+    int *top, *ext;              /* n: the first and the last row of column j that the factors can fill */
+    int *up, *upj;               /* the later columns that step k updates: upj[up[k] .. up[k+1]-1] */
+    const int *Ap, *Ai;
+    double rcond;                /* min |U(k,k)| / max |U(k,k)|: KLU's pivot ratio */
+    int weakest;                 /* the column (unknown) of the smallest |U(k,k)| */
+} ms_dense;
+
+/* For matrices of the n x n pattern Ap, Ai (compressed columns; kept). */
+void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai);
+void ms_dense_free(ms_dense *d);
+/* The pivot order: row P[i], column Q[j] of the matrix first (NULL: the identity). */
+void ms_dense_order(ms_dense *d, const int *P, const int *Q);
+/* Factors the matrix of the pattern's values Ax ((re, im) pairs,
+ * duplicates summed) in that order. 0, or -1 if a pivot or a row is zero
+ * (or not a number): the order does not serve this matrix. */
+int ms_dense_factor(ms_dense *d, const double *Ax);
+/* x = A^-1 x with the factors. */
+void ms_dense_solve(ms_dense *d, double complex *x);
+
+#endif
