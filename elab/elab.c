@@ -51,6 +51,14 @@ typedef struct elab {
     int wline_noted;             /* HSPICE's W line, said once */
     int list_noted;              /* tc=a,b with no blank, said once */
     int ltonly_noted;            /* LTspice's forms without AC effect that ngspice rejects, said once */
+    /* an element card's parameters while it is bound (one card at a time;
+     * the element takes copies): reused, so that a deck of many elements
+     * does not leave a set of them per element in the arena */
+    ms_pvalue *bpv;
+    unsigned char *bgiven;
+    ms_loc *bploc;
+    const char **bsval;
+    size_t bcap;
 } elab;
 
 /* A data file the deck names joins the design's digest (docs/scale.md). */
@@ -447,8 +455,18 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
     const char *lname = ms_strlower(x->t, nameit->text);
     const char *fullname = in->prefix[0] ? ms_sprintf(x->t, "%s%s", in->prefix, lname) : lname;
     size_t npa = (size_t)(ms_type_nparams(t) ? ms_type_nparams(t) : 1);
-    binding b = {t, fullname, ms_alloc(A, npa * sizeof(ms_pvalue)), ms_alloc(A, npa), ms_alloc(A, npa * sizeof(ms_loc)),
-                 ms_alloc(A, npa * sizeof(char *))};
+    if (npa > x->bcap) {
+        x->bcap = 2 * npa;
+        x->bpv = ms_alloc(x->t, x->bcap * sizeof *x->bpv);
+        x->bgiven = ms_alloc(x->t, x->bcap);
+        x->bploc = ms_alloc(x->t, x->bcap * sizeof *x->bploc);
+        x->bsval = ms_alloc(x->t, x->bcap * sizeof *x->bsval);
+    }
+    memset(x->bpv, 0, npa * sizeof *x->bpv);
+    memset(x->bgiven, 0, npa);
+    memset(x->bploc, 0, npa * sizeof *x->bploc);
+    memset(x->bsval, 0, npa * sizeof *x->bsval);
+    binding b = {t, fullname, x->bpv, x->bgiven, x->bploc, x->bsval};
     int *node = ms_alloc(A, (size_t)(t->nterm ? t->nterm : 1) * sizeof(int));
     /* SPICE2 and SPICE3 separate fields by commas and parentheses too:
      * "E1 4 0 3,5 1e5", "va1 (a1 0) ac 1" */
