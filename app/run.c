@@ -204,9 +204,9 @@ static ms_status doe_report(runctx *x, const char *path)
 static void print_stats(const ms_common *cm)
 {
     const ms_stats *s = &cm->st;
-    fprintf(stderr, "msspice: %ld variants, %ld points, %ld factorizations, %ld refactorizations, %ld re-pivoted, "
+    fprintf(stderr, "msspice: %ld variants, %ld points, %ld factorizations, %ld refactorizations (%ld dense), %ld re-pivoted, "
             "%ld FEA solves; %ld enclosure solves; worst rcond %.3g, worst backward error %.3g\n", s->variants, s->points,
-            s->factor, s->refactor, s->repivot, s->fea_solves, s->field_solves, s->rcond_min, s->berr_max);
+            s->factor, s->refactor, s->dense, s->repivot, s->fea_solves, s->field_solves, s->rcond_min, s->berr_max);
     if (s->mor_certified || s->mor_fallback)
         fprintf(stderr, "msspice: reduced basis: %ld points certified, %ld solved directly (their backward error in "
                 "the basis too large), %ld basis vectors\n", s->mor_certified, s->mor_fallback, s->mor_vectors);

@@ -326,6 +326,7 @@ static void segment(struct ms_mor *mo, const ms_topo *t, const ms_values *v, int
 void ms_mor_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_work *w, ms_result *r)
 {
     struct ms_mor *mo = mor_get(t, w);
+    w->pt_dense = 0;   /* its points are KLU's factors or none (core/dense.h is the KLU loop's) */
     /* a block that starts inside a segment builds the basis its earlier
      * points leave, so that each point sees the same basis in any blocking */
     segment(mo, t, v, k0, w);
