@@ -4,9 +4,12 @@ CFLAGS  ?= -O2 -g
 # Flags the build needs whatever CFLAGS the command line sets:
 MS_CFLAGS = -std=c11 -D_GNU_SOURCE -Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers -fopenmp -fPIC -I/usr/include/suitesparse
 MUMPS   = -lzmumps_seq -ldmumps_seq
-LDLIBS  += -lpagmo -lnlopt -lgsl -lklu -lcholmod -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack $(MUMPS) -llapack -lblas -ldl -lm -lstdc++ -fopenmp
-# the one C++ file, the shim to pagmo (analyses/pagmo.cpp), with the C compiler's C++ sibling
+LDLIBS  += -lnlopt -lgsl -lklu -lcholmod -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack $(MUMPS) -llapack -lblas -ldl -lm -fopenmp
+# the one C++ file, the shim to pagmo (analyses/pagmo.cpp), with the C compiler's C++ sibling: its own
+# shared object, msspice-pagmo.so beside the program, opened by the first search that uses it
+# (analyses/pagmo.h), so that no other run loads pagmo and the C++ library or runs their initialisation
 CXX     = $(if $(findstring clang,$(CC)),clang++,g++)
+PAGMO_LIBS = -lpagmo -lstdc++
 # pagmo's headers free Eigen storage its library allocated: Eigen must take malloc as aligned, as the
 # library does (glibc's 16 bytes), also under AddressSanitizer, where it would not by default
 MS_CXXFLAGS = -std=c++17 -fPIC -Wall -Wextra -Wno-unused-parameter -I/usr/include/eigen3 -DEIGEN_MALLOC_ALREADY_ALIGNED=1
@@ -39,8 +42,9 @@ PARSER_GEN = $(BUILD)/gen/grammar.c $(BUILD)/gen/lexer.c
 SRC = $(foreach d,util io parser core fea field elements analyses elab study lib app,$(wildcard $(d)/*.c))
 CXXSRC = $(foreach d,analyses,$(wildcard $(d)/*.cpp))
 LIBSRC = $(filter-out app/main.c,$(SRC))
-OBJ = $(patsubst %.c,$(BUILD)/%.o,$(LIBSRC)) $(patsubst %.cpp,$(BUILD)/%.o,$(CXXSRC)) $(BUILD)/gen/grammar.o $(BUILD)/gen/lexer.o
+OBJ = $(patsubst %.c,$(BUILD)/%.o,$(LIBSRC)) $(BUILD)/gen/grammar.o $(BUILD)/gen/lexer.o
 BIN = $(BUILD)/msspice
+PAGMO_SO = $(BUILD)/msspice-pagmo.so
 # The installed library: everything but the command (app/); the shared one
 # exports msspice.h's functions alone (lib/msspice.map).
 API_OBJ = $(filter-out $(BUILD)/app/%,$(OBJ))
@@ -82,13 +86,17 @@ $(BUILD)/%.o: %.c | $(BUILD)/gen/grammar.h
 $(BUILD)/%.o: %.cpp
 	@mkdir -p $(dir $@)
 	$(CXX) $(MS_CXXFLAGS) $(CFLAGS) $(SAN) -MMD -MP -c -o $@ $<
--include $(OBJ:.o=.d) $(BUILD)/app/main.d
+-include $(OBJ:.o=.d) $(BUILD)/app/main.d $(patsubst %.cpp,$(BUILD)/%.d,$(CXXSRC))
 
 $(BUILD)/libmsspice.a: $(OBJ)
+	rm -f $@
 	ar rcs $@ $^
 
-$(BIN): $(BUILD)/app/main.o $(BUILD)/libmsspice.a
+$(BIN): $(BUILD)/app/main.o $(BUILD)/libmsspice.a | $(PAGMO_SO)
 	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -o $@ $^ $(LDLIBS)
+
+$(PAGMO_SO): $(patsubst %.cpp,$(BUILD)/%.o,$(CXXSRC))
+	$(CXX) $(MS_CXXFLAGS) $(CFLAGS) $(SAN) -shared -Wl,--no-undefined -o $@ $^ $(PAGMO_LIBS)
 
 $(API_SO): $(API_OBJ) lib/msspice.map
 	@mkdir -p $(dir $@)
@@ -100,7 +108,7 @@ $(API_A): $(API_OBJ)
 	rm -f $@
 	ar rcs $@ $^
 
-api: $(API_SO) $(API_A)
+api: $(API_SO) $(API_A) $(PAGMO_SO)
 
 # The main job: the thesis's microspeaker in its vented box (Table 8,
 # original and optimised), simulated and plotted.
@@ -138,6 +146,8 @@ install: all api
 	install -m 644 man/msspice.3 $(DESTDIR)$(PREFIX)/share/man/man3/
 	install -m 644 lib/msspice.h $(DESTDIR)$(PREFIX)/include/
 	install -m 755 $(API_SO) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
+	install -d $(DESTDIR)$(PREFIX)/lib/msspice
+	install -m 755 $(PAGMO_SO) $(DESTDIR)$(PREFIX)/lib/msspice/msspice-pagmo.so
 	ln -sf $(SONAME) $(DESTDIR)$(PREFIX)/lib/libmsspice.so
 	install -m 644 $(API_A) $(DESTDIR)$(PREFIX)/lib/libmsspice.a
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' -e 's|@LIBS@|$(LDLIBS)|' lib/msspice.pc.in \

@@ -1,4 +1,4 @@
-// The shim between msspice's C searches and pagmo's algorithms (see pagmo.h).
+// The shim between msspice's C searches and pagmo's algorithms (see pagmo.h): msspice-pagmo.so.
 #include "pagmo.h"
 #include <cstring>
 #include <new>
@@ -71,8 +71,9 @@ struct udbfe {
 
 } // namespace
 
-extern "C" int ms_pagmo_run(int method, int nv, const double *lo, const double *hi, const double *x0, int nobj, int pop,
-                            int gen, unsigned seed, ms_pg_batch batch, void *ctx, double *last, char *err, int errlen)
+extern "C" int ms_pagmo_so_run(int method, int nv, const double *lo, const double *hi, const double *x0, int nobj,
+                               int pop, int gen, unsigned seed, ms_pg_batch batch, void *ctx, double *last, char *err,
+                               int errlen)
 {
     evaluator ev;
     ev.nv = nv, ev.nobj = nobj, ev.batch = batch, ev.ctx = ctx;
@@ -148,7 +149,7 @@ static std::vector<pagmo::vector_double> points(int n, int nobj, const double *f
     return pts;
 }
 
-extern "C" int ms_pagmo_ranks(int n, int nobj, const double *f, int *rank)
+extern "C" int ms_pagmo_so_ranks(int n, int nobj, const double *f, int *rank)
 {
     try {
         if (n == 1) { rank[0] = 1; return 0; }

@@ -160,4 +160,20 @@ $MSSPICE plot "$t/ph1.csv" -o "$t/front.png" --columns 'f*' --columns y --script
 [ "$(grep -c '^plot ' "$t/g3.gp")" -eq 3 ]
 ! $MSSPICE plot "$t/ph1.csv" --columns nosuch 2> "$t/err"
 grep -q "matches no column" "$t/err"
+# pagmo is its own shared object, opened by the first search: a program
+# without it beside runs every other deck, and a search says where it looked;
+# MSSPICE_PAGMO names it elsewhere
+mkdir "$t/alone"
+cp "$MSSPICE" "$t/alone/msspice"
+"$t/alone/msspice" run netlists/rlc-bandpass.cir -o /dev/null
+sed 's/^.optimize METHOD max q/.optimize de max q/;s/ OPTS$//' "$t/q.cir" > "$t/qde.cir"
+st=0; "$t/alone/msspice" run "$t/qde.cir" -o /dev/null 2> "$t/err" || st=$?
+[ $st -eq 2 ] && grep -q "^$t/qde.cir:7:1: error: .optimize de: pagmo: msspice-pagmo.so is not installed: looked for it in $t/alone, " "$t/err" ||
+    { echo "FAIL: a search without msspice-pagmo.so: exit $st"; cat "$t/err"; exit 1; }
+st=0; MSSPICE_PAGMO="$t/none.so" $MSSPICE run "$t/qde.cir" -o /dev/null 2> "$t/err" || st=$?
+[ $st -eq 2 ] && grep -q "error: .optimize de: pagmo: $t/none.so (MSSPICE_PAGMO) does not exist" "$t/err" ||
+    { echo "FAIL: MSSPICE_PAGMO naming nothing: exit $st"; cat "$t/err"; exit 1; }
+MSSPICE_PAGMO="$(dirname "$MSSPICE")/msspice-pagmo.so" "$t/alone/msspice" run "$t/qde.cir" -o "$t/qde1.csv"
+$MSSPICE run "$t/qde.cir" -o "$t/qde2.csv"
+cmp "$t/qde1.csv" "$t/qde2.csv"
 echo pass

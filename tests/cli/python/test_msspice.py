@@ -70,6 +70,7 @@ check("netlists/closed-box-step.cir", mms=1.5e-4, RE=6.5)
 check("tests/meas/003-two-peaks.cir")
 check(os.path.join(oom, "fea.cir"))
 check("netlists/microspeaker-vented-opt.cir")     # .optimize: its start and optimum
+check("netlists/closed-box-pareto.cir")           # pagmo's NSGA-II: the library opens msspice-pagmo.so of its prefix
 check("netlists/microspeaker-taguchi.cir")        # .doe: its runs, FEA
 
 # from_text: the same numbers as the file, the name in the messages
