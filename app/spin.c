@@ -120,6 +120,7 @@ ms_status ms_cmd_spin(int argc, char **argv)
     spinctx x = {.digits = 0};
     ms_common cm;
     ms_common_init(&cm, &L.d);
+    ms_settings_env(&cm);   /* the cache directory and block size from the environment, as msspice run takes them */
     cm.threads = threads;
     ms_variants V = {0};
     ms_plan P = {0};

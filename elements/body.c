@@ -218,19 +218,28 @@ static void face_size(const card *c, int f, double *hu, double *hv)
     else *hu = c->w / 2, *hv = c->d / 2;
 }
 
-/* Radiator i's face (FLD_*), or -1 after an error. */
-static int place_face(const ms_modelval *m, const card *c, const el_place *p, const char *name, ms_diag *dg)
+typedef struct src {
+    int face;
+    double a, x, y;
+    double ax[3];                /* a cap's axis */
+    const el_place *p;
+    const char *kind, *name;     /* as messages name it: "radiator 'w'", "YZFEA 'dia'" */
+} src;
+
+/* Radiator q's face (FLD_*), or -1 after an error. */
+static int place_face(const ms_modelval *m, const card *c, const src *q, ms_diag *dg)
 {
+    const el_place *p = q->p;
     int f = p->face ? word(p->face, faces, 6) : 0;
     if (f < 0) {
-        ms_error(dg, &p->at_face, "radiator '%s': unknown face '%s' of enclosure '%s' (front, back, left, right, top or "
-                 "bottom)", name, p->face, m->name);
+        ms_error(dg, &p->at_face, "%s '%s': unknown face '%s' of enclosure '%s' (front, back, left, right, top or "
+                 "bottom)", q->kind, q->name, p->face, m->name);
         return -1;
     }
     f = face_id[f];
     int front_only = c->solver == V_EDGE, poles = c->shape == S_CYLINDER || (c->shape == S_SPHERE && c->solver == V_BEM);
     if ((front_only && f != FLD_FRONT) || (poles && f != FLD_FRONT && f != FLD_BACK)) {
-        ms_error(dg, &p->at_face, "radiator '%s': the %s %s of enclosure '%s' has radiators on its %s only", name,
+        ms_error(dg, &p->at_face, "%s '%s': the %s %s of enclosure '%s' has radiators on its %s only", q->kind, q->name,
                  c->shape == S_CYLINDER ? "cylinder" : shapes[c->shape],
                  c->solver == V_EDGE ? "edge model" : c->solver == V_BEM ? "BEM" : "series",
                  m->name, front_only ? "front" : "front and back");
@@ -238,14 +247,6 @@ static int place_face(const ms_modelval *m, const card *c, const el_place *p, co
     }
     return f;
 }
-
-typedef struct src {
-    int face;
-    double a, x, y;
-    double ax[3];                /* a cap's axis */
-    const el_place *p;
-    const char *name;
-} src;
 
 /* Radiator q on its face and within it: 0 or errors. */
 static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
@@ -257,27 +258,27 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
     q->y = p->given_y ? p->y : 0;
     if (c->shape == S_MESH) {
         if (!p->face) {
-            ms_error(dg, &p->at, "radiator '%s' on the mesh of enclosure '%s' needs face=, the name of its physical "
-                     "surface", q->name, m->name);
+            ms_error(dg, &p->at, "%s '%s' on the mesh of enclosure '%s' needs face=, the name of its physical "
+                     "surface", q->kind, q->name, m->name);
             nerr++;
         }
         if (p->given_x || p->given_y) {
-            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "radiator '%s': x= and y= have no meaning on a mesh "
-                     "(its physical surface is where it is)", q->name);
+            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "%s '%s': x= and y= have no meaning on a mesh "
+                     "(its physical surface is where it is)", q->kind, q->name);
             nerr++;
         }
         return nerr;
     }
-    if ((q->face = place_face(m, c, p, q->name, dg)) < 0) return 1;
+    if ((q->face = place_face(m, c, q, dg)) < 0) return 1;
     if (c->shape == S_SPHERE) {
         if (p->given_x || p->given_y) {
-            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "radiator '%s': on the sphere of enclosure '%s' a "
-                     "radiator is the cap about its face's axis: x= and y= have no meaning", q->name, m->name);
+            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "%s '%s': on the sphere of enclosure '%s' a "
+                     "radiator is the cap about its face's axis: x= and y= have no meaning", q->kind, q->name, m->name);
             return 1;
         }
         if (q->a > c->r) {
-            ms_error(dg, &p->at_a, "radiator '%s': a=%g m is larger than the radius of the sphere of enclosure "
-                     "'%s' (%g m)", q->name, q->a, m->name, c->r);
+            ms_error(dg, &p->at_a, "%s '%s': a=%g m is larger than the radius of the sphere of enclosure "
+                     "'%s' (%g m)", q->kind, q->name, q->a, m->name, c->r);
             return 1;
         }
         static const double axes[6][3] = {{0, 0, 1}, {0, 0, -1}, {-1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
@@ -286,8 +287,8 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
     }
     if (c->shape == S_CYLINDER) {
         if (hypot(q->x, q->y) + q->a > c->r * (1 + 1e-9)) {
-            ms_error(dg, &p->at, "radiator '%s' (a=%g m at x=%g, y=%g) is off the %s disc of enclosure '%s' "
-                     "(radius %g m)", q->name, q->a, q->x, q->y, faces[q->face], m->name, c->r);
+            ms_error(dg, &p->at, "%s '%s' (a=%g m at x=%g, y=%g) is off the %s disc of enclosure '%s' "
+                     "(radius %g m)", q->kind, q->name, q->a, q->x, q->y, faces[q->face], m->name, c->r);
             nerr++;
         }
         return nerr;
@@ -295,12 +296,12 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
     double hu, hv;
     face_size(c, q->face, &hu, &hv);
     if (2 * q->a > 2 * fmin(hu, hv) * (1 + 1e-9)) {
-        ms_error(dg, &p->at_a, "radiator '%s': a=%g m is larger than the %s face of enclosure '%s' (%g by %g m)",
-                 q->name, q->a, faces[q->face], m->name, 2 * hu, 2 * hv);
+        ms_error(dg, &p->at_a, "%s '%s': a=%g m is larger than the %s face of enclosure '%s' (%g by %g m)",
+                 q->kind, q->name, q->a, faces[q->face], m->name, 2 * hu, 2 * hv);
         nerr++;
     } else if (fabs(q->x) + q->a > hu * (1 + 1e-9) || fabs(q->y) + q->a > hv * (1 + 1e-9)) {
-        ms_error(dg, &p->at, "radiator '%s' (a=%g m at x=%g, y=%g) is off the %s face of enclosure '%s' (%g by %g "
-                 "m, x within +-%g and y within +-%g for this radius)", q->name, q->a, q->x, q->y,
+        ms_error(dg, &p->at, "%s '%s' (a=%g m at x=%g, y=%g) is off the %s face of enclosure '%s' (%g by %g "
+                 "m, x within +-%g and y within +-%g for this radius)", q->kind, q->name, q->a, q->x, q->y,
                  faces[q->face], m->name, 2 * hu, 2 * hv, hu - q->a, hv - q->a);
         nerr++;
     }
@@ -325,8 +326,8 @@ static int place(const ms_modelval *m, const card *c, src *s, int n, ms_diag *dg
                 overlap = acos(fmax(-1, fmin(1, cg))) < fld_cap_alpha(c->r, s[i].a) + fld_cap_alpha(c->r, s[j].a);
             } else overlap = s[i].face == s[j].face && hypot(s[i].x - s[j].x, s[i].y - s[j].y) < s[i].a + s[j].a;
             if (overlap) {
-                ms_error(dg, &s[i].p->at, "radiator '%s' overlaps radiator '%s' on enclosure '%s'", s[i].name, s[j].name,
-                         m->name);
+                ms_error(dg, &s[i].p->at, "%s '%s' overlaps %s '%s' on enclosure '%s'", s[i].kind, s[i].name,
+                         s[j].kind, s[j].name, m->name);
                 nerr++;
                 break;
             }
@@ -351,8 +352,8 @@ static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, f
     for (int i = 0; i < n && !rc; i++) {
         const fea_set *set = fea_mesh_find_set(&fm, s[i].p->face);
         if (!set || set->kind != FEA_SET_ELEMS) {
-            ms_error(dg, &s[i].p->at_face, "radiator '%s': the mesh '%s' of enclosure '%s' has no physical surface '%s'",
-                     s[i].name, c->mesh, m->name, s[i].p->face);
+            ms_error(dg, &s[i].p->at_face, "%s '%s': the mesh '%s' of enclosure '%s' has no physical surface '%s'",
+                     s[i].kind, s[i].name, c->mesh, m->name, s[i].p->face);
             rc = -1;
             break;
         }
@@ -374,8 +375,8 @@ static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, f
         for (int i = 0; i < n && !rc; i++) {
             double area = fld_mesh_group_area(out, i + 1), pa = M_PI * s[i].a * s[i].a;
             if (fabs(area - pa) > 0.05 * area)
-                ms_warning(dg, &s[i].p->at_a, "radiator '%s': a=%g m gives an area of %g m^2; its surface '%s' has %g "
-                           "m^2 (a=%g m), which is what radiates", s[i].name, s[i].a, pa, s[i].p->face, area,
+                ms_warning(dg, &s[i].p->at_a, "%s '%s': a=%g m gives an area of %g m^2; its surface '%s' has %g "
+                           "m^2 (a=%g m), which is what radiates", s[i].kind, s[i].name, s[i].a, pa, s[i].p->face, area,
                            sqrt(area / M_PI));
         }
     }
@@ -434,10 +435,53 @@ static int check_points(const ms_values *v, const ms_modelval *m, const card *c,
 
 /* ---- the model and its sweep ---- */
 
+/* The BEM's model; its messages name each source by its element (a diaphragm's components by its own). */
+static fld_model *bem_build(const card *c, const src *s, int n, const fld_vshape *sh, int nsh, fld_medium med,
+                            fld_mesh *mesh, char *err, size_t len)
+{
+    int ns = n;
+    for (int i = 0; i < nsh; i++) ns += sh[i].nb;
+    char *lab[EL_BODY_MAX];
+    const char **names = ms_xmalloc(sizeof *names * (size_t)ns);
+    for (int i = 0; i < n; i++) {
+        size_t k = strlen(s[i].kind) + strlen(s[i].name) + 4;
+        lab[i] = ms_xmalloc(k);
+        snprintf(lab[i], k, "%s '%s'", s[i].kind, s[i].name);
+        names[i] = lab[i];
+    }
+    for (int i = 0, q = n; i < nsh; i++)
+        for (int b = 0; b < sh[i].nb; b++) names[q++] = lab[sh[i].group - 1];
+    fld_bem_opts o = {.per_lambda = c->per_lambda, .threads = 1, .names = names};
+    fld_model *r;
+    if (c->shape == S_MESH) {
+        fld_source *src = ms_xmalloc(sizeof *src * (size_t)ns);
+        for (int i = 0; i < n; i++) src[i] = (fld_source){i + 1, NULL};
+        for (int i = 0, q = n; i < nsh; i++)
+            for (int b = 0; b < sh[i].nb; b++) src[q++] = (fld_source){sh[i].group, NULL, &sh[i], b};
+        o.per_lambda = -1;    /* a fixed mesh: its size is told against the sweep as a warning */
+        r = fld_bem_new(mesh, src, ns, med, &o, err, len);
+        ms_free(src);
+    } else {
+        fld_patch pt[EL_BODY_MAX];
+        fld_cap cap[EL_BODY_MAX];
+        for (int i = 0; i < n; i++) {
+            pt[i] = (fld_patch){s[i].face, s[i].x, s[i].y, s[i].a};
+            cap[i] = (fld_cap){{s[i].ax[0], s[i].ax[1], s[i].ax[2]}, fld_cap_alpha(c->r, s[i].a)};
+        }
+        fld_body b = {c->shape == S_BOX ? FLD_BODY_BOX : c->shape == S_CYLINDER ? FLD_BODY_CYLINDER : FLD_BODY_SPHERE,
+                      {c->shape == S_BOX ? c->w : c->r, c->shape == S_BOX ? c->h : c->l, c->d}, pt, n, cap, n, sh, nsh};
+        if (c->shape == S_SPHERE) b.npatch = 0;
+        else b.ncap = 0;
+        r = fld_bem_body_new(&b, med, &o, err, len);
+    }
+    for (int i = 0; i < n; i++) ms_free(lab[i]);
+    ms_free(names);
+    return r;
+}
+
 static fld_model *build(const card *c, const src *s, int n, const fld_vshape *sh, int nsh, fld_medium med,
                         fld_mesh *mesh, char *err, size_t len)
 {
-    fld_bem_opts o = {.per_lambda = c->per_lambda, .threads = 1};
     if (c->shape == S_SPHERE && c->solver == V_SERIES) {
         fld_cap cap[EL_BODY_MAX];
         for (int i = 0; i < n; i++) {
@@ -452,29 +496,7 @@ static fld_model *build(const card *c, const src *s, int n, const fld_vshape *sh
         fld_baffle b = {c->shape == S_BOX ? FLD_BAFFLE_RECT : FLD_BAFFLE_DISC, c->w, c->h, c->r, 1.5 * M_PI};
         return fld_edge_new(&b, p, n, med, err, len);
     }
-    if (c->shape == S_MESH) {
-        int ns = n;
-        for (int i = 0; i < nsh; i++) ns += sh[i].nb;
-        fld_source *src = ms_xmalloc(sizeof *src * (size_t)ns);
-        for (int i = 0; i < n; i++) src[i] = (fld_source){i + 1, NULL};
-        for (int i = 0, q = n; i < nsh; i++)
-            for (int b = 0; b < sh[i].nb; b++) src[q++] = (fld_source){sh[i].group, NULL, &sh[i], b};
-        o.per_lambda = -1;    /* a fixed mesh: its size is told against the sweep as a warning */
-        fld_model *r = fld_bem_new(mesh, src, ns, med, &o, err, len);
-        ms_free(src);
-        return r;
-    }
-    fld_patch pt[EL_BODY_MAX];
-    fld_cap cap[EL_BODY_MAX];
-    for (int i = 0; i < n; i++) {
-        pt[i] = (fld_patch){s[i].face, s[i].x, s[i].y, s[i].a};
-        cap[i] = (fld_cap){{s[i].ax[0], s[i].ax[1], s[i].ax[2]}, fld_cap_alpha(c->r, s[i].a)};
-    }
-    fld_body b = {c->shape == S_BOX ? FLD_BODY_BOX : c->shape == S_CYLINDER ? FLD_BODY_CYLINDER : FLD_BODY_SPHERE,
-                  {c->shape == S_BOX ? c->w : c->r, c->shape == S_BOX ? c->h : c->l, c->d}, pt, n, cap, n, sh, nsh};
-    if (c->shape == S_SPHERE) b.npatch = 0;
-    else b.ncap = 0;
-    return fld_bem_body_new(&b, med, &o, err, len);
+    return bem_build(c, s, n, sh, nsh, med, mesh, err, len);
 }
 
 static void body_free(void *p)
@@ -716,7 +738,7 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
             pl[n].a = sqrt(area / M_PI);   /* its piston: the radiating area's disc */
             fea_at[nfea++] = n;
         }
-        s[n] = (src){.p = &pl[n], .name = v->el[i].name};
+        s[n] = (src){.p = &pl[n], .kind = rad ? "radiator" : v->el[i].type->prefix, .name = v->el[i].name};
         idx[n++] = i;
     }
     fld_medium med = {v->med.rho, v->med.c};

@@ -53,6 +53,7 @@ typedef struct bem {
     fld_vshape *shape;      /* b.nshape */
     int nshape_src;         /* their components: the last sources */
     double h0;
+    char **names;           /* o.names' copies (NULL: none) */
     bmesh *lev[NLEVEL];     /* level meshes, built when first needed (a fixed mesh: lev[0]) */
     pthread_mutex_t lock;   /* over lev: the model's own, so that an out-of-memory unwinding that
                              * leaves it held frees it with the model (an OpenMP critical would stay held) */
@@ -102,9 +103,18 @@ static double shape_mean(const fld_facet *f, const fld_qp *q, int nq, const fld_
     return acc * cs / f->area;
 }
 
-/* facets, Gauss points and the sources' facet velocities (mean of the nodal shape or a flat field's, or 1/S) */
-static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *err, size_t errlen)
+/* source s as messages name it */
+static const char *src_name(char *const *names, int s, char *buf, size_t n)
 {
+    if (names) return names[s];
+    snprintf(buf, n, "source %d", s + 1);
+    return buf;
+}
+
+/* facets, Gauss points and the sources' facet velocities (mean of the nodal shape or a flat field's, or 1/S) */
+static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *const *names, char *err, size_t errlen)
+{
+    char nm[32];
     if (fld_mesh_check_closed(mesh, err, errlen)) return NULL;
     bmesh *b = ms_xcalloc(1, sizeof *b);
     b->mesh = *mesh;
@@ -130,7 +140,7 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
     for (int s = 0; s < ns; s++) {
         double S = fld_mesh_group_area(&b->mesh, src[s].group);
         if (!(S > 0)) {
-            snprintf(err, errlen, "source %d: group %d has no facets", s + 1, src[s].group);
+            snprintf(err, errlen, "%s: group %d has no facets", src_name(names, s, nm, sizeof nm), src[s].group);
             bmesh_free(b);
             return NULL;
         }
@@ -153,9 +163,14 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
         if (src[s].shape && src[s].shape->area > 0) {
             double ratio = proj / src[s].shape->area;
             if (!(ratio > 0.8 && ratio < 1.25)) {   /* its quadrature misses the field, or the group is not its place */
-                snprintf(err, errlen, "source %d: the %.3g m^2 velocity field covers %.3g m^2 of group %d (facets up to "
-                         "%.3g m): the group's facets must be small beside the field and cover it", s + 1,
-                         src[s].shape->area, proj, src[s].group, b->hmax);
+                if (names)
+                    snprintf(err, errlen, "%s: its %.3g m^2 velocity field covers %.3g m^2 of the surface it lies on "
+                             "(facets up to %.3g m): the surface's facets must be small beside the field and cover it",
+                             names[s], src[s].shape->area, proj, b->hmax);
+                else
+                    snprintf(err, errlen, "source %d: the %.3g m^2 velocity field covers %.3g m^2 of group %d (facets "
+                             "up to %.3g m): the group's facets must be small beside the field and cover it", s + 1,
+                             src[s].shape->area, proj, src[s].group, b->hmax);
                 bmesh_free(b);
                 return NULL;
             }
@@ -181,7 +196,7 @@ static bmesh *level_make(const bem *m, fld_mesh *mesh, char *err, size_t errlen)
     for (int s = 0; s < np; s++) src[s] = (fld_source){s + 1, NULL};
     for (int i = 0, s = np; i < m->b.nshape; i++)
         for (int c = 0; c < m->shape[i].nb; c++) src[s++] = (fld_source){m->shape[i].group, NULL, &m->shape[i], c};
-    bmesh *b = bmesh_make(mesh, src, m->base.nsrc, err, errlen);
+    bmesh *b = bmesh_make(mesh, src, m->base.nsrc, m->names, err, errlen);
     ms_free(src);
     fld_mesh_free(mesh);
     return b;
@@ -597,6 +612,8 @@ static void bem_free(fld_model *mb)
     ms_free(m->cap);
     for (int i = 0; i < m->b.nshape; i++) fld_vshape_free(&m->shape[i]);
     ms_free(m->shape);
+    for (int i = 0; m->names && i < m->base.nsrc; i++) ms_free(m->names[i]);
+    ms_free(m->names);
     ms_free(m);
 }
 
@@ -713,6 +730,11 @@ static bem *bem_alloc(fld_medium med, const fld_bem_opts *o, int ns)
     if (m->o.per_lambda == 0) m->o.per_lambda = 6;
     if (m->o.max_facets <= 0) m->o.max_facets = 40000;
     if (m->o.threads <= 0) m->o.threads = 1;
+    if (m->o.names) {
+        m->names = ms_xmalloc(sizeof *m->names * (size_t)ns);
+        for (int i = 0; i < ns; i++) m->names[i] = ms_xstrdup(m->o.names[i]);
+    }
+    m->o.names = NULL;
     return m;
 }
 
@@ -733,7 +755,7 @@ fld_model *fld_bem_new(const fld_mesh *mesh, const fld_source *src, int n, fld_m
     bem *m = bem_alloc(med, o, n);
     fld_mesh copy = {0};
     fld_mesh_append(&copy, mesh);
-    m->lev[0] = bmesh_make(&copy, src, n, err, errlen);
+    m->lev[0] = bmesh_make(&copy, src, n, m->names, err, errlen);
     fld_mesh_free(&copy);
     if (!m->lev[0]) {
         bem_free(&m->base);

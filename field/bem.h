@@ -64,6 +64,7 @@ typedef struct fld_bem_opts {
     int max_facets;         /* a frequency whose mesh would need more is refused (0: 40000) */
     int threads;            /* assembly threads within one solve (0: 1) */
     double h_coarse;        /* a body's coarsest element size (m; 0: its default, above) */
+    const char *const *names; /* the sources' names in messages, one a source (NULL: "source N"); copied */
 } fld_bem_opts;
 
 /* A fixed closed mesh and its sources (fld_source: a group, uniform or nodal

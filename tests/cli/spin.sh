@@ -63,6 +63,22 @@ for rb in 0.1 0.15; do
     tail -n +2 "$t/one.csv" | cmp -s - "$t/blk.csv" || { echo "FAIL: stepped spin, rb=$rb: not the deck's own"; exit 1; }
 done
 [ "$(wc -l < "$t/stp.csv")" -eq 7 ] || { echo "FAIL: stepped rows"; exit 1; }
+# the environment's settings as msspice run takes them: a BEM box's solutions
+# go to $MSSPICE_CACHE, which msspice run then reads (no enclosure solve)
+cat > "$t/box.cir" <<'EOD'
+two mouths on a coarse box
+.model cab enclosure (shape=box w=0.2 h=0.3 d=0.25)
+V1 a 0 AC 1
+R1 a b 10
+YRADIATOR w b 0 a=50m enclosure=cab y=-0.03
+.ac lin 3 100 300
+.print ac spl(w, r=2)
+.end
+EOD
+MSSPICE_CACHE="$t/cache" $MSSPICE spin "$t/box.cir" -o "$t/box.csv" || exit 1
+[ "$(ls "$t/cache" 2> /dev/null | grep -c '\.field$')" -eq 1 ] || { echo "FAIL: spin wrote no entry in \$MSSPICE_CACHE"; exit 1; }
+MSSPICE_CACHE="$t/cache" $MSSPICE run "$t/box.cir" -o /dev/null --stats 2> "$t/err" || exit 1
+grep -q ' 0 enclosure solves;' "$t/err" || { echo "FAIL: msspice run did not read spin's entry"; cat "$t/err"; exit 1; }
 # the polar map
 cat > "$t/pol.cir" <<'EOD'
 a polar family
