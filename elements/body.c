@@ -51,6 +51,7 @@ struct el_body {
     fld_model *m;
     fld_sol **sol;               /* nf; NULL at 0 Hz */
     fld_mesh mesh;               /* a mesh= card's */
+    ms_cache_view entry;         /* the disk cache's entry that the solutions use in place (map NULL: none) */
     /* per point, the field of every source at the last point (and the last
      * direction) asked for: spl(), lw() and di() of several radiators ask
      * for each radiator's field at one point, which the solution gives for
@@ -505,6 +506,7 @@ static void body_free(void *p)
     for (int k = 0; k < b->nf; k++) fld_sol_free(b->sol[k]);
     fld_model_free(b->m);
     fld_mesh_free(&b->mesh);
+    ms_cache_close(&b->entry);   /* after the solutions that use it */
     ms_free(b->near);
     ms_free(b->far);
     ms_free(b->memo_p);
@@ -586,30 +588,42 @@ static void body_key(const ms_modelval *m, const card *c, const src *s, int n, f
 
 /* A disk cache entry (the BEM's only: the series and the edge model are
  * closed forms, faster to compute than to read): the radiator count, the
- * frequency count, Z (nf n n), then per frequency of the sweep the length of
- * its solution's bytes (0 at 0 Hz) and the bytes (fld_sol_save), then the
- * length and bytes of what the model built for them (fld_model_save_built:
- * the meshes, which a hit then does not build again). */
-static const char magic[16] = "MSSPICE-FLD-2\n";
+ * frequency count and 8 zeros, Z (nf n n), then per frequency of the sweep
+ * the length of its solution's bytes (0 at 0 Hz) and 8 zeros, the bytes
+ * (fld_sol_save) and zeros up to a multiple of 16, then the length of what
+ * the model built for them (fld_model_save_built: the meshes, which a hit
+ * then does not build again), 8 zeros and its bytes. Every part starts on
+ * a multiple of 16 bytes of the payload (itself aligned: util/diskcache.h),
+ * so that a hit's solutions use their pressures in place in the mapped
+ * entry (fld_sol_load's borrow). 3: the checksum XXH3's, the parts aligned. */
+static const char magic[16] = "MSSPICE-FLD-3\n";
+
+/* a part's length, then 8 zeros */
+static void put_len(ms_bytes *pay, uint64_t n)
+{
+    uint64_t hd[2] = {n, 0};
+    ms_bytes_put(pay, hd, sizeof hd);
+}
 
 static void cache_write(const el_body *b, const char *path, uint64_t key, const ms_bytes *ck)
 {
     ms_bytes pay = {0};
-    int32_t hd[2] = {b->n, b->nf};
+    int32_t hd[4] = {b->n, b->nf, 0, 0};
     ms_bytes_put(&pay, hd, sizeof hd);
     ms_bytes_put(&pay, b->Z, sizeof *b->Z * (size_t)b->nf * (size_t)(b->n * b->n));
     for (int k = 0; k < b->nf; k++) {
         uint64_t n = b->sol[k] ? fld_sol_save(b->sol[k], NULL) : 0;
-        ms_bytes_put(&pay, &n, sizeof n);
+        put_len(&pay, n);
         if (pay.n + n > pay.cap) {
             pay.cap = 2 * (pay.n + n);
             pay.b = ms_xrealloc(pay.b, pay.cap);
         }
         if (n) fld_sol_save(b->sol[k], pay.b + pay.n);
         pay.n += n;
+        ms_bytes_align(&pay, 16);
     }
     uint64_t nm = fld_model_save_built(b->m, NULL);
-    ms_bytes_put(&pay, &nm, sizeof nm);
+    put_len(&pay, nm);
     if (pay.n + nm > pay.cap) {
         pay.cap = pay.n + nm;
         pay.b = ms_xrealloc(pay.b, pay.cap);
@@ -620,50 +634,60 @@ static void cache_write(const el_body *b, const char *path, uint64_t key, const 
     ms_free(pay.b);
 }
 
-/* 0 the entry read into b (its Z and solutions); -1 none; 1 damaged (why). */
+/* the length of the part at *at of the npay bytes (its 8 zeros checked), *at past it; 0 if cut short */
+static int get_len(const unsigned char *pay, size_t npay, size_t *at, uint64_t *n)
+{
+    uint64_t hd[2];
+    if (npay - *at < sizeof hd) return 0;
+    memcpy(hd, pay + *at, sizeof hd);
+    *at += sizeof hd;
+    *n = hd[0];
+    return hd[1] == 0 && hd[0] <= npay - *at;
+}
+
+/* 0 the entry read into b (its Z and solutions, which use the entry's bytes in
+ * place: b->entry keeps it mapped); -1 none; 1 damaged (why). */
 static int cache_read(el_body *b, const ms_sweep *sw, const char *path, uint64_t key, const ms_bytes *ck,
                       const char **why)
 {
-    unsigned char *pay;
-    size_t npay, nz = sizeof *b->Z * (size_t)b->nf * (size_t)(b->n * b->n);
-    int rc = ms_cache_read(path, magic, key, ck, &pay, &npay, why);
+    ms_cache_view v;
+    size_t nz = sizeof *b->Z * (size_t)b->nf * (size_t)(b->n * b->n);
+    int rc = ms_cache_open(path, magic, key, ck, &v, why);
     if (rc) return rc;
-    int32_t hd[2] = {0, 0};
+    const unsigned char *pay = v.pay;
+    size_t npay = v.npay;
+    int32_t hd[4] = {0, 0, 1, 1};
     if (npay >= sizeof hd) memcpy(hd, pay, sizeof hd);
     size_t at = sizeof hd + nz;
-    if (hd[0] != b->n || hd[1] != b->nf || npay < at) rc = 1;
+    if (hd[0] != b->n || hd[1] != b->nf || hd[2] || hd[3] || npay < at) rc = 1;
     else memcpy(b->Z, pay + sizeof hd, nz);
     char err[256];
     /* the model's built part first (after the solutions), so that loading them builds nothing */
     size_t sol0 = at;
     for (int k = 0; !rc && k < b->nf; k++) {
         uint64_t n;
-        if (npay - at < sizeof n) { rc = 1; break; }
-        memcpy(&n, pay + at, sizeof n);
-        at += sizeof n;
-        if (n > npay - at || (n == 0) != !(sw->f[k] > 0)) { rc = 1; break; }
+        if (!get_len(pay, npay, &at, &n) || (n == 0) != !(sw->f[k] > 0)) { rc = 1; break; }
         at += (size_t)n;
+        at += (16 - at % 16) % 16;
+        if (at > npay) rc = 1;
     }
     uint64_t nm = 0;
-    if (!rc && npay - at < sizeof nm) rc = 1;
-    if (!rc) {
-        memcpy(&nm, pay + at, sizeof nm);
-        at += sizeof nm;
-        if (nm != npay - at || fld_model_load_built(b->m, pay + at, (size_t)nm, err, sizeof err)) rc = 1;
-    }
+    if (!rc && (!get_len(pay, npay, &at, &nm) || nm != npay - at ||
+                fld_model_load_built(b->m, pay + at, (size_t)nm, err, sizeof err)))
+        rc = 1;
     size_t q = sol0;
     for (int k = 0; !rc && k < b->nf; k++) {
-        uint64_t n;
-        memcpy(&n, pay + q, sizeof n);
-        q += sizeof n;
-        if (n && !(b->sol[k] = fld_sol_load(b->m, sw->f[k], pay + q, (size_t)n, err, sizeof err))) rc = 1;
+        uint64_t n = 0;
+        get_len(pay, npay, &q, &n);   /* checked above */
+        if (n && !(b->sol[k] = fld_sol_load(b->m, sw->f[k], pay + q, (size_t)n, 1, err, sizeof err))) rc = 1;
         q += (size_t)n;
+        q += (16 - q % 16) % 16;
     }
     if (rc) {
         *why = "it holds another body's solutions";
         for (int k = 0; k < b->nf; k++) { fld_sol_free(b->sol[k]); b->sol[k] = NULL; }
-    }
-    ms_free(pay);
+        ms_cache_close(&v);
+    } else b->entry = v;
     return rc;
 }
 

@@ -49,25 +49,25 @@ static void canon_key(const fea_model *fm, const double *f, int nf, ms_bytes *c)
 
 /* The payload: the number of values, the mesh's count of warped elements
  * (its warning is given on a hit too), the values. Format 6: the entry
- * (util/diskcache.h) records its payload's length. */
-static const char magic[16] = "MSSPICE-ZFEA-6\n";
+ * (util/diskcache.h) records its payload's length; 7: its checksum is
+ * XXH3's, its payload aligned. */
+static const char magic[16] = "MSSPICE-ZFEA-7\n";
 
 /* 0 read; -1 no entry (or one of an earlier format); 1 an entry that fails
  * its checks (why in *why). */
 int fea_cache_read(const char *path, uint64_t key, const ms_bytes *ck, int nf, double complex *Z, int *nwarp,
                    const char **why)
 {
-    unsigned char *pay;
-    size_t npay;
-    int rc = ms_cache_read(path, magic, key, ck, &pay, &npay, why), n = 0;
+    ms_cache_view v;
+    int rc = ms_cache_open(path, magic, key, ck, &v, why), n = 0;
     if (rc) return rc;
-    if (npay >= 2 * sizeof(int)) memcpy(&n, pay, sizeof n);
-    if (npay != 2 * sizeof(int) + sizeof *Z * (size_t)nf || n != nf) *why = "it holds another number of values", rc = 1;
+    if (v.npay >= 2 * sizeof(int)) memcpy(&n, v.pay, sizeof n);
+    if (v.npay != 2 * sizeof(int) + sizeof *Z * (size_t)nf || n != nf) *why = "it holds another number of values", rc = 1;
     else {
-        memcpy(nwarp, pay + sizeof n, sizeof *nwarp);
-        memcpy(Z, pay + 2 * sizeof n, sizeof *Z * (size_t)nf);
+        memcpy(nwarp, v.pay + sizeof n, sizeof *nwarp);
+        memcpy(Z, v.pay + 2 * sizeof n, sizeof *Z * (size_t)nf);
     }
-    ms_free(pay);
+    ms_cache_close(&v);
     return rc;
 }
 

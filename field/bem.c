@@ -63,6 +63,7 @@ typedef struct bsol {
     fld_sol base;
     const bmesh *bm;
     double complex *p;      /* p[s n + e]: surface pressure of source s on facet e */
+    int borrowed;           /* p is the loaded bytes themselves (fld_sol_load's borrow) */
 } bsol;
 
 
@@ -388,25 +389,25 @@ static void bem_far(const fld_sol *s, int nd, const double *dir, double complex 
 static void bem_sol_free(fld_sol *s)
 {
     bsol *r = (bsol *)s;
-    ms_free(r->p);
+    if (!r->borrowed) ms_free(r->p);
     ms_free(r);
 }
 
-/* the bytes: the mesh level, its facet count, the surface pressures */
+/* the bytes: the mesh level, its facet count, 8 zeros (so that the pressures start 16 bytes in,
+ * aligned where the bytes are), the surface pressures */
+#define SOL_HEAD 16
 static size_t bem_save(const fld_sol *s, void *out)
 {
     const bsol *r = (const bsol *)s;
     const bem *m = (const bem *)s->model;
-    int32_t L = 0, n = r->bm->n;
-    while (L < NLEVEL && m->lev[L] != r->bm) L++;
-    size_t np = sizeof *r->p * (size_t)n * (size_t)s->model->nsrc;
+    int32_t hd[4] = {0, r->bm->n, 0, 0};
+    while (hd[0] < NLEVEL && m->lev[hd[0]] != r->bm) hd[0]++;
+    size_t np = sizeof *r->p * (size_t)hd[1] * (size_t)s->model->nsrc;
     if (out) {
-        unsigned char *b = out;
-        memcpy(b, &L, sizeof L);
-        memcpy(b + sizeof L, &n, sizeof n);
-        memcpy(b + 2 * sizeof L, r->p, np);
+        memcpy(out, hd, SOL_HEAD);
+        memcpy((unsigned char *)out + SOL_HEAD, r->p, np);
     }
-    return 2 * sizeof L + np;
+    return SOL_HEAD + np;
 }
 
 static const fld_sol_ops sol_ops = {bem_z, bem_pressure, bem_far, bem_sol_free, bem_save};
@@ -618,29 +619,34 @@ static void bem_free(fld_model *mb)
 }
 
 /* the frequency's level, built as a solve would build it: the same facets */
-static fld_sol *bem_load(const fld_model *mb, double f, const void *in, size_t nb, char *err, size_t errlen)
+static fld_sol *bem_load(const fld_model *mb, double f, const void *in, size_t nb, int borrow, char *err,
+                         size_t errlen)
 {
     const bem *m = (const bem *)mb;
     const unsigned char *b = in;
-    int32_t L, n;
-    if (nb < 2 * sizeof L) {
+    int32_t hd[4];
+    if (nb < SOL_HEAD) {
         snprintf(err, errlen, "%.6g Hz: the solution's bytes are cut short", f);
         return NULL;
     }
-    memcpy(&L, b, sizeof L);
-    memcpy(&n, b + sizeof L, sizeof n);
+    memcpy(hd, b, SOL_HEAD);
+    int L = hd[0], n = hd[1];
     const bmesh *bm = level_for(m, f, err, errlen);
     if (!bm) return NULL;
     size_t np = sizeof(double complex) * (size_t)bm->n * (size_t)mb->nsrc;
-    if (L < 0 || L >= NLEVEL || m->lev[L] != bm || n != bm->n || nb != 2 * sizeof L + np) {
+    if (L < 0 || L >= NLEVEL || m->lev[L] != bm || n != bm->n || hd[2] || hd[3] || nb != SOL_HEAD + np) {
         snprintf(err, errlen, "%.6g Hz: the solution is not on this model's mesh", f);
         return NULL;
     }
     bsol *s = ms_xcalloc(1, sizeof *s);
     fld_sol_init(&s->base, &sol_ops, mb, f);
     s->bm = bm;
-    s->p = ms_xmalloc(np ? np : 1);
-    memcpy(s->p, b + 2 * sizeof L, np);
+    s->borrowed = borrow && (uintptr_t)(b + SOL_HEAD) % _Alignof(double complex) == 0;
+    if (s->borrowed) s->p = (double complex *)(uintptr_t)(b + SOL_HEAD);
+    else {
+        s->p = ms_xmalloc(np ? np : 1);
+        memcpy(s->p, b + SOL_HEAD, np);
+    }
     return &s->base;
 }
 

@@ -59,7 +59,7 @@ typedef struct fld_model_ops {
     fld_sol *(*solve)(const fld_model *m, double f, char *err, size_t errlen);
     void (*free)(fld_model *m);
     /* a solution from the bytes its save gave (NULL: the solver's solutions are not kept as bytes) */
-    fld_sol *(*load)(const fld_model *m, double f, const void *b, size_t n, char *err, size_t errlen);
+    fld_sol *(*load)(const fld_model *m, double f, const void *b, size_t n, int borrow, char *err, size_t errlen);
     /* what the model built for its solutions (NULL: nothing worth keeping) */
     size_t (*save_built)(const fld_model *m, void *b);
     int (*load_built)(fld_model *m, const void *b, size_t n, char *err, size_t errlen);
@@ -102,10 +102,12 @@ void fld_model_free(fld_model *m);
  * which. fld_sol_save writes the bytes into b (NULL: returns their count
  * only); fld_sol_load makes, for the same model (rebuilt from the same
  * inputs) and f, a solution that gives the same numbers bit for bit, or NULL
- * with a message when the bytes are not one of this model's. */
+ * with a message when the bytes are not one of this model's. borrow: the
+ * bytes (16-byte aligned) stay, unchanged, until the solution is freed, and
+ * it may use them in place rather than copy them (a mapped cache entry). */
 int fld_can_save(const fld_model *m);
 size_t fld_sol_save(const fld_sol *s, void *b);
-fld_sol *fld_sol_load(const fld_model *m, double f, const void *b, size_t n, char *err, size_t errlen);
+fld_sol *fld_sol_load(const fld_model *m, double f, const void *b, size_t n, int borrow, char *err, size_t errlen);
 /* What a model builds for its solutions as they need it (the BEM body's
  * meshes, one a level: nodes, facets, groups), as bytes kept beside its
  * solutions, so that a model rebuilt from the same inputs takes them instead

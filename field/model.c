@@ -32,13 +32,13 @@ int fld_model_load_built(fld_model *m, const void *b, size_t n, char *err, size_
     return m->ops->load_built(m, b, n, err, errlen);
 }
 
-fld_sol *fld_sol_load(const fld_model *m, double f, const void *b, size_t n, char *err, size_t errlen)
+fld_sol *fld_sol_load(const fld_model *m, double f, const void *b, size_t n, int borrow, char *err, size_t errlen)
 {
     if (!m->ops->load || !(f > 0) || !isfinite(f)) {
         snprintf(err, errlen, "%g Hz: no solution to load", f);
         return NULL;
     }
-    return m->ops->load(m, f, b, n, err, errlen);
+    return m->ops->load(m, f, b, n, borrow, err, errlen);
 }
 
 void fld_sol_init(fld_sol *s, const fld_sol_ops *ops, const fld_model *m, double f)

@@ -11,7 +11,7 @@
 #           the fuzzers' compiler (clang), Debian's python3 with numpy, and
 #           the mpi and run sets (make check builds and runs the MPI build)
 set -e
-BUILD="gcc g++ make flex bison libsuitesparse-dev libarpack2-dev liblapack-dev libopenblas0-serial libnlopt-dev libpagmo-dev libgsl-dev libmumps-seq-dev"
+BUILD="gcc g++ make flex bison libsuitesparse-dev libarpack2-dev liblapack-dev libopenblas0-serial libnlopt-dev libpagmo-dev libgsl-dev libmumps-seq-dev libxxhash-dev"
 MPI="libopenmpi-dev openmpi-bin"
 RUN="gnuplot-nox man-db groff-base"
 TEST="ngspice calculix-ccx python3 python3-numpy clang libclang-rt-14-dev libomp-dev"

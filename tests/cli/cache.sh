@@ -79,7 +79,7 @@ cmp "$t/a.csv" "$t/h.csv" && cmp "$t/d.csv" "$t/i.csv"
 [ "$(grep -c "is damaged (it was made for another model or sweep): computed again and replaced" "$t/err")" -eq 1 ] ||
     { echo "no warning for an entry under another's name"; cat "$t/err"; exit 1; }
 # a collision: the dome model's entry holds the first model's values, with
-# the dome's hash and a checksum that matches (FNV-1a 64 over every byte
+# the dome's hash and a checksum that matches (XXH3 64 over every byte
 # before it, as every format computes it): only the key kept in the entry
 # tells them apart
 rm -rf "$t/cache"

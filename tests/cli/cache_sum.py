@@ -1,10 +1,10 @@
-# Rewrites the checksum of a cache entry (util/diskcache.c: FNV-1a 64 over
-# every byte before its last eight), so that a test can forge an entry whose
-# checksum holds: python3 tests/cli/cache_sum.py FILE
-import struct, sys
+# Rewrites the checksum of a cache entry (util/diskcache.c: XXH3 64 over
+# every byte before its last eight, by Debian's libxxhash), so that a test
+# can forge an entry whose checksum holds: python3 tests/cli/cache_sum.py FILE
+import ctypes, struct, sys
+xxh = ctypes.CDLL("libxxhash.so.0")
+xxh.XXH3_64bits.restype = ctypes.c_uint64
+xxh.XXH3_64bits.argtypes = [ctypes.c_char_p, ctypes.c_size_t]
 b = bytearray(open(sys.argv[1], 'rb').read())
-h = 1469598103934665603
-for c in bytes(b[:-8]):
-    h = ((h ^ c) * 1099511628211) & 0xffffffffffffffff
-b[-8:] = struct.pack('<Q', h)
+b[-8:] = struct.pack('<Q', xxh.XXH3_64bits(bytes(b[:-8]), len(b) - 8))
 open(sys.argv[1], 'wb').write(b)

@@ -62,6 +62,17 @@ damage "b[:len(b) // 2]" "it is cut short"
 damage "b[:20] + bytes([b[20] ^ 0x40]) + b[21:]" "it was made for another model or sweep"
 damage "b + b'x'" "it runs past its end"
 damage "b'MSSPICE-ZFEA-5\\n\\0' + b[16:]" "it is not a cache entry"
+damage "b[:len(b) // 3] + bytes([b[len(b) // 3] ^ 0x80]) + b[len(b) // 3 + 1:]" "its checksum does not match its content"
+# an entry of the format before (MSSPICE-FLD-2) is no entry: solved again,
+# without a warning, and replaced by one of this format
+rm -rf "$t/cache"
+$MSSPICE run "$deck" -o /dev/null 2> /dev/null
+e=$(ls "$t/cache"/*.field)
+/usr/bin/python3 -c "import sys; b = open(sys.argv[1], 'rb').read(); open(sys.argv[1], 'wb').write(b'MSSPICE-FLD-2\\n\\0\\0' + b[16:])" "$e"
+$MSSPICE run "$deck" -o "$t/h.csv" --stats 2> "$t/err"
+cmp "$t/a.csv" "$t/h.csv"
+! grep -q warning "$t/err" && grep -q ' 1 enclosure solves;' "$t/err" || { echo "an earlier format's entry was not solved again quietly"; cat "$t/err"; exit 1; }
+head -c 16 "$e" | od -c | grep -q 'M   S   S   P   I   C   E   -   F   L   D   -   3  \\n' || { echo "the entry was not replaced"; exit 1; }
 # the moved deck's entry copied under this deck's name: another key
 rm -rf "$t/cache"
 $MSSPICE run "$t/moved.cir" -o /dev/null 2> /dev/null
@@ -80,12 +91,13 @@ grep -q "the cache entry $mine is damaged (it was made for another model or swee
 import struct, sys
 b = bytearray(open(sys.argv[1], 'rb').read())
 klen = struct.unpack_from('<I', b, 24)[0]
-at = 28 + klen + 8                       # the payload: n, nf, Z, then per frequency a length and its bytes
-n, nf = struct.unpack_from('<ii', b, at)
-at += 8 + 16 * nf * n * n
-at += 8                                  # 0 Hz: no solution
-# 100 Hz: its length, then its level, facet count and pressures
-struct.pack_into('<i', b, at + 12, struct.unpack_from('<i', b, at + 12)[0] + 1)
+at = 28 + klen
+at += (16 - (at + 8) % 16) % 16 + 8      # the payload, on a multiple of 16: n, nf, 0, 0, Z, then per
+n, nf = struct.unpack_from('<ii', b, at) # frequency a length, 8 zeros and its bytes
+at += 16 + 16 * nf * n * n
+at += 16                                 # 0 Hz: no solution
+# 100 Hz: its length and 8 zeros, then its level, facet count, 8 zeros and pressures
+struct.pack_into('<i', b, at + 20, struct.unpack_from('<i', b, at + 20)[0] + 1)
 open(sys.argv[1], 'wb').write(b)
 EOP
 /usr/bin/python3 tests/cli/cache_sum.py "$mine"

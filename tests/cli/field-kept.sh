@@ -56,16 +56,18 @@ e=$(ls "$t/cache"/*.field)
 import struct, sys
 b = bytearray(open(sys.argv[1], 'rb').read())
 klen = struct.unpack_from('<I', b, 24)[0]
-at = 28 + klen + 8                       # the payload: n, nf, Z, per frequency a length and its bytes, the meshes
-n, nf = struct.unpack_from('<ii', b, at)
-at += 8 + 16 * nf * n * n
+at = 28 + klen
+at += (16 - (at + 8) % 16) % 16 + 8      # the payload, on a multiple of 16: n, nf, 0, 0, Z, per frequency
+n, nf = struct.unpack_from('<ii', b, at) # a length, 8 zeros, its bytes and zeros to a multiple of 16;
+at += 16 + 16 * nf * n * n               # the meshes' length, 8 zeros, the meshes
 for k in range(nf):
-    at += 8 + struct.unpack_from('<Q', b, at)[0]
+    at += 16 + struct.unpack_from('<Q', b, at)[0]
+    at += (16 - at % 16) % 16
 nm = struct.unpack_from('<Q', b, at)[0]
-assert at + 8 + nm == len(b) - 8, 'the meshes are not last'
-levels, nn = struct.unpack_from('<ii', b, at + 8)
+assert at + 16 + nm == len(b) - 8, 'the meshes are not last'
+levels, nn = struct.unpack_from('<ii', b, at + 16)
 assert levels >= 1
-struct.pack_into('<i', b, at + 8 + 4 + 8 + 24 * nn, nn)   # level 0, facet 0's first node
+struct.pack_into('<i', b, at + 16 + 4 + 8 + 24 * nn, nn)   # level 0, facet 0's first node
 open(sys.argv[1], 'wb').write(b)
 EOP
 /usr/bin/python3 tests/cli/cache_sum.py "$e"
