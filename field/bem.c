@@ -112,11 +112,13 @@ static const char *src_name(char *const *names, int s, char *buf, size_t n)
     return buf;
 }
 
-/* facets, Gauss points and the sources' facet velocities (mean of the nodal shape or a flat field's, or 1/S) */
-static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *const *names, char *err, size_t errlen)
+/* facets, Gauss points and the sources' facet velocities (mean of the nodal shape or a flat field's, or 1/S);
+ * kept: a level's mesh kept beside its solutions (bem_load_built), checked closed when it was made */
+static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *const *names, int kept, char *err,
+                         size_t errlen)
 {
     char nm[32];
-    if (fld_mesh_check_closed(mesh, err, errlen)) return NULL;
+    if (!kept && fld_mesh_check_closed(mesh, err, errlen)) return NULL;
     bmesh *b = ms_xcalloc(1, sizeof *b);
     b->mesh = *mesh;
     memset(mesh, 0, sizeof *mesh);
@@ -139,7 +141,9 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *co
             b->hi[c] = fmax(b->hi[c], b->mesh.xyz[3 * i + c]);
         }
     for (int s = 0; s < ns; s++) {
-        double S = fld_mesh_group_area(&b->mesh, src[s].group);
+        double S = 0;   /* fld_mesh_group_area's sum, from the facets made above */
+        for (int e = 0; e < n; e++)
+            if (b->mesh.group[e] == src[s].group) S += b->f[e].area;
         if (!(S > 0)) {
             snprintf(err, errlen, "%s: group %d has no facets", src_name(names, s, nm, sizeof nm), src[s].group);
             bmesh_free(b);
@@ -189,15 +193,15 @@ static int body_mesh(const bem *m, double h, fld_mesh *out, char *err, size_t er
     return fld_mesh_sphere(out, b->dim[0], m->cap, b->ncap, h, err, errlen);
 }
 
-/* a body's level from its mesh (taken), source s the patch of group s + 1 */
-static bmesh *level_make(const bem *m, fld_mesh *mesh, char *err, size_t errlen)
+/* a body's level from its mesh (taken; kept: bmesh_make's), source s the patch of group s + 1 */
+static bmesh *level_make(const bem *m, fld_mesh *mesh, int kept, char *err, size_t errlen)
 {
     fld_source *src = ms_xmalloc(sizeof *src * (size_t)m->base.nsrc);
     int np = m->base.nsrc - m->nshape_src;
     for (int s = 0; s < np; s++) src[s] = (fld_source){s + 1, NULL};
     for (int i = 0, s = np; i < m->b.nshape; i++)
         for (int c = 0; c < m->shape[i].nb; c++) src[s++] = (fld_source){m->shape[i].group, NULL, &m->shape[i], c};
-    bmesh *b = bmesh_make(mesh, src, m->base.nsrc, m->names, err, errlen);
+    bmesh *b = bmesh_make(mesh, src, m->base.nsrc, m->names, kept, err, errlen);
     ms_free(src);
     fld_mesh_free(mesh);
     return b;
@@ -234,7 +238,7 @@ static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
                     rc = -1;
                     break;
                 }
-                m->lev[L] = level_make(m, &mesh, err, errlen);
+                m->lev[L] = level_make(m, &mesh, 0, err, errlen);
                 if (!m->lev[L]) { rc = -1; break; }
             }
             if (m->lev[L]->hmax <= need) found = m->lev[L];
@@ -675,8 +679,9 @@ static size_t bem_save_built(const fld_model *mb, void *out)
     return at;
 }
 
-/* the levels from those bytes, where not built yet; every index checked, the
- * meshes closed (bmesh_make) */
+/* the levels from those bytes, where not built yet; every index checked (the
+ * meshes were checked closed when they were made, and the entry's checksum
+ * holds them as they were written) */
 static int bem_load_built(fld_model *mb, const void *in, size_t nb, char *err, size_t errlen)
 {
     bem *m = (bem *)mb;
@@ -710,7 +715,7 @@ static int bem_load_built(fld_model *mb, const void *in, size_t nb, char *err, s
         }
         for (int i = 0; i < 3 * nn && ok; i++) ok &= isfinite(g.xyz[i]);
         pthread_mutex_lock(&m->lock);
-        if (ok && !m->lev[L]) ok = (took[L] = (m->lev[L] = level_make(m, &g, err, errlen)) != NULL);
+        if (ok && !m->lev[L]) ok = (took[L] = (m->lev[L] = level_make(m, &g, 1, err, errlen)) != NULL);
         pthread_mutex_unlock(&m->lock);
         fld_mesh_free(&g);
         if (!ok) goto bad;
@@ -761,7 +766,7 @@ fld_model *fld_bem_new(const fld_mesh *mesh, const fld_source *src, int n, fld_m
     bem *m = bem_alloc(med, o, n);
     fld_mesh copy = {0};
     fld_mesh_append(&copy, mesh);
-    m->lev[0] = bmesh_make(&copy, src, n, m->names, err, errlen);
+    m->lev[0] = bmesh_make(&copy, src, n, m->names, 0, err, errlen);
     fld_mesh_free(&copy);
     if (!m->lev[0]) {
         bem_free(&m->base);

@@ -1,7 +1,18 @@
 /* Facet quadrature (see quad.h). */
 #include "quad.h"
 #include <math.h>
+#include <pthread.h>
 #include "field.h"
+
+/* the Gauss-Legendre rules of 1 to FLD_QMAX points, computed once (a body's
+ * meshes ask for one per facet) */
+static double rule_x[FLD_QMAX + 1][FLD_QMAX], rule_w[FLD_QMAX + 1][FLD_QMAX];
+static pthread_once_t rules_once = PTHREAD_ONCE_INIT;
+
+static void rules_make(void)
+{
+    for (int n = 1; n <= FLD_QMAX; n++) fld_gauss_legendre(n, rule_x[n], rule_w[n]);
+}
 
 static void quad_map(const fld_facet *f, double xi, double eta, double *x, double *N, double *jac)
 {
@@ -24,9 +35,9 @@ static void quad_map(const fld_facet *f, double xi, double eta, double *x, doubl
 
 int fld_facet_gauss(const fld_facet *f, int n, fld_qp *q)
 {
-    double x[FLD_QMAX], w[FLD_QMAX];
     if (n > FLD_QMAX) n = FLD_QMAX;
-    fld_gauss_legendre(n, x, w);
+    pthread_once(&rules_once, rules_make);
+    const double *x = rule_x[n], *w = rule_w[n];
     int k = 0;
     if (f->nv == 4) {
         for (int i = 0; i < n; i++)
