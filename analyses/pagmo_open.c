@@ -12,7 +12,7 @@ static void *so;
 static int (*so_run)(int, int, const double *, const double *, const double *, int, int, int, unsigned, ms_pg_batch,
                      void *, double *, char *, int);
 static int (*so_ranks)(int, int, const double *, int *);
-static char why[1024];
+static char why[4 * 4096 + 256];   /* room for the four places looked in */
 static pthread_once_t once = PTHREAD_ONCE_INIT;
 
 /* a file that is there but will not load says why; one that is not there is only where it was looked for */
