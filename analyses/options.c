@@ -31,6 +31,7 @@ static void set(ms_design *dsn, ms_optvalue *o, const char *key, const char *uni
 #define OPT(k, f, u, h) {.name = k, .id = (int)offsetof(ms_design, f), .type = MS_P_REAL, .unit = u, .pos = -1, .help = h}
 static const char *const spaces[] = {"half", "full", NULL};
 static const char *const validities[] = {"warn", "note", "off", NULL};
+static const char *const acsolvers[] = {"auto", "klu", "mumps", NULL};   /* MS_ACSOLVER_* */
 const ms_ptable ms_options[] = {
     OPT("numdgt", opt_numdgt, "", "significant digits of the CSV output, 1 to 17 (10)"),
     OPT("temp", opt_temp, "C", "temperature of the medium (20)"),
@@ -42,6 +43,8 @@ const ms_ptable ms_options[] = {
      .help = "where spl() radiates: half space (a baffle) or full space"},
     {.name = "validity", .id = -1, .type = MS_P_WORD, .unit = "", .pos = -1, .words = validities,
      .help = "what to say where an acoustic element's model stops holding"},
+    {.name = "acsolver", .id = -1, .type = MS_P_WORD, .unit = "", .pos = -1, .words = acsolvers,
+     .help = "the AC matrix solver: auto, klu or mumps (auto)"},
     {.name = "vport", .id = -1, .type = MS_P_REAL, .unit = "m/s", .pos = -1, .flags = MS_PF_GE0,
      .help = "air speed in a YPORT above which a warning is given (17; 0: none)"},
     OPT("rshunt", opt_rshunt, "ohm", "a resistor from every node to ground (ngspice)"),
@@ -184,7 +187,10 @@ static void read_options(ms_design *dsn, const nl_card *c, ms_diag *dg)
             char hint[64] = "";
             if (near) snprintf(hint, sizeof hint, ": did you mean '%s'?", near);
             if (m >= 0 && opt->words == spaces) dsn->fullspace = m;
+            else if (m >= 0 && opt->words == acsolvers) dsn->acsolver = m;
             else if (m >= 0) dsn->validity = m;
+            else if (opt->words == acsolvers)
+                ms_error(dg, &w->loc, "acsolver must be 'auto', 'klu' or 'mumps', found '%s'%s", nl_item_text(w), hint);
             else if (opt->words == spaces) ms_error(dg, &w->loc, "space must be 'half' or 'full', found '%s'%s", nl_item_text(w), hint);
             else ms_error(dg, &w->loc, "validity must be 'warn', 'note' or 'off', found '%s'%s", nl_item_text(w), hint);
             continue;

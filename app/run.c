@@ -207,6 +207,9 @@ static void print_stats(const ms_common *cm)
     fprintf(stderr, "msspice: %ld variants, %ld points, %ld factorizations, %ld refactorizations, %ld re-pivoted, "
             "%ld FEA solves; %ld enclosure solves; worst rcond %.3g, worst backward error %.3g\n", s->variants, s->points,
             s->factor, s->refactor, s->repivot, s->fea_solves, s->field_solves, s->rcond_min, s->berr_max);
+    if (s->mumps_ldlt || s->mumps_lu)
+        fprintf(stderr, "msspice: MUMPS factored %ld points as complex symmetric (L D L^T), %ld as unsymmetric (L U)\n",
+                s->mumps_ldlt, s->mumps_lu);
     fprintf(stderr, "msspice: seconds: evaluation %.4f, preparation %.4f, load %.4f, factor+solve %.4f, "
             "quantities %.4f, output %.4f (load, factor, quantities and the formatting of output summed over threads)\n",
             s->t_eval, s->t_prep, s->t_load, s->t_factor, s->t_quant, s->t_output);

@@ -11,6 +11,7 @@ typedef struct ms_stats {
     long variants;               /* variants solved */
     long points;                 /* frequency points solved */
     long factor, refactor, repivot;  /* KLU full factorizations, refactorizations, re-pivoted points */
+    long mumps_ldlt, mumps_lu;   /* points factored by MUMPS: complex symmetric (L D L^T), other (L U) */
     long fea_solves;             /* FEA impedance sweeps computed (not from the cache) */
     long field_solves;           /* enclosures' sound fields computed (not from a store or the cache) */
     double rcond_min;            /* worst reciprocal pivot ratio seen (1 if none) */

@@ -86,6 +86,10 @@ typedef struct ms_design {
     ms_optvalue opt_rshunt, opt_cshunt, opt_rseries, opt_scale;
     int fullspace;
     int validity;                /* .options validity=warn (0), note (1), off (2) */
+    int acsolver;                /* .options acsolver=: MS_ACSOLVER_* */
+#define MS_ACSOLVER_AUTO 0
+#define MS_ACSOLVER_KLU 1
+#define MS_ACSOLVER_MUMPS 2
     /* .ac: the first line's sweep, and those of the lines after it (ngspice
      * runs each in turn: they are variants, numbered by the parameter
      * acslot, which no netlist can name; -1 with one .ac) */

@@ -5,6 +5,7 @@
 #include "../util/xalloc.h"
 #include "common.h"
 #include "quantity.h"
+#include "solve_mumps.h"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -15,6 +16,7 @@
 
 struct ms_ac_work {
     klu_common kc;
+    ms_mumps *mm;                /* the MUMPS factors if the topology's points go there, else NULL */
     ms_stamp st;
     ms_stamp dst, tmp;           /* dA/domega, db/domega: for group delays; tmp: el_dload_closed's */
     double complex *dx, *scratch;
@@ -61,6 +63,7 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
     ms_ac_work *w = ms_xcalloc(1, sizeof *w);
     klu_defaults(&w->kc);
     w->kc.halt_if_singular = 1;
+    if (t->mumps) w->mm = ms_mumps_new(&t->pat);
     ms_stamp_alloc(&w->st, (ms_pattern *)&t->pat);
     ms_stamp_alloc(&w->dst, (ms_pattern *)&t->pat);
     ms_stamp_alloc(&w->tmp, (ms_pattern *)&t->pat);
@@ -79,6 +82,7 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
 void ms_ac_work_free(ms_ac_work **w)
 {
     if (!w || !*w) return;
+    ms_mumps_free(&(*w)->mm);
     ms_stamp_release(&(*w)->st);
     ms_stamp_release(&(*w)->dst);
     ms_stamp_release(&(*w)->tmp);
@@ -95,6 +99,12 @@ void ms_ac_work_stats(const ms_ac_work *w, ms_common *cm)
     s->factor += a->factor;
     s->refactor += a->refactor;
     s->repivot += a->repivot;
+    if (w->mm) {
+        long ldlt, lu;
+        ms_mumps_counts(w->mm, &ldlt, &lu);
+        s->mumps_ldlt += ldlt;
+        s->mumps_lu += lu;
+    }
     if (a->rcond_min < s->rcond_min) s->rcond_min = a->rcond_min;
     if (a->berr_max > s->berr_max) s->berr_max = a->berr_max;
     s->t_load += a->t_load;
@@ -185,11 +195,13 @@ static klu_numeric *factor(const ms_pattern *p, double *Ax, klu_symbolic *sym, k
     return num;
 }
 
-/* x = A^-1 x; 0 if KLU refused (a status other than out of memory, which ends the run). */
-static int solve(const ms_topo *t, klu_numeric *num, double complex *x, klu_common *kc)
+/* x = A^-1 x by the work's factors (MUMPS's, or KLU's num); 0 if the
+ * solver refused (a status other than out of memory, which ends the run). */
+static int solve(const ms_topo *t, ms_ac_work *w, klu_numeric *num, double complex *x)
 {
-    int ok = klu_z_solve(t->sym, num, t->n, 1, (double *)x, kc);
-    ms_klu_check(kc);
+    if (w->mm) return !ms_mumps_solve(w->mm, x);
+    int ok = klu_z_solve(t->sym, num, t->n, 1, (double *)x, &w->kc);
+    ms_klu_check(&w->kc);
     return ok;
 }
 
@@ -209,7 +221,7 @@ static int derivative(const ms_topo *t, const ms_values *v, klu_numeric *num, do
     memcpy(w->dx, d->b, (size_t)t->n * sizeof *w->dx);
     for (int j = 0; j < t->n; j++)
         for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++) w->dx[p->Ai[q]] -= d->Ax[q] * w->x[j];
-    return solve(t, num, w->dx, &w->kc) ? 0 : -1;
+    return solve(t, w, num, w->dx) ? 0 : -1;
 }
 
 /* Point k loaded, factored and solved (into w->x) with the pivot order
@@ -224,6 +236,14 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
     klu_common *kc = &w->kc;
     ms_stats *sa = &w->st_;
     double *Ax = (double *)w->st.Ax;
+    if (w->mm) {   /* no pivots carried from point to point: each factors afresh */
+        sa->factor++;
+        if (ms_mumps_factor(w->mm, w->st.Ax)) return -1;
+        memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
+        if (!solve(t, w, NULL, w->x)) return -1;
+        *berr = backward_error(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
+        return 0;
+    }
     int fresh = 0;
     for (int tries = 0; tries < 2; tries++) {
         if (*num) {
@@ -238,7 +258,7 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
         }
         if (!*num) return -1;
         memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
-        if (!solve(t, *num, w->x, kc)) return -1;
+        if (!solve(t, w, *num, w->x)) return -1;
         *berr = backward_error(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
         if (*berr <= RESID_TOL || fresh) break;
         klu_z_free_numeric(num, kc);   /* stale pivots: factor this point afresh */
@@ -272,7 +292,7 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
     /* a block that starts inside a segment takes the pivots that the
      * segment's earlier points leave, so that its points' results are
      * those of any other blocking */
-    for (int k = k0 - k0 % MS_AC_SEGMENT; k < k0; k++) point(t, v, k, w, &num, &berr, &row);
+    for (int k = w->mm ? k0 : k0 - k0 % MS_AC_SEGMENT; k < k0; k++) point(t, v, k, w, &num, &berr, &row);
     for (int k = k0; k < k1; k++) {
         if (k % MS_AC_SEGMENT == 0 && num) klu_z_free_numeric(&num, kc);
         double omega = 2 * M_PI * v->sweep.f[k];
@@ -281,13 +301,14 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
         if (st == 1) { r->flag[k] |= MS_PT_SINGULAR | MS_PT_DC; r->where[k] = row; continue; }
         if (st < 0) { r->flag[k] |= MS_PT_SINGULAR; continue; }
         if (w->timing) t1 = ms_now();
-        if (!klu_z_rcond(t->sym, num, kc)) kc->rcond = 0;
-        r->rcond[k] = kc->rcond;
+        int weak = -1;
+        double rcond = w->mm ? ms_mumps_rcond(w->mm, w->st.Ax, &weak) : klu_z_rcond(t->sym, num, kc) ? kc->rcond : 0;
+        r->rcond[k] = rcond;
         r->berr[k] = berr;
         r->where[k] = row;
-        if (kc->rcond < RCOND_WARN) { r->flag[k] |= MS_PT_NEARSING; r->where[k] = weakest_pivot(t, num); }
+        if (rcond < RCOND_WARN) { r->flag[k] |= MS_PT_NEARSING; r->where[k] = w->mm ? weak : weakest_pivot(t, num); }
         if (!(berr <= RESID_TOL)) r->flag[k] |= MS_PT_INACCURATE;
-        if (kc->rcond < sa->rcond_min) sa->rcond_min = kc->rcond;
+        if (rcond < sa->rcond_min) sa->rcond_min = rcond;
         if (berr > sa->berr_max) sa->berr_max = berr;
         const double complex *dx = NULL;
         if (v->d->ngd && !v->impulse) {   /* the impulse grid prints nothing */

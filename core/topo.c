@@ -6,6 +6,7 @@
 #include "../util/strdist.h"
 #include "../util/xalloc.h"
 #include "common.h"
+#include "solve_mumps.h"
 
 static int find(int *up, int a)
 {
@@ -285,6 +286,7 @@ ms_topo *ms_topo_build(const ms_design *dsn, ms_common *cm)
         ms_topo_free(&t);
         return NULL;
     }
+    t->mumps = ms_mumps_wanted(dsn->acsolver, &t->pat);
     return t;
 }
 

@@ -15,6 +15,7 @@ typedef struct ms_topo {
     ms_pattern pat;
     klu_symbolic *sym;
     klu_common kc;               /* the one the analysis used */
+    int mumps;                   /* the points go to MUMPS (core/solve_mumps.h), not KLU */
     int *br, *slot;              /* storage that the elements' br and slot point into */
     int *broff, *slotoff;        /* per element */
 } ms_topo;
