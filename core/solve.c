@@ -13,6 +13,8 @@
 #define RESID_TOL 1e-10      /* relative residual that triggers re-pivoting */
 #define RCOND_WARN 1e-14     /* KLU's pivot-ratio estimate below this: warn */
 #define DEN_FLOOR 1e-8       /* rows below this share of the largest: measured normwise */
+#define REFINE_TOL 1e-15     /* MUMPS's route: a backward error above this is refined */
+#define REFINE_STEPS 3
 
 struct ms_ac_work {
     klu_common kc;
@@ -242,6 +244,19 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
         memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
         if (!solve(t, w, NULL, w->x)) return -1;
         *berr = backward_error(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
+        /* L D L^T's pivots come from blocks fixed by the analysis: where
+         * they are poor (an inductor's branch at low frequency), steps of
+         * iterative refinement, x -= A^-1 (A x - b), while they help */
+        for (int it = 0; it < REFINE_STEPS && *berr > REFINE_TOL; it++) {
+            double complex *keep = w->dx;   /* free until the derivative */
+            int krow = *row;
+            memcpy(keep, w->x, (size_t)t->n * sizeof *w->x);
+            if (!solve(t, w, NULL, w->r)) break;
+            for (int i = 0; i < t->n; i++) w->x[i] -= w->r[i];
+            double b2 = backward_error(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
+            if (!(b2 < *berr)) { memcpy(w->x, keep, (size_t)t->n * sizeof *w->x); *row = krow; break; }
+            *berr = b2;
+        }
         return 0;
     }
     int fresh = 0;
