@@ -1,9 +1,10 @@
 #!/bin/sh
 # Benchmark: the AC solvers side by side, .options acsolver=klu against
 # acsolver=mumps, on the decks of bench/run.sh (the 100x100 RC grid and the
-# 10,000-section RC ladder, 200 points each) and a 200x200 RC mesh (40,000
-# nodes, 200 points), on 1 and 2 threads (the mesh on MESH_THREADS, default
-# 2, to keep the run short).
+# 10,000-section RC ladder, 200 points each) and two larger meshes of the
+# same grid, 200x200 (40,000 nodes, 51 points) and 300x300 (90,000 nodes,
+# 11 points), on 1 and 2 threads (the ladder on 1: MUMPS's calls are
+# serialized, and it is the slower there by far).
 #
 #   sh bench/acsolver.sh       RUNS=3 timed runs per configuration (default 3)
 #   KEEP=DIR sh bench/acsolver.sh   keep decks, outputs and timings in DIR
@@ -19,7 +20,6 @@ set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 RUNS=${RUNS:-3}
-MESH_THREADS=${MESH_THREADS:-2}
 TIME=/usr/bin/time
 . "$top/bench/lib.sh"
 case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
@@ -32,7 +32,10 @@ MSSPICE=$tmp/msspice
 python3 "$top/bench/gen-rcgrid.py" -o "$tmp/grid.cir" || exit 2
 python3 "$top/bench/gen-ladder.py" -o "$tmp/ladder.cir" || exit 2
 python3 "$top/bench/gen-rcgrid.py" -n 200 -o "$tmp/mesh.cir" || exit 2
-for d in grid ladder mesh; do
+python3 "$top/bench/gen-rcgrid.py" -n 300 -o "$tmp/mesh300.cir" || exit 2
+sed -i 's/^\.ac .*/.ac dec 10 1 100k/' "$tmp/mesh.cir" || exit 2
+sed -i 's/^\.ac .*/.ac dec 2 1 100k/' "$tmp/mesh300.cir" || exit 2
+for d in grid ladder mesh mesh300; do
     for s in klu mumps; do
         sed "s/^\.end\$/.options acsolver=$s\n.end/" "$tmp/$d.cir" > "$tmp/$d.$s.cir" || exit 2
     done
@@ -41,7 +44,7 @@ done
 echo "machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
 echo "load:    $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at the start"
 echo "agreement (acsolver=mumps against klu, relative, CSV values):"
-for d in grid ladder mesh; do
+for d in grid ladder mesh mesh300; do
     for s in klu mumps; do
         "$MSSPICE" run "$tmp/$d.$s.cir" -o "$tmp/$d.$s.csv" 2> "$tmp/$d.$s.err" || die "$s failed on $d"
     done
@@ -50,8 +53,8 @@ for d in grid ladder mesh; do
     echo "  $d: the same to 1e-7"
 done
 
-configs="grid:klu:1 grid:mumps:1 grid:klu:2 grid:mumps:2 ladder:klu:1 ladder:mumps:1 ladder:klu:2 ladder:mumps:2
-mesh:klu:$MESH_THREADS mesh:mumps:$MESH_THREADS"
+configs="grid:klu:1 grid:mumps:1 grid:klu:2 grid:mumps:2 ladder:klu:1 ladder:mumps:1
+mesh:klu:1 mesh:mumps:1 mesh:klu:2 mesh:mumps:2 mesh300:klu:1 mesh300:mumps:1 mesh300:klu:2 mesh300:mumps:2"
 nconf=$(echo $configs | wc -w)
 raw=$tmp/times.tsv
 printf 'round\tdeck\tsolver\tthreads\twall_s\tcpu_s\trss_kib\n' > "$raw"

@@ -93,8 +93,10 @@ static int route_begin(route *r, int n, int sym)
     id->ICNTL(1) = id->ICNTL(2) = id->ICNTL(3) = -1;   /* no printing: errors come back as codes */
     id->ICNTL(4) = 0;
     id->ICNTL(6) = 0;    /* no permutation from the values: the analysis holds for every point */
-    id->ICNTL(7) = 4;    /* PORD: nested dissection of the pattern, deterministic (the build has no METIS;
-                            SCOTCH threads its ordering) */
+    /* PORD: nested dissection of the pattern, deterministic (the build has
+     * no METIS; SCOTCH threads its ordering); on a small pattern, where PORD
+     * finds no separator and ends the process (2 unknowns do), AMD */
+    id->ICNTL(7) = n >= MS_MUMPS_PORD_N ? 4 : 0;
     id->ICNTL(8) = 7;    /* scaling computed at each factorization, from its own values */
     id->ICNTL(12) = 1;   /* the ordering from the pattern alone */
     id->ICNTL(28) = 1;   /* sequential analysis */

@@ -3,7 +3,7 @@
  * (RC, RLC, acoustic networks of passive elements), is factored as
  * L D L^T (SYM=2) from one triangle; any other (controlled sources,
  * gyrators) as L U (SYM=0). Each route's analysis, a nested-dissection
- * ordering (PORD) of the pattern alone, is made once per work and serves
+ * ordering (PORD; AMD on small patterns) of the pattern alone, is made once per work and serves
  * every point, so that a point's factors depend on its own values alone:
  * neither the thread, the block, nor the points solved before.
  * The library keeps state of its own between calls: every call is made
@@ -13,6 +13,8 @@
 #include <complex.h>
 #include "stamp.h"
 
+/* Unknowns from which the ordering is PORD's nested dissection (AMD below). */
+#define MS_MUMPS_PORD_N 1000
 /* Unknowns from which .options acsolver=auto takes MUMPS (docs/benchmarks.md). */
 #define MS_MUMPS_AUTO_N 20000
 
