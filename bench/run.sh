@@ -8,6 +8,9 @@
 #   KEEP=DIR sh bench/run.sh   keep the decks, outputs and raw timings in DIR
 #   FLOOR=1 sh bench/run.sh    also build and run bench/klu_floor.c (the bare
 #                              KLU and UMFPACK cost on the grid matrix, 1 thread)
+#   MUMPS=1 sh bench/run.sh    also time msspice with .options acsolver=mumps
+#                              (program "mumps"; bench/acsolver.sh compares the
+#                              two solvers on larger meshes too)
 #
 # First checks once that msspice and ngspice print the same values on each
 # deck, then times every program on every deck RUNS times, interleaved (one
@@ -42,6 +45,9 @@ MSSPICE=$tmp/msspice
 decks="grid ladder"
 python3 "$top/bench/gen-rcgrid.py" -o "$tmp/grid.cir" || exit 2
 python3 "$top/bench/gen-ladder.py" -o "$tmp/ladder.cir" || exit 2
+for d in $decks; do
+    sed 's/^\.end$/.options acsolver=mumps\n.end/' "$tmp/$d.cir" > "$tmp/$d.mumps.cir" || exit 2
+done
 
 echo "msspice: $msspice_src"
 echo "ngspice: $("$NGSPICE" -v 2>/dev/null | grep -m1 -o 'ngspice-[0-9][0-9.]*')"
@@ -67,6 +73,7 @@ echo
 # One configuration: "PROG THREADS"; ngspice's thread count is "-".
 configs="ngspice:- msspice:2 msspice:1"
 nconf=3
+[ "${MUMPS:-0}" = 1 ] && { configs="$configs mumps:2 mumps:1"; nconf=5; }
 raw=$tmp/times.tsv
 printf 'round\tdeck\tprogram\tthreads\twall_s\tcpu_s\tpeak_rss_kib\n' > "$raw"
 
@@ -77,8 +84,10 @@ run_one() {   # $1 round, $2 deck, $3 program, $4 threads
     if [ "$3" = ngspice ]; then
         "$TIME" -f '%e %M %U %S' -o "$tmp/time.out" "$NGSPICE" -b "$tmp/$2.cir" > /dev/null 2>&1
     else
+        deck=$tmp/$2.cir
+        [ "$3" = mumps ] && deck=$tmp/$2.mumps.cir
         OMP_NUM_THREADS=$4 "$TIME" -f '%e %M %U %S' -o "$tmp/time.out" \
-            "$MSSPICE" run "$tmp/$2.cir" -o "$tmp/$2.timed.csv" > /dev/null 2>&1
+            "$MSSPICE" run "$deck" -o "$tmp/$2.timed.csv" > /dev/null 2>&1
     fi
     st=$?
     t1=$(now)
@@ -132,9 +141,10 @@ print("|--------|---------|---------|---------:|-----------------:|--------:|---
 for deck in ("grid", "ladder"):
     ng = med[(deck, "ngspice", "-")]
     print(f"| {deck:6s} | ngspice | -       | {ng[0]:8.3f} | {ng[3]:7.3f}-{ng[4]:<8.3f} | {ng[1]:7.2f} | {ng[2]:14.1f} |            |           |")
-    for t in ("2", "1"):
-        ms = med[(deck, "msspice", t)]
-        print(f"| {deck:6s} | msspice | {t:7s} | {ms[0]:8.3f} | {ms[3]:7.3f}-{ms[4]:<8.3f} | {ms[1]:7.2f} | {ms[2]:14.1f} | "
+    for prog, t in (("msspice", "2"), ("msspice", "1"), ("mumps", "2"), ("mumps", "1")):
+        if (deck, prog, t) not in med: continue
+        ms = med[(deck, prog, t)]
+        print(f"| {deck:6s} | {prog:7s} | {t:7s} | {ms[0]:8.3f} | {ms[3]:7.3f}-{ms[4]:<8.3f} | {ms[1]:7.2f} | {ms[2]:14.1f} | "
               f"{ng[0] / ms[0]:9.2f}x | {ng[2] / ms[2]:8.2f}x |")
 print()
 print("targets (median wall time and peak RSS, each judged at both thread counts):")

@@ -10,10 +10,10 @@
 #define ICNTL(k) icntl[(k) - 1]
 #define INFOG(k) infog[(k) - 1]
 
-int ms_mumps_wanted(int acsolver, const ms_pattern *p)
+int ms_mumps_wanted(int acsolver, int n, double lu_entries, int threads)
 {
-    if (acsolver == MS_ACSOLVER_MUMPS) return 1;
-    return acsolver == MS_ACSOLVER_AUTO && p->n >= MS_MUMPS_AUTO_N;
+    if (acsolver != MS_ACSOLVER_AUTO) return acsolver == MS_ACSOLVER_MUMPS;
+    return threads == 1 && n >= MS_MUMPS_AUTO_N && lu_entries >= MS_MUMPS_AUTO_FILL * (double)n;
 }
 
 enum { SYM, UNSYM };   /* the two routes */

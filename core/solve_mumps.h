@@ -15,11 +15,17 @@
 
 /* Unknowns from which the ordering is PORD's nested dissection (AMD below). */
 #define MS_MUMPS_PORD_N 1000
-/* Unknowns from which .options acsolver=auto takes MUMPS (docs/benchmarks.md). */
-#define MS_MUMPS_AUTO_N 20000
+/* .options acsolver=auto takes MUMPS on one thread, from MS_MUMPS_AUTO_N
+ * unknowns whose KLU factors are predicted to hold MS_MUMPS_AUTO_FILL
+ * entries per unknown (a 2-D mesh; a ladder's hold 4): where it measured
+ * faster (docs/benchmarks.md). On more threads KLU's points run side by
+ * side and MUMPS's one at a time: KLU. */
+#define MS_MUMPS_AUTO_N 80000
+#define MS_MUMPS_AUTO_FILL 60
 
-/* Whether a design's points go to MUMPS: acsolver (MS_ACSOLVER_*) and the pattern. */
-int ms_mumps_wanted(int acsolver, const ms_pattern *p);
+/* Whether a design's points go to MUMPS: acsolver (MS_ACSOLVER_*), the
+ * unknowns, KLU's predicted entries of L and U, the run's threads. */
+int ms_mumps_wanted(int acsolver, int n, double lu_entries, int threads);
 
 typedef struct ms_mumps ms_mumps;
 ms_mumps *ms_mumps_new(const ms_pattern *p);

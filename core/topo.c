@@ -286,7 +286,7 @@ ms_topo *ms_topo_build(const ms_design *dsn, ms_common *cm)
         ms_topo_free(&t);
         return NULL;
     }
-    t->mumps = ms_mumps_wanted(dsn->acsolver, &t->pat);
+    t->mumps = ms_mumps_wanted(dsn->acsolver, t->n, t->sym->lnz + t->sym->unz, ms_common_threads(cm));
     return t;
 }
 
