@@ -142,5 +142,36 @@ for f, re_, im in rows:
 for args, env in ((("-j", "2"), {"MSSPICE_BLOCK": "2"}),):
     ck.true("vcvs: the same bytes on 2 threads", run(vcvs, args, env).stdout == pv.stdout)
 
+# a singular point (an undamped tank at its resonance) is reported as KLU's route reports it
+tank = """undamped tank
+I1 0 1 AC 1
+L1 1 0 {1/(2*pi)}
+C1 1 0 {1/(2*pi)}
+.options acsolver=%s
+.ac list 0.9 1 1.1
+.print ac vm(1)
+.end
+"""
+fd, path = tempfile.mkstemp(suffix=".cir")
+os.close(fd)
+try:
+    out = {}
+    for solver in ("klu", "mumps"):
+        with open(path, "w") as f:
+            f.write(tank % solver)
+        out[solver] = subprocess.run([MSSPICE, "run", path], capture_output=True, text=True)
+finally:
+    os.unlink(path)
+m, k = out["mumps"], out["klu"]
+ck.true("tank: exit 1 and the singular point's error", m.returncode == 1 and "error: singular matrix at 1 Hz" in m.stderr,
+        m.stderr)
+ck.true("tank: the output and messages of KLU's route", m.stdout == k.stdout and m.stderr == k.stderr)
+# the resonance's neighbours against the closed form |Z| = 1 / |j w C + 1 / (j w L)|
+for line in m.stdout.splitlines()[1:]:
+    f, v = line.split(",")
+    if v != "nan":
+        w = 2 * math.pi * float(f)
+        ck.close("tank: vm(1) at %s Hz" % f, float(v), 1 / abs(1j * w / (2 * math.pi) + 2 * math.pi / (1j * w)), rtol=1e-9)
+
 print("%d checks, %d failed" % (ck.n, ck.failed))
 raise SystemExit(1 if ck.failed else 0)
