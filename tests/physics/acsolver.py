@@ -1,13 +1,12 @@
 """The AC solvers against each other and against a dense nodal solve
 written here: .options acsolver=mumps (MUMPS's L D L^T on a complex
 symmetric matrix, L U otherwise) and acsolver=klu on an RLC grid agree to
-1e-12 and match numpy's dense solve of the grid's nodal admittances to
-1e-10; a VCVS amplifier (an unsymmetric matrix) goes through MUMPS's
+1e-12 and match a banded Gaussian elimination of the grid's nodal
+admittances, written here, to 1e-10; a VCVS amplifier (an unsymmetric matrix) goes through MUMPS's
 unsymmetric route and matches its closed form; MUMPS's results are the
 same bytes on 1 and 2 threads and any blocking of the points; acsolver=auto
 keeps KLU on a small deck."""
-import cmath, math, os, subprocess, tempfile
-import numpy as np
+import math, os, subprocess, tempfile
 from msrun import MSSPICE, Checks
 
 ck = Checks()
@@ -63,18 +62,21 @@ def values(p):
 
 def dense(probes):
     """Node voltages from Y v = i: the grid's nodal admittances, the source
-    as its Norton equivalent (1 V behind RS into g0_0)."""
+    as its Norton equivalent (1 V behind RS into g0_0), by Gaussian
+    elimination within the band of N (no pivoting: the real part of Y, the
+    conductances, is positive definite, which bounds the growth)."""
+    n = N * N
     idx = {node(r, c): r * N + c for r in range(N) for c in range(N)}
     out = []
     for f in FREQS:
         w = 2 * math.pi * f
-        Y = np.zeros((N * N, N * N), complex)
+        Y = [[0j] * n for _ in range(n)]
         def add(a, b, y):
-            Y[a, a] += y
+            Y[a][a] += y
             if b is not None:
-                Y[b, b] += y
-                Y[a, b] -= y
-                Y[b, a] -= y
+                Y[b][b] += y
+                Y[a][b] -= y
+                Y[b][a] -= y
         for r in range(N):
             for c in range(N):
                 if c + 1 < N:
@@ -84,9 +86,23 @@ def dense(probes):
                 add(idx[node(r, c)], None, 1j * w * CN)
         add(idx[node(N - 1, N - 1)], None, 1 / (1j * w * LC))
         add(idx[node(0, 0)], None, 1 / RS)
-        i = np.zeros(N * N, complex)
-        i[idx[node(0, 0)]] = 1 / RS
-        v = np.linalg.solve(Y, i)
+        v = [0j] * n
+        v[idx[node(0, 0)]] = 1 / RS
+        for k in range(n):
+            rk, top = Y[k], min(n, k + N + 1)
+            for i in range(k + 1, top):
+                ri = Y[i]
+                m = ri[k] / rk[k]
+                if m:
+                    for j in range(k, top):
+                        ri[j] -= m * rk[j]
+                    v[i] -= m * v[k]
+        for k in range(n - 1, -1, -1):
+            rk = Y[k]
+            acc = v[k]
+            for j in range(k + 1, min(n, k + N + 1)):
+                acc -= rk[j] * v[j]
+            v[k] = acc / rk[k]
         out.append([v[idx[p]] for p in probes])
     return out
 
