@@ -210,6 +210,9 @@ static void print_stats(const ms_common *cm)
     if (s->mor_certified || s->mor_fallback)
         fprintf(stderr, "msspice: reduced basis: %ld points certified, %ld solved directly (their backward error in "
                 "the basis too large), %ld basis vectors\n", s->mor_certified, s->mor_fallback, s->mor_vectors);
+    if (s->mumps_ldlt || s->mumps_lu)
+        fprintf(stderr, "msspice: MUMPS factored %ld points as complex symmetric (L D L^T), %ld as unsymmetric (L U)\n",
+                s->mumps_ldlt, s->mumps_lu);
     fprintf(stderr, "msspice: seconds: evaluation %.4f, preparation %.4f, load %.4f, factor+solve %.4f, "
             "quantities %.4f, output %.4f (load, factor, quantities and the formatting of output summed over threads)\n",
             s->t_eval, s->t_prep, s->t_load, s->t_factor, s->t_quant, s->t_output);

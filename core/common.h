@@ -15,6 +15,7 @@ typedef struct ms_stats {
     /* the reduced-basis sweep (core/mor.h): points its projection solved and
      * certified, points it handed to a direct solve, basis vectors built */
     long mor_certified, mor_fallback, mor_vectors;
+    long mumps_ldlt, mumps_lu;   /* points factored by MUMPS: complex symmetric (L D L^T), other (L U) */
     long fea_solves;             /* FEA impedance sweeps computed (not from the cache) */
     long field_solves;           /* enclosures' sound fields computed (not from a store or the cache) */
     double rcond_min;            /* worst reciprocal pivot ratio seen (1 if none) */

@@ -7,12 +7,15 @@
 #include "../util/xalloc.h"
 #include "common.h"
 #include "quantity.h"
+#include "solve_mumps.h"
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
 #define RCOND_WARN 1e-14     /* KLU's pivot-ratio estimate below this: warn */
 #define DEN_FLOOR 1e-8       /* rows below this share of the largest: measured normwise */
+#define REFINE_TOL 1e-15     /* MUMPS's route: a backward error above this is refined */
+#define REFINE_STEPS 3
 
 
 void ms_result_init(ms_result *r, const ms_design *dsn, const ms_topo *t, const ms_values *v, int want_x)
@@ -52,6 +55,7 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
     ms_ac_work *w = ms_xcalloc(1, sizeof *w);
     klu_defaults(&w->kc);
     w->kc.halt_if_singular = 1;
+    if (t->mumps) w->mm = ms_mumps_new(&t->pat);
     ms_stamp_alloc(&w->st, (ms_pattern *)&t->pat);
     ms_stamp_alloc(&w->dst, (ms_pattern *)&t->pat);
     ms_stamp_alloc(&w->tmp, (ms_pattern *)&t->pat);
@@ -72,6 +76,7 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
 void ms_ac_work_free(ms_ac_work **w)
 {
     if (!w || !*w) return;
+    ms_mumps_free(&(*w)->mm);
     ms_stamp_release(&(*w)->st);
     ms_stamp_release(&(*w)->dst);
     ms_stamp_release(&(*w)->tmp);
@@ -94,6 +99,12 @@ void ms_ac_work_stats(const ms_ac_work *w, ms_common *cm)
     s->mor_certified += a->mor_certified;
     s->mor_fallback += a->mor_fallback;
     s->mor_vectors += a->mor_vectors;
+    if (w->mm) {
+        long ldlt, lu;
+        ms_mumps_counts(w->mm, &ldlt, &lu);
+        s->mumps_ldlt += ldlt;
+        s->mumps_lu += lu;
+    }
     if (a->rcond_min < s->rcond_min) s->rcond_min = a->rcond_min;
     if (a->berr_max > s->berr_max) s->berr_max = a->berr_max;
     s->t_load += a->t_load;
@@ -192,9 +203,10 @@ int ms_ac_ksolve(const ms_topo *t, klu_numeric *num, double complex *x, klu_comm
     return ok;
 }
 
-/* x = A^-1 x with the point's factors, dense or KLU's. */
+/* x = A^-1 x with the point's factors: MUMPS's, dense or KLU's. */
 static int point_solve(const ms_topo *t, ms_ac_work *w, klu_numeric *num, double complex *x)
 {
+    if (w->mm) return !ms_mumps_solve(w->mm, x);
     if (w->pt_dense) { ms_dense_solve(&w->dn, x); return 1; }
     return ms_ac_ksolve(t, num, x, &w->kc);
 }
@@ -236,6 +248,27 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
     klu_common *kc = &w->kc;
     ms_stats *sa = &w->st_;
     double *Ax = (double *)w->st.Ax;
+    if (w->mm) {   /* no pivots carried from point to point: each factors afresh */
+        sa->factor++;
+        if (ms_mumps_factor(w->mm, w->st.Ax)) return -1;
+        memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
+        if (!point_solve(t, w, NULL, w->x)) return -1;
+        *berr = ms_ac_berr(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
+        /* L D L^T's pivots come from blocks fixed by the analysis: where
+         * they are poor (an inductor's branch at low frequency), steps of
+         * iterative refinement, x -= A^-1 (A x - b), while they help */
+        for (int it = 0; it < REFINE_STEPS && *berr > REFINE_TOL; it++) {
+            double complex *keep = w->dx;   /* free until the derivative */
+            int krow = *row;
+            memcpy(keep, w->x, (size_t)t->n * sizeof *w->x);
+            if (!point_solve(t, w, NULL, w->r)) break;
+            for (int i = 0; i < t->n; i++) w->x[i] -= w->r[i];
+            double b2 = ms_ac_berr(p, Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r, w->den, row);
+            if (!(b2 < *berr)) { memcpy(w->x, keep, (size_t)t->n * sizeof *w->x); *row = krow; break; }
+            *berr = b2;
+        }
+        return 0;
+    }
     int fresh = 0;
     for (int tries = 0; tries < 2; tries++) {
         w->pt_dense = 0;
@@ -287,13 +320,14 @@ void ms_ac_emit(const ms_topo *t, const ms_values *v, int k, ms_ac_work *w, klu_
     double omega = 2 * M_PI * v->sweep.f[k], t0 = 0, t1 = w->timing ? ms_now() : 0;
     r->berr[k] = berr;
     r->where[k] = row;
-    if (num) {
-        double rc = w->dn.rcond;
-        if (!w->pt_dense) rc = klu_z_rcond(t->sym, num, kc) ? kc->rcond : 0;
+    if (num || w->mm) {
+        int weak = -1;
+        double rc = w->mm ? ms_mumps_rcond(w->mm, w->st.Ax, &weak) : w->pt_dense ? w->dn.rcond
+                  : klu_z_rcond(t->sym, num, kc) ? kc->rcond : 0;
         r->rcond[k] = rc;
         if (rc < RCOND_WARN) {
             r->flag[k] |= MS_PT_NEARSING;
-            r->where[k] = w->pt_dense ? w->dn.weakest : weakest_pivot(t, num);
+            r->where[k] = w->mm ? weak : w->pt_dense ? w->dn.weakest : weakest_pivot(t, num);
         }
         if (rc < sa->rcond_min) sa->rcond_min = rc;
     } else
@@ -303,7 +337,7 @@ void ms_ac_emit(const ms_topo *t, const ms_values *v, int k, ms_ac_work *w, klu_
     const double complex *dx = NULL;
     if (v->d->ngd && !v->impulse) {   /* the impulse grid prints nothing */
         int which = -1;
-        if (num && !ms_ac_derivative(t, v, num, omega, k, w, &which)) dx = w->dx;
+        if ((num || w->mm) && !ms_ac_derivative(t, v, num, omega, k, w, &which)) dx = w->dx;
         else { r->flag[k] |= MS_PT_NODERIV; r->noderiv = which; }
     }
     if (w->timing) { t0 = ms_now(); sa->t_factor += t0 - t1; }
@@ -323,7 +357,7 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
     /* a block that starts inside a segment takes the pivots that the
      * segment's earlier points leave, so that its points' results are
      * those of any other blocking */
-    for (int k = k0 - k0 % MS_AC_SEGMENT; k < k0; k++) point(t, v, k, w, &num, &berr, &row);
+    for (int k = w->mm ? k0 : k0 - k0 % MS_AC_SEGMENT; k < k0; k++) point(t, v, k, w, &num, &berr, &row);
     for (int k = k0; k < k1; k++) {
         if (k % MS_AC_SEGMENT == 0 && num) klu_z_free_numeric(&num, &w->kc);
         row = -1;

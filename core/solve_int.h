@@ -14,6 +14,7 @@ struct ms_mor;
 
 struct ms_ac_work {
     klu_common kc;
+    struct ms_mumps *mm;         /* the MUMPS factors if the topology's points go there, else NULL */
     ms_stamp st;
     ms_stamp dst, tmp;           /* dA/domega, db/domega: for group delays; tmp: el_dload_closed's */
     double complex *dx, *scratch;

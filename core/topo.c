@@ -285,6 +285,7 @@ ms_topo *ms_topo_build(const ms_design *dsn, ms_common *cm)
         ms_topo_free(&t);
         return NULL;
     }
+    t->mumps = dsn->acsolver == MS_ACSOLVER_MUMPS;
     return t;
 }
 
