@@ -18,8 +18,9 @@ voltages, velocity and volume velocity are currents):
              resistance rho/(pi r^2) sqrt(2 w nu) (l/r + 2), which grows as
              sqrt(f) in msspice; a SPICE resistor cannot, so it is CONSTANT
              here, its value at 400 Hz
-with rho = 1.21, c = 343 (the deck's .options) and nu = 1.56e-5 m^2/s (what
-core/medium.c gives at msspice's default 20 C, 101325 Pa). A 0 V source in
+with rho = 1.21, c = 343 (the deck's .options) and nu = eta / rho, eta =
+1.86e-5 Pa s (core/medium.c's shear viscosity at 20 C: msspice's kinematic
+viscosity follows the deck's rho). A 0 V source in
 front of each radiator carries the radiated volume velocity, for the SPL.
 
 Writes, into DIR (default: this script's folder):
@@ -39,7 +40,8 @@ import argparse
 import math
 import os
 
-RHO, C0, NU = 1.21, 343.0, 1.56e-5
+RHO, C0 = 1.21, 343.0
+NU = 1.86e-5 / RHO                         # m^2/s, as core/medium.c gives at this rho
 RHOC2 = RHO * C0 * C0                      # 142355.29 Pa
 RHOC2_EXPR = "(1.21*343*343)"              # the same, as written in the decks
 F_PORT = 400.0                             # Hz at which the port resistance is taken
