@@ -115,7 +115,7 @@ typedef struct ms_design {
 } ms_design;
 
 /* .options acsolver=auto|klu|mor: how the AC sweep solves (core/mor.h) */
-enum { MS_ACSOLVER_AUTO, MS_ACSOLVER_KLU, MS_ACSOLVER_MOR };
+enum { MS_ACSOLVER_AUTO, MS_ACSOLVER_KLU, MS_ACSOLVER_MOR, MS_ACSOLVER_MUMPS };
 
 typedef struct ms_ifcond { const ms_expr *e; const ms_scope *s; int value; ms_loc loc; } ms_ifcond;
 

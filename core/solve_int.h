@@ -6,6 +6,7 @@
 #define MS_SOLVE_INT_H
 #include "solve.h"
 #include "common.h"
+#include "dense.h"
 
 #define RESID_TOL 1e-10          /* backward error that triggers re-pivoting, and above which a point is flagged */
 
@@ -13,12 +14,16 @@ struct ms_mor;
 
 struct ms_ac_work {
     klu_common kc;
+    struct ms_mumps *mm;         /* the MUMPS factors if the topology's points go there, else NULL */
     ms_stamp st;
     ms_stamp dst, tmp;           /* dA/domega, db/domega: for group delays; tmp: el_dload_closed's */
     double complex *dx, *scratch;
     double complex *x, *r;
     double *den;
     int timing;
+    int dense;                   /* a small system: refactorizations dense (core/dense.h) */
+    int pt_dense;                /* the point's factors are the dense ones (not KLU's) */
+    ms_dense dn;
     ms_stats st_;                /* this work's share of the statistics */
     struct ms_mor *mor;          /* the reduced basis (core/mor.c), made when first used */
 };

@@ -51,6 +51,7 @@ struct el_body {
     fld_model *m;
     fld_sol **sol;               /* nf; NULL at 0 Hz */
     fld_mesh mesh;               /* a mesh= card's */
+    ms_cache_view entry;         /* the disk cache's entry that the solutions use in place (map NULL: none) */
     /* per point, the field of every source at the last point (and the last
      * direction) asked for: spl(), lw() and di() of several radiators ask
      * for each radiator's field at one point, which the solution gives for
@@ -218,19 +219,28 @@ static void face_size(const card *c, int f, double *hu, double *hv)
     else *hu = c->w / 2, *hv = c->d / 2;
 }
 
-/* Radiator i's face (FLD_*), or -1 after an error. */
-static int place_face(const ms_modelval *m, const card *c, const el_place *p, const char *name, ms_diag *dg)
+typedef struct src {
+    int face;
+    double a, x, y;
+    double ax[3];                /* a cap's axis */
+    const el_place *p;
+    const char *kind, *name;     /* as messages name it: "radiator 'w'", "YZFEA 'dia'" */
+} src;
+
+/* Radiator q's face (FLD_*), or -1 after an error. */
+static int place_face(const ms_modelval *m, const card *c, const src *q, ms_diag *dg)
 {
+    const el_place *p = q->p;
     int f = p->face ? word(p->face, faces, 6) : 0;
     if (f < 0) {
-        ms_error(dg, &p->at_face, "radiator '%s': unknown face '%s' of enclosure '%s' (front, back, left, right, top or "
-                 "bottom)", name, p->face, m->name);
+        ms_error(dg, &p->at_face, "%s '%s': unknown face '%s' of enclosure '%s' (front, back, left, right, top or "
+                 "bottom)", q->kind, q->name, p->face, m->name);
         return -1;
     }
     f = face_id[f];
     int front_only = c->solver == V_EDGE, poles = c->shape == S_CYLINDER || (c->shape == S_SPHERE && c->solver == V_BEM);
     if ((front_only && f != FLD_FRONT) || (poles && f != FLD_FRONT && f != FLD_BACK)) {
-        ms_error(dg, &p->at_face, "radiator '%s': the %s %s of enclosure '%s' has radiators on its %s only", name,
+        ms_error(dg, &p->at_face, "%s '%s': the %s %s of enclosure '%s' has radiators on its %s only", q->kind, q->name,
                  c->shape == S_CYLINDER ? "cylinder" : shapes[c->shape],
                  c->solver == V_EDGE ? "edge model" : c->solver == V_BEM ? "BEM" : "series",
                  m->name, front_only ? "front" : "front and back");
@@ -238,14 +248,6 @@ static int place_face(const ms_modelval *m, const card *c, const el_place *p, co
     }
     return f;
 }
-
-typedef struct src {
-    int face;
-    double a, x, y;
-    double ax[3];                /* a cap's axis */
-    const el_place *p;
-    const char *name;
-} src;
 
 /* Radiator q on its face and within it: 0 or errors. */
 static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
@@ -257,27 +259,27 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
     q->y = p->given_y ? p->y : 0;
     if (c->shape == S_MESH) {
         if (!p->face) {
-            ms_error(dg, &p->at, "radiator '%s' on the mesh of enclosure '%s' needs face=, the name of its physical "
-                     "surface", q->name, m->name);
+            ms_error(dg, &p->at, "%s '%s' on the mesh of enclosure '%s' needs face=, the name of its physical "
+                     "surface", q->kind, q->name, m->name);
             nerr++;
         }
         if (p->given_x || p->given_y) {
-            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "radiator '%s': x= and y= have no meaning on a mesh "
-                     "(its physical surface is where it is)", q->name);
+            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "%s '%s': x= and y= have no meaning on a mesh "
+                     "(its physical surface is where it is)", q->kind, q->name);
             nerr++;
         }
         return nerr;
     }
-    if ((q->face = place_face(m, c, p, q->name, dg)) < 0) return 1;
+    if ((q->face = place_face(m, c, q, dg)) < 0) return 1;
     if (c->shape == S_SPHERE) {
         if (p->given_x || p->given_y) {
-            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "radiator '%s': on the sphere of enclosure '%s' a "
-                     "radiator is the cap about its face's axis: x= and y= have no meaning", q->name, m->name);
+            ms_error(dg, p->given_x ? &p->at_x : &p->at_y, "%s '%s': on the sphere of enclosure '%s' a "
+                     "radiator is the cap about its face's axis: x= and y= have no meaning", q->kind, q->name, m->name);
             return 1;
         }
         if (q->a > c->r) {
-            ms_error(dg, &p->at_a, "radiator '%s': a=%g m is larger than the radius of the sphere of enclosure "
-                     "'%s' (%g m)", q->name, q->a, m->name, c->r);
+            ms_error(dg, &p->at_a, "%s '%s': a=%g m is larger than the radius of the sphere of enclosure "
+                     "'%s' (%g m)", q->kind, q->name, q->a, m->name, c->r);
             return 1;
         }
         static const double axes[6][3] = {{0, 0, 1}, {0, 0, -1}, {-1, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
@@ -286,8 +288,8 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
     }
     if (c->shape == S_CYLINDER) {
         if (hypot(q->x, q->y) + q->a > c->r * (1 + 1e-9)) {
-            ms_error(dg, &p->at, "radiator '%s' (a=%g m at x=%g, y=%g) is off the %s disc of enclosure '%s' "
-                     "(radius %g m)", q->name, q->a, q->x, q->y, faces[q->face], m->name, c->r);
+            ms_error(dg, &p->at, "%s '%s' (a=%g m at x=%g, y=%g) is off the %s disc of enclosure '%s' "
+                     "(radius %g m)", q->kind, q->name, q->a, q->x, q->y, faces[q->face], m->name, c->r);
             nerr++;
         }
         return nerr;
@@ -295,12 +297,12 @@ static int place_one(const ms_modelval *m, const card *c, src *q, ms_diag *dg)
     double hu, hv;
     face_size(c, q->face, &hu, &hv);
     if (2 * q->a > 2 * fmin(hu, hv) * (1 + 1e-9)) {
-        ms_error(dg, &p->at_a, "radiator '%s': a=%g m is larger than the %s face of enclosure '%s' (%g by %g m)",
-                 q->name, q->a, faces[q->face], m->name, 2 * hu, 2 * hv);
+        ms_error(dg, &p->at_a, "%s '%s': a=%g m is larger than the %s face of enclosure '%s' (%g by %g m)",
+                 q->kind, q->name, q->a, faces[q->face], m->name, 2 * hu, 2 * hv);
         nerr++;
     } else if (fabs(q->x) + q->a > hu * (1 + 1e-9) || fabs(q->y) + q->a > hv * (1 + 1e-9)) {
-        ms_error(dg, &p->at, "radiator '%s' (a=%g m at x=%g, y=%g) is off the %s face of enclosure '%s' (%g by %g "
-                 "m, x within +-%g and y within +-%g for this radius)", q->name, q->a, q->x, q->y,
+        ms_error(dg, &p->at, "%s '%s' (a=%g m at x=%g, y=%g) is off the %s face of enclosure '%s' (%g by %g "
+                 "m, x within +-%g and y within +-%g for this radius)", q->kind, q->name, q->a, q->x, q->y,
                  faces[q->face], m->name, 2 * hu, 2 * hv, hu - q->a, hv - q->a);
         nerr++;
     }
@@ -325,8 +327,8 @@ static int place(const ms_modelval *m, const card *c, src *s, int n, ms_diag *dg
                 overlap = acos(fmax(-1, fmin(1, cg))) < fld_cap_alpha(c->r, s[i].a) + fld_cap_alpha(c->r, s[j].a);
             } else overlap = s[i].face == s[j].face && hypot(s[i].x - s[j].x, s[i].y - s[j].y) < s[i].a + s[j].a;
             if (overlap) {
-                ms_error(dg, &s[i].p->at, "radiator '%s' overlaps radiator '%s' on enclosure '%s'", s[i].name, s[j].name,
-                         m->name);
+                ms_error(dg, &s[i].p->at, "%s '%s' overlaps %s '%s' on enclosure '%s'", s[i].kind, s[i].name,
+                         s[j].kind, s[j].name, m->name);
                 nerr++;
                 break;
             }
@@ -351,8 +353,8 @@ static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, f
     for (int i = 0; i < n && !rc; i++) {
         const fea_set *set = fea_mesh_find_set(&fm, s[i].p->face);
         if (!set || set->kind != FEA_SET_ELEMS) {
-            ms_error(dg, &s[i].p->at_face, "radiator '%s': the mesh '%s' of enclosure '%s' has no physical surface '%s'",
-                     s[i].name, c->mesh, m->name, s[i].p->face);
+            ms_error(dg, &s[i].p->at_face, "%s '%s': the mesh '%s' of enclosure '%s' has no physical surface '%s'",
+                     s[i].kind, s[i].name, c->mesh, m->name, s[i].p->face);
             rc = -1;
             break;
         }
@@ -374,8 +376,8 @@ static int read_mesh(const ms_modelval *m, const card *c, const src *s, int n, f
         for (int i = 0; i < n && !rc; i++) {
             double area = fld_mesh_group_area(out, i + 1), pa = M_PI * s[i].a * s[i].a;
             if (fabs(area - pa) > 0.05 * area)
-                ms_warning(dg, &s[i].p->at_a, "radiator '%s': a=%g m gives an area of %g m^2; its surface '%s' has %g "
-                           "m^2 (a=%g m), which is what radiates", s[i].name, s[i].a, pa, s[i].p->face, area,
+                ms_warning(dg, &s[i].p->at_a, "%s '%s': a=%g m gives an area of %g m^2; its surface '%s' has %g "
+                           "m^2 (a=%g m), which is what radiates", s[i].kind, s[i].name, s[i].a, pa, s[i].p->face, area,
                            sqrt(area / M_PI));
         }
     }
@@ -434,10 +436,53 @@ static int check_points(const ms_values *v, const ms_modelval *m, const card *c,
 
 /* ---- the model and its sweep ---- */
 
+/* The BEM's model; its messages name each source by its element (a diaphragm's components by its own). */
+static fld_model *bem_build(const card *c, const src *s, int n, const fld_vshape *sh, int nsh, fld_medium med,
+                            fld_mesh *mesh, char *err, size_t len)
+{
+    int ns = n;
+    for (int i = 0; i < nsh; i++) ns += sh[i].nb;
+    char *lab[EL_BODY_MAX];
+    const char **names = ms_xmalloc(sizeof *names * (size_t)ns);
+    for (int i = 0; i < n; i++) {
+        size_t k = strlen(s[i].kind) + strlen(s[i].name) + 4;
+        lab[i] = ms_xmalloc(k);
+        snprintf(lab[i], k, "%s '%s'", s[i].kind, s[i].name);
+        names[i] = lab[i];
+    }
+    for (int i = 0, q = n; i < nsh; i++)
+        for (int b = 0; b < sh[i].nb; b++) names[q++] = lab[sh[i].group - 1];
+    fld_bem_opts o = {.per_lambda = c->per_lambda, .threads = 1, .names = names};
+    fld_model *r;
+    if (c->shape == S_MESH) {
+        fld_source *src = ms_xmalloc(sizeof *src * (size_t)ns);
+        for (int i = 0; i < n; i++) src[i] = (fld_source){i + 1, NULL};
+        for (int i = 0, q = n; i < nsh; i++)
+            for (int b = 0; b < sh[i].nb; b++) src[q++] = (fld_source){sh[i].group, NULL, &sh[i], b};
+        o.per_lambda = -1;    /* a fixed mesh: its size is told against the sweep as a warning */
+        r = fld_bem_new(mesh, src, ns, med, &o, err, len);
+        ms_free(src);
+    } else {
+        fld_patch pt[EL_BODY_MAX];
+        fld_cap cap[EL_BODY_MAX];
+        for (int i = 0; i < n; i++) {
+            pt[i] = (fld_patch){s[i].face, s[i].x, s[i].y, s[i].a};
+            cap[i] = (fld_cap){{s[i].ax[0], s[i].ax[1], s[i].ax[2]}, fld_cap_alpha(c->r, s[i].a)};
+        }
+        fld_body b = {c->shape == S_BOX ? FLD_BODY_BOX : c->shape == S_CYLINDER ? FLD_BODY_CYLINDER : FLD_BODY_SPHERE,
+                      {c->shape == S_BOX ? c->w : c->r, c->shape == S_BOX ? c->h : c->l, c->d}, pt, n, cap, n, sh, nsh};
+        if (c->shape == S_SPHERE) b.npatch = 0;
+        else b.ncap = 0;
+        r = fld_bem_body_new(&b, med, &o, err, len);
+    }
+    for (int i = 0; i < n; i++) ms_free(lab[i]);
+    ms_free(names);
+    return r;
+}
+
 static fld_model *build(const card *c, const src *s, int n, const fld_vshape *sh, int nsh, fld_medium med,
                         fld_mesh *mesh, char *err, size_t len)
 {
-    fld_bem_opts o = {.per_lambda = c->per_lambda, .threads = 1};
     if (c->shape == S_SPHERE && c->solver == V_SERIES) {
         fld_cap cap[EL_BODY_MAX];
         for (int i = 0; i < n; i++) {
@@ -452,29 +497,7 @@ static fld_model *build(const card *c, const src *s, int n, const fld_vshape *sh
         fld_baffle b = {c->shape == S_BOX ? FLD_BAFFLE_RECT : FLD_BAFFLE_DISC, c->w, c->h, c->r, 1.5 * M_PI};
         return fld_edge_new(&b, p, n, med, err, len);
     }
-    if (c->shape == S_MESH) {
-        int ns = n;
-        for (int i = 0; i < nsh; i++) ns += sh[i].nb;
-        fld_source *src = ms_xmalloc(sizeof *src * (size_t)ns);
-        for (int i = 0; i < n; i++) src[i] = (fld_source){i + 1, NULL};
-        for (int i = 0, q = n; i < nsh; i++)
-            for (int b = 0; b < sh[i].nb; b++) src[q++] = (fld_source){sh[i].group, NULL, &sh[i], b};
-        o.per_lambda = -1;    /* a fixed mesh: its size is told against the sweep as a warning */
-        fld_model *r = fld_bem_new(mesh, src, ns, med, &o, err, len);
-        ms_free(src);
-        return r;
-    }
-    fld_patch pt[EL_BODY_MAX];
-    fld_cap cap[EL_BODY_MAX];
-    for (int i = 0; i < n; i++) {
-        pt[i] = (fld_patch){s[i].face, s[i].x, s[i].y, s[i].a};
-        cap[i] = (fld_cap){{s[i].ax[0], s[i].ax[1], s[i].ax[2]}, fld_cap_alpha(c->r, s[i].a)};
-    }
-    fld_body b = {c->shape == S_BOX ? FLD_BODY_BOX : c->shape == S_CYLINDER ? FLD_BODY_CYLINDER : FLD_BODY_SPHERE,
-                  {c->shape == S_BOX ? c->w : c->r, c->shape == S_BOX ? c->h : c->l, c->d}, pt, n, cap, n, sh, nsh};
-    if (c->shape == S_SPHERE) b.npatch = 0;
-    else b.ncap = 0;
-    return fld_bem_body_new(&b, med, &o, err, len);
+    return bem_build(c, s, n, sh, nsh, med, mesh, err, len);
 }
 
 static void body_free(void *p)
@@ -483,6 +506,7 @@ static void body_free(void *p)
     for (int k = 0; k < b->nf; k++) fld_sol_free(b->sol[k]);
     fld_model_free(b->m);
     fld_mesh_free(&b->mesh);
+    ms_cache_close(&b->entry);   /* after the solutions that use it */
     ms_free(b->near);
     ms_free(b->far);
     ms_free(b->memo_p);
@@ -564,30 +588,42 @@ static void body_key(const ms_modelval *m, const card *c, const src *s, int n, f
 
 /* A disk cache entry (the BEM's only: the series and the edge model are
  * closed forms, faster to compute than to read): the radiator count, the
- * frequency count, Z (nf n n), then per frequency of the sweep the length of
- * its solution's bytes (0 at 0 Hz) and the bytes (fld_sol_save), then the
- * length and bytes of what the model built for them (fld_model_save_built:
- * the meshes, which a hit then does not build again). */
-static const char magic[16] = "MSSPICE-FLD-2\n";
+ * frequency count and 8 zeros, Z (nf n n), then per frequency of the sweep
+ * the length of its solution's bytes (0 at 0 Hz) and 8 zeros, the bytes
+ * (fld_sol_save) and zeros up to a multiple of 16, then the length of what
+ * the model built for them (fld_model_save_built: the meshes, which a hit
+ * then does not build again), 8 zeros and its bytes. Every part starts on
+ * a multiple of 16 bytes of the payload (itself aligned: util/diskcache.h),
+ * so that a hit's solutions use their pressures in place in the mapped
+ * entry (fld_sol_load's borrow). 3: the checksum XXH3's, the parts aligned. */
+static const char magic[16] = "MSSPICE-FLD-3\n";
+
+/* a part's length, then 8 zeros */
+static void put_len(ms_bytes *pay, uint64_t n)
+{
+    uint64_t hd[2] = {n, 0};
+    ms_bytes_put(pay, hd, sizeof hd);
+}
 
 static void cache_write(const el_body *b, const char *path, uint64_t key, const ms_bytes *ck)
 {
     ms_bytes pay = {0};
-    int32_t hd[2] = {b->n, b->nf};
+    int32_t hd[4] = {b->n, b->nf, 0, 0};
     ms_bytes_put(&pay, hd, sizeof hd);
     ms_bytes_put(&pay, b->Z, sizeof *b->Z * (size_t)b->nf * (size_t)(b->n * b->n));
     for (int k = 0; k < b->nf; k++) {
         uint64_t n = b->sol[k] ? fld_sol_save(b->sol[k], NULL) : 0;
-        ms_bytes_put(&pay, &n, sizeof n);
+        put_len(&pay, n);
         if (pay.n + n > pay.cap) {
             pay.cap = 2 * (pay.n + n);
             pay.b = ms_xrealloc(pay.b, pay.cap);
         }
         if (n) fld_sol_save(b->sol[k], pay.b + pay.n);
         pay.n += n;
+        ms_bytes_align(&pay, 16);
     }
     uint64_t nm = fld_model_save_built(b->m, NULL);
-    ms_bytes_put(&pay, &nm, sizeof nm);
+    put_len(&pay, nm);
     if (pay.n + nm > pay.cap) {
         pay.cap = pay.n + nm;
         pay.b = ms_xrealloc(pay.b, pay.cap);
@@ -598,50 +634,60 @@ static void cache_write(const el_body *b, const char *path, uint64_t key, const 
     ms_free(pay.b);
 }
 
-/* 0 the entry read into b (its Z and solutions); -1 none; 1 damaged (why). */
+/* the length of the part at *at of the npay bytes (its 8 zeros checked), *at past it; 0 if cut short */
+static int get_len(const unsigned char *pay, size_t npay, size_t *at, uint64_t *n)
+{
+    uint64_t hd[2];
+    if (npay - *at < sizeof hd) return 0;
+    memcpy(hd, pay + *at, sizeof hd);
+    *at += sizeof hd;
+    *n = hd[0];
+    return hd[1] == 0 && hd[0] <= npay - *at;
+}
+
+/* 0 the entry read into b (its Z and solutions, which use the entry's bytes in
+ * place: b->entry keeps it mapped); -1 none; 1 damaged (why). */
 static int cache_read(el_body *b, const ms_sweep *sw, const char *path, uint64_t key, const ms_bytes *ck,
                       const char **why)
 {
-    unsigned char *pay;
-    size_t npay, nz = sizeof *b->Z * (size_t)b->nf * (size_t)(b->n * b->n);
-    int rc = ms_cache_read(path, magic, key, ck, &pay, &npay, why);
+    ms_cache_view v;
+    size_t nz = sizeof *b->Z * (size_t)b->nf * (size_t)(b->n * b->n);
+    int rc = ms_cache_open(path, magic, key, ck, &v, why);
     if (rc) return rc;
-    int32_t hd[2] = {0, 0};
+    const unsigned char *pay = v.pay;
+    size_t npay = v.npay;
+    int32_t hd[4] = {0, 0, 1, 1};
     if (npay >= sizeof hd) memcpy(hd, pay, sizeof hd);
     size_t at = sizeof hd + nz;
-    if (hd[0] != b->n || hd[1] != b->nf || npay < at) rc = 1;
+    if (hd[0] != b->n || hd[1] != b->nf || hd[2] || hd[3] || npay < at) rc = 1;
     else memcpy(b->Z, pay + sizeof hd, nz);
     char err[256];
     /* the model's built part first (after the solutions), so that loading them builds nothing */
     size_t sol0 = at;
     for (int k = 0; !rc && k < b->nf; k++) {
         uint64_t n;
-        if (npay - at < sizeof n) { rc = 1; break; }
-        memcpy(&n, pay + at, sizeof n);
-        at += sizeof n;
-        if (n > npay - at || (n == 0) != !(sw->f[k] > 0)) { rc = 1; break; }
+        if (!get_len(pay, npay, &at, &n) || (n == 0) != !(sw->f[k] > 0)) { rc = 1; break; }
         at += (size_t)n;
+        at += (16 - at % 16) % 16;
+        if (at > npay) rc = 1;
     }
     uint64_t nm = 0;
-    if (!rc && npay - at < sizeof nm) rc = 1;
-    if (!rc) {
-        memcpy(&nm, pay + at, sizeof nm);
-        at += sizeof nm;
-        if (nm != npay - at || fld_model_load_built(b->m, pay + at, (size_t)nm, err, sizeof err)) rc = 1;
-    }
+    if (!rc && (!get_len(pay, npay, &at, &nm) || nm != npay - at ||
+                fld_model_load_built(b->m, pay + at, (size_t)nm, err, sizeof err)))
+        rc = 1;
     size_t q = sol0;
     for (int k = 0; !rc && k < b->nf; k++) {
-        uint64_t n;
-        memcpy(&n, pay + q, sizeof n);
-        q += sizeof n;
-        if (n && !(b->sol[k] = fld_sol_load(b->m, sw->f[k], pay + q, (size_t)n, err, sizeof err))) rc = 1;
+        uint64_t n = 0;
+        get_len(pay, npay, &q, &n);   /* checked above */
+        if (n && !(b->sol[k] = fld_sol_load(b->m, sw->f[k], pay + q, (size_t)n, 1, err, sizeof err))) rc = 1;
         q += (size_t)n;
+        q += (16 - q % 16) % 16;
     }
     if (rc) {
         *why = "it holds another body's solutions";
         for (int k = 0; k < b->nf; k++) { fld_sol_free(b->sol[k]); b->sol[k] = NULL; }
-    }
-    ms_free(pay);
+        ms_cache_close(&v);
+    } else b->entry = v;
     return rc;
 }
 
@@ -716,7 +762,7 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
             pl[n].a = sqrt(area / M_PI);   /* its piston: the radiating area's disc */
             fea_at[nfea++] = n;
         }
-        s[n] = (src){.p = &pl[n], .name = v->el[i].name};
+        s[n] = (src){.p = &pl[n], .kind = rad ? "radiator" : v->el[i].type->prefix, .name = v->el[i].name};
         idx[n++] = i;
     }
     fld_medium med = {v->med.rho, v->med.c};

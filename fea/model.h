@@ -12,7 +12,7 @@
 #include "harmonic.h"
 #include "material.h"
 
-#define FEA_VERSION "msspice-fea-8"   /* 8: the ports' 2x2 mobility, static receptance and basis top */
+#define FEA_VERSION "msspice-fea-9"   /* 9: modes by block Lanczos (their last digits); 8: the ports' 2x2 mobility, static receptance and basis top */
 
 enum { FEA_GEO_MICRO, FEA_GEO_DISC, FEA_GEO_RECT, FEA_GEO_MESH, FEA_GEO_RECTSPK, FEA_GEO_RACETRACK };
 /* the coil's supports of the speaker geometries: the thesis's (its X and Y
@@ -52,6 +52,7 @@ typedef struct fea_model {
     fea_damping damp;
     int method, nmodes;
     int method_given;           /* the card chose it */
+    int eigen_lanczos;          /* eigen=lanczos: ARPACK's single-vector Lanczos, not the block solver */
     double modes_factor;        /* modal: modes up to this times the top frequency */
     double ftop;                /* modal: the top frequency the basis is for, unless the sweep goes higher */
     int port_coil;              /* the one-port at the coil's velocity (1/Y_cc) instead of u_mean (1/Y_rc) */

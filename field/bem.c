@@ -53,6 +53,7 @@ typedef struct bem {
     fld_vshape *shape;      /* b.nshape */
     int nshape_src;         /* their components: the last sources */
     double h0;
+    char **names;           /* o.names' copies (NULL: none) */
     bmesh *lev[NLEVEL];     /* level meshes, built when first needed (a fixed mesh: lev[0]) */
     pthread_mutex_t lock;   /* over lev: the model's own, so that an out-of-memory unwinding that
                              * leaves it held frees it with the model (an OpenMP critical would stay held) */
@@ -62,6 +63,7 @@ typedef struct bsol {
     fld_sol base;
     const bmesh *bm;
     double complex *p;      /* p[s n + e]: surface pressure of source s on facet e */
+    int borrowed;           /* p is the loaded bytes themselves (fld_sol_load's borrow) */
 } bsol;
 
 
@@ -102,10 +104,21 @@ static double shape_mean(const fld_facet *f, const fld_qp *q, int nq, const fld_
     return acc * cs / f->area;
 }
 
-/* facets, Gauss points and the sources' facet velocities (mean of the nodal shape or a flat field's, or 1/S) */
-static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *err, size_t errlen)
+/* source s as messages name it */
+static const char *src_name(char *const *names, int s, char *buf, size_t n)
 {
-    if (fld_mesh_check_closed(mesh, err, errlen)) return NULL;
+    if (names) return names[s];
+    snprintf(buf, n, "source %d", s + 1);
+    return buf;
+}
+
+/* facets, Gauss points and the sources' facet velocities (mean of the nodal shape or a flat field's, or 1/S);
+ * kept: a level's mesh kept beside its solutions (bem_load_built), checked closed when it was made */
+static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *const *names, int kept, char *err,
+                         size_t errlen)
+{
+    char nm[32];
+    if (!kept && fld_mesh_check_closed(mesh, err, errlen)) return NULL;
     bmesh *b = ms_xcalloc(1, sizeof *b);
     b->mesh = *mesh;
     memset(mesh, 0, sizeof *mesh);
@@ -128,9 +141,11 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
             b->hi[c] = fmax(b->hi[c], b->mesh.xyz[3 * i + c]);
         }
     for (int s = 0; s < ns; s++) {
-        double S = fld_mesh_group_area(&b->mesh, src[s].group);
+        double S = 0;   /* fld_mesh_group_area's sum, from the facets made above */
+        for (int e = 0; e < n; e++)
+            if (b->mesh.group[e] == src[s].group) S += b->f[e].area;
         if (!(S > 0)) {
-            snprintf(err, errlen, "source %d: group %d has no facets", s + 1, src[s].group);
+            snprintf(err, errlen, "%s: group %d has no facets", src_name(names, s, nm, sizeof nm), src[s].group);
             bmesh_free(b);
             return NULL;
         }
@@ -153,9 +168,14 @@ static bmesh *bmesh_make(fld_mesh *mesh, const fld_source *src, int ns, char *er
         if (src[s].shape && src[s].shape->area > 0) {
             double ratio = proj / src[s].shape->area;
             if (!(ratio > 0.8 && ratio < 1.25)) {   /* its quadrature misses the field, or the group is not its place */
-                snprintf(err, errlen, "source %d: the %.3g m^2 velocity field covers %.3g m^2 of group %d (facets up to "
-                         "%.3g m): the group's facets must be small beside the field and cover it", s + 1,
-                         src[s].shape->area, proj, src[s].group, b->hmax);
+                if (names)
+                    snprintf(err, errlen, "%s: its %.3g m^2 velocity field covers %.3g m^2 of the surface it lies on "
+                             "(facets up to %.3g m): the surface's facets must be small beside the field and cover it",
+                             names[s], src[s].shape->area, proj, b->hmax);
+                else
+                    snprintf(err, errlen, "source %d: the %.3g m^2 velocity field covers %.3g m^2 of group %d (facets "
+                             "up to %.3g m): the group's facets must be small beside the field and cover it", s + 1,
+                             src[s].shape->area, proj, src[s].group, b->hmax);
                 bmesh_free(b);
                 return NULL;
             }
@@ -173,15 +193,15 @@ static int body_mesh(const bem *m, double h, fld_mesh *out, char *err, size_t er
     return fld_mesh_sphere(out, b->dim[0], m->cap, b->ncap, h, err, errlen);
 }
 
-/* a body's level from its mesh (taken), source s the patch of group s + 1 */
-static bmesh *level_make(const bem *m, fld_mesh *mesh, char *err, size_t errlen)
+/* a body's level from its mesh (taken; kept: bmesh_make's), source s the patch of group s + 1 */
+static bmesh *level_make(const bem *m, fld_mesh *mesh, int kept, char *err, size_t errlen)
 {
     fld_source *src = ms_xmalloc(sizeof *src * (size_t)m->base.nsrc);
     int np = m->base.nsrc - m->nshape_src;
     for (int s = 0; s < np; s++) src[s] = (fld_source){s + 1, NULL};
     for (int i = 0, s = np; i < m->b.nshape; i++)
         for (int c = 0; c < m->shape[i].nb; c++) src[s++] = (fld_source){m->shape[i].group, NULL, &m->shape[i], c};
-    bmesh *b = bmesh_make(mesh, src, m->base.nsrc, err, errlen);
+    bmesh *b = bmesh_make(mesh, src, m->base.nsrc, m->names, kept, err, errlen);
     ms_free(src);
     fld_mesh_free(mesh);
     return b;
@@ -218,7 +238,7 @@ static const bmesh *level_for(const bem *mc, double f, char *err, size_t errlen)
                     rc = -1;
                     break;
                 }
-                m->lev[L] = level_make(m, &mesh, err, errlen);
+                m->lev[L] = level_make(m, &mesh, 0, err, errlen);
                 if (!m->lev[L]) { rc = -1; break; }
             }
             if (m->lev[L]->hmax <= need) found = m->lev[L];
@@ -373,25 +393,25 @@ static void bem_far(const fld_sol *s, int nd, const double *dir, double complex 
 static void bem_sol_free(fld_sol *s)
 {
     bsol *r = (bsol *)s;
-    ms_free(r->p);
+    if (!r->borrowed) ms_free(r->p);
     ms_free(r);
 }
 
-/* the bytes: the mesh level, its facet count, the surface pressures */
+/* the bytes: the mesh level, its facet count, 8 zeros (so that the pressures start 16 bytes in,
+ * aligned where the bytes are), the surface pressures */
+#define SOL_HEAD 16
 static size_t bem_save(const fld_sol *s, void *out)
 {
     const bsol *r = (const bsol *)s;
     const bem *m = (const bem *)s->model;
-    int32_t L = 0, n = r->bm->n;
-    while (L < NLEVEL && m->lev[L] != r->bm) L++;
-    size_t np = sizeof *r->p * (size_t)n * (size_t)s->model->nsrc;
+    int32_t hd[4] = {0, r->bm->n, 0, 0};
+    while (hd[0] < NLEVEL && m->lev[hd[0]] != r->bm) hd[0]++;
+    size_t np = sizeof *r->p * (size_t)hd[1] * (size_t)s->model->nsrc;
     if (out) {
-        unsigned char *b = out;
-        memcpy(b, &L, sizeof L);
-        memcpy(b + sizeof L, &n, sizeof n);
-        memcpy(b + 2 * sizeof L, r->p, np);
+        memcpy(out, hd, SOL_HEAD);
+        memcpy((unsigned char *)out + SOL_HEAD, r->p, np);
     }
-    return 2 * sizeof L + np;
+    return SOL_HEAD + np;
 }
 
 static const fld_sol_ops sol_ops = {bem_z, bem_pressure, bem_far, bem_sol_free, bem_save};
@@ -597,33 +617,40 @@ static void bem_free(fld_model *mb)
     ms_free(m->cap);
     for (int i = 0; i < m->b.nshape; i++) fld_vshape_free(&m->shape[i]);
     ms_free(m->shape);
+    for (int i = 0; m->names && i < m->base.nsrc; i++) ms_free(m->names[i]);
+    ms_free(m->names);
     ms_free(m);
 }
 
 /* the frequency's level, built as a solve would build it: the same facets */
-static fld_sol *bem_load(const fld_model *mb, double f, const void *in, size_t nb, char *err, size_t errlen)
+static fld_sol *bem_load(const fld_model *mb, double f, const void *in, size_t nb, int borrow, char *err,
+                         size_t errlen)
 {
     const bem *m = (const bem *)mb;
     const unsigned char *b = in;
-    int32_t L, n;
-    if (nb < 2 * sizeof L) {
+    int32_t hd[4];
+    if (nb < SOL_HEAD) {
         snprintf(err, errlen, "%.6g Hz: the solution's bytes are cut short", f);
         return NULL;
     }
-    memcpy(&L, b, sizeof L);
-    memcpy(&n, b + sizeof L, sizeof n);
+    memcpy(hd, b, SOL_HEAD);
+    int L = hd[0], n = hd[1];
     const bmesh *bm = level_for(m, f, err, errlen);
     if (!bm) return NULL;
     size_t np = sizeof(double complex) * (size_t)bm->n * (size_t)mb->nsrc;
-    if (L < 0 || L >= NLEVEL || m->lev[L] != bm || n != bm->n || nb != 2 * sizeof L + np) {
+    if (L < 0 || L >= NLEVEL || m->lev[L] != bm || n != bm->n || hd[2] || hd[3] || nb != SOL_HEAD + np) {
         snprintf(err, errlen, "%.6g Hz: the solution is not on this model's mesh", f);
         return NULL;
     }
     bsol *s = ms_xcalloc(1, sizeof *s);
     fld_sol_init(&s->base, &sol_ops, mb, f);
     s->bm = bm;
-    s->p = ms_xmalloc(np ? np : 1);
-    memcpy(s->p, b + 2 * sizeof L, np);
+    s->borrowed = borrow && (uintptr_t)(b + SOL_HEAD) % _Alignof(double complex) == 0;
+    if (s->borrowed) s->p = (double complex *)(uintptr_t)(b + SOL_HEAD);
+    else {
+        s->p = ms_xmalloc(np ? np : 1);
+        memcpy(s->p, b + SOL_HEAD, np);
+    }
     return &s->base;
 }
 
@@ -652,8 +679,9 @@ static size_t bem_save_built(const fld_model *mb, void *out)
     return at;
 }
 
-/* the levels from those bytes, where not built yet; every index checked, the
- * meshes closed (bmesh_make) */
+/* the levels from those bytes, where not built yet; every index checked (the
+ * meshes were checked closed when they were made, and the entry's checksum
+ * holds them as they were written) */
 static int bem_load_built(fld_model *mb, const void *in, size_t nb, char *err, size_t errlen)
 {
     bem *m = (bem *)mb;
@@ -687,7 +715,7 @@ static int bem_load_built(fld_model *mb, const void *in, size_t nb, char *err, s
         }
         for (int i = 0; i < 3 * nn && ok; i++) ok &= isfinite(g.xyz[i]);
         pthread_mutex_lock(&m->lock);
-        if (ok && !m->lev[L]) ok = (took[L] = (m->lev[L] = level_make(m, &g, err, errlen)) != NULL);
+        if (ok && !m->lev[L]) ok = (took[L] = (m->lev[L] = level_make(m, &g, 1, err, errlen)) != NULL);
         pthread_mutex_unlock(&m->lock);
         fld_mesh_free(&g);
         if (!ok) goto bad;
@@ -713,6 +741,11 @@ static bem *bem_alloc(fld_medium med, const fld_bem_opts *o, int ns)
     if (m->o.per_lambda == 0) m->o.per_lambda = 6;
     if (m->o.max_facets <= 0) m->o.max_facets = 40000;
     if (m->o.threads <= 0) m->o.threads = 1;
+    if (m->o.names) {
+        m->names = ms_xmalloc(sizeof *m->names * (size_t)ns);
+        for (int i = 0; i < ns; i++) m->names[i] = ms_xstrdup(m->o.names[i]);
+    }
+    m->o.names = NULL;
     return m;
 }
 
@@ -733,7 +766,7 @@ fld_model *fld_bem_new(const fld_mesh *mesh, const fld_source *src, int n, fld_m
     bem *m = bem_alloc(med, o, n);
     fld_mesh copy = {0};
     fld_mesh_append(&copy, mesh);
-    m->lev[0] = bmesh_make(&copy, src, n, err, errlen);
+    m->lev[0] = bmesh_make(&copy, src, n, m->names, 0, err, errlen);
     fld_mesh_free(&copy);
     if (!m->lev[0]) {
         bem_free(&m->base);
