@@ -87,7 +87,10 @@ static double complex dot(const double *a, const double complex *b, int n)
 {
     double sr = 0, si = 0;
     for (int i = 0; i < n; i++) sr += a[i] * creal(b[i]), si += a[i] * cimag(b[i]);
-    return CMPLX(sr, si);
+    double complex z;   /* re, im as C11 lays them out (clang has no CMPLX) */
+    ((double *)&z)[0] = sr;
+    ((double *)&z)[1] = si;
+    return z;
 }
 
 /* y = A x and y = A^T x for a real x */
