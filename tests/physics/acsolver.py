@@ -125,7 +125,7 @@ ck.close("grid: mumps against klu, worst relative difference", worst_mk, 0, atol
 ck.close("grid: mumps against the dense solve", worst_md, 0, atol=1e-10)
 ck.close("grid: klu against the dense solve", worst_kd, 0, atol=1e-10)
 
-# auto on a deck of 401 unknowns: KLU (MUMPS from MS_MUMPS_AUTO_N unknowns)
+# auto on a deck of 401 unknowns: KLU (auto never takes MUMPS)
 pa = run(text_m.replace("acsolver=mumps", "acsolver=auto"))
 ck.true("grid: acsolver=auto keeps KLU on a small deck", "MUMPS" not in pa.stderr and pa.stdout == pk.stdout)
 
