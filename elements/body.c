@@ -101,7 +101,7 @@ const ms_param el_enclosure_keys[] = {
     DIM("h", "m", 0.01, 10, "box: height (y)"),
     DIM("d", "m", 0.01, 10, "box: depth (z, behind the front face)"),
     DIM("l", "m", 0.01, 10, "cylinder: length (z, behind the front face)"),
-    DIM("per_lambda", "-", 3, 50, "BEM: facets per wavelength (default 6)"),
+    DIM("per_lambda", "", 3, 50, "BEM: facets per wavelength (default 6)"),
     {NULL},
 };
 
