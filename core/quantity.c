@@ -173,9 +173,14 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
                       ms_diag *dg)
 {
     p->elems = ms_alloc(c->arena, (size_t)(nargs > 0 ? nargs : 1) * sizeof *p->elems);
-    int flows = 0, behind = -1, fea = -1, onbody = -1;
+    int flows = 0, behind = -1, fea = -1, onbody = -1, seen = 0;
     for (int i = from; i < nargs; i++) {
         int which = !strncmp(args[i], "r=", 2) ? 0 : !strncmp(args[i], "angle=", 6) ? 1 : !strncmp(args[i], "phi=", 4) ? 2 : -1;
+        if (which >= 0 && (seen & 1 << which)) {   /* one listening point a quantity */
+            ms_error(dg, &argloc[i], "argument '%s' of '%s' is given twice", ms_listen_args[which].name, p->col);
+            return -1;
+        }
+        if (which >= 0) seen |= 1 << which;
         if (which >= 0 && strchr(args[i], '=')[1] == '{') {   /* an expression: its value per variant */
             p->listen_text[which] = strchr(args[i], '=') + 1;
             p->listen_loc[which] = argloc[i];

@@ -114,7 +114,12 @@ static int read_card(const ms_modelval *m, card *c, ms_diag *dg)
     for (int i = 0; i < m->n; i++) {
         const ms_kv *kv = &m->kv[i];
         const ms_param *p = ms_ptable_find(el_enclosure_keys, kv->key);
-        if (!p) {
+        int twice = 0;
+        for (int j = 0; j < i && !twice; j++) twice = !strcmp(m->kv[j].key, kv->key);
+        if (twice) {   /* the card reads one value a key */
+            ms_error(dg, &kv->loc, "parameter '%s' of model '%s' is given twice", kv->key, m->name);
+            nerr++;
+        } else if (!p) {
             const ms_ptable *tab = el_enclosure_keys;
             char list[160], hint[80];
             ms_ptable_list(tab, list, sizeof list);
