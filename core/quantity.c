@@ -134,7 +134,7 @@ const ms_ptable ms_listen_args[] = {
     {.name = "angle", .type = MS_P_REAL, .unit = "deg", .pos = -1,
      .help = "listening angle from the axis, -90 to 90 (-180 to 180: YFRD, full space, enclosures)"},
     {.name = "phi", .type = MS_P_REAL, .unit = "deg", .pos = -1,
-     .help = "plane of the angle: 0 horizontal (toward +x), 90 vertical (toward +y)"},
+     .help = "plane of the angle, -360 to 360: 0 horizontal (toward +x), 90 vertical (toward +y)"},
     {NULL},
 };
 
