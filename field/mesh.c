@@ -273,10 +273,12 @@ int fld_mesh_check_freq(const fld_mesh *m, double f, double c, double per_lambda
     int e;
     double h = fld_mesh_max_size(m, &e), lambda = c / f;
     if (h * per_lambda <= lambda) return 0;
+    char on[48] = "on the rigid body";   /* group 0; a radiator's patch is its group */
+    if (m->group[e] > 0) snprintf(on, sizeof on, "on radiator %d", m->group[e]);
     snprintf(msg, len,
-             "mesh too coarse for %.6g Hz: its largest facet (%d, group %d) is %.4g mm, %.3g per wavelength "
+             "mesh too coarse for %.6g Hz: its largest facet (facet %d, %s) is %.4g mm, %.3g per wavelength "
              "(%.4g mm); %g per wavelength need facets up to %.4g mm, or frequencies up to %.6g Hz",
-             f, e + 1, m->group[e], h * 1e3, lambda / h, lambda * 1e3, per_lambda, lambda / per_lambda * 1e3,
+             f, e + 1, on, h * 1e3, lambda / h, lambda * 1e3, per_lambda, lambda / per_lambda * 1e3,
              c / (per_lambda * h));
     return 1;
 }
