@@ -8,7 +8,9 @@ written here without msspice's field code:
   takes the front's (x, y, normal) axes to that face's, about the cube's
   centre, so it must sound at the turned listening point as the front's
   does at the original one (r, angle, phi of the turned point computed
-  here), within the BEM meshes' difference.
+  here), within the BEM meshes' difference; on a cylinder, x= turned a
+  quarter about the axis is y=, and the front turned half a turn about y
+  is the back.
 - Caps on a rigid sphere on its top, right and back faces, two of them of
   opposite polarity, against Morse & Ingard's series of a cap (Theoretical
   Acoustics 7.2): u_n = U0/2 (P_{n-1} - P_{n+1})(cos a0) of the cap's
@@ -141,6 +143,47 @@ for row in rows:
     worst = max(worst, float(np.max(np.abs(v - v[0]))))
 ck.true("every face of a cube: its radiator at (x, y) in the face's own axes sounds at the turned point as the "
         "front's (largest difference %.3g dB)" % worst, worst < 0.06)
+
+
+# ---- 1b. a cylinder's front and back frames -------------------------------------
+# turned a quarter about its axis, a radiator at x= is one at y=; turned
+# half a turn about the y axis through its middle, the front's is the back's
+# (back: x toward -x)
+
+L = 0.2
+
+
+def polar(X):
+    r = np.linalg.norm(X)
+    return r, math.degrees(math.acos(X[2] / r)), math.degrees(math.atan2(X[1], X[0]))
+
+
+prints = []
+for r, a, ph in [(1, 0, 0), (1, 30, 0), (0.6, -60, 20), (2, 120, 45)]:
+    t, q = math.radians(a), math.radians(ph)
+    X = np.array([r * math.sin(t) * math.cos(q), r * math.sin(t) * math.sin(q), r * math.cos(t)])
+    for name, Y in (("f", X), ("g", np.array([-X[1], X[0], X[2]])), ("b", np.array([-X[0], X[1], -L - X[2]]))):
+        prints.append("spl(%s,r=%.12g,angle=%.12g,phi=%.12g)" % ((name,) + polar(Y)))
+deck = """a cylinder's frames
+.options rho=1.2 c=343
+.model cy enclosure (shape=cylinder r=0.12 l=0.2)
+.model cy2 enclosure (shape=cylinder r=0.12 l=0.2)
+.model cy3 enclosure (shape=cylinder r=0.12 l=0.2)
+I1 0 1 ac 1
+YRADIATOR f 1 0 a=0.03 enclosure=cy x=0.05
+I2 0 2 ac 1
+YRADIATOR g 2 0 a=0.03 enclosure=cy2 y=0.05
+I3 0 3 ac 1
+YRADIATOR b 3 0 a=0.03 enclosure=cy3 face=back x=0.05
+.ac list 300 1500
+.print ac %s
+.end
+""" % " ".join(prints)
+h, rows = run_deck(deck, args=("--no-cache",))
+worst = max(float(np.max(np.abs(np.array(row[1:]).reshape(-1, 3) - np.array(row[1:]).reshape(-1, 3)[:, :1])))
+            for row in rows)
+ck.true("a cylinder: x= turned a quarter is y=, the front turned half a turn is the back (largest difference %.3g dB)"
+        % worst, worst < 0.05)
 
 
 # ---- 2. caps on the faces of a sphere -------------------------------------------
