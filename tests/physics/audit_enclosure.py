@@ -11,6 +11,9 @@ written here without msspice's field code:
   here), within the BEM meshes' difference; on a cylinder, x= turned a
   quarter about the axis is y=, and the front turned half a turn about y
   is the back.
+- A small box far below its size's wavelength: full space's monopole of
+  the radiator's flow, in front and behind, and its radiation resistance
+  rho c k^2/(4 pi).
 - Caps on a rigid sphere on its top, right and back faces, two of them of
   opposite polarity, against Morse & Ingard's series of a cap (Theoretical
   Acoustics 7.2): u_n = U0/2 (P_{n-1} - P_{n+1})(cos a0) of the cap's
@@ -184,6 +187,33 @@ worst = max(float(np.max(np.abs(np.array(row[1:]).reshape(-1, 3) - np.array(row[
             for row in rows)
 ck.true("a cylinder: x= turned a quarter is y=, the front turned half a turn is the back (largest difference %.3g dB)"
         % worst, worst < 0.05)
+
+
+# ---- 1c. a small box's low-frequency limit: full space -------------------------
+# far below its size's wavelength the body is a point: its radiator a
+# monopole of its flow, p = j w rho U e^{-jkr}/(4 pi r) far off, Re Z = rho c
+# k^2/(4 pi); and its step's other end, the front a baffle (+6 dB), is
+# checked by the edge model against the BEM above (4.)
+deck = """a small box at low frequency
+.options rho=1.2 c=343
+.model sm enclosure (shape=box w=0.1 h=0.1 d=0.1)
+I2 0 2 ac 1
+YRADIATOR s 2 0 a=0.02 enclosure=sm
+.ac list 20 40
+.print ac spl(s,r=30) spl(s,r=30,angle=180) vr(2) swl(s)
+.end
+"""
+h, rows = run_deck(deck, args=("--no-cache",))
+for row in rows:
+    f = row[0]
+    w, k = 2 * math.pi * f, 2 * math.pi * f / C
+    full = 20 * math.log10(w * RHO / (4 * math.pi * 30) / 2e-5)
+    ck.close("small box at %g Hz: the level in front, full space's" % f, row[1], full, atol=0.05)
+    ck.close("small box at %g Hz: the level behind, full space's" % f, row[2], full, atol=0.05)
+    ck.close("small box at %g Hz: Re Z, the monopole's rho c k^2/(4 pi)" % f, row[3], RHO * C * k * k / (4 * math.pi),
+             rtol=2e-3)
+    ck.close("small box at %g Hz: swl from it" % f, row[4], 10 * math.log10(RHO * C * k * k / (4 * math.pi) / 1e-12),
+             atol=0.01)
 
 
 # ---- 2. caps on the faces of a sphere -------------------------------------------
