@@ -368,6 +368,21 @@ void ms_listening_point(double r, double th, double phi, double at[3])
     at[2] = r * cos(th);
 }
 
+/* One flow's path: a piston (a radiator, a driver's cone; a of 0 a point)
+ * centred at (x, y, 0): D e^{-jkd}/d at the point v; far, along the unit
+ * direction v, the limit r -> inf of r e^{jkr} of that, D e^{jk v.x}. */
+static double complex piston_path(const ms_elem *e, const ms_sol *s, double k, const double v[3], int far)
+{
+    double complex a = 0, x = 0, y = 0;
+    if (e->type->probe(e, s, MS_EQ_A, &a)) a = 0;
+    if (e->type->probe(e, s, MS_EQ_X, &x)) x = 0;
+    if (e->type->probe(e, s, MS_EQ_Y, &y)) y = 0;
+    double dx = v[0] - (far ? 0 : creal(x)), dy = v[1] - (far ? 0 : creal(y)), d = sqrt(dx * dx + dy * dy + v[2] * v[2]);
+    double st = sqrt(dx * dx + dy * dy) / d, u = k * creal(a) * st;
+    double dir = u < 1e-8 ? 1 : 2 * j1(u) / u;
+    return far ? dir * cexp(I * k * (v[0] * creal(x) + v[1] * creal(y))) : dir * cexp(-I * k * d) / d;
+}
+
 /* The far-field pressure of the sources at the point `at`: a flow U gives
  * j w rho U D exp(-jkd) / (2 pi d) (4 pi d in full space; nothing behind
  * the baffle in half space), d the path from the source's centre, D the
@@ -394,16 +409,29 @@ double complex ms_print_pressure(const ms_print *p, const ms_sol *s, const doubl
             continue;
         }
         if (!o->fullspace && at[2] < 0) continue;
-        double complex a = 0, x = 0, y = 0;   /* a piston (a radiator, a driver's cone) or a point */
-        if (e->type->probe(e, s, MS_EQ_A, &a)) a = 0;
-        if (e->type->probe(e, s, MS_EQ_X, &x)) x = 0;
-        if (e->type->probe(e, s, MS_EQ_Y, &y)) y = 0;
-        double dx = at[0] - creal(x), dy = at[1] - creal(y), d = sqrt(dx * dx + dy * dy + at[2] * at[2]);
-        double st = sqrt(dx * dx + dy * dy) / d, v = k * creal(a) * st;
-        double dir = v < 1e-8 ? 1 : 2 * j1(v) / v;
-        sum += flow(p->elems[i], s) * dir * cexp(-I * k * d) / d;
+        sum += flow(p->elems[i], s) * piston_path(e, s, k, at, 0);
     }
     return I * s->omega * o->rho * sum / den + ps;
+}
+
+/* The same sources' far field along the unit direction dir, r p as r grows
+ * (e^{-jkr} taken out): each piston's directivity at dir's own angle and
+ * the phase of its centre, e^{jk dir.x}. -1 where a source has a field of
+ * its own (a YFRD, a body's radiator, an FEA diaphragm's). */
+static int print_far(const ms_print *p, const ms_sol *s, const double dir[3], double complex *far)
+{
+    const ms_medium *o = &s->v->med;
+    double k = s->omega / o->c, den = (o->fullspace ? 4 : 2) * M_PI, at[3] = {1e4 * dir[0], 1e4 * dir[1], 1e4 * dir[2]};
+    double complex sum = 0;
+    for (int i = 0; i < p->nelem; i++) {
+        const ms_elem *e = inst(s, p->elems[i]);
+        double complex h;
+        if (e->type->pressure || (e->type->field_p && !e->type->field_p(e, s, at, &h))) return -1;
+        if (!o->fullspace && dir[2] < 0) continue;
+        sum += flow(p->elems[i], s) * piston_path(e, s, k, dir, 1);
+    }
+    *far = I * s->omega * o->rho * sum / den;
+    return 0;
 }
 
 /* spl(): at p->dist from the origin, at p->angle in the plane p->phi.
@@ -534,7 +562,11 @@ static double complex value_di(const ms_print *p, const ms_sol *s)
         return 10 * log10(4 * M_PI * cabs(far) * cabs(far) / (o->rho * o->c * w));
     }
     double at[3], r;
+    double complex far = 0;
     w = power(p, s, &r);
+    ms_listening_point(1, g.angle, g.phi, dir);
+    if (!(g.dist > 0) && !print_far(p, s, dir, &far))   /* without r=, the direction's own far field */
+        return 10 * log10(4 * M_PI * cabs(far) * cabs(far) / (o->rho * o->c * w));
     ms_listening_point(r, g.angle, g.phi, at);
     double m = cabs(ms_print_pressure(p, s, at));
     return 10 * log10(4 * M_PI * r * r * m * m / (o->rho * o->c * w));
