@@ -31,18 +31,62 @@ written here without msspice's field code:
   front face that msspice-netlist(5) states (about 2 dB at 100 Hz, 0.6 dB
   at 1 kHz for its 0.4 by 0.5 m front at 2 m), and smooth elsewhere.
 """
-import math, os, tempfile
-import numpy as np
+import cmath, math, os, tempfile
 from msrun import run_deck, Checks
 
 RHO, C = 1.2, 343.0
 ck = Checks()
 
 
+# ---- small vector helpers (the suite's python has no numpy) ------------------
+
+def dot(a, b):
+    return sum(x * y for x, y in zip(a, b))
+
+
+def cross(a, b):
+    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+
+
+def norm(a):
+    return math.sqrt(dot(a, a))
+
+
+def add(a, b, s=1.0):
+    return [x + s * y for x, y in zip(a, b)]
+
+
+def scale(a, s):
+    return [s * x for x in a]
+
+
+def linspace(a, b, n):
+    return [a + (b - a) * i / (n - 1) for i in range(n)]
+
+
+def leggauss(n):
+    """Gauss-Legendre nodes and weights on [-1, 1] (Newton on P_n)"""
+    xs, ws = [], []
+    for i in range(n):
+        x = math.cos(math.pi * (i + 0.75) / (n + 0.5))
+        for _ in range(100):
+            p0, p1 = 1.0, x
+            for k in range(2, n + 1):
+                p0, p1 = p1, ((2 * k - 1) * x * p1 - (k - 1) * p0) / k
+            dp = n * (x * p1 - p0) / (x * x - 1)
+            dx = p1 / dp
+            x -= dx
+            if abs(dx) < 1e-15:
+                break
+        xs.append(x)
+        ws.append(2 / ((1 - x * x) * dp * dp))
+    return xs, ws
+
+
 # ---- the sphere's series ---------------------------------------------------
 
 def legendre(n, x):
-    p = np.zeros(n + 2)
+    p = [0.0] * (n + 2)
     p[0], p[1] = 1.0, x
     for k in range(1, n + 1):
         p[k + 1] = ((2 * k + 1) * x * p[k] - k * p[k - 1]) / (k + 1)
@@ -51,16 +95,16 @@ def legendre(n, x):
 
 def log_hankel(n, x):
     """log h_n(x) (outgoing, h = j - j y) for 0..n and the ratios h_n/h_{n-1}."""
-    h0 = 1j * np.exp(-1j * x) / x
+    h0 = 1j * cmath.exp(-1j * x) / x
     h1 = (math.sin(x) / x**2 - math.cos(x) / x) - 1j * (-math.cos(x) / x**2 - math.sin(x) / x)
-    lg = np.zeros(n + 1, complex)
-    q = np.zeros(n + 1, complex)
-    lg[0] = np.log(h0)
+    lg = [0j] * (n + 1)
+    q = [0j] * (n + 1)
+    lg[0] = cmath.log(h0)
     q[1] = h1 / h0
-    lg[1] = lg[0] + np.log(q[1])
+    lg[1] = lg[0] + cmath.log(q[1])
     for k in range(1, n):
         q[k + 1] = (2 * k + 1) / x - 1 / q[k]
-        lg[k + 1] = lg[k] + np.log(q[k + 1])
+        lg[k + 1] = lg[k] + cmath.log(q[k + 1])
     return lg, q
 
 
@@ -70,38 +114,41 @@ def cap_coef(f, R, a, N=400):
     x0 = math.sqrt(1 - (a / R) ** 2)
     u0 = 1 / (2 * math.pi * R**2 * (1 - x0))
     pc = legendre(N + 1, x0)
-    un = np.array([u0 / 2 * ((1.0 if n == 0 else pc[n - 1]) - pc[n + 1]) for n in range(N + 1)])
+    un = [u0 / 2 * ((1.0 if n == 0 else pc[n - 1]) - pc[n + 1]) for n in range(N + 1)]
     lg, q = log_hankel(N, k * R)
-    dl = np.array([(1 / q[n] if n else 0) - (n + 1) / (k * R) for n in range(N + 1)])
+    dl = [(1 / q[n] if n else 0) - (n + 1) / (k * R) for n in range(N + 1)]
     dl[0] = -q[1]                       # h_0' = -h_1
-    return -1j * RHO * C * un / dl, lg
+    return [-1j * RHO * C * u / d for u, d in zip(un, dl)], lg
 
 
 def cap_p(f, R, a, axis, x):
     """the pressure at x (from the centre) per unit flow of the cap about axis."""
     A, lgR = cap_coef(f, R, a)
     N = len(A) - 1
-    r = np.linalg.norm(x)
+    r = norm(x)
     lg, _ = log_hankel(N, 2 * math.pi * f / C * r)
-    return np.sum(A * np.exp(lg - lgR) * legendre(N, np.dot(x, axis) / r)[:N + 1])
+    P = legendre(N, dot(x, axis) / r)
+    return sum(A[n] * cmath.exp(lg[n] - lgR[n]) * P[n] for n in range(N + 1))
 
 
 def cap_mean_p(f, R, a_src, ax_src, a_rx, ax_rx, nq=40):
     """the mean pressure over cap rx per unit flow of cap src (Gauss quadrature of the series on the surface)."""
     A, _ = cap_coef(f, R, a_src)
     N = len(A) - 1
-    ax_rx = np.asarray(ax_rx, float)
-    e1 = np.cross(ax_rx, [0.3, 0.5, 0.7])
-    e1 /= np.linalg.norm(e1)
-    e2 = np.cross(ax_rx, e1)
+    e1 = cross(ax_rx, [0.3, 0.5, 0.7])
+    e1 = scale(e1, 1 / norm(e1))
+    e2 = cross(ax_rx, e1)
     t0 = math.asin(a_rx / R)
-    xg, wg = np.polynomial.legendre.leggauss(nq)
+    xg, wg = leggauss(nq)
     tot = area = 0
-    for t, w in zip((xg + 1) / 2 * t0, wg * t0 / 2):
-        for ph in np.arange(2 * nq) * math.pi / nq:
-            nrm = math.cos(t) * ax_rx + math.sin(t) * (math.cos(ph) * e1 + math.sin(ph) * e2)
+    for x, w in zip(xg, wg):
+        t, w = (x + 1) / 2 * t0, w * t0 / 2
+        for j in range(2 * nq):
+            ph = j * math.pi / nq
+            nrm = add(scale(ax_rx, math.cos(t)), add(scale(e1, math.sin(t) * math.cos(ph)), e2, math.sin(t) * math.sin(ph)))
             dA = math.sin(t) * w
-            tot += np.sum(A * legendre(N, np.dot(nrm, ax_src))[:N + 1]) * dA
+            P = legendre(N, dot(nrm, ax_src))
+            tot += sum(A[n] * P[n] for n in range(N + 1)) * dA
             area += dA
     return tot / area
 
@@ -113,25 +160,24 @@ def spl(p):
 def point(R, d, th, ph=0.0):
     """a listening point (from the front pole) as seen from the sphere's centre"""
     th, ph = math.radians(th), math.radians(ph)
-    return np.array([d * math.sin(th) * math.cos(ph), d * math.sin(th) * math.sin(ph), d * math.cos(th) + R])
+    return [d * math.sin(th) * math.cos(ph), d * math.sin(th) * math.sin(ph), d * math.cos(th) + R]
 
 
 # ---- 1. the face frames of a cube ---------------------------------------------
 
 W = 0.2
-CENTRE = np.array([0, 0, -W / 2])
+CENTRE = [0, 0, -W / 2]
 FACES = {"front": ((1, 0, 0), (0, 1, 0), (0, 0, 1)), "back": ((-1, 0, 0), (0, 1, 0), (0, 0, -1)),
          "right": ((0, 0, -1), (0, 1, 0), (1, 0, 0)), "left": ((0, 0, 1), (0, 1, 0), (-1, 0, 0)),
          "top": ((1, 0, 0), (0, 0, -1), (0, 1, 0)), "bottom": ((1, 0, 0), (0, 0, 1), (0, -1, 0))}
 PTS = [(1, 0, 0), (1, 40, 0), (0.5, -70, 30), (2, 150, 90), (0.3, 20, -45)]
 prints = []
 for face, (u, v, n) in FACES.items():
-    M = np.array([u, v, n], float).T
     for r, a, ph in PTS:
         t, q = math.radians(a), math.radians(ph)
-        P = np.array([r * math.sin(t) * math.cos(q), r * math.sin(t) * math.sin(q), r * math.cos(t)])
-        X = CENTRE + M @ (P - CENTRE)
-        rr = np.linalg.norm(X)
+        P = add([r * math.sin(t) * math.cos(q), r * math.sin(t) * math.sin(q), r * math.cos(t)], CENTRE, -1)
+        X = add(CENTRE, add(scale(u, P[0]), add(scale(v, P[1]), n, P[2])))   # the front's axes onto the face's
+        rr = norm(X)
         prints.append("spl(%s,r=%.12g,angle=%.12g,phi=%.12g)" % (face[:2], rr, math.degrees(math.acos(X[2] / rr)),
                                                                 math.degrees(math.atan2(X[1], X[0]))))
 deck = "radiators on every face of a cube\n.options rho=1.2 c=343\n.model cab enclosure (shape=box w=0.2 h=0.2 d=0.2)\n"
@@ -142,8 +188,8 @@ deck += ".ac list 200 1200\n.print ac " + " ".join(prints) + "\n.end\n"
 h, rows = run_deck(deck, args=("--no-cache",))
 worst = 0
 for row in rows:
-    v = np.array(row[1:]).reshape(len(FACES), len(PTS))
-    worst = max(worst, float(np.max(np.abs(v - v[0]))))
+    v = row[1:]
+    worst = max([worst] + [abs(v[i] - v[i % len(PTS)]) for i in range(len(v))])
 ck.true("every face of a cube: its radiator at (x, y) in the face's own axes sounds at the turned point as the "
         "front's (largest difference %.3g dB)" % worst, worst < 0.06)
 
@@ -157,15 +203,15 @@ L = 0.2
 
 
 def polar(X):
-    r = np.linalg.norm(X)
+    r = norm(X)
     return r, math.degrees(math.acos(X[2] / r)), math.degrees(math.atan2(X[1], X[0]))
 
 
 prints = []
 for r, a, ph in [(1, 0, 0), (1, 30, 0), (0.6, -60, 20), (2, 120, 45)]:
     t, q = math.radians(a), math.radians(ph)
-    X = np.array([r * math.sin(t) * math.cos(q), r * math.sin(t) * math.sin(q), r * math.cos(t)])
-    for name, Y in (("f", X), ("g", np.array([-X[1], X[0], X[2]])), ("b", np.array([-X[0], X[1], -L - X[2]]))):
+    X = [r * math.sin(t) * math.cos(q), r * math.sin(t) * math.sin(q), r * math.cos(t)]
+    for name, Y in (("f", X), ("g", [-X[1], X[0], X[2]]), ("b", [-X[0], X[1], -L - X[2]])):
         prints.append("spl(%s,r=%.12g,angle=%.12g,phi=%.12g)" % ((name,) + polar(Y)))
 deck = """a cylinder's frames
 .options rho=1.2 c=343
@@ -183,8 +229,7 @@ YRADIATOR b 3 0 a=0.03 enclosure=cy3 face=back x=0.05
 .end
 """ % " ".join(prints)
 h, rows = run_deck(deck, args=("--no-cache",))
-worst = max(float(np.max(np.abs(np.array(row[1:]).reshape(-1, 3) - np.array(row[1:]).reshape(-1, 3)[:, :1])))
-            for row in rows)
+worst = max(abs(row[1 + i] - row[1 + i - i % 3]) for row in rows for i in range(len(row) - 1))
 ck.true("a cylinder: x= turned a quarter is y=, the front turned half a turn is the back (largest difference %.3g dB)"
         % worst, worst < 0.05)
 
@@ -242,7 +287,7 @@ for row in rows:
             spl(cap_p(f, R, 0.02, (0, 0, -1), point(R, 1, 180)))]
     P = point(R, 1, 45, 60)
     p = cap_p(f, R, 0.02, Y, P) - cap_p(f, R, 0.02, (0, 0, -1), P)     # the back cap's flow reversed
-    want += [spl(p), math.degrees(np.angle(p))]
+    want += [spl(p), math.degrees(cmath.phase(p))]
     v2 = cap_mean_p(f, R, 0.02, Y, 0.02, Y) + cap_mean_p(f, R, 0.03, X, 0.02, Y) - cap_mean_p(f, R, 0.02, (0, 0, -1), 0.02, Y)
     names = ["right cap at 90", "right cap at -90", "top cap at 90 up", "top cap at -30 up", "back cap behind",
              "top and reversed back caps' sum", "its phase"]
@@ -257,7 +302,7 @@ for row in rows:
 def write_sphere(path, R, a, ncap=3, nrest=12, nph=24):
     """a sphere of planar triangles (centre (0, 0, -R)), the cap about +z its group 1 'cone', the rest 'skin'"""
     t0 = math.asin(a / R)
-    ths = list(np.linspace(0, t0, ncap + 1)) + list(np.linspace(t0, math.pi, nrest + 1)[1:])
+    ths = linspace(0, t0, ncap + 1) + linspace(t0, math.pi, nrest + 1)[1:]
     nodes, idx = [(0, 0, R)], {}
     for i, t in enumerate(ths[1:-1], 1):
         for j in range(nph):
@@ -282,8 +327,8 @@ def write_sphere(path, R, a, ncap=3, nrest=12, nph=24):
             f.write("%d %.12g %.12g %.12g\n" % (i + 1, x, y, z - R))
         f.write("$EndNodes\n$Elements\n%d\n" % len(tri))
         for i, (g, A, B, Cn) in enumerate(tri):
-            P = np.array([nodes[A], nodes[B], nodes[Cn]])
-            if np.dot(np.cross(P[1] - P[0], P[2] - P[0]), P.mean(0)) < 0:
+            c = [sum(nodes[q][i] for q in (A, B, Cn)) / 3 for i in range(3)]
+            if dot(cross(add(nodes[B], nodes[A], -1), add(nodes[Cn], nodes[A], -1)), c) < 0:
                 B, Cn = Cn, B               # normals out of the body
             f.write("%d 2 2 %d %d %d %d %d\n" % (i + 1, g, g, A + 1, B + 1, Cn + 1))
         f.write("$EndElements\n")
