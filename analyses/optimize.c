@@ -828,7 +828,7 @@ int ms_optimize_run(const ms_design *dsn, const ms_override *base, int nbase, co
     const struct ms_optplan *p = dsn->opt;
     optrun o = {dsn, p, cm, base, nbase, ms_meas_count(dsn), ref};
     o.hist = hist;
-    o.digits = 10;
+    o.digits = 17;               /* the history is a record: 17 digits read back as the same double */
     double x0[MAXVARS];
     ms_values *bv = ms_design_eval(dsn, base, nbase, cm);
     if (bv->nerr) { ms_values_free(&bv); return -1; }
@@ -844,7 +844,6 @@ int ms_optimize_run(const ms_design *dsn, const ms_override *base, int nbase, co
                      p->name[j], x0[j], o.lo[j], o.hi[j]);
             rc = -1;
         }
-    o.digits = 16;               /* the history is a record: every digit */
     ms_values_free(&bv);
     if (rc) return -1;
     if (hist) {

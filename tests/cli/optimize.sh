@@ -88,7 +88,7 @@ assert gain > 3, gain
 hist = [h for h in csv.DictReader(open(sys.argv[2])) if h["kind"] == "point"]
 best = max(float(h["objective"]) for h in hist if float(h["c1"]) <= 1e-6 * 5e-6)
 assert float(opt["spl400"]) >= best - 1e-6, (opt["spl400"], best)
-assert float(opt["spl400"]) == float(hist[-1]["objective"]), "not the point SQP converged to"
+assert abs(float(opt["spl400"]) - float(hist[-1]["objective"])) <= 1e-15 * abs(float(opt["spl400"])), "not the point SQP converged to"
 print("Table 8, lumped: %+.2f dB at 400 Hz, volume margin %.3g m^3" % (gain, margin))
 PY
 # an optimum on an inequality constraint, the start near it: an RC low-pass's

@@ -70,7 +70,7 @@ gen = 300 if sys.argv[3] == "pso" else 100
 assert len(hist) == 20 * (gen + 1), len(hist)
 assert [float(hist[0][k]) for k in ("a", "b")] == [0.5, 0.5]   # the start is in the first population
 best = max(float(h["objective"]) for h in hist if h["feasible"] == "1")
-assert float(rows[1]["q"]) == best
+assert abs(float(rows[1]["q"]) - best) <= 1e-15 * abs(best), (rows[1]["q"], best)   # --digits 16 against the history's 17
 for h in hist:
     x, y = float(h["a"]), float(h["b"])
     assert 0 <= x <= 5 and 0 <= y <= 5
@@ -112,6 +112,16 @@ def front_check(meas, hist, lo, sense=(1, 1), names=("f1", "f2")):
     assert len(h) == 40 * 101
     F = np.array([[sense[0] * float(r[names[0]]), sense[1] * float(r[names[1]])] for r in h])   # minimised
     feas = np.array([r["feasible"] == "1" for r in h])
+    # each front point's own row of the history, matched on the variables to the front's digits: its
+    # objectives as the history gives them, so the checks below do not depend on either file's digits
+    X = np.array([[float(r["x"]), float(r["y"])] for r in h])
+    own = []
+    for r in rows[1:]:
+        v = np.array([float(r["x"]), float(r["y"])])
+        i = np.flatnonzero((np.abs(X - v) <= 1e-15 * np.abs(v)).all(axis=1) & feas)
+        assert len(i), r
+        own.append(i[0])
+    assert (np.abs(F[own] - pts) <= 1e-15 * np.abs(pts)).all(), "the front's objectives are not its history rows'"
     # on the front: sqrt(f1) + sqrt(f2) = 2, within lo <= x <= 2
     d = np.sqrt(pts[:, 0]) + np.sqrt(pts[:, 1]) - 2
     assert len(pts) >= 20 and d.max() < 1e-2 and d.min() > -1e-12, (len(pts), d.max())
@@ -122,7 +132,7 @@ def front_check(meas, hist, lo, sense=(1, 1), names=("f1", "f2")):
         assert ((x >= a) & (x <= a + (2 - lo) / 10 + 1e-9)).any(), (k, sorted(x))
     # none dominated by a feasible evaluation
     G = F[feas]
-    for p in pts:
+    for p in F[own]:
         dom = (G <= p).all(axis=1) & (G < p).any(axis=1)
         assert not dom.any(), p
     # the ranks: 1 where no feasible evaluation dominates, else above 1; empty where infeasible
