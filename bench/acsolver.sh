@@ -20,14 +20,8 @@ set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 RUNS=${RUNS:-3}
-TIME=/usr/bin/time
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-scratch
-cp "$MSSPICE" "$tmp/msspice" || exit 2
-MSSPICE=$tmp/msspice
+start
 
 python3 "$top/bench/gen-rcgrid.py" -o "$tmp/grid.cir" || exit 2
 python3 "$top/bench/gen-ladder.py" -o "$tmp/ladder.cir" || exit 2

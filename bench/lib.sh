@@ -4,6 +4,9 @@
 # die MESSAGE: the script's name, the message, exit 2
 die() { echo "${0#"$top"/}: $*" >&2; exit 2; }
 
+# need COMMAND PACKAGE: COMMAND on the PATH, else die naming the Debian package
+need() { command -v "$1" > /dev/null 2>&1 || die "$1 not found (apt-get install $2)"; }
+
 # scratch: $tmp is KEEP=DIR (kept) or a fresh directory removed at exit
 scratch() {
     if [ -n "${KEEP:-}" ]; then
@@ -14,6 +17,22 @@ scratch() {
         trap 'rm -rf "$tmp"' EXIT
         trap 'exit 130' INT TERM
     fi
+}
+
+# start [NAME]: what every timing benchmark checks first (RUNS a positive
+# integer, $MSSPICE built, /usr/bin/time present, as $TIME), then scratch,
+# then a private copy of $MSSPICE as $tmp/NAME (default msspice), so that a
+# rebuild while the benchmark runs does not change what is timed;
+# msspice_src keeps the path it came from and MSSPICE names the copy
+start() {
+    TIME=/usr/bin/time
+    case ${RUNS:-} in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '${RUNS:-}')" ;; esac
+    [ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
+    [ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
+    scratch
+    cp "$MSSPICE" "$tmp/${1:-msspice}" || exit 2
+    msspice_src=$MSSPICE
+    MSSPICE=$tmp/${1:-msspice}
 }
 
 # med LABEL COLUMN: the median over the rounds' timing files $tmp/t.LABEL.*

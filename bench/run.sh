@@ -27,22 +27,11 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 NGSPICE=${NGSPICE:-ngspice}
 RUNS=${RUNS:-5}
-TIME=/usr/bin/time
 
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-command -v "$NGSPICE" >/dev/null 2>&1 || die "ngspice not found (apt-get install ngspice)"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-command -v python3 >/dev/null 2>&1 || die "python3 not found"
-
-scratch
-
-# A private copy of the binary: a rebuild while the benchmark runs does not
-# change what is timed.
-cp "$MSSPICE" "$tmp/msspice" || exit 2
-msspice_src=$MSSPICE
-MSSPICE=$tmp/msspice
+need "$NGSPICE" ngspice
+need python3 python3
+start
 
 decks="grid ladder"
 python3 "$top/bench/gen-rcgrid.py" -o "$tmp/grid.cir" || exit 2

@@ -19,18 +19,12 @@ set -u
 top=$(cd "$(dirname "$0")/../.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 RUNS=${RUNS:-5}
-TIME=/usr/bin/time
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-scratch
-# private copies: a rebuild meanwhile does not change what is timed
-cp "$MSSPICE" "$tmp/now" || exit 2
+start now
 builds=now
 if [ -n "${BEFORE:-}" ]; then
     [ -x "$BEFORE" ] || die "BEFORE=$BEFORE is not an executable"
-    cp "$BEFORE" "$tmp/before" || exit 2
+    cp "$BEFORE" "$tmp/before" || exit 2   # likewise private
     builds="before now"
 fi
 deck() { # $1 = file, $2 = .ac line

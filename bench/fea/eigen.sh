@@ -24,18 +24,13 @@ RTOL=${RTOL:-1e-7}
 DECK=${DECK:-$top/netlists/microspeaker-fea.cir}
 MODEL=${MODEL:-dia}
 OLD=${OLD:-}
-TIME=/usr/bin/time
 
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
 [ -z "$OLD" ] || [ -x "$OLD" ] || die "no msspice at OLD=$OLD"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
 [ -f "$DECK" ] || die "no deck $DECK"
 grep -q "^\.model  *$MODEL  *shell63 *(" "$DECK" || die "$DECK has no '.model $MODEL shell63 (...)' card"
 
-scratch
-cp "$MSSPICE" "$tmp/msspice" || exit 2   # a rebuild meanwhile does not change what is timed
+start
 [ -z "$OLD" ] || cp "$OLD" "$tmp/old" || exit 2
 # the deck beside its own directory's files, the model card with eigen= added
 dir=$(dirname "$DECK")
@@ -46,7 +41,7 @@ run() { # $1 = label, $2 = round, $3 = binary, $4 = deck
     "$TIME" -f '%e %U %S' -o "$tmp/t.$1.$2" "$3" run "$4" --no-cache -o "$tmp/z.$1.csv" 2> "$tmp/err.$1" ||
         { cat "$tmp/err.$1"; die "$1: msspice failed on $4"; }
 }
-echo "msspice: $MSSPICE ($(cd "$top" && git rev-parse --short HEAD 2>/dev/null)$(cd "$top" && git diff --quiet HEAD -- 2>/dev/null || echo '+changes'))${OLD:+; old: $OLD}"
+echo "msspice: $msspice_src ($(cd "$top" && git rev-parse --short HEAD 2>/dev/null)$(cd "$top" && git diff --quiet HEAD -- 2>/dev/null || echo '+changes'))${OLD:+; old: $OLD}"
 echo "deck:    ${DECK#"$top"/}, model $MODEL, --no-cache; OMP_NUM_THREADS=${OMP_NUM_THREADS:-unset}"
 echo "load:    $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at the start"
 i=1

@@ -42,20 +42,11 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 CCX=${CCX:-ccx}
 RUNS=${RUNS:-5}
-TIME=/usr/bin/time
 meshes="cap disc"
 
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-command -v "$CCX" > /dev/null 2>&1 || die "ccx not found (apt-get install calculix-ccx)"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-
-scratch
-# a private copy of the binary: a rebuild meanwhile does not change what is timed
-cp "$MSSPICE" "$tmp/msspice" || exit 2
-msspice_src=$MSSPICE
-MSSPICE=$tmp/msspice
+need "$CCX" calculix-ccx
+start
 export MSSPICE_CACHE="$tmp/cache"
 mkdir -p "$tmp/ccx"
 

@@ -25,14 +25,8 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 RUNS=${RUNS:-3}
 STUDIES=${STUDIES:-l9 doe27}
-TIME=/usr/bin/time
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-scratch
-cp "$MSSPICE" "$tmp/msspice" || exit 2   # a rebuild meanwhile does not change what is timed
-MSSPICE=$tmp/msspice
+start
 cd "$top"
 cp netlists/microspeaker-taguchi.cir "$tmp/l9.cir"
 sed 's/^\.doe taguchi L9 .*/.doe full hd=0.25m,0.5m,0.75m hr=0.2m,0.4m,0.6m tt=28u,29u,30u/' \

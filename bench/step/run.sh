@@ -30,22 +30,12 @@ top=$(cd "$here/../.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 NGSPICE=${NGSPICE:-ngspice}
 RUNS=${RUNS:-5}
-TIME=/usr/bin/time
 N=1000                                  # variants, as in vented-step.cir's .step line
 
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-command -v "$NGSPICE" >/dev/null 2>&1 || die "ngspice not found (apt-get install ngspice)"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-command -v python3 >/dev/null 2>&1 || die "python3 not found"
-
-scratch
-
-# a private copy of the binary: a rebuild while the benchmark runs does not change what is timed
-cp "$MSSPICE" "$tmp/msspice" || exit 2
-msspice_src=$MSSPICE
-MSSPICE=$tmp/msspice
+need "$NGSPICE" ngspice
+need python3 python3
+start
 cd "$tmp" || exit 2
 
 cp "$here/vented-step.cir" native.cir || exit 2
