@@ -30,7 +30,7 @@ closed forms written here, independently of field/:
   impedance matrix against the pressure integrated over a sphere of 3 m
   (within 0.1 dB)."""
 import cmath, math, os, tempfile
-from msrun import run_deck, column, Checks
+from msrun import run_deck, column, Checks, icosphere, write_msh
 
 RHO, C = 1.2, 343.0
 ck = Checks()
@@ -234,32 +234,6 @@ print("baffle step: %.3f dB off full space at 2 Hz, %.3f dB off half space at 10
 # ---- a pulsating sphere from a Gmsh file, by the BEM
 
 
-def icosphere(levels):
-    t = (1 + 5 ** 0.5) / 2
-    v = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
-         [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]]
-    v = [[c / math.sqrt(sum(x * x for x in p)) for c in p] for p in v]
-    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6),
-         (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10),
-         (8, 6, 7), (9, 8, 1)]
-    for _ in range(levels):
-        mid, nf = {}, []
-
-        def m(a, b):
-            key = (min(a, b), max(a, b))
-            if key not in mid:
-                p = [(v[a][c] + v[b][c]) / 2 for c in range(3)]
-                n = math.sqrt(sum(x * x for x in p))
-                v.append([x / n for x in p])
-                mid[key] = len(v) - 1
-            return mid[key]
-        for a, b, c in f:
-            ab, bc, ca = m(a, b), m(b, c), m(c, a)
-            nf += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-        f = nf
-    return v, f
-
-
 v, f = icosphere(3)
 vol = 0
 for a, b, c in f:   # the polyhedron's volume, to give it the sphere's
@@ -268,15 +242,7 @@ for a, b, c in f:   # the polyhedron's volume, to give it the sphere's
 R3 = 0.1
 scale = R3 * (4 * math.pi / 3 / vol) ** (1 / 3)
 tmp = tempfile.mkdtemp()
-with open(os.path.join(tmp, "ball.msh"), "w") as out:
-    out.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n1\n2 1 \"skin\"\n$EndPhysicalNames\n")
-    out.write("$Nodes\n%d\n" % len(v))
-    for i, p in enumerate(v):
-        out.write("%d %.15g %.15g %.15g\n" % (i + 1, p[0] * scale, p[1] * scale, p[2] * scale - R3))
-    out.write("$EndNodes\n$Elements\n%d\n" % len(f))
-    for i, (a, b, c) in enumerate(f):
-        out.write("%d 2 2 1 1 %d %d %d\n" % (i + 1, a + 1, b + 1, c + 1))
-    out.write("$EndElements\n")
+write_msh(os.path.join(tmp, "ball.msh"), ["skin"], [(p[0] * scale, p[1] * scale, p[2] * scale - R3) for p in v], f)
 h, rows = run_deck("""pulsating sphere, Gmsh
 .options rho=%g c=%g
 .model ball enclosure (mesh=%s/ball.msh)

@@ -1,6 +1,7 @@
 """Shared helpers of the physics tests: run msspice on a deck given as text
-or as a file, and read the CSV it prints."""
-import csv, io, os, subprocess, sys, tempfile
+or as a file, read the CSV it prints, check figures, and the closed forms and
+geometry that several tests use."""
+import csv, io, math, os, subprocess, sys, tempfile
 
 MSSPICE = os.environ.get("MSSPICE", "build/msspice")
 
@@ -91,3 +92,59 @@ def j1(x):
         k += 1
         term *= -(x / 2) ** 2 / (k * (k + 1))
     return s
+
+
+def struve_h1(x):
+    """Struve H1 by its power series (the baffled piston's reactance)."""
+    s, k = 0.0, 0
+    while True:
+        t = (-1) ** k * (x / 2) ** (2 * k + 2) / (math.gamma(k + 1.5) * math.gamma(k + 2.5))
+        s += t
+        k += 1
+        if abs(t) < 1e-17 * max(1.0, abs(s)) and k > 3:
+            return s
+
+
+def icosphere(levels):
+    """The unit sphere's polyhedron: an icosahedron's faces split in four levels times, the new vertices
+    pushed out to the sphere. Returns (vertices, faces), faces as index triples, outward by the right hand."""
+    t = (1 + 5 ** 0.5) / 2
+    v = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
+         [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]]
+    v = [[c / math.sqrt(sum(x * x for x in p)) for c in p] for p in v]
+    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6),
+         (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10),
+         (8, 6, 7), (9, 8, 1)]
+    for _ in range(levels):
+        mid, nf = {}, []
+
+        def m(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                p = [(v[a][c] + v[b][c]) / 2 for c in range(3)]
+                n = math.sqrt(sum(x * x for x in p))
+                v.append([x / n for x in p])
+                mid[key] = len(v) - 1
+            return mid[key]
+        for a, b, c in f:
+            ab, bc, ca = m(a, b), m(b, c), m(c, a)
+            nf += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        f = nf
+    return v, f
+
+
+def write_msh(path, names, v, f, group=lambda face: 1):
+    """A Gmsh 2.2 ASCII file of triangles: names[k] is physical surface k + 1, v the nodes' coordinates,
+    f the triangles (0-based node triples), group(triangle) the physical surface each belongs to."""
+    with open(path, "w") as out:
+        out.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n%d\n" % len(names))
+        for k, name in enumerate(names):
+            out.write("2 %d \"%s\"\n" % (k + 1, name))
+        out.write("$EndPhysicalNames\n$Nodes\n%d\n" % len(v))
+        for i, p in enumerate(v):
+            out.write("%d %.15g %.15g %.15g\n" % (i + 1, p[0], p[1], p[2]))
+        out.write("$EndNodes\n$Elements\n%d\n" % len(f))
+        for i, t in enumerate(f):
+            g = group(t)
+            out.write("%d 2 2 %d %d %d %d %d\n" % (i + 1, g, g, t[0] + 1, t[1] + 1, t[2] + 1))
+        out.write("$EndElements\n")

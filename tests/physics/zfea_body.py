@@ -22,7 +22,7 @@ references that do not go through the diaphragm's path:
 - the same bytes on one and two threads.
 """
 import cmath, math, os, subprocess, tempfile
-from msrun import MSSPICE, run_deck, column, Checks
+from msrun import MSSPICE, run_deck, column, Checks, icosphere, write_msh
 
 RHO, C = 1.21, 343.0
 ck = Checks()
@@ -159,32 +159,6 @@ print("rigid disc on a sphere's BEM against the cap's exact series: %.3g dB" % w
 ck.true("rigid disc on a sphere = the cap's exact series within 0.3 dB (%.3g)" % worst, worst <= 0.3)
 
 # --- 2b. on a Gmsh mesh: a sphere's polyhedron, the disc on a physical surface about its pole -------------
-def icosphere(levels):
-    t = (1 + 5 ** 0.5) / 2
-    v = [[-1, t, 0], [1, t, 0], [-1, -t, 0], [1, -t, 0], [0, -1, t], [0, 1, t], [0, -1, -t], [0, 1, -t],
-         [t, 0, -1], [t, 0, 1], [-t, 0, -1], [-t, 0, 1]]
-    v = [[c / math.sqrt(sum(x * x for x in p)) for c in p] for p in v]
-    f = [(0, 11, 5), (0, 5, 1), (0, 1, 7), (0, 7, 10), (0, 10, 11), (1, 5, 9), (5, 11, 4), (11, 10, 2), (10, 7, 6),
-         (7, 1, 8), (3, 9, 4), (3, 4, 2), (3, 2, 6), (3, 6, 8), (3, 8, 9), (4, 9, 5), (2, 4, 11), (6, 2, 10),
-         (8, 6, 7), (9, 8, 1)]
-    for _ in range(levels):
-        mid, nf = {}, []
-
-        def m(a, b):
-            key = (min(a, b), max(a, b))
-            if key not in mid:
-                p = [(v[a][c] + v[b][c]) / 2 for c in range(3)]
-                n = math.sqrt(sum(x * x for x in p))
-                v.append([x / n for x in p])
-                mid[key] = len(v) - 1
-            return mid[key]
-        for a, b, c in f:
-            ab, bc, ca = m(a, b), m(b, c), m(c, a)
-            nf += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
-        f = nf
-    return v, f
-
-
 def disc_on_sphere(R, a, f, r, theta, n=4000):
     """Pressure per unit volume velocity of a flat rigid disc of radius a moving axially, set in a sphere of
     radius R (its rim on the sphere): the cap's normal velocity u cos(theta'), by the same series with the
@@ -211,16 +185,8 @@ v, fc = icosphere(3)
 tmp = tempfile.mkdtemp()
 msh = os.path.join(tmp, "ball.msh")
 cosg = math.cos(math.asin(AD / RS) + 0.25)   # the physical surface: the facets about the pole, past the disc's rim
-with open(msh, "w") as out:
-    out.write("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n$PhysicalNames\n2\n2 1 \"skin\"\n2 2 \"dia\"\n$EndPhysicalNames\n")
-    out.write("$Nodes\n%d\n" % len(v))
-    for i, p in enumerate(v):
-        out.write("%d %.15g %.15g %.15g\n" % (i + 1, p[0] * RS, p[1] * RS, p[2] * RS - RS))
-    out.write("$EndNodes\n$Elements\n%d\n" % len(fc))
-    for i, (a, b, c) in enumerate(fc):
-        g = 2 if (v[a][2] + v[b][2] + v[c][2]) / 3 > cosg else 1
-        out.write("%d 2 2 %d %d %d %d %d\n" % (i + 1, g, g, a + 1, b + 1, c + 1))
-    out.write("$EndElements\n")
+write_msh(msh, ["skin", "dia"], [(p[0] * RS, p[1] * RS, p[2] * RS - RS) for p in v], fc,
+          lambda t: 2 if (v[t[0]][2] + v[t[1]][2] + v[t[2]][2]) / 3 > cosg else 1)
 h, rows = run_deck("""rigid disc on a Gmsh sphere
 .options rho=1.21 c=343 validity=off
 * warnings: expected (the physical surface is larger than the disc's area)

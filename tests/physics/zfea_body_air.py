@@ -25,7 +25,7 @@ comparisons with pistons put the radiator where the pressure on the disc
 is symmetric (the back face's centre behind the front's).
 """
 import cmath, math, os, subprocess, tempfile
-from msrun import MSSPICE, run_deck, column, Checks, j1
+from msrun import MSSPICE, run_deck, column, Checks, j1, struve_h1
 
 RHO, C = 1.21, 343.0
 ck = Checks()
@@ -127,16 +127,6 @@ check_pair("", "face=back", "piston", 1e-6, 1e-5, 1e-4, "piston air load, the ra
 
 
 # --- 2. airload=rayleigh on a large face: the piston's self term there, the baffled piston ------
-def struve_h1(x):
-    s, k = 0.0, 0
-    while True:
-        t = (-1) ** k * (x / 2) ** (2 * k + 2) / (math.gamma(k + 1.5) * math.gamma(k + 2.5))
-        s += t
-        k += 1
-        if abs(t) < 1e-17 * max(1.0, abs(s)) and k > 3:
-            return s
-
-
 large = """a stiff disc on a large box face, airload=rayleigh
 .options rho=1.21 c=343 validity=off
 .model p shell63 (geometry=disc a=20m e=400g nu=0.3 rho=100 t=2m nc=8 nr=8 radiate=all drive=all fix=none zeta=0.01)

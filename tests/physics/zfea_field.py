@@ -16,7 +16,7 @@ and YZFEA2) against closed forms written here:
 - swl() from the far field equals the sphere integral at a finite radius.
 """
 import cmath, math
-from msrun import MSSPICE, run_deck, run_text, column, Checks, j1
+from msrun import MSSPICE, run_deck, run_text, column, Checks, j1, struve_h1
 
 RHO, C = 1.21, 343.0
 ck = Checks()
@@ -153,16 +153,6 @@ for ang in (30, 60, 85):
     ck.true("the mode's pattern differs from the piston's at %d deg" % ang, abs(want - piston) > 0.5, (want, piston))
 
 # --- 3. the Rayleigh air load of a rigid disc: the piston's radiation impedance ----------
-def struve_h1(x):
-    s, k = 0.0, 0
-    while True:
-        t = (-1) ** k * (x / 2) ** (2 * k + 2) / (math.gamma(k + 1.5) * math.gamma(k + 2.5))
-        s += t
-        k += 1
-        if abs(t) < 1e-17 * max(1.0, abs(s)) and k > 3:
-            return s
-
-
 air = """rigid disc, air load
 .options rho=1.21 c=343 validity=off
 .model p shell63 (geometry=disc a=8m e=400g nu=0.3 rho=100 t=0.5m nc=8 nr=8 radiate=all drive=all fix=none zeta=0.01)
