@@ -44,19 +44,13 @@ static struct ms_mor *mor_get(const ms_topo *t, ms_ac_work *w)
     size_t n = (size_t)(t->n ? t->n : 1), nnz = (size_t)(p->nnz ? p->nnz : 1), c2 = (size_t)MOR_CAP * MOR_CAP;
     mo->n = t->n;
     mo->nnz = p->nnz;
-    mo->V = ms_xmalloc(n * MOR_CAP * sizeof *mo->V);
-    mo->A0 = ms_xmalloc(nnz * sizeof *mo->A0);
-    mo->A1 = ms_xmalloc(nnz * sizeof *mo->A1);
-    mo->P0 = ms_xmalloc(c2 * sizeof *mo->P0);
-    mo->P1 = ms_xmalloc(c2 * sizeof *mo->P1);
-    mo->M = ms_xmalloc(c2 * sizeof *mo->M);
-    mo->y = ms_xmalloc(MOR_CAP * sizeof *mo->y);
-    mo->ipiv = ms_xmalloc(MOR_CAP * sizeof *mo->ipiv);
-    mo->col = ms_xmalloc(nnz * sizeof *mo->col);
-    mo->eq = ms_xmalloc(nnz * sizeof *mo->eq);
-    mo->u = ms_xmalloc(n * sizeof *mo->u);
-    mo->z = ms_xmalloc(n * sizeof *mo->z);
-    mo->vr = ms_xmalloc(n * sizeof *mo->vr);
+#define ARRAY(a, count) (mo->a = ms_xmalloc((count) * sizeof *mo->a))   /* count of a's elements */
+    ARRAY(V, n * MOR_CAP);
+    ARRAY(A0, nnz), ARRAY(A1, nnz), ARRAY(col, nnz), ARRAY(eq, nnz);
+    ARRAY(P0, c2), ARRAY(P1, c2), ARRAY(M, c2);
+    ARRAY(y, MOR_CAP), ARRAY(ipiv, MOR_CAP);
+    ARRAY(u, n), ARRAY(z, n), ARRAY(vr, n);
+#undef ARRAY
     for (int j = 0; j < t->n; j++)
         for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++) mo->col[q] = j;
     w->mor = mo;
