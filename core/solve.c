@@ -67,7 +67,7 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
     w->r = ms_xmalloc(n * sizeof *w->r);
     w->den = ms_xmalloc(n * sizeof *w->den);
     w->timing = cm->timing;
-    w->dense = t->n <= MS_DENSE_MAX && !cm->klu_only;
+    w->dense = t->dense;
     if (w->dense) ms_dense_init(&w->dn, t->n, t->pat.Ap, t->pat.Ai);
     w->st_.rcond_min = 1;
     return w;

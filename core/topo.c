@@ -6,6 +6,7 @@
 #include "../util/strdist.h"
 #include "../util/xalloc.h"
 #include "common.h"
+#include "dense.h"
 
 static int find(int *up, int a)
 {
@@ -286,6 +287,7 @@ ms_topo *ms_topo_build(const ms_design *dsn, ms_common *cm)
         return NULL;
     }
     t->mumps = dsn->acsolver == MS_ACSOLVER_MUMPS;
+    t->dense = t->n <= MS_DENSE_MAX && dsn->acsolver != MS_ACSOLVER_KLU;
     return t;
 }
 

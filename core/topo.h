@@ -16,6 +16,8 @@ typedef struct ms_topo {
     klu_symbolic *sym;
     klu_common kc;               /* the one the analysis used */
     int mumps;                   /* the points go to MUMPS (core/solve_mumps.h), not KLU */
+    int dense;                   /* the refactorizations dense in KLU's pivot order (core/dense.h): up to
+                                  * MS_DENSE_MAX unknowns, unless .options acsolver=klu asks for KLU's */
     int *br, *slot;              /* storage that the elements' br and slot point into */
     int *broff, *slotoff;        /* per element */
 } ms_topo;

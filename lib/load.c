@@ -41,8 +41,6 @@ void ms_settings_env(ms_common *cm)
 {
     const char *b = getenv("MSSPICE_BLOCK");
     cm->block = b ? atoi(b) : 0;
-    const char *k = getenv("MSSPICE_KLU");
-    cm->klu_only = k && atoi(k) > 0;
     const char *dir = getenv("MSSPICE_CACHE"), *x = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
     const char *base = dir && *dir ? dir : x && *x ? x : home && *home ? home : "/tmp";
     const char *tail = dir && *dir ? "" : x && *x ? "/msspice" : "/.cache/msspice";

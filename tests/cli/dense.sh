@@ -1,7 +1,10 @@
 #!/bin/sh
 # Systems of up to MS_DENSE_MAX unknowns refactor dense in KLU's pivot
-# order (core/dense.h); MSSPICE_KLU=1 makes every refactorization KLU's.
-# On every golden deck the two give: the same exit status and diagnostics;
+# order (core/dense.h); .options acsolver=klu makes every refactorization
+# KLU's. On every golden deck (run as a copy in its own directory with
+# ".options acsolver=auto" or "=klu" after its title, so that the two runs
+# name the same file and lines) the two give: the same exit status and
+# diagnostics;
 # at 17 digits (which give each double exactly), each column within 1e-12
 # of the largest value the column holds (a real or imaginary part that
 # cancels to near zero is measured against the phasor, not itself), and
@@ -10,12 +13,18 @@
 # and re-pivoted points, the dense ones counted.
 set -eu
 MSSPICE=${MSSPICE:-build/msspice}
-t=$(mktemp -d); trap 'rm -rf "$t"' EXIT
+t=$(mktemp -d)
+c=tests/golden/.dense-$$.cir; s=netlists/.dense-$$.cir   # beside the decks: their .include paths are relative
+trap 'rm -rf "$t" "$c" "$s"' EXIT
+with() {   # $1 = deck, $2 = auto or klu, $3 = the copy
+    { head -n 1 "$1"; echo ".options acsolver=$2"; tail -n +2 "$1"; } > "$3"
+}
 n=0
 for deck in tests/golden/*.cir; do
     for m in 0 1; do
         st=0
-        MSSPICE_KLU=$m "$MSSPICE" run "$deck" --digits 17 -o "$t/$m.csv" 2> "$t/$m.err" || st=$?
+        with "$deck" "$([ $m = 0 ] && echo auto || echo klu)" "$c"
+        "$MSSPICE" run "$c" --digits 17 -o "$t/$m.csv" 2> "$t/$m.err" || st=$?
         echo $st > "$t/$m.st"
     done
     cmp -s "$t/0.st" "$t/1.st" || { echo "FAIL: $deck: exit status $(cat "$t/0.st") dense, $(cat "$t/1.st") KLU"; exit 1; }
@@ -39,7 +48,8 @@ done
 [ "$n" -ge 90 ] || { echo "FAIL: only $n golden decks"; exit 1; }
 # the counts on a stepped deck: the same pivots, the refactorizations dense
 for m in 0 1; do
-    MSSPICE_KLU=$m "$MSSPICE" run netlists/closed-box-step.cir --stats -o /dev/null 2>&1 |
+    with netlists/closed-box-step.cir "$([ $m = 0 ] && echo auto || echo klu)" "$s"
+    "$MSSPICE" run "$s" --stats -o /dev/null 2>&1 |
         sed -n 's/^msspice: \([0-9]* variants.*re-pivoted\).*/\1/p' > "$t/stats$m"
 done
 d=$(sed 's/.*(\([0-9]*\) dense).*/\1/' "$t/stats0"); k=$(sed 's/.*(\([0-9]*\) dense).*/\1/' "$t/stats1")

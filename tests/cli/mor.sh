@@ -115,13 +115,13 @@ python3 bench/gen-rcgrid.py -n 50 -o "$t/g50.cir"
 "$MSSPICE" run "$t/g50.cir" -o "$t/g50.csv" --stats 2> "$t/g50.err"
 grep -q 'reduced basis: 200 points certified' "$t/g50.err" || no "auto did not take the basis on a 50x50 grid"
 
-echo "gd() stays on klu:"
+echo "gd() stays on the direct solve (auto's on a small deck):"
 printf 'gd\nV1 1 0 AC 1\nR1 1 2 1k\nC1 2 0 1u\n.options acsolver=mor\n.ac dec 40 1 100k\n.print ac gd(v(2))\n.end\n' > "$t/gd.cir"
 "$MSSPICE" run "$t/gd.cir" -o "$t/gd-mor.csv" --stats 2> "$t/gd.err"
 grep -q 'reduced basis' "$t/gd.err" && no "a deck printing gd() took the reduced basis"
-sed 's/acsolver=mor/acsolver=klu/' "$t/gd.cir" > "$t/gd-klu.cir"
-"$MSSPICE" run "$t/gd-klu.cir" -o "$t/gd-klu.csv"
-cmp -s "$t/gd-mor.csv" "$t/gd-klu.csv" || no "gd deck: mor and klu outputs differ"
+sed 's/acsolver=mor/acsolver=auto/' "$t/gd.cir" > "$t/gd-auto.cir"
+"$MSSPICE" run "$t/gd-auto.cir" -o "$t/gd-auto.csv"
+cmp -s "$t/gd-mor.csv" "$t/gd-auto.csv" || no "gd deck: mor and auto outputs differ"
 
 if command -v "${NGSPICE:-ngspice}" >/dev/null 2>&1; then
     echo "30x30 grid against ngspice:"
