@@ -49,14 +49,11 @@ done
 
 configs="grid:klu:1 grid:mumps:1 grid:klu:2 grid:mumps:2 ladder:klu:1 ladder:mumps:1
 mesh:klu:1 mesh:mumps:1 mesh:klu:2 mesh:mumps:2 mesh300:klu:1 mesh300:mumps:1 mesh300:klu:2 mesh300:mumps:2"
-nconf=$(echo $configs | wc -w)
 raw=$tmp/times.tsv
 printf 'round\tdeck\tsolver\tthreads\twall_s\tcpu_s\trss_kib\n' > "$raw"
 r=1
 while [ $r -le "$RUNS" ]; do
-    i=0
-    while [ $i -lt "$nconf" ]; do
-        c=$(echo $configs | cut -d' ' -f$(( (i + r - 1) % nconf + 1 )))
+    for c in $(rotated "$r" $configs); do
         d=${c%%:*}; rest=${c#*:}; s=${rest%%:*}; th=${rest#*:}
         t0=$(date +%s.%N)
         OMP_NUM_THREADS=$th "$TIME" -f '%M %U %S' -o "$tmp/time.out" "$MSSPICE" run "$tmp/$d.$s.cir" \
@@ -67,7 +64,6 @@ while [ $r -le "$RUNS" ]; do
         rss=$(tail -n 1 "$tmp/time.out" | awk '{print $1}')
         printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$r" "$d" "$s" "$th" "$wall" "$cpu" "$rss" >> "$raw"
         printf '  round %s  %-6s %-5s threads %s  wall %8.3f s\n' "$r" "$d" "$s" "$th" "$wall"
-        i=$((i + 1))
     done
     r=$((r + 1))
 done

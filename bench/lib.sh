@@ -35,6 +35,15 @@ start() {
     MSSPICE=$tmp/${1:-msspice}
 }
 
+# rotated R WORD...: the words, the first (R - 1) mod N moved to the end:
+# round R's order of the configurations, each leading in turn, so that a
+# drift of the machine's load falls on all of them alike
+rotated() {
+    k=$(( ($1 - 1) % ($# - 1) )); shift
+    i=0; for w; do [ $i -lt $k ] || printf '%s\n' "$w"; i=$((i + 1)); done
+    i=0; for w; do [ $i -ge $k ] || printf '%s\n' "$w"; i=$((i + 1)); done
+}
+
 # med LABEL COLUMN: the median over the rounds' timing files $tmp/t.LABEL.*
 # of a column of /usr/bin/time -f '%e %M' (1 wall s, 2 peak RSS kB)
 med() {

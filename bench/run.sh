@@ -69,8 +69,7 @@ echo
 # --- timing --------------------------------------------------------------------
 # One configuration: "PROG THREADS"; ngspice's thread count is "-".
 configs="ngspice:- msspice:2 msspice:1 msspice-klu:2 msspice-klu:1"
-nconf=5
-[ "${MUMPS:-0}" = 1 ] && { configs="$configs mumps:2 mumps:1"; nconf=$((nconf + 2)); }
+[ "${MUMPS:-0}" = 1 ] && configs="$configs mumps:2 mumps:1"
 raw=$tmp/times.tsv
 printf 'round\tdeck\tprogram\tthreads\twall_s\tcpu_s\tpeak_rss_kib\n' > "$raw"
 
@@ -103,14 +102,7 @@ echo "timed runs:"
 r=1
 while [ $r -le "$RUNS" ]; do
     for d in $decks; do
-        # rotate the start of the order by round
-        i=0
-        while [ $i -lt $nconf ]; do
-            j=$(( (i + r - 1) % nconf + 1 ))
-            c=$(echo "$configs" | cut -d' ' -f$j)
-            run_one "$r" "$d" "${c%%:*}" "${c##*:}"
-            i=$((i + 1))
-        done
+        for c in $(rotated "$r" $configs); do run_one "$r" "$d" "${c%%:*}" "${c##*:}"; done
     done
     r=$((r + 1))
 done

@@ -28,16 +28,13 @@ python3 "$here/step/gen-spice.py" -d . > /dev/null || die "gen-spice.py failed"
 python3 "$here/gen-ladder.py" -o ladder.cir || die "gen-ladder.py failed"
 configs="A:2:step A:1:step B:2:step B:1:step ng:-:vented-spice-ngspice.cir ng:-:vented-spice-ngspice-nowrite.cir
 A:2:ladder A:1:ladder B:2:ladder B:1:ladder ng:-:ladder.cir"
-n=$(echo $configs | wc -w)
 echo "A: $1"
 echo "B: $2"
 echo "load: $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at the start; $RUNS rounds"
 : > times
 r=1
 while [ "$r" -le "$RUNS" ]; do
-    k=0
-    while [ $k -lt "$n" ]; do
-        c=$(echo $configs | cut -d' ' -f$(( (k + r - 1) % n + 1 )))
+    for c in $(rotated "$r" $configs); do
         who=${c%%:*}; rest=${c#*:}; th=${rest%%:*}; what=${rest#*:}
         t0=$(date +%s.%N)
         if [ "$who" = ng ]; then /usr/bin/time -f '%U %S %M' -o tm "$NGSPICE" -b "$what" > /dev/null 2>&1
@@ -45,7 +42,6 @@ while [ "$r" -le "$RUNS" ]; do
         fi || die "$c failed in round $r"
         t1=$(date +%s.%N)
         echo "$c $(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.4f", b - a}') $(tail -n 1 tm)" >> times
-        k=$((k + 1))
     done
     r=$((r + 1))
 done

@@ -38,11 +38,7 @@ round=1
 while [ $round -le "$RUNS" ]; do
     configs=""
     for s in $STUDIES; do configs="$configs $s:1 $s:2"; done
-    # rotate the order by the round
-    set -- $configs
-    k=$(( (round - 1) % $# ))
-    while [ $k -gt 0 ]; do first=$1; shift; set -- "$@" "$first"; k=$((k - 1)); done
-    for c in "$@"; do
+    for c in $(rotated "$round" $configs); do
         s=${c%:*}; j=${c#*:}
         rm -rf "$tmp/cache"
         MSSPICE_CACHE="$tmp/cache" $TIME -f '%e %U %S %M' -o "$tmp/t.$s-$j.$round" "$MSSPICE" run "$tmp/$s.cir" $([ $s = l9 ] && echo --doe "$tmp/$s-$j.doe") \

@@ -80,7 +80,6 @@ echo
 # --- timing ----------------------------------------------------------------------
 # NAME:THREADS; ngspice's thread count is "-"
 configs="ms-native:2 ms-native:1 ms-meas:2 ms-meas:1 ms-spice:2 ms-spice:1 ngspice:- ngspice-nowrite:-"
-nconf=8
 raw=times.tsv
 printf 'round\tconfig\tthreads\twall_s\tcpu_s\tpeak_rss_kib\n' > "$raw"
 now() { date +%s.%N; }
@@ -106,12 +105,7 @@ run_one() {   # $1 round, $2 config, $3 threads
 echo "timed runs:"
 r=1
 while [ $r -le "$RUNS" ]; do
-    i=0
-    while [ $i -lt $nconf ]; do
-        c=$(echo "$configs" | cut -d' ' -f$(( (i + r - 1) % nconf + 1 )))
-        run_one "$r" "${c%%:*}" "${c##*:}"
-        i=$((i + 1))
-    done
+    for c in $(rotated "$r" $configs); do run_one "$r" "${c%%:*}" "${c##*:}"; done
     r=$((r + 1))
 done
 echo
