@@ -19,11 +19,13 @@ ok()  { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
 # Each part of the suite runs at least the number of checks tests/floors
 # gives it: a part that silently runs fewer (a test binary not built, a
-# script that stops early, a glob that finds nothing) fails.
-start() { part_n0=$((pass + fail)); }
+# script that stops early, a glob that finds nothing) fails. Each part's
+# count is printed, beside its floor and its files.
+start() { part_n0=$((pass + fail)); part_files=0; }
 floor() {   # $1 = label, $2 = part
     n=$((pass + fail - part_n0))
     want=$(sed -n "s/^$2  *\([0-9][0-9]*\)\$/\1/p" tests/floors)
+    echo "${1:+$1 }$2: $n checks from $part_files files (floor ${want:-none})"
     if [ -z "$want" ]; then bad "$1 tests/floors has no line for '$2'"
     elif [ "$n" -lt "$want" ]; then bad "$1 $2: $n checks ran, fewer than the $want of tests/floors"; fi
 }
@@ -43,6 +45,7 @@ suite() {   # $1 = binary dir, $2 = label
     else echo "note: no unit tests in $1 (make BUILD=$1 unit-tests builds them)"; fi
     for t in "$1"/tests/unit/*; do
         [ -x "$t" ] || continue
+        part_files=$((part_files + 1))
         "$t" > "$tmp/unit.out" 2>&1
         st=$?
         n_ok=$(grep -c '^ok ' "$tmp/unit.out")
@@ -50,7 +53,8 @@ suite() {   # $1 = binary dir, $2 = label
         grep '^FAIL ' "$tmp/unit.out" | while read -r l; do echo "$label $l"; done
         n_bad=$(grep -c '^FAIL ' "$tmp/unit.out")
         fail=$((fail + n_bad))
-        if [ $st -ne 0 ] && [ "$n_bad" -eq 0 ]; then bad "$label $(basename "$t") exited $st"; sed 's/^/    /' "$tmp/unit.out" | tail -20; fi
+        if [ $st -ne 0 ] && [ "$n_bad" -eq 0 ]; then bad "$label $(basename "$t") exited $st"; sed 's/^/    /' "$tmp/unit.out" | tail -20
+        elif [ "$n_ok" -eq 0 ] && [ "$n_bad" -eq 0 ]; then bad "$label $(basename "$t") ran no check"; fi
     done
     [ -d "$1/tests/unit" ] || [ "$unit_required" = 1 ] && floor "$label" unit
     # golden decks vs ngspice references
@@ -59,6 +63,7 @@ suite() {   # $1 = binary dir, $2 = label
         ref=${deck%.cir}.ref.csv
         shared=$(sed -n 's/^\* reference: *//p' "$deck")
         [ -n "$shared" ] && ref=tests/golden/$shared
+        part_files=$((part_files + 1))
         [ -f "$ref" ] || { bad "$label $deck: no reference"; continue; }
         if "$bin" run "$deck" --digits 16 -o "$tmp/out.csv" 2> "$tmp/err" &&
            "$bin" diff "$tmp/out.csv" "$ref" --rtol 1e-9 --atol 1e-15 > "$tmp/diff" 2>&1; then ok
@@ -70,6 +75,7 @@ suite() {   # $1 = binary dir, $2 = label
     start
     for deck in tests/errors/*.cir; do
         exp=${deck%.cir}.expected
+        part_files=$((part_files + 1))
         want=0; grep -q ': error: ' "$exp" && want=2
         "$bin" run "$deck" > "$tmp/out" 2> "$tmp/err"
         st=$?
@@ -80,6 +86,7 @@ suite() {   # $1 = binary dir, $2 = label
     # .meas against ngspice 39's own results
     start
     for deck in tests/meas/*.cir; do
+        part_files=$((part_files + 1))
         if MSSPICE="$bin" python3 tests/meas/check.py "$deck" > "$tmp/meas" 2>&1; then ok
         else bad "$label $deck"; sed 's/^/    /' "$tmp/meas" | tail -20; fi
     done
@@ -93,6 +100,7 @@ suite() {   # $1 = binary dir, $2 = label
     for deck in netlists/*.cir tests/golden/0[0-9]*.cir; do
         [ -f "$deck" ] || continue
         grep -q '^\* determinism test: skip' "$deck" && continue
+        part_files=$((part_files + 1))
         OMP_NUM_THREADS=1 MSSPICE_BLOCK=4 "$bin" run "$deck" --no-cache > "$tmp/t1" 2> "$tmp/e1"
         s1=$?
         OMP_NUM_THREADS=2 MSSPICE_BLOCK=4 "$bin" run "$deck" --no-cache > "$tmp/t2" 2>/dev/null
@@ -116,7 +124,9 @@ suite() {   # $1 = binary dir, $2 = label
     start
     for t in tests/physics/[a-z]*.py; do
         [ "$(basename "$t")" = msrun.py ] && continue
-        # each check counts (a script's last line "N checks, M failed", tests/physics/msrun.py)
+        part_files=$((part_files + 1))
+        # each check counts (a script's last line "N checks, M failed", tests/physics/msrun.py); a
+        # script that ends without that line (one that stopped early, even with status 0) fails
         MSSPICE="$bin" python3 "$t" > "$tmp/phys" 2>&1
         st=$?
         counts=$(tail -1 "$tmp/phys" | sed -n 's/^\([0-9][0-9]*\) checks, \([0-9][0-9]*\) failed$/\1 \2/p')
@@ -127,14 +137,14 @@ suite() {   # $1 = binary dir, $2 = label
                 [ "$nbad" -gt 0 ] || fail=$((fail + 1))
                 echo "FAIL: $label $t ($nbad of $nchk checks)"; grep '^FAIL' "$tmp/phys" | sed 's/^/    /' | head -20
             fi
-        elif [ $st -eq 0 ]; then ok
-        else bad "$label $t"; sed 's/^/    /' "$tmp/phys" | tail -20; fi
+        else bad "$label $t: exit $st without its last line 'N checks, M failed'"; sed 's/^/    /' "$tmp/phys" | tail -20; fi
     done
     floor "$label" physics
     # scripted checks (diff tool, raw output, closed forms through the CLI)
     start
     for t in tests/cli/*.sh; do
         [ -f "$t" ] || continue
+        part_files=$((part_files + 1))
         if MSSPICE="$bin" sh "$t" > "$tmp/cli" 2>&1; then ok; else bad "$label $t"; sed 's/^/    /' "$tmp/cli" | tail -20; fi
     done
     floor "$label" cli
