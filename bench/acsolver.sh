@@ -20,14 +20,8 @@ set -u
 top=$(cd "$(dirname "$0")/.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 RUNS=${RUNS:-3}
-TIME=/usr/bin/time
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-scratch
-cp "$MSSPICE" "$tmp/msspice" || exit 2
-MSSPICE=$tmp/msspice
+start
 
 python3 "$top/bench/gen-rcgrid.py" -o "$tmp/grid.cir" || exit 2
 python3 "$top/bench/gen-ladder.py" -o "$tmp/ladder.cir" || exit 2
@@ -55,14 +49,11 @@ done
 
 configs="grid:klu:1 grid:mumps:1 grid:klu:2 grid:mumps:2 ladder:klu:1 ladder:mumps:1
 mesh:klu:1 mesh:mumps:1 mesh:klu:2 mesh:mumps:2 mesh300:klu:1 mesh300:mumps:1 mesh300:klu:2 mesh300:mumps:2"
-nconf=$(echo $configs | wc -w)
 raw=$tmp/times.tsv
 printf 'round\tdeck\tsolver\tthreads\twall_s\tcpu_s\trss_kib\n' > "$raw"
 r=1
 while [ $r -le "$RUNS" ]; do
-    i=0
-    while [ $i -lt "$nconf" ]; do
-        c=$(echo $configs | cut -d' ' -f$(( (i + r - 1) % nconf + 1 )))
+    for c in $(rotated "$r" $configs); do
         d=${c%%:*}; rest=${c#*:}; s=${rest%%:*}; th=${rest#*:}
         t0=$(date +%s.%N)
         OMP_NUM_THREADS=$th "$TIME" -f '%M %U %S' -o "$tmp/time.out" "$MSSPICE" run "$tmp/$d.$s.cir" \
@@ -73,7 +64,6 @@ while [ $r -le "$RUNS" ]; do
         rss=$(tail -n 1 "$tmp/time.out" | awk '{print $1}')
         printf '%s\t%s\t%s\t%s\t%s\t%s\t%s\n' "$r" "$d" "$s" "$th" "$wall" "$cpu" "$rss" >> "$raw"
         printf '  round %s  %-6s %-5s threads %s  wall %8.3f s\n' "$r" "$d" "$s" "$th" "$wall"
-        i=$((i + 1))
     done
     r=$((r + 1))
 done
