@@ -4,6 +4,11 @@ CFLAGS  ?= -O2 -g
 # Flags the build needs whatever CFLAGS the command line sets:
 MS_CFLAGS = -std=c11 -D_GNU_SOURCE -Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers -fopenmp -fPIC -I/usr/include/suitesparse
 MUMPS   = -lzmumps_seq -ldmumps_seq
+# LAPACK, BLAS, ARPACK, MUMPS and CHOLMOD (NUM_LIBS): the library links them; the command opens them
+# on the first FEA, BEM or reduced-basis solve, through msspice-numeric.so beside it (util/numlib.h),
+# so that its start loads and relocates 13 libraries, not 33
+NUM_LIBS = -lcholmod -larpack $(MUMPS) -llapack -lblas
+BIN_LIBS = -lnlopt -lgsl -lklu -lamd -lcolamd -lbtf -lsuitesparseconfig -ldl -lm -fopenmp
 LDLIBS  += -lnlopt -lgsl -lklu -lcholmod -lamd -lcolamd -lbtf -lsuitesparseconfig -larpack $(MUMPS) -llapack -lblas -ldl -lm -fopenmp
 # the one C++ file, the shim to pagmo (analyses/pagmo.cpp), with the C compiler's C++ sibling: its own
 # shared object, msspice-pagmo.so beside the program, opened by the first search that uses it
@@ -39,12 +44,13 @@ PARSER_GEN = $(BUILD)/gen/grammar.c $(BUILD)/gen/lexer.c
 # Folders depend one way: util <- io, parser, core, field; io <- fea; core, fea, io, field <- elements;
 # parser, core, io, elements <- analyses <- elab <- study (the planning and running of a study's
 # variants) <- lib (the C library's API); everything <- app.
-SRC = $(foreach d,util io parser core fea field elements analyses elab study lib app,$(wildcard $(d)/*.c))
+SRC = $(filter-out app/numlib_open.c,$(foreach d,util io parser core fea field elements analyses elab study lib app,$(wildcard $(d)/*.c)))
 CXXSRC = $(foreach d,analyses,$(wildcard $(d)/*.cpp))
 LIBSRC = $(filter-out app/main.c,$(SRC))
 OBJ = $(patsubst %.c,$(BUILD)/%.o,$(LIBSRC)) $(BUILD)/gen/grammar.o $(BUILD)/gen/lexer.o
 BIN = $(BUILD)/msspice
 PAGMO_SO = $(BUILD)/msspice-pagmo.so
+NUM_SO = $(BUILD)/msspice-numeric.so
 # The installed library: everything but the command (app/); the shared one
 # exports msspice.h's functions alone (lib/msspice.map).
 API_OBJ = $(filter-out $(BUILD)/app/%,$(OBJ))
@@ -86,14 +92,18 @@ $(BUILD)/%.o: %.c | $(BUILD)/gen/grammar.h
 $(BUILD)/%.o: %.cpp
 	@mkdir -p $(dir $@)
 	$(CXX) $(MS_CXXFLAGS) $(CFLAGS) $(SAN) -MMD -MP -c -o $@ $<
--include $(OBJ:.o=.d) $(BUILD)/app/main.d $(patsubst %.cpp,$(BUILD)/%.d,$(CXXSRC))
+-include $(OBJ:.o=.d) $(BUILD)/app/main.d $(BUILD)/app/numlib_open.d $(patsubst %.cpp,$(BUILD)/%.d,$(CXXSRC))
 
 $(BUILD)/libmsspice.a: $(OBJ)
 	rm -f $@
 	ar rcs $@ $^
 
-$(BIN): $(BUILD)/app/main.o $(BUILD)/libmsspice.a | $(PAGMO_SO)
-	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -o $@ $^ $(LDLIBS)
+# the command's own ms_numlib_fill (app/numlib_open.c) before the archive, whose util/numlib_fill.o it replaces
+$(BIN): $(BUILD)/app/main.o $(BUILD)/app/numlib_open.o $(BUILD)/libmsspice.a | $(PAGMO_SO) $(NUM_SO)
+	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -o $@ $^ $(BIN_LIBS)
+
+$(NUM_SO): $(BUILD)/util/numlib_fill.o
+	$(CC) $(MS_CFLAGS) $(CFLAGS) $(SAN) -shared -Wl,--no-undefined -o $@ $^ $(NUM_LIBS)
 
 $(PAGMO_SO): $(patsubst %.cpp,$(BUILD)/%.o,$(CXXSRC))
 	$(CXX) $(MS_CXXFLAGS) $(CFLAGS) $(SAN) -shared -Wl,--no-undefined -o $@ $^ $(PAGMO_LIBS)
@@ -108,7 +118,7 @@ $(API_A): $(API_OBJ)
 	rm -f $@
 	ar rcs $@ $^
 
-api: $(API_SO) $(API_A) $(PAGMO_SO)
+api: $(API_SO) $(API_A) $(PAGMO_SO) $(NUM_SO)
 
 # The main job: the thesis's microspeaker in its vented box (Table 8,
 # original and optimised), simulated and plotted.
@@ -148,6 +158,7 @@ install: all api
 	install -m 755 $(API_SO) $(DESTDIR)$(PREFIX)/lib/$(SONAME)
 	install -d $(DESTDIR)$(PREFIX)/lib/msspice
 	install -m 755 $(PAGMO_SO) $(DESTDIR)$(PREFIX)/lib/msspice/msspice-pagmo.so
+	install -m 755 $(NUM_SO) $(DESTDIR)$(PREFIX)/lib/msspice/msspice-numeric.so
 	ln -sf $(SONAME) $(DESTDIR)$(PREFIX)/lib/libmsspice.so
 	install -m 644 $(API_A) $(DESTDIR)$(PREFIX)/lib/libmsspice.a
 	sed -e 's|@PREFIX@|$(PREFIX)|' -e 's|@VERSION@|$(VERSION)|' -e 's|@LIBS@|$(LDLIBS)|' lib/msspice.pc.in \

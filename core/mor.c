@@ -3,12 +3,11 @@
 #include <math.h>
 #include <string.h>
 #include "../util/lapack.h"
+#include "../util/numlib.h"
 #include "../util/xalloc.h"
 #include "common.h"
 #include "solve_int.h"
 
-void zgesv_(const int *n, const int *nrhs, double complex *a, const int *lda, int *ipiv, double complex *b,
-            const int *ldb, int *info);
 
 #define MOR_MIN_N 2000           /* auto: unknowns from which a basis pays for its factorizations */
 #define MOR_MIN_PTS (2 * MS_AC_SEGMENT)  /* auto: and points */

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <zmumps_c.h>
+#include "../util/numlib.h"
 #include "../util/xalloc.h"
 #include "design.h"
 

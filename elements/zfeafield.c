@@ -20,12 +20,10 @@
 #include "../core/quantity.h"
 #include "../field/rayleigh.h"
 #include "../util/lapack.h"
+#include "../util/numlib.h"
 #include "../util/xalloc.h"
 #include "../core/common.h"
 
-void zgetrf_(const int *m, const int *n, double complex *a, const int *lda, int *ipiv, int *info);
-void zgetrs_(const char *trans, const int *n, const int *nrhs, const double complex *a, const int *lda,
-             const int *ipiv, double complex *b, const int *ldb, int *info, size_t);
 
 /* The air load of one medium: the loaded mobility and coefficients. */
 typedef struct el_zfea_air {

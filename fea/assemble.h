@@ -4,6 +4,7 @@
 #ifndef FEA_ASSEMBLE_H
 #define FEA_ASSEMBLE_H
 #include <cholmod.h>
+#include "../util/numlib.h"
 #include "mesh.h"
 #include "shell.h"
 

@@ -1,5 +1,6 @@
 #include "eigen.h"
 #include "../util/lapack.h"
+#include "../util/numlib.h"
 #include "../util/xalloc.h"
 #include <arpack/arpack.h>
 #include <dmumps_c.h>
@@ -82,14 +83,6 @@ int fea_count_below(fea_system *s, double lambda)
     return count;
 }
 
-/* ARPACK's Fortran dseupd (Fortran LOGICAL as a_int, the hidden lengths of
- * the strings last): the C binding dseupd_c allocates a copy of select
- * without checking it, so a failed allocation crashed there. */
-extern void dseupd_(const a_int *rvec, const char *howmny, a_int *select, double *d, double *z, const a_int *ldz,
-                    const double *sigma, const char *bmat, const a_int *n, const char *which, const a_int *nev,
-                    const double *tol, double *resid, const a_int *ncv, double *v, const a_int *ldv, a_int *iparam,
-                    a_int *ipntr, double *workd, double *workl, const a_int *lworkl, a_int *info, size_t lhowmny,
-                    size_t lbmat, size_t lwhich);
 
 void fea_mode_sign(double *ph, int n)
 {
@@ -141,10 +134,6 @@ static int shift_factor(fea_system *s, double sigma, char *err, size_t errlen)
     return 0;
 }
 
-/* LAPACK's generalized symmetric-definite eigensolver (divide and conquer). */
-extern void dsygvd_(const int *itype, const char *jobz, const char *uplo, const int *n, double *a, const int *lda,
-                    double *b, const int *ldb, double *w, double *work, const int *lwork, int *iwork, const int *liwork,
-                    int *info, size_t ljobz, size_t luplo);
 
 /* A symmetric stype-1 sparse matrix into a dense column-major n x n (both triangles). */
 static void dense_of(const cholmod_sparse *A, double *D, int n)

@@ -11,6 +11,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 #include <zmumps_c.h>
+#include "../util/numlib.h"
 
 double fea_damping_zeta(const fea_damping *d, double f)
 {

@@ -20,21 +20,13 @@
  * taken. */
 #include "eigen.h"
 #include "../util/lapack.h"
+#include "../util/numlib.h"
 #include "../util/xalloc.h"
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
 #include <sys/mman.h>
 
-extern void dgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double *alpha,
-                   const double *a, const int *lda, const double *b, const int *ldb, const double *beta, double *c,
-                   const int *ldc, size_t lta, size_t ltb);
-extern void dtrsm_(const char *side, const char *uplo, const char *ta, const char *diag, const int *m, const int *n,
-                   const double *alpha, const double *a, const int *lda, double *b, const int *ldb, size_t l1,
-                   size_t l2, size_t l3, size_t l4);
-extern void dpotrf_(const char *uplo, const int *n, double *a, const int *lda, int *info, size_t lu);
-extern void dsyevd_(const char *jobz, const char *uplo, const int *n, double *a, const int *lda, double *w,
-                    double *work, const int *lwork, int *iwork, const int *liwork, int *info, size_t lj, size_t lu);
 
 #define KRYLOV_BLOCK 4        /* columns per step: BLAS-3 solves, in a space not much larger than one vector's */
 #define KRYLOV_TOL 1e-10      /* ARPACK's, as fea/eigen.c asks of it */

@@ -9,22 +9,11 @@
 #include <string.h>
 #include <unistd.h>
 #include "../util/lapack.h"
+#include "../util/numlib.h"
 #include "../util/xalloc.h"
 #include "bemint.h"
 #include "quad.h"
 
-void zgetrf_(const int *m, const int *n, double complex *a, const int *lda, int *ipiv, int *info);
-void zgetrs_(const char *trans, const int *n, const int *nrhs, const double complex *a, const int *lda,
-             const int *ipiv, double complex *b, const int *ldb, int *info, size_t trans_len);
-void zgels_(const char *trans, const int *m, const int *n, const int *nrhs, double complex *a, const int *lda,
-            double complex *b, const int *ldb, double complex *work, const int *lwork, int *info, size_t trans_len);
-double zlange_(const char *norm, const int *m, const int *n, const double complex *a, const int *lda, double *work,
-               size_t norm_len);
-void zgecon_(const char *norm, const int *n, const double complex *a, const int *lda, const double *anorm, double *rcond,
-             double complex *work, double *rwork, int *info, size_t norm_len);
-void zgemm_(const char *ta, const char *tb, const int *m, const int *n, const int *k, const double complex *alpha,
-            const double complex *a, const int *lda, const double complex *b, const int *ldb, const double complex *beta,
-            double complex *c, const int *ldc, size_t la, size_t lb);
 
 #define NLEVEL 80
 
