@@ -13,12 +13,12 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 RUNS=${RUNS:-9}
 case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
 scratch
-cp "$1" "$tmp/a" && cp "$2" "$tmp/b" || exit 2   # a rebuild while it runs changes nothing
+ms_copy "$1" "$tmp/a" && ms_copy "$2" "$tmp/b" || exit 2   # a rebuild while it runs changes nothing
 for r in $(seq 1 "$RUNS"); do
     if [ $((r % 2)) -eq 1 ]; then order="a b"; else order="b a"; fi
     for w in $order; do
         s=$(date +%s%N)
-        OMP_NUM_THREADS=1 "$tmp/$w" run "$3" -o /dev/null --stats 2> "$tmp/err" || { cat "$tmp/err"; die "$w failed"; }
+        OMP_NUM_THREADS=1 "$tmp/$w/msspice" run "$3" -o /dev/null --stats 2> "$tmp/err" || { cat "$tmp/err"; die "$w failed"; }
         e=$(date +%s%N)
         q=$(sed -n 's/.*quantities \([0-9.e+-]*\),.*/\1/p' "$tmp/err")
         echo "$r $w $(( (e - s) / 1000 )) $q" >> "$tmp/rounds"

@@ -26,7 +26,7 @@ case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')"
 [ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
 [ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
 scratch
-cp "$MSSPICE" "$tmp/msspice" || exit 2
+ms_copy "$MSSPICE" "$tmp" || exit 2
 MSSPICE=$tmp/msspice
 
 python3 "$top/bench/gen-rcgrid.py" -o "$tmp/grid.cir" || exit 2

@@ -22,3 +22,13 @@ med() {
     cat "$tmp"/t."$1".* | awk -v c="$2" '{print $c}' | sort -g |
         awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'
 }
+
+# ms_copy PROGRAM DIR: a private copy of the program as DIR/msspice, with the
+# shared objects it opens from beside itself (msspice-numeric.so,
+# msspice-pagmo.so), so that a rebuild meanwhile does not change what is timed
+ms_copy() {
+    mkdir -p "$2" && cp "$1" "$2/msspice" || return 1
+    for so in "$(dirname "$1")"/msspice-*.so; do
+        [ ! -f "$so" ] || cp "$so" "$2/" || return 1
+    done
+}

@@ -40,7 +40,7 @@ scratch
 
 # A private copy of the binary: a rebuild while the benchmark runs does not
 # change what is timed.
-cp "$MSSPICE" "$tmp/msspice" || exit 2
+ms_copy "$MSSPICE" "$tmp" || exit 2
 msspice_src=$MSSPICE
 MSSPICE=$tmp/msspice
 

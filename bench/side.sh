@@ -21,7 +21,7 @@ case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')"
 for b in "$1" "$2"; do [ -x "$b" ] || die "no msspice at $b"; done
 command -v "$NGSPICE" >/dev/null 2>&1 || die "ngspice not found"
 scratch
-cp "$1" "$tmp/A" && cp "$2" "$tmp/B" || exit 2   # private copies: a rebuild does not change what is timed
+ms_copy "$1" "$tmp/A" && ms_copy "$2" "$tmp/B" || exit 2   # private copies: a rebuild does not change what is timed
 cd "$tmp" || exit 2
 cp "$here/step/vented-step.cir" step.cir || exit 2
 python3 "$here/step/gen-spice.py" -d . > /dev/null || die "gen-spice.py failed"
@@ -41,7 +41,7 @@ while [ "$r" -le "$RUNS" ]; do
         who=${c%%:*}; rest=${c#*:}; th=${rest%%:*}; what=${rest#*:}
         t0=$(date +%s.%N)
         if [ "$who" = ng ]; then /usr/bin/time -f '%U %S %M' -o tm "$NGSPICE" -b "$what" > /dev/null 2>&1
-        else OMP_NUM_THREADS=$th /usr/bin/time -f '%U %S %M' -o tm "./$who" run "$what.cir" -o out.csv --digits 16 > /dev/null 2>&1
+        else OMP_NUM_THREADS=$th /usr/bin/time -f '%U %S %M' -o tm "./$who/msspice" run "$what.cir" -o out.csv --digits 16 > /dev/null 2>&1
         fi || die "$c failed in round $r"
         t1=$(date +%s.%N)
         echo "$c $(awk -v a="$t0" -v b="$t1" 'BEGIN {printf "%.4f", b - a}') $(tail -n 1 tm)" >> times

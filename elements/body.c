@@ -648,7 +648,7 @@ static int get_len(const unsigned char *pay, size_t npay, size_t *at, uint64_t *
 /* 0 the entry read into b (its Z and solutions, which use the entry's bytes in
  * place: b->entry keeps it mapped); -1 none; 1 damaged (why). */
 static int cache_read(el_body *b, const ms_sweep *sw, const char *path, uint64_t key, const ms_bytes *ck,
-                      const char **why)
+                      int threads, const char **why)
 {
     ms_cache_view v;
     size_t nz = sizeof *b->Z * (size_t)b->nf * (size_t)(b->n * b->n);
@@ -673,7 +673,7 @@ static int cache_read(el_body *b, const ms_sweep *sw, const char *path, uint64_t
     }
     uint64_t nm = 0;
     if (!rc && (!get_len(pay, npay, &at, &nm) || nm != npay - at ||
-                fld_model_load_built(b->m, pay + at, (size_t)nm, err, sizeof err)))
+                fld_model_load_built(b->m, pay + at, (size_t)nm, threads, err, sizeof err)))
         rc = 1;
     size_t q = sol0;
     for (int k = 0; !rc && k < b->nf; k++) {
@@ -821,7 +821,7 @@ const el_body *el_body_solve(const ms_prep *pp, const char *model, const ms_loc 
     int cached = !pp->cm->no_cache && pp->cm->cache_dir && fld_can_save(b->m);
     char *path = cached ? ms_cache_path(pp->cm->cache_dir, key, "field") : NULL;
     const char *why = NULL;
-    int cr = cached ? cache_read(b, sw, path, key, &ck, &why) : -1;
+    int cr = cached ? cache_read(b, sw, path, key, &ck, threads, &why) : -1;
     if (cr == 1) {
         ms_warning(pp->d, &m->loc, "enclosure '%s': the cache entry %s is damaged (%s): computed again and replaced",
                    m->name, path, why);

@@ -50,6 +50,22 @@ void fld_bemint_far(const fld_qp *q, int nq, const double *n, const double *x, c
     out->H = H;
 }
 
+void fld_bemint_far_sk(const fld_qp *q, int nq, const double *n, const double *x, double k, double complex *S,
+                       double complex *K)
+{
+    double complex s = 0, kk = 0;
+    for (int i = 0; i < nq; i++) {
+        double d[3] = {x[0] - q[i].x[0], x[1] - q[i].x[1], x[2] - q[i].x[2]};
+        double r2 = fld_dot3(d, d), r = sqrt(r2), ri = 1 / r;
+        double b = fld_dot3(d, n) * ri;
+        double complex G = q[i].w * fld_expmj(k * r) * ri / (4 * M_PI), jk = I * k * r;
+        s += G;
+        kk += G * (1 + jk) * b * ri;
+    }
+    *S = s;
+    *K = kk;
+}
+
 /* The closed forms of the static kernel over the polygon (bemint.h), from x
  * at signed height h (0 for the facet's own collocation point): the
  * integral of 1/r (I1), the sum of the edges' angles b_e (the solid angle is

@@ -41,5 +41,9 @@ double fld_bemint_solid_angle(const fld_facet *f, const double *x);
 /* Gauss points q (from fld_facet_gauss) of facet f */
 void fld_bemint_far(const fld_qp *q, int nq, const double *n, const double *x, const double *nx, double k,
                     fld_bemint *out);
+/* fld_bemint_far's S and K alone (a field point's representation needs no
+ * more), by the same operations: the same bits */
+void fld_bemint_far_sk(const fld_qp *q, int nq, const double *n, const double *x, double k, double complex *S,
+                       double complex *K);
 
 #endif

@@ -62,7 +62,7 @@ typedef struct fld_model_ops {
     fld_sol *(*load)(const fld_model *m, double f, const void *b, size_t n, int borrow, char *err, size_t errlen);
     /* what the model built for its solutions (NULL: nothing worth keeping) */
     size_t (*save_built)(const fld_model *m, void *b);
-    int (*load_built)(fld_model *m, const void *b, size_t n, char *err, size_t errlen);
+    int (*load_built)(fld_model *m, const void *b, size_t n, int threads, char *err, size_t errlen);
 } fld_model_ops;
 
 typedef struct fld_sol_ops {
@@ -114,9 +114,9 @@ fld_sol *fld_sol_load(const fld_model *m, double f, const void *b, size_t n, int
  * of building them again (the facets, and every number from them, the same
  * bit for bit). fld_model_save_built: the bytes into b (NULL: their count;
  * 0: nothing kept); fld_model_load_built: 0, or -1 with a message when the
- * bytes are not such a model's (nothing taken). */
+ * bytes are not such a model's (nothing taken), on up to threads threads. */
 size_t fld_model_save_built(const fld_model *m, void *b);
-int fld_model_load_built(fld_model *m, const void *b, size_t n, char *err, size_t errlen);
+int fld_model_load_built(fld_model *m, const void *b, size_t n, int threads, char *err, size_t errlen);
 
 /* Z: nsrc x nsrc, row-major (see the conventions above). */
 void fld_z(const fld_sol *s, double complex *Z);

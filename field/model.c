@@ -22,14 +22,14 @@ size_t fld_sol_save(const fld_sol *s, void *b) { return s->ops->save ? s->ops->s
 
 size_t fld_model_save_built(const fld_model *m, void *b) { return m->ops->save_built ? m->ops->save_built(m, b) : 0; }
 
-int fld_model_load_built(fld_model *m, const void *b, size_t n, char *err, size_t errlen)
+int fld_model_load_built(fld_model *m, const void *b, size_t n, int threads, char *err, size_t errlen)
 {
     if (!m->ops->load_built) {
         if (n == 0) return 0;
         snprintf(err, errlen, "this model keeps nothing built");
         return -1;
     }
-    return m->ops->load_built(m, b, n, err, errlen);
+    return m->ops->load_built(m, b, n, threads, err, errlen);
 }
 
 fld_sol *fld_sol_load(const fld_model *m, double f, const void *b, size_t n, int borrow, char *err, size_t errlen)

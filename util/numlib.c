@@ -18,7 +18,7 @@ const ms_numlib_t *ms_numlib(void)
     pthread_once(&once, fill);
     if (failed) {
         fprintf(stderr, "msspice: error: %s\n", why);
-        exit(1);
+        exit(2);
     }
     return &table;
 }

@@ -69,7 +69,7 @@ typedef struct ms_numlib {
 
 /* The table, filled on the first call (thread-safe). A command whose
  * msspice-numeric.so cannot be opened ends here: "msspice: error: ..." (why:
- * where it was looked for, or the loader's message) and exit status 1. */
+ * where it was looked for, or the loader's message) and exit status 2. */
 const ms_numlib_t *ms_numlib(void);
 /* Fills t (size: sizeof *t, the caller's idea of it): 0, or -1 with why. */
 int ms_numlib_fill(ms_numlib_t *t, size_t size, char *why, size_t whylen);

@@ -35,7 +35,7 @@ case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')"
 grep -q "^\.model  *$MODEL  *shell63 *(" "$DECK" || die "$DECK has no '.model $MODEL shell63 (...)' card"
 
 scratch
-cp "$MSSPICE" "$tmp/msspice" || exit 2   # a rebuild meanwhile does not change what is timed
+ms_copy "$MSSPICE" "$tmp" || exit 2   # a rebuild meanwhile does not change what is timed
 [ -z "$OLD" ] || cp "$OLD" "$tmp/old" || exit 2
 # the deck beside its own directory's files, the model card with eigen= added
 dir=$(dirname "$DECK")

@@ -31,7 +31,7 @@ case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')"
 [ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
 [ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
 scratch
-cp "$MSSPICE" "$tmp/msspice" || exit 2   # a rebuild meanwhile does not change what is timed
+ms_copy "$MSSPICE" "$tmp" || exit 2   # a rebuild meanwhile does not change what is timed
 MSSPICE=$tmp/msspice
 cd "$top"
 cp netlists/microspeaker-taguchi.cir "$tmp/l9.cir"

@@ -42,7 +42,7 @@ command -v "$CCX" > /dev/null 2>&1 || die "ccx not found (apt-get install calcul
 
 scratch
 # a private copy of the binary: a rebuild meanwhile does not change what is timed
-cp "$MSSPICE" "$tmp/msspice" || exit 2
+ms_copy "$MSSPICE" "$tmp" || exit 2
 msspice_src=$MSSPICE
 MSSPICE=$tmp/msspice
 export MSSPICE_CACHE="$tmp/cache"

@@ -43,7 +43,7 @@ command -v python3 >/dev/null 2>&1 || die "python3 not found"
 scratch
 
 # a private copy of the binary: a rebuild while the benchmark runs does not change what is timed
-cp "$MSSPICE" "$tmp/msspice" || exit 2
+ms_copy "$MSSPICE" "$tmp" || exit 2
 msspice_src=$MSSPICE
 MSSPICE=$tmp/msspice
 cd "$tmp" || exit 2
