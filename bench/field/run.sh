@@ -1,10 +1,15 @@
 # The sound-field library's studies (docs/radiation.md):
-#   sh bench/field/run.sh [sphere|converge|box|speed|spin|cache|all] [RUNS]
+#   sh bench/field/run.sh [sphere|converge|box|speed|spin|cache|hit|all] [RUNS]
 # RUNS: timed runs of the speed and cache studies (default 3; the figures are medians).
 # cache: the speed study's box through msspice run, cold (an empty cache
 # directory) and cached (the entry the cold run wrote), side by side in each round,
 # and the program's start alone (msspice --version); wall and processor (user +
 # system) time, which the machine's load does not stretch.
+# hit: the same deck solved once (its entry written), then RUNS interleaved rounds
+# of the cached run and of msspice --version, at -j 2 and -j 1, of this build and,
+# with OLD=<another msspice>, of that one beside it (the same entry; the outputs
+# must be the same bytes): medians of wall (ns clock) and processor time. MSSPICE_CACHE
+# set: the entry is looked for there (the first run solves the box only if it is not).
 # Builds the program against the library of the normal build (make first).
 set -u
 top=$(cd "$(dirname "$0")/../.." && pwd)
@@ -14,13 +19,13 @@ scratch
 what=${1:-all} runs=${2:-3}
 echo "machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'); load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo
-if [ "$what" != cache ]; then
+if [ "$what" != cache ] && [ "$what" != hit ]; then
     cc=${CC:-cc}
     $cc -O2 -std=c11 -D_GNU_SOURCE -fopenmp -o "$tmp/fieldbench" "$top/bench/field/fieldbench.c" "$top/build/libmsspice.a" \
         $(make -s -C "$top" print-ldlibs) || die "fieldbench did not build"
     OMP_NUM_THREADS=2 "$tmp/fieldbench" "$what" "$runs" || die "fieldbench failed"
 fi
-[ "$what" = cache ] || [ "$what" = all ] || exit 0
+[ "$what" = cache ] || [ "$what" = hit ] || [ "$what" = all ] || exit 0
 
 # the speed study's box, radiators and frequencies (fieldbench.c: BOX_P, logspace(20, 5000, 200)),
 # each mouth driven by 1 V through 10 ohm; the sum's SPL on the axis at 2 m, its power and DI
@@ -40,6 +45,49 @@ deck="$tmp/box20l.cir"
     echo ".end"
 } > "$deck"
 ms="$top/build/msspice"
+if [ "$what" = hit ]; then
+    ms_copy "$ms" "$tmp/new" || die "no $ms"
+    builds=new
+    if [ -n "${OLD:-}" ]; then ms_copy "$OLD" "$tmp/old" || die "no OLD at $OLD"; builds="old new"; fi
+    export MSSPICE_CACHE="${MSSPICE_CACHE:-$tmp/cache.hit}"   # one set keeps its entry from an earlier round
+    "$tmp/new/msspice" run "$deck" -j 2 -o "$tmp/cold.csv" --digits 17 || die "the first run failed"
+    : > "$tmp/hit"
+    # timed LABEL CMD...: a line "LABEL wall-us cpu-ms" into $tmp/hit; the processor time from perf
+    # stat's task-clock where perf runs (to the microsecond), else /usr/bin/time's (to 10 ms)
+    if perf stat -x, -e task-clock -o /dev/null true 2> /dev/null; then
+        timed() { lab=$1; shift; t0=$(date +%s%N); perf stat -x, -e task-clock -o "$tmp/tm" "$@" || return 1; t1=$(date +%s%N)
+                  echo "$lab $(( (t1 - t0) / 1000 )) $(awk -F, '/task-clock/ {print $1}' "$tmp/tm")" >> "$tmp/hit"; }
+    else
+        timed() { lab=$1; shift; t0=$(date +%s%N); /usr/bin/time -f '%U %S' -o "$tmp/tm" "$@" || return 1; t1=$(date +%s%N)
+                  echo "$lab $(( (t1 - t0) / 1000 )) $(awk '{print ($1 + $2) * 1000}' "$tmp/tm")" >> "$tmp/hit"; }
+    fi
+    for r in $(seq "$runs"); do
+        # the order turns from round to round
+        if [ $((r % 2)) -eq 1 ]; then order=$builds; else order=$(echo "$builds" | awk '{for (i = NF; i; i--) printf "%s ", $i}'); fi
+        for b in $order; do
+            for j in 2 1; do
+                timed "$b-j$j" "$tmp/$b/msspice" run "$deck" -j $j -o "$tmp/hit.$b.csv" --digits 17 --stats 2> "$tmp/stats" ||
+                    die "$b's cached run failed"
+                grep -q ' 0 enclosure solves;' "$tmp/stats" || die "$b's cached run solved the box again"
+                cmp -s "$tmp/cold.csv" "$tmp/hit.$b.csv" || die "$b's cached output differs from the cold run's"
+            done
+            timed "$b-version" "$tmp/$b/msspice" --version > /dev/null || die "$b --version failed"
+        done
+    done
+    echo "msspice run, the 20 l box's cache hit (200 frequencies, the outputs identical byte for byte),"
+    echo "and msspice --version; medians of $runs interleaved rounds (ms):"
+    for b in $builds; do
+        for w in j2 j1 version; do
+            awk -v c="$b-$w" '$1 == c { n++; wall[n] = $2 / 1000; cpu[n] = $3 }
+                function med(v, n,   i, j, t) { for (i = 2; i <= n; i++) for (j = i; j > 1 && v[j - 1] > v[j]; j--) { t = v[j]; v[j] = v[j - 1]; v[j - 1] = t }
+                                                return n % 2 ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2 }
+                END { lo = wall[1]; hi = wall[1]; for (i = 2; i <= n; i++) { if (wall[i] < lo) lo = wall[i]; if (wall[i] > hi) hi = wall[i] }
+                      printf "  %-12s wall %7.1f (%.1f .. %.1f)  processor %6.1f\n", c, med(wall, n), lo, hi, med(cpu, n) }' "$tmp/hit"
+        done
+    done
+    echo "load at the end: $(cut -d' ' -f1-3 /proc/loadavg)"
+    exit 0
+fi
 for r in $(seq "$runs"); do
     export MSSPICE_CACHE="$tmp/cache.$r"
     rm -rf "$MSSPICE_CACHE"
