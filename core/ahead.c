@@ -1,4 +1,5 @@
 #include "ahead.h"
+#include "../util/numlib.h"
 #include <errno.h>
 #include <malloc.h>
 #include <poll.h>
@@ -201,6 +202,9 @@ void ms_ahead_run(ms_ahead *a, int nproc, ms_store *store, ms_progress *prog)
     struct pollfd *pf = ms_xmalloc((size_t)nproc * sizeof *pf);
     unsigned char *answered = ms_xcalloc((size_t)a->n, 1);
     int running = 0, oom = 0;
+    /* the workers' solvers open from the parent: no child opens a shared object after the fork (an open on
+     * another thread at the fork would leave it the dynamic loader's lock held) */
+    (void)ms_numlib();
     fflush(NULL);   /* nothing buffered is written twice */
     for (int w = 0; w < nproc; w++) {
         int fd[2];
