@@ -1,6 +1,6 @@
 # The sound-field library's studies (docs/radiation.md):
 #   sh bench/field/run.sh [sphere|converge|box|speed|spin|cache|hit|all] [RUNS]
-# RUNS: timed runs of the speed and cache studies (default 3; the figures are medians).
+# RUNS (or the RUNS variable): timed runs of the speed, cache and hit studies (default 3; the figures are medians).
 # cache: the speed study's box through msspice run, cold (an empty cache
 # directory) and cached (the entry the cold run wrote), side by side in each round,
 # and the program's start alone (msspice --version); wall and processor (user +
@@ -16,7 +16,7 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 . "$top/bench/lib.sh"
 [ -f "$top/build/libmsspice.a" ] || die "no build/libmsspice.a: run make first"
 scratch
-what=${1:-all} runs=${2:-3}
+what=${1:-all} runs=${2:-${RUNS:-3}}
 echo "machine: $(nproc) CPUs, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'); load $(cut -d' ' -f1-3 /proc/loadavg)"
 echo
 if [ "$what" != cache ] && [ "$what" != hit ]; then
