@@ -30,22 +30,12 @@ top=$(cd "$here/../.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 NGSPICE=${NGSPICE:-ngspice}
 RUNS=${RUNS:-5}
-TIME=/usr/bin/time
 N=1000                                  # variants, as in vented-step.cir's .step line
 
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-command -v "$NGSPICE" >/dev/null 2>&1 || die "ngspice not found (apt-get install ngspice)"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-command -v python3 >/dev/null 2>&1 || die "python3 not found"
-
-scratch
-
-# a private copy of the binary: a rebuild while the benchmark runs does not change what is timed
-cp "$MSSPICE" "$tmp/msspice" || exit 2
-msspice_src=$MSSPICE
-MSSPICE=$tmp/msspice
+need "$NGSPICE" ngspice
+need python3 python3
+start
 cd "$tmp" || exit 2
 
 cp "$here/vented-step.cir" native.cir || exit 2
@@ -90,7 +80,6 @@ echo
 # --- timing ----------------------------------------------------------------------
 # NAME:THREADS; ngspice's thread count is "-"
 configs="ms-native:2 ms-native:1 ms-meas:2 ms-meas:1 ms-spice:2 ms-spice:1 ngspice:- ngspice-nowrite:-"
-nconf=8
 raw=times.tsv
 printf 'round\tconfig\tthreads\twall_s\tcpu_s\tpeak_rss_kib\n' > "$raw"
 now() { date +%s.%N; }
@@ -116,12 +105,7 @@ run_one() {   # $1 round, $2 config, $3 threads
 echo "timed runs:"
 r=1
 while [ $r -le "$RUNS" ]; do
-    i=0
-    while [ $i -lt $nconf ]; do
-        c=$(echo "$configs" | cut -d' ' -f$(( (i + r - 1) % nconf + 1 )))
-        run_one "$r" "${c%%:*}" "${c##*:}"
-        i=$((i + 1))
-    done
+    for c in $(rotated "$r" $configs); do run_one "$r" "${c%%:*}" "${c##*:}"; done
     r=$((r + 1))
 done
 echo
