@@ -36,7 +36,7 @@ static int report_fea(FILE *f, const ms_values *v, int digits, ms_diag *dg)
     for (int i = 0; i < v->d->elems.n && n >= 0; i++) {
         const ms_elem *e = &v->el[i];
         if (!(e->type->flags & MS_EF_FEA)) continue;
-        int m = ms_design_find_model(v->d, e->sval[0]);   /* model= is the first parameter of both */
+        int m = ms_design_find_model(v->d, ms_sval(e, 0));   /* model= is the first parameter of both */
         if (m < 0) continue;
         if (!done[m]) done[m] = ms_twin_of_card(&v->model[m], dg, &tw[m]) ? -1 : 1;
         if (done[m] < 0) { n = -1; break; }

@@ -84,18 +84,28 @@ void ms_design_add_model(ms_design *dsn, ms_modelcard *m)
     ms_vec_push(dsn->arena, &dsn->models, m);
 }
 
-ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *name, ms_loc loc, int *node)
+ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *name, ms_loc loc, int *node,
+                             const ms_pset *ps)
 {
     if (ms_strmap_get(&dsn->elemmap, name) >= 0) return NULL;
     ms_arena *a = dsn->arena;
     ms_delem *de = ms_alloc(a, sizeof *de);
-    size_t np = (size_t)(ms_type_nparams(t) ? ms_type_nparams(t) : 1);
-    de->pv = ms_alloc(a, np * sizeof *de->pv);
-    de->ref = ms_alloc(a, np * sizeof *de->ref);
-    de->given = ms_alloc(a, np);
-    de->ploc = ms_alloc(a, np * sizeof *de->ploc);
-    de->sval = ms_alloc(a, np * sizeof *de->sval);
-    for (size_t i = 0; i < np; i++) de->ref[i] = -1;
+    int np = ms_type_nparams(t), k = 0;
+    de->given = ms_alloc(a, (size_t)(np ? np : 1));
+    for (int id = 0; ps && id < np; id++) de->nset += de->given[id] = ps->given[id] != 0;
+    size_t ns = (size_t)(de->nset ? de->nset : 1);
+    de->pv = ms_alloc(a, ns * sizeof *de->pv);
+    de->ref = ms_alloc(a, ns * sizeof *de->ref);
+    de->ploc = ms_alloc(a, ns * sizeof *de->ploc);
+    de->sval = ms_alloc(a, ns * sizeof *de->sval);
+    for (int id = 0; ps && id < np; id++)
+        if (de->given[id]) {
+            de->pv[k] = ps->pv[id];
+            de->ref[k] = -1;
+            de->ploc[k] = ps->ploc[id];
+            de->sval[k] = ps->sval[id];
+            k++;
+        }
     ms_elem *e = &de->e;
     e->type = t;
     e->name = ms_strdup(a, name);
@@ -104,12 +114,34 @@ ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *
     e->nnode = t->nterm;
     e->node = node;
     e->given = de->given;
-    e->ploc = de->ploc;
-    e->sval = de->sval;
+    e->locs = de->ploc;
+    e->svals = de->sval;
     ms_strmap_put(&dsn->elemmap, e->name, dsn->elems.n);
     ms_vec_push(a, &dsn->elems, de);
     return de;
 }
+
+int ms_param_rank(const unsigned char *given, int id)
+{
+    int k = 0;
+    for (int i = 0; i < id; i++) k += given[i] != 0;
+    return k;
+}
+
+const ms_loc *ms_ploc(const ms_elem *e, int id)
+{
+    static const ms_loc none;
+    return e->given[id] ? &e->locs[ms_param_rank(e->given, id)] : &none;
+}
+
+const char *ms_sval(const ms_elem *e, int id) { return e->given[id] ? e->svals[ms_param_rank(e->given, id)] : NULL; }
+
+const ms_pvalue *ms_delem_pv(const ms_delem *de, int id)
+{
+    return de->given[id] ? &de->pv[ms_param_rank(de->given, id)] : NULL;
+}
+
+int *ms_delem_ref(const ms_delem *de, int id) { return de->given[id] ? &de->ref[ms_param_rank(de->given, id)] : NULL; }
 
 const ms_expr *ms_design_number_of(const ms_design *dsn, const ms_expr *e, const ms_scope *s, const char **via, int *slot)
 {
@@ -129,9 +161,8 @@ int ms_design_reads(const ms_design *dsn, int slot)
         if (ms_scope_reads(dsn->scopes.v[i], slot)) return 1;
     for (int i = 0; i < dsn->elems.n; i++) {
         const ms_delem *de = dsn->elems.v[i];
-        int np = ms_type_nparams(de->e.type);
-        for (int id = 0; id < np; id++)
-            if (de->pv[id].e && ms_expr_reads(de->pv[id].e, de->pv[id].s, slot)) return 1;
+        for (int k = 0; k < de->nset; k++)
+            if (de->pv[k].e && ms_expr_reads(de->pv[k].e, de->pv[k].s, slot)) return 1;
     }
     for (int i = 0; i < dsn->models.n; i++) {
         const ms_modelcard *mc = dsn->models.v[i];
@@ -209,7 +240,7 @@ void ms_eval_calls(const ms_calls *c, ms_eval *ev)
 }
 
 /* Range flags of the parameter table. */
-static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *dg)
+static int check_ranges(const ms_elem *e, const ms_delem *de, ms_diag *dg)
 {
     int n = 0;
     for (const ms_param *p = e->type->params; p && p->name; p++) {
@@ -218,15 +249,16 @@ static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *dg)
         ms_prule rule = ms_ptable_rule(p, v);
         const char *bad = rule == MS_PR_GT0 ? "must be positive" : rule == MS_PR_GE0 ? "must not be negative"
                         : rule == MS_PR_NZ ? "must not be zero" : NULL;
-        if (bad) { ms_error(dg, &e->ploc[p->id], "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
+        if (bad) { ms_error(dg, ms_ploc(e, p->id), "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
         else if (ms_si_implausible(v, p->lo, p->hi)) {   /* every variant checks: format only when due */
             char owner[160];
             snprintf(owner, sizeof owner, "%s '%s'", e->type->name, e->name);
             /* the text as written, where this variant's value is what it reads as (not a -D or a step) */
-            const char *text = texts ? texts[p->id].text : NULL, *trap;
+            const ms_pvalue *pv = ms_delem_pv(de, p->id);
+            const char *text = pv->text, *trap;
             double tv;
             if (text && !(ms_parse_number(text, &tv, &trap) == 1 && tv == v)) text = NULL;
-            ms_si_plausible_via(dg, &e->ploc[p->id], p->name, owner, text, text ? texts[p->id].via : NULL, v, p->unit,
+            ms_si_plausible_via(dg, ms_ploc(e, p->id), p->name, owner, text, text ? pv->via : NULL, v, p->unit,
                                 p->lo, p->hi);
         }
     }
@@ -317,9 +349,9 @@ ms_status ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev)
     for (const ms_param *q = e->type->params; q && q->name; q++) {
         int top = q->id + (q->nvals > 1 ? q->nvals : 1);
         for (int id = q->id; id < top; id++)
-            if (q->type == MS_P_REAL && de->given[id] && value(&de->pv[id], ev, &p[id])) bad++;
+            if (q->type == MS_P_REAL && de->given[id] && value(ms_delem_pv(de, id), ev, &p[id])) bad++;
     }
-    if (bad || check_ranges(e, de->pv, ev->d)) return MS_ERR_INPUT;
+    if (bad || check_ranges(e, de, ev->d)) return MS_ERR_INPUT;
     return e->type->check ? e->type->check(e, ev->d) : MS_OK;
 }
 
@@ -369,11 +401,13 @@ ms_values *ms_design_eval(const ms_design *dsn, const ms_override *ov, int nov, 
         e->p = pv;
         e->ref = refs;
         e->med = &v->med;
-        for (int id = 0; id < np; id++)
-            if (de->ref[id] >= 0) {
+        for (int id = 0; id < np; id++) {
+            const int *r = ms_delem_ref(de, id);
+            if (r && *r >= 0) {
                 const ms_param *q = ms_param_by_id(e->type, id);
-                if (q && q->type == MS_P_ELEM) refs[id] = &v->el[de->ref[id]];
+                if (q && q->type == MS_P_ELEM) refs[id] = &v->el[*r];
             }
+        }
         pv += np;
         refs += np;
     }

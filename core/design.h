@@ -31,12 +31,25 @@ typedef struct ms_pvalue {
  * as expressions, and its references as element or model indices. */
 typedef struct ms_delem {
     ms_elem e;                   /* p, ref, med, priv, br, slot unset */
-    ms_pvalue *pv;               /* by parameter id (MS_P_REAL, given) */
-    int *ref;                    /* by parameter id (MS_P_ELEM: element, MS_P_MODEL: model index) */
-    unsigned char *given;
+    unsigned char *given;        /* by parameter id */
+    /* of the parameters given only, in the order of their ids (ms_param_rank):
+     * a deck's elements set few of their type's parameters, so none is kept
+     * for the others */
+    int nset;
+    ms_pvalue *pv;               /* MS_P_REAL values */
+    int *ref;                    /* MS_P_ELEM: element, MS_P_MODEL: model index (-1: not resolved) */
     ms_loc *ploc;
     const char **sval;
 } ms_delem;
+
+/* An element's parameters as a card binds them, by parameter id (its
+ * type's ms_type_nparams of each): what ms_design_add_elem keeps. */
+typedef struct ms_pset {
+    const ms_pvalue *pv;
+    const unsigned char *given;
+    const ms_loc *ploc;
+    const char *const *sval;
+} ms_pset;
 
 /* A .model card: its keys as written and each value as an expression (or a word). */
 typedef struct ms_modelcard {
@@ -137,9 +150,14 @@ void ms_design_index_nodes(ms_design *dsn);
 /* The elements with a terminal on node, in ascending index order, each
  * once: *n of them (none on ground, node 0, which every circuit shares). */
 const int *ms_design_node_elems(const ms_design *dsn, int node, int *n);
-/* A new element of type t named name (lower case, hierarchical); its arrays
- * are sized for the type. Returns NULL if the name is taken (not added). */
-ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *name, ms_loc loc, int *node);
+/* A new element of type t named name (lower case, hierarchical), with the
+ * given parameters of ps (NULL: none; references unresolved). Returns NULL
+ * if the name is taken (not added). */
+ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *name, ms_loc loc, int *node,
+                             const ms_pset *ps);
+/* A design element's value of parameter id, and its reference (NULL when not given). */
+const ms_pvalue *ms_delem_pv(const ms_delem *de, int id);
+int *ms_delem_ref(const ms_delem *de, int id);
 /* The number a value written {name} stands for: e itself if a number, or
  * the number that defines parameter name (through further names), with
  * that parameter's name in *via and its slot in *slot (-1: e itself);

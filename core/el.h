@@ -71,8 +71,11 @@ struct ms_elem {
     int nnode;
     const int *node;             /* circuit node numbers, 0 = ground */
     const unsigned char *given;  /* by parameter id */
-    const ms_loc *ploc;          /* where each parameter was written */
-    const char *const *sval;     /* MS_P_ELEM / MS_P_WORD / MS_P_MODEL values (lower case); MS_P_FILE paths */
+    /* of the parameters given only, in the order of their ids (read them by
+     * id through ms_ploc and ms_sval): where each was written, and the
+     * MS_P_ELEM / MS_P_WORD / MS_P_MODEL values (lower case) and MS_P_FILE paths */
+    const ms_loc *locs;
+    const char *const *svals;
     /* this variant */
     const double *p;             /* values by parameter id */
     ms_elem *const *ref;         /* MS_P_ELEM references, to elements of the same variant */
@@ -285,5 +288,11 @@ static inline double complex ms_sol_v(const ms_sol *s, int node) { return node >
 const ms_param *ms_param_by_id(const ms_elem_type *t, int id);
 /* Slots an element of type t needs in its parameter arrays. */
 int ms_type_nparams(const ms_elem_type *t);
+/* The place of parameter id among the given ones (those before it that are given). */
+int ms_param_rank(const unsigned char *given, int id);
+/* Where e's parameter id was written (a location of no file when it was not given). */
+const ms_loc *ms_ploc(const ms_elem *e, int id);
+/* e's text value of parameter id (NULL when not given, or not text). */
+const char *ms_sval(const ms_elem *e, int id);
 
 #endif

@@ -255,7 +255,8 @@ ms_topo *ms_topo_build(const ms_design *dsn, ms_common *cm)
         int np = ms_type_nparams(de->e.type);
         for (int id = 0; id < np; id++) {
             const ms_param *q = ms_param_by_id(de->e.type, id);
-            if (q && q->type == MS_P_ELEM && de->ref[id] >= 0) r[id] = &el[de->ref[id]];
+            const int *ri = ms_delem_ref(de, id);
+            if (q && q->type == MS_P_ELEM && ri && *ri >= 0) r[id] = &el[*ri];
         }
         r += np;
     }

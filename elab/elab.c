@@ -307,6 +307,31 @@ typedef struct binding {
     const char **sval;
 } binding;
 
+/* An empty binding of an element of type t named name, in the elaboration's
+ * reused buffers (valid until the next one). */
+static binding blank(elab *x, const ms_elem_type *t, const char *name)
+{
+    size_t npa = (size_t)(ms_type_nparams(t) ? ms_type_nparams(t) : 1);
+    if (npa > x->bcap) {
+        x->bcap = 2 * npa;
+        x->bpv = ms_alloc(x->t, x->bcap * sizeof *x->bpv);
+        x->bgiven = ms_alloc(x->t, x->bcap);
+        x->bploc = ms_alloc(x->t, x->bcap * sizeof *x->bploc);
+        x->bsval = ms_alloc(x->t, x->bcap * sizeof *x->bsval);
+    }
+    memset(x->bpv, 0, npa * sizeof *x->bpv);
+    memset(x->bgiven, 0, npa);
+    memset(x->bploc, 0, npa * sizeof *x->bploc);
+    memset(x->bsval, 0, npa * sizeof *x->bsval);
+    return (binding){t, name, x->bpv, x->bgiven, x->bploc, x->bsval};
+}
+
+/* The bound element added to the design (NULL: its name is taken). */
+static ms_delem *add_bound(elab *x, const binding *b, ms_loc loc, int *node)
+{
+    return ms_design_add_elem(x->d, b->t, b->name, loc, node, &(ms_pset){b->pv, b->given, b->ploc, b->sval});
+}
+
 /* A Y-device value written {8L} or {name}, name a parameter whose value
  * is a number (through other names): the unit rules apply to that number as
  * if it were written on the card, the message naming the parameter; its
@@ -412,12 +437,13 @@ static void add_rseries(elab *x, ms_delem *ind, const inst *in, const char *lnam
     node[1] = ind->e.node[1];
     node[0] = ms_design_node(x->d, ms_sprintf(x->t, "%s%s_intern__", in->prefix, lname), &ind->e.loc);
     ((int *)ind->e.node)[1] = node[0];
-    ms_delem *de = ms_design_add_elem(x->d, &el_resistor, ms_sprintf(x->d->arena, "rseries(%s)", ind->e.name), o->loc, node);
-    if (!de) return;
+    binding b = blank(x, &el_resistor, ms_sprintf(x->t, "rseries(%s)", ind->e.name));
     const ms_param *p = find_pos(&el_resistor, 0);
-    de->pv[p->id] = o->v;
-    de->given[p->id] = 1;
-    de->ploc[p->id] = o->loc;
+    b.pv[p->id] = o->v;
+    b.given[p->id] = 1;
+    b.ploc[p->id] = o->loc;
+    ms_delem *de = add_bound(x, &b, o->loc, node);
+    if (!de) return;
     push_step(x, -1, de->e.index);
 }
 
@@ -455,19 +481,7 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
     }
     const char *lname = ms_strlower(x->t, nameit->text);
     const char *fullname = in->prefix[0] ? ms_sprintf(x->t, "%s%s", in->prefix, lname) : lname;
-    size_t npa = (size_t)(ms_type_nparams(t) ? ms_type_nparams(t) : 1);
-    if (npa > x->bcap) {
-        x->bcap = 2 * npa;
-        x->bpv = ms_alloc(x->t, x->bcap * sizeof *x->bpv);
-        x->bgiven = ms_alloc(x->t, x->bcap);
-        x->bploc = ms_alloc(x->t, x->bcap * sizeof *x->bploc);
-        x->bsval = ms_alloc(x->t, x->bcap * sizeof *x->bsval);
-    }
-    memset(x->bpv, 0, npa * sizeof *x->bpv);
-    memset(x->bgiven, 0, npa);
-    memset(x->bploc, 0, npa * sizeof *x->bploc);
-    memset(x->bsval, 0, npa * sizeof *x->bsval);
-    binding b = {t, fullname, x->bpv, x->bgiven, x->bploc, x->bsval};
+    binding b = blank(x, t, fullname);
     int *node = ms_alloc(A, (size_t)(t->nterm ? t->nterm : 1) * sizeof(int));
     /* SPICE2 and SPICE3 separate fields by commas and parentheses too:
      * "E1 4 0 3,5 1e5", "va1 (a1 0) ac 1" */
@@ -656,16 +670,12 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
                 "switch, and has no such line: msspice computes it as the O line of the same R, L, G, C", fullname);
         x->wline_noted = 1;
     }
-    ms_delem *de = ms_design_add_elem(x->d, t, fullname, nameit->loc, node);
+    ms_delem *de = add_bound(x, &b, nameit->loc, node);
     if (!de) {
         ms_error(x->dg, &nameit->loc, "element '%s' is defined twice", fullname);
         ms_note(x->dg, &ms_design_elem(x->d, ms_design_find_elem(x->d, fullname))->e.loc, "first defined here");
         return;
     }
-    memcpy(de->pv, b.pv, npa * sizeof *b.pv);
-    memcpy(de->given, b.given, npa);
-    memcpy(de->ploc, b.ploc, npa * sizeof *b.ploc);
-    memcpy(de->sval, b.sval, npa * sizeof *b.sval);
     push_step(x, -1, de->e.index);
     if (t == &el_inductor && x->d->opt_rseries.v.e) add_rseries(x, de, in, lname);
 }
@@ -977,12 +987,13 @@ static void add_shunts(elab *x)
         for (int n = 1; n < nnodes; n++) {
             int *node = ms_alloc(x->d->arena, 2 * sizeof *node);
             node[0] = n;
-            const char *name = ms_sprintf(x->d->arena, "%s(%s)", k ? "cshunt" : "rshunt", (const char *)x->d->nodes.v[n]);
-            ms_delem *de = ms_design_add_elem(x->d, type[k], name, opt[k]->loc, node);
+            const char *name = ms_sprintf(x->t, "%s(%s)", k ? "cshunt" : "rshunt", (const char *)x->d->nodes.v[n]);
+            binding b = blank(x, type[k], name);
+            b.pv[p->id] = opt[k]->v;
+            b.given[p->id] = 1;
+            b.ploc[p->id] = opt[k]->loc;
+            ms_delem *de = add_bound(x, &b, opt[k]->loc, node);
             if (!de) continue;
-            de->pv[p->id] = opt[k]->v;
-            de->given[p->id] = 1;
-            de->ploc[p->id] = opt[k]->loc;
             push_step(x, -1, de->e.index);
         }
     }
@@ -1000,34 +1011,34 @@ static void resolve_refs(elab *x)
         const ms_elem *e = &de->e;
         for (const ms_param *p = e->type->params; p && p->name; p++) {
             if (!de->given[p->id]) continue;
-            const char *name = de->sval[p->id];
+            const char *name = ms_sval(e, p->id);
             if (p->type == MS_P_ELEM) {
                 int r = ms_design_find_elem(dsn, name);
                 if (r < 0) {
                     if (!ms_design_failed_elem(dsn, name))
-                        ms_error(x->dg, &de->ploc[p->id], "%s '%s' of '%s' is not in the circuit", p->ref_what, name, e->name);
+                        ms_error(x->dg, ms_ploc(e, p->id), "%s '%s' of '%s' is not in the circuit", p->ref_what, name, e->name);
                     continue;
                 }
                 const ms_elem_type *rt = ms_design_elem(dsn, r)->e.type;
                 if (p->ref_type && rt != p->ref_type) {
-                    ms_error(x->dg, &de->ploc[p->id], "'%s' of '%s' must be %s %s, not %s %s", name, e->name,
+                    ms_error(x->dg, ms_ploc(e, p->id), "'%s' of '%s' must be %s %s, not %s %s", name, e->name,
                              article(p->ref_type->name), p->ref_type->name, article(rt->name), rt->name);
                     continue;
                 }
-                de->ref[p->id] = r;
+                *ms_delem_ref(de, p->id) = r;
             } else if (p->type == MS_P_MODEL) {
                 int m = ms_design_find_model(dsn, name);
                 if (m < 0) {
-                    ms_error(x->dg, &de->ploc[p->id], "no .model '%s' for '%s'", name, e->name);
+                    ms_error(x->dg, ms_ploc(e, p->id), "no .model '%s' for '%s'", name, e->name);
                     continue;
                 }
                 const ms_modelcard *mc = dsn->models.v[m];
                 if (p->model_type && mc->type != p->model_type) {
-                    ms_error(x->dg, &de->ploc[p->id], "model '%s' of '%s' is %s %s, not %s %s", mc->name, e->name,
+                    ms_error(x->dg, ms_ploc(e, p->id), "model '%s' of '%s' is %s %s, not %s %s", mc->name, e->name,
                              article(mc->type->name), mc->type->name, article(p->model_type->name), p->model_type->name);
                     continue;
                 }
-                de->ref[p->id] = m;
+                *ms_delem_ref(de, p->id) = m;
             }
         }
     }
@@ -1057,33 +1068,32 @@ static void add_couplings(elab *x)
         for (int i = 0; i < ne && n; i++) {   /* a diaphragm on it and its radiators */
             const ms_delem *dia = ms_design_elem(dsn, i);
             if (el_zfea_body_model(dia) != m) continue;
-            const char *name = ms_sprintf(dsn->arena, "coupling(%s,%s)", mc->name, dia->e.name);
-            ms_delem *de = ms_design_add_elem(dsn, &el_feacouple, name, mc->loc, NULL);
-            if (!de) continue;
-            de->ref[0] = i;
-            de->given[0] = 1;
-            de->sval[0] = dia->e.name;
-            de->ploc[0] = dia->e.loc;
+            binding b = blank(x, &el_feacouple, ms_sprintf(x->t, "coupling(%s,%s)", mc->name, dia->e.name));
+            b.given[0] = 1;
+            b.sval[0] = dia->e.name;
+            b.ploc[0] = dia->e.loc;
             for (int k = 0; k < n; k++) {
                 const ms_delem *r = ms_design_elem(dsn, rad[k]);
-                de->ref[k + 1] = rad[k];
-                de->given[k + 1] = 1;
-                de->sval[k + 1] = r->e.name;
-                de->ploc[k + 1] = r->e.loc;
+                b.given[k + 1] = 1;
+                b.sval[k + 1] = r->e.name;
+                b.ploc[k + 1] = r->e.loc;
             }
+            ms_delem *de = add_bound(x, &b, mc->loc, NULL);
+            if (!de) continue;
+            for (int k = 0; k <= n; k++) *ms_delem_ref(de, k) = k ? rad[k - 1] : i;   /* all given: a place is its id */
             push_step(x, -1, de->e.index);
         }
         if (n < 2) continue;
-        const char *name = ms_sprintf(dsn->arena, "coupling(%s)", mc->name);
-        ms_delem *de = ms_design_add_elem(dsn, &el_radcouple, name, mc->loc, NULL);
-        if (!de) continue;
+        binding b = blank(x, &el_radcouple, ms_sprintf(x->t, "coupling(%s)", mc->name));
         for (int k = 0; k < n; k++) {
             const ms_delem *r = ms_design_elem(dsn, rad[k]);
-            de->ref[k] = rad[k];
-            de->given[k] = 1;
-            de->sval[k] = r->e.name;
-            de->ploc[k] = r->e.loc;
+            b.given[k] = 1;
+            b.sval[k] = r->e.name;
+            b.ploc[k] = r->e.loc;
         }
+        ms_delem *de = add_bound(x, &b, mc->loc, NULL);
+        if (!de) continue;
+        for (int k = 0; k < n; k++) *ms_delem_ref(de, k) = rad[k];
         push_step(x, -1, de->e.index);
     }
 }

@@ -57,16 +57,16 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     int n = el_fill_check(e, dg, P_FILL, -1, P_PHI, -1, -1, P_LAMT);
     if (e->given[P_FRAC] && !e->given[P_FILL]) {
-        ms_error(dg, &e->ploc[P_FRAC], "cavity '%s': fillfrac= describes a fill, but the card has no fill=", e->name);
+        ms_error(dg, ms_ploc(e, P_FRAC), "cavity '%s': fillfrac= describes a fill, but the card has no fill=", e->name);
         n++;
     }
     if (e->given[P_FRAC] && e->p[P_FRAC] > 1) {
-        ms_error(dg, &e->ploc[P_FRAC], "cavity '%s': fillfrac=%g is a fraction of the volume, at most 1", e->name,
+        ms_error(dg, ms_ploc(e, P_FRAC), "cavity '%s': fillfrac=%g is a fraction of the volume, at most 1", e->name,
                  e->p[P_FRAC]);
         n++;
     }
     if (e->given[P_FB] && !e->given[P_QL] && !e->given[P_QA]) {
-        ms_error(dg, &e->ploc[P_FB], "cavity '%s': fb= is where ql= and qa= hold, and the card has neither", e->name);
+        ms_error(dg, ms_ploc(e, P_FB), "cavity '%s': fb= is where ql= and qa= hold, and the card has neither", e->name);
         n++;
     }
     return n ? MS_ERR_INPUT : MS_OK;

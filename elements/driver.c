@@ -76,7 +76,7 @@ int el_coil_model(const char *m)
     return -1;
 }
 
-static int coil_model(const ms_elem *e) { return el_coil_model(e->sval[P_MODEL]); }
+static int coil_model(const ms_elem *e) { return el_coil_model(ms_sval(e, P_MODEL)); }
 
 /* file=: the file's values where the card gives none. The card's mass (mms
  * or mmd), area (sd or a) and coil (le, rle, model and its values) each
@@ -157,10 +157,9 @@ static int check_form(const ms_elem *e, ms_diag *dg)
 {
     int im = first_given(e, mech_ids), is = first_given(e, sheet_ids);
     if (im >= 0 && is >= 0) {
-        int later = e->ploc[mech_ids[im]].line > e->ploc[sheet_ids[is]].line ||
-                    (e->ploc[mech_ids[im]].line == e->ploc[sheet_ids[is]].line &&
-                     e->ploc[mech_ids[im]].col > e->ploc[sheet_ids[is]].col);
-        ms_error(dg, &e->ploc[later ? mech_ids[im] : sheet_ids[is]], "driver '%s': %s= belongs to the mechanical form "
+        const ms_loc *lm = ms_ploc(e, mech_ids[im]), *ls = ms_ploc(e, sheet_ids[is]);
+        int later = lm->line > ls->line || (lm->line == ls->line && lm->col > ls->col);
+        ms_error(dg, later ? lm : ls, "driver '%s': %s= belongs to the mechanical form "
                  "(bl, cms, rms, mms or mmd) and %s= to the datasheet form (fs, vas, two of qms, qes, qts): give one "
                  "form", e->name, mech_names[im], sheet_names[is]);
         return 1;
@@ -189,12 +188,12 @@ static int check_form(const ms_elem *e, ms_diag *dg)
             n++;
         }
     if (nq != 2) {
-        ms_error(dg, nq == 3 ? &e->ploc[P_QTS] : &e->loc, "driver '%s': give two of qms, qes and qts (%d given)",
+        ms_error(dg, nq == 3 ? ms_ploc(e, P_QTS) : &e->loc, "driver '%s': give two of qms, qes and qts (%d given)",
                  e->name, nq);
         return n + 1;
     }
     if (e->given[P_QTS] && !(e->p[P_QTS] < (e->given[P_QMS] ? e->p[P_QMS] : e->p[P_QES]))) {
-        ms_error(dg, &e->ploc[P_QTS], "driver '%s': qts=%g must be below %s=%g (1/qts = 1/qms + 1/qes)", e->name,
+        ms_error(dg, ms_ploc(e, P_QTS), "driver '%s': qts=%g must be below %s=%g (1/qts = 1/qms + 1/qes)", e->name,
                  e->p[P_QTS], e->given[P_QMS] ? "qms" : "qes", e->given[P_QMS] ? e->p[P_QMS] : e->p[P_QES]);
         n++;
     }
@@ -206,8 +205,8 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
     int n = check_form(e, dg) + el_either(e, dg, P_SD, P_A, "sd", "a");
     int m = coil_model(e);
     if (m < 0) {
-        ms_error(dg, &e->ploc[P_MODEL], "driver '%s': unknown coil model '%s' (rle, lr2 or semi)", e->name,
-                 e->sval[P_MODEL]);
+        ms_error(dg, ms_ploc(e, P_MODEL), "driver '%s': unknown coil model '%s' (rle, lr2 or semi)", e->name,
+                 ms_sval(e, P_MODEL));
         return MS_ERR_INPUT;
     }
     if (m == EL_COIL_LR2 && (!e->given[P_L2] || !e->given[P_R2])) {
@@ -221,12 +220,12 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
     mechvals mv;
     if (!n) mech(e, &mv);
     if (!n && e->given[P_MMS] && !(mv.mmd > 0)) {
-        ms_error(dg, &e->ploc[P_MMS], "driver '%s': mms=%g is not above the air load 16 rho a^3/3 = %g", e->name,
+        ms_error(dg, ms_ploc(e, P_MMS), "driver '%s': mms=%g is not above the air load 16 rho a^3/3 = %g", e->name,
                  e->p[P_MMS], air_load2(e));
         n++;
     }
     if (!n && datasheet(e) && !(mv.mmd > 0)) {
-        ms_error(dg, &e->ploc[P_FS], "driver '%s': fs, vas and the area give Mms = %g kg, not above the air load 16 rho "
+        ms_error(dg, ms_ploc(e, P_FS), "driver '%s': fs, vas and the area give Mms = %g kg, not above the air load 16 rho "
                  "a^3/3 = %g kg", e->name, mv.mms, air_load2(e));
         n++;
     }
@@ -244,7 +243,7 @@ static ms_status derive(ms_elem *e, const ms_prep *pp)
     static const el_airload_text sheet_txt = {"fs= and vas= (free-air values) include", "their Mms",
                                               "give the mechanical form with mmd= (the diaphragm and coil alone)"};
     double add = el_airload_back(e, pp, e->node + 2, names, air_load2(e) / 2, sheet ? &sheet_txt : &mms_txt,
-                                 &e->ploc[sheet ? P_FS : P_MMS]);
+                                 ms_ploc(e, sheet ? P_FS : P_MMS));
     if (add > 0) {
         double *m = ms_xmalloc(sizeof *m);
         *m = add;

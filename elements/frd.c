@@ -67,32 +67,32 @@ static const ms_param params[] = {
 
 #define DB_PER_NEPER (20 / M_LN10)   /* dB of 1 in ln|H| */
 
-static int minimum(const ms_elem *e) { return e->sval[P_PHASE] && !strcmp(e->sval[P_PHASE], "minimum"); }
+static int minimum(const ms_elem *e) { return ms_sval(e, P_PHASE) && !strcmp(ms_sval(e, P_PHASE), "minimum"); }
 
 static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     int n = 0;
-    const char *ph = e->sval[P_PHASE];
+    const char *ph = ms_sval(e, P_PHASE);
     if (e->given[P_FILE] == (e->given[P_FILES] || e->given[P_VFILES])) {
-        ms_error(dg, e->given[P_FILE] ? &e->ploc[P_FILES] : &e->loc, "frd '%s' needs %s", e->name,
+        ms_error(dg, e->given[P_FILE] ? ms_ploc(e, P_FILES) : &e->loc, "frd '%s' needs %s", e->name,
                  e->given[P_FILE] ? "file= or a polar set (files=), not both" : "file= (a response) or files= (a polar set)");
         n++;
     } else if (e->given[P_VFILES] && !e->given[P_FILES]) {
-        ms_error(dg, &e->ploc[P_VFILES], "frd '%s': vfiles= (the vertical set) needs files= (the horizontal set)", e->name);
+        ms_error(dg, ms_ploc(e, P_VFILES), "frd '%s': vfiles= (the vertical set) needs files= (the horizontal set)", e->name);
         n++;
     }
     if (ph && strcmp(ph, "file") && strcmp(ph, "minimum")) {
-        ms_error(dg, &e->ploc[P_PHASE], "frd '%s': unknown phase '%s' (file or minimum)", e->name, ph);
+        ms_error(dg, ms_ploc(e, P_PHASE), "frd '%s': unknown phase '%s' (file or minimum)", e->name, ph);
         n++;
     }
     if (e->given[P_DELAY] && minimum(e)) {
-        ms_error(dg, &e->ploc[P_DELAY], "frd '%s': delay= removes a time of flight from a measured phase, and a minimum "
+        ms_error(dg, ms_ploc(e, P_DELAY), "frd '%s': delay= removes a time of flight from a measured phase, and a minimum "
                  "phase has none (excess= adds a delay)", e->name);
         n++;
     }
     for (int id = P_LSLOPE; id <= P_HSLOPE; id++)
         if (e->given[id] && !minimum(e)) {
-            ms_error(dg, &e->ploc[id], "frd '%s': %s= is a tail of the minimum phase: it needs phase=minimum", e->name,
+            ms_error(dg, ms_ploc(e, id), "frd '%s': %s= is a tail of the minimum phase: it needs phase=minimum", e->name,
                      id == P_LSLOPE ? "lslope" : "hslope");
             n++;
         }
@@ -164,7 +164,7 @@ static int read_curve(const ms_elem *e, const ms_prep *pp, const char *path, con
 static const frdset *load(const ms_elem *e, const ms_prep *pp)
 {
     uint64_t key = ms_hash_str(MS_HASH_INIT, "frd");
-    for (int id = P_FILE; id <= P_VFILES; id++) key = ms_hash_str(key, e->given[id] ? e->sval[id] : "");
+    for (int id = P_FILE; id <= P_VFILES; id++) key = ms_hash_str(key, e->given[id] ? ms_sval(e, id) : "");
     key = ms_hash_str(key, minimum(e) ? "minimum" : "file");
     for (int id = P_LSLOPE; id <= P_HSLOPE; id++) key = ms_hash_double(key, e->given[id] ? e->p[id] : NAN);
     frdset *s = ms_store_get(pp->store, MS_STORE_CURVE, key);
@@ -174,13 +174,13 @@ static const frdset *load(const ms_elem *e, const ms_prep *pp)
     if (e->given[P_FILE]) {
         s->n[0] = 1;
         s->c[0] = ms_xcalloc(1, sizeof *s->c[0]);
-        rc = read_curve(e, pp, e->sval[P_FILE], &e->ploc[P_FILE], &s->c[0][0]);
+        rc = read_curve(e, pp, ms_sval(e, P_FILE), ms_ploc(e, P_FILE), &s->c[0][0]);
     } else {
         ms_polar_set set = {0};
         char who[160];
         snprintf(who, sizeof who, "frd '%s'", e->name);
-        if (ms_polar_find(&set, e->sval[P_FILES], MS_PLANE_H, who, pp->d, &e->ploc[P_FILES]) ||
-            (e->given[P_VFILES] && ms_polar_find(&set, e->sval[P_VFILES], MS_PLANE_V, who, pp->d, &e->ploc[P_VFILES])))
+        if (ms_polar_find(&set, ms_sval(e, P_FILES), MS_PLANE_H, who, pp->d, ms_ploc(e, P_FILES)) ||
+            (e->given[P_VFILES] && ms_polar_find(&set, ms_sval(e, P_VFILES), MS_PLANE_V, who, pp->d, ms_ploc(e, P_VFILES))))
             rc = -1;
         for (int i = 0; i < set.n && !rc; i++) {
             int q = set.file[i].plane;
@@ -188,15 +188,15 @@ static const frdset *load(const ms_elem *e, const ms_prep *pp)
             frdcurve *fc = &s->c[q][s->n[q]];
             memset(fc, 0, sizeof *fc);
             fc->angle = set.file[i].angle;
-            const ms_loc *at = &e->ploc[e->given[P_VFILES] && q == MS_PLANE_V ? P_VFILES : P_FILES];
+            const ms_loc *at = ms_ploc(e, e->given[P_VFILES] && q == MS_PLANE_V ? P_VFILES : P_FILES);
             rc = read_curve(e, pp, set.file[i].path, at, fc);
             s->n[q]++;
         }
         int zero = 0;
         for (int i = 0; i < s->n[0]; i++) zero |= s->c[0][i].angle == 0;
         if (!rc && !zero) {
-            ms_error(pp->d, &e->ploc[P_FILES], "frd '%s': the set '%s' has no horizontal response at 0 degrees (the axis)",
-                     e->name, e->sval[P_FILES]);
+            ms_error(pp->d, ms_ploc(e, P_FILES), "frd '%s': the set '%s' has no horizontal response at 0 degrees (the axis)",
+                     e->name, ms_sval(e, P_FILES));
             rc = -1;
         }
         ms_polar_free(&set);

@@ -35,32 +35,32 @@ static int fill_of(const ms_elem *e, el_fill *f)
 static int flare_of(const ms_elem *e, el_flare *f, char *msg, size_t n)
 {
     double t = e->given[P_T] ? e->p[P_T] : 1;
-    return el_flare_init(f, el_flare_kind(e->sval[P_FLARE]), e->p[P_S1], e->p[P_S2], e->p[P_L], t, msg, n);
+    return el_flare_init(f, el_flare_kind(ms_sval(e, P_FLARE)), e->p[P_S1], e->p[P_S2], e->p[P_L], t, msg, n);
 }
 
 static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     int n = el_fill_check(e, dg, P_FILL, P_FMODEL, P_PHI, P_TORT, P_LAM, P_LAMT);
-    if (!e->sval[P_FLARE]) return n ? MS_ERR_INPUT : MS_OK;   /* missing: reported where the card was read */
-    int kind = el_flare_kind(e->sval[P_FLARE]);
+    if (!ms_sval(e, P_FLARE)) return n ? MS_ERR_INPUT : MS_OK;   /* missing: reported where the card was read */
+    int kind = el_flare_kind(ms_sval(e, P_FLARE));
     if (kind < 0) {
-        ms_error(dg, &e->ploc[P_FLARE], "horn '%s': unknown flare '%s' (con, exp, hyp, tractrix or par)", e->name,
-                 e->sval[P_FLARE]);
+        ms_error(dg, ms_ploc(e, P_FLARE), "horn '%s': unknown flare '%s' (con, exp, hyp, tractrix or par)", e->name,
+                 ms_sval(e, P_FLARE));
         return MS_ERR_INPUT;
     }
     if (e->given[P_T] && kind != EL_FLARE_HYP) {
-        ms_error(dg, &e->ploc[P_T], "horn '%s': t= is the T of flare=hyp, not of flare=%s", e->name, e->sval[P_FLARE]);
+        ms_error(dg, ms_ploc(e, P_T), "horn '%s': t= is the T of flare=hyp, not of flare=%s", e->name, ms_sval(e, P_FLARE));
         n++;
     }
-    const char *m = e->sval[P_METHOD];
+    const char *m = ms_sval(e, P_METHOD);
     if (m && strcmp(m, "auto") && strcmp(m, "ode")) {
-        ms_error(dg, &e->ploc[P_METHOD], "horn '%s': unknown method '%s' (auto or ode)", e->name, m);
+        ms_error(dg, ms_ploc(e, P_METHOD), "horn '%s': unknown method '%s' (auto or ode)", e->name, m);
         n++;
     }
     el_flare f;
     char msg[256];
     if (flare_of(e, &f, msg, sizeof msg)) {
-        ms_error(dg, &e->ploc[P_L], "horn '%s': %s", e->name, msg);
+        ms_error(dg, ms_ploc(e, P_L), "horn '%s': %s", e->name, msg);
         n++;
     }
     return n ? MS_ERR_INPUT : MS_OK;
@@ -73,7 +73,7 @@ static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
     char msg[256];
     flare_of(e, &f, msg, sizeof msg);   /* checked */
     el_duct du = {e->med, e->given[P_LOSS] && e->p[P_LOSS] != 0, fill_of(e, &fl) ? &fl : NULL};
-    int ode = du.loss || du.fill || (e->sval[P_METHOD] && !strcmp(e->sval[P_METHOD], "ode"));
+    int ode = du.loss || du.fill || (ms_sval(e, P_METHOD) && !strcmp(ms_sval(e, P_METHOD), "ode"));
     double complex abcd[4];
     if ((ode || el_flare_exact(&f, e->med, w, abcd)) && el_flare_ode(&f, &du, w, abcd)) {
         /* the integrator gave up (it does not on a horn msspice accepts): a singular row says so */

@@ -25,7 +25,7 @@ typedef struct rlgc { double r, l, g, c, len; } rlgc;
 
 static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
-    const ms_modelval *m = ms_prep_model(pp, e->sval[P_MODEL]);
+    const ms_modelval *m = ms_prep_model(pp, ms_sval(e, P_MODEL));
     rlgc *v = ms_xcalloc(1, sizeof *v);
     el_model_num(m, "r", &v->r);
     el_model_num(m, "l", &v->l);

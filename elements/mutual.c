@@ -15,17 +15,17 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     int n = 0;
     if (fabs(e->p[P_K]) > 1.0) {
-        ms_error(dg, &e->ploc[P_K], "coupling coefficient k=%g of '%s' must lie in [-1, 1]", e->p[P_K], e->name);
+        ms_error(dg, ms_ploc(e, P_K), "coupling coefficient k=%g of '%s' must lie in [-1, 1]", e->p[P_K], e->name);
         n++;
     }
     for (int k = P_L1; k <= P_L2; k++)
         if (e->ref[k] && el_inductor_has_rpar(e->ref[k])) {
-            ms_error(dg, &e->ploc[k], "'%s' couples inductor '%s', whose Rpar= makes its branch current not the "
-                     "inductance's: write the parallel resistor as an element of its own", e->name, e->sval[k]);
+            ms_error(dg, ms_ploc(e, k), "'%s' couples inductor '%s', whose Rpar= makes its branch current not the "
+                     "inductance's: write the parallel resistor as an element of its own", e->name, ms_sval(e, k));
             n++;
         }
     if (!n && e->ref[P_L1] && e->ref[P_L1] == e->ref[P_L2]) {
-        ms_error(dg, &e->ploc[P_L2], "'%s' couples inductor '%s' with itself", e->name, e->sval[P_L1]);
+        ms_error(dg, ms_ploc(e, P_L2), "'%s' couples inductor '%s' with itself", e->name, ms_sval(e, P_L1));
         n++;
     }
     return n ? MS_ERR_INPUT : MS_OK;

@@ -47,7 +47,7 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     int n = el_either(e, dg, P_MMD, P_MMS, "mmd", "mms") + el_either(e, dg, P_SD, P_A, "sd", "a");
     if (!n && e->given[P_MMS] && !(e->p[P_MMS] > air_load2(e))) {
-        ms_error(dg, &e->ploc[P_MMS], "passive radiator '%s': mms=%g is not above the air load 16 rho a^3/3 = %g",
+        ms_error(dg, ms_ploc(e, P_MMS), "passive radiator '%s': mms=%g is not above the air load 16 rho a^3/3 = %g",
                  e->name, e->p[P_MMS], air_load2(e));
         n++;
     }
@@ -60,7 +60,7 @@ static ms_status derive(ms_elem *e, const ms_prep *pp)
     if (!e->given[P_MMS]) return MS_OK;
     static const char *const names[2] = {"a+", "a-"};
     static const el_airload_text txt = {"mms= includes", "mms", "give mmd= (the diaphragm alone)"};
-    double add = el_airload_back(e, pp, e->node, names, air_load2(e) / 2, &txt, &e->ploc[P_MMS]);
+    double add = el_airload_back(e, pp, e->node, names, air_load2(e) / 2, &txt, ms_ploc(e, P_MMS));
     if (add > 0) {
         double *m = ms_xmalloc(sizeof *m);
         *m = add;

@@ -54,7 +54,7 @@ int el_model_check_keys(const ms_modelval *m, const ms_param *keys, ms_diag *dg)
 
 int el_passive_wanted(const ms_elem *e, const ms_prep *pp, int model_id, el_tempids ids, const ms_modelval **m)
 {
-    *m = e->given[model_id] ? ms_prep_model(pp, e->sval[model_id]) : NULL;
+    *m = e->given[model_id] ? ms_prep_model(pp, ms_sval(e, model_id)) : NULL;
     const int id[] = {ids.tc1, ids.tc2, ids.tce, ids.temp, ids.dtemp};
     int temp = 0;
     for (int i = 0; i < 5; i++) temp |= id[i] >= 0 && e->given[id[i]];

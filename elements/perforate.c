@@ -19,7 +19,7 @@ static const ms_param params[] = {
 static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->p[P_B] <= 2 * e->p[P_A]) {
-        ms_error(dg, &e->ploc[P_B], "perforate '%s': hole spacing b=%g must exceed the hole diameter 2a=%g",
+        ms_error(dg, ms_ploc(e, P_B), "perforate '%s': hole spacing b=%g must exceed the hole diameter 2a=%g",
                  e->name, e->p[P_B], 2 * e->p[P_A]);
         return MS_ERR_INPUT;
     }

@@ -76,7 +76,7 @@ int el_fill_validity(const el_fill *f, const ms_medium *m, ms_validity *out)
 int el_fill_of(const ms_elem *e, int sig, int mdl, int phi, int tort, int lam, int lamt, int def, el_fill *f)
 {
     if (!e->given[sig]) return 0;
-    *f = (el_fill){el_fill_model(mdl >= 0 ? e->sval[mdl] : NULL, def), e->p[sig], 0, 0, 0, 0};
+    *f = (el_fill){el_fill_model(mdl >= 0 ? ms_sval(e, mdl) : NULL, def), e->p[sig], 0, 0, 0, 0};
     if (phi >= 0 && e->given[phi]) f->phi = e->p[phi];
     if (tort >= 0 && e->given[tort]) f->tort = e->p[tort];
     if (lam >= 0 && e->given[lam]) f->lam = e->p[lam];
@@ -92,30 +92,30 @@ int el_fill_check(const ms_elem *e, ms_diag *dg, int sig, int mdl, int phi, int 
     const char *names[] = {"fillmodel", "phi", "tort", "lambda", "lambdat"};
     for (int i = 0; i < 5; i++)
         if (ids[i] >= 0 && e->given[ids[i]] && !e->given[sig]) {
-            ms_error(dg, &e->ploc[ids[i]], "%s '%s': %s= describes a fill, but the card has no fill=", e->type->name,
+            ms_error(dg, ms_ploc(e, ids[i]), "%s '%s': %s= describes a fill, but the card has no fill=", e->type->name,
                      e->name, names[i]);
             n++;
         }
-    if (mdl >= 0 && e->given[mdl] && el_fill_model(e->sval[mdl], 0) < 0) {
-        ms_error(dg, &e->ploc[mdl], "%s '%s': unknown fill model '%s' (miki, db or jca)", e->type->name, e->name,
-                 e->sval[mdl]);
+    if (mdl >= 0 && e->given[mdl] && el_fill_model(ms_sval(e, mdl), 0) < 0) {
+        ms_error(dg, ms_ploc(e, mdl), "%s '%s': unknown fill model '%s' (miki, db or jca)", e->type->name, e->name,
+                 ms_sval(e, mdl));
         n++;
     }
     if (phi >= 0 && e->given[phi] && e->p[phi] > 1) {
-        ms_error(dg, &e->ploc[phi], "%s '%s': the porosity phi=%g is a fraction, at most 1", e->type->name, e->name,
+        ms_error(dg, ms_ploc(e, phi), "%s '%s': the porosity phi=%g is a fraction, at most 1", e->type->name, e->name,
                  e->p[phi]);
         n++;
     }
     if (tort >= 0 && e->given[tort] && e->p[tort] < 1) {
-        ms_error(dg, &e->ploc[tort], "%s '%s': the tortuosity tort=%g is at least 1", e->type->name, e->name,
+        ms_error(dg, ms_ploc(e, tort), "%s '%s': the tortuosity tort=%g is at least 1", e->type->name, e->name,
                  e->p[tort]);
         n++;
     }
-    int jca = e->given[sig] && mdl >= 0 && el_fill_model(e->sval[mdl], -1) == EL_FILL_JCA;
+    int jca = e->given[sig] && mdl >= 0 && el_fill_model(ms_sval(e, mdl), -1) == EL_FILL_JCA;
     const int only[] = {phi, tort, lam, lamt};
     for (int i = 0; i < 4 && e->given[sig] && !jca && mdl >= 0; i++)
         if (only[i] >= 0 && e->given[only[i]]) {
-            ms_error(dg, &e->ploc[only[i]], "%s '%s': %s= belongs to fillmodel=jca", e->type->name, e->name,
+            ms_error(dg, ms_ploc(e, only[i]), "%s '%s': %s= belongs to fillmodel=jca", e->type->name, e->name,
                      names[i + 1]);
             n++;
         }

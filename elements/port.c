@@ -37,7 +37,7 @@ static double complex z(const ms_elem *e, double w)
 static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_FB] && !e->given[P_QP]) {
-        ms_error(dg, &e->ploc[P_FB], "port '%s': fb= is where qp= holds, and the card has no qp=", e->name);
+        ms_error(dg, ms_ploc(e, P_FB), "port '%s': fb= is where qp= holds, and the card has no qp=", e->name);
         return MS_ERR_INPUT;
     }
     return MS_OK;

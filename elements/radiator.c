@@ -45,7 +45,7 @@ enum { M_BAFFLE, M_TUBE, M_EXACT };
 
 static int model(const ms_elem *e)
 {
-    const char *m = e->sval[P_MODEL];
+    const char *m = ms_sval(e, P_MODEL);
     if (!m || !strcmp(m, "baffle")) return M_BAFFLE;
     if (!strcmp(m, "tube")) return M_TUBE;
     if (!strcmp(m, "exact")) return M_EXACT;
@@ -55,18 +55,18 @@ static int model(const ms_elem *e)
 static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_ENCL] && e->given[P_MODEL]) {
-        ms_error(dg, &e->ploc[P_MODEL], "radiator '%s': model= is the load of a piston in a baffle or a tube; on "
-                 "enclosure '%s' the load is the enclosure's", e->name, e->sval[P_ENCL]);
+        ms_error(dg, ms_ploc(e, P_MODEL), "radiator '%s': model= is the load of a piston in a baffle or a tube; on "
+                 "enclosure '%s' the load is the enclosure's", e->name, ms_sval(e, P_ENCL));
         return MS_ERR_INPUT;
     }
     if (e->given[P_FACE] && !e->given[P_ENCL]) {
-        ms_error(dg, &e->ploc[P_FACE], "radiator '%s': face= places it on an enclosure, and it names none (enclosure=)",
+        ms_error(dg, ms_ploc(e, P_FACE), "radiator '%s': face= places it on an enclosure, and it names none (enclosure=)",
                  e->name);
         return MS_ERR_INPUT;
     }
     if (model(e) < 0) {
-        ms_error(dg, &e->ploc[P_MODEL], "radiator '%s': unknown model '%s' (baffle, tube or exact)", e->name,
-                 e->sval[P_MODEL]);
+        ms_error(dg, ms_ploc(e, P_MODEL), "radiator '%s': unknown model '%s' (baffle, tube or exact)", e->name,
+                 ms_sval(e, P_MODEL));
         return MS_ERR_INPUT;
     }
     return MS_OK;
@@ -127,15 +127,15 @@ typedef struct onbody { const el_body *b; int j; } onbody;
 int el_radiator_place(const ms_elem *e, el_place *out)
 {
     if (e->type != &el_radiator || !e->given[P_ENCL]) return -1;
-    *out = (el_place){e->sval[P_ENCL], e->p[P_A], e->p[P_X], e->p[P_Y], e->given[P_X], e->given[P_Y],
-                      e->given[P_FACE] ? e->sval[P_FACE] : NULL, e->loc, e->ploc[P_A], e->ploc[P_X], e->ploc[P_Y],
-                      e->ploc[P_FACE]};
+    *out = (el_place){ms_sval(e, P_ENCL), e->p[P_A], e->p[P_X], e->p[P_Y], e->given[P_X], e->given[P_Y],
+                      e->given[P_FACE] ? ms_sval(e, P_FACE) : NULL, e->loc, *ms_ploc(e, P_A), *ms_ploc(e, P_X), *ms_ploc(e, P_Y),
+                      *ms_ploc(e, P_FACE)};
     return 0;
 }
 
 int el_radiator_body_model(const ms_delem *de)
 {
-    return de->e.type == &el_radiator && de->given[P_ENCL] ? de->ref[P_ENCL] : -1;
+    return de->e.type == &el_radiator && de->given[P_ENCL] ? *ms_delem_ref(de, P_ENCL) : -1;
 }
 
 int el_radiator_source(const ms_elem *e, const el_body **b)
@@ -149,7 +149,7 @@ int el_radiator_source(const ms_elem *e, const el_body **b)
 static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     if (!e->given[P_ENCL]) return MS_OK;
-    const el_body *b = el_body_solve(pp, e->sval[P_ENCL], &e->loc);
+    const el_body *b = el_body_solve(pp, ms_sval(e, P_ENCL), &e->loc);
     if (!b) return MS_ERR_INPUT;
     onbody *o = ms_xmalloc(sizeof *o);
     *o = (onbody){b, el_body_index(b, e)};

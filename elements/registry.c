@@ -134,7 +134,7 @@ const ms_equantity el_q_current[] = {
 int el_either(const ms_elem *e, ms_diag *dg, int p1, int p2, const char *n1, const char *n2)
 {
     if (e->given[p1] && e->given[p2]) {
-        ms_error(dg, &e->ploc[p2], "%s '%s': give %s or %s, not both", e->type->name, e->name, n1, n2);
+        ms_error(dg, ms_ploc(e, p2), "%s '%s': give %s or %s, not both", e->type->name, e->name, n1, n2);
         return 1;
     }
     if (!e->given[p1] && !e->given[p2]) {

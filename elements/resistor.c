@@ -59,7 +59,7 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
     if (e->given[P_AC] || e->given[P_MODEL]) return MS_OK;
     if (!e->given[P_R]) no_resistance(e, dg);
     else if (e->p[P_R] == 0)
-        ms_warning(dg, &e->ploc[P_R], "resistor '%s' of 0 ohm is 1 mOhm, as ngspice 39 reads it", e->name);
+        ms_warning(dg, ms_ploc(e, P_R), "resistor '%s' of 0 ohm is 1 mOhm, as ngspice 39 reads it", e->name);
     return MS_OK;
 }
 

@@ -23,7 +23,7 @@ static const ms_param params[] = {
 static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_N] && e->p[P_N] != 1) {
-        ms_error(dg, &e->ploc[P_N], "W line '%s' has N=%g conductors: msspice reads a single line (N=1) only", e->name,
+        ms_error(dg, ms_ploc(e, P_N), "W line '%s' has N=%g conductors: msspice reads a single line (N=1) only", e->name,
                  e->p[P_N]);
         return MS_ERR_INPUT;
     }
@@ -43,7 +43,7 @@ typedef struct perlen { double r, l, g, c; } perlen;
 
 static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
-    const ms_modelval *m = ms_prep_model(pp, e->sval[P_MODEL]);
+    const ms_modelval *m = ms_prep_model(pp, ms_sval(e, P_MODEL));
     perlen *v = ms_xcalloc(1, sizeof *v);
     el_model_num(m, "ro", &v->r);
     el_model_num(m, "lo", &v->l);

@@ -28,7 +28,7 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (e->given[P_R]) {
         if (e->given[P_MESH] || e->given[P_S]) {
-            ms_error(dg, &e->ploc[P_R], "screen '%s': give either r= or mesh= and s=, not both", e->name);
+            ms_error(dg, ms_ploc(e, P_R), "screen '%s': give either r= or mesh= and s=, not both", e->name);
             return MS_ERR_INPUT;
         }
         return MS_OK;
@@ -38,7 +38,7 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
         return MS_ERR_INPUT;
     }
     if (e->p[P_MESH] < 30 || e->p[P_MESH] > 200) {
-        ms_error(dg, &e->ploc[P_MESH], "screen '%s': mesh=%g is outside Table 1 (30 to 200 wires per inch)",
+        ms_error(dg, ms_ploc(e, P_MESH), "screen '%s': mesh=%g is outside Table 1 (30 to 200 wires per inch)",
                  e->name, e->p[P_MESH]);
         return MS_ERR_INPUT;
     }

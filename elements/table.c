@@ -35,20 +35,20 @@ static void free_curve(void *p)
 /* The file's curve, read once for all variants (the run's store). */
 static const ms_curve *load(const ms_elem *e, const ms_prep *pp)
 {
-    const char *path = e->sval[P_FILE], *mag = e->given[P_MAG] ? e->sval[P_MAG] : NULL,
-               *ph = e->given[P_PHASE] ? e->sval[P_PHASE] : NULL;
+    const char *path = ms_sval(e, P_FILE), *mag = e->given[P_MAG] ? ms_sval(e, P_MAG) : NULL,
+               *ph = e->given[P_PHASE] ? ms_sval(e, P_PHASE) : NULL;
     uint64_t key = ms_hash_str(ms_hash_str(ms_hash_str(MS_HASH_INIT, path), mag ? mag : ""), ph ? ph : "");
     ms_curve *c = ms_store_get(pp->store, MS_STORE_CURVE, key);
     if (c) return c;
     c = ms_xmalloc(sizeof *c);
-    if (ms_curve_read(c, path, mag, ph, pp->d, &e->ploc[P_FILE])) { ms_free(c); return NULL; }
+    if (ms_curve_read(c, path, mag, ph, pp->d, ms_ploc(e, P_FILE))) { ms_free(c); return NULL; }
     char why[128] = "";
     if (!c->phase) snprintf(why, sizeof why, "has no phase column: an impedance needs its phase");
     for (int i = 0; i < c->n && !why[0]; i++)
         if (!(c->mag[i] > 0))
             snprintf(why, sizeof why, "gives |Z| = %g at %g Hz: a magnitude is positive", c->mag[i], c->f[i]);
     if (why[0]) {
-        ms_error(pp->d, &e->ploc[P_FILE], "table '%s': '%s' %s", e->name, path, why);
+        ms_error(pp->d, ms_ploc(e, P_FILE), "table '%s': '%s' %s", e->name, path, why);
         free_curve(c);
         return NULL;
     }
@@ -77,7 +77,7 @@ static ms_status derive(ms_elem *e, const ms_prep *pp)
         int k = 0;
         while (k < sw->n && sw->f[k] >= c->f[0] * (1 - 1e-12) && sw->f[k] <= c->f[c->n - 1] * (1 + 1e-12)) k++;
         ms_error(pp->d, &e->loc, "table '%s': the sweep's %g Hz is outside '%s' (%g to %g Hz): a measured "
-                 "impedance is not extrapolated", e->name, sw->f[k], e->sval[P_FILE], c->f[0], c->f[c->n - 1]);
+                 "impedance is not extrapolated", e->name, sw->f[k], ms_sval(e, P_FILE), c->f[0], c->f[c->n - 1]);
         ms_free(mag), ms_free(ph), ms_free(dm), ms_free(dp);
         return MS_ERR_INPUT;
     }

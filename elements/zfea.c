@@ -23,23 +23,23 @@ static const ms_param params[] = {
 
 int el_zfea_check_airload(const ms_elem *e, int airload_id, ms_diag *dg)
 {
-    if (!e->given[airload_id] || !strcmp(e->sval[airload_id], "piston") || !strcmp(e->sval[airload_id], "rayleigh"))
+    if (!e->given[airload_id] || !strcmp(ms_sval(e, airload_id), "piston") || !strcmp(ms_sval(e, airload_id), "rayleigh"))
         return 0;
-    ms_error(dg, &e->ploc[airload_id], "%s '%s': airload=%s: the air load is piston (the circuit's, the default) or "
-             "rayleigh (the modal radiation matrix)", e->type->prefix, e->name, e->sval[airload_id]);
+    ms_error(dg, ms_ploc(e, airload_id), "%s '%s': airload=%s: the air load is piston (the circuit's, the default) or "
+             "rayleigh (the modal radiation matrix)", e->type->prefix, e->name, ms_sval(e, airload_id));
     return 1;
 }
 
 int el_zfea_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload_id,
                    void (*forces)(const ms_elem *, const ms_sol *, double complex F[2]))
 {
-    const el_fea_ports *t = el_shell63_ports(pp, e->sval[model_id], &e->loc);
+    const el_fea_ports *t = el_shell63_ports(pp, ms_sval(e, model_id), &e->loc);
     if (!t) return -1;
     el_zfea_priv *pv = ms_xcalloc(1, sizeof *pv);
     pv->t = (el_fea_ports *)t;   /* the store owns it */
     pv->forces = forces;
     e->priv = pv;
-    return el_zfea_field_derive(e, pp, model_id, e->given[airload_id] && !strcmp(e->sval[airload_id], "rayleigh"));
+    return el_zfea_field_derive(e, pp, model_id, e->given[airload_id] && !strcmp(ms_sval(e, airload_id), "rayleigh"));
 }
 
 void el_zfea_destroy(ms_elem *e)
@@ -56,7 +56,7 @@ void el_zfea_destroy(ms_elem *e)
     e->priv = NULL;
 }
 
-void el_zfea_plan(const ms_elem *e, const ms_prep *pp, ms_ahead *a) { el_shell63_plan(pp, e->sval[0], &e->loc, a); }
+void el_zfea_plan(const ms_elem *e, const ms_prep *pp, ms_ahead *a) { el_shell63_plan(pp, ms_sval(e, 0), &e->loc, a); }
 
 /* How far the coil's and the surface's velocities part at low frequency
  * (the static receptances of the two ports: x_c / x_mean for a force on
@@ -70,12 +70,12 @@ void el_zfea_warn_one(const ms_elem *e, const ms_prep *pp, el_fea_ports *t, int 
     char fix[256];
     if (n2 < 0) snprintf(fix, sizeof fix, "YZFEA2 without oneport=1 couples each at its own velocity");
     else snprintf(fix, sizeof fix, "'YZFEA2 %s %s 0 %s 0 model=%s' couples each at its own velocity", e->name,
-                  ms_prep_node_name(pp, e->node[n1]), ms_prep_node_name(pp, e->node[n2]), e->sval[model_id]);
+                  ms_prep_node_name(pp, e->node[n1]), ms_prep_node_name(pp, e->node[n2]), ms_sval(e, model_id));
     ms_warning(pp->d, &e->loc, "%s '%s': a one-port has one velocity for the coil and the radiating surface "
                "(the thesis's approximation, eq. 43), but in model '%s' they move differently (static stiffness "
                "%.4g N/m at the coil, %.4g N/m at the mean velocity: the coil moves %.3g times as far), so the "
                "back-EMF and the acoustic load are off by up to that ratio; %s", e->type->prefix, e->name,
-               e->sval[model_id], 1 / x0[0], 1 / x0[2], ratio, fix);
+               ms_sval(e, model_id), 1 / x0[0], 1 / x0[2], ratio, fix);
 }
 
 /* the one-port's force on the coil: its velocity (u_mean, or u_c with

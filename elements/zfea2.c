@@ -33,7 +33,7 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
 {
     if (el_zfea_check_airload(e, P_AIRLOAD, dg) || el_zfea_check_place(e, P_PLACE, dg)) return MS_ERR_INPUT;
     if (e->given[P_ONEPORT] && e->p[P_ONEPORT] != 0 && e->p[P_ONEPORT] != 1) {
-        ms_error(dg, &e->ploc[P_ONEPORT], "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
+        ms_error(dg, ms_ploc(e, P_ONEPORT), "YZFEA2 '%s': oneport= is 0 (the two-port) or 1 (the thesis's one-port), "
                  "not %g", e->name, e->p[P_ONEPORT]);
         return MS_ERR_INPUT;
     }
@@ -65,7 +65,7 @@ static ms_status derive(ms_elem *e, const ms_prep *pp)
     } else if (t->port_coil && !t->warned_port) {
         t->warned_port = 1;
         ms_warning(pp->d, &e->loc, "YZFEA2 '%s': port=coil on model '%s' chooses the one-port's velocity and has "
-                   "no effect on the two-port, which has both", e->name, e->sval[P_MODEL]);
+                   "no effect on the two-port, which has both", e->name, ms_sval(e, P_MODEL));
     }
     return MS_OK;
 }

@@ -265,16 +265,16 @@ int el_zfea_place(const ms_elem *e, el_place *out)
 {
     int id = (e->type->flags & MS_EF_FEA) ? param_id(e, "enclosure") : -1;
     if (id < 0 || !e->given[id]) return -1;
-    *out = (el_place){e->sval[id], 0, e->p[id + 2], e->p[id + 3], e->given[id + 2], e->given[id + 3],
-                      e->given[id + 1] ? e->sval[id + 1] : NULL, e->loc, e->loc, e->ploc[id + 2], e->ploc[id + 3],
-                      e->ploc[id + 1]};
+    *out = (el_place){ms_sval(e, id), 0, e->p[id + 2], e->p[id + 3], e->given[id + 2], e->given[id + 3],
+                      e->given[id + 1] ? ms_sval(e, id + 1) : NULL, e->loc, e->loc, *ms_ploc(e, id + 2), *ms_ploc(e, id + 3),
+                      *ms_ploc(e, id + 1)};
     return 0;
 }
 
 int el_zfea_body_model(const ms_delem *de)
 {
     int id = (de->e.type->flags & MS_EF_FEA) ? param_id(&de->e, "enclosure") : -1;
-    return id >= 0 && de->given[id] ? de->ref[id] : -1;
+    return id >= 0 && de->given[id] ? *ms_delem_ref(de, id) : -1;
 }
 
 int el_zfea_check_place(const ms_elem *e, int id, ms_diag *dg)
@@ -283,7 +283,7 @@ int el_zfea_check_place(const ms_elem *e, int id, ms_diag *dg)
     if (!e->given[id]) {
         for (int i = 0; i < 3; i++)
             if (e->given[id + 1 + i]) {
-                ms_error(dg, &e->ploc[id + 1 + i], "%s '%s': %s= places it on an enclosure, and it names none "
+                ms_error(dg, ms_ploc(e, id + 1 + i), "%s '%s': %s= places it on an enclosure, and it names none "
                          "(enclosure=)", e->type->prefix, e->name, key[i]);
                 return 1;
             }
@@ -294,7 +294,7 @@ int el_zfea_check_place(const ms_elem *e, int id, ms_diag *dg)
 
 int el_zfea_vshape(const ms_elem *e, const ms_prep *pp, fld_vshape *out, double *area)
 {
-    const char *model = e->sval[0];   /* model= is the first parameter of both types */
+    const char *model = ms_sval(e, 0);   /* model= is the first parameter of both types */
     el_fea_ports *t = (el_fea_ports *)el_shell63_ports(pp, model, &e->loc);
     const fea_surface *sf = t ? el_shell63_surface(pp, model, t, &e->loc) : NULL;
     if (!sf) return -1;
@@ -346,7 +346,7 @@ static int body_derive(ms_elem *e, const ms_prep *pp, int model_id, const char *
     el_zfea_priv *pv = e->priv;
     const el_body *b = el_body_solve(pp, encl, &e->loc);
     if (!b) return -1;
-    const fea_surface *sf = el_shell63_surface(pp, e->sval[model_id], pv->t, &e->loc);
+    const fea_surface *sf = el_shell63_surface(pp, ms_sval(e, model_id), pv->t, &e->loc);
     if (!sf) return -1;
     pv->body = b;
     pv->j = el_body_index(b, e);
@@ -458,7 +458,7 @@ int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airloa
         return -1;
     }
     if (!f) {
-        const fea_surface *sf = el_shell63_surface(pp, e->sval[model_id], pv->t, &e->loc);
+        const fea_surface *sf = el_shell63_surface(pp, ms_sval(e, model_id), pv->t, &e->loc);
         if (!sf) return -1;
         f = pv->t->field = build(sf, e->med, e, pp->d);
         if (!f) return -1;

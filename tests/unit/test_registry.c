@@ -34,9 +34,9 @@ static void check_type(const ms_elem_type *t)
     ms_elem ref = {.type = t, .name = "ref", .br = refbr};
     ms_elem *refs[64];
     for (int i = 0; i < 64; i++) refs[i] = &ref;
-    const char *sval[64] = {0};   /* every word and file parameter absent */
+    /* nothing given: every word and file parameter absent */
     ms_elem e = {.type = t, .name = "e", .nnode = t->nterm, .node = node, .given = given, .p = p, .ref = refs,
-                 .sval = sval, .med = &med, .br = br, .slot = slot};
+                 .med = &med, .br = br, .slot = slot};
 
     ms_pattern pat;
     ms_pattern_init(&pat, 64);
