@@ -141,6 +141,18 @@ const ms_pvalue *ms_delem_pv(const ms_delem *de, int id)
     return de->given[id] ? &de->pv[ms_param_rank(de->given, id)] : NULL;
 }
 
+void ms_delem_refs(const ms_delem *de, ms_elem *el, ms_elem **refs)
+{
+    const ms_elem_type *t = de->e.type;
+    int np = ms_type_nrefs(t);
+    for (int id = 0, k = 0; id < np; id++) {
+        if (!de->given[id]) continue;
+        int r = de->ref[k++];
+        const ms_param *q = ms_param_by_id(t, id);
+        if (r >= 0 && q && q->type == MS_P_ELEM) refs[id] = &el[r];
+    }
+}
+
 int *ms_delem_ref(const ms_delem *de, int id) { return de->given[id] ? &de->ref[ms_param_rank(de->given, id)] : NULL; }
 
 const ms_expr *ms_design_number_of(const ms_design *dsn, const ms_expr *e, const ms_scope *s, const char **via, int *slot)
@@ -397,19 +409,15 @@ ms_values *ms_design_eval(const ms_design *dsn, const ms_override *ov, int nov, 
         const ms_delem *de = dsn->elems.v[i];
         ms_elem *e = &v->el[i];
         *e = de->e;
-        int np = ms_type_nparams(e->type);
         e->p = pv;
-        e->ref = refs;
+        e->ref = NULL;
         e->med = &v->med;
-        for (int id = 0; id < np; id++) {
-            const int *r = ms_delem_ref(de, id);
-            if (r && *r >= 0) {
-                const ms_param *q = ms_param_by_id(e->type, id);
-                if (q && q->type == MS_P_ELEM) refs[id] = &v->el[*r];
-            }
+        if (ms_type_nrefs(e->type)) {
+            e->ref = refs;
+            ms_delem_refs(de, v->el, refs);
         }
-        pv += np;
-        refs += np;
+        pv += ms_type_nparams(e->type);
+        refs += ms_type_nrefs(e->type);
     }
     /* in the order the deck reads: options, models, then scopes and elements as expanded, the sweep */
     ms_eval_medium(dsn, &ev, &v->med, &v->numdgt);
@@ -594,6 +602,13 @@ int ms_type_nparams(const ms_elem_type *t)
         if (top > n) n = top;
     }
     return n;
+}
+
+int ms_type_nrefs(const ms_elem_type *t)
+{
+    for (const ms_param *p = t->params; p && p->name; p++)
+        if (p->type == MS_P_ELEM) return ms_type_nparams(t);
+    return 0;
 }
 
 const ms_param *ms_param_by_id(const ms_elem_type *t, int id)

@@ -158,6 +158,9 @@ ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *
 /* A design element's value of parameter id, and its reference (NULL when not given). */
 const ms_pvalue *ms_delem_pv(const ms_delem *de, int id);
 int *ms_delem_ref(const ms_delem *de, int id);
+/* The references of de's copy among the copies el of the design's elements:
+ * refs[id] for each resolved MS_P_ELEM parameter (ms_type_nrefs of them). */
+void ms_delem_refs(const ms_delem *de, ms_elem *el, ms_elem **refs);
 /* The number a value written {name} stands for: e itself if a number, or
  * the number that defines parameter name (through further names), with
  * that parameter's name in *via and its slot in *slot (-1: e itself);

@@ -288,6 +288,10 @@ static inline double complex ms_sol_v(const ms_sol *s, int node) { return node >
 const ms_param *ms_param_by_id(const ms_elem_type *t, int id);
 /* Slots an element of type t needs in its parameter arrays. */
 int ms_type_nparams(const ms_elem_type *t);
+/* The room for references an element of type t needs (ms_elem.ref, by
+ * parameter id): its parameters' count if one is an element, else none
+ * (ref NULL). */
+int ms_type_nrefs(const ms_elem_type *t);
 /* The place of parameter id among the given ones (those before it that are given). */
 int ms_param_rank(const unsigned char *given, int id);
 /* Where e's parameter id was written (a location of no file when it was not given). */

@@ -244,21 +244,19 @@ ms_topo *ms_topo_build(const ms_design *dsn, ms_common *cm)
     /* setup on copies of the templates whose references point to each other */
     ms_elem *el = ms_xcalloc((size_t)(ne ? ne : 1), sizeof *el);
     size_t nref = 0;
-    for (int i = 0; i < ne; i++) nref += (size_t)ms_type_nparams(ms_design_elem(dsn, i)->e.type);
+    for (int i = 0; i < ne; i++) nref += (size_t)ms_type_nrefs(ms_design_elem(dsn, i)->e.type);
     ms_elem **refs = ms_xcalloc(nref + 1, sizeof *refs), **r = refs;
     for (int i = 0; i < ne; i++) {
         const ms_delem *de = ms_design_elem(dsn, i);
         el[i] = de->e;
         el[i].br = t->br + t->broff[i];
         el[i].slot = t->slot + t->slotoff[i];
-        el[i].ref = r;
-        int np = ms_type_nparams(de->e.type);
-        for (int id = 0; id < np; id++) {
-            const ms_param *q = ms_param_by_id(de->e.type, id);
-            const int *ri = ms_delem_ref(de, id);
-            if (q && q->type == MS_P_ELEM && ri && *ri >= 0) r[id] = &el[*ri];
+        el[i].ref = NULL;
+        if (ms_type_nrefs(de->e.type)) {
+            el[i].ref = r;
+            ms_delem_refs(de, el, r);
+            r += ms_type_nrefs(de->e.type);
         }
-        r += np;
     }
     ms_pattern_init(&t->pat, t->n);
     ms_stamp st = {.pat = &t->pat};

@@ -209,6 +209,21 @@ static const ms_param *find_param(const ms_elem_type *t, const char *name)
     return NULL;
 }
 
+/* Of the n names of list, the first (in the list's order) that names a
+ * parameter the card gave: its index (*pp the parameter), -1 if none. By
+ * the given parameters, few on most cards, not by the list. */
+static int first_given_of(const ms_elem_type *t, const unsigned char *given, const char *const *list, int n,
+                          const ms_param **pp)
+{
+    int best = -1;
+    for (const ms_param *p = t->params; p && p->name; p++) {
+        if (!given[p->id] || find_param(t, p->name) != p) continue;   /* a name's first entry, as a lookup finds */
+        for (int k = 0; k < n && (best < 0 || k < best); k++)
+            if (!strcmp(list[k], p->name)) { best = k; *pp = p; }
+    }
+    return best;
+}
+
 static const ms_param *find_pos(const ms_elem_type *t, int pos)
 {
     for (const ms_param *p = t->params; p && p->name; p++)
@@ -645,25 +660,23 @@ static void bind_elem_as(elab *x, const nl_card *c, inst *in, const ms_elem_type
     if (!x->parasitics_noted && (t->flags & MS_EF_LT_PARASITICS)) {
         static const char *const par[] = {"rser", "lser", "rlshunt", "rpar", "cpar"},
                                  *const shown[] = {"Rser", "Lser", "RLshunt", "Rpar", "Cpar"};
-        for (int k = 0; k < 5 && !x->parasitics_noted; k++) {
-            const ms_param *p = find_param(t, par[k]);
-            if (p && b.given[p->id]) {
-                ms_note(x->dg, &b.ploc[p->id], "%s= on %s '%s' is LTspice's (ngspice 39 rejects it): msspice simulates "
-                        "it as LTspice does, and so every Rser=, Lser=, RLshunt=, Rpar= and Cpar= of the deck",
-                        shown[k], t->name, fullname);
-                x->parasitics_noted = 1;
-            }
+        const ms_param *p;
+        int k = first_given_of(t, b.given, par, 5, &p);
+        if (k >= 0) {
+            ms_note(x->dg, &b.ploc[p->id], "%s= on %s '%s' is LTspice's (ngspice 39 rejects it): msspice simulates "
+                    "it as LTspice does, and so every Rser=, Lser=, RLshunt=, Rpar= and Cpar= of the deck",
+                    shown[k], t->name, fullname);
+            x->parasitics_noted = 1;
         }
     }
     if (!x->ltonly_noted && (t->flags & MS_EF_LT_KEYS)) {
         static const char *const lt[] = {"noiseless", "tol", "pwr", "mfg", "pn", "type", "v", "irms", "ipk", "load",
-                                         "tripdv", "tripdt", "wavefile", "chan", NULL},
+                                         "tripdv", "tripdt", "wavefile", "chan"},
                                  *const shown[] = {"noiseless", "tol=", "pwr=", "mfg=", "pn=", "type=", "V=", "Irms=",
                                                    "Ipk=", "load", "tripdv=", "tripdt=", "wavefile=", "chan="};
-        for (int k = 0; lt[k] && !x->ltonly_noted; k++) {
-            const ms_param *p = find_param(t, lt[k]);
-            if (p && b.given[p->id]) note_ltonly(x, &b.ploc[p->id], shown[k], t->name, fullname);
-        }
+        const ms_param *p;
+        int k = first_given_of(t, b.given, lt, 14, &p);
+        if (k >= 0) note_ltonly(x, &b.ploc[p->id], shown[k], t->name, fullname);
     }
     if (t == &el_rlgc && !x->wline_noted) {
         ms_note(x->dg, &nameit->loc, "W line '%s' is HSPICE's RLGC line: ngspice 39 reads a W line as a current-controlled "
