@@ -398,10 +398,13 @@ ms_values *ms_design_eval(const ms_design *dsn, const ms_override *ov, int nov, 
         else ms_eval_fix(&ev, ov[i].slot, ov[i].v);
     }
     /* element storage: values, references, the copies of the templates */
-    size_t npv = 0;
-    for (int i = 0; i < ne; i++) npv += (size_t)ms_type_nparams(ms_design_elem(dsn, i)->e.type);
-    v->pv = ms_xcalloc(npv, sizeof *v->pv);
-    v->refs = ms_xcalloc(npv, sizeof *v->refs);
+    size_t npv = 0, nrf = 0;
+    for (int i = 0; i < ne; i++) {
+        npv += (size_t)ms_type_nparams(ms_design_elem(dsn, i)->e.type);
+        nrf += (size_t)ms_type_nrefs(ms_design_elem(dsn, i)->e.type);
+    }
+    v->pv = ms_xcalloc(npv + 1, sizeof *v->pv);
+    v->refs = ms_xcalloc(nrf + 1, sizeof *v->refs);
     v->el = ms_xcalloc((size_t)ne, sizeof *v->el);
     double *pv = v->pv;
     ms_elem **refs = v->refs;

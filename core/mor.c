@@ -172,7 +172,7 @@ static klu_numeric *expand(struct ms_mor *mo, const ms_topo *t, const ms_values 
     if (!ms_ac_ksolve(t, num, w->x, &w->kc)) { klu_z_free_numeric(&num, &w->kc); return NULL; }
     *berr = ms_ac_berr(p, (const double *)w->st.Ax, (const double *)w->x, (const double *)w->st.b, (double *)w->r,
                        w->den, row);
-    int which, dA = !ms_ac_dload(v, &w->dst, omega, k, &which);
+    int which, dA = !ms_ac_dload(v, ms_ac_dstamp(w), omega, k, &which);
     if (first) {
         mo->m = 0;
         mo->affine = dA;

@@ -57,9 +57,6 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
     w->kc.halt_if_singular = 1;
     if (t->mumps) w->mm = ms_mumps_new(&t->pat);
     ms_stamp_alloc(&w->st, (ms_pattern *)&t->pat);
-    ms_stamp_alloc(&w->dst, (ms_pattern *)&t->pat);
-    ms_stamp_alloc(&w->tmp, (ms_pattern *)&t->pat);
-    w->dst.scratch = &w->tmp;
     size_t n = (size_t)(t->n ? t->n : 1);
     w->dx = ms_xmalloc(n * sizeof *w->dx);
     w->scratch = ms_xmalloc(2 * n * sizeof *w->scratch);
@@ -211,6 +208,16 @@ static int point_solve(const ms_topo *t, ms_ac_work *w, klu_numeric *num, double
     return ms_ac_ksolve(t, num, x, &w->kc);
 }
 
+ms_stamp *ms_ac_dstamp(ms_ac_work *w)
+{
+    if (!w->dst.Ax) {
+        ms_stamp_alloc(&w->dst, w->st.pat);
+        ms_stamp_alloc(&w->tmp, w->st.pat);
+        w->dst.scratch = &w->tmp;
+    }
+    return &w->dst;
+}
+
 int ms_ac_dload(const ms_values *v, ms_stamp *d, double omega, int k, int *which)
 {
     ms_stamp_clear(d);
@@ -227,7 +234,7 @@ int ms_ac_dload(const ms_values *v, ms_stamp *d, double omega, int k, int *which
 int ms_ac_derivative(const ms_topo *t, const ms_values *v, klu_numeric *num, double omega, int k, ms_ac_work *w,
                       int *which)
 {
-    ms_stamp *d = &w->dst;
+    ms_stamp *d = ms_ac_dstamp(w);
     if (ms_ac_dload(v, d, omega, k, which)) return -1;
     const ms_pattern *p = &t->pat;
     memcpy(w->dx, d->b, (size_t)t->n * sizeof *w->dx);

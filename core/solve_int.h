@@ -16,7 +16,8 @@ struct ms_ac_work {
     klu_common kc;
     struct ms_mumps *mm;         /* the MUMPS factors if the topology's points go there, else NULL */
     ms_stamp st;
-    ms_stamp dst, tmp;           /* dA/domega, db/domega: for group delays; tmp: el_dload_closed's */
+    ms_stamp dst, tmp;           /* dA/domega, db/domega: for group delays and the reduced basis; tmp:
+                                  * el_dload_closed's (both through ms_ac_dstamp) */
     double complex *dx, *scratch;
     double complex *x, *r;
     double *den;
@@ -34,6 +35,9 @@ int ms_ac_load(const ms_values *v, ms_stamp *st, double omega, int k);
 /* The elements' frequency derivatives dA/domega, db/domega into d; -1 and
  * the element in *which if one gives none. */
 int ms_ac_dload(const ms_values *v, ms_stamp *d, double omega, int k, int *which);
+/* w's stamp of the derivatives, allocated when first wanted (a sweep of
+ * values alone never touches it). */
+ms_stamp *ms_ac_dstamp(ms_ac_work *w);
 /* max_i |(Ax - b)_i| / (|A||x| + |b|)_i (complex values as pairs of
  * doubles); *row: the row of the largest. r and den: scratch of n. */
 double ms_ac_berr(const ms_pattern *p, const double *A, const double *x, const double *b, double *r, double *den,
