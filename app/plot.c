@@ -144,10 +144,10 @@ static int read_deck(nodes *nd, const char *path)
         if (de->e.type != &el_vsource && de->e.type != &el_isource) continue;
         nsrc++;
         double mag = NAN;
-        if (de->e.type == &el_isource && de->given[SRC_ACMAG] && ms_delem_pv(de, SRC_ACMAG)->e->k == ME_NUM)
+        if (de->e.type == &el_isource && de->e.given[SRC_ACMAG] && ms_delem_pv(de, SRC_ACMAG)->e->k == ME_NUM)
             mag = ms_delem_pv(de, SRC_ACMAG)->e->num;
         int gnd = de->e.node[0] == 0 ? 1 : de->e.node[1] == 0 ? 0 : -1;
-        if (mag == 1 && gnd >= 0 && !(de->given[SRC_ACPHASE] && ms_delem_pv(de, SRC_ACPHASE)->e->num != 0))
+        if (mag == 1 && gnd >= 0 && !(de->e.given[SRC_ACPHASE] && ms_delem_pv(de, SRC_ACPHASE)->e->num != 0))
             node = de->e.node[gnd];
     }
     nd->driven = nsrc == 1 ? node : -1;

@@ -30,8 +30,8 @@ ms_design *ms_design_new(void)
     ms_strmap_init(&dsn->modelmap);
     ms_strmap_init(&dsn->failed);
     ms_strmap_init(&dsn->globals);
-    ms_vec_push(a, &dsn->nodes, "0");
-    ms_vec_push(a, &dsn->nodelocs, ms_alloc(a, sizeof(ms_loc)));
+    ms_vec_push(NULL, &dsn->nodes, "0");
+    ms_vec_push(NULL, &dsn->nodelocs, ms_alloc(a, sizeof(ms_loc)));
     dsn->nnodes = 1;
     dsn->vport = 17;               /* m/s peak: a usual limit against audible port noise */
     return dsn;
@@ -45,6 +45,10 @@ void ms_design_free(ms_design **d)
     ms_strmap_free(&(*d)->modelmap);
     ms_strmap_free(&(*d)->failed);
     ms_strmap_free(&(*d)->globals);
+    ms_vec_free(&(*d)->nodes);
+    ms_vec_free(&(*d)->nodelocs);
+    ms_vec_free(&(*d)->elems);
+    ms_vec_free(&(*d)->order);
     ms_arena *a = (*d)->arena;
     *d = NULL;
     ms_arena_free(&a);
@@ -65,8 +69,8 @@ int ms_design_node(ms_design *dsn, const char *name, const ms_loc *loc)
     const char *key = ms_strdup(dsn->arena, name);
     ms_loc *l = ms_alloc(dsn->arena, sizeof *l);
     if (loc) *l = *loc;
-    ms_vec_push(dsn->arena, &dsn->nodes, (void *)key);
-    ms_vec_push(dsn->arena, &dsn->nodelocs, l);
+    ms_vec_push(NULL, &dsn->nodes, (void *)key);
+    ms_vec_push(NULL, &dsn->nodelocs, l);
     ms_strmap_put(&dsn->nodemap, key, dsn->nnodes);
     return dsn->nnodes++;
 }
@@ -88,36 +92,40 @@ ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *
                              const ms_pset *ps)
 {
     if (ms_strmap_get(&dsn->elemmap, name) >= 0) return NULL;
-    ms_arena *a = dsn->arena;
-    ms_delem *de = ms_alloc(a, sizeof *de);
-    int np = ms_type_nparams(t), k = 0;
-    de->given = ms_alloc(a, (size_t)(np ? np : 1));
-    for (int id = 0; ps && id < np; id++) de->nset += de->given[id] = ps->given[id] != 0;
-    size_t ns = (size_t)(de->nset ? de->nset : 1);
-    de->pv = ms_alloc(a, ns * sizeof *de->pv);
-    de->ref = ms_alloc(a, ns * sizeof *de->ref);
-    de->ploc = ms_alloc(a, ns * sizeof *de->ploc);
-    de->sval = ms_alloc(a, ns * sizeof *de->sval);
-    for (int id = 0; ps && id < np; id++)
-        if (de->given[id]) {
-            de->pv[k] = ps->pv[id];
-            de->ref[k] = -1;
-            de->ploc[k] = ps->ploc[id];
-            de->sval[k] = ps->sval[id];
+    int np = ms_type_nparams(t), ns = 0;
+    for (int id = 0; ps && id < np; id++) ns += ps->given[id] != 0;
+    /* one block: the element, then its values, locations, text values, references and given flags */
+    size_t sz = sizeof(ms_delem) + (size_t)ns * (sizeof(ms_pvalue) + sizeof(ms_loc) + sizeof(char *) + sizeof(int)) +
+                (size_t)np + 1;
+    ms_delem *de = ms_alloc(dsn->arena, sz);
+    ms_pvalue *pv = (ms_pvalue *)(de + 1);
+    ms_loc *ploc = (ms_loc *)(pv + ns);
+    const char **sval = (const char **)(ploc + ns);
+    int *ref = (int *)(sval + ns);
+    unsigned char *given = (unsigned char *)(ref + ns);
+    for (int id = 0, k = 0; ps && id < np; id++)
+        if ((given[id] = ps->given[id] != 0)) {
+            pv[k] = ps->pv[id];
+            ploc[k] = ps->ploc[id];
+            sval[k] = ps->sval[id];
+            ref[k] = -1;
             k++;
         }
+    de->nset = ns;
+    de->pv = pv;
+    de->ref = ref;
     ms_elem *e = &de->e;
     e->type = t;
-    e->name = ms_strdup(a, name);
+    e->name = ms_strdup(dsn->arena, name);
     e->loc = loc;
     e->index = dsn->elems.n;
     e->nnode = t->nterm;
     e->node = node;
-    e->given = de->given;
-    e->locs = de->ploc;
-    e->svals = de->sval;
+    e->given = given;
+    e->locs = ploc;
+    e->svals = sval;
     ms_strmap_put(&dsn->elemmap, e->name, dsn->elems.n);
-    ms_vec_push(a, &dsn->elems, de);
+    ms_vec_push(NULL, &dsn->elems, de);
     return de;
 }
 
@@ -138,7 +146,7 @@ const char *ms_sval(const ms_elem *e, int id) { return e->given[id] ? e->svals[m
 
 const ms_pvalue *ms_delem_pv(const ms_delem *de, int id)
 {
-    return de->given[id] ? &de->pv[ms_param_rank(de->given, id)] : NULL;
+    return de->e.given[id] ? &de->pv[ms_param_rank(de->e.given, id)] : NULL;
 }
 
 void ms_delem_refs(const ms_delem *de, ms_elem *el, ms_elem **refs)
@@ -146,14 +154,14 @@ void ms_delem_refs(const ms_delem *de, ms_elem *el, ms_elem **refs)
     const ms_elem_type *t = de->e.type;
     int np = ms_type_nrefs(t);
     for (int id = 0, k = 0; id < np; id++) {
-        if (!de->given[id]) continue;
+        if (!de->e.given[id]) continue;
         int r = de->ref[k++];
         const ms_param *q = ms_param_by_id(t, id);
         if (r >= 0 && q && q->type == MS_P_ELEM) refs[id] = &el[r];
     }
 }
 
-int *ms_delem_ref(const ms_delem *de, int id) { return de->given[id] ? &de->ref[ms_param_rank(de->given, id)] : NULL; }
+int *ms_delem_ref(const ms_delem *de, int id) { return de->e.given[id] ? &de->ref[ms_param_rank(de->e.given, id)] : NULL; }
 
 const ms_expr *ms_design_number_of(const ms_design *dsn, const ms_expr *e, const ms_scope *s, const char **via, int *slot)
 {
@@ -361,7 +369,7 @@ ms_status ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev)
     for (const ms_param *q = e->type->params; q && q->name; q++) {
         int top = q->id + (q->nvals > 1 ? q->nvals : 1);
         for (int id = q->id; id < top; id++)
-            if (q->type == MS_P_REAL && de->given[id] && value(ms_delem_pv(de, id), ev, &p[id])) bad++;
+            if (q->type == MS_P_REAL && de->e.given[id] && value(ms_delem_pv(de, id), ev, &p[id])) bad++;
     }
     if (bad || check_ranges(e, de, ev->d)) return MS_ERR_INPUT;
     return e->type->check ? e->type->check(e, ev->d) : MS_OK;

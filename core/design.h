@@ -31,15 +31,12 @@ typedef struct ms_pvalue {
  * as expressions, and its references as element or model indices. */
 typedef struct ms_delem {
     ms_elem e;                   /* p, ref, med, priv, br, slot unset */
-    unsigned char *given;        /* by parameter id */
-    /* of the parameters given only, in the order of their ids (ms_param_rank):
-     * a deck's elements set few of their type's parameters, so none is kept
-     * for the others */
+    /* of the parameters given only (e.given), in the order of their ids
+     * (ms_param_rank), as e.locs and e.svals: a deck's elements set few of
+     * their type's parameters, so none is kept for the others */
     int nset;
     ms_pvalue *pv;               /* MS_P_REAL values */
     int *ref;                    /* MS_P_ELEM: element, MS_P_MODEL: model index (-1: not resolved) */
-    ms_loc *ploc;
-    const char **sval;
 } ms_delem;
 
 /* An element's parameters as a card binds them, by parameter id (its

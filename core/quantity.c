@@ -163,7 +163,7 @@ static int on_body(const ms_delem *de)
     const ms_elem_type *t = de->e.type;
     if (!t->field_p || !(t->flags & (MS_EF_RADIATOR | MS_EF_FEA))) return 0;
     for (const ms_param *q = t->params; q->name; q++)
-        if (!strcmp(q->name, "enclosure")) return de->given[q->id];
+        if (!strcmp(q->name, "enclosure")) return de->e.given[q->id];
     return 0;
 }
 
@@ -235,7 +235,7 @@ static int bind_flows(ms_design *c, ms_print *p, const char *const *args, const 
         const ms_delem *de = ms_design_elem(c, ei);
         if (e->type->flags & MS_EF_RADIATOR)
             for (const ms_param *q = e->type->params; q->name; q++)
-                if ((!strcmp(q->name, "x") || !strcmp(q->name, "y")) && de->given[q->id]) p->geom = 1;
+                if ((!strcmp(q->name, "x") || !strcmp(q->name, "y")) && de->e.given[q->id]) p->geom = 1;
         if (on_body(de)) {
             p->geom = 1;   /* its field is all around it */
             onbody = i;
@@ -587,7 +587,7 @@ static double complex value_eta(const ms_print *p, const ms_sol *s)
 static int given_param(const ms_delem *de, const char *name)
 {
     for (const ms_param *t = de->e.type->params; t->name; t++)
-        if (!strcmp(t->name, name)) return de->given[t->id];
+        if (!strcmp(t->name, name)) return de->e.given[t->id];
     return 0;
 }
 

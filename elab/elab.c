@@ -146,7 +146,7 @@ static void push_step(elab *x, int scope, int elem)
     ms_evalstep *st = ms_alloc(x->d->arena, sizeof *st);
     st->scope = scope;
     st->elem = elem;
-    ms_vec_push(x->d->arena, &x->d->order, st);
+    ms_vec_push(NULL, &x->d->order, st);
     if (scope >= 0) ms_eval_scope(chk(x), x->d->scopes.v[scope]);
     else check_elem(x, elem);
 }
@@ -1023,7 +1023,7 @@ static void resolve_refs(elab *x)
         ms_delem *de = ms_design_elem(dsn, i);
         const ms_elem *e = &de->e;
         for (const ms_param *p = e->type->params; p && p->name; p++) {
-            if (!de->given[p->id]) continue;
+            if (!de->e.given[p->id]) continue;
             const char *name = ms_sval(e, p->id);
             if (p->type == MS_P_ELEM) {
                 int r = ms_design_find_elem(dsn, name);

@@ -135,7 +135,7 @@ int el_radiator_place(const ms_elem *e, el_place *out)
 
 int el_radiator_body_model(const ms_delem *de)
 {
-    return de->e.type == &el_radiator && de->given[P_ENCL] ? *ms_delem_ref(de, P_ENCL) : -1;
+    return de->e.type == &el_radiator && de->e.given[P_ENCL] ? *ms_delem_ref(de, P_ENCL) : -1;
 }
 
 int el_radiator_source(const ms_elem *e, const el_body **b)

@@ -274,7 +274,7 @@ int el_zfea_place(const ms_elem *e, el_place *out)
 int el_zfea_body_model(const ms_delem *de)
 {
     int id = (de->e.type->flags & MS_EF_FEA) ? param_id(&de->e, "enclosure") : -1;
-    return id >= 0 && de->given[id] ? *ms_delem_ref(de, id) : -1;
+    return id >= 0 && de->e.given[id] ? *ms_delem_ref(de, id) : -1;
 }
 
 int el_zfea_check_place(const ms_elem *e, int id, ms_diag *dg)

@@ -74,11 +74,20 @@ char *ms_sprintf(ms_arena *a, const char *fmt, ...)
 
 void ms_vec_push(ms_arena *a, ms_vec *v, void *p)
 {
-    if (v->n == v->cap) {
+    if (v->n == v->cap && !a) {
+        v->cap = v->cap ? 2 * v->cap : 8;
+        v->v = ms_xrealloc(v->v, (size_t)v->cap * sizeof *v->v);
+    } else if (v->n == v->cap) {
         int cap = v->cap ? 2 * v->cap : 8;
         void **nv = ms_alloc(a, (size_t)cap * sizeof *nv);
         if (v->n) memcpy(nv, v->v, (size_t)v->n * sizeof *nv);
         v->v = nv; v->cap = cap;
     }
     v->v[v->n++] = p;
+}
+
+void ms_vec_free(ms_vec *v)
+{
+    ms_free(v->v);
+    *v = (ms_vec){0};
 }

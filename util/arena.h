@@ -17,5 +17,8 @@ char *ms_sprintf(ms_arena *a, const char *fmt, ...) __attribute__((format(printf
 /* Growable array of pointers allocated in the arena. */
 typedef struct { void **v; int n, cap; } ms_vec;
 void ms_vec_push(ms_arena *a, ms_vec *v, void *p);
+/* a NULL: the array on the heap, grown in place (a long vector leaves no
+ * outgrown copies behind in an arena); ms_vec_free frees it */
+void ms_vec_free(ms_vec *v);
 
 #endif

@@ -36,7 +36,7 @@ static void grow(ms_strmap *m)
 
 void ms_strmap_put(ms_strmap *m, const char *key, int val)
 {
-    if (2 * (m->n + 1) > m->cap) grow(m);
+    if (4 * (m->n + 1) > 3 * m->cap) grow(m);   /* at most 3/4 full: short probes in 2/3 the room of 1/2 */
     size_t i = hash(key) & (size_t)(m->cap - 1);
     while (m->key[i] && strcmp(m->key[i], key)) i = (i + 1) & (size_t)(m->cap - 1);
     if (!m->key[i]) { m->key[i] = key; m->n++; }
