@@ -1,5 +1,4 @@
 #include "load.h"
-#include <malloc.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -27,10 +26,6 @@ ms_status ms_load_into(ms_loaded *L, const char *name, const char *text, int fla
         ms_note(&L->d, NULL, "the deck is not checked further: what the missing file defines would be missing at every use");
     else L->design = ms_elab(L->deck, flags, cm, &L->d);
     nl_deck_release_cards(L->deck);
-    /* the cards' and the expansion's memory, freed between the circuit's,
-     * given back: the run's own (its sweep's factorizations, a second
-     * thread's) would not reuse it, and a deck of many lines would keep it */
-    malloc_trim(0);
     return L->d.nerr ? MS_ERR_INPUT : MS_OK;
 }
 
