@@ -30,8 +30,8 @@ ms_design *ms_design_new(void)
     ms_strmap_init(&dsn->modelmap);
     ms_strmap_init(&dsn->failed);
     ms_strmap_init(&dsn->globals);
-    ms_vec_push(a, &dsn->nodes, "0");
-    ms_vec_push(a, &dsn->nodelocs, ms_alloc(a, sizeof(ms_loc)));
+    ms_vec_push(NULL, &dsn->nodes, "0");
+    ms_vec_push(NULL, &dsn->nodelocs, ms_alloc(a, sizeof(ms_loc)));
     dsn->nnodes = 1;
     dsn->vport = 17;               /* m/s peak: a usual limit against audible port noise */
     return dsn;
@@ -45,6 +45,10 @@ void ms_design_free(ms_design **d)
     ms_strmap_free(&(*d)->modelmap);
     ms_strmap_free(&(*d)->failed);
     ms_strmap_free(&(*d)->globals);
+    ms_vec_free(&(*d)->nodes);
+    ms_vec_free(&(*d)->nodelocs);
+    ms_vec_free(&(*d)->elems);
+    ms_vec_free(&(*d)->order);
     ms_arena *a = (*d)->arena;
     *d = NULL;
     ms_arena_free(&a);
@@ -65,8 +69,8 @@ int ms_design_node(ms_design *dsn, const char *name, const ms_loc *loc)
     const char *key = ms_strdup(dsn->arena, name);
     ms_loc *l = ms_alloc(dsn->arena, sizeof *l);
     if (loc) *l = *loc;
-    ms_vec_push(dsn->arena, &dsn->nodes, (void *)key);
-    ms_vec_push(dsn->arena, &dsn->nodelocs, l);
+    ms_vec_push(NULL, &dsn->nodes, (void *)key);
+    ms_vec_push(NULL, &dsn->nodelocs, l);
     ms_strmap_put(&dsn->nodemap, key, dsn->nnodes);
     return dsn->nnodes++;
 }
@@ -84,32 +88,80 @@ void ms_design_add_model(ms_design *dsn, ms_modelcard *m)
     ms_vec_push(dsn->arena, &dsn->models, m);
 }
 
-ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *name, ms_loc loc, int *node)
+ms_delem *ms_design_add_elem(ms_design *dsn, const ms_elem_type *t, const char *name, ms_loc loc, int *node,
+                             const ms_pset *ps)
 {
     if (ms_strmap_get(&dsn->elemmap, name) >= 0) return NULL;
-    ms_arena *a = dsn->arena;
-    ms_delem *de = ms_alloc(a, sizeof *de);
-    size_t np = (size_t)(ms_type_nparams(t) ? ms_type_nparams(t) : 1);
-    de->pv = ms_alloc(a, np * sizeof *de->pv);
-    de->ref = ms_alloc(a, np * sizeof *de->ref);
-    de->given = ms_alloc(a, np);
-    de->ploc = ms_alloc(a, np * sizeof *de->ploc);
-    de->sval = ms_alloc(a, np * sizeof *de->sval);
-    for (size_t i = 0; i < np; i++) de->ref[i] = -1;
+    int np = ms_type_nparams(t), ns = 0;
+    for (int id = 0; ps && id < np; id++) ns += ps->given[id] != 0;
+    /* one block: the element, then its values, locations, text values, references and given flags */
+    size_t sz = sizeof(ms_delem) + (size_t)ns * (sizeof(ms_pvalue) + sizeof(ms_loc) + sizeof(char *) + sizeof(int)) +
+                (size_t)np + 1;
+    ms_delem *de = ms_alloc(dsn->arena, sz);
+    ms_pvalue *pv = (ms_pvalue *)(de + 1);
+    ms_loc *ploc = (ms_loc *)(pv + ns);
+    const char **sval = (const char **)(ploc + ns);
+    int *ref = (int *)(sval + ns);
+    unsigned char *given = (unsigned char *)(ref + ns);
+    for (int id = 0, k = 0; ps && id < np; id++)
+        if ((given[id] = ps->given[id] != 0)) {
+            pv[k] = ps->pv[id];
+            ploc[k] = ps->ploc[id];
+            sval[k] = ps->sval[id];
+            ref[k] = -1;
+            k++;
+        }
+    de->nset = ns;
+    de->pv = pv;
+    de->ref = ref;
     ms_elem *e = &de->e;
     e->type = t;
-    e->name = ms_strdup(a, name);
+    e->name = ms_strdup(dsn->arena, name);
     e->loc = loc;
     e->index = dsn->elems.n;
     e->nnode = t->nterm;
     e->node = node;
-    e->given = de->given;
-    e->ploc = de->ploc;
-    e->sval = de->sval;
+    e->given = given;
+    e->locs = ploc;
+    e->svals = sval;
     ms_strmap_put(&dsn->elemmap, e->name, dsn->elems.n);
-    ms_vec_push(a, &dsn->elems, de);
+    ms_vec_push(NULL, &dsn->elems, de);
     return de;
 }
+
+int ms_param_rank(const unsigned char *given, int id)
+{
+    int k = 0;
+    for (int i = 0; i < id; i++) k += given[i] != 0;
+    return k;
+}
+
+const ms_loc *ms_ploc(const ms_elem *e, int id)
+{
+    static const ms_loc none;
+    return e->given[id] ? &e->locs[ms_param_rank(e->given, id)] : &none;
+}
+
+const char *ms_sval(const ms_elem *e, int id) { return e->given[id] ? e->svals[ms_param_rank(e->given, id)] : NULL; }
+
+const ms_pvalue *ms_delem_pv(const ms_delem *de, int id)
+{
+    return de->e.given[id] ? &de->pv[ms_param_rank(de->e.given, id)] : NULL;
+}
+
+void ms_delem_refs(const ms_delem *de, ms_elem *el, ms_elem **refs)
+{
+    const ms_elem_type *t = de->e.type;
+    int np = ms_type_nrefs(t);
+    for (int id = 0, k = 0; id < np; id++) {
+        if (!de->e.given[id]) continue;
+        int r = de->ref[k++];
+        const ms_param *q = ms_param_by_id(t, id);
+        if (r >= 0 && q && q->type == MS_P_ELEM) refs[id] = &el[r];
+    }
+}
+
+int *ms_delem_ref(const ms_delem *de, int id) { return de->e.given[id] ? &de->ref[ms_param_rank(de->e.given, id)] : NULL; }
 
 const ms_expr *ms_design_number_of(const ms_design *dsn, const ms_expr *e, const ms_scope *s, const char **via, int *slot)
 {
@@ -129,9 +181,8 @@ int ms_design_reads(const ms_design *dsn, int slot)
         if (ms_scope_reads(dsn->scopes.v[i], slot)) return 1;
     for (int i = 0; i < dsn->elems.n; i++) {
         const ms_delem *de = dsn->elems.v[i];
-        int np = ms_type_nparams(de->e.type);
-        for (int id = 0; id < np; id++)
-            if (de->pv[id].e && ms_expr_reads(de->pv[id].e, de->pv[id].s, slot)) return 1;
+        for (int k = 0; k < de->nset; k++)
+            if (de->pv[k].e && ms_expr_reads(de->pv[k].e, de->pv[k].s, slot)) return 1;
     }
     for (int i = 0; i < dsn->models.n; i++) {
         const ms_modelcard *mc = dsn->models.v[i];
@@ -209,7 +260,7 @@ void ms_eval_calls(const ms_calls *c, ms_eval *ev)
 }
 
 /* Range flags of the parameter table. */
-static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *dg)
+static int check_ranges(const ms_elem *e, const ms_delem *de, ms_diag *dg)
 {
     int n = 0;
     for (const ms_param *p = e->type->params; p && p->name; p++) {
@@ -218,15 +269,16 @@ static int check_ranges(const ms_elem *e, const ms_pvalue *texts, ms_diag *dg)
         ms_prule rule = ms_ptable_rule(p, v);
         const char *bad = rule == MS_PR_GT0 ? "must be positive" : rule == MS_PR_GE0 ? "must not be negative"
                         : rule == MS_PR_NZ ? "must not be zero" : NULL;
-        if (bad) { ms_error(dg, &e->ploc[p->id], "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
+        if (bad) { ms_error(dg, ms_ploc(e, p->id), "parameter '%s' of '%s' %s (got %g)", p->name, e->name, bad, v); n++; }
         else if (ms_si_implausible(v, p->lo, p->hi)) {   /* every variant checks: format only when due */
             char owner[160];
             snprintf(owner, sizeof owner, "%s '%s'", e->type->name, e->name);
             /* the text as written, where this variant's value is what it reads as (not a -D or a step) */
-            const char *text = texts ? texts[p->id].text : NULL, *trap;
+            const ms_pvalue *pv = ms_delem_pv(de, p->id);
+            const char *text = pv->text, *trap;
             double tv;
             if (text && !(ms_parse_number(text, &tv, &trap) == 1 && tv == v)) text = NULL;
-            ms_si_plausible_via(dg, &e->ploc[p->id], p->name, owner, text, text ? texts[p->id].via : NULL, v, p->unit,
+            ms_si_plausible_via(dg, ms_ploc(e, p->id), p->name, owner, text, text ? pv->via : NULL, v, p->unit,
                                 p->lo, p->hi);
         }
     }
@@ -317,9 +369,9 @@ ms_status ms_eval_elem(const ms_delem *de, ms_elem *e, ms_eval *ev)
     for (const ms_param *q = e->type->params; q && q->name; q++) {
         int top = q->id + (q->nvals > 1 ? q->nvals : 1);
         for (int id = q->id; id < top; id++)
-            if (q->type == MS_P_REAL && de->given[id] && value(&de->pv[id], ev, &p[id])) bad++;
+            if (q->type == MS_P_REAL && de->e.given[id] && value(ms_delem_pv(de, id), ev, &p[id])) bad++;
     }
-    if (bad || check_ranges(e, de->pv, ev->d)) return MS_ERR_INPUT;
+    if (bad || check_ranges(e, de, ev->d)) return MS_ERR_INPUT;
     return e->type->check ? e->type->check(e, ev->d) : MS_OK;
 }
 
@@ -354,10 +406,13 @@ ms_values *ms_design_eval(const ms_design *dsn, const ms_override *ov, int nov, 
         else ms_eval_fix(&ev, ov[i].slot, ov[i].v);
     }
     /* element storage: values, references, the copies of the templates */
-    size_t npv = 0;
-    for (int i = 0; i < ne; i++) npv += (size_t)ms_type_nparams(ms_design_elem(dsn, i)->e.type);
-    v->pv = ms_xcalloc(npv, sizeof *v->pv);
-    v->refs = ms_xcalloc(npv, sizeof *v->refs);
+    size_t npv = 0, nrf = 0;
+    for (int i = 0; i < ne; i++) {
+        npv += (size_t)ms_type_nparams(ms_design_elem(dsn, i)->e.type);
+        nrf += (size_t)ms_type_nrefs(ms_design_elem(dsn, i)->e.type);
+    }
+    v->pv = ms_xcalloc(npv + 1, sizeof *v->pv);
+    v->refs = ms_xcalloc(nrf + 1, sizeof *v->refs);
     v->el = ms_xcalloc((size_t)ne, sizeof *v->el);
     double *pv = v->pv;
     ms_elem **refs = v->refs;
@@ -365,17 +420,15 @@ ms_values *ms_design_eval(const ms_design *dsn, const ms_override *ov, int nov, 
         const ms_delem *de = dsn->elems.v[i];
         ms_elem *e = &v->el[i];
         *e = de->e;
-        int np = ms_type_nparams(e->type);
         e->p = pv;
-        e->ref = refs;
+        e->ref = NULL;
         e->med = &v->med;
-        for (int id = 0; id < np; id++)
-            if (de->ref[id] >= 0) {
-                const ms_param *q = ms_param_by_id(e->type, id);
-                if (q && q->type == MS_P_ELEM) refs[id] = &v->el[de->ref[id]];
-            }
-        pv += np;
-        refs += np;
+        if (ms_type_nrefs(e->type)) {
+            e->ref = refs;
+            ms_delem_refs(de, v->el, refs);
+        }
+        pv += ms_type_nparams(e->type);
+        refs += ms_type_nrefs(e->type);
     }
     /* in the order the deck reads: options, models, then scopes and elements as expanded, the sweep */
     ms_eval_medium(dsn, &ev, &v->med, &v->numdgt);
@@ -560,6 +613,13 @@ int ms_type_nparams(const ms_elem_type *t)
         if (top > n) n = top;
     }
     return n;
+}
+
+int ms_type_nrefs(const ms_elem_type *t)
+{
+    for (const ms_param *p = t->params; p && p->name; p++)
+        if (p->type == MS_P_ELEM) return ms_type_nparams(t);
+    return 0;
 }
 
 const ms_param *ms_param_by_id(const ms_elem_type *t, int id)
