@@ -25,6 +25,7 @@ typedef struct fea_system {
     cholmod_factor *Ls;        /* factor of K - sigma M, kept by fea_eigen for reuse */
     double sigma;
     int lanczos;               /* modes by ARPACK's single-vector Lanczos, not the block solver (eigen=lanczos) */
+    int serial;                /* MSSPICE_FEA_SERIAL: one thing at a time (the mode count, then the factor, one-thread solves) */
     double lambda_min;         /* the lowest eigenvalue fea_eigen found on Ls (0: none) */
     cholmod_common *cm;
 } fea_system;

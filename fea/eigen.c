@@ -8,30 +8,34 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/types.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 /* The count runs in a child process, as the direct method's solvers do
  * (fea/harmonic.c): MUMPS 5.5 is not reentrant, and an allocation it fails
- * writes through a null pointer. The child sends the count down a pipe. */
-int fea_count_below(fea_system *s, double lambda)
+ * writes through a null pointer. The child sends the count down a pipe;
+ * the parent is free meanwhile (fea_count_start, then fea_count_finish). */
+int fea_count_start(fea_system *s, double lambda, fea_count *c)
 {
     cholmod_common *cm = s->cm;
     double one[2] = {1, 0}, ml[2] = {-lambda, 0};
+    c->pid = -1;
+    c->fd = -1;
     cholmod_sparse *A = cholmod_add(s->K, s->M, one, ml, 1, 1, cm);   /* upper triangle, as K and M */
     if (!A || A->stype <= 0) { cholmod_free_sparse(&A, cm); return -1; }
     int n = (int)A->ncol, fd[2];
     const int *Ap = A->p, *Ai = A->i;
-    MUMPS_INT *irn = ms_xmalloc(sizeof *irn * (size_t)Ap[n]), *jcn = ms_xmalloc(sizeof *jcn * (size_t)Ap[n]);
-    if (pipe(fd)) { ms_free(irn); ms_free(jcn); cholmod_free_sparse(&A, cm); return -2; }
-    for (int j = 0; j < n; j++)
-        for (int k = Ap[j]; k < Ap[j + 1]; k++) irn[k] = Ai[k] + 1, jcn[k] = j + 1;
+    if (pipe(fd)) { cholmod_free_sparse(&A, cm); return -2; }
     fflush(NULL);   /* nothing buffered is written twice */
     pid_t pid = fork();
     if (pid < 0) { close(fd[0]); close(fd[1]); ms_oom(); }
     if (pid == 0) {
         ms_guard_leave();
         close(fd[0]);
+        MUMPS_INT *irn = ms_xmalloc(sizeof *irn * (size_t)Ap[n]), *jcn = ms_xmalloc(sizeof *jcn * (size_t)Ap[n]);
+        for (int j = 0; j < n; j++)
+            for (int k = Ap[j]; k < Ap[j + 1]; k++) irn[k] = Ai[k] + 1, jcn[k] = j + 1;
         DMUMPS_STRUC_C id;
         memset(&id, 0, sizeof id);
         id.sym = 2;      /* symmetric indefinite: LDL' with 1x1 and 2x2 pivots, its inertia in INFOG(12) */
@@ -65,21 +69,36 @@ int fea_count_below(fea_system *s, double lambda)
         _exit(w == (ssize_t)sizeof count ? 0 : 1);   /* the factor goes with the process */
     }
     close(fd[1]);
+    cholmod_free_sparse(&A, cm);
+    c->pid = pid;
+    c->fd = fd[0];
+    return 0;
+}
+
+int fea_count_finish(fea_count *c)
+{
+    if (c->pid < 0) return -2;
     int count = -2;
     ssize_t r;
-    while ((r = read(fd[0], &count, sizeof count)) < 0 && errno == EINTR) {}
+    while ((r = read(c->fd, &count, sizeof count)) < 0 && errno == EINTR) {}
     if (r != (ssize_t)sizeof count) count = -2;
     int ws = 0;
     pid_t got;
-    while ((got = waitpid(pid, &ws, 0)) < 0 && errno == EINTR) {}
-    if (got == pid && WIFEXITED(ws) && WEXITSTATUS(ws) == 3) count = -3;   /* its out of memory (util/xalloc.h) */
-    else if (got != pid || !WIFEXITED(ws) || WEXITSTATUS(ws)) count = -2;   /* MUMPS ends by a signal when memory fails */
-    close(fd[0]);
-    ms_free(irn);
-    ms_free(jcn);
-    cholmod_free_sparse(&A, cm);
+    while ((got = waitpid(c->pid, &ws, 0)) < 0 && errno == EINTR) {}
+    if (got == c->pid && WIFEXITED(ws) && WEXITSTATUS(ws) == 3) count = -3;   /* its out of memory (util/xalloc.h) */
+    else if (got != c->pid || !WIFEXITED(ws) || WEXITSTATUS(ws)) count = -2;   /* MUMPS ends by a signal when memory fails */
+    close(c->fd);
+    c->pid = -1;
+    c->fd = -1;
     if (count == -3) ms_oom();
     return count;
+}
+
+int fea_count_below(fea_system *s, double lambda)
+{
+    fea_count c;
+    int r = fea_count_start(s, lambda, &c);
+    return r ? r : fea_count_finish(&c);
 }
 
 /* ARPACK's Fortran dseupd (Fortran LOGICAL as a_int, the hidden lengths of
@@ -122,7 +141,7 @@ static void full_mv(const cholmod_sparse *A, const double *x, double *y)
 
 /* The factor of K - sigma M (kept in s for the next solve with the same
  * sigma and for the modal residual). 0, or -1 (message in err). */
-static int shift_factor(fea_system *s, double sigma, char *err, size_t errlen)
+int fea_shift_factor(fea_system *s, double sigma, char *err, size_t errlen)
 {
     cholmod_common *cm = s->cm;
     if (s->Ls && s->sigma == sigma) return 0;
@@ -165,7 +184,7 @@ static void dense_of(const cholmod_sparse *A, double *D, int n)
  * The nev lowest of the finite modes, mass-normalised. */
 static int eigen_dense(fea_system *s, int nev, double sigma, fea_modes *out, char *err, size_t errlen)
 {
-    if (shift_factor(s, sigma, err, errlen)) return -1;   /* the modal residual solves with it */
+    if (fea_shift_factor(s, sigma, err, errlen)) return -1;   /* the modal residual solves with it */
     int n = s->n, info = 0, itype = 1, lwork = -1, liwork = -1, iw = 0;
     double *A = ms_xmalloc(sizeof(double) * (size_t)n * (size_t)n), *B = ms_xmalloc(sizeof(double) * (size_t)n * (size_t)n);
     double *mu = ms_xmalloc(sizeof(double) * (size_t)n), wq = 0;
@@ -219,7 +238,7 @@ static int eigen_run(fea_system *s, int nev, double sigma, fea_modes *out, char 
      * whole (a dense problem of n <= 2500 takes seconds at most) */
     if (2 * nev + 20 > n / 2 && n <= 2500) return eigen_dense(s, nev, sigma, out, err, errlen);
     if (nev > n - 1) nev = n - 1;
-    if (shift_factor(s, sigma, err, errlen)) return -1;
+    if (fea_shift_factor(s, sigma, err, errlen)) return -1;
     /* the block solver unless the model asks for ARPACK's; ARPACK's where
      * the block solver has no room or does not converge in it */
     if (!s->lanczos && !fea_eigen_block(s, nev, sigma, out)) return 0;

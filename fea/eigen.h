@@ -33,5 +33,15 @@ void fea_mode_sign(double *ph, int n);
  * sizes the basis from the modes found; -2 if it fails (ends the run's
  * process as out of memory where that was the cause). */
 int fea_count_below(fea_system *s, double lambda);
+/* The same count in two halves, so that other work runs while the child
+ * process factors: start returns 0 (the count under way), or -1 / -2 as
+ * fea_count_below; finish waits for it and returns what fea_count_below
+ * would. Every successful start is finished. */
+typedef struct fea_count { int pid, fd; } fea_count;
+int fea_count_start(fea_system *s, double lambda, fea_count *c);
+int fea_count_finish(fea_count *c);
+/* The factor of K - sigma M into s->Ls, unless it is there for this sigma
+ * (fea_eigen's first step, callable ahead of it): 0, or -1 (message in err). */
+int fea_shift_factor(fea_system *s, double sigma, char *err, size_t errlen);
 
 #endif

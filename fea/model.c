@@ -222,6 +222,8 @@ int fea_model_build(fea_model *fm, ms_diag *dg, const ms_loc *loc)
         return -1;
     }
     fm->sys.lanczos = fm->eigen_lanczos;
+    const char *ser = getenv("MSSPICE_FEA_SERIAL");
+    fm->sys.serial = ser && atoi(ser) > 0;
     if (fm->asym != 0) fea_drive_vector(&fm->mesh, drive, fm->force, fm->asym, fm->asym_angle * M_PI / 180, &fm->sys);
     warn_warped(fm, fm->sys.nwarp, dg, loc);
     fm->built = 1;
@@ -253,7 +255,14 @@ int fea_model_modes(fea_model *fm, int n, double fmax, ms_diag *dg, const ms_loc
     if (fmax > 0) {
         /* exactly the modes below fmax, counted by the inertia of K - (2 pi fmax)^2 M, and two past it; the
          * extrapolation below only where the count fails (fmax on an eigenvalue, to rounding) */
-        below = fea_count_below(&fm->sys, pow(2 * M_PI * fmax, 2));
+        fea_count cnt;
+        below = fea_count_start(&fm->sys, pow(2 * M_PI * fmax, 2), &cnt);
+        if (below == 0) {
+            /* the factor of K - sigma M while the count's process factors on
+             * the other core; a failure here is the eigensolver's to report */
+            if (!fm->sys.serial) fea_shift_factor(&fm->sys, sigma, err, sizeof err);
+            below = fea_count_finish(&cnt);
+        }
         if (below == -2) {
             ms_error(dg, loc, "model '%s': counting its modes below %.6g Hz (the inertia of MUMPS's LDL' of "
                      "K - w^2 M) failed", fm->card.name, fmax);
