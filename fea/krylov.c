@@ -20,6 +20,7 @@
  * taken. */
 #include "eigen.h"
 #include "../util/lapack.h"
+#include "../util/share.h"
 #include "../util/xalloc.h"
 #include <math.h>
 #include <stdint.h>
@@ -41,7 +42,8 @@ extern void dsyevd_(const char *jobz, const char *uplo, const int *n, double *a,
 #define KRYLOV_MEM (1u << 30) /* the basis and its M products, bytes: ARPACK's single-vector Lanczos beyond */
 
 typedef struct kry {
-    int n, b, kmax;
+    int n, b, kmax, serial;
+    ms_share *share;          /* the helper thread of the Gram-Schmidt passes, or NULL */
     const cholmod_sparse *M;
     cholmod_factor *L;
     cholmod_common *cm;
@@ -86,13 +88,80 @@ static void mass_times(kry *k, double *X, double *Y, int b)
     cholmod_sdmult((cholmod_sparse *)k->M, 0, one, zero, &x, &y, k->cm);
 }
 
-/* W = (K - sigma M)^-1 B for b right-hand sides at once. 0, or -1. */
+/* W = (K - sigma M)^-1 B for b right-hand sides at once. 0, or -1. (On
+ * this thread alone: the serial OpenBLAS under CHOLMOD's supernodal solve
+ * is not safe to enter from two threads at once.) */
 static int shifted_solve(kry *k, double *B, double *W, int b)
 {
     cholmod_dense rhs = dense_view(B, k->n, b);
     if (!cholmod_solve2(CHOLMOD_A, k->L, &rhs, NULL, &k->X, NULL, &k->Yw, &k->Ew, k->cm)) return -1;
     memcpy(W, k->X->x, sizeof(double) * (size_t)k->n * (size_t)b);
     return 0;
+}
+
+/* One pass of classical Gram-Schmidt, shared with the helper thread (if
+ * any) in chunks that each write outputs of their own: the same sums in
+ * the same order whoever runs them. */
+typedef struct gs_job {
+    const double *A;   /* n x cnt: the basis's columns (or their M products) */
+    double *W, *dc;    /* n x b; cnt x b */
+    int n, cnt, b;
+} gs_job;
+
+#define GS_COLS 8     /* basis columns per chunk of the coefficients: about 0.5 MB read */
+#define GS_ROWS 256   /* rows per chunk of the update: W's share stays in the first-level cache */
+
+/* dc = A^T W for columns [GS_COLS c, ...) of A: each coefficient one dot
+ * product over all n rows in row order (the basis read once, W in cache). */
+static void gs_dots(void *ctx, int chunk)
+{
+    const gs_job *j = ctx;
+    int n = j->n, cnt = j->cnt, b = j->b, i1 = (chunk + 1) * GS_COLS < cnt ? (chunk + 1) * GS_COLS : cnt;
+    const double *W = j->W;
+    for (int i = chunk * GS_COLS; i < i1; i++) {
+        const double *a = j->A + (size_t)i * n;
+        int c = 0;
+        for (; c + 4 <= b; c += 4) {
+            const double *w0 = W + (size_t)c * n, *w1 = w0 + n, *w2 = w1 + n, *w3 = w2 + n;
+            double s0 = 0, s1 = 0, s2 = 0, s3 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3)
+            for (int r = 0; r < n; r++) {
+                double x = a[r];
+                s0 += x * w0[r];
+                s1 += x * w1[r];
+                s2 += x * w2[r];
+                s3 += x * w3[r];
+            }
+            j->dc[(size_t)c * cnt + i] = s0;
+            j->dc[(size_t)(c + 1) * cnt + i] = s1;
+            j->dc[(size_t)(c + 2) * cnt + i] = s2;
+            j->dc[(size_t)(c + 3) * cnt + i] = s3;
+        }
+        for (; c < b; c++) {
+            const double *w = W + (size_t)c * n;
+            double s0 = 0;
+#pragma omp simd reduction(+ : s0)
+            for (int r = 0; r < n; r++) s0 += a[r] * w[r];
+            j->dc[(size_t)c * cnt + i] = s0;
+        }
+    }
+}
+
+/* W -= A dc on rows [GS_ROWS c, ...): the basis columns taken in order. */
+static void gs_update(void *ctx, int chunk)
+{
+    const gs_job *j = ctx;
+    int n = j->n, cnt = j->cnt, r0 = chunk * GS_ROWS, r1 = r0 + GS_ROWS < n ? r0 + GS_ROWS : n;
+    for (int c = 0; c < j->b; c++) {
+        double *w = j->W + (size_t)c * n;
+        const double *d = j->dc + (size_t)c * cnt;
+        for (int i = 0; i < cnt; i++) {
+            const double *a = j->A + (size_t)i * n;
+            double di = d[i];
+#pragma omp simd
+            for (int r = r0; r < r1; r++) w[r] -= a[r] * di;
+        }
+    }
 }
 
 /* W less its M-projection on basis columns [from, m), the coefficients
@@ -102,8 +171,15 @@ static void gram_schmidt(kry *k, int from, int m, double *W, double *C, double *
 {
     int n = k->n, b = k->b, cnt = m - from;
     double one = 1, mone = -1, zero = 0, *dc = G + (size_t)b * b, *took = dc + (size_t)m * b;
-    MS_LAPACK(dgemm_("T", "N", &cnt, &b, &n, &one, k->MV + (size_t)from * n, &n, W, &n, &zero, dc, &cnt, 1, 1));
-    MS_LAPACK(dgemm_("N", "N", &n, &b, &cnt, &mone, k->V + (size_t)from * n, &n, dc, &cnt, &one, W, &n, 1, 1));
+    if (k->serial) {   /* the sums before: one thread, BLAS's order */
+        MS_LAPACK(dgemm_("T", "N", &cnt, &b, &n, &one, k->MV + (size_t)from * n, &n, W, &n, &zero, dc, &cnt, 1, 1));
+        MS_LAPACK(dgemm_("N", "N", &n, &b, &cnt, &mone, k->V + (size_t)from * n, &n, dc, &cnt, &one, W, &n, 1, 1));
+    } else {
+        gs_job j = {.A = k->MV + (size_t)from * n, .W = W, .dc = dc, .n = n, .cnt = cnt, .b = b};
+        ms_share_run(k->share, gs_dots, &j, (cnt + GS_COLS - 1) / GS_COLS);
+        j.A = k->V + (size_t)from * n;
+        ms_share_run(k->share, gs_update, &j, (n + GS_ROWS - 1) / GS_ROWS);
+    }
     for (int j = 0; j < b; j++) {
         took[j] = 0;
         for (int i = 0; i < cnt; i++) {
@@ -206,7 +282,8 @@ int fea_eigen_block(fea_system *s, int nev, double sigma, fea_modes *out)
      * much again before giving up; well inside the model */
     int kmax = (4 * nev + 80 + b - 1) / b * b;
     if (nev < 1 || kmax > n / 2 || 2.0 * sizeof(double) * n * kmax > KRYLOV_MEM) return 1;
-    kry k = {.n = n, .b = b, .kmax = kmax, .M = s->M, .L = s->Ls, .cm = s->cm};
+    kry k = {.n = n, .b = b, .kmax = kmax, .serial = s->serial, .M = s->M, .L = s->Ls, .cm = s->cm};
+    if (!k.serial) k.share = ms_share_start();
     k.V = basis_alloc((size_t)n * (size_t)(kmax + b));
     k.MV = basis_alloc((size_t)n * (size_t)(kmax + b));
     k.H = ms_xcalloc((size_t)kmax * (size_t)kmax, sizeof(double));
@@ -274,6 +351,7 @@ int fea_eigen_block(fea_system *s, int nev, double sigma, fea_modes *out)
     for (int q = 0; q < nev; q++) fea_mode_sign(out->phi + (size_t)q * n, n);
     rc = 0;
 done:
+    ms_share_stop(k.share);
     ms_free(k.V); ms_free(k.MV); ms_free(k.H);
     cholmod_free_dense(&k.X, s->cm); cholmod_free_dense(&k.Yw, s->cm); cholmod_free_dense(&k.Ew, s->cm);
     ms_free(C); ms_free(R); ms_free(G); ms_free(Y); ms_free(th);

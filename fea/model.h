@@ -12,7 +12,7 @@
 #include "harmonic.h"
 #include "material.h"
 
-#define FEA_VERSION "msspice-fea-9"   /* 9: modes by block Lanczos (their last digits); 8: the ports' 2x2 mobility, static receptance and basis top */
+#define FEA_VERSION "msspice-fea-10"   /* 10: block Lanczos's Gram-Schmidt in its own sums (their last digits); 9: modes by block Lanczos; 8: the ports' 2x2 mobility, static receptance and basis top */
 
 enum { FEA_GEO_MICRO, FEA_GEO_DISC, FEA_GEO_RECT, FEA_GEO_MESH, FEA_GEO_RECTSPK, FEA_GEO_RACETRACK };
 /* the coil's supports of the speaker geometries: the thesis's (its X and Y
