@@ -18,21 +18,27 @@
  * the parent is free meanwhile (fea_count_start, then fea_count_finish). */
 int fea_count_start(fea_system *s, double lambda, fea_count *c)
 {
-    cholmod_common *cm = s->cm;
-    double one[2] = {1, 0}, ml[2] = {-lambda, 0};
     c->pid = -1;
     c->fd = -1;
-    cholmod_sparse *A = cholmod_add(s->K, s->M, one, ml, 1, 1, cm);   /* upper triangle, as K and M */
-    if (!A || A->stype <= 0) { cholmod_free_sparse(&A, cm); return -1; }
-    int n = (int)A->ncol, fd[2];
-    const int *Ap = A->p, *Ai = A->i;
-    if (pipe(fd)) { cholmod_free_sparse(&A, cm); return -2; }
+    int fd[2];
+    if (pipe(fd)) return -2;
     fflush(NULL);   /* nothing buffered is written twice */
     pid_t pid = fork();
     if (pid < 0) { close(fd[0]); close(fd[1]); ms_oom(); }
     if (pid == 0) {
         ms_guard_leave();
         close(fd[0]);
+        /* K - lambda M here too, off the parent's time */
+        cholmod_common *cm = s->cm;
+        double one[2] = {1, 0}, ml[2] = {-lambda, 0};
+        cholmod_sparse *A = cholmod_add(s->K, s->M, one, ml, 1, 1, cm);   /* upper triangle, as K and M */
+        int count = -1;
+        if (!A || A->stype <= 0) {
+            ssize_t w = write(fd[1], &count, sizeof count);
+            _exit(w == (ssize_t)sizeof count ? 0 : 1);
+        }
+        int n = (int)A->ncol;
+        const int *Ap = A->p, *Ai = A->i;
         MUMPS_INT *irn = ms_xmalloc(sizeof *irn * (size_t)Ap[n]), *jcn = ms_xmalloc(sizeof *jcn * (size_t)Ap[n]);
         for (int j = 0; j < n; j++)
             for (int k = Ap[j]; k < Ap[j + 1]; k++) irn[k] = Ai[k] + 1, jcn[k] = j + 1;
@@ -52,7 +58,6 @@ int fea_count_start(fea_system *s, double lambda, fea_count *c)
         id.irn = irn;
         id.jcn = jcn;
         id.a = A->x;
-        int count = -1;
         if (id.infog[0] >= 0) {
             id.job = 4;     /* analysis and factorization */
             dmumps_c(&id);
@@ -69,7 +74,6 @@ int fea_count_start(fea_system *s, double lambda, fea_count *c)
         _exit(w == (ssize_t)sizeof count ? 0 : 1);   /* the factor goes with the process */
     }
     close(fd[1]);
-    cholmod_free_sparse(&A, cm);
     c->pid = pid;
     c->fd = fd[0];
     return 0;

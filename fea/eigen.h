@@ -34,9 +34,9 @@ void fea_mode_sign(double *ph, int n);
  * process as out of memory where that was the cause). */
 int fea_count_below(fea_system *s, double lambda);
 /* The same count in two halves, so that other work runs while the child
- * process factors: start returns 0 (the count under way), or -1 / -2 as
- * fea_count_below; finish waits for it and returns what fea_count_below
- * would. Every successful start is finished. */
+ * process forms and factors K - lambda M: start returns 0 (the count under
+ * way) or -2 (no pipe); finish waits for it and returns what
+ * fea_count_below would. Every successful start is finished. */
 typedef struct fea_count { int pid, fd; } fea_count;
 int fea_count_start(fea_system *s, double lambda, fea_count *c);
 int fea_count_finish(fea_count *c);

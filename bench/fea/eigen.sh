@@ -4,8 +4,10 @@
 # (ncorr=0): 104 modes below 40 kHz and two more), --no-cache, run
 #   (l) with eigen=lanczos: ARPACK's single-vector Lanczos
 #   (k) with the default, eigen=block: block Lanczos (fea/krylov.c)
+#   (s) with the default and MSSPICE_FEA_SERIAL=1: one thing at a time (the
+#       mode count before the factor, dgemm's Gram-Schmidt on one thread)
 #   (o) OLD=path/to/msspice, if given: another build on the default deck
-# in interleaved rounds (l, k, o once per round), so that the machine's load
+# in interleaved rounds (l, k, s, o once per round), so that the machine's load
 # falls on all alike. Prints the medians of wall time and of CPU time (user +
 # system, children included: the mode count's solver process) and their
 # ratios, the load average at the start and the end, and checks that the
@@ -43,7 +45,8 @@ sed "s/^\(\.model  *$MODEL  *shell63 *(\)/\1eigen=lanczos /" "$DECK" > "$dir/.ei
 sed "s/^\(\.model  *$MODEL  *shell63 *(\)/\1eigen=block /" "$DECK" > "$dir/.eigen-k.$$.cir"
 trap 'rm -f "$dir/.eigen-l.$$.cir" "$dir/.eigen-k.$$.cir"; [ -n "${KEEP:-}" ] || rm -rf "$tmp"' EXIT
 run() { # $1 = label, $2 = round, $3 = binary, $4 = deck
-    "$TIME" -f '%e %U %S' -o "$tmp/t.$1.$2" "$3" run "$4" --no-cache -o "$tmp/z.$1.csv" 2> "$tmp/err.$1" ||
+    ser=; [ "$1" = s ] && ser=1
+    MSSPICE_FEA_SERIAL=$ser "$TIME" -f '%e %U %S' -o "$tmp/t.$1.$2" "$3" run "$4" --no-cache -o "$tmp/z.$1.csv" 2> "$tmp/err.$1" ||
         { cat "$tmp/err.$1"; die "$1: msspice failed on $4"; }
 }
 echo "msspice: $MSSPICE ($(cd "$top" && git rev-parse --short HEAD 2>/dev/null)$(cd "$top" && git diff --quiet HEAD -- 2>/dev/null || echo '+changes'))${OLD:+; old: $OLD}"
@@ -53,6 +56,7 @@ i=1
 while [ "$i" -le "$RUNS" ]; do
     run l "$i" "$tmp/msspice" "$dir/.eigen-l.$$.cir"
     run k "$i" "$tmp/msspice" "$dir/.eigen-k.$$.cir"
+    run s "$i" "$tmp/msspice" "$dir/.eigen-k.$$.cir"
     [ -z "$OLD" ] || run o "$i" "$tmp/old" "$DECK"
     i=$((i + 1))
 done
@@ -60,6 +64,9 @@ echo "load:    $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at the end"
 "$tmp/msspice" diff "$tmp/z.l.csv" "$tmp/z.k.csv" --rtol "$RTOL" > "$tmp/diff" 2>&1 ||
     { cat "$tmp/diff"; die "eigen=block and eigen=lanczos differ beyond rtol $RTOL"; }
 echo "agree:   $(tail -1 "$tmp/diff")"
+"$tmp/msspice" diff "$tmp/z.s.csv" "$tmp/z.k.csv" --rtol "$RTOL" > "$tmp/diff" 2>&1 ||
+    { cat "$tmp/diff"; die "MSSPICE_FEA_SERIAL=1 and the default differ beyond rtol $RTOL"; }
+echo "serial:  $(tail -1 "$tmp/diff")"
 if [ -n "$OLD" ]; then
     "$tmp/msspice" diff "$tmp/z.o.csv" "$tmp/z.k.csv" --rtol "$RTOL" > "$tmp/diff" 2>&1 ||
         { cat "$tmp/diff"; die "the old build and eigen=block differ beyond rtol $RTOL"; }
@@ -68,7 +75,7 @@ if [ -n "$OLD" ]; then
             "$tmp/msspice" diff "$tmp/z.o.csv" "$tmp/z.l.csv" --rtol "$RTOL" 2>&1 | tail -1))"
 fi
 # CPU = user + system, per round
-for l in l k o; do
+for l in l k s o; do
     for f in "$tmp"/t."$l".*; do [ -f "$f" ] && awk '{print $1, $2 + $3}' "$f" > "$f.c"; done
 done
 cmed() { cat "$tmp"/t."$1".*.c | awk -v c="$2" '{print $c}' | sort -g |
@@ -79,9 +86,12 @@ echo "| run | median wall, s | median CPU, s | wall/CPU per round, s |"
 echo "|---|---:|---:|---|"
 echo "| (l) eigen=lanczos | $(cmed l 1) | $(cmed l 2) |$(all l) |"
 echo "| (k) eigen=block (default) | $(cmed k 1) | $(cmed k 2) |$(all k) |"
+echo "| (s) eigen=block, MSSPICE_FEA_SERIAL=1 | $(cmed s 1) | $(cmed s 2) |$(all s) |"
 [ -z "$OLD" ] || echo "| (o) old build | $(cmed o 1) | $(cmed o 2) |$(all o) |"
 echo
 awk -v lw="$(cmed l 1)" -v lc="$(cmed l 2)" -v kw="$(cmed k 1)" -v kc="$(cmed k 2)" \
     'BEGIN {printf "ratios l/k: wall %.2fx, CPU %.2fx\n", lw / kw, lc / kc}'
+awk -v sw="$(cmed s 1)" -v sc="$(cmed s 2)" -v kw="$(cmed k 1)" -v kc="$(cmed k 2)" \
+    'BEGIN {printf "ratios s/k: wall %.2fx, CPU %.2fx\n", sw / kw, sc / kc}'
 [ -z "$OLD" ] || awk -v ow="$(cmed o 1)" -v oc="$(cmed o 2)" -v kw="$(cmed k 1)" -v kc="$(cmed k 2)" \
     'BEGIN {printf "ratios o/k: wall %.2fx, CPU %.2fx\n", ow / kw, oc / kc}'

@@ -58,6 +58,30 @@ if cmp -s "$tmp/zb.csv" "$tmp/zl.csv"; then bad "eigen=block and eigen=lanczos g
 elif "$MSSPICE" diff "$tmp/zl.csv" "$tmp/zb.csv" --rtol 1e-7 > "$tmp/diff" 2>&1; then echo "ok: the shipped deck: $(tail -1 "$tmp/diff")"
 else bad "the shipped deck: eigen=block and eigen=lanczos differ beyond 1e-7"; sed 's/^/    /' "$tmp/diff" | head -10; fi
 
+# the block solver's Gram-Schmidt shared with a second thread: the same
+# bytes on one thread, and within the tolerance of the serial path's
+# (MSSPICE_FEA_SERIAL=1: dgemm's sums, the mode count before the factor)
+OMP_NUM_THREADS=1 "$MSSPICE" run "$deck" --no-cache --digits 16 -o "$tmp/z1.csv" 2> "$tmp/z1.err" ||
+    bad "the shipped deck at OMP_NUM_THREADS=1 failed"
+OMP_NUM_THREADS=2 "$MSSPICE" run "$deck" --no-cache --digits 16 -o "$tmp/z2.csv" 2> "$tmp/z2.err" ||
+    bad "the shipped deck at OMP_NUM_THREADS=2 failed"
+MSSPICE_FEA_SERIAL=1 "$MSSPICE" run "$deck" --no-cache --digits 16 -o "$tmp/zs.csv" 2> "$tmp/zs.err" ||
+    bad "the shipped deck with MSSPICE_FEA_SERIAL=1 failed"
+if cmp -s "$tmp/z1.csv" "$tmp/zb.csv" && cmp -s "$tmp/z2.csv" "$tmp/zb.csv"; then
+    echo "ok: the shipped deck: the same 16 digits at 1, 2 and the default thread count"
+else bad "the shipped deck's 16 digits differ between thread counts"; fi
+if cmp -s "$tmp/zs.csv" "$tmp/zb.csv"; then bad "MSSPICE_FEA_SERIAL=1 gave the default's 16 digits: one path ran twice"
+elif "$MSSPICE" diff "$tmp/zs.csv" "$tmp/zb.csv" --rtol 1e-9 > "$tmp/diff" 2>&1; then
+    echo "ok: the shipped deck, MSSPICE_FEA_SERIAL=1 against the default: $(tail -1 "$tmp/diff")"
+else bad "the shipped deck: MSSPICE_FEA_SERIAL=1 and the default differ beyond 1e-9"; sed 's/^/    /' "$tmp/diff" | head -10; fi
+for n in 1 2; do
+    OMP_NUM_THREADS=$n "$MSSPICE" modes "$tmp/microspeaker.block.cir" -n 60 -o "$tmp/m$n.csv" 2> /dev/null ||
+        bad "modes at OMP_NUM_THREADS=$n failed"
+done
+cmp -s "$tmp/m1.csv" "$tmp/m2.csv" && cmp -s "$tmp/m1.csv" "$tmp/microspeaker.block.csv" &&
+    echo "ok: microspeaker: the same 60 modes at 1, 2 and the default thread count" ||
+    bad "microspeaker: the modes differ between thread counts"
+
 # a word eigen= does not know
 printf 'm\n.model p shell63 (ncorr=0 eigen=arnoldi)\n.end\n' > "$tmp/bad.cir"
 "$MSSPICE" modes "$tmp/bad.cir" -n 4 > /dev/null 2> "$tmp/bad.err"
