@@ -108,17 +108,42 @@ typedef struct gs_job {
     int n, cnt, b;
 } gs_job;
 
+/* The loops below built for the processor's vector width as well (GCC's
+ * function multiversioning, chosen once at load): on one machine the same
+ * code runs every time, so the same bytes. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define GS_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define GS_CLONES
+#endif
+
 #define GS_COLS 8     /* basis columns per chunk of the coefficients: about 0.5 MB read */
-#define GS_ROWS 256   /* rows per chunk of the update: W's share stays in the first-level cache */
+#define GS_ROWS 512   /* rows per chunk of the update: W's share stays in the first-level cache */
 
 /* dc = A^T W for columns [GS_COLS c, ...) of A: each coefficient one dot
  * product over all n rows in row order (the basis read once, W in cache). */
-static void gs_dots(void *ctx, int chunk)
+GS_CLONES static void gs_dots(void *ctx, int chunk)
 {
     const gs_job *j = ctx;
     int n = j->n, cnt = j->cnt, b = j->b, i1 = (chunk + 1) * GS_COLS < cnt ? (chunk + 1) * GS_COLS : cnt;
     const double *W = j->W;
-    for (int i = chunk * GS_COLS; i < i1; i++) {
+    int i = chunk * GS_COLS;
+    /* two basis columns a pass over W (each coefficient its own sum, as one at a time) */
+    for (; i + 2 <= i1 && b == 4; i += 2) {
+        const double *a = j->A + (size_t)i * n, *e = a + n;
+        const double *w0 = W, *w1 = w0 + n, *w2 = w1 + n, *w3 = w2 + n;
+        double s0 = 0, s1 = 0, s2 = 0, s3 = 0, t0 = 0, t1 = 0, t2 = 0, t3 = 0;
+#pragma omp simd reduction(+ : s0, s1, s2, s3, t0, t1, t2, t3)
+        for (int r = 0; r < n; r++) {
+            double x = a[r], y = e[r], v0 = w0[r], v1 = w1[r], v2 = w2[r], v3 = w3[r];
+            s0 += x * v0; s1 += x * v1; s2 += x * v2; s3 += x * v3;
+            t0 += y * v0; t1 += y * v1; t2 += y * v2; t3 += y * v3;
+        }
+        j->dc[i] = s0; j->dc[(size_t)cnt + i] = s1; j->dc[2 * (size_t)cnt + i] = s2; j->dc[3 * (size_t)cnt + i] = s3;
+        j->dc[i + 1] = t0; j->dc[(size_t)cnt + i + 1] = t1; j->dc[2 * (size_t)cnt + i + 1] = t2;
+        j->dc[3 * (size_t)cnt + i + 1] = t3;
+    }
+    for (; i < i1; i++) {
         const double *a = j->A + (size_t)i * n;
         int c = 0;
         for (; c + 4 <= b; c += 4) {
@@ -147,12 +172,43 @@ static void gs_dots(void *ctx, int chunk)
     }
 }
 
-/* W -= A dc on rows [GS_ROWS c, ...): the basis columns taken in order. */
-static void gs_update(void *ctx, int chunk)
+/* W -= A dc on rows [GS_ROWS c, ...): the basis columns taken in order,
+ * each stretch of a column read once for all of W's columns. */
+GS_CLONES static void gs_update(void *ctx, int chunk)
 {
     const gs_job *j = ctx;
-    int n = j->n, cnt = j->cnt, r0 = chunk * GS_ROWS, r1 = r0 + GS_ROWS < n ? r0 + GS_ROWS : n;
-    for (int c = 0; c < j->b; c++) {
+    int n = j->n, cnt = j->cnt, b = j->b, r0 = chunk * GS_ROWS, r1 = r0 + GS_ROWS < n ? r0 + GS_ROWS : n;
+    int c = 0;
+    for (; c + 4 <= b; c += 4) {
+        double *w0 = j->W + (size_t)c * n, *w1 = w0 + n, *w2 = w1 + n, *w3 = w2 + n;
+        const double *d0 = j->dc + (size_t)c * cnt, *d1 = d0 + cnt, *d2 = d1 + cnt, *d3 = d2 + cnt;
+        int i = 0;
+        /* four basis columns a pass, each entry of W in a register through
+         * them: the same subtractions in the same order, less traffic */
+        for (; i + 4 <= cnt; i += 4) {
+            const double *a0 = j->A + (size_t)i * n, *a1 = a0 + n, *a2 = a1 + n, *a3 = a2 + n;
+#pragma omp simd
+            for (int r = r0; r < r1; r++) {
+                double x0 = a0[r], x1 = a1[r], x2 = a2[r], x3 = a3[r], y;
+                y = w0[r]; y -= x0 * d0[i]; y -= x1 * d0[i + 1]; y -= x2 * d0[i + 2]; y -= x3 * d0[i + 3]; w0[r] = y;
+                y = w1[r]; y -= x0 * d1[i]; y -= x1 * d1[i + 1]; y -= x2 * d1[i + 2]; y -= x3 * d1[i + 3]; w1[r] = y;
+                y = w2[r]; y -= x0 * d2[i]; y -= x1 * d2[i + 1]; y -= x2 * d2[i + 2]; y -= x3 * d2[i + 3]; w2[r] = y;
+                y = w3[r]; y -= x0 * d3[i]; y -= x1 * d3[i + 1]; y -= x2 * d3[i + 2]; y -= x3 * d3[i + 3]; w3[r] = y;
+            }
+        }
+        for (; i < cnt; i++) {
+            const double *a = j->A + (size_t)i * n;
+#pragma omp simd
+            for (int r = r0; r < r1; r++) {
+                double x = a[r];
+                w0[r] -= x * d0[i];
+                w1[r] -= x * d1[i];
+                w2[r] -= x * d2[i];
+                w3[r] -= x * d3[i];
+            }
+        }
+    }
+    for (; c < b; c++) {
         double *w = j->W + (size_t)c * n;
         const double *d = j->dc + (size_t)c * cnt;
         for (int i = 0; i < cnt; i++) {
