@@ -63,6 +63,8 @@ static void *helper(void *arg)
 
 ms_share *ms_share_start(void)
 {
+    /* a library call's out of memory would free the helper's state under it */
+    if (ms_guarded()) return NULL;
 #ifdef _OPENMP
     if (omp_get_max_threads() < 2) return NULL;
 #endif

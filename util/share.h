@@ -14,7 +14,9 @@ typedef void (*ms_share_fn)(void *ctx, int chunk);
 
 /* A helper, or NULL where there is no second CPU to give it, OpenMP's
  * thread count is 1 (OMP_NUM_THREADS=1, or a worker process of -j N), or
- * the thread cannot be made: ms_share_run then runs every chunk itself. */
+ * the thread cannot be made, or under a library call's guard
+ * (util/xalloc.h: an unwinding would free the helper's state beneath it):
+ * ms_share_run then runs every chunk itself. */
 ms_share *ms_share_start(void);
 /* fn(ctx, c) for c = 0 .. nchunks - 1, all done on return. */
 void ms_share_run(ms_share *sh, ms_share_fn fn, void *ctx, int nchunks);

@@ -164,6 +164,8 @@ ms_guard_frame ms_guard_push(ms_guard *g, jmp_buf *jb)
 
 void ms_guard_pop(ms_guard_frame saved) { tl_guard = saved.g, tl_jmp = saved.jb; }
 
+int ms_guarded(void) { return tl_guard != NULL; }
+
 /* A runtime library's own end in a forked child (gfortran's "Operating
  * system error: Cannot allocate memory" when an ALLOCATE without STAT=
  * fails in MUMPS or ARPACK): it calls exit(), which the children's own ends

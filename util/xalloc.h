@@ -47,6 +47,9 @@ ms_guard *ms_guard_new(void);                /* NULL if that fails */
 /* Makes g and jb this thread's guard and out-of-memory target. */
 ms_guard_frame ms_guard_push(ms_guard *g, jmp_buf *jb);
 void ms_guard_pop(ms_guard_frame saved);
+/* 1 while this thread runs under a guard (a library call): work that must
+ * not be cut short by an unwinding (a second thread's) stays out of it. */
+int ms_guarded(void);
 /* In a forked child: no guard and no program's fallback: its out of memory
  * is its exit status 3, which its parent reads, and so is a runtime
  * library's exit() after an allocation that failed. */
