@@ -30,7 +30,7 @@ start() {
     [ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
     [ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
     scratch
-    cp "$MSSPICE" "$tmp/${1:-msspice}" || exit 2
+    ms_copy "$MSSPICE" "$tmp" "${1:-msspice}" || exit 2
     msspice_src=$MSSPICE
     MSSPICE=$tmp/${1:-msspice}
 }
@@ -49,4 +49,15 @@ rotated() {
 med() {
     cat "$tmp"/t."$1".* | awk -v c="$2" '{print $c}' | sort -g |
         awk '{v[NR] = $1} END {print NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2}'
+}
+
+# ms_copy PROGRAM DIR [NAME]: a private copy of the program as DIR/NAME
+# (default msspice), with the shared objects it opens from beside itself
+# (msspice-numeric.so, msspice-pagmo.so), so that a rebuild meanwhile does
+# not change what is timed
+ms_copy() {
+    mkdir -p "$2" && cp "$1" "$2/${3:-msspice}" || return 1
+    for so in "$(dirname "$1")"/msspice-*.so; do
+        [ ! -f "$so" ] || cp "$so" "$2/" || return 1
+    done
 }
