@@ -70,6 +70,23 @@ int ms_parse_si(const char *opt, const char *s, const char *unit, double *v)
 
 int ms_parse_num(const char *opt, const char *s, double *v) { return ms_parse_si(opt, s, "", v); }
 
+const char *ms_opt_threads(int argc, char **argv, int *i)
+{
+    const char *a = argv[*i];
+    if (strncmp(a, "-j", 2)) return NULL;
+    if (a[2]) return a + 2;
+    return *i + 1 < argc ? argv[++*i] : NULL;
+}
+
+int ms_parse_threads(const char *s, int *threads)
+{
+    double v;
+    if (ms_parse_num("-j", s, &v)) return -1;
+    if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); return -1; }
+    *threads = (int)v;
+    return 0;
+}
+
 int ms_parse_range_end(const char *s, const char *end, const char *unit, char *buf, double *v)
 {
     memcpy(buf, s, (size_t)(end - s));

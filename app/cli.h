@@ -19,6 +19,11 @@ int ms_parse_range_end(const char *s, const char *end, const char *unit, char *b
 /* A number option's value, a SPICE number as in a deck ("10m", "2.5k",
  * "1e-3"); 0, or -1 after reporting. */
 int ms_parse_num(const char *opt, const char *s, double *v);
+/* The value of argv[*i] as -j N or -jN (advancing *i past N), NULL if
+ * argv[*i] is not that option or N is missing. */
+const char *ms_opt_threads(int argc, char **argv, int *i);
+/* -j's value: a positive integer into *threads; 0, or -1 after reporting. */
+int ms_parse_threads(const char *s, int *threads);
 /* The same for a value in the SI unit unit ("kg", "m^3"): a unit word after
  * the number is an error with the SI spelling ("10g" of a mass is giga),
  * as on a Y-device. */

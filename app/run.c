@@ -238,6 +238,7 @@ ms_status ms_cmd_run(int argc, char **argv)
         const char *a = argv[i];
         int more = i + 1 < argc;
         double v;
+        const char *js;
         if (!strcmp(a, "-o") && more) outpath = argv[++i];
         else if (!strcmp(a, "--format") && more) format = argv[++i];
         else if (!strcmp(a, "--meas") && more) measpath = argv[++i];
@@ -262,10 +263,8 @@ ms_status ms_cmd_run(int argc, char **argv)
             shard_k = (int)k, shard_n = (int)n;
         } else if (!strcmp(a, "--no-cache")) no_cache = 1;
         else if (!strcmp(a, "--stats")) stats = 1;
-        else if (!strcmp(a, "-j") && more) {
-            if (ms_parse_num(a, argv[++i], &v)) { free(defs); return MS_ERR_INPUT; }
-            if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); free(defs); return MS_ERR_INPUT; }
-            threads = (int)v;
+        else if ((js = ms_opt_threads(argc, argv, &i))) {
+            if (ms_parse_threads(js, &threads)) { free(defs); return MS_ERR_INPUT; }
         } else if (a[0] == '-' && a[1]) {
             ms_bad_option("run", a);
             free(defs);

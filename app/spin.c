@@ -72,15 +72,14 @@ ms_status ms_cmd_spin(int argc, char **argv)
     int threads = 0;
     for (int i = 0; i < argc; i++) {
         double v;
+        const char *js;
         if (!strcmp(argv[i], "-o") && i + 1 < argc) outpath = argv[++i];
         else if (!strcmp(argv[i], "-r") && i + 1 < argc) {
             dist = argv[++i];
             if (ms_parse_si("-r", dist, "m", &v)) return MS_ERR_INPUT;
             if (!(v > 0)) { fprintf(stderr, "msspice: error: -r must be a positive distance (m)\n"); return MS_ERR_INPUT; }
-        } else if (!strcmp(argv[i], "-j") && i + 1 < argc) {
-            if (ms_parse_num("-j", argv[++i], &v)) return MS_ERR_INPUT;
-            if (v != (int)v || v < 1) { fprintf(stderr, "msspice: error: -j must be a positive integer\n"); return MS_ERR_INPUT; }
-            threads = (int)v;
+        } else if ((js = ms_opt_threads(argc, argv, &i))) {
+            if (ms_parse_threads(js, &threads)) return MS_ERR_INPUT;
         } else if (argv[i][0] == '-' && argv[i][1]) return ms_bad_option("spin", argv[i]);
         else if (!deck) deck = argv[i];
         else { fprintf(stderr, "msspice: error: more than one deck given\n"); return MS_ERR_INPUT; }
