@@ -70,6 +70,12 @@ int ms_parse_si(const char *opt, const char *s, const char *unit, double *v)
 
 int ms_parse_num(const char *opt, const char *s, double *v) { return ms_parse_si(opt, s, "", v); }
 
+const char *ms_tmpdir(void)
+{
+    const char *d = getenv("TMPDIR");
+    return d && *d ? d : "/tmp";
+}
+
 const char *ms_opt_threads(int argc, char **argv, int *i)
 {
     const char *a = argv[*i];

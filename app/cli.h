@@ -19,6 +19,8 @@ int ms_parse_range_end(const char *s, const char *end, const char *unit, char *b
 /* A number option's value, a SPICE number as in a deck ("10m", "2.5k",
  * "1e-3"); 0, or -1 after reporting. */
 int ms_parse_num(const char *opt, const char *s, double *v);
+/* Where temporary files go: $TMPDIR if set and not empty, else /tmp. */
+const char *ms_tmpdir(void);
 /* The value of argv[*i] as -j N or -jN (advancing *i past N), NULL if
  * argv[*i] is not that option or N is missing. */
 const char *ms_opt_threads(int argc, char **argv, int *i);

@@ -293,7 +293,8 @@ ms_status ms_cmd_fit(int argc, char **argv)
     }
     if (ms_close_out(f, o.out)) rc = MS_ERR_IO;
     if (!rc && o.subckt) rc = write_subckt(&o, &r1, &ab);
-    char tmp[] = "/tmp/msspice-fit-XXXXXX.csv";
+    char tmp[4096];
+    snprintf(tmp, sizeof tmp, "%s/msspice-fit-XXXXXX.csv", ms_tmpdir());
     if (!rc && o.plot && !o.curves) {   /* the curves for the plot only: a temporary file */
         int fd = mkstemps(tmp, 4);
         if (fd < 0) { fprintf(stderr, "msspice: error: cannot write a temporary file\n"); rc = MS_ERR_INPUT; }

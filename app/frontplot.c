@@ -73,7 +73,7 @@ ms_status ms_plot_front(const char *path, const char *const *cols, int ncols, co
     FILE *d = NULL;
     if (!rc) {
         if (script) snprintf(data, sizeof data, "%s.front.dat", script);
-        else snprintf(data, sizeof data, "%s/msspice-front-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+        else snprintf(data, sizeof data, "%s/msspice-front-XXXXXX", ms_tmpdir());
         if (script) d = fopen(data, "w");
         else {
             int fd = mkstemp(data);

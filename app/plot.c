@@ -262,7 +262,7 @@ static int load(input *in, const char *path)
         if (k == 0 || !same_step(&in->t, in->freq, k - 1, k)) in->first[in->nvar++] = k;
     in->first[in->nvar] = in->t.nrows;
     /* gnuplot's data: one block a variant, blocks apart by two blank lines */
-    snprintf(in->data, sizeof in->data, "%s/msspice-plot-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    snprintf(in->data, sizeof in->data, "%s/msspice-plot-XXXXXX", ms_tmpdir());
     int fd = mkstemp(in->data);
     FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
     if (!f) {
@@ -349,7 +349,7 @@ static int diff_data(const input *in, view *vw)
                 a->t.nrows, b->path, b->t.nrows);
         return -1;
     }
-    snprintf(vw->diffdata, sizeof vw->diffdata, "%s/msspice-plot-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    snprintf(vw->diffdata, sizeof vw->diffdata, "%s/msspice-plot-XXXXXX", ms_tmpdir());
     int fd = mkstemp(vw->diffdata);
     FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
     if (!f) { vw->diffdata[0] = 0; return -1; }
@@ -464,7 +464,7 @@ static ms_status plot(input *in, int nf, const char *out, const char *title, con
     FILE *g;
     if (script) g = fopen(script, "w");
     else {   /* gnuplot's own messages to a file: shown if it fails, not otherwise */
-        snprintf(errpath, sizeof errpath, "%s/msspice-gnuplot-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+        snprintf(errpath, sizeof errpath, "%s/msspice-gnuplot-XXXXXX", ms_tmpdir());
         int fd = mkstemp(errpath);
         if (fd >= 0) close(fd);
         char *cmd = xasprintf("gnuplot 2> '%s'%s", errpath, "");

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 #include "../util/xalloc.h"
+#include "cli.h"
 
 static void quote(FILE *g, const char *s)
 {
@@ -40,7 +41,7 @@ ms_status ms_plot_polar(const ms_table *t, const int *first, int nvar, int col, 
         if (t->v[(size_t)first[v] * nc] == 0) ref = v;
     char data[4200];
     if (script) snprintf(data, sizeof data, "%s.polar.dat", script);
-    else snprintf(data, sizeof data, "%s/msspice-polar-XXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    else snprintf(data, sizeof data, "%s/msspice-polar-XXXXXX", ms_tmpdir());
     FILE *f = NULL;
     if (script) f = fopen(data, "w");
     else {

@@ -11,9 +11,10 @@ static void quoted(FILE *g, const char *s) { ms_gnuplot_quoted(g, s); }
 
 int ms_shape_png(const fea_model *fm, const double *u, const char *path, const char *title)
 {
-    char dir[] = "/tmp/msspice-shape-XXXXXX";
+    char dir[4096];
+    snprintf(dir, sizeof dir, "%s/msspice-shape-XXXXXX", ms_tmpdir());
     if (!mkdtemp(dir)) { fprintf(stderr, "msspice: error: cannot make a temporary directory: %s\n", strerror(errno)); return 1; }
-    char top[64], sec[64];
+    char top[4200], sec[4200];
     snprintf(top, sizeof top, "%s/top.dat", dir);
     snprintf(sec, sizeof sec, "%s/sec.dat", dir);
     FILE *ft = fopen(top, "w"), *fs = fopen(sec, "w");

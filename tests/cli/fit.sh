@@ -31,11 +31,11 @@ EOP
 head -1 "$t/curves.csv" | grep -qx 'freq,zm(measured),zp(measured),zm(fit),zp(fit),residual'
 $MSSPICE plot "$t/curves.csv" -o "$t/c.png" --script "$t/c.gp"
 python3 tests/cli/plot_drawn.py "$t/c.gp" "$t/curves.csv"
-# --plot draws them itself, through a temporary file it removes
-n0=$(ls /tmp | grep -c '^msspice-fit-' || true)
-$MSSPICE fit "$t/16e-3.zma" --coil lr2 --plot "$t/fit.png" > /dev/null
+# --plot draws them itself, through a temporary file in $TMPDIR that it removes
+mkdir "$t/tmpdir"
+TMPDIR=$t/tmpdir $MSSPICE fit "$t/16e-3.zma" --coil lr2 --plot "$t/fit.png" > /dev/null
 head -c 8 "$t/fit.png" | od -An -c | grep -q 'P   N   G'
-[ "$(ls /tmp | grep -c '^msspice-fit-' || true)" -eq "$n0" ]
+[ -z "$(ls -A "$t/tmpdir")" ] || { echo "left in TMPDIR: $(ls -A "$t/tmpdir")"; exit 1; }
 # LR-2 data fitted with the default coil: a warning naming the model that fits and both residuals;
 # with lr2 none; a vented box's curve fits no free-air model: a warning that the residual is far above the noise
 $MSSPICE fit "$t/16e-3.zma" -o /dev/null 2> "$t/err"
