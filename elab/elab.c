@@ -1054,9 +1054,20 @@ static void add_couplings(elab *x)
             }
             rad[n++] = i;
         }
-        for (int i = 0; i < ne && n; i++) {   /* a diaphragm on it and its radiators */
+        int dia_at[EL_BODY_MAX], nd = 0;
+        for (int i = 0; i < ne; i++) {
+            const ms_delem *de = ms_design_elem(dsn, i);
+            if (el_zfea_body_model(de) != m) continue;
+            if (nd == EL_BODY_MAX) {
+                ms_error(x->dg, &de->e.loc, "%s '%s': enclosure '%s' has %d diaphragms already, as many as one "
+                         "enclosure takes", de->e.type->prefix, de->e.name, mc->name, EL_BODY_MAX);
+                break;
+            }
+            dia_at[nd++] = i;
+        }
+        for (int q = 0; q < nd && (n || nd > 1); q++) {   /* a diaphragm on it, its radiators and other diaphragms */
+            int i = dia_at[q];
             const ms_delem *dia = ms_design_elem(dsn, i);
-            if (el_zfea_body_model(dia) != m) continue;
             const char *name = ms_sprintf(dsn->arena, "coupling(%s,%s)", mc->name, dia->e.name);
             ms_delem *de = ms_design_add_elem(dsn, &el_feacouple, name, mc->loc, NULL);
             if (!de) continue;
@@ -1070,6 +1081,14 @@ static void add_couplings(elab *x)
                 de->given[k + 1] = 1;
                 de->sval[k + 1] = r->e.name;
                 de->ploc[k + 1] = r->e.loc;
+            }
+            for (int c = 0, k = EL_BODY_MAX + 1; c < nd; c++) {
+                if (c == q) continue;
+                const ms_delem *o = ms_design_elem(dsn, dia_at[c]);
+                de->ref[k] = dia_at[c];
+                de->given[k] = 1;
+                de->sval[k] = o->e.name;
+                de->ploc[k++] = o->e.loc;
             }
             push_step(x, -1, de->e.index);
         }

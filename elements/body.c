@@ -957,3 +957,13 @@ void el_body_far(const el_body *b, int k, int j, const double dir[3], double com
 }
 
 int el_body_shape0(const el_body *b, int j) { return j >= 0 && j < b->n ? b->shape0[j] : -1; }
+
+/* the shapes follow one another in the diaphragms' order: up to the next one's first, or the last source */
+int el_body_nshape(const el_body *b, int j)
+{
+    int s0 = el_body_shape0(b, j), end = b->n;
+    if (s0 < 0) return 0;
+    for (int i = 0; i < b->n; i++)
+        if (b->shape0[i] > s0 && b->shape0[i] < end) end = b->shape0[i];
+    return end - s0;
+}

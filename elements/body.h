@@ -63,5 +63,7 @@ void el_body_far_all(const el_body *b, int k, const double dir[3], double comple
  * the sources from el_body_shape0(b, j) on are its velocity shapes (per
  * unit amplitude of each basis vector, zfeafield.h); -1: j is a radiator. */
 int el_body_shape0(const el_body *b, int j);
+/* How many velocity shapes diaphragm j has (0: j is a radiator). */
+int el_body_nshape(const el_body *b, int j);
 
 #endif

@@ -51,6 +51,13 @@ void el_zfea_destroy(ms_elem *e)
         ms_free(pv->mr);
         ms_free(pv->mx);
         ms_free(pv->mu);
+        ms_free(pv->od);
+        ms_free(pv->go);
+        ms_free(pv->gj);
+        ms_free(pv->gx);
+        ms_free(pv->gu);
+        ms_free(pv->cx);
+        ms_free(pv->cu);
     }
     ms_free(e->priv);
     e->priv = NULL;
@@ -84,10 +91,15 @@ static void forces(const ms_elem *e, const ms_sol *s, double complex F[2])
 {
     const double complex *y = el_zfea_at(e, s->k);
     int p = el_zfea_table(e)->port_coil ? 0 : 1;
+    const el_zfea_priv *pv = e->priv;
+    F[1] = 0;
+    if (pv->body && pv->nd) {   /* its branch row holds its terminals' voltage at that force */
+        F[0] = ms_sol_v(s, e->node[0]) - ms_sol_v(s, e->node[1]);
+        return;
+    }
     double complex u[2] = {0, 0};
     el_zfea_mutual(e, s, u, NULL);   /* what the body's radiators move it by */
     F[0] = (s->x[e->br[0]] - u[p]) / y[2 * p];
-    F[1] = 0;
 }
 
 static const ms_equantity quantities[] = {

@@ -353,72 +353,92 @@ static int body_derive(ms_elem *e, const ms_prep *pp, int model_id, const char *
     pv->s0 = el_body_shape0(b, pv->j);
     int nf = sf->nf, nl = sf->nl, nb = sf->nb, N = el_body_count(b), j = pv->j, s0 = pv->s0;
     double S = pv->t->area;
-    /* the body's radiators (its other diaphragms' pistons are not coupled) */
+    /* the body's radiators, and its other diaphragms' shapes */
     pv->mj = ms_xmalloc(sizeof(int) * (size_t)(N ? N : 1));
     pv->mr = ms_xmalloc(sizeof *pv->mr * (size_t)(N ? N : 1));
-    pv->nm = 0;
+    pv->od = ms_xmalloc(sizeof *pv->od * (size_t)(N ? N : 1));
+    pv->go = ms_xmalloc(sizeof(int) * (size_t)(N + 1));
+    pv->gj = ms_xmalloc(sizeof(int) * (size_t)(N ? N : 1));
+    pv->nm = pv->nd = pv->ng = 0;
     for (int i = 0; i < N; i++)
         if (i != j && el_body_shape0(b, i) < 0 && el_body_elem(b, i) >= 0) {
             pv->mj[pv->nm] = i;
             pv->mr[pv->nm++] = &pp->v->el[el_body_elem(b, i)];
-        } else if (i < j && el_body_shape0(b, i) >= 0) {   /* once a pair, at the later one */
-            const ms_elem *o = &pp->v->el[el_body_elem(b, i)];
-            ms_warning(pp->d, &e->loc, "%s '%s' and %s '%s' on enclosure '%s': the mutual terms of two diaphragms "
-                       "are not in the circuit (each has its own air load and the body's radiators' pressure on it; "
-                       "their fields interfere in every output)", e->type->prefix, e->name, o->type->prefix, o->name,
-                       encl);
+        } else if (i != j && el_body_shape0(b, i) >= 0) {
+            pv->od[pv->nd] = &pp->v->el[el_body_elem(b, i)];
+            pv->go[pv->nd++] = pv->ng;
+            for (int q = 0; q < el_body_nshape(b, i); q++) pv->gj[pv->ng++] = el_body_shape0(b, i) + q;
         }
-    int nm = pv->nm, nfk = nf ? nf : 1;
+    pv->go[pv->nd] = pv->ng;
+    int nm = pv->nm, ng = pv->ng, nd = pv->nd, nx = nm + ng, nfk = nf ? nf : 1;
     pv->own = ms_xcalloc((size_t)nfk * (4 + (size_t)nl * nb), sizeof *pv->own);
     pv->mx = ms_xcalloc((size_t)nfk * (size_t)(nm ? nm : 1) * nb, sizeof *pv->mx);
     pv->mu = ms_xcalloc((size_t)nfk * (size_t)(nm ? nm : 1) * 2, sizeof *pv->mu);
+    pv->gx = ms_xcalloc((size_t)nfk * (size_t)(ng ? ng : 1) * nb, sizeof *pv->gx);
+    pv->gu = ms_xcalloc((size_t)nfk * (size_t)(ng ? ng : 1) * 2, sizeof *pv->gu);
+    pv->cx = ms_xcalloc((size_t)nfk * (size_t)(nd ? nd : 1) * 2 * nb, sizeof *pv->cx);
+    pv->cu = ms_xcalloc((size_t)nfk * (size_t)(nd ? nd : 1) * 4, sizeof *pv->cu);
     double complex *y1 = pv->own, *c1 = pv->own + (size_t)nfk * 4;
     const double complex **zrow = ms_xmalloc(sizeof *zrow * (size_t)nb);
-    double complex *res = ms_xmalloc(sizeof *res * (size_t)nb), *fx = ms_xmalloc(sizeof *fx * (size_t)(nm ? nm : 1) * nb);
+    double complex *res = ms_xmalloc(sizeof *res * (size_t)nb), *fx = ms_xmalloc(sizeof *fx * (size_t)(nx ? nx : 1) * nb);
+    double complex *xc = ms_xmalloc(sizeof *xc * (size_t)(nx ? nx : 1) * nb), *xy = ms_xmalloc(sizeof *xy * (size_t)(nx ? nx : 1) * 2);
     const ms_sweep *sw = ms_prep_sweep(pp);
     int rc = 0;
     for (int k = 0; k < nf && !rc; k++) {
         const double complex *Z = el_body_z(b, k);
-        double complex *mx = pv->mx + (size_t)k * nm * nb, *mu = pv->mu + (size_t)k * nm * 2;
+        double w = 2 * M_PI * sw->f[k];
+        /* what presses on it: the radiators per unit flow, the shapes per
+         * unit displacement (their velocity j w) */
+        for (int m = 0; m < nx; m++) {
+            int src = m < nm ? pv->mj[m] : pv->gj[m - nm];
+            for (int i = 0; i < nb; i++) {
+                int mode = i < nb - nl, surf = i == nb - 1;
+                double complex f = mode ? -Z[(size_t)(s0 + i) * N + src] : surf ? -S * Z[(size_t)j * N + src] : 0;
+                fx[(size_t)m * nb + i] = m < nm ? f : I * w * f;
+            }
+        }
         if (airload) {
             for (int q = 0; q < nb; q++) res[q] = S * Z[(size_t)j * N + s0 + q];
             for (int i = 0; i < nb; i++) {
                 int mode = i < nb - nl, surf = i == nb - 1;
                 zrow[i] = mode ? Z + (size_t)(s0 + i) * N + s0 : surf ? res : NULL;
-                for (int m = 0; m < nm; m++)
-                    fx[(size_t)m * nb + i] = mode ? -Z[(size_t)(s0 + i) * N + pv->mj[m]]
-                                           : surf ? -S * Z[(size_t)j * N + pv->mj[m]] : 0;
             }
-            if (loaded(sf, k, 2 * M_PI * sw->f[k], zrow, nm, fx, c1 + (size_t)k * nl * nb, y1 + 4 * (size_t)k, mx, mu)) {
+            if (loaded(sf, k, w, zrow, nx, fx, c1 + (size_t)k * nl * nb, y1 + 4 * (size_t)k, xc, xy)) {
                 ms_error(pp->d, &e->loc, "%s '%s': airload=rayleigh on enclosure '%s': the loaded modal system is "
                          "singular at %g Hz", e->type->prefix, e->name, encl, sw->f[k]);
                 rc = -1;
             }
-            continue;
-        }
-        const double complex *y = pv->t->ports.y + (size_t)k * 4;
-        double complex Zm = S * S * Z[(size_t)j * N + j], d = 1 + y[3] * Zm, *yl = y1 + 4 * (size_t)k;
-        yl[0] = y[0] - y[1] * Zm * y[2] / d;
-        yl[1] = y[1] / d;
-        yl[2] = y[2] / d;
-        yl[3] = y[3] / d;
-        double complex M[2][2] = {{1, 0}, {-Zm * yl[2], 1 - Zm * yl[3]}};
-        for (int jl = 0; jl < nl; jl++)
-            for (int q = 0; q < nb; q++) {
-                double complex v = 0;
-                for (int i = 0; i < nl; i++) v += sf->h[(size_t)k * nb + q] * sf->g[(size_t)q * nl + i] * M[i][jl];
-                c1[((size_t)k * nl + jl) * nb + q] = v;
+        } else {
+            const double complex *y = pv->t->ports.y + (size_t)k * 4;
+            double complex Zm = S * S * Z[(size_t)j * N + j], d = 1 + y[3] * Zm, *yl = y1 + 4 * (size_t)k;
+            yl[0] = y[0] - y[1] * Zm * y[2] / d;
+            yl[1] = y[1] / d;
+            yl[2] = y[2] / d;
+            yl[3] = y[3] / d;
+            double complex M[2][2] = {{1, 0}, {-Zm * yl[2], 1 - Zm * yl[3]}};
+            for (int jl = 0; jl < nl; jl++)
+                for (int q = 0; q < nb; q++) {
+                    double complex v = 0;
+                    for (int i = 0; i < nl; i++) v += sf->h[(size_t)k * nb + q] * sf->g[(size_t)q * nl + i] * M[i][jl];
+                    c1[((size_t)k * nl + jl) * nb + q] = v;
+                }
+            for (int m = 0; m < nx; m++) {   /* the piston's mean pressure: the force -S Z_jm on the surface port */
+                double complex Fm = fx[(size_t)m * nb + nb - 1];
+                xy[2 * m] = yl[1] * Fm;
+                xy[2 * m + 1] = yl[3] * Fm;
+                for (int q = 0; q < nb; q++) xc[(size_t)m * nb + q] = c1[((size_t)k * nl + 1) * nb + q] * Fm;
             }
-        for (int m = 0; m < nm; m++) {   /* the force -S Z_jm on the surface port */
-            double complex Fm = -S * Z[(size_t)j * N + pv->mj[m]];
-            mu[2 * m] = yl[1] * Fm;
-            mu[2 * m + 1] = yl[3] * Fm;
-            for (int q = 0; q < nb; q++) mx[(size_t)m * nb + q] = c1[((size_t)k * nl + 1) * nb + q] * Fm;
         }
+        memcpy(pv->mx + (size_t)k * nm * nb, xc, sizeof *xc * (size_t)nm * nb);
+        memcpy(pv->mu + (size_t)k * nm * 2, xy, sizeof *xy * (size_t)nm * 2);
+        memcpy(pv->gx + (size_t)k * ng * nb, xc + (size_t)nm * nb, sizeof *xc * (size_t)ng * nb);
+        memcpy(pv->gu + (size_t)k * ng * 2, xy + (size_t)nm * 2, sizeof *xy * (size_t)ng * 2);
     }
     ms_free(zrow);
     ms_free(res);
     ms_free(fx);
+    ms_free(xc);
+    ms_free(xy);
     if (rc) return -1;
     pv->y = y1;
     pv->coef = c1;
@@ -435,6 +455,139 @@ void el_zfea_mutual(const ms_elem *e, const ms_sol *s, double complex u[2], doub
         if (u) u[0] += mu[0] * U, u[1] += mu[1] * U;
         for (int b = 0; x && b < nb; b++) x[b] += mx[b] * U;
     }
+    for (int c = 0; c < (pv->body ? pv->nd : 0); c++) {   /* the other diaphragms' forces, through the coupled system */
+        const ms_elem *o = pv->od[c];
+        double complex F[2];
+        ((const el_zfea_priv *)o->priv)->forces(o, s, F);
+        const double complex *cu = pv->cu + ((size_t)s->k * pv->nd + c) * 4;
+        const double complex *cx = pv->cx + ((size_t)s->k * pv->nd + c) * 2 * nb;
+        if (u) u[0] += cu[0] * F[0] + cu[1] * F[1], u[1] += cu[2] * F[0] + cu[3] * F[1];
+        for (int b = 0; x && b < nb; b++) x[b] += cx[b] * F[0] + cx[nb + b] * F[1];
+    }
+}
+
+void el_zfea_force_map(const ms_elem *e, double a[2][4])
+{
+    const el_zfea_priv *pv = e->priv;
+    memset(a, 0, sizeof(double) * 8);
+    a[0][0] = 1, a[0][1] = -1;
+    if (e->nnode < 4) return;               /* YZFEA: F_c = v(m+,m-) */
+    if (pv->oneport) a[0][2] = -1, a[0][3] = 1;   /* F_c = v(c+,c-) - v(r+,r-) */
+    else a[1][2] = -1, a[1][3] = 1;         /* F_r = -v(r+,r-) */
+}
+
+/* With D the body's diaphragms and x_d the basis coefficients of d, each
+ * under its own air load,
+ *     x_d - sum_(e != d) G_de x_e = coef_d F_d + sum_m mx_dm U_m,
+ * G_de = gx (d's response to e's shapes' pressure per unit displacement).
+ * One dense LU of all the shapes a point, solved for every diaphragm's
+ * forces and every radiator's flow, gives x_d in all of them; the ports'
+ * velocities are the own air load's plus gu of the others' shapes. */
+int el_zfea_couple(ms_elem *d, const ms_prep *pp)
+{
+    el_zfea_priv *pd = d->priv;
+    int K = pd->nd + 1, nm = pd->nm, nf = pd->t->surface->nf;
+    ms_elem **dia = ms_xmalloc(sizeof *dia * (size_t)K);
+    int *off = ms_xmalloc(sizeof(int) * (size_t)(K + 1)), *col = ms_xmalloc(sizeof(int) * (size_t)(K + 1));
+    dia[0] = d;
+    for (int c = 0; c < pd->nd; c++) dia[c + 1] = pd->od[c];
+    off[0] = col[0] = 0;
+    for (int q = 0; q < K; q++) {
+        const el_zfea_priv *p = dia[q]->priv;
+        off[q + 1] = off[q] + p->t->surface->nb;
+        col[q + 1] = col[q] + p->t->surface->nl;
+    }
+    int T = off[K], NC = col[K] + nm, info = 0;
+    /* where diaphragm r is in q's list of the others */
+    int *at = ms_xmalloc(sizeof(int) * (size_t)K * K);
+    for (int q = 0; q < K; q++) {
+        const el_zfea_priv *p = dia[q]->priv;
+        for (int r = 0; r < K; r++) {
+            at[q * K + r] = -1;
+            for (int c = 0; c < p->nd; c++)
+                if (p->od[c] == dia[r]) at[q * K + r] = c;
+        }
+    }
+    double complex *A = ms_xmalloc(sizeof *A * (size_t)T * T), *B = ms_xmalloc(sizeof *B * (size_t)T * NC);
+    int *ipiv = ms_xmalloc(sizeof(int) * (size_t)T);
+    for (int k = 0; k < nf && !info; k++) {
+        memset(A, 0, sizeof *A * (size_t)T * T);
+        memset(B, 0, sizeof *B * (size_t)T * NC);
+        for (int q = 0; q < K; q++) {   /* column-major for LAPACK */
+            const el_zfea_priv *p = dia[q]->priv;
+            int nb = p->t->surface->nb, nl = p->t->surface->nl;
+            for (int i = 0; i < nb; i++) A[(size_t)(off[q] + i) * T + off[q] + i] = 1;
+            for (int r = 0; r < K; r++) {
+                int c = at[q * K + r];
+                if (c < 0) continue;
+                for (int g = p->go[c]; g < p->go[c + 1]; g++)
+                    for (int i = 0; i < nb; i++)
+                        A[(size_t)(off[r] + g - p->go[c]) * T + off[q] + i] = -p->gx[((size_t)k * p->ng + g) * nb + i];
+            }
+            for (int l = 0; l < nl; l++)
+                for (int i = 0; i < nb; i++)
+                    B[(size_t)(col[q] + l) * T + off[q] + i] = p->coef[((size_t)k * nl + l) * nb + i];
+            for (int m = 0; m < nm; m++)
+                for (int i = 0; i < nb; i++)
+                    B[(size_t)(col[K] + m) * T + off[q] + i] = p->mx[((size_t)k * nm + m) * nb + i];
+        }
+        int n = T, nr = NC;
+        MS_LAPACK(zgetrf_(&n, &n, A, &n, ipiv, &info));
+        if (!info) MS_LAPACK(zgetrs_("N", &n, &nr, A, &n, ipiv, B, &n, &info, 1));
+        if (info) {
+            ms_error(pp->d, &d->loc, "%s '%s': the diaphragms on its enclosure, coupled through it, are singular "
+                     "at %g Hz", d->type->prefix, d->name, ms_prep_sweep(pp)->f[k]);
+            break;
+        }
+        for (int q = 0; q < K; q++) {
+            el_zfea_priv *p = dia[q]->priv;
+            int nb = p->t->surface->nb, nl = p->t->surface->nl;
+            /* the ports' velocities of column cc: the own air load's share
+             * (given) plus the others' shapes' through gu */
+            double complex uv[2];
+#define UV(cc)                                                                                                        \
+    do {                                                                                                              \
+        uv[0] = uv[1] = 0;                                                                                            \
+        for (int r = 0; r < K; r++) {                                                                                 \
+            int c = at[q * K + r];                                                                                    \
+            for (int g = c < 0 ? 0 : p->go[c]; c >= 0 && g < p->go[c + 1]; g++) {                                     \
+                double complex xg = B[(size_t)(cc) * T + off[r] + g - p->go[c]];                                      \
+                uv[0] += p->gu[((size_t)k * p->ng + g) * 2] * xg;                                                     \
+                uv[1] += p->gu[((size_t)k * p->ng + g) * 2 + 1] * xg;                                                 \
+            }                                                                                                         \
+        }                                                                                                             \
+    } while (0)
+            double complex *y = p->own + 4 * (size_t)k, *coef = p->own + (size_t)(nf ? nf : 1) * 4 + (size_t)k * nl * nb;
+            for (int l = 0; l < nl; l++) {
+                UV(col[q] + l);
+                y[l] += uv[0];
+                y[2 + l] += uv[1];
+                for (int i = 0; i < nb; i++) coef[(size_t)l * nb + i] = B[(size_t)(col[q] + l) * T + off[q] + i];
+            }
+            for (int m = 0; m < nm; m++) {
+                UV(col[K] + m);
+                p->mu[((size_t)k * nm + m) * 2] += uv[0];
+                p->mu[((size_t)k * nm + m) * 2 + 1] += uv[1];
+                for (int i = 0; i < nb; i++) p->mx[((size_t)k * nm + m) * nb + i] = B[(size_t)(col[K] + m) * T + off[q] + i];
+            }
+            for (int r = 0; r < K; r++) {
+                int c = at[q * K + r];
+                if (c < 0) continue;
+                const el_zfea_priv *pr = dia[r]->priv;
+                double complex *cu = p->cu + ((size_t)k * p->nd + c) * 4, *cx = p->cx + ((size_t)k * p->nd + c) * 2 * nb;
+                for (int l = 0; l < pr->t->surface->nl && l < 2; l++) {
+                    UV(col[r] + l);
+                    cu[l] = uv[0];
+                    cu[2 + l] = uv[1];
+                    for (int i = 0; i < nb; i++) cx[(size_t)l * nb + i] = B[(size_t)(col[r] + l) * T + off[q] + i];
+                }
+            }
+#undef UV
+        }
+    }
+    for (int q = 0; q < K; q++) ((el_zfea_priv *)dia[q]->priv)->coupled = 1;
+    ms_free(A); ms_free(B); ms_free(ipiv); ms_free(at); ms_free(dia); ms_free(off); ms_free(col);
+    return info ? -1 : 0;
 }
 
 int el_zfea_field_derive(ms_elem *e, const ms_prep *pp, int model_id, int airload)

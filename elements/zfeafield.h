@@ -38,6 +38,17 @@ typedef struct el_zfea_priv {
     int nm, *mj;
     const ms_elem **mr;
     double complex *mx, *mu;
+    /* the body's nd other diaphragms (od) press on it with their shapes (ng
+     * of them, from go[c] on for od[c], the body's sources gj): per unit
+     * displacement amplitude of each, the basis vectors' displacements gx
+     * (nf ng nb) and the ports' velocities gu (nf ng 2) under its own air
+     * load; once all of them are solved together (el_zfea_couple), per unit
+     * force l of od[c]'s port, its displacements cx (nf nd 2 nb) and its
+     * ports' velocities cu (nf nd 4: 2 i + l), and y, coef, mx, mu of the
+     * coupled system */
+    int nd, ng, *go, *gj, coupled;
+    ms_elem **od;
+    double complex *gx, *gu, *cx, *cu;
     int oneport;                 /* a YZFEA2 with oneport=1 */
 } el_zfea_priv;
 
@@ -59,6 +70,17 @@ int el_zfea_body_model(const ms_delem *de);
  * displacements x (NULL: not wanted) the pressure of the body's radiators
  * adds to the diaphragm's at the solved point (added in). */
 void el_zfea_mutual(const ms_elem *e, const ms_sol *s, double complex u[2], double complex *x);
+/* The forces of diaphragm e (F_c, F_r) as a map of its nodes' voltages:
+ * F_l = sum_t a[l][t] v(node t) (a YZFEA's force is its terminals' voltage:
+ * its branch row holds it). */
+void el_zfea_force_map(const ms_elem *e, double a[2][4]);
+/* The diaphragms on one body solved together: d and the others its
+ * body holds (el_zfea_priv's od), their pressures on one another
+ * eliminated at every point (a dense solve of all their shapes), so that
+ * each one's y, coef, mx and mu are the coupled system's and cx, cu its
+ * response to the others' forces. Once for all of them (coupled); 0, or -1
+ * (reported). */
+int el_zfea_couple(ms_elem *d, const ms_prep *pp);
 /* Where the diaphragm sits (body.h's el_place; a = 0 until the body sets
  * it from the area): 0, or -1 on no enclosure. */
 int el_zfea_place(const ms_elem *e, el_place *out);
