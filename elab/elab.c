@@ -1058,9 +1058,9 @@ static void add_couplings(elab *x)
         for (int i = 0; i < ne; i++) {
             const ms_delem *de = ms_design_elem(dsn, i);
             if (el_zfea_body_model(de) != m) continue;
-            if (nd == EL_BODY_MAX) {
-                ms_error(x->dg, &de->e.loc, "%s '%s': enclosure '%s' has %d diaphragms already, as many as one "
-                         "enclosure takes", de->e.type->prefix, de->e.name, mc->name, EL_BODY_MAX);
+            if (n + nd == EL_BODY_MAX) {   /* the body's sources: its radiators and diaphragms together */
+                ms_error(x->dg, &de->e.loc, "%s '%s': enclosure '%s' has %d radiators and diaphragms already, as "
+                         "many as one enclosure takes", de->e.type->prefix, de->e.name, mc->name, EL_BODY_MAX);
                 break;
             }
             dia_at[nd++] = i;

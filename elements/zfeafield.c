@@ -340,7 +340,10 @@ int el_zfea_vshape(const ms_elem *e, const ms_prep *pp, fld_vshape *out, double 
  * airload=rayleigh: the body's modal matrix of the shapes (loaded(): a
  * mode's row Z_(s0+i, s0+b), the surface residual's the resultant
  * S Z_(j, s0+b)), and the radiators' pressures projected on the same rows
- * as generalized forces -Z_(s0+i, m) U_m, -S Z_(j, m) U_m. */
+ * as generalized forces -Z_(s0+i, m) U_m, -S Z_(j, m) U_m. The body's
+ * other diaphragms' shapes press on it as the radiators do, per unit
+ * displacement (their velocity j w): gx and gu, which el_zfea_couple
+ * eliminates. */
 static int body_derive(ms_elem *e, const ms_prep *pp, int model_id, const char *encl, int airload)
 {
     el_zfea_priv *pv = e->priv;

@@ -6,7 +6,7 @@ diaphragms' path:
   one's pressure on the other sets the velocities), against two YRADIATORs
   of their areas at the same places on an equal box, each loading a dry
   disc through a transformer: the circuit's velocities and the total field
-  (spl, splp, swl of the pair), for one-ports, two-ports, a two-port's
+  (spl, splp, swl, di, lw of the pair), for one-ports, two-ports, a two-port's
   oneport=1 and a mixed pair, airload=piston; one disc undriven (its
   velocity all the other's pressure), and a radiator beside both;
 - airload=rayleigh where the pressure on each disc is symmetric (one at
@@ -77,11 +77,12 @@ YRADIATOR p2 a2 0 a={sqrt(area(p)/pi)} enclosure=br %s
 %s.ac lin 4 500 8k
 .print ac %s
 .end
-""" % (DISCS, BOX, BOX, element(kinds[0], "d1", "m1", places[0], airload), drive2,
-       element(kinds[1], "d2", "m2", places[1], airload), places[0], drive2, places[1], rad, outputs)
+""" % (DISCS, BOX, BOX, element(kinds[0], "d1", "m1", places[0], airload[0]), drive2,
+       element(kinds[1], "d2", "m2", places[1], airload[1]), places[0], drive2, places[1], rad, outputs)
 
 
 def check_pair(kinds, places, airload, drive2, radiator, tol_v, tol_db, tol_deg, what):
+    airload = airload if isinstance(airload, tuple) else (airload, airload)
     names = ["d1", "d2", "dry1", "dry2"] + (["w", "wr"] if radiator else [])
     vel = " ".join("ir(%s) ii(%s)" % (n, n) for n in names)
     src = "d1, d2, w" if radiator else "d1, d2"
@@ -89,22 +90,24 @@ def check_pair(kinds, places, airload, drive2, radiator, tol_v, tol_db, tol_deg,
     fld = []
     for s in (src, ref):
         fld += ["spl(%s, r=1)" % s, "splp(%s, r=1)" % s, "spl(%s, r=0.3, angle=60)" % s,
-                "spl(%s, r=0.5, angle=150, phi=90)" % s, "swl(%s)" % s]
+                "spl(%s, r=0.5, angle=150, phi=90)" % s, "swl(%s)" % s, "di(%s)" % s, "di(%s, angle=45)" % s,
+                "lw(%s, r=0.5)" % s]
+    nq = len(fld) // 2
     h, rows = run_deck(pair_deck(kinds, places, airload, drive2, radiator, vel + " " + " ".join(fld)),
                        args=("--no-cache",))
     wv = wf = wp = 0.0
     for i in range(len(rows)):
         for a, b in (("d1", "dry1"), ("d2", "dry2")) + ((("w", "wr"),) if radiator else ()):
             wv = max(wv, rel(cx(h, rows, i, a), cx(h, rows, i, b)))
-        for q in range(5):
-            a, b = column(h, rows, key(fld[q]))[i], column(h, rows, key(fld[5 + q]))[i]
+        for q in range(nq):
+            a, b = column(h, rows, key(fld[q]))[i], column(h, rows, key(fld[nq + q]))[i]
             if q == 1:
                 wp = max(wp, abs((a - b + 180) % 360 - 180))
             else:
                 wf = max(wf, abs(a - b))
-    print("%s: velocities %.2g relative, levels %.2g dB, phase %.2g deg" % (what, wv, wf, wp))
+    print("%s: velocities %.2g relative, levels (spl, swl, di, lw) %.2g dB, phase %.2g deg" % (what, wv, wf, wp))
     ck.true("%s: the circuit's velocities of the radiators' within %g (%.2g)" % (what, tol_v, wv), wv <= tol_v)
-    ck.true("%s: spl() and swl() of the pair within %g dB (%.2g)" % (what, tol_db, wf), wf <= tol_db)
+    ck.true("%s: spl(), swl(), di() and lw() of the pair within %g dB (%.2g)" % (what, tol_db, wf), wf <= tol_db)
     ck.true("%s: splp() within %g deg (%.2g)" % (what, tol_deg, wp), wp <= tol_deg)
     return h, rows
 
@@ -125,6 +128,8 @@ ck.true("the undriven disc moves: its velocity at least 1e-3 of the driven one's
 FB = ("", "face=back")
 check_pair(("one", "two"), FB, "rayleigh", "0.5 30", "", 1e-4, 1e-3, 0.01, "front and back, airload=rayleigh")
 check_pair(("one", "two"), FB, "piston", "0.5 30", "", 1e-6, 1e-5, 1e-4, "front and back, piston")
+check_pair(("one", "two"), FB, ("piston", "rayleigh"), "0.5 30", "", 1e-4, 1e-3, 0.01,
+           "front and back, one of each air load")
 
 # --- 2. reciprocity ----------------------------------------------------------------------------------
 # The BEM's collocation makes Z symmetric only to its accuracy: each direction is checked against two
@@ -178,7 +183,7 @@ YRADIATOR q4 g4 0 a={sqrt(area(q)/pi)} enclosure=b4 y=0.02
             % (airload, recip, bem), recip <= 0.01 and abs(recip - bem) <= 0.1 * bem + 1e-6)
 
 # --- 3. no warning; one and two threads ---------------------------------------------------------------
-deck = pair_deck(("one", "two"), SIDE, "rayleigh", "0.5 30", "y=0.03 face=back",
+deck = pair_deck(("one", "two"), SIDE, ("rayleigh", "rayleigh"), "0.5 30", "y=0.03 face=back",
                  "ir(d1) ii(d1) ir(d2) ii(d2) ir(w) ii(w) spl(d1, d2, w, r=1) swl(d1, d2, w)")
 p = run_text(deck, args=("--no-cache",))
 ck.true("two diaphragms on one box: no warning (%r)" % p.stderr, p.returncode == 0 and p.stderr == "")
