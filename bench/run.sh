@@ -27,22 +27,11 @@ top=$(cd "$(dirname "$0")/.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 NGSPICE=${NGSPICE:-ngspice}
 RUNS=${RUNS:-5}
-TIME=/usr/bin/time
 
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-command -v "$NGSPICE" >/dev/null 2>&1 || die "ngspice not found (apt-get install ngspice)"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-command -v python3 >/dev/null 2>&1 || die "python3 not found"
-
-scratch
-
-# A private copy of the binary: a rebuild while the benchmark runs does not
-# change what is timed.
-cp "$MSSPICE" "$tmp/msspice" || exit 2
-msspice_src=$MSSPICE
-MSSPICE=$tmp/msspice
+need "$NGSPICE" ngspice
+need python3 python3
+start
 
 decks="grid ladder"
 python3 "$top/bench/gen-rcgrid.py" -o "$tmp/grid.cir" || exit 2
@@ -80,8 +69,7 @@ echo
 # --- timing --------------------------------------------------------------------
 # One configuration: "PROG THREADS"; ngspice's thread count is "-".
 configs="ngspice:- msspice:2 msspice:1 msspice-klu:2 msspice-klu:1"
-nconf=5
-[ "${MUMPS:-0}" = 1 ] && { configs="$configs mumps:2 mumps:1"; nconf=$((nconf + 2)); }
+[ "${MUMPS:-0}" = 1 ] && configs="$configs mumps:2 mumps:1"
 raw=$tmp/times.tsv
 printf 'round\tdeck\tprogram\tthreads\twall_s\tcpu_s\tpeak_rss_kib\n' > "$raw"
 
@@ -114,14 +102,7 @@ echo "timed runs:"
 r=1
 while [ $r -le "$RUNS" ]; do
     for d in $decks; do
-        # rotate the start of the order by round
-        i=0
-        while [ $i -lt $nconf ]; do
-            j=$(( (i + r - 1) % nconf + 1 ))
-            c=$(echo "$configs" | cut -d' ' -f$j)
-            run_one "$r" "$d" "${c%%:*}" "${c##*:}"
-            i=$((i + 1))
-        done
+        for c in $(rotated "$r" $configs); do run_one "$r" "$d" "${c%%:*}" "${c##*:}"; done
     done
     r=$((r + 1))
 done

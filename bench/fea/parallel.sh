@@ -25,14 +25,8 @@ top=$(cd "$(dirname "$0")/../.." && pwd)
 MSSPICE=${MSSPICE:-$top/build/msspice}
 RUNS=${RUNS:-3}
 STUDIES=${STUDIES:-l9 doe27}
-TIME=/usr/bin/time
 . "$top/bench/lib.sh"
-case $RUNS in ''|*[!0-9]*|0) die "RUNS must be a positive integer (got '$RUNS')" ;; esac
-[ -x "$MSSPICE" ] || die "no msspice at $MSSPICE: run make first"
-[ -x "$TIME" ] || die "$TIME not found (apt-get install time)"
-scratch
-cp "$MSSPICE" "$tmp/msspice" || exit 2   # a rebuild meanwhile does not change what is timed
-MSSPICE=$tmp/msspice
+start
 cd "$top"
 cp netlists/microspeaker-taguchi.cir "$tmp/l9.cir"
 sed 's/^\.doe taguchi L9 .*/.doe full hd=0.25m,0.5m,0.75m hr=0.2m,0.4m,0.6m tt=28u,29u,30u/' \
@@ -44,11 +38,7 @@ round=1
 while [ $round -le "$RUNS" ]; do
     configs=""
     for s in $STUDIES; do configs="$configs $s:1 $s:2"; done
-    # rotate the order by the round
-    set -- $configs
-    k=$(( (round - 1) % $# ))
-    while [ $k -gt 0 ]; do first=$1; shift; set -- "$@" "$first"; k=$((k - 1)); done
-    for c in "$@"; do
+    for c in $(rotated "$round" $configs); do
         s=${c%:*}; j=${c#*:}
         rm -rf "$tmp/cache"
         MSSPICE_CACHE="$tmp/cache" $TIME -f '%e %U %S %M' -o "$tmp/t.$s-$j.$round" "$MSSPICE" run "$tmp/$s.cir" $([ $s = l9 ] && echo --doe "$tmp/$s-$j.doe") \
