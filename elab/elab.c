@@ -1078,9 +1078,20 @@ static void add_couplings(elab *x)
             }
             rad[n++] = i;
         }
-        for (int i = 0; i < ne && n; i++) {   /* a diaphragm on it and its radiators */
+        int dia_at[EL_BODY_MAX], nd = 0;
+        for (int i = 0; i < ne; i++) {
+            const ms_delem *de = ms_design_elem(dsn, i);
+            if (el_zfea_body_model(de) != m) continue;
+            if (n + nd == EL_BODY_MAX) {   /* the body's sources: its radiators and diaphragms together */
+                ms_error(x->dg, &de->e.loc, "%s '%s': enclosure '%s' has %d radiators and diaphragms already, as "
+                         "many as one enclosure takes", de->e.type->prefix, de->e.name, mc->name, EL_BODY_MAX);
+                break;
+            }
+            dia_at[nd++] = i;
+        }
+        for (int q = 0; q < nd && (n || nd > 1); q++) {   /* a diaphragm on it, its radiators and other diaphragms */
+            int i = dia_at[q];
             const ms_delem *dia = ms_design_elem(dsn, i);
-            if (el_zfea_body_model(dia) != m) continue;
             binding b = blank(x, &el_feacouple, ms_sprintf(x->t, "coupling(%s,%s)", mc->name, dia->e.name));
             b.given[0] = 1;
             b.sval[0] = dia->e.name;
@@ -1091,9 +1102,19 @@ static void add_couplings(elab *x)
                 b.sval[k + 1] = r->e.name;
                 b.ploc[k + 1] = r->e.loc;
             }
+            for (int c = 0, k = EL_BODY_MAX + 1; c < nd; c++) {   /* the other diaphragms, after the radiators' ids */
+                if (c == q) continue;
+                const ms_delem *o = ms_design_elem(dsn, dia_at[c]);
+                b.given[k] = 1;
+                b.sval[k] = o->e.name;
+                b.ploc[k++] = o->e.loc;
+            }
             ms_delem *de = add_bound(x, &b, mc->loc, NULL);
             if (!de) continue;
-            for (int k = 0; k <= n; k++) *ms_delem_ref(de, k) = k ? rad[k - 1] : i;   /* all given: a place is its id */
+            *ms_delem_ref(de, 0) = i;
+            for (int k = 0; k < n; k++) *ms_delem_ref(de, k + 1) = rad[k];
+            for (int c = 0, k = EL_BODY_MAX + 1; c < nd; c++)
+                if (c != q) *ms_delem_ref(de, k++) = dia_at[c];
             push_step(x, -1, de->e.index);
         }
         if (n < 2) continue;
