@@ -5,6 +5,7 @@
 #include "../core/quantity.h"
 #include "../io/curvefile.h"
 #include "../util/csv.h"
+#include "../util/numfmt.h"
 #include "../util/xalloc.h"
 #include "cli.h"
 
@@ -30,6 +31,9 @@ void ms_format_csv_rows(ms_buf *b, const ms_design *dsn, const ms_variants *V, i
     int nprinted = 0;
     for (int p = 0; p < dsn->nprint; p++) nprinted += ms_print_width(dsn->prints.v[p]);
     const double *sv = V->nstep ? V->val + (size_t)i * V->nstep : NULL;
+    /* the rows' room at once (a number takes at most digits + 7 bytes and
+     * its separator, the last one's in-place formatting MS_FMT_MAX) */
+    ms_buf_reserve(b, (size_t)r->npts * (size_t)(V->nstep + 1 + nprinted) * (size_t)(digits + 8) + MS_FMT_MAX);
     for (int k = 0; k < r->npts; k++) {
         for (int j = 0; j < V->nstep; j++) {
             ms_buf_number(b, sv[j], digits);

@@ -36,6 +36,7 @@ typedef struct ms_common {
     int timing;                  /* fill the t_ figures of the statistics */
     int block;                   /* points per full factorization (0: MS_AC_BLOCK) */
     int klu_only;                /* the AC solve by KLU whatever the size ($MSSPICE_KLU=1; core/dense.h) */
+    int dense_envelope;          /* the dense factors over each column's profile ($MSSPICE_DENSE=envelope) */
     char *cache_dir;             /* the FEA disk cache's directory (malloc'ed; NULL: no disk cache) */
     long max_expanded;           /* the most elements and subcircuit instances a deck may expand to
                                   * (0: MS_MAX_EXPANDED); read by the deck's elaboration */

@@ -5,7 +5,7 @@
 #include <string.h>
 #include "../util/xalloc.h"
 
-void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai)
+void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai, int envelope)
 {
     size_t m = (size_t)(n > 0 ? n : 1);
     assert(n <= MS_DENSE_MAX);
@@ -13,7 +13,8 @@ void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai)
     d->nnz = Ap[n];
     d->Ap = Ap;
     d->Ai = Ai;
-    d->a = ms_xmalloc(2 * m * m * sizeof *d->a);
+    d->envelope = envelope;
+    d->a = ms_xcalloc(2 * m * m, sizeof *d->a);
     d->inv = ms_xmalloc(2 * m * sizeof *d->inv);
     d->y = ms_xmalloc(2 * m * sizeof *d->y);
     d->rs = ms_xmalloc(m * sizeof *d->rs);
@@ -25,6 +26,12 @@ void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai)
     d->upj = ms_xmalloc(m * m * sizeof *d->upj);
     d->ext = ms_xmalloc(m * sizeof *d->ext);
     d->pos = ms_xmalloc((size_t)(d->nnz > 0 ? d->nnz : 1) * sizeof *d->pos);
+    d->cp = ms_xmalloc((m + 1) * sizeof *d->cp);
+    d->ci = ms_xmalloc(m * m * sizeof *d->ci);
+    d->dg = ms_xmalloc(m * sizeof *d->dg);
+    d->nz = ms_xmalloc(2 * m * m);
+    d->fill = ms_xmalloc(m * m * sizeof *d->fill);
+    d->pq = ms_xmalloc((size_t)(d->nnz > 0 ? d->nnz : 1) * sizeof *d->pq);
     d->rcond = 0;
     d->weakest = -1;
     ms_dense_order(d, NULL, NULL);
@@ -34,12 +41,15 @@ void ms_dense_free(ms_dense *d)
 {
     ms_free(d->a); ms_free(d->inv); ms_free(d->y); ms_free(d->rs); ms_free(d->u2);
     ms_free(d->rowof); ms_free(d->colof); ms_free(d->top); ms_free(d->ext); ms_free(d->up); ms_free(d->upj); ms_free(d->pos);
+    ms_free(d->cp); ms_free(d->ci); ms_free(d->dg); ms_free(d->nz); ms_free(d->fill); ms_free(d->pq);
     memset(d, 0, sizeof *d);
 }
 
 void ms_dense_order(ms_dense *d, const int *P, const int *Q)
 {
     int n = d->n, *top = d->top, *ext = d->ext;
+    size_t ld = (size_t)n;
+    unsigned char *nz = d->nz;   /* nz[j n + i]: entry (i, j) of the factors can be nonzero */
     /* the inverse permutations: in top and ext, filled just after */
     int *rinv = ext, *cinv = top;
     for (int i = 0; i < n; i++) {
@@ -49,25 +59,65 @@ void ms_dense_order(ms_dense *d, const int *P, const int *Q)
     for (int i = 0; i < n; i++) { rinv[d->rowof[i]] = i; cinv[d->colof[i]] = i; }
     for (int j = 0; j < n; j++)
         for (int q = d->Ap[j]; q < d->Ap[j + 1]; q++) d->pos[q] = cinv[j] * n + rinv[d->Ai[q]];
-    for (int j = 0; j < n; j++) top[j] = ext[j] = j;   /* the diagonal at least */
+    memset(nz, 0, ld * ld);
+    /* the entries of the pattern: each position's first entry, then the
+     * duplicates in their order (summed onto it as they come) */
+    int nf = 0, nd = 0;
+    for (int q = 0; q < d->nnz; q++) if (!nz[d->pos[q]]) nz[d->pos[q]] = 1, nf++;
+    memset(nz, 0, ld * ld);
     for (int q = 0; q < d->nnz; q++) {
-        int jj = d->pos[q] / n, ii = d->pos[q] % n;
-        if (ii > ext[jj]) ext[jj] = ii;
-        if (ii < top[jj]) top[jj] = ii;
+        if (!nz[d->pos[q]]) nz[d->pos[q]] = 1, d->pq[nd++] = q;
+        else d->pq[nf++] = q;
     }
-    /* the fill: step k changes rows k+1 .. ext[k] of each later column
-     * whose rows reach k (no column's first row moves up) */
-    int nu = 0;
-    for (int k = 0; k < n; k++) {
-        d->up[k] = nu;
-        if (ext[k] == k) continue;   /* no multipliers */
-        for (int j = k + 1; j < n; j++)
-            if (top[j] <= k && ext[j] >= k) {
-                if (ext[j] < ext[k]) ext[j] = ext[k];
-                d->upj[nu++] = j;
+    d->nfirst = nd;
+    unsigned char *ina = d->nz + ld * ld;   /* the positions the pattern's entries set */
+    memcpy(ina, nz, ld * ld);
+    for (int j = 0; j < n; j++) nz[(size_t)j * ld + (size_t)j] = 1;   /* the diagonal at least */
+    if (d->envelope) {
+        /* each column's profile, from its first to its last row, with the
+         * fill: step k changes rows k+1 .. ext[k] of each later column whose
+         * rows reach k (no column's first row moves up) */
+        for (int j = 0; j < n; j++) top[j] = ext[j] = j;
+        for (int q = 0; q < d->nnz; q++) {
+            int jj = d->pos[q] / n, ii = d->pos[q] % n;
+            if (ii > ext[jj]) ext[jj] = ii;
+            if (ii < top[jj]) top[jj] = ii;
+        }
+        for (int k = 0; k < n; k++)
+            if (ext[k] > k)
+                for (int j = k + 1; j < n; j++)
+                    if (top[j] <= k && ext[j] >= k && ext[j] < ext[k]) ext[j] = ext[k];
+        for (int j = 0; j < n; j++)
+            for (int i = top[j]; i <= ext[j]; i++) nz[(size_t)j * ld + (size_t)i] = 1;
+    } else
+        /* the exact fill: step k changes entry (i, j) where L(i,k) and U(k,j) can be nonzero */
+        for (int k = 0; k < n; k++)
+            for (int j = k + 1; j < n; j++)
+                if (nz[(size_t)j * ld + (size_t)k])
+                    for (int i = k + 1; i < n; i++) nz[(size_t)j * ld + (size_t)i] |= nz[(size_t)k * ld + (size_t)i];
+    /* the columns' rows, ascending, and the later columns each step updates */
+    int nc = 0, nu = 0;
+    for (int j = 0; j < n; j++) {
+        d->cp[j] = nc;
+        for (int i = 0; i < n; i++)
+            if (nz[(size_t)j * ld + (size_t)i]) {
+                if (i == j) d->dg[j] = nc;
+                d->ci[nc++] = i;
             }
     }
+    d->cp[n] = nc;
+    d->nfill = 0;   /* the positions the factors fill and no entry sets: zeroed at each factorization */
+    for (int j = 0; j < n; j++)
+        for (int q = d->cp[j]; q < d->cp[j + 1]; q++)
+            if (!ina[(size_t)j * ld + (size_t)d->ci[q]]) d->fill[d->nfill++] = j * n + d->ci[q];
+    for (int k = 0; k < n; k++) {
+        d->up[k] = nu;
+        if (d->dg[k] + 1 == d->cp[k + 1]) continue;   /* no multipliers */
+        for (int j = k + 1; j < n; j++)
+            if (nz[(size_t)j * ld + (size_t)k]) d->upj[nu++] = j;
+    }
     d->up[n] = nu;
+    memset(d->a, 0, 2 * ld * ld * sizeof *d->a);   /* entries outside the pattern stay zero */
 }
 
 static int in_range(double sq) { return sq >= DBL_MIN && sq <= DBL_MAX; }
@@ -92,30 +142,37 @@ static void recip(double re, double im, double sq, double *out)
     }
 }
 
-/* The largest modulus of row i (columns top to ext), by hypot. */
-static double row_max(const ms_dense *d, int i)
+/* Each row's largest modulus, by hypot, into rm. */
+static void row_max(const ms_dense *d, double *rm)
 {
-    double m = 0;
+    for (int i = 0; i < d->n; i++) rm[i] = 0;
     for (int j = 0; j < d->n; j++)
-        if (d->top[j] <= i && i <= d->ext[j]) {
+        for (int q = d->cp[j]; q < d->cp[j + 1]; q++) {
+            int i = d->ci[q];
             const double *e = d->a + 2 * ((size_t)j * (size_t)d->n + (size_t)i);
             double h = hypot(e[0], e[1]);
-            if (h > m) m = h;
+            if (h > rm[i]) rm[i] = h;
         }
-    return m;
 }
 
 int ms_dense_factor(ms_dense *d, const double *Ax)
 {
     int n = d->n;
     double *a = d->a, *rm = d->rs;
-    const int *top = d->top, *ext = d->ext;
+    const int *cp = d->cp, *ci = d->ci, *dg = d->dg;
     size_t ld = (size_t)n;
-    for (int j = 0; j < n; j++) {   /* the profile alone is read (a few entries a column: no memset call) */
-        double *c = a + 2 * (size_t)j * ld;
-        for (int i = 2 * top[j]; i <= 2 * ext[j] + 1; i++) c[i] = 0;
+    /* the pattern alone is written: the fill zeroed, each entry set as
+     * 0 + its first value (the sum from zero, a -0 included), then the
+     * duplicates added */
+    for (int f = 0; f < d->nfill; f++) a[2 * (size_t)d->fill[f]] = a[2 * (size_t)d->fill[f] + 1] = 0;
+    for (int f = 0; f < d->nfirst; f++) {
+        int q = d->pq[f];
+        double *e = a + 2 * (size_t)d->pos[q];
+        e[0] = 0.0 + Ax[2 * q];
+        e[1] = 0.0 + Ax[2 * q + 1];
     }
-    for (int q = 0; q < d->nnz; q++) {
+    for (int f = d->nfirst; f < d->nnz; f++) {
+        int q = d->pq[f];
         double *e = a + 2 * (size_t)d->pos[q];
         e[0] += Ax[2 * q];
         e[1] += Ax[2 * q + 1];
@@ -124,7 +181,8 @@ int ms_dense_factor(ms_dense *d, const double *Ax)
     for (int i = 0; i < n; i++) rm[i] = 0;
     for (int j = 0; j < n; j++) {
         const double *c = a + 2 * (size_t)j * ld;
-        for (int i = top[j]; i <= ext[j]; i++) {
+        for (int q = cp[j]; q < cp[j + 1]; q++) {
+            int i = ci[q];
             double sq = c[2 * i] * c[2 * i] + c[2 * i + 1] * c[2 * i + 1];
             if (sq > rm[i]) rm[i] = sq;
         }
@@ -132,8 +190,7 @@ int ms_dense_factor(ms_dense *d, const double *Ax)
     /* a square out of the range of doubles: the moduli by hypot */
     int rwide = 0, wide = 0;
     for (int i = 0; i < n; i++) rwide |= !in_range(rm[i]);
-    if (rwide)
-        for (int i = 0; i < n; i++) rm[i] = row_max(d, i);
+    if (rwide) row_max(d, rm);
     for (int k = 0; k < n; k++) {
         double *ck = a + 2 * (size_t)k * ld;
         double pr = ck[2 * k], pi = ck[2 * k + 1], sq = pr * pr + pi * pi;
@@ -142,19 +199,21 @@ int ms_dense_factor(ms_dense *d, const double *Ax)
             wide = 1;
         }
         d->u2[k] = sq;
-        int last = ext[k];
+        int l0 = dg[k] + 1, l1 = cp[k + 1];   /* L's rows of column k */
         double *iv = d->inv + 2 * k;
         recip(pr, pi, sq, iv);
-        if (last == k) continue;   /* no multipliers: nothing to update */
-        for (int i = k + 1; i <= last; i++) {
+        if (l0 == l1) continue;   /* no multipliers: nothing to update */
+        for (int q = l0; q < l1; q++) {
+            int i = ci[q];
             double re = ck[2 * i], im = ck[2 * i + 1];
             ck[2 * i] = re * iv[0] - im * iv[1];
             ck[2 * i + 1] = re * iv[1] + im * iv[0];
         }
-        for (int q = d->up[k]; q < d->up[k + 1]; q++) {
-            double *cj = a + 2 * (size_t)d->upj[q] * ld, ur = cj[2 * k], ui = cj[2 * k + 1];
+        for (int u = d->up[k]; u < d->up[k + 1]; u++) {
+            double *cj = a + 2 * (size_t)d->upj[u] * ld, ur = cj[2 * k], ui = cj[2 * k + 1];
             if (ur == 0 && ui == 0) continue;
-            for (int i = k + 1; i <= last; i++) {
+            for (int q = l0; q < l1; q++) {
+                int i = ci[q];
                 double lr = ck[2 * i], li = ck[2 * i + 1];
                 cj[2 * i] -= lr * ur - li * ui;
                 cj[2 * i + 1] -= lr * ui + li * ur;
@@ -186,6 +245,7 @@ void ms_dense_solve(ms_dense *d, double complex *xc)
 {
     int n = d->n;
     const double *a = d->a;
+    const int *cp = d->cp, *ci = d->ci, *dg = d->dg;
     double *x = (double *)xc, *y = d->y;
     size_t ld = (size_t)n;
     for (int i = 0; i < n; i++) {   /* the right-hand side in the pivot order */
@@ -197,7 +257,8 @@ void ms_dense_solve(ms_dense *d, double complex *xc)
         double yr = y[2 * k], yi = y[2 * k + 1];
         if (yr == 0 && yi == 0) continue;
         const double *ck = a + 2 * (size_t)k * ld;
-        for (int i = k + 1; i <= d->ext[k]; i++) {
+        for (int q = dg[k] + 1; q < cp[k + 1]; q++) {
+            int i = ci[q];
             y[2 * i] -= ck[2 * i] * yr - ck[2 * i + 1] * yi;
             y[2 * i + 1] -= ck[2 * i] * yi + ck[2 * i + 1] * yr;
         }
@@ -208,7 +269,8 @@ void ms_dense_solve(ms_dense *d, double complex *xc)
         double yr = re * iv[0] - im * iv[1], yi = re * iv[1] + im * iv[0];
         y[2 * k] = yr; y[2 * k + 1] = yi;
         if (yr == 0 && yi == 0) continue;
-        for (int i = d->top[k]; i < k; i++) {
+        for (int q = cp[k]; q < dg[k]; q++) {
+            int i = ci[q];
             y[2 * i] -= ck[2 * i] * yr - ck[2 * i + 1] * yi;
             y[2 * i + 1] -= ck[2 * i] * yi + ck[2 * i + 1] * yr;
         }

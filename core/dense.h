@@ -23,15 +23,25 @@ typedef struct ms_dense {
     double *y;                   /* n: the solve's work, (re, im) pairs */
     int *pos;                    /* nnz: where entry q of the pattern goes in a */
     int *rowof, *colof;          /* n: the original row of permuted row i, column of permuted column j */
-    int *top, *ext;              /* n: the first and the last row of column j that the factors can fill */
+    int *top, *ext;              /* n: scratch of the ordering */
+    int *cp, *ci, *dg;           /* the rows of column j the factors can fill, ascending: ci[cp[j] .. cp[j+1]-1],
+                                  * its diagonal at ci[dg[j]] */
     int *up, *upj;               /* the later columns that step k updates: upj[up[k] .. up[k+1]-1] */
+    int *fill, nfill;            /* the positions in a the factors fill but no entry sets */
+    int *pq, nfirst;             /* the entries q, each position's first (nfirst of them), then the duplicates */
+    unsigned char *nz;           /* 2 n x n: the ordering's work */
+    int envelope;                /* the pattern is each column's profile, first to last row, with its fill */
     const int *Ap, *Ai;
     double rcond;                /* min |U(k,k)| / max |U(k,k)|: KLU's pivot ratio */
     int weakest;                 /* the column (unknown) of the smallest |U(k,k)| */
 } ms_dense;
 
-/* For matrices of the n x n pattern Ap, Ai (compressed columns; kept). */
-void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai);
+/* For matrices of the n x n pattern Ap, Ai (compressed columns; kept).
+ * envelope: each column's work over its whole profile (first to last row
+ * with the fill) rather than over the entries the elimination can make
+ * nonzero; the same values, since the entries between are exact zeros
+ * ($MSSPICE_DENSE=envelope, to compare). */
+void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai, int envelope);
 void ms_dense_free(ms_dense *d);
 /* The pivot order: row P[i], column Q[j] of the matrix first (NULL: the identity). */
 void ms_dense_order(ms_dense *d, const int *P, const int *Q);

@@ -1,6 +1,7 @@
 #include "solve.h"
 #include "solve_int.h"
 #include "mor.h"
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -68,7 +69,7 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
     w->den = ms_xmalloc(n * sizeof *w->den);
     w->timing = cm->timing;
     w->dense = t->n <= MS_DENSE_MAX && !cm->klu_only;
-    if (w->dense) ms_dense_init(&w->dn, t->n, t->pat.Ap, t->pat.Ai);
+    if (w->dense) ms_dense_init(&w->dn, t->n, t->pat.Ap, t->pat.Ai, cm->dense_envelope);
     w->st_.rcond_min = 1;
     return w;
 }
@@ -167,7 +168,14 @@ double ms_ac_berr(const ms_pattern *p, const double *A, const double *x, const d
     for (int i = 0; i < n; i++) {
         double e = fabs(r[2 * i]) + fabs(r[2 * i + 1]);
         double dd = den[i] > floor_ ? den[i] : floor_;
-        if (e > 0) { double q = dd > 0 ? e / dd : INFINITY; if (q > w) w = q, *row = i; }
+        /* no division where e / dd cannot exceed w: e at most t = w dd
+         * (1 - 2^-50), two roundings of normal numbers included, puts the
+         * exact quotient below w and so its rounding at most w */
+        double t = w * dd * (1 - 0x1p-50);
+        if (e > 0 && !(t >= DBL_MIN && e <= t)) {
+            double q = dd > 0 ? e / dd : INFINITY;
+            if (q > w) w = q, *row = i;
+        }
     }
     return w;
 }

@@ -18,6 +18,7 @@
  * come from the phase over the sweep (no frequency derivative: the table
  * holds the sweep's points only). */
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 #include "../util/specfun.h"
 #include "../util/xalloc.h"
@@ -87,7 +88,7 @@ static void network(double a, int mdl, double rho, double c, double *M1, double 
     }
 }
 
-double complex el_radiator_z(double a, int mdl, double rho, double c, double w)
+static double complex radiator_z(double a, int mdl, double rho, double c, double w)
 {
     double S = M_PI * a * a, z0 = rho * c / S;
     if (mdl == M_EXACT) {
@@ -100,6 +101,32 @@ double complex el_radiator_z(double a, int mdl, double rho, double c, double w)
     network(a, mdl, rho, c, &M1, &R1, &C1);
     double complex zc = 1.0 / (I * w * C1);
     return el_par(I * w * M1, z0 + el_par(R1, zc));
+}
+
+/* The impedance is a function of its five inputs alone, and a stepped run
+ * asks each variant for the same radii, medium and frequencies: the values
+ * are kept per thread, by the inputs' bits, in a table of ZMEMO places
+ * (a value the same bits as the one computed, whatever the order of calls). */
+#define ZMEMO 1024
+typedef struct zmemo { double a, rho, c, w; int mdl, used; double complex z; } zmemo;
+static _Thread_local zmemo memo[ZMEMO];
+
+static uint64_t bits_of(double x)
+{
+    uint64_t u;
+    memcpy(&u, &x, sizeof u);
+    return u;
+}
+
+double complex el_radiator_z(double a, int mdl, double rho, double c, double w)
+{
+    uint64_t h = (bits_of(w) ^ (bits_of(a) * 0x9E3779B97F4A7C15ull)) * 0xD6E8FEB86659FD93ull;
+    zmemo *m = &memo[h >> 54];   /* ZMEMO = 2^10 places */
+    if (m->used && !memcmp(&m->w, &w, sizeof w) && !memcmp(&m->a, &a, sizeof a) && m->mdl == mdl &&
+        !memcmp(&m->rho, &rho, sizeof rho) && !memcmp(&m->c, &c, sizeof c))
+        return m->z;
+    *m = (zmemo){a, rho, c, w, mdl, 1, radiator_z(a, mdl, rho, c, w)};
+    return m->z;
 }
 
 /* dZ/domega of el_radiator_z. Exact: with x = 2ka, d/dx[J1(x)/x] = -J2(x)/x

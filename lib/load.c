@@ -43,6 +43,8 @@ void ms_settings_env(ms_common *cm)
     cm->block = b ? atoi(b) : 0;
     const char *k = getenv("MSSPICE_KLU");
     cm->klu_only = k && atoi(k) > 0;
+    const char *dn = getenv("MSSPICE_DENSE");
+    cm->dense_envelope = dn && !strcmp(dn, "envelope");
     const char *dir = getenv("MSSPICE_CACHE"), *x = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
     const char *base = dir && *dir ? dir : x && *x ? x : home && *home ? home : "/tmp";
     const char *tail = dir && *dir ? "" : x && *x ? "/msspice" : "/.cache/msspice";

@@ -29,8 +29,7 @@ void ms_csv_put_number(FILE *f, double v, int digits)
     fwrite(buf, 1, (size_t)number(buf, v, digits), f);
 }
 
-/* Room for n more bytes and a NUL. */
-static void ms_buf_reserve(ms_buf *b, size_t n)
+void ms_buf_reserve(ms_buf *b, size_t n)
 {
     if (b->n + n + 1 > b->cap) {
         b->cap = 2 * (b->n + n + 1) > 4096 ? 2 * (b->n + n + 1) : 4096;

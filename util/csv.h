@@ -12,6 +12,7 @@ void ms_csv_put_number(FILE *f, double v, int digits);
 /* A growing text buffer, so that a variant's rows are formatted apart
  * (on any thread) and written at once. */
 typedef struct ms_buf { char *s; size_t n, cap; } ms_buf;
+void ms_buf_reserve(ms_buf *b, size_t n);   /* room for n more bytes and a NUL */
 void ms_buf_put(ms_buf *b, const char *s, size_t n);
 static inline void ms_buf_putc(ms_buf *b, char c) { if (b->n + 1 < b->cap) b->s[b->n++] = c; else ms_buf_put(b, &c, 1); }
 /* As ms_csv_put_number, into the buffer. */

@@ -48,7 +48,7 @@ static int round_exact(double a, double p, double pmin, int *shift, uint64_t *r)
     }
     if (hi == pmin && tail < 0) return 0;
     if (hi < 0x1p53) {                          /* hi has a fraction: tail is below half its ulp */
-        double fl = floor(hi), s = (hi - fl - 0.5) + tail;   /* hi - fl - 0.5 is exact; s has the sign of the exact sum */
+        double fl = (double)(uint64_t)hi, s = (hi - fl - 0.5) + tail;   /* hi - fl - 0.5 is exact; s has the sign of the exact sum */
         if (s == 0 || (hi == fl && tail == -0.5)) return 0;
         *r = (uint64_t)fl + (s > 0);
     } else {                                    /* hi is an integer: the tail holds the fraction */
@@ -63,9 +63,13 @@ int ms_fmt_e(char *buf, double v, int digits)
 {
     if (!isfinite(v) || v == 0 || digits < 1 || digits > 17) return fallback(buf, v, digits);
     double a = fabs(v);
-    int be;
-    frexp(a, &be);                                       /* a in [2^(be-1), 2^be) */
-    int e = (int)floor((be - 1) * 0.30102999566398120);  /* log10(a) within one: the loop below corrects it */
+    uint64_t bits;
+    memcpy(&bits, &a, sizeof bits);
+    int be = (int)(bits >> 52) - 1022;                   /* a in [2^(be-1), 2^be) where a is normal */
+    if (!(bits >> 52)) frexp(a, &be);
+    double lg = (be - 1) * 0.30102999566398120;
+    int e = (int)lg;                                     /* log10(a) within one: the loop below corrects it */
+    e -= e > lg;                                         /* floor: (int) truncates towards zero */
     if (e < -290 || e > 290) return fallback(buf, v, digits);
     uint64_t pmin = 1;
     for (int i = 1; i < digits; i++) pmin *= 10;        /* 10^(digits-1) */
@@ -111,8 +115,14 @@ int ms_fmt_e(char *buf, double v, int digits)
     if (!done) return fallback(buf, v, digits);
     char dg[20];
     int i = digits;
-    while (i >= 2) { memcpy(dg + i - 2, pairs + 2 * (r % 100), 2); r /= 100; i -= 2; }
-    if (i) dg[0] = (char)('0' + r);
+    if (i > 8) {   /* the last 8 digits apart: two short chains of divisions in place of one long one */
+        uint32_t lo = (uint32_t)(r % 100000000u);
+        r /= 100000000u;
+        for (int q = 0; q < 4; q++) { memcpy(dg + i - 2, pairs + 2 * (lo % 100), 2); lo /= 100; i -= 2; }
+    }
+    uint32_t hi = (uint32_t)r;   /* below 10^9 */
+    while (i >= 2) { memcpy(dg + i - 2, pairs + 2 * (hi % 100), 2); hi /= 100; i -= 2; }
+    if (i) dg[0] = (char)('0' + hi);
     char *p = buf;
     if (v < 0) *p++ = '-';
     *p++ = dg[0];

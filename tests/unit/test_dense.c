@@ -90,7 +90,7 @@ int main(void)
     static double A0[2 * MS_DENSE_MAX * MS_DENSE_MAX], A1[2 * MS_DENSE_MAX * MS_DENSE_MAX];
     double complex b[MS_DENSE_MAX], xk[MS_DENSE_MAX], xd[MS_DENSE_MAX], r[MS_DENSE_MAX];
     pattern p;
-    long nsys = 0, nsolve_bad = 0, nrc_bad = 0, nflag_bad = 0, nnear = 0, nrefuse_bad = 0, nberr_bad = 0;
+    long nsys = 0, nsolve_bad = 0, nrc_bad = 0, nflag_bad = 0, nnear = 0, nrefuse_bad = 0, nberr_bad = 0, nenv_bad = 0, nenv = 0;
     double worst = 0, worst_rc = 0, worst_b = 0;
     char why[256] = "";
     for (int trial = 0; trial < 3000; trial++) {
@@ -108,10 +108,21 @@ int main(void)
         for (int q = 0; q < 2 * p.nnz; q++) A1[q] = trial % 2 ? A0[q] * (1 + 0.1 * (2 * uni() - 1)) : A0[q];
         if (trial % 5 == 4) values(&p, A1, decades);
         int kok = klu_z_refactor(p.Ap, p.Ai, A1, sym, num, &kc) && kc.status == KLU_OK;
-        ms_dense d;
-        ms_dense_init(&d, n, p.Ap, p.Ai);
+        ms_dense d, de;
+        ms_dense_init(&d, n, p.Ap, p.Ai, 0);
         ms_dense_order(&d, num->Pnum, sym->Q);
         int dok = ms_dense_factor(&d, A1) == 0;
+        /* over each column's whole profile: the same arithmetic on every
+         * entry that can be nonzero, so the same bits */
+        ms_dense_init(&de, n, p.Ap, p.Ai, 1);
+        ms_dense_order(&de, num->Pnum, sym->Q);
+        int eok = ms_dense_factor(&de, A1) == 0;
+        if (eok != dok || (dok && (memcmp(&d.rcond, &de.rcond, sizeof d.rcond) || d.weakest != de.weakest))) {
+            nenv_bad++;
+            snprintf(why, sizeof why, "trial %d n %d: envelope %d rcond %.17g, pattern %d rcond %.17g", trial, n, eok,
+                     de.rcond, dok, d.rcond);
+        }
+        nenv += dok && d.cp[n] < de.cp[n];
         if (!kok) {   /* KLU's refactor found a zero pivot: the dense one must refuse or show it near singular */
             if (dok && d.rcond >= 1e-14) { nrefuse_bad++; snprintf(why, sizeof why, "trial %d: KLU refused, dense rcond %g", trial, d.rcond); }
         } else if (dok) {
@@ -121,6 +132,13 @@ int main(void)
             klu_z_solve(sym, num, n, 1, (double *)xk, &kc);
             memcpy(xd, b, sizeof b);
             ms_dense_solve(&d, xd);
+            double complex xe[MS_DENSE_MAX];
+            memcpy(xe, b, sizeof b);
+            ms_dense_solve(&de, xe);
+            if (memcmp(xe, xd, (size_t)n * sizeof *xd)) {
+                nenv_bad++;
+                snprintf(why, sizeof why, "trial %d n %d: the envelope's solution differs in its bits", trial, n);
+            }
             klu_z_rcond(sym, num, &kc);
             for (int i = 0; i < n; i++) r[i] = xd[i] - xk[i];
             double e = norm(r, n) / norm(xk, n);
@@ -152,6 +170,7 @@ int main(void)
             snprintf(why, sizeof why, "trial %d: dense refused a matrix KLU factors with rcond %g", trial, kc.rcond);
         }
         ms_dense_free(&d);
+        ms_dense_free(&de);
         klu_z_free_numeric(&num, &kc);
         klu_free_symbolic(&sym, &kc);
     }
@@ -161,6 +180,8 @@ int main(void)
     CHECK("dense-4", nflag_bad == 0, "%ld near-singular flags differ from KLU's", nflag_bad);
     CHECK("dense-5", nrefuse_bad == 0, "%s", why);
     CHECK("dense-13", nberr_bad == 0, "%ld backward errors worse than KLU's: %s", nberr_bad, why);
+    CHECK("dense-14", nenv_bad == 0, "%ld factorizations differ between the profile and the pattern: %s", nenv_bad, why);
+    CHECK("dense-15", nenv > 1000, "only %ld systems whose pattern is smaller than their profile", nenv);
     printf("# %ld systems, worst solution difference %.3g (values in a decade), worst rcond difference %.3g, "
            "worst backward error %.3g times KLU's, %ld near singular\n", nsys, worst, worst_rc, worst_b, nnear);
 
@@ -173,7 +194,7 @@ int main(void)
             for (int i = 0; i < 3; i++) { Ax[2 * (3 * j + i)] = creal(M[i][j]); Ax[2 * (3 * j + i) + 1] = cimag(M[i][j]); }
         matvec(&q, Ax, xs, b);
         ms_dense d;
-        ms_dense_init(&d, 3, q.Ap, q.Ai);
+        ms_dense_init(&d, 3, q.Ap, q.Ai, 0);
         CHECK("dense-6", ms_dense_factor(&d, Ax) == 0, "factor refused");
         ms_dense_solve(&d, b);
         for (int i = 0; i < 3; i++) r[i] = b[i] - xs[i];
