@@ -140,21 +140,20 @@ double ms_ac_berr(const ms_pattern *p, const double *A, const double *x, const d
                              double *den, int *row)
 {
     int n = p->n;
-    const int *Ap = p->Ap, *Ai = p->Ai;
+    const int *Rp = p->Rp, *Rj = p->Rj, *Rq = p->Rq;
+    /* row by row, its terms in column order: each row's sums in registers */
     for (int i = 0; i < n; i++) {
-        r[2 * i] = -b[2 * i];
-        r[2 * i + 1] = -b[2 * i + 1];
-        den[i] = fabs(b[2 * i]) + fabs(b[2 * i + 1]);
-    }
-    for (int j = 0; j < n; j++) {
-        double xr = x[2 * j], xi = x[2 * j + 1], xj = fabs(xr) + fabs(xi);
-        for (int k = Ap[j]; k < Ap[j + 1]; k++) {
-            int i = Ai[k];
-            double ar = A[2 * k], ai = A[2 * k + 1];
-            r[2 * i] += ar * xr - ai * xi;
-            r[2 * i + 1] += ar * xi + ai * xr;
-            den[i] += (fabs(ar) + fabs(ai)) * xj;
+        double rr = -b[2 * i], ri = -b[2 * i + 1], dn = fabs(b[2 * i]) + fabs(b[2 * i + 1]);
+        for (int u = Rp[i]; u < Rp[i + 1]; u++) {
+            int j = Rj[u], k = Rq[u];
+            double xr = x[2 * j], xi = x[2 * j + 1], ar = A[2 * k], ai = A[2 * k + 1];
+            rr += ar * xr - ai * xi;
+            ri += ar * xi + ai * xr;
+            dn += (fabs(ar) + fabs(ai)) * (fabs(xr) + fabs(xi));
         }
+        r[2 * i] = rr;
+        r[2 * i + 1] = ri;
+        den[i] = dn;
     }
     /* A row whose terms all vanish against the rest of the system (the
      * current of an element left open, zero but for roundoff) is measured

@@ -14,6 +14,7 @@ void ms_pattern_init(ms_pattern *p, int n)
 void ms_pattern_free(ms_pattern *p)
 {
     ms_free(p->rrow); ms_free(p->rcol); ms_free(p->Ap); ms_free(p->Ai); ms_free(p->pos);
+    ms_free(p->Rp); ms_free(p->Rj); ms_free(p->Rq);
     memset(p, 0, sizeof *p);
 }
 
@@ -87,6 +88,20 @@ void ms_pattern_finish(ms_pattern *p)
     while (c < n) p->Ap[++c] = nz;
     assert(c == n && nz >= n && nz <= m);   /* every column, the diagonal in each, no slot lost */
     p->nnz = nz;
+    /* the transpose: a column-major walk fills each row in column order */
+    p->Rp = ms_xrealloc(p->Rp, ((size_t)n + 1) * sizeof(int));
+    p->Rj = ms_xrealloc(p->Rj, (size_t)(nz ? nz : 1) * sizeof(int));
+    p->Rq = ms_xrealloc(p->Rq, (size_t)(nz ? nz : 1) * sizeof(int));
+    memset(cnt, 0, ((size_t)n + 1) * sizeof(int));
+    for (int q = 0; q < nz; q++) cnt[p->Ai[q] + 1]++;
+    for (int i = 0; i < n; i++) cnt[i + 1] += cnt[i];
+    memcpy(p->Rp, cnt, ((size_t)n + 1) * sizeof(int));
+    for (int j = 0; j < n; j++)
+        for (int q = p->Ap[j]; q < p->Ap[j + 1]; q++) {
+            int u = cnt[p->Ai[q]]++;
+            p->Rj[u] = j;
+            p->Rq[u] = q;
+        }
     ms_free(row); ms_free(col); ms_free(cnt); ms_free(ord); ms_free(tmp);
 }
 

@@ -11,6 +11,8 @@ typedef struct ms_pattern {
     int *rrow, *rcol;
     int nnz;
     int *Ap, *Ai;                /* CSC, size n+1 / nnz */
+    int *Rp, *Rj, *Rq;           /* by rows: row i's entries, columns ascending, at Rp[i] .. Rp[i+1]-1,
+                                  * each its column Rj and its index Rq into Ax */
     int *pos;                    /* reservation -> index into Ax */
 } ms_pattern;
 
