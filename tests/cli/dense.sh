@@ -28,12 +28,13 @@ for deck in tests/golden/*.cir; do
         with "$deck" "$([ $m = 0 ] && echo auto || echo klu)" "$c"
         "$MSSPICE" run "$c" --digits 17 -o "$t/$m.csv" 2> "$t/$m.err" || st=$?
         echo $st > "$t/$m.st"
+        [ $m = 0 ] || continue
+        # over each column's whole profile: the same bytes (the entries between are exact zeros)
+        st=0
+        MSSPICE_DENSE=envelope "$MSSPICE" run "$c" --digits 17 -o "$t/e.csv" 2> "$t/e.err" || st=$?
+        [ "$st" = "$(cat "$t/0.st")" ] && cmp -s "$t/0.csv" "$t/e.csv" && cmp -s "$t/0.err" "$t/e.err" ||
+            { echo "FAIL: $deck: MSSPICE_DENSE=envelope gives other bytes"; exit 1; }
     done
-    # over each column's whole profile: the same bytes (the entries between are exact zeros)
-    st=0
-    MSSPICE_DENSE=envelope "$MSSPICE" run "$deck" --digits 17 -o "$t/e.csv" 2> "$t/e.err" || st=$?
-    [ "$st" = "$(cat "$t/0.st")" ] && cmp -s "$t/0.csv" "$t/e.csv" && cmp -s "$t/0.err" "$t/e.err" ||
-        { echo "FAIL: $deck: MSSPICE_DENSE=envelope gives other bytes"; exit 1; }
     cmp -s "$t/0.st" "$t/1.st" || { echo "FAIL: $deck: exit status $(cat "$t/0.st") dense, $(cat "$t/1.st") KLU"; exit 1; }
     cmp -s "$t/0.err" "$t/1.err" || { echo "FAIL: $deck: the diagnostics differ"; diff "$t/0.err" "$t/1.err" | head; exit 1; }
     python3 - "$deck" "$t/0.csv" "$t/1.csv" <<'EOP' || exit 1
