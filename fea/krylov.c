@@ -108,6 +108,11 @@ typedef struct gs_job {
 #else
 #define GS_CLONES
 #endif
+#ifdef __clang__
+/* clang (the fuzz build) may leave a simd loop scalar (its sums then in
+ * another order, in that build alone): not an error */
+#pragma clang diagnostic ignored "-Wpass-failed"
+#endif
 
 #define GS_COLS 8     /* basis columns per chunk of the coefficients: about 0.5 MB read */
 #define GS_ROWS 512   /* rows per chunk of the update: W's share stays in the first-level cache */
