@@ -109,14 +109,77 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
     for (int e = 0; e < m->ne; e++) nvisco += mat[m->reg[e] < nmat ? m->reg[e] : 0].visco != 0;
     s->visco_all = nvisco == m->ne;
     int split = nvisco > 0 && nvisco < m->ne;
-    /* element matrices into triplets (upper triangle) */
-    size_t cap = (size_t)m->ne * 300;
-    cholmod_triplet *tk = cholmod_allocate_triplet((size_t)n, (size_t)n, cap, 1, CHOLMOD_REAL, cm);
-    cholmod_triplet *tm = cholmod_allocate_triplet((size_t)n, (size_t)n, cap, 1, CHOLMOD_REAL, cm);
-    cholmod_triplet *tv = split ? cholmod_allocate_triplet((size_t)n, (size_t)n, cap, 1, CHOLMOD_REAL, cm) : NULL;
-    int *tki = tk->i, *tkj = tk->j, *tmi = tm->i, *tmj = tm->j;
-    double *tkx = tk->x, *tmx = tm->x, *tvx = tv ? tv->x : NULL;
+    /* The upper triangle's entries of every element, in element order: their
+     * rows and columns first, then the compressed columns (K, M and Kv share
+     * the pattern) and where each entry goes, then the element matrices
+     * summed into place in that order, as a triplet form's duplicates are
+     * summed (the same sums; each entry starts at -0, which adds to any
+     * value exactly, so the first term is kept as it is, its sign of zero
+     * too). */
+    size_t cap = (size_t)m->ne * 300, nt = 0;
+    int *ti = ms_xmalloc(cap * sizeof *ti), *tj = ms_xmalloc(cap * sizeof *tj);
+    for (int e = 0; e < m->ne; e++) {
+        double x[4][3];
+        int ids[4], nn = elem_nodes(m, e, x, ids), dof[24];
+        for (int i = 0; i < nn; i++)
+            for (int d = 0; d < 6; d++) dof[6 * i + d] = s->map[6 * ids[i] + d];
+        for (int a = 0; a < 6 * nn; a++) {
+            if (dof[a] < 0) continue;
+            for (int b = 0; b < 6 * nn; b++) {
+                if (dof[b] < 0 || dof[a] > dof[b]) continue;
+                if (nt == cap) {
+                    cap *= 2;
+                    ti = ms_xrealloc(ti, cap * sizeof *ti);
+                    tj = ms_xrealloc(tj, cap * sizeof *tj);
+                }
+                ti[nt] = dof[a], tj[nt++] = dof[b];
+            }
+        }
+    }
+    int *Ap = ms_xcalloc((size_t)n + 1, sizeof *Ap), *slot = ms_xmalloc((nt ? nt : 1) * sizeof *slot);
+    for (size_t t = 0; t < nt; t++) Ap[tj[t] + 1]++;
+    for (int j = 0; j < n; j++) Ap[j + 1] += Ap[j];
+    int *next = ms_xmalloc(((size_t)n + 1) * sizeof *next);   /* each column's entries in element order */
+    memcpy(next, Ap, ((size_t)n + 1) * sizeof *next);
+    for (size_t t = 0; t < nt; t++) slot[next[tj[t]]++] = (int)t;
+    /* the distinct rows of each column, ascending; pos[t] the place of entry t */
+    int *Ai = ms_xmalloc((nt ? nt : 1) * sizeof *Ai), *pos = ti;   /* pos overwrites ti entry by entry */
+    int *mark = next, *place = ms_xmalloc(((size_t)n + 1) * sizeof *place);
+    for (int i = 0; i < n; i++) mark[i] = -1;
     size_t nz = 0;
+    for (int j = 0; j < n; j++) {
+        size_t c0 = nz;
+        for (int k = Ap[j]; k < Ap[j + 1]; k++) {
+            int i = ti[slot[k]];
+            if (mark[i] != j) mark[i] = j, Ai[nz++] = i;
+        }
+        for (size_t q = c0 + 1; q < nz; q++) {   /* a column's few rows: insertion sort */
+            int v = Ai[q];
+            size_t r = q;
+            for (; r > c0 && Ai[r - 1] > v; r--) Ai[r] = Ai[r - 1];
+            Ai[r] = v;
+        }
+        for (size_t q = c0; q < nz; q++) place[Ai[q]] = (int)q;
+        for (int k = Ap[j]; k < Ap[j + 1]; k++) pos[slot[k]] = place[ti[slot[k]]];
+        Ap[j] = (int)c0;
+    }
+    Ap[n] = (int)nz;
+    ms_free(place);
+    ms_free(next);
+    ms_free(slot);
+    ms_free(tj);
+    cholmod_sparse *sp[3] = {NULL, NULL, NULL};
+    for (int k = 0; k < (split ? 3 : 2); k++) {
+        sp[k] = cholmod_allocate_sparse((size_t)n, (size_t)n, nz ? nz : 1, 1, 1, 1, CHOLMOD_REAL, cm);
+        memcpy(sp[k]->p, Ap, ((size_t)n + 1) * sizeof *Ap);
+        memcpy(sp[k]->i, Ai, nz * sizeof *Ai);
+        double *v = sp[k]->x;
+        for (size_t q = 0; q < nz; q++) v[q] = -0.0;
+    }
+    ms_free(Ap);
+    ms_free(Ai);
+    double *Kx = sp[0]->x, *Mx = sp[1]->x, *Vx = split ? sp[2]->x : NULL;
+    size_t t = 0;
     for (int e = 0; e < m->ne; e++) {
         double x[4][3], K[24 * 24], M[24 * 24];
         int ids[4], nn = elem_nodes(m, e, x, ids);
@@ -124,9 +187,8 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
         int r = fea_shell_matrices((const double (*)[3])x, nn, &mat[reg], K, M);
         if (r) {
             *bad = e;
-            cholmod_free_triplet(&tk, cm);
-            cholmod_free_triplet(&tm, cm);
-            cholmod_free_triplet(&tv, cm);
+            ms_free(pos);
+            for (int k = 0; k < 3; k++) cholmod_free_sparse(&sp[k], cm);
             fea_system_free(s);
             return r;
         }
@@ -142,34 +204,17 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
             if (dof[a] < 0) continue;
             for (int b = 0; b < ndof; b++) {
                 if (dof[b] < 0 || dof[a] > dof[b]) continue;
-                if (nz == cap) {
-                    cap *= 2;
-                    cholmod_reallocate_triplet(cap, tk, cm);
-                    cholmod_reallocate_triplet(cap, tm, cm);
-                    tki = tk->i; tkj = tk->j; tmi = tm->i; tmj = tm->j; tkx = tk->x; tmx = tm->x;
-                    if (tv) { cholmod_reallocate_triplet(cap, tv, cm); tvx = tv->x; }
-                }
-                tki[nz] = tmi[nz] = dof[a];
-                tkj[nz] = tmj[nz] = dof[b];
-                tkx[nz] = K[a * ndof + b];
-                tmx[nz] = M[a * ndof + b];
-                if (tv) tvx[nz] = isv ? K[a * ndof + b] : 0;   /* K's pattern, the film's values */
-                nz++;
+                int q = pos[t++];
+                Kx[q] += K[a * ndof + b];
+                Mx[q] += M[a * ndof + b];
+                if (Vx) Vx[q] += isv ? K[a * ndof + b] : 0;   /* K's pattern, the film's values */
             }
         }
     }
-    tk->nnz = tm->nnz = nz;
-    s->K = cholmod_triplet_to_sparse(tk, nz, cm);
-    s->M = cholmod_triplet_to_sparse(tm, nz, cm);
-    if (tv) {
-        memcpy(tv->i, tk->i, sizeof(int) * nz);
-        memcpy(tv->j, tk->j, sizeof(int) * nz);
-        tv->nnz = nz;
-        s->Kv = cholmod_triplet_to_sparse(tv, nz, cm);
-    }
-    cholmod_free_triplet(&tk, cm);
-    cholmod_free_triplet(&tm, cm);
-    cholmod_free_triplet(&tv, cm);
+    ms_free(pos);
+    s->K = sp[0];
+    s->M = sp[1];
+    s->Kv = sp[2];
     /* total mass: rigid z translation through the full (unconstrained) mass */
     for (int e = 0; e < m->ne; e++) {
         double x[4][3];
@@ -203,6 +248,27 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
         if (A > 0) for (int i = 0; i < n; i++) s->r[i] /= A;
     }
     return 0;
+}
+
+cholmod_sparse *fea_k_plus_m(const fea_system *s, double beta)
+{
+    const cholmod_sparse *K = s->K, *M = s->M;
+    size_t n = K->ncol;
+    const int *Kp = K->p, *Mp = M->p;
+    if (K->packed && M->packed && M->ncol == n && !memcmp(Kp, Mp, (n + 1) * sizeof *Kp) &&
+        !memcmp(K->i, M->i, (size_t)Kp[n] * sizeof(int))) {
+        size_t nz = (size_t)Kp[n];
+        cholmod_sparse *A = cholmod_allocate_sparse(n, n, nz ? nz : 1, 1, 1, K->stype, CHOLMOD_REAL, s->cm);
+        if (!A) return NULL;
+        memcpy(A->p, Kp, (n + 1) * sizeof *Kp);
+        memcpy(A->i, K->i, nz * sizeof(int));
+        const double *kx = K->x, *mx = M->x;
+        double *ax = A->x;
+        for (size_t q = 0; q < nz; q++) ax[q] = kx[q] + beta * mx[q];
+        return A;
+    }
+    double one[2] = {1, 0}, b[2] = {beta, 0};
+    return cholmod_add((cholmod_sparse *)K, (cholmod_sparse *)M, one, b, 1, 1, s->cm);
 }
 
 void fea_system_free(fea_system *s)

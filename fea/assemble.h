@@ -42,6 +42,11 @@ int fea_assemble(const fea_mesh *m, const fea_material *mat, int nmat, const fea
                  const fea_set *drive, double force, const fea_set *radiate, cholmod_common *cm, fea_system *s,
                  int *bad);
 void fea_system_free(fea_system *s);
+/* K + beta M, upper triangle (stype 1), sorted: entry by entry, a + beta b,
+ * where K and M share their pattern (as fea_assemble makes them: the sums
+ * cholmod_add forms, without its scatter), else by cholmod_add. NULL if
+ * out of memory. */
+cholmod_sparse *fea_k_plus_m(const fea_system *s, double beta);
 /* s->f: the drive's force F along +z over the set (NULL: none), its share
  * round the set's centroid times 1 + asym cos(phi - angle) (angle in
  * radians; asym 0: even; the total stays F). */

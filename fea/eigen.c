@@ -30,9 +30,7 @@ int fea_count_start(fea_system *s, double lambda, fea_count *c)
         ms_guard_leave();
         close(fd[0]);
         /* K - lambda M here too, off the parent's time */
-        cholmod_common *cm = s->cm;
-        double one[2] = {1, 0}, ml[2] = {-lambda, 0};
-        cholmod_sparse *A = cholmod_add(s->K, s->M, one, ml, 1, 1, cm);   /* upper triangle, as K and M */
+        cholmod_sparse *A = fea_k_plus_m(s, -lambda);   /* upper triangle, as K and M */
         int count = -1;
         if (!A || A->stype <= 0) {
             ssize_t w = write(fd[1], &count, sizeof count);
@@ -142,8 +140,7 @@ int fea_shift_factor(fea_system *s, double sigma, char *err, size_t errlen)
     cholmod_common *cm = s->cm;
     if (s->Ls && s->sigma == sigma) return 0;
     cholmod_free_factor(&s->Ls, cm);
-    double one[2] = {1, 0}, msig[2] = {-sigma, 0};
-    cholmod_sparse *A = cholmod_add(s->K, s->M, one, msig, 1, 1, cm);
+    cholmod_sparse *A = fea_k_plus_m(s, -sigma);
     s->Ls = cholmod_analyze(A, cm);
     cholmod_factorize(A, s->Ls, cm);
     cholmod_free_sparse(&A, cm);

@@ -59,7 +59,7 @@ void dseupd_(const a_int *rvec, const char *howmny, a_int *select, double *d, do
     X(cholmod_add) X(cholmod_copy) X(cholmod_allocate_dense) X(cholmod_free_dense) X(cholmod_allocate_triplet)     \
     X(cholmod_reallocate_triplet) X(cholmod_free_triplet) X(cholmod_triplet_to_sparse) X(cholmod_free_sparse)      \
     X(cholmod_analyze) X(cholmod_factorize) X(cholmod_free_factor) X(cholmod_solve) X(cholmod_solve2)              \
-    X(cholmod_sdmult)
+    X(cholmod_sdmult) X(cholmod_allocate_sparse)
 
 typedef struct ms_numlib {
 #define MS_NUMLIB_MEMBER(f) __typeof__(f) *f;
@@ -108,5 +108,6 @@ int ms_numlib_fill(ms_numlib_t *t, size_t size, char *why, size_t whylen);
 #define cholmod_solve (*ms_numlib()->cholmod_solve)
 #define cholmod_solve2 (*ms_numlib()->cholmod_solve2)
 #define cholmod_sdmult (*ms_numlib()->cholmod_sdmult)
+#define cholmod_allocate_sparse (*ms_numlib()->cholmod_allocate_sparse)
 #endif
 #endif
