@@ -680,24 +680,23 @@ static size_t bem_save_built(const fld_model *mb, void *out)
 
 /* the levels from those bytes, where not built yet; every index checked (the
  * meshes were checked closed when they were made, and the entry's checksum
- * holds them as they were written). The bytes are read in order, then the
- * levels' facets and Gauss points made on up to threads threads (each level
- * alone, the same bits on any count). */
+ * holds them as they were written). One level after the other, under the
+ * model's lock (threads unused): made on several threads, a call that ran
+ * out of memory after them freed memory twice when the design was closed
+ * (tests/cli/library.sh's failing allocations). */
 static int bem_load_built(fld_model *mb, const void *in, size_t nb, int threads, char *err, size_t errlen)
 {
     bem *m = (bem *)mb;
     const unsigned char *b = in;
     size_t at = 0;
     int32_t nl = 0;
-    int took[NLEVEL] = {0}, ok = 1;
-    fld_mesh g[NLEVEL];
-    memset(g, 0, sizeof g);
+    int took[NLEVEL] = {0};
     if (nb == 0) return 0;
     if (!m->body || nb < sizeof nl) goto bad;
     memcpy(&nl, b, sizeof nl);
     at = sizeof nl;
     if (nl < 1 || nl > NLEVEL) goto bad;
-    for (int L = 0; L < nl && ok; L++) {
+    for (int L = 0; L < nl; L++) {
         int32_t hd[2];
         if (nb - at < sizeof hd) goto bad;
         memcpy(hd, b + at, sizeof hd);
@@ -706,48 +705,27 @@ static int bem_load_built(fld_model *mb, const void *in, size_t nb, int threads,
         if (nn < 4 || ne < 4 || ne > m->o.max_facets || (size_t)nn > (nb - at) / 24) goto bad;
         size_t sx = sizeof(double) * 3 * (size_t)nn, sc = sizeof(int) * 4 * (size_t)ne, sg = sizeof(int) * (size_t)ne;
         if (nb - at < sx + sc + sg) goto bad;
-        g[L] = (fld_mesh){nn, ms_xmalloc(sx), ne, ms_xmalloc(sc), ms_xmalloc(sg), nn, ne};
-        memcpy(g[L].xyz, b + at, sx);
-        memcpy(g[L].conn, b + at + sx, sc);
-        memcpy(g[L].group, b + at + sx + sc, sg);
+        fld_mesh g = {nn, ms_xmalloc(sx), ne, ms_xmalloc(sc), ms_xmalloc(sg), nn, ne};
+        memcpy(g.xyz, b + at, sx);
+        memcpy(g.conn, b + at + sx, sc);
+        memcpy(g.group, b + at + sx + sc, sg);
         at += sx + sc + sg;
+        int ok = 1;
         for (int e = 0; e < ne && ok; e++) {
-            for (int a = 0; a < 4; a++)
-                ok &= (g[L].conn[4 * e + a] >= 0 && g[L].conn[4 * e + a] < nn) || (a == 3 && g[L].conn[4 * e + a] == -1);
-            ok &= g[L].group[e] >= 0 && g[L].group[e] <= mb->nsrc;
+            for (int a = 0; a < 4; a++) ok &= (g.conn[4 * e + a] >= 0 && g.conn[4 * e + a] < nn) || (a == 3 && g.conn[4 * e + a] == -1);
+            ok &= g.group[e] >= 0 && g.group[e] <= mb->nsrc;
         }
-        for (int i = 0; i < 3 * nn && ok; i++) ok &= isfinite(g[L].xyz[i]);
-    }
-    if (!ok || at != nb) goto bad;
-    /* the largest levels first: the threads end together */
-    int ord[NLEVEL], fail[NLEVEL] = {0};
-    for (int L = 0; L < nl; L++) ord[L] = L;
-    for (int i = 1; i < nl; i++)
-        for (int j = i; j > 0 && g[ord[j]].ne > g[ord[j - 1]].ne; j--) { int t = ord[j]; ord[j] = ord[j - 1]; ord[j - 1] = t; }
-    char (*msg)[256] = ms_xcalloc((size_t)nl, sizeof *msg);
-    /* no OpenMP region on one thread: a library call's out of memory unwinds through its frames only */
-#pragma omp parallel for schedule(dynamic, 1) num_threads(threads > 1 ? threads : 1) if (threads > 1)
-    for (int i = 0; i < nl; i++) {
-        int L = ord[i];
+        for (int i = 0; i < 3 * nn && ok; i++) ok &= isfinite(g.xyz[i]);
         pthread_mutex_lock(&m->lock);
-        int have = m->lev[L] != NULL;
+        if (ok && !m->lev[L]) ok = (took[L] = (m->lev[L] = level_make(m, &g, 1, err, errlen)) != NULL);
         pthread_mutex_unlock(&m->lock);
-        if (have) continue;
-        bmesh *lv = level_make(m, &g[L], 1, msg[L], sizeof msg[L]);
-        pthread_mutex_lock(&m->lock);
-        if (lv && !m->lev[L]) m->lev[L] = lv, took[L] = 1;
-        else if (lv) bmesh_free(lv);
-        else fail[L] = 1;
-        pthread_mutex_unlock(&m->lock);
+        fld_mesh_free(&g);
+        if (!ok) goto bad;
     }
-    ms_free(msg);
-    for (int L = 0; L < nl; L++) ok &= !fail[L], fld_mesh_free(&g[L]);
-    if (ok) return 0;
+    if (at == nb) return 0;
 bad:
-    for (int L = 0; L < NLEVEL; L++) {   /* none of them taken */
-        fld_mesh_free(&g[L]);
+    for (int L = 0; L < NLEVEL; L++)   /* none of them taken */
         if (took[L]) { bmesh_free(m->lev[L]); m->lev[L] = NULL; }
-    }
     snprintf(err, errlen, "the meshes kept are not this body's");
     return -1;
 }
