@@ -53,12 +53,11 @@ void dseupd_(const a_int *rvec, const char *howmny, a_int *select, double *d, do
              a_int *ipntr, double *workd, double *workl, const a_int *lworkl, a_int *info, size_t lhowmny,
              size_t lbmat, size_t lwhich);
 
-#define MS_NUMLIB_NAMES(X)                                                                                          \
-    X(zgetrf_) X(zgetrs_) X(zgels_) X(zlange_) X(zgecon_) X(zgemm_) X(zgesv_) X(dgemm_) X(dtrsm_) X(dpotrf_)      \
-    X(dsyevd_) X(dsygvd_) X(dseupd_) X(dsaupd_c) X(zmumps_c) X(dmumps_c) X(cholmod_start) X(cholmod_finish)        \
-    X(cholmod_add) X(cholmod_copy) X(cholmod_allocate_dense) X(cholmod_free_dense) X(cholmod_allocate_triplet)     \
-    X(cholmod_reallocate_triplet) X(cholmod_free_triplet) X(cholmod_triplet_to_sparse) X(cholmod_free_sparse)      \
-    X(cholmod_analyze) X(cholmod_factorize) X(cholmod_free_factor) X(cholmod_solve) X(cholmod_solve2)              \
+#define MS_NUMLIB_NAMES(X)                                                                                    \
+    X(zgetrf_) X(zgetrs_) X(zgels_) X(zlange_) X(zgecon_) X(zgemm_) X(zgesv_) X(dgemm_) X(dtrsm_) X(dpotrf_)  \
+    X(dsyevd_) X(dsygvd_) X(dseupd_) X(dsaupd_c) X(zmumps_c) X(dmumps_c) X(cholmod_start) X(cholmod_finish)   \
+    X(cholmod_add) X(cholmod_copy) X(cholmod_allocate_dense) X(cholmod_free_dense) X(cholmod_free_sparse)     \
+    X(cholmod_analyze) X(cholmod_factorize) X(cholmod_free_factor) X(cholmod_solve) X(cholmod_solve2)         \
     X(cholmod_sdmult) X(cholmod_allocate_sparse)
 
 typedef struct ms_numlib {
@@ -97,10 +96,6 @@ int ms_numlib_fill(ms_numlib_t *t, size_t size, char *why, size_t whylen);
 #define cholmod_copy (*ms_numlib()->cholmod_copy)
 #define cholmod_allocate_dense (*ms_numlib()->cholmod_allocate_dense)
 #define cholmod_free_dense (*ms_numlib()->cholmod_free_dense)
-#define cholmod_allocate_triplet (*ms_numlib()->cholmod_allocate_triplet)
-#define cholmod_reallocate_triplet (*ms_numlib()->cholmod_reallocate_triplet)
-#define cholmod_free_triplet (*ms_numlib()->cholmod_free_triplet)
-#define cholmod_triplet_to_sparse (*ms_numlib()->cholmod_triplet_to_sparse)
 #define cholmod_free_sparse (*ms_numlib()->cholmod_free_sparse)
 #define cholmod_analyze (*ms_numlib()->cholmod_analyze)
 #define cholmod_factorize (*ms_numlib()->cholmod_factorize)
