@@ -34,19 +34,46 @@ void ms_format_csv_rows(ms_buf *b, const ms_design *dsn, const ms_variants *V, i
     /* the rows' room at once (a number takes at most digits + 7 bytes and
      * its separator, the last one's in-place formatting MS_FMT_MAX) */
     ms_buf_reserve(b, (size_t)r->npts * (size_t)(V->nstep + 1 + nprinted) * (size_t)(digits + 8) + MS_FMT_MAX);
-    for (int k = 0; k < r->npts; k++) {
-        for (int j = 0; j < V->nstep; j++) {
-            ms_buf_number(b, sv[j], digits);
-            ms_buf_putc(b, ',');
+    if (ms_fmt_printf()) {   /* one number at a time, each through the buffer's own checks */
+        for (int k = 0; k < r->npts; k++) {
+            for (int j = 0; j < V->nstep; j++) {
+                ms_buf_number(b, sv[j], digits);
+                ms_buf_putc(b, ',');
+            }
+            ms_buf_number(b, v->sweep.f[k], digits);
+            const double *row = r->val + (size_t)k * (size_t)r->ncols;
+            for (int j = 0; j < nprinted; j++) {
+                ms_buf_putc(b, ',');
+                ms_buf_number(b, row[j], digits);
+            }
+            ms_buf_putc(b, '\n');
         }
-        ms_buf_number(b, v->sweep.f[k], digits);
+        return;
+    }
+    /* the step values, the same on every row of the variant, once; then
+     * each row written straight into the room reserved above */
+    char stepbuf[256], *steps = stepbuf, *q;
+    size_t room = (size_t)V->nstep * (size_t)(digits + 8) + MS_FMT_MAX;
+    if (room > sizeof stepbuf) steps = ms_xmalloc(room);
+    q = steps;
+    for (int j = 0; j < V->nstep; j++) {
+        q = ms_put_number(q, sv[j], digits);
+        *q++ = ',';
+    }
+    size_t nsteps = (size_t)(q - steps);
+    char *p = b->s + b->n;
+    for (int k = 0; k < r->npts; k++) {
+        memcpy(p, steps, nsteps);
+        p = ms_put_number(p + nsteps, v->sweep.f[k], digits);
         const double *row = r->val + (size_t)k * (size_t)r->ncols;
         for (int j = 0; j < nprinted; j++) {
-            ms_buf_putc(b, ',');
-            ms_buf_number(b, row[j], digits);
+            *p++ = ',';
+            p = ms_put_number(p, row[j], digits);
         }
-        ms_buf_putc(b, '\n');
+        *p++ = '\n';
     }
+    b->n = (size_t)(p - b->s);
+    if (steps != stepbuf) ms_free(steps);
 }
 
 void ms_write_raw(FILE *f, const ms_design *dsn, const ms_values *v, const ms_result *r, const char *label)

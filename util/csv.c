@@ -15,18 +15,21 @@ void ms_csv_put_field(FILE *f, const char *s)
     ms_buf_free(&b);
 }
 
-/* The text of a table number; returns its length. */
-static int number(char *buf, double v, int digits)
+char *ms_put_number(char *p, double v, int digits)
 {
-    if (isnan(v)) return (int)strlen(strcpy(buf, "nan"));
-    if (isinf(v)) return (int)strlen(strcpy(buf, v > 0 ? "inf" : "-inf"));
-    return ms_fmt_e(buf, v == 0 ? 0.0 : v, digits);   /* no "-0" */
+    if (isnan(v)) { memcpy(p, "nan", 3); return p + 3; }
+    if (isinf(v)) {
+        if (v < 0) *p++ = '-';
+        memcpy(p, "inf", 3);
+        return p + 3;
+    }
+    return ms_fmt_e_to(p, v == 0 ? 0.0 : v, digits);   /* no "-0" */
 }
 
 void ms_csv_put_number(FILE *f, double v, int digits)
 {
     char buf[MS_FMT_MAX];
-    fwrite(buf, 1, (size_t)number(buf, v, digits), f);
+    fwrite(buf, 1, (size_t)(ms_put_number(buf, v, digits) - buf), f);
 }
 
 void ms_buf_reserve(ms_buf *b, size_t n)
@@ -47,7 +50,7 @@ void ms_buf_put(ms_buf *b, const char *s, size_t n)
 void ms_buf_number(ms_buf *b, double v, int digits)
 {
     ms_buf_reserve(b, MS_FMT_MAX);
-    b->n += (size_t)number(b->s + b->n, v, digits);   /* formatted in place */
+    b->n = (size_t)(ms_put_number(b->s + b->n, v, digits) - b->s);   /* formatted in place */
 }
 
 void ms_buf_field(ms_buf *b, const char *s)

@@ -9,6 +9,8 @@ void ms_csv_put_field(FILE *f, const char *s);
 /* A number with `digits` significant digits (%.*e); NaN and infinities
  * spelled the same on every platform, no "-0". */
 void ms_csv_put_number(FILE *f, double v, int digits);
+/* Its text at p, without a NUL (at most MS_FMT_MAX - 1 bytes); returns the end. */
+char *ms_put_number(char *p, double v, int digits);
 /* A growing text buffer, so that a variant's rows are formatted apart
  * (on any thread) and written at once. */
 typedef struct ms_buf { char *s; size_t n, cap; } ms_buf;

@@ -1,18 +1,35 @@
 #include "numfmt.h"
-#include <math.h>
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
-/* 10^0 .. 10^27 are exact in long double (5^27 < 2^64), 10^0 .. 10^22 in
- * double (5^22 < 2^53). */
-#define NEXACT 28
-#define NEXACT_D 23
-#define MAXDIGITS_D 12           /* up to here double's 53 bits decide all but rare ties */
+/* Exactness. A finite nonzero double is a = m 2^q with m < 2^53 an integer.
+ * With E0 = floor(log10 2^b), b = floor(log2 a), a lies in [10^E0, 2 10^(E0+1)),
+ * so X = a 10^k with k = digits - 1 - E0 lies in [10^(digits-1), 2 10^digits).
+ * X = m 5^k 2^(q+k) (k >= 0) or m 2^(q-j) / 5^j (j = -k > 0) is formed in
+ * integers, without rounding: its integer part and where its fraction stands
+ * against 1/2 (zero, below, exactly, above) are then known exactly, and the
+ * rounding to nearest with ties to even is printf's (glibc rounds the exact
+ * binary value so, in the default rounding mode). Where X has digits + 1
+ * digits, the decimal exponent is E0 + 1: X / 10 takes the last digit into
+ * the fraction, which stays exact. Only numbers above about 10^(digits+27),
+ * NaN and infinities go to snprintf. */
 
-static const double p10d[NEXACT_D] = {
-    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19,
-    1e20, 1e21, 1e22,
+typedef unsigned __int128 u128;
+
+static const uint64_t pow5[28] = {
+    1u, 5u, 25u, 125u, 625u, 3125u, 15625u, 78125u, 390625u, 1953125u, 9765625u, 48828125u, 244140625u,
+    1220703125u, 6103515625ull, 30517578125ull, 152587890625ull, 762939453125ull, 3814697265625ull,
+    19073486328125ull, 95367431640625ull, 476837158203125ull, 2384185791015625ull, 11920928955078125ull,
+    59604644775390625ull, 298023223876953125ull, 1490116119384765625ull, 7450580596923828125ull,
+};
+
+static const uint64_t pow10u[19] = {
+    1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull, 10000000ull, 100000000ull, 1000000000ull,
+    10000000000ull, 100000000000ull, 1000000000000ull, 10000000000000ull, 100000000000000ull,
+    1000000000000000ull, 10000000000000000ull, 100000000000000000ull, 1000000000000000000ull,
 };
 
 static const char pairs[201] =
@@ -20,121 +37,155 @@ static const char pairs[201] =
     "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
     "8081828384858687888990919293949596979899";
 
-static long double pow10l_exact(int k)
+/* Where the dropped fraction of X stands: zero, in (0, 1/2), 1/2, (1/2, 1). */
+enum { F_ZERO, F_BELOW, F_HALF, F_ABOVE };
+
+int ms_fmt_printf(void)
 {
-    static const long double t[NEXACT] = {
-        1e0L, 1e1L, 1e2L, 1e3L, 1e4L, 1e5L, 1e6L, 1e7L, 1e8L, 1e9L, 1e10L, 1e11L, 1e12L, 1e13L,
-        1e14L, 1e15L, 1e16L, 1e17L, 1e18L, 1e19L, 1e20L, 1e21L, 1e22L, 1e23L, 1e24L, 1e25L, 1e26L, 1e27L,
-    };
-    return t[k];
+    static atomic_int mode = -1;
+    int m = atomic_load_explicit(&mode, memory_order_relaxed);
+    if (m < 0) {
+        const char *s = getenv("MSSPICE_FMT");
+        m = s && !strcmp(s, "printf");
+        atomic_store_explicit(&mode, m, memory_order_relaxed);
+    }
+    return m;
 }
 
-static int fallback(char *buf, double v, int digits) { return snprintf(buf, MS_FMT_MAX, "%.*e", digits - 1, v); }
-
-/* 13 to 17 digits with 10^k exact in double (0 <= k < 23): a 10^k is
- * exactly hi + tail (fma), so its rounding to an integer is decided exactly.
- * Sets *shift to the correction of the exponent guess (-1 or +1);
- * returns 0 on an exact tie (printf rounds those to even) or where hi + tail
- * straddles a power of ten, for the caller's fallback. */
-static int round_exact(double a, double p, double pmin, int *shift, uint64_t *r)
+static char *fallback(char *p, double v, int digits)
 {
-    double hi = a * p, tail = fma(a, p, -hi);
-    *shift = 0;
-    if (hi < pmin) { *shift = -1; return 1; }
-    if (hi >= 10 * pmin) {
-        if (hi == 10 * pmin && tail < 0) return 0;
-        *shift = 1;
+    char t[64];
+    int n = snprintf(t, sizeof t, "%.*e", digits - 1, v);
+    if (n > MS_FMT_MAX - 1) n = MS_FMT_MAX - 1;
+    memcpy(p, t, (size_t)n);
+    return p + n;
+}
+
+/* P (128 bits) shifted right by s, 0 < s < 128, with the class of what drops. */
+static uint64_t shift_class(u128 P, int s, int *cls)
+{
+    u128 rem = P & (((u128)1 << s) - 1), half = (u128)1 << (s - 1);
+    *cls = rem == 0 ? F_ZERO : rem < half ? F_BELOW : rem == half ? F_HALF : F_ABOVE;
+    return (uint64_t)(P >> s);
+}
+
+/* m 5^k 2^t for k > 27 (t < -57 there, since X < 2^61): m 5^k in 64-bit
+ * limbs, at most 53 + 790 bits (k <= 16 + 324). */
+static uint64_t big_scale(uint64_t m, int k, int t, int *cls)
+{
+    uint64_t w[16] = {m};
+    int n = 1;
+    while (k > 0) {
+        int c = k > 27 ? 27 : k;
+        u128 carry = 0;
+        for (int i = 0; i < n; i++) {
+            carry += (u128)w[i] * pow5[c];
+            w[i] = (uint64_t)carry;
+            carry >>= 64;
+        }
+        if (carry) w[n++] = (uint64_t)carry;
+        k -= c;
+    }
+    int s = -t, i = s >> 6, o = s & 63;          /* X = the bits of w from s up (below 2^61: one word's worth) */
+    uint64_t x = i < n ? w[i] >> o : 0;
+    if (o && i + 1 < n) x |= w[i + 1] << (64 - o);
+    int h = s - 1, hi = h >> 6, ho = h & 63;     /* the half bit, then anything below it */
+    int half = hi < n && (w[hi] >> ho & 1);
+    int sticky = (w[hi] & ((1ull << ho) - 1)) != 0;
+    for (int q = 0; q < hi && !sticky; q++) sticky = w[q] != 0;
+    *cls = half ? (sticky ? F_ABOVE : F_HALF) : (sticky ? F_BELOW : F_ZERO);
+    return x;
+}
+
+/* floor(X) and its class for a = m 2^q, X = a 10^k; 0 where X is out of reach. */
+static int scale(uint64_t m, int q, int k, uint64_t *x, int *cls)
+{
+    if (k >= 0) {
+        int t = q + k;
+        if (k > 27) { *x = big_scale(m, k, t, cls); return 1; }
+        u128 P = (u128)m * pow5[k];              /* below 2^116 */
+        if (t >= 0) { *x = (uint64_t)(P << t); *cls = F_ZERO; return 1; }   /* t <= 5: X < 2^61 */
+        *x = shift_class(P, -t, cls);            /* -t < 116, since X >= 1 */
         return 1;
     }
-    if (hi == pmin && tail < 0) return 0;
-    if (hi < 0x1p53) {                          /* hi has a fraction: tail is below half its ulp */
-        double fl = (double)(uint64_t)hi, s = (hi - fl - 0.5) + tail;   /* hi - fl - 0.5 is exact; s has the sign of the exact sum */
-        if (s == 0 || (hi == fl && tail == -0.5)) return 0;
-        *r = (uint64_t)fl + (s > 0);
-    } else {                                    /* hi is an integer: the tail holds the fraction */
-        double fl = floor(tail), f = tail - fl;
-        if (f == 0.5) return 0;
-        *r = (uint64_t)hi + (uint64_t)(int64_t)fl + (f > 0.5);
-    }
+    int j = -k, t = q - j;
+    if (j > 27 || t > 74) return 0;
+    u128 N = (u128)m << (t > 0 ? t : 0), D = (u128)pow5[j] << (t < 0 ? -t : 0);   /* D <= N < 2^128: X >= 1 */
+    u128 quo, rem;
+    if (!(N >> 64)) { uint64_t n64 = (uint64_t)N, d64 = (uint64_t)D; quo = n64 / d64; rem = n64 % d64; }
+    else { quo = N / D; rem = N % D; }
+    *x = (uint64_t)quo;
+    *cls = rem == 0 ? F_ZERO : 2 * rem < D ? F_BELOW : 2 * rem == D ? F_HALF : F_ABOVE;
     return 1;
+}
+
+/* v's n digits at p, right-aligned (p + n is the end); n <= 9. */
+static void digits8(char *p, uint32_t v, int n)
+{
+    char *e = p + n;
+    if (n == 8) {   /* two independent halves of 4: short dependency chains */
+        uint32_t a = v / 10000, b = v - a * 10000, a1 = a / 100, b1 = b / 100;
+        memcpy(e - 8, pairs + 2 * a1, 2);
+        memcpy(e - 6, pairs + 2 * (a - a1 * 100), 2);
+        memcpy(e - 4, pairs + 2 * b1, 2);
+        memcpy(e - 2, pairs + 2 * (b - b1 * 100), 2);
+        return;
+    }
+    while (n >= 2) { uint32_t d = v / 100; memcpy(e - 2, pairs + 2 * (v - d * 100), 2); v = d; e -= 2; n -= 2; }
+    if (n) e[-1] = (char)('0' + v);
+}
+
+char *ms_fmt_e_to(char *p, double v, int digits)
+{
+    uint64_t bits;
+    memcpy(&bits, &v, sizeof bits);
+    int be = (int)(bits >> 52 & 0x7ff);
+    if (digits < 1 || digits > 17 || be == 0x7ff || ms_fmt_printf()) return fallback(p, v, digits);
+    uint64_t m = bits & ((1ull << 52) - 1), r = 0;
+    int e = 0;
+    if (be || m) {
+        int q;
+        if (be) { m |= 1ull << 52; q = be - 1075; }
+        else { int lz = __builtin_clzll(m) - 11; m <<= lz; q = -1074 - lz; }   /* subnormal: m normalized */
+        int b = q + 52;                                       /* a in [2^b, 2^(b+1)) */
+        int e0 = (int)(((int64_t)b * 315653) >> 20);          /* floor(b log10 2) for |b| < 2620 (arithmetic shift) */
+        int cls;
+        uint64_t x;
+        if (!scale(m, q, digits - 1 - e0, &x, &cls)) return fallback(p, v, digits);
+        e = e0;
+        if (x >= pow10u[digits]) {                            /* log10 a >= e0 + 1: one digit fewer */
+            uint64_t x10 = x / 10;
+            unsigned d = (unsigned)(x - x10 * 10);
+            cls = d == 0 ? (cls == F_ZERO ? F_ZERO : F_BELOW) : d < 5 ? F_BELOW
+                : d == 5 ? (cls == F_ZERO ? F_HALF : F_ABOVE) : F_ABOVE;
+            x = x10;
+            e++;
+        }
+        r = x + (cls == F_ABOVE || (cls == F_HALF && (x & 1)));
+        if (r == pow10u[digits]) { r = pow10u[digits - 1]; e++; }   /* 9.99..95 rounds to 1.00..e+1 */
+    }
+    if (bits >> 63) *p++ = '-';
+    /* the digits from p + 1; the first then moves to p and the point takes its place */
+    char *d = p + 1;
+    if (digits > 8) {
+        uint64_t hi = r / 100000000u;
+        digits8(d, (uint32_t)hi, digits - 8);
+        digits8(d + digits - 8, (uint32_t)(r - hi * 100000000u), 8);
+    } else digits8(d, (uint32_t)r, digits);
+    p[0] = p[1];
+    if (digits > 1) { p[1] = '.'; p += digits + 1; }
+    else p += 1;
+    *p++ = 'e';
+    *p++ = e < 0 ? '-' : '+';
+    unsigned ae = (unsigned)(e < 0 ? -e : e);
+    if (ae >= 100) { *p++ = (char)('0' + ae / 100); ae %= 100; }
+    memcpy(p, pairs + 2 * ae, 2);
+    return p + 2;
 }
 
 int ms_fmt_e(char *buf, double v, int digits)
 {
-    if (!isfinite(v) || v == 0 || digits < 1 || digits > 17) return fallback(buf, v, digits);
-    double a = fabs(v);
-    uint64_t bits;
-    memcpy(&bits, &a, sizeof bits);
-    int be = (int)(bits >> 52) - 1022;                   /* a in [2^(be-1), 2^be) where a is normal */
-    if (!(bits >> 52)) frexp(a, &be);
-    double lg = (be - 1) * 0.30102999566398120;
-    int e = (int)lg;                                     /* log10(a) within one: the loop below corrects it */
-    e -= e > lg;                                         /* floor: (int) truncates towards zero */
-    if (e < -290 || e > 290) return fallback(buf, v, digits);
-    uint64_t pmin = 1;
-    for (int i = 1; i < digits; i++) pmin *= 10;        /* 10^(digits-1) */
-    uint64_t r = 0;
-    int done = 0;
-    for (int pass = 0; pass < 4 && !done; pass++) {
-        /* m = a 10^(digits-1-e), in [10^(digits-1), 10^digits) once e is right;
-         * one rounding when the power of ten is exact */
-        int k = digits - 1 - e;
-        if (digits <= MAXDIGITS_D && k > -NEXACT_D && k < NEXACT_D) {
-            /* double: one rounding, relative error below 2^-53 */
-            double m = k >= 0 ? a * p10d[k] : a / p10d[-k];
-            if (m < (double)pmin) { e--; continue; }
-            if (m >= 10.0 * (double)pmin) { e++; continue; }
-            double fl = (double)(uint64_t)m, frac = m - fl;
-            if (fabs(frac - 0.5) <= m * 0x1p-51) return fallback(buf, v, digits);   /* too near a tie */
-            r = (uint64_t)fl + (frac > 0.5);
-            if (r == 10 * pmin) { r = pmin; e++; }
-            done = 1;
-            continue;
-        }
-        if (k >= 0 && k < NEXACT_D) {
-            int shift;
-            if (!round_exact(a, p10d[k], (double)pmin, &shift, &r)) return fallback(buf, v, digits);
-            if (shift) { e += shift; continue; }
-            if (r == 10 * pmin) { r = pmin; e++; }
-            done = 1;
-            continue;
-        }
-        long double m, err;
-        if (k >= 0 && k < NEXACT) { m = (long double)a * pow10l_exact(k); err = 1; }
-        else if (k < 0 && -k < NEXACT) { m = (long double)a / pow10l_exact(-k); err = 1; }
-        else { m = (long double)a * powl(10.0L, (long double)k); err = 8; }
-        if (m < (long double)pmin) { e--; continue; }            /* log10 rounded up across a power of ten */
-        if (m >= 10.0L * (long double)pmin) { e++; continue; }   /* or down */
-        /* the relative error of m is below err 2^-63 */
-        long double fl = (long double)(uint64_t)m, frac = m - fl;
-        if (fabsl(frac - 0.5L) <= m * err * 0x1p-62L) return fallback(buf, v, digits);   /* too near a tie */
-        r = (uint64_t)fl + (frac > 0.5L);
-        if (r == 10 * pmin) { r = pmin; e++; }                      /* 9.99..95 rounds to 1.00..e+1 */
-        done = 1;
-    }
-    if (!done) return fallback(buf, v, digits);
-    char dg[20];
-    int i = digits;
-    if (i > 8) {   /* the last 8 digits apart: two short chains of divisions in place of one long one */
-        uint32_t lo = (uint32_t)(r % 100000000u);
-        r /= 100000000u;
-        for (int q = 0; q < 4; q++) { memcpy(dg + i - 2, pairs + 2 * (lo % 100), 2); lo /= 100; i -= 2; }
-    }
-    uint32_t hi = (uint32_t)r;   /* below 10^9 */
-    while (i >= 2) { memcpy(dg + i - 2, pairs + 2 * (hi % 100), 2); hi /= 100; i -= 2; }
-    if (i) dg[0] = (char)('0' + hi);
-    char *p = buf;
-    if (v < 0) *p++ = '-';
-    *p++ = dg[0];
-    if (digits > 1) {
-        *p++ = '.';
-        for (int i = 1; i < digits; i++) *p++ = dg[i];
-    }
-    *p++ = 'e';
-    int ae = e < 0 ? -e : e;
-    *p++ = e < 0 ? '-' : '+';
-    if (ae >= 100) { *p++ = (char)('0' + ae / 100); ae %= 100; *p++ = (char)('0' + ae / 10); *p++ = (char)('0' + ae % 10); }
-    else { *p++ = (char)('0' + ae / 10); *p++ = (char)('0' + ae % 10); }
-    *p = 0;
-    return (int)(p - buf);
+    char *end = ms_fmt_e_to(buf, v, digits);
+    *end = 0;
+    return (int)(end - buf);
 }
