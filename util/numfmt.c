@@ -40,6 +40,16 @@ static const char pairs[201] =
 /* Where the dropped fraction of X stands: zero, in (0, 1/2), 1/2, (1/2, 1). */
 enum { F_ZERO, F_BELOW, F_HALF, F_ABOVE };
 
+/* The class once X / 10 takes X's last digit d into the fraction: by d, then
+ * by the class of the fraction X had (d 0: zero stays zero; d 5: 1/2 if
+ * nothing followed, above it else). */
+static const unsigned char div10_class[10][4] = {
+    {F_ZERO, F_BELOW, F_BELOW, F_BELOW}, {F_BELOW, F_BELOW, F_BELOW, F_BELOW}, {F_BELOW, F_BELOW, F_BELOW, F_BELOW},
+    {F_BELOW, F_BELOW, F_BELOW, F_BELOW}, {F_BELOW, F_BELOW, F_BELOW, F_BELOW}, {F_HALF, F_ABOVE, F_ABOVE, F_ABOVE},
+    {F_ABOVE, F_ABOVE, F_ABOVE, F_ABOVE}, {F_ABOVE, F_ABOVE, F_ABOVE, F_ABOVE}, {F_ABOVE, F_ABOVE, F_ABOVE, F_ABOVE},
+    {F_ABOVE, F_ABOVE, F_ABOVE, F_ABOVE},
+};
+
 int ms_fmt_printf(void)
 {
     static atomic_int mode = -1;
@@ -65,7 +75,7 @@ static char *fallback(char *p, double v, int digits)
 static uint64_t shift_class(u128 P, int s, int *cls)
 {
     u128 rem = P & (((u128)1 << s) - 1), half = (u128)1 << (s - 1);
-    *cls = rem == 0 ? F_ZERO : rem < half ? F_BELOW : rem == half ? F_HALF : F_ABOVE;
+    *cls = (rem != 0) + (rem >= half) + (rem > half);   /* F_ZERO .. F_ABOVE, without branches */
     return (uint64_t)(P >> s);
 }
 
@@ -119,20 +129,47 @@ static int scale(uint64_t m, int q, int k, uint64_t *x, int *cls)
     return 1;
 }
 
-/* v's n digits at p, right-aligned (p + n is the end); n <= 9. */
-static void digits8(char *p, uint32_t v, int n)
+/* The 8 decimal digits of v < 10^8 as ASCII, the first in the lowest byte,
+ * by lanes of one 64-bit word: v / 10^4 and v % 10^4 in 32-bit lanes, each
+ * split into / 100 and % 100 (16-bit lanes), each of those into / 10 and
+ * % 10 (bytes). w / 100 = (w 10486) >> 20 for w < 10^4 (the product
+ * overestimates w / 100 by under w 0.24 / 2^20 < 0.003, and a fraction of
+ * w / 100 is at most 0.99) and u / 10 = (u 103) >> 10 for u < 100 (by under
+ * 0.06, the fraction at most 0.9); no lane's product reaches the next. */
+static uint64_t digits8(uint32_t v)
 {
-    char *e = p + n;
-    if (n == 8) {   /* two independent halves of 4: short dependency chains */
-        uint32_t a = v / 10000, b = v - a * 10000, a1 = a / 100, b1 = b / 100;
-        memcpy(e - 8, pairs + 2 * a1, 2);
-        memcpy(e - 6, pairs + 2 * (a - a1 * 100), 2);
-        memcpy(e - 4, pairs + 2 * b1, 2);
-        memcpy(e - 2, pairs + 2 * (b - b1 * 100), 2);
-        return;
+    uint64_t x = (uint64_t)(v / 10000) | (uint64_t)(v % 10000) << 32;
+    uint64_t h = (x * 10486) >> 20 & 0x0000007F0000007Full;
+    x = h | (x - h * 100) << 16;
+    uint64_t t = (x * 103) >> 10 & 0x000F000F000F000Full;
+    x = t | (x - t * 10) << 8;
+    return x | 0x3030303030303030ull;
+}
+
+/* the 8 bytes of w at p, its lowest first */
+static void put8(char *p, uint64_t w)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    memcpy(p, &w, 8);
+#else
+    for (int i = 0; i < 8; i++) p[i] = (char)(w >> 8 * i);
+#endif
+}
+
+/* r's n digits at p (r < 10^n); up to 16 bytes written, those past p + n
+ * scratch */
+static void put_digits(char *p, uint64_t r, int n)
+{
+    if (n <= 8) { put8(p, digits8((uint32_t)r) >> 8 * (8 - n)); return; }   /* the leading zeros dropped */
+    uint64_t hi = r / 100000000u;
+    uint32_t lo = (uint32_t)(r - hi * 100000000u);
+    if (n == 17) {   /* hi has 9 digits */
+        *p++ = (char)('0' + hi / 100000000u);
+        hi %= 100000000u;
+        n--;
     }
-    while (n >= 2) { uint32_t d = v / 100; memcpy(e - 2, pairs + 2 * (v - d * 100), 2); v = d; e -= 2; n -= 2; }
-    if (n) e[-1] = (char)('0' + v);
+    put8(p, digits8((uint32_t)hi) >> 8 * (16 - n));
+    put8(p + n - 8, digits8(lo));
 }
 
 char *ms_fmt_e_to(char *p, double v, int digits)
@@ -152,26 +189,20 @@ char *ms_fmt_e_to(char *p, double v, int digits)
         int cls;
         uint64_t x;
         if (!scale(m, q, digits - 1 - e0, &x, &cls)) return fallback(p, v, digits);
-        e = e0;
-        if (x >= pow10u[digits]) {                            /* log10 a >= e0 + 1: one digit fewer */
-            uint64_t x10 = x / 10;
-            unsigned d = (unsigned)(x - x10 * 10);
-            cls = d == 0 ? (cls == F_ZERO ? F_ZERO : F_BELOW) : d < 5 ? F_BELOW
-                : d == 5 ? (cls == F_ZERO ? F_HALF : F_ABOVE) : F_ABOVE;
-            x = x10;
-            e++;
-        }
-        r = x + (cls == F_ABOVE || (cls == F_HALF && (x & 1)));
+        /* log10 a >= e0 + 1: one digit fewer (chosen without a branch, which
+         * the data would make unpredictable) */
+        int up = x >= pow10u[digits];
+        uint64_t x10 = x / 10;
+        int cls10 = div10_class[x - x10 * 10][cls];
+        x = up ? x10 : x;
+        cls = up ? cls10 : cls;
+        e = e0 + up;
+        r = x + ((cls == F_ABOVE) | ((cls == F_HALF) & (int)(x & 1)));
         if (r == pow10u[digits]) { r = pow10u[digits - 1]; e++; }   /* 9.99..95 rounds to 1.00..e+1 */
     }
     if (bits >> 63) *p++ = '-';
     /* the digits from p + 1; the first then moves to p and the point takes its place */
-    char *d = p + 1;
-    if (digits > 8) {
-        uint64_t hi = r / 100000000u;
-        digits8(d, (uint32_t)hi, digits - 8);
-        digits8(d + digits - 8, (uint32_t)(r - hi * 100000000u), 8);
-    } else digits8(d, (uint32_t)r, digits);
+    put_digits(p + 1, r, digits);
     p[0] = p[1];
     if (digits > 1) { p[1] = '.'; p += digits + 1; }
     else p += 1;
@@ -180,7 +211,7 @@ char *ms_fmt_e_to(char *p, double v, int digits)
     unsigned ae = (unsigned)(e < 0 ? -e : e);
     if (ae >= 100) { *p++ = (char)('0' + ae / 100); ae %= 100; }
     memcpy(p, pairs + 2 * ae, 2);
-    return p + 2;
+    return p + 2;   /* at most 1 + 17 + 1 + 5 bytes; the digits' scratch reaches p + 18 */
 }
 
 int ms_fmt_e(char *buf, double v, int digits)

@@ -12,8 +12,8 @@
 /* buf receives "%.*e" of v with digits significant digits (1..17); returns
  * the length. NaN and infinities as snprintf spells them. */
 int ms_fmt_e(char *buf, double v, int digits);
-/* The same text at p without its NUL (at most MS_FMT_MAX - 1 bytes written);
- * returns its end. */
+/* The same text at p without its NUL; returns its end. Bytes past the end
+ * may be overwritten, though none past p + MS_FMT_MAX - 1. */
 char *ms_fmt_e_to(char *p, double v, int digits);
 /* 1 where the environment's MSSPICE_FMT is "printf": every number by
  * snprintf, the tables' rows one number at a time, as before the fast

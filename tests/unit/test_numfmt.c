@@ -23,8 +23,8 @@ static int same(double v, int digits, char *why, size_t n)
         snprintf(why, n, "%.17g at %d digits: '%s' vs snprintf '%s'", v, digits, a, b);
         return 0;
     }
-    for (size_t i = (size_t)len + 1; i < sizeof a; i++)   /* nothing written past the NUL */
-        if (a[i] != '#') { snprintf(why, n, "%.17g at %d digits: byte %zu written past the end", v, digits, i); return 0; }
+    for (size_t i = MS_FMT_MAX; i < sizeof a; i++)   /* nothing written past the room promised */
+        if (a[i] != '#') { snprintf(why, n, "%.17g at %d digits: byte %zu written past the room", v, digits, i); return 0; }
     return 1;
 }
 
