@@ -10,7 +10,7 @@
 # The two tables must be the same bytes. A benchmark, not a test: it fails
 # only if a program fails or the tables differ.
 #
-#   OLD=old/msspice RUNS=9 sh bench/fmt/run.sh   (OLDREV=main: the micro-benchmark of main's formatter too)
+#   OLD=old/msspice RUNS=9 sh bench/fmt/run.sh   (OLDREV=main: main's formatter in the micro-benchmark too, MRUNS=3 its rounds)
 #   without OLD: the new build alone, and MSSPICE_FMT=printf (snprintf) in OLD's place
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -31,7 +31,6 @@ prog() { if [ "$1" = old ]; then echo "env $oldenv $oldbin"; else echo "env $MSS
 cd "$tmp" || exit 2
 echo "load:    $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min) at the start"
 
-echo "formatter, ns per number (median of 5 passes over 1e6 values; instructions per number where counted):"
 cc -O2 -I"$top/util" -o fb-new "$here/fmtbench.c" "$top/util/numfmt.c" -lm || die "fmtbench does not build"
 builds=new
 if [ -n "${OLDREV:-}" ]; then
@@ -40,10 +39,21 @@ if [ -n "${OLDREV:-}" ]; then
     cc -O2 -Ioldsrc -o fb-old "$here/fmtbench.c" oldsrc/numfmt.c -lm || die "fmtbench does not build with $OLDREV's"
     builds="old new"
 fi
-printf '  %-8s %-10s %6s %10s %10s %12s %12s\n' build set digits ns ns-snprintf ins ins-snprintf
-for b in $builds; do ./fb-$b 5 | while read -r set d f s fi si; do
-    printf '  %-8s %-10s %6s %10s %10s %12s %12s\n' "$b" "$set" "$d" "$f" "$s" "$fi" "$si"; done; done
-
+MRUNS=${MRUNS:-3}
+echo "formatter: ns per number, $MRUNS interleaved rounds of fmtbench (each the median of 3 passes over 1e6 values);"
+echo "medians over the rounds of ns, of the ratio to snprintf in the same round, and of instructions where counted:"
+for r in $(seq 1 "$MRUNS"); do
+    for b in $(rotated "$r" $builds); do ./fb-$b 3 | sed "s/^/$r $b /" >> micro || die "fmtbench failed"; done
+done
+awk '
+    function med(s,   n, v, i, j, t) { n = split(s, v, " "); for (i = 2; i <= n; i++) for (j = i; j > 1 && v[j - 1] + 0 > v[j] + 0; j--) { t = v[j]; v[j] = v[j - 1]; v[j - 1] = t }
+                                     return n % 2 ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2 }
+    { k = $2 " " $3 " " $4; if (!(k in ns)) order[++nk] = k; ns[k] = ns[k] " " $5; sp[k] = sp[k] " " $6; rs[k] = rs[k] " " $5 / $6; ic[k] = ic[k] " " $7 }
+    END {
+        printf "  %-6s %-10s %6s %9s %12s %11s %9s\n", "build", "set", "digits", "ns", "ns snprintf", "/snprintf", "ins"
+        for (i = 1; i <= nk; i++) { k = order[i]; split(k, f, " ")
+            printf "  %-6s %-10s %6s %9.1f %12.1f %11.3f %9s\n", f[1], f[2], f[3], med(ns[k]), med(sp[k]), med(rs[k]), ic[k] ~ /-/ ? "-" : med(ic[k]) }
+    }' micro
 echo
 echo "stepped run (bench/step/vented-step.cir --digits 16), old = $oldname, new = $msspice_src, $RUNS rounds:"
 deck=$top/bench/step/vented-step.cir
@@ -72,7 +82,7 @@ awk -v load="$(cut -d' ' -f1-3 /proc/loadavg)" '
             for (r = 1; r <= n; r++) { wo[r] = w[r, th, "old"]; wn[r] = w[r, th, "new"]; co[r] = c[r, th, "old"]; cn[r] = c[r, th, "new"]
                                        rw[r] = wn[r] / wo[r]; rc[r] = cn[r] / co[r] }
             printf "  %d thread%s: wall old %.3f s  new %.3f s  new/old %.3f;  CPU old %.2f s  new %.2f s  new/old %.3f\n",
-                   th, th > 1 ? "s" : " ", med(wo, n), med(wn, n), med(rw, n), med(co, n), med(cn, n), med(rc, n)
+                   th, (th > 1 ? "s" : " "), med(wo, n), med(wn, n), med(rw, n), med(co, n), med(cn, n), med(rc, n)
         }
         printf "  load average at the end %s\n", load
     }' rounds
