@@ -14,7 +14,7 @@
  * rounding to nearest with ties to even is printf's (glibc rounds the exact
  * binary value so, in the default rounding mode). Where X has digits + 1
  * digits, the decimal exponent is E0 + 1: X / 10 takes the last digit into
- * the fraction, which stays exact. Only numbers above about 10^(digits+27),
+ * the fraction, which stays exact. Only numbers above about 10^(digits+26),
  * NaN and infinities go to snprintf. */
 
 typedef unsigned __int128 u128;
