@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 #include <gsl/gsl_integration.h>
+#include "../util/memo.h"
 #include "../util/minphase.h"
 #include "../util/sivalue.h"
 #include "../util/strdist.h"
@@ -361,6 +362,22 @@ static double complex flow(int ei, const ms_sol *s)
     return u;
 }
 
+/* cexp of a propagation phase: a stepped run asks every variant for those
+ * of the same frequencies and distances, so they are kept per thread by
+ * their arguments' bits (util/memo.h; 2^8 sets of two slots: a 200-point
+ * sweep at two distances). */
+#define PHASE_LG 8
+static _Thread_local MS_MEMO_TABLE(PHASE_LG) phases;
+
+static double complex phase(double complex z)
+{
+    const uint64_t key[MS_MEMO_KEYS] = {ms_memo_bits(creal(z)), ms_memo_bits(cimag(z))};
+    int hit;
+    ms_memo_slot *m = ms_memo_find(phases.slot, phases.older, PHASE_LG, key, &hit);
+    if (!hit) m->z = cexp(z);
+    return m->z;
+}
+
 void ms_listening_point(double r, double th, double phi, double at[3])
 {
     at[0] = r * sin(th) * cos(phi);
@@ -380,7 +397,7 @@ static double complex piston_path(const ms_elem *e, const ms_sol *s, double k, c
     double dx = v[0] - (far ? 0 : creal(x)), dy = v[1] - (far ? 0 : creal(y)), d = sqrt(dx * dx + dy * dy + v[2] * v[2]);
     double st = sqrt(dx * dx + dy * dy) / d, u = k * creal(a) * st;
     double dir = u < 1e-8 ? 1 : 2 * j1(u) / u;
-    return far ? dir * cexp(I * k * (v[0] * creal(x) + v[1] * creal(y))) : dir * cexp(-I * k * d) / d;
+    return far ? dir * phase(I * k * (v[0] * creal(x) + v[1] * creal(y))) : dir * phase(-I * k * d) / d;
 }
 
 /* The far-field pressure of the sources at the point `at`: a flow U gives
@@ -445,7 +462,7 @@ static double complex value_spl(const ms_print *p, const ms_sol *s)
     if (!p->geom) {
         double complex u = 0;
         for (int i = 0; i < p->nelem; i++) u += flow(p->elems[i], s);
-        return I * s->omega * o->rho * u * cexp(-I * k * r) / (den * r);
+        return I * s->omega * o->rho * u * phase(-I * k * r) / (den * r);
     }
     double at[3];
     ms_listening_point(r, g.angle, g.phi, at);

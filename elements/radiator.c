@@ -20,6 +20,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <string.h>
+#include "../util/memo.h"
 #include "../util/specfun.h"
 #include "../util/xalloc.h"
 #include <stdlib.h>
@@ -105,27 +106,18 @@ static double complex radiator_z(double a, int mdl, double rho, double c, double
 
 /* The impedance is a function of its five inputs alone, and a stepped run
  * asks each variant for the same radii, medium and frequencies: the values
- * are kept per thread, by the inputs' bits, in a table of ZMEMO places
- * (a value the same bits as the one computed, whatever the order of calls). */
-#define ZMEMO 1024
-typedef struct zmemo { double a, rho, c, w; int mdl, used; double complex z; } zmemo;
-static _Thread_local zmemo memo[ZMEMO];
-
-static uint64_t bits_of(double x)
-{
-    uint64_t u;
-    memcpy(&u, &x, sizeof u);
-    return u;
-}
+ * are kept per thread, by the inputs' bits (util/memo.h). 2^10 sets of two
+ * slots hold three radii of a 200-point sweep with room to spare. */
+#define ZMEMO_LG 10
+static _Thread_local MS_MEMO_TABLE(ZMEMO_LG) memo;
 
 double complex el_radiator_z(double a, int mdl, double rho, double c, double w)
 {
-    uint64_t h = (bits_of(w) ^ (bits_of(a) * 0x9E3779B97F4A7C15ull)) * 0xD6E8FEB86659FD93ull;
-    zmemo *m = &memo[h >> 54];   /* ZMEMO = 2^10 places */
-    if (m->used && !memcmp(&m->w, &w, sizeof w) && !memcmp(&m->a, &a, sizeof a) && m->mdl == mdl &&
-        !memcmp(&m->rho, &rho, sizeof rho) && !memcmp(&m->c, &c, sizeof c))
-        return m->z;
-    *m = (zmemo){a, rho, c, w, mdl, 1, radiator_z(a, mdl, rho, c, w)};
+    const uint64_t key[MS_MEMO_KEYS] = {ms_memo_bits(w), ms_memo_bits(a), ms_memo_bits(rho), ms_memo_bits(c),
+                                        (uint64_t)mdl};
+    int hit;
+    ms_memo_slot *m = ms_memo_find(memo.slot, memo.older, ZMEMO_LG, key, &hit);
+    if (!hit) m->z = radiator_z(a, mdl, rho, c, w);
     return m->z;
 }
 
