@@ -106,7 +106,7 @@ static double complex z(const ms_elem *e, double w)
         double frac = e->given[P_FRAC] ? e->p[P_FRAC] : 1;
         C = frac * e->p[P_V] / el_fill_bulk(&f, e->med, w) + (1 - frac) * compliance(e);
     }
-    double complex zc = 1.0 / (I * w * C);
+    double complex zc = el_recip(I * w * C);
     if (e->given[P_Q]) zc *= 1.0 + I / e->p[P_Q];
     const cavloss *l = e->priv;
     if (!l) return zc;

@@ -148,8 +148,13 @@ static void mech(const ms_elem *e, mechvals *m)
     m->bl = sqrt(ws * m->mms * p[P_RE] / qes);
 }
 
+/* What derive keeps of a variant's driver: the box loading it adds to Mmd,
+ * and the values its load takes at every point (computed as they were at
+ * each point: the same bits). */
+typedef struct drvkeep { double add; mechvals m; double sd; el_coil coil; } drvkeep;
+
 /* the mass the mechanical branch carries: Mmd and the box loading of derive */
-static double mass(const ms_elem *e, const mechvals *m) { return m->mmd + (e->priv ? *(const double *)e->priv : 0); }
+static double mass(const ms_elem *e, const mechvals *m) { return m->mmd + (e->priv ? ((const drvkeep *)e->priv)->add : 0); }
 
 
 /* One form or the other, complete. */
@@ -232,23 +237,28 @@ static ms_status check(const ms_elem *e, ms_diag *dg)
     return n ? MS_ERR_INPUT : MS_OK;
 }
 
+static el_coil coil_of(const ms_elem *e);
+
 /* A side node loaded by a YCAVITY and by no YRADIATOR gets its air load back. */
 static ms_status derive(ms_elem *e, const ms_prep *pp)
 {
     e->priv = NULL;
     int sheet = datasheet(e);
-    if (!e->given[P_MMS] && !sheet) return MS_OK;
-    static const char *const names[2] = {"front", "rear"};
-    static const el_airload_text mms_txt = {"mms= includes", "mms", "give mmd= (the diaphragm and coil alone)"};
-    static const el_airload_text sheet_txt = {"fs= and vas= (free-air values) include", "their Mms",
-                                              "give the mechanical form with mmd= (the diaphragm and coil alone)"};
-    double add = el_airload_back(e, pp, e->node + 2, names, air_load2(e) / 2, sheet ? &sheet_txt : &mms_txt,
-                                 ms_ploc(e, sheet ? P_FS : P_MMS));
-    if (add > 0) {
-        double *m = ms_xmalloc(sizeof *m);
-        *m = add;
-        e->priv = m;
+    double add = 0;
+    if (e->given[P_MMS] || sheet) {
+        static const char *const names[2] = {"front", "rear"};
+        static const el_airload_text mms_txt = {"mms= includes", "mms", "give mmd= (the diaphragm and coil alone)"};
+        static const el_airload_text sheet_txt = {"fs= and vas= (free-air values) include", "their Mms",
+                                                  "give the mechanical form with mmd= (the diaphragm and coil alone)"};
+        add = el_airload_back(e, pp, e->node + 2, names, air_load2(e) / 2, sheet ? &sheet_txt : &mms_txt,
+                              ms_ploc(e, sheet ? P_FS : P_MMS));
     }
+    drvkeep *k = ms_xmalloc(sizeof *k);
+    k->add = add > 0 ? add : 0;
+    mech(e, &k->m);
+    k->sd = area(e);
+    k->coil = coil_of(e);
+    e->priv = k;
     return MS_OK;
 }
 
@@ -274,14 +284,6 @@ double complex el_coil_z(const el_coil *c, double w)
         if (c->rle > 0 && c->le > 0) return c->re + jw * c->le * c->rle / (c->rle + jw * c->le);
         return c->re + jw * c->le;
     }
-}
-
-static el_coil coil_of(const ms_elem *e);
-
-static double complex coil_z(const ms_elem *e, double w)
-{
-    el_coil c = coil_of(e);
-    return el_coil_z(&c, w);
 }
 
 /* dZ_E/domega of el_coil_z */
@@ -339,12 +341,15 @@ static int ac_dload(const ms_elem *e, ms_stamp *s, double w, int pt)
 
 static void ac_load(const ms_elem *e, ms_stamp *s, double w, int pt)
 {
+    const drvkeep *k = e->priv;
     mechvals m;
-    mech(e, &m);
-    double bl = m.bl, sd = area(e);
-    double complex zm = m.rms + I * w * mass(e, &m) + 1.0 / (I * w * m.cms);
+    el_coil c;
+    if (k) m = k->m, c = k->coil;
+    else mech(e, &m), c = coil_of(e);
+    double bl = m.bl, sd = k ? k->sd : area(e);
+    double complex zm = m.rms + I * w * mass(e, &m) + el_recip(I * w * m.cms);
     el_load_branch(s, e->slot);
-    ms_stamp_add(s, e->slot[4], -coil_z(e, w));
+    ms_stamp_add(s, e->slot[4], -el_coil_z(&c, w));
     ms_stamp_add(s, e->slot[5], -bl);
     ms_stamp_add(s, e->slot[6], bl);
     ms_stamp_add(s, e->slot[7], -zm);

@@ -100,14 +100,15 @@ static double complex radiator_z(double a, int mdl, double rho, double c, double
     }
     double M1, R1, C1;
     network(a, mdl, rho, c, &M1, &R1, &C1);
-    double complex zc = 1.0 / (I * w * C1);
+    double complex zc = el_recip(I * w * C1);
     return el_par(I * w * M1, z0 + el_par(R1, zc));
 }
 
 /* The impedance is a function of its five inputs alone, and a stepped run
  * asks each variant for the same radii, medium and frequencies: the values
- * are kept per thread, by the inputs' bits (util/memo.h). 2^10 sets of two
- * slots hold three radii of a 200-point sweep with room to spare. */
+ * are kept per thread, by the inputs' bits (util/memo.h). In 2^10 sets of
+ * two slots, the 600 keys of three radii at 200 points leave about 50 a
+ * variant to be computed again (those of the sets that three keys share). */
 #define ZMEMO_LG 10
 static _Thread_local MS_MEMO_TABLE(ZMEMO_LG) memo;
 

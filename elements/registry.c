@@ -47,14 +47,6 @@ void el_reserve_branch(ms_stamp *s, int np, int nm, int br, int *slots)
     slots[3] = ms_stamp_reserve(s, br, ms_unk(nm));
 }
 
-void el_load_branch(ms_stamp *s, const int *slots)
-{
-    ms_stamp_add(s, slots[0], 1.0);
-    ms_stamp_add(s, slots[1], -1.0);
-    ms_stamp_add(s, slots[2], 1.0);
-    ms_stamp_add(s, slots[3], -1.0);
-}
-
 int el_dload_none(const ms_elem *e, ms_stamp *s, double omega, int k) { return 0; }
 
 int el_dload_closed(const ms_elem *e, ms_stamp *s, double omega, int k)

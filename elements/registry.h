@@ -2,6 +2,8 @@
  * file plus one line in registry.c; the parser never changes. */
 #ifndef EL_REGISTRY_H
 #define EL_REGISTRY_H
+#include <complex.h>
+#include <math.h>
 #include "../core/el.h"
 
 /* Type for an element card's first word: SPICE letter ("r12" -> resistor)
@@ -27,12 +29,34 @@ extern const ms_elem_type el_radcouple;
 /* written by elaboration for a FEA diaphragm and the radiators of its enclosure (elements/feacouple.c) */
 extern const ms_elem_type el_feacouple;
 
+/* 1 / z, the same bits as the complex division 1.0 / z, without its call
+ * where z is +0 + j x (a reactance's admittance, I * w * C) with x from
+ * DBL_MIN to 2^960: libgcc's division (__divdc3, Smith's method with the
+ * operands scaled by 2^52 when one part is below DBL_MIN) gives there a
+ * real part +0 / d = +0 and an imaginary part (0 (0 / d) - 2^52) / d,
+ * d = 2^52 x exact: one rounding of -1/x, as -1.0 / x rounds it; below
+ * DBL_MIN, 2^52 / d overflows and the real part is NaN, above 2^960 the
+ * scaling differs. Any other z takes the division itself
+ * (tests/unit/test_recip.c holds the two to the bit). */
+static inline double complex el_recip(double complex z)
+{
+    double x = cimag(z);
+    if (creal(z) == 0 && !signbit(creal(z)) && x >= 0x1p-1022 && x < 0x1p960) return CMPLX(0.0, -1.0 / x);
+    return 1.0 / z;
+}
+
 /* Shared stamps of the element files. */
 /* Branch current i through terminals (np, nm) with branch unknown br:
  * KCL entries (np,br)=+1, (nm,br)=-1 and branch-row entries (br,np)=+1,
  * (br,nm)=-1; slots[0..3]. */
 void el_reserve_branch(ms_stamp *s, int np, int nm, int br, int *slots);
-void el_load_branch(ms_stamp *s, const int *slots);
+static inline void el_load_branch(ms_stamp *s, const int *slots)   /* inline: every point loads it */
+{
+    ms_stamp_add(s, slots[0], 1.0);
+    ms_stamp_add(s, slots[1], -1.0);
+    ms_stamp_add(s, slots[2], 1.0);
+    ms_stamp_add(s, slots[3], -1.0);
+}
 /* ac_dload of a type whose load does not depend on omega: nothing to add. */
 int el_dload_none(const ms_elem *e, ms_stamp *s, double omega, int k);
 /* ac_dload of a load whose closed form in omega is long to differentiate
