@@ -37,7 +37,7 @@ extern const ms_elem_type el_feacouple;
  * d = 2^52 x exact: one rounding of -1/x, as -1.0 / x rounds it; below
  * DBL_MIN, 2^52 / d overflows and the real part is NaN, above 2^960 the
  * scaling differs. Any other z takes the division itself
- * (tests/unit/test_recip.c holds the two to the bit). */
+ * (tests/unit/test_samebits.c holds the two to the bit). */
 static inline double complex el_recip(double complex z)
 {
     double x = cimag(z);
