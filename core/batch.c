@@ -1,4 +1,5 @@
 #include "batch.h"
+#include <sched.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include "../util/xalloc.h"
@@ -119,6 +120,101 @@ void ms_batch_ahead(const ms_design *dsn, const ms_run *runs, int n, ms_common *
     ms_free(vals);
 }
 
+/* A chunk's solving and its output, on every thread of the run: each
+ * thread takes the next (variant, block) piece; the one that ends a
+ * variant's last piece finishes it and runs `pre` on it; the calling
+ * thread (thread 0), between its pieces, reports and hands to the sink
+ * every variant that is ready, in order. So the sink's writing overlaps
+ * the other threads' solving instead of holding them at a barrier, and it
+ * stays on the calling thread (MPI's, a library call's). */
+typedef struct chunk {
+    const ms_topo *t;
+    const ms_run *runs;          /* the chunk's first */
+    ms_values **vals;
+    ms_result *res;
+    const piece *pc;
+    int npiece, nc, c0;
+    int *left;                   /* per variant: its pieces not yet solved */
+    unsigned char *ready;        /* per variant: finished, `pre` run (its status in pstat) */
+    ms_status *pstat;
+    ms_ac_work **work;
+    ms_sink pre, sink;
+    void *ctx;
+    ms_common *cm;
+    unsigned char *told;
+    int next;                    /* the next piece to take */
+    long done;                   /* pieces solved */
+    int emitted;                 /* variants handed to the sink (thread 0's) */
+    int stop;                    /* a status stopped the chunk: the pieces left are skipped */
+    ms_status rc;
+} chunk;
+
+/* Thread 0: the ready variants, in order, to the report and the sink;
+ * wait: until the chunk's last has gone. */
+static void emit(chunk *ch, int wait)
+{
+    while (ch->emitted < ch->nc && !ch->rc) {
+        int j = ch->emitted, r;
+#pragma omp atomic read seq_cst
+        r = ch->ready[j];
+        if (!r) {
+            if (!wait) return;
+            int s;
+#pragma omp atomic read seq_cst
+            s = ch->stop;
+            if (s) return;
+            sched_yield();       /* another thread finishes it: a piece's time at most */
+            continue;
+        }
+        ms_status rc = ch->pstat[j];
+        if (!rc) {
+            ms_ac_report(ch->vals[j], &ch->res[j], ch->runs[j].label, ch->cm->d, ch->told);
+            ch->cm->st.variants++;
+            rc = ch->sink ? ch->sink(ch->ctx, ch->c0 + j, ch->vals[j], &ch->res[j]) : MS_OK;
+        }
+        ch->emitted++;
+        if (rc) {
+            ch->rc = rc;
+#pragma omp atomic write seq_cst
+            ch->stop = 1;
+        }
+    }
+}
+
+static void run_chunk(chunk *ch, int me)
+{
+    ms_ac_work *w = ch->work[me];
+    ms_common *cm = ch->cm;
+    for (;;) {
+        int p, s;
+#pragma omp atomic capture
+        p = ch->next++;
+#pragma omp atomic read seq_cst
+        s = ch->stop;
+        if (p >= ch->npiece || s) break;
+        const piece *pp = &ch->pc[p];
+        int j = pp->v, l;
+        ms_ac_block(ch->t, ch->vals[j], pp->k0, pp->k1, w, &ch->res[j]);
+#pragma omp atomic capture
+        l = --ch->left[j];
+        if (l == 0) {            /* this variant's last piece: every block of it is written */
+            ms_ac_finish(ch->vals[j], &ch->res[j]);
+            ch->pstat[j] = ch->pre ? ch->pre(ch->ctx, ch->c0 + j, ch->vals[j], &ch->res[j]) : MS_OK;
+#pragma omp atomic write seq_cst
+            ch->ready[j] = 1;
+        }
+        long now;
+#pragma omp atomic capture
+        now = ++ch->done;
+        if (me == 0) {
+            cm->prog.done = ch->c0 + (long)((double)now / ch->npiece * ch->nc);
+            ms_progress_update(&cm->prog);
+            emit(ch, 0);
+        }
+    }
+    if (me == 0) emit(ch, 1);
+}
+
 static ms_status batch(const ms_design *dsn, const ms_run *runs, int n, int want_x, ms_sink pre, ms_sink sink, void *ctx,
                        ms_common *cm)
 {
@@ -136,6 +232,9 @@ static ms_status batch(const ms_design *dsn, const ms_run *runs, int n, int want
     unsigned char *told = ms_xcalloc((size_t)dsn->portwatch.n + 1, 1);
     ms_values **vals = ms_xcalloc(CHUNK, sizeof *vals);
     ms_result *res = ms_xcalloc(CHUNK, sizeof *res);
+    int *left = ms_xmalloc(CHUNK * sizeof *left);
+    unsigned char *ready = ms_xmalloc(CHUNK);
+    ms_status *pstat = ms_xmalloc(CHUNK * sizeof *pstat);
     ms_progress_start(&cm->prog, cm->progress, n);
     for (int c0 = 0; c0 < n && !rc; c0 += CHUNK) {
         int nc = n - c0 < CHUNK ? n - c0 : CHUNK, npiece = 0;
@@ -174,59 +273,29 @@ static ms_status batch(const ms_design *dsn, const ms_run *runs, int n, int want
         if (!rc) {
             piece *pc = ms_xmalloc((size_t)(npiece ? npiece : 1) * sizeof *pc);
             int q = 0;
-            for (int j = 0; j < nc; j++)
+            for (int j = 0; j < nc; j++) {
+                left[j] = 0;
+                ready[j] = 0;
                 for (int k0 = 0; k0 < vals[j]->sweep.n; k0 += bs) {
                     int k1 = k0 + bs;
                     pc[q++] = (piece){j, k0, k1 < vals[j]->sweep.n ? k1 : vals[j]->sweep.n};
+                    left[j]++;
                 }
-            long done = 0;
-            if (nt == 1)
-                for (int p = 0; p < npiece; p++) {
-                    ms_ac_block(t, vals[pc[p].v], pc[p].k0, pc[p].k1, work[0], &res[pc[p].v]);
-                    cm->prog.done = c0 + (long)((double)++done / npiece * nc);
-                    ms_progress_update(&cm->prog);
+                if (!left[j]) {  /* no points: ready as it is */
+                    ms_ac_finish(vals[j], &res[j]);
+                    pstat[j] = pre ? pre(ctx, c0 + j, vals[j], &res[j]) : MS_OK;
+                    ready[j] = 1;
                 }
+            }
+            chunk ch = {t, runs + c0, vals, res, pc, npiece, nc, c0, left, ready, pstat, work, pre, sink, ctx, cm, told,
+                        0, 0, 0, 0, MS_OK};
+            if (nt == 1) run_chunk(&ch, 0);
             else {
 #pragma omp parallel num_threads(nt)
-                {
-                    ms_ac_work *w = work[thread_num()];
-#pragma omp for schedule(dynamic, 1)
-                    for (int p = 0; p < npiece; p++) {
-                        ms_ac_block(t, vals[pc[p].v], pc[p].k0, pc[p].k1, w, &res[pc[p].v]);
-                        long now;
-#pragma omp atomic capture
-                        now = ++done;
-                        if (thread_num() == 0) {
-                            cm->prog.done = c0 + (long)((double)now / npiece * nc);
-                            ms_progress_update(&cm->prog);
-                        }
-                    }
-                }
+                run_chunk(&ch, thread_num());
             }
             ms_free(pc);
-            ms_status prc = MS_OK;
-            if (nt == 1)
-                for (int j = 0; j < nc && !prc; j++) {
-                    ms_ac_finish(vals[j], &res[j]);
-                    prc = pre ? pre(ctx, c0 + j, vals[j], &res[j]) : MS_OK;
-                }
-            else {
-#pragma omp parallel for schedule(dynamic, 1) num_threads(nt)
-                for (int j = 0; j < nc; j++) {
-                    ms_ac_finish(vals[j], &res[j]);
-                    ms_status r = pre ? pre(ctx, c0 + j, vals[j], &res[j]) : MS_OK;
-                    if (r) {
-#pragma omp critical
-                        prc = prc ? prc : r;
-                    }
-                }
-            }
-            rc = prc;
-            for (int j = 0; j < nc && !rc; j++) {
-                ms_ac_report(vals[j], &res[j], runs[c0 + j].label, cm->d, told);
-                cm->st.variants++;
-                rc = sink ? sink(ctx, c0 + j, vals[j], &res[j]) : MS_OK;
-            }
+            rc = ch.rc;
             cm->prog.done = c0 + nc;
         }
         for (int j = 0; j < nc; j++) ms_values_free(&vals[j]);   /* the results' arrays serve the next chunk */
@@ -240,6 +309,9 @@ static ms_status batch(const ms_design *dsn, const ms_run *runs, int n, int want
     ms_free(work);
     ms_free(vals);
     ms_free(res);
+    ms_free(left);
+    ms_free(ready);
+    ms_free(pstat);
     ms_free(told);
     ms_topo_free(&t);
     return rc;

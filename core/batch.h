@@ -20,8 +20,10 @@ typedef struct ms_run {
 /* Called for variant i once it is solved: `pre` on any thread, in any
  * order, and only for what is thread safe (formatting its output, into
  * storage of its own: i % MS_BATCH_CHUNK is free to use); then `sink`, for
- * i = 0, 1, ... in order, after the variant's messages are reported.
- * An error from either stops the batch with that status. */
+ * i = 0, 1, ... in order, after the variant's messages are reported, on
+ * the calling thread, while other threads go on solving the variants
+ * after it. An error from either stops the batch with that status: the
+ * variants before the one it came from have reached the sink, none after. */
 typedef ms_status (*ms_sink)(void *ctx, int i, const ms_values *v, const ms_result *r);
 
 /* MS_OK; MS_ERR_INPUT if a variant's values are bad or its models do not
