@@ -266,9 +266,16 @@ static ms_status batch(const ms_design *dsn, const ms_run *runs, int n, int want
             ms_progress_prep_end(&cm->prog);
             if (cm->timing) cm->st.t_prep += ms_now() - tb;
             ms_topo_attach(t, vals[j]);
-            ms_result_init(&res[j], dsn, t, vals[j], want_x);
             npiece += (vals[j]->sweep.n + bs - 1) / bs;
             ms_progress_update(&cm->prog);
+        }
+        /* the results' arrays, on the threads: the first chunk's are new
+         * memory, whose first touch is most of the time they take */
+        if (!rc && nt == 1)
+            for (int j = 0; j < nc; j++) ms_result_init(&res[j], dsn, t, vals[j], want_x);
+        else if (!rc) {
+#pragma omp parallel for schedule(dynamic, 8) num_threads(nt)
+            for (int j = 0; j < nc; j++) ms_result_init(&res[j], dsn, t, vals[j], want_x);
         }
         if (!rc) {
             piece *pc = ms_xmalloc((size_t)(npiece ? npiece : 1) * sizeof *pc);
