@@ -26,14 +26,16 @@ static int thread_num(void)
 }
 
 /* Variant i evaluated on a worker thread, its diagnostics counted but
- * not printed (an evaluation reads the design only). NULL if it has errors. */
-static ms_values *eval_quiet(const ms_design *dsn, const ms_run *ru, const ms_common *cm, int *nwarn)
+ * not printed (an evaluation reads the design only). NULL if it has errors.
+ * checked: evaluated before, its checks done (only the values are wanted). */
+static ms_values *eval_quiet(const ms_design *dsn, const ms_run *ru, const ms_common *cm, int *nwarn, int checked)
 {
     ms_diag q;
     ms_diag_init(&q);
     q.quiet = 1;
     ms_common c = *cm;
     c.d = &q;
+    c.checked = checked;
     ms_values *v = ms_design_eval(dsn, ru->ov, ru->nov, &c);
     if (q.nerr) ms_values_free(&v);
     if (nwarn) *nwarn = q.nwarn;
@@ -54,7 +56,7 @@ static void check_one(const ms_design *dsn, const ms_run *runs, int i, const ms_
                       int *first_warn, int *nwarned)
 {
     int nw = 0;
-    ms_values *v = eval_quiet(dsn, &runs[i], cm, &nw);
+    ms_values *v = eval_quiet(dsn, &runs[i], cm, &nw, 0);
     if (!v && i < *first_bad) *first_bad = i;
     if (v && nw) { ++*nwarned; if (i < *first_warn) *first_warn = i; }
     ms_values_free(&v);
@@ -112,7 +114,7 @@ void ms_batch_ahead(const ms_design *dsn, const ms_run *runs, int n, ms_common *
     if (!cm->store) cm->store = ms_store_new();
     ms_values **vals = ms_xcalloc((size_t)n, sizeof *vals);
 #pragma omp parallel for schedule(dynamic, 8) num_threads(nt)
-    for (int j = 0; j < n; j++) vals[j] = eval_quiet(dsn, &runs[j], cm, NULL);
+    for (int j = 0; j < n; j++) vals[j] = eval_quiet(dsn, &runs[j], cm, NULL, 0);
     ms_progress_start(&cm->prog, cm->progress, n);
     solve_ahead(vals, n, nt, cm, cm->store);
     ms_progress_end(&cm->prog);
@@ -241,10 +243,10 @@ static ms_status batch(const ms_design *dsn, const ms_run *runs, int n, int want
         double ta = cm->timing ? ms_now() : 0;
         if (n > 1) {   /* checked already: evaluated again on the threads, quietly */
             if (nt == 1)
-                for (int j = 0; j < nc; j++) vals[j] = eval_quiet(dsn, &runs[c0 + j], cm, NULL);
+                for (int j = 0; j < nc; j++) vals[j] = eval_quiet(dsn, &runs[c0 + j], cm, NULL, 1);
             else {
 #pragma omp parallel for schedule(dynamic, 8) num_threads(nt)
-                for (int j = 0; j < nc; j++) vals[j] = eval_quiet(dsn, &runs[c0 + j], cm, NULL);
+                for (int j = 0; j < nc; j++) vals[j] = eval_quiet(dsn, &runs[c0 + j], cm, NULL, 1);
             }
             for (int j = 0; j < nc && !rc; j++)
                 if (!vals[j]) rc = report_bad(dsn, &runs[c0 + j], cm);

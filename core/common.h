@@ -51,6 +51,8 @@ typedef struct ms_common {
      * the first evaluation, core/validity.h; NULL: every evaluation says it) */
     unsigned char *validity_told;
     const void *validity_design; /* the design it is for */
+    int checked;                 /* the values were checked before (a batch's second evaluation):
+                                  * the checks that only speak (validity, geometry, prints) are skipped */
     /* the run's status: MS_OK, or the first error its steps returned */
     ms_status status;
     /* statistics */

@@ -481,7 +481,7 @@ ms_values *ms_design_eval(const ms_design *dsn, const ms_override *ov, int nov, 
         ms_print_eval_listen(v, &ev, dg);
     }
     v->nerr = dg->nerr - before;
-    if (!v->nerr && !cm->impulse) {   /* the impulse grid (--impulse) repeats a variant: no second warning */
+    if (!v->nerr && !cm->impulse && !cm->checked) {   /* the impulse grid (--impulse) repeats a variant: no second warning */
         if (!dg->quiet && cm->validity_design != dsn) {   /* once per element and run (made on the main thread) */
             ms_free(cm->validity_told);
             cm->validity_told = ms_xcalloc((size_t)dsn->elems.n + 1, 1);
