@@ -174,15 +174,26 @@ static int is_key(const reader *r)
     return 0;
 }
 
+/* A crossing's count (RISE=, FALL=, CROSS=, LAST) given before: one is the most. */
+static int count_twice(reader *r, const cond *c, const nl_item *it)
+{
+    if (!c->n) return 0;
+    ms_error(r->dg, &it->loc, "'%s': the crossing is given twice (one of RISE=, FALL=, CROSS= or LAST)", it->text);
+    return 1;
+}
+
 /* The options after a condition or a band: RISE/FALL/CROSS=n|LAST, LAST,
- * FROM=, TO=, TD= (no effect in AC), and VAL= where allowed. */
-static int options(reader *r, cond *c, const ms_expr **from, const ms_expr **to, const ms_expr **val, int counts)
+ * FROM=, TO=, TD= (no effect in AC), and VAL= where allowed; each once.
+ * at: the AT= read before them (NULL: none). */
+static int options(reader *r, cond *c, const ms_expr **from, const ms_expr **to, const ms_expr **val, int counts,
+                   const ms_expr *at)
 {
     while (!at_end(r)) {
         const nl_item *it = cur(r);
         if (!nl_is_word(it)) { ms_error(r->dg, &it->loc, "unexpected '%s' in .meas", nl_item_text(it)); return -1; }
         if (is_word(r, "targ")) return 0;
         if (counts && !strcasecmp(it->text, "last") && !nl_is_key(r->c, r->i)) {
+            if (count_twice(r, c, it)) return -1;
             c->n = LAST;
             r->i++;
             continue;
@@ -197,6 +208,7 @@ static int options(reader *r, cond *c, const ms_expr **from, const ms_expr **to,
         if (dir >= 0 && counts) {
             const nl_item *v = r->i + 1 + eq < r->c->nit ? r->c->it[r->i + 1 + eq] : NULL;
             if (!v) { ms_error(r->dg, &it->loc, "'%s' needs a value: write %s=VALUE", k, k); return -1; }
+            if (count_twice(r, c, it)) return -1;
             if (!eq) lt_form(r, &it->loc, ms_sprintf(r->d->arena, "'%s' without '='", k));
             c->dir = dir;
             if (nl_is_word(v) && !strcasecmp(v->text, "last")) c->n = LAST;
@@ -216,6 +228,12 @@ static int options(reader *r, cond *c, const ms_expr **from, const ms_expr **to,
         const ms_expr **slot = !strcasecmp(k, "from") && from ? from : !strcasecmp(k, "to") && to ? to
                              : !strcasecmp(k, "val") && val ? val : NULL;
         if (!strcasecmp(k, "td")) { if (!key_value(r, &key, "s")) return -1; continue; }   /* a delay: no meaning in AC */
+        if (!strcasecmp(k, "at")) {
+            if (at) ms_error(r->dg, &it->loc, "'%s' is given twice", k);
+            else ms_error(r->dg, &it->loc, "'%s' has no place here: AT= follows FIND's quantity, or opens TRIG or TARG", k);
+            return -1;
+        }
+        if (slot && *slot) { ms_error(r->dg, &it->loc, "'%s' is given twice", k); return -1; }
         if (!slot) {
             const ms_ptable *tab = ms_meas_args;
             char hint[80];
@@ -252,7 +270,7 @@ static int condition(reader *r, cond *c)
         if (!unit_ok(r, from, r->i, "value", ms_print_unit(c->q))) return -1;
         bare_value(r, from, r->i);
     }
-    return options(r, c, &c->from, &c->to, NULL, 1);
+    return options(r, c, &c->from, &c->to, NULL, 1, NULL);
 }
 
 /* One side of TRIG/TARG: q VAL=v count, or AT=x. */
@@ -261,10 +279,10 @@ static int side(reader *r, cond *c, const char *what)
     c->loc = at_end(r) ? r->c->loc : cur(r)->loc;
     if (is_word(r, "at")) {
         const nl_item *key;
-        return (c->at = key_value(r, &key, "Hz")) ? options(r, c, NULL, NULL, NULL, 0) : -1;
+        return (c->at = key_value(r, &key, "Hz")) ? options(r, c, NULL, NULL, NULL, 0, c->at) : -1;
     }
     if (!(c->q = quantity(r))) return -1;
-    if (options(r, c, &c->from, &c->to, &c->val, 1)) return -1;
+    if (options(r, c, &c->from, &c->to, &c->val, 1, NULL)) return -1;
     if (!c->val) { ms_error(r->dg, &c->loc, "%s needs VAL=", what); return -1; }
     if (!c->n) { ms_error(r->dg, &c->loc, "%s needs RISE=, FALL=, CROSS= or LAST (or AT=)", what); return -1; }
     return 0;
@@ -392,7 +410,7 @@ static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *dg)
         if (is_word(&r, "at")) {
             const nl_item *key;
             const ms_expr *from = NULL, *to = NULL;
-            if (!(m->at = key_value(&r, &key, "Hz")) || options(&r, &m->w, &from, &to, NULL, 0)) bad = 1;
+            if (!(m->at = key_value(&r, &key, "Hz")) || options(&r, &m->w, &from, &to, NULL, 0, m->at)) bad = 1;
             else if (from || to) ms_warning(dg, &m->loc, "measure '%s': FROM and TO have no effect on FIND ... AT=", m->name);
         } else if (is_word(&r, "when")) {
             m->k = K_FIND_WHEN;
@@ -412,7 +430,7 @@ static void read_meas(ms_design *dsn, const nl_card *c, ms_diag *dg)
         break;
     case K_DEV: case K_DEVMAX: bad = deviation(&r, m) != 0; break;
     default:
-        if (!(m->q = quantity(&r)) || options(&r, &m->w, &m->from, &m->to, NULL, 0)) bad = 1;
+        if (!(m->q = quantity(&r)) || options(&r, &m->w, &m->from, &m->to, NULL, 0, NULL)) bad = 1;
     }
     if (!bad && r.i >= 0 && !at_end(&r)) {
         ms_error(dg, &cur(&r)->loc, "unexpected '%s' in .meas", nl_item_text(cur(&r)));
