@@ -95,11 +95,13 @@ void ms_check_validity(const ms_values *v, ms_diag *dg, unsigned char *told)
         int said = 0;
         for (int j = 0; j < n; j++) {
             if (fmin >= c[j].flo && fmax <= c[j].fhi) continue;
-            char r[64];
-            range(&c[j], r, sizeof r);
+            char r[64] = "";
             const ms_elem *o = partner >= 0 ? &v->el[partner] : NULL;
             char with[160] = "";
-            if (o) snprintf(with, sizeof with, ", its resonance with %s '%s'", o->type->name, o->name);
+            if (!ms_diag_silent(dg)) {   /* a quiet evaluation counts the warnings and formats nothing */
+                range(&c[j], r, sizeof r);
+                if (o) snprintf(with, sizeof with, ", its resonance with %s '%s'", o->type->name, o->name);
+            }
             if (fw > 0 && c[j].fres > 0 && c[j].fres < MS_RES_FACTOR * fw && c[j].fres >= fmin && c[j].fres <= fmax) {
                 /* a resonance the model leaves out, where the element still radiates */
                 (dsn->validity ? ms_note : ms_warning)(dg, &e->loc, "%s '%s': %s, and it lies under %d times its working "
@@ -120,7 +122,7 @@ void ms_check_validity(const ms_values *v, ms_diag *dg, unsigned char *told)
                 continue;
             }
             size_t k = strlen(note);
-            snprintf(note + k, sizeof note - k, "%s%s, which holds %s", k ? "; " : "", c[j].what, r);
+            if (!ms_diag_silent(dg)) snprintf(note + k, sizeof note - k, "%s%s, which holds %s", k ? "; " : "", c[j].what, r);
         }
         if (note[0]) {
             ms_note(dg, &e->loc, "%s '%s': the sweep (%.4g to %.4g Hz) goes where its model stops holding: %s", e->type->name,

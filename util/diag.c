@@ -148,6 +148,11 @@ void ms_warning(ms_diag *dg, const ms_loc *loc, const char *fmt, ...)
         va_end(ap);
         return;
     }
+    if (dg->quiet) {             /* whether there are warnings is what a quiet evaluation asks */
+        va_end(ap);
+        dg->nwarn++;
+        return;
+    }
     int rep = repeated(dg, loc, "warning", fmt, ap);
     va_end(ap);
     if (rep) return;
@@ -166,6 +171,7 @@ void ms_note(ms_diag *dg, const ms_loc *loc, const char *fmt, ...)
         va_end(ap);
         return;
     }
+    if (dg->quiet) { va_end(ap); return; }
     int rep = repeated(dg, loc, "note", fmt, ap);
     va_end(ap);
     if (rep) return;

@@ -22,7 +22,8 @@ typedef struct ms_diag {
     int nerr, nwarn;
     int max_errors;       /* stop reporting after this many (0 = no limit) */
     int suppressed;       /* errors counted but not printed */
-    int quiet;            /* count, print nothing (a trial evaluation on a worker thread) */
+    int quiet;            /* count, print nothing (a trial evaluation on a worker thread); a
+                           * warning counts each time, a note not at all: nothing formatted */
     /* The same message at the same place is reported once (a subcircuit
      * body line is expanded once per instance): a hash set of the reported
      * messages' hashes, of any size. */
@@ -35,6 +36,8 @@ typedef struct ms_diag {
 } ms_diag;
 
 void ms_diag_init(ms_diag *dg);
+/* 1 where a message's text is not wanted: quiet, not recording. */
+static inline int ms_diag_silent(const ms_diag *dg) { return dg->quiet && !dg->recording; }
 /* Releases the set of reported messages (the counts stay). */
 void ms_diag_free(ms_diag *dg);
 void ms_error(ms_diag *dg, const ms_loc *loc, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
