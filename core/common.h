@@ -36,6 +36,8 @@ typedef struct ms_common {
     int timing;                  /* fill the t_ figures of the statistics */
     int block;                   /* points per full factorization (0: MS_AC_BLOCK) */
     int dense_envelope;          /* the dense factors over each column's profile ($MSSPICE_DENSE=envelope) */
+    int dense_single;            /* the dense path one point at a time, its order rebuilt at each fresh
+                                  * factorization ($MSSPICE_DENSE=single, to compare) */
     char *cache_dir;             /* the FEA disk cache's directory (malloc'ed; NULL: no disk cache) */
     long max_expanded;           /* the most elements and subcircuit instances a deck may expand to
                                   * (0: MS_MAX_EXPANDED); read by the deck's elaboration */

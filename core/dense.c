@@ -32,6 +32,12 @@ void ms_dense_init(ms_dense *d, int n, const int *Ap, const int *Ai, int envelop
     d->nz = ms_xmalloc(2 * m * m);
     d->fill = ms_xmalloc(m * m * sizeof *d->fill);
     d->pq = ms_xmalloc((size_t)(d->nnz > 0 ? d->nnz : 1) * sizeof *d->pq);
+    /* the pair's (glibc's malloc: 16-byte aligned, as SSE2's pairs want) */
+    d->a2 = ms_xcalloc(4 * m * m, sizeof *d->a2);
+    d->inv2 = ms_xmalloc(4 * m * sizeof *d->inv2);
+    d->y2 = ms_xmalloc(4 * m * sizeof *d->y2);
+    d->rs2 = ms_xmalloc(2 * m * sizeof *d->rs2);
+    d->u22 = ms_xmalloc(2 * m * sizeof *d->u22);
     d->rcond = 0;
     d->weakest = -1;
     ms_dense_order(d, NULL, NULL);
@@ -42,7 +48,15 @@ void ms_dense_free(ms_dense *d)
     ms_free(d->a); ms_free(d->inv); ms_free(d->y); ms_free(d->rs); ms_free(d->u2);
     ms_free(d->rowof); ms_free(d->colof); ms_free(d->top); ms_free(d->ext); ms_free(d->up); ms_free(d->upj); ms_free(d->pos);
     ms_free(d->cp); ms_free(d->ci); ms_free(d->dg); ms_free(d->nz); ms_free(d->fill); ms_free(d->pq);
+    ms_free(d->a2); ms_free(d->inv2); ms_free(d->y2); ms_free(d->rs2); ms_free(d->u22);
     memset(d, 0, sizeof *d);
+}
+
+int ms_dense_same_order(const ms_dense *d, const int *P, const int *Q)
+{
+    for (int i = 0; i < d->n; i++)
+        if (d->rowof[i] != (P ? P[i] : i) || d->colof[i] != (Q ? Q[i] : i)) return 0;
+    return 1;
 }
 
 void ms_dense_order(ms_dense *d, const int *P, const int *Q)
@@ -276,4 +290,181 @@ void ms_dense_solve(ms_dense *d, double complex *xc)
         }
     }
     for (int j = 0; j < n; j++) { x[2 * d->colof[j]] = y[2 * j]; x[2 * d->colof[j] + 1] = y[2 * j + 1]; }
+}
+
+/* --- two matrices at once ------------------------------------------------ */
+
+typedef double v2d __attribute__((vector_size(16)));
+typedef long long v2l __attribute__((vector_size(16)));
+
+static inline int both_in_range(v2d sq) { return in_range(sq[0]) && in_range(sq[1]); }
+/* lane by lane, b where b > a (a NaN b leaves a), as the scalar max's test */
+static inline v2d vmax(v2d a, v2d b)
+{
+    v2l m = b > a;
+    return (v2d)(((v2l)b & m) | ((v2l)a & ~m));
+}
+
+/* Lane l of column c (pairs as in a2) less the multiple (ur, ui) of lane
+ * l of column k, rows ci[q0 .. q1-1]: the scalar update of one lane. */
+static void lane_update(double *c, const double *k, int l, double ur, double ui, const int *ci, int q0, int q1)
+{
+    for (int q = q0; q < q1; q++) {
+        size_t i = 4 * (size_t)ci[q] + (size_t)l;
+        double lr = k[i], li = k[i + 2];
+        c[i] -= lr * ur - li * ui;
+        c[i + 2] -= lr * ui + li * ur;
+    }
+}
+
+int ms_dense_factor2(ms_dense *d, const double *Ax0, const double *Ax1)
+{
+    int n = d->n;
+    v2d *a = (v2d *)d->a2, *rm = (v2d *)d->rs2, *u2 = (v2d *)d->u22, *inv = (v2d *)d->inv2;
+    const int *cp = d->cp, *ci = d->ci, *dg = d->dg;
+    size_t ld = (size_t)n;
+    const v2d zero = {0, 0};
+    for (int f = 0; f < d->nfill; f++) a[2 * (size_t)d->fill[f]] = a[2 * (size_t)d->fill[f] + 1] = zero;
+    for (int f = 0; f < d->nfirst; f++) {
+        int q = d->pq[f];
+        v2d *e = a + 2 * (size_t)d->pos[q];
+        e[0] = zero + (v2d){Ax0[2 * q], Ax1[2 * q]};
+        e[1] = zero + (v2d){Ax0[2 * q + 1], Ax1[2 * q + 1]};
+    }
+    for (int f = d->nfirst; f < d->nnz; f++) {
+        int q = d->pq[f];
+        v2d *e = a + 2 * (size_t)d->pos[q];
+        e[0] += (v2d){Ax0[2 * q], Ax1[2 * q]};
+        e[1] += (v2d){Ax0[2 * q + 1], Ax1[2 * q + 1]};
+    }
+    for (int i = 0; i < n; i++) rm[i] = zero;
+    for (int j = 0; j < n; j++) {
+        const v2d *c = a + 2 * (size_t)j * ld;
+        for (int q = cp[j]; q < cp[j + 1]; q++) {
+            int i = ci[q];
+            rm[i] = vmax(rm[i], c[2 * i] * c[2 * i] + c[2 * i + 1] * c[2 * i + 1]);
+        }
+    }
+    for (int i = 0; i < n; i++) if (!both_in_range(rm[i])) return -1;   /* the moduli by hypot: one at a time */
+    for (int k = 0; k < n; k++) {
+        v2d *ck = a + 2 * (size_t)k * ld;
+        v2d pr = ck[2 * k], pi = ck[2 * k + 1], sq = pr * pr + pi * pi;
+        if (!both_in_range(sq)) return -1;
+        u2[k] = sq;
+        int l0 = dg[k] + 1, l1 = cp[k + 1];
+        v2d s = (v2d){1, 1} / sq, ivr = pr * s, ivi = -pi * s;
+        inv[2 * k] = ivr;
+        inv[2 * k + 1] = ivi;
+        if (l0 == l1) continue;
+        for (int q = l0; q < l1; q++) {
+            int i = ci[q];
+            v2d re = ck[2 * i], im = ck[2 * i + 1];
+            ck[2 * i] = re * ivr - im * ivi;
+            ck[2 * i + 1] = re * ivi + im * ivr;
+        }
+        for (int u = d->up[k]; u < d->up[k + 1]; u++) {
+            v2d *cj = a + 2 * (size_t)d->upj[u] * ld, ur = cj[2 * k], ui = cj[2 * k + 1];
+            int z0 = ur[0] == 0 && ui[0] == 0, z1 = ur[1] == 0 && ui[1] == 0;
+            if (z0 && z1) continue;
+            if (z0 || z1) {   /* one lane skips, as its scalar path does */
+                int l = z0;
+                lane_update((double *)cj, (const double *)ck, l, ur[l], ui[l], ci, l0, l1);
+                continue;
+            }
+            for (int q = l0; q < l1; q++) {
+                int i = ci[q];
+                v2d lr = ck[2 * i], li = ck[2 * i + 1];
+                cj[2 * i] -= lr * ur - li * ui;
+                cj[2 * i + 1] -= lr * ui + li * ur;
+            }
+        }
+    }
+    v2d umin = {INFINITY, INFINITY}, umax = zero;
+    int kmin[2] = {0, 0};
+    for (int k = 0; k < n; k++) {
+        v2d s = u2[k] / rm[k];
+        for (int l = 0; l < 2; l++) {
+            if (s[l] < umin[l]) umin[l] = s[l], kmin[l] = k;
+            if (s[l] > umax[l]) umax[l] = s[l];
+        }
+    }
+    for (int l = 0; l < 2; l++) if (!(umax[l] > 0) || !isfinite(umax[l])) return -1;
+    for (int l = 0; l < 2; l++) {
+        d->rcond2[l] = sqrt(umin[l] / umax[l]);
+        d->weakest2[l] = n ? d->colof[kmin[l]] : -1;
+    }
+    return 0;
+}
+
+/* Lane l of y (pairs) less the multiple (yr, yi) of lane l of column c, rows ci[q0 .. q1-1]. */
+static void lane_step(double *y, const double *c, int l, double yr, double yi, const int *ci, int q0, int q1)
+{
+    for (int q = q0; q < q1; q++) {
+        size_t i = 4 * (size_t)ci[q] + (size_t)l;
+        y[i] -= c[i] * yr - c[i + 2] * yi;
+        y[i + 2] -= c[i] * yi + c[i + 2] * yr;
+    }
+}
+
+/* y's rows ci[q0 .. q1-1] less column c times (yr, yi), lane by lane where one lane's (yr, yi) is zero
+ * (the scalar solve skips it) */
+static void pair_step(v2d *y, const v2d *c, v2d yr, v2d yi, const int *ci, int q0, int q1)
+{
+    int z0 = yr[0] == 0 && yi[0] == 0, z1 = yr[1] == 0 && yi[1] == 0;
+    if (z0 && z1) return;
+    if (z0 || z1) {
+        int l = z0;
+        lane_step((double *)y, (const double *)c, l, yr[l], yi[l], ci, q0, q1);
+        return;
+    }
+    for (int q = q0; q < q1; q++) {
+        int i = ci[q];
+        y[2 * i] -= c[2 * i] * yr - c[2 * i + 1] * yi;
+        y[2 * i + 1] -= c[2 * i] * yi + c[2 * i + 1] * yr;
+    }
+}
+
+void ms_dense_solve2(ms_dense *d, double complex *xc0, double complex *xc1)
+{
+    int n = d->n;
+    const v2d *a = (const v2d *)d->a2, *inv = (const v2d *)d->inv2;
+    const int *cp = d->cp, *ci = d->ci, *dg = d->dg;
+    double *x0 = (double *)xc0, *x1 = (double *)xc1;
+    v2d *y = (v2d *)d->y2;
+    size_t ld = (size_t)n;
+    for (int i = 0; i < n; i++) {
+        int r = d->rowof[i];
+        y[2 * i] = (v2d){x0[2 * r], x1[2 * r]};
+        y[2 * i + 1] = (v2d){x0[2 * r + 1], x1[2 * r + 1]};
+    }
+    for (int k = 0; k < n; k++) pair_step(y, a + 2 * (size_t)k * ld, y[2 * k], y[2 * k + 1], ci, dg[k] + 1, cp[k + 1]);
+    for (int k = n - 1; k >= 0; k--) {
+        v2d re = y[2 * k], im = y[2 * k + 1], ivr = inv[2 * k], ivi = inv[2 * k + 1];
+        v2d yr = re * ivr - im * ivi, yi = re * ivi + im * ivr;
+        y[2 * k] = yr; y[2 * k + 1] = yi;
+        pair_step(y, a + 2 * (size_t)k * ld, yr, yi, ci, cp[k], dg[k]);
+    }
+    for (int j = 0; j < n; j++) {
+        int c = d->colof[j];
+        x0[2 * c] = y[2 * j][0]; x0[2 * c + 1] = y[2 * j + 1][0];
+        x1[2 * c] = y[2 * j][1]; x1[2 * c + 1] = y[2 * j + 1][1];
+    }
+}
+
+void ms_dense_lane(ms_dense *d, int l, int factors)
+{
+    d->rcond = d->rcond2[l];
+    d->weakest = d->weakest2[l];
+    if (!factors) return;
+    size_t ld = (size_t)d->n;
+    for (int j = 0; j < d->n; j++)
+        for (int q = d->cp[j]; q < d->cp[j + 1]; q++) {
+            size_t e = (size_t)j * ld + (size_t)d->ci[q];
+            d->a[2 * e] = d->a2[4 * e + (size_t)l];
+            d->a[2 * e + 1] = d->a2[4 * e + 2 + (size_t)l];
+        }
+    for (int k = 0; k < d->n; k++) {
+        d->inv[2 * k] = d->inv2[4 * (size_t)k + (size_t)l];
+        d->inv[2 * k + 1] = d->inv2[4 * (size_t)k + 2 + (size_t)l];
+    }
 }

@@ -34,6 +34,12 @@ typedef struct ms_dense {
     const int *Ap, *Ai;
     double rcond;                /* min |U(k,k)| / max |U(k,k)|: KLU's pivot ratio */
     int weakest;                 /* the column (unknown) of the smallest |U(k,k)| */
+    /* two matrices in the same order at once (ms_dense_factor2): each
+     * entry of a, inv, y as (re of the first, re of the second, im of the
+     * first, im of the second); rs and u2 as pairs */
+    double *a2, *inv2, *y2, *rs2, *u22;
+    double rcond2[2];
+    int weakest2[2];
 } ms_dense;
 
 /* For matrices of the n x n pattern Ap, Ai (compressed columns; kept).
@@ -51,5 +57,29 @@ void ms_dense_order(ms_dense *d, const int *P, const int *Q);
 int ms_dense_factor(ms_dense *d, const double *Ax);
 /* x = A^-1 x with the factors. */
 void ms_dense_solve(ms_dense *d, double complex *x);
+/* 1 if the order is row P[i], column Q[j] already (NULL: the identity):
+ * ms_dense_order would rebuild what the work holds. */
+int ms_dense_same_order(const ms_dense *d, const int *P, const int *Q);
+
+/* Two points at once, in lockstep: the arithmetic of ms_dense_factor and
+ * ms_dense_solve on two matrices of the same pattern and order, each
+ * operation on both (two lanes of an SSE2 register); each lane's
+ * operations are the scalar ones in the same order (no contraction into
+ * fused multiply-adds at the build's baseline), so each point's factors,
+ * solution, pivot ratio and weakest column are the same bits as the one
+ * point's path gives it. Where the two lanes would branch apart (an
+ * update or a solve step skipped for an exact zero in one lane alone) that
+ * step runs lane by lane. A pivot or row out of the range of squares, a
+ * zero or not-a-number pivot in either matrix: -1, and nothing of the
+ * pair counts (each is factored alone: ms_dense_factor, whose error or
+ * scaled path then decides); else 0, each lane's rcond and weakest column
+ * in rcond2, weakest2. */
+int ms_dense_factor2(ms_dense *d, const double *Ax0, const double *Ax1);
+/* x0 = A0^-1 x0, x1 = A1^-1 x1 with the pair's factors. */
+void ms_dense_solve2(ms_dense *d, double complex *x0, double complex *x1);
+/* Lane l's pivot ratio and weakest column as the one point's (rcond,
+ * weakest), and with factors set its factors too (a, inv): what the
+ * point's record and ms_dense_solve then read. */
+void ms_dense_lane(ms_dense *d, int l, int factors);
 
 #endif

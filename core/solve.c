@@ -67,6 +67,14 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
     w->timing = cm->timing;
     w->dense = t->dense;
     if (w->dense) ms_dense_init(&w->dn, t->n, t->pat.Ap, t->pat.Ai, cm->dense_envelope);
+    w->pair = w->dense && !w->mm && !cm->dense_single;
+    w->keep_order = !cm->dense_single;
+    if (w->pair) {
+        ms_stamp_alloc(&w->st2, (ms_pattern *)&t->pat);
+        w->x2 = ms_xmalloc(n * sizeof *w->x2);
+        w->r2 = ms_xmalloc(n * sizeof *w->r2);
+        w->den2 = ms_xmalloc(n * sizeof *w->den2);
+    }
     w->st_.rcond_min = 1;
     return w;
 }
@@ -76,10 +84,12 @@ void ms_ac_work_free(ms_ac_work **w)
     if (!w || !*w) return;
     ms_mumps_free(&(*w)->mm);
     ms_stamp_release(&(*w)->st);
+    ms_stamp_release(&(*w)->st2);
     ms_stamp_release(&(*w)->dst);
     ms_stamp_release(&(*w)->tmp);
     if ((*w)->dense) ms_dense_free(&(*w)->dn);
     ms_free((*w)->x); ms_free((*w)->r); ms_free((*w)->den); ms_free((*w)->dx); ms_free((*w)->scratch);
+    ms_free((*w)->x2); ms_free((*w)->r2); ms_free((*w)->den2);
     ms_mor_free(&(*w)->mor);
     ms_free(*w);
     *w = NULL;
@@ -128,6 +138,8 @@ int ms_ac_load(const ms_values *v, ms_stamp *st, double omega, int k)
     return -1;
 }
 
+static double berr_rows(int n, const double *r, const double *den, int *row);
+
 /* max_i |(Ax - b)_i| / (|A||x| + |b|)_i: the componentwise backward error,
  * in the |re| + |im| norm (within a factor sqrt(2) of the modulus; a
  * number needs no hypot). Complex values as (re, im) pairs of doubles, so
@@ -152,6 +164,13 @@ double ms_ac_berr(const ms_pattern *p, const double *A, const double *x, const d
         r[2 * i + 1] = ri;
         den[i] = dn;
     }
+    return berr_rows(n, r, den, row);
+}
+
+/* The largest of the rows' |r_i| / den_i (their residuals and
+ * denominators): the backward error. */
+static double berr_rows(int n, const double *r, const double *den, int *row)
+{
     /* A row whose terms all vanish against the rest of the system (the
      * current of an element left open, zero but for roundoff) is measured
      * against DEN_FLOOR times the largest row instead: relative to zero,
@@ -174,6 +193,40 @@ double ms_ac_berr(const ms_pattern *p, const double *A, const double *x, const d
         }
     }
     return w;
+}
+
+typedef double v2d __attribute__((vector_size(16)));
+typedef long long v2l __attribute__((vector_size(16)));
+
+/* ms_ac_berr of two points at once (A0 x0 = b0, A1 x1 = b1 on the same
+ * pattern): the rows' sums on both in the two lanes of an SSE2 register,
+ * each lane's operations those of the one point's in the same order (the
+ * same bits); the largest quotient point by point. */
+static void ac_berr2(const ms_pattern *p, const double *A0, const double *A1, const double *x0, const double *x1,
+                     const double *b0, const double *b1, double *r0, double *r1, double *den0, double *den1,
+                     double berr[2], int row[2])
+{
+    int n = p->n;
+    const int *Rp = p->Rp, *Rj = p->Rj, *Rq = p->Rq;
+    const v2l mag = {0x7fffffffffffffffLL, 0x7fffffffffffffffLL};
+#define VABS(v) ((v2d)((v2l)(v) & mag))
+    for (int i = 0; i < n; i++) {
+        v2d br = {b0[2 * i], b1[2 * i]}, bi = {b0[2 * i + 1], b1[2 * i + 1]};
+        v2d rr = -br, ri = -bi, dn = VABS(br) + VABS(bi);
+        for (int u = Rp[i]; u < Rp[i + 1]; u++) {
+            int j = Rj[u], k = Rq[u];
+            v2d xr = {x0[2 * j], x1[2 * j]}, xi = {x0[2 * j + 1], x1[2 * j + 1]};
+            v2d ar = {A0[2 * k], A1[2 * k]}, ai = {A0[2 * k + 1], A1[2 * k + 1]};
+            rr += ar * xr - ai * xi;
+            ri += ar * xi + ai * xr;
+            dn += (VABS(ar) + VABS(ai)) * (VABS(xr) + VABS(xi));
+        }
+        r0[2 * i] = rr[0]; r0[2 * i + 1] = ri[0]; den0[i] = dn[0];
+        r1[2 * i] = rr[1]; r1[2 * i + 1] = ri[1]; den1[i] = dn[1];
+    }
+#undef VABS
+    berr[0] = berr_rows(n, r0, den0, &row[0]);
+    berr[1] = berr_rows(n, r1, den1, &row[1]);
 }
 
 /* The unknown (a column of A) of the smallest pivot of U: where a nearly
@@ -298,7 +351,9 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
             sa->factor++;
             sa->repivot += tries;
             fresh = 1;
-            if (*num && w->dense) ms_dense_order(&w->dn, (*num)->Pnum, t->sym->Q);
+            /* the order rebuilt unless it is the one held (a segment's pivots are often the last one's) */
+            if (*num && w->dense && !(w->keep_order && ms_dense_same_order(&w->dn, (*num)->Pnum, t->sym->Q)))
+                ms_dense_order(&w->dn, (*num)->Pnum, t->sym->Q);
         }
         if (!*num) return -1;
         memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
@@ -310,18 +365,59 @@ static int factor_solve(const ms_topo *t, ms_ac_work *w, klu_numeric **num, doub
     return 0;
 }
 
+/* Point k loaded into st: -1, or at 0 Hz the element that cannot load there. */
+static int load_at(const ms_values *v, int k, ms_ac_work *w, ms_stamp *st)
+{
+    double t0 = w->timing ? ms_now() : 0;
+    int dcbad = ms_ac_load(v, st, 2 * M_PI * v->sweep.f[k], k);
+    if (w->timing) w->st_.t_load += ms_now() - t0;
+    w->st_.points++;
+    return dcbad;
+}
+
+/* The point loaded into w->st (dcbad: load_at's), factored and solved: point()'s result. */
+static int solve_loaded(const ms_topo *t, ms_ac_work *w, int dcbad, klu_numeric **num, double *berr, int *row)
+{
+    if (dcbad >= 0) { *row = dcbad; return 1; }
+    double t0 = w->timing ? ms_now() : 0;
+    int rc = factor_solve(t, w, num, berr, row);
+    if (w->timing) w->st_.t_factor += ms_now() - t0;
+    return rc;
+}
+
 static int point(const ms_topo *t, const ms_values *v, int k, ms_ac_work *w, klu_numeric **num, double *berr, int *row)
 {
+    return solve_loaded(t, w, load_at(v, k, w, &w->st), num, berr, row);
+}
+
+static void swap_stamps(ms_ac_work *w) { ms_stamp s = w->st; w->st = w->st2; w->st2 = s; }
+
+/* The points loaded into st and st2 factored, solved and checked together
+ * in the order the work holds (core/dense.h's pair): 2 if both are what
+ * the one-point path gives them (their backward errors within RESID_TOL:
+ * the order serves both), 1 if the first alone is (the second then takes
+ * the one-point path from its start: a fresh factorization after the
+ * first), 0 if neither counts (the first takes the one-point path, the
+ * second after it). Solutions in x and x2. */
+static int pair_solve(const ms_topo *t, ms_ac_work *w, double berr[2], int row[2])
+{
+    const ms_pattern *p = &t->pat;
     ms_stats *sa = &w->st_;
     double t0 = w->timing ? ms_now() : 0;
-    int dcbad = ms_ac_load(v, &w->st, 2 * M_PI * v->sweep.f[k], k);
-    double t1 = w->timing ? ms_now() : 0;
-    sa->t_load += t1 - t0;
-    sa->points++;
-    if (dcbad >= 0) { *row = dcbad; return 1; }
-    int rc = factor_solve(t, w, num, berr, row);
-    if (w->timing) sa->t_factor += ms_now() - t1;
-    return rc;
+    int served = 0;
+    if (!ms_dense_factor2(&w->dn, (const double *)w->st.Ax, (const double *)w->st2.Ax)) {
+        memcpy(w->x, w->st.b, (size_t)t->n * sizeof *w->x);
+        memcpy(w->x2, w->st2.b, (size_t)t->n * sizeof *w->x2);
+        ms_dense_solve2(&w->dn, w->x, w->x2);
+        ac_berr2(p, (const double *)w->st.Ax, (const double *)w->st2.Ax, (const double *)w->x, (const double *)w->x2,
+                 (const double *)w->st.b, (const double *)w->st2.b, (double *)w->r, (double *)w->r2, w->den, w->den2,
+                 berr, row);
+        served = !(berr[0] <= RESID_TOL) ? 0 : !(berr[1] <= RESID_TOL) ? 1 : 2;
+        sa->refactor += served;
+        sa->dense += served;
+    }
+    if (w->timing) sa->t_factor += ms_now() - t0;
+    return served;
 }
 
 void ms_ac_emit(const ms_topo *t, const ms_values *v, int k, ms_ac_work *w, klu_numeric *num, double berr, int row,
@@ -372,10 +468,46 @@ void ms_ac_block(const ms_topo *t, const ms_values *v, int k0, int k1, ms_ac_wor
      * segment's earlier points leave, so that its points' results are
      * those of any other blocking */
     for (int k = w->mm ? k0 : k0 - k0 % MS_AC_SEGMENT; k < k0; k++) point(t, v, k, w, &num, &berr, &row);
+    /* Dense points of one order two at a time (w->pair): k and k+1 loaded,
+     * factored and solved together; where the pair's second point does not
+     * follow from the first (the first re-pivots, or is refused), it waits
+     * in st2 (held) and takes the one-point path after it. */
+    int held = 0, held_dc = -1, lanes = v->d->ngd && !v->impulse;   /* lanes: a derivative solve wants the factors */
     for (int k = k0; k < k1; k++) {
         if (k % MS_AC_SEGMENT == 0 && num) klu_z_free_numeric(&num, &w->kc);
         row = -1;
-        int st = point(t, v, k, w, &num, &berr, &row);
+        int st;
+        if (held) {
+            swap_stamps(w);
+            held = 0;
+            st = solve_loaded(t, w, held_dc, &num, &berr, &row);
+        } else if (w->pair && num && k + 1 < k1 && (k + 1) % MS_AC_SEGMENT != 0) {
+            int dc0 = load_at(v, k, w, &w->st), dc1 = load_at(v, k + 1, w, &w->st2), row2[2];
+            double berr2[2];
+            int served = dc0 < 0 && dc1 < 0 ? pair_solve(t, w, berr2, row2) : 0;
+            if (!served) {
+                held = 1;
+                held_dc = dc1;
+                st = solve_loaded(t, w, dc0, &num, &berr, &row);
+            } else {
+                w->pt_dense = 1;
+                ms_dense_lane(&w->dn, 0, lanes);
+                ms_ac_emit(t, v, k, w, num, berr2[0], row2[0], r);
+                k++;
+                if (served == 2) {
+                    double complex *x = w->x;
+                    w->x = w->x2;
+                    w->x2 = x;
+                    ms_dense_lane(&w->dn, 1, lanes);
+                    ms_ac_emit(t, v, k, w, num, berr2[1], row2[1], r);
+                    continue;
+                }
+                swap_stamps(w);
+                row = -1;
+                st = solve_loaded(t, w, -1, &num, &berr, &row);
+            }
+        } else
+            st = point(t, v, k, w, &num, &berr, &row);
         if (st == 1) { r->flag[k] |= MS_PT_SINGULAR | MS_PT_DC; r->where[k] = row; continue; }
         if (st < 0) { r->flag[k] |= MS_PT_SINGULAR; continue; }
         ms_ac_emit(t, v, k, w, num, berr, row, r);

@@ -16,14 +16,19 @@ struct ms_ac_work {
     klu_common kc;
     struct ms_mumps *mm;         /* the MUMPS factors if the topology's points go there, else NULL */
     ms_stamp st;
+    ms_stamp st2;                /* the second point of a pair (dense, two points at a time) */
     ms_stamp dst, tmp;           /* dA/domega, db/domega: for group delays and the reduced basis; tmp:
                                   * el_dload_closed's (both through ms_ac_dstamp) */
     double complex *dx, *scratch;
     double complex *x, *r;
     double *den;
+    double complex *x2, *r2;     /* the pair's second point: its solution and residual */
+    double *den2;
     int timing;
     int dense;                   /* a small system: refactorizations dense (core/dense.h) */
     int pt_dense;                /* the point's factors are the dense ones (not KLU's) */
+    int pair;                    /* dense points two at a time where one order serves both (core/dense.h) */
+    int keep_order;              /* a fresh factorization's order kept when it is the one the work holds */
     ms_dense dn;
     ms_stats st_;                /* this work's share of the statistics */
     struct ms_mor *mor;          /* the reduced basis (core/mor.c), made when first used */

@@ -42,7 +42,9 @@ void ms_settings_env(ms_common *cm)
     const char *b = getenv("MSSPICE_BLOCK");
     cm->block = b ? atoi(b) : 0;
     const char *dn = getenv("MSSPICE_DENSE");
-    cm->dense_envelope = dn && !strcmp(dn, "envelope");
+    /* a comma-separated list: envelope, single */
+    cm->dense_envelope = dn && strstr(dn, "envelope") != NULL;
+    cm->dense_single = dn && strstr(dn, "single") != NULL;
     const char *dir = getenv("MSSPICE_CACHE"), *x = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
     const char *base = dir && *dir ? dir : x && *x ? x : home && *home ? home : "/tmp";
     const char *tail = dir && *dir ? "" : x && *x ? "/msspice" : "/.cache/msspice";
