@@ -6,7 +6,10 @@
  * rcond) to 1e-9 and its near-singular flag (below 1e-14) the same;
  * matrices the pivot order does not serve (a zero row, an exactly
  * singular refactor, a NaN) refused as KLU refuses them; entries whose
- * squares overflow or underflow. */
+ * squares overflow or underflow. Two matrices factored and solved at once
+ * (ms_dense_factor2, ms_dense_solve2) give each the bits the one-matrix
+ * path gives it (factors, solution, pivot ratio, weakest column), exact
+ * zeros in one of the two included (where one lane's step is skipped). */
 #include <complex.h>
 #include <stdint.h>
 #include <stdlib.h>
@@ -87,7 +90,8 @@ int main(void)
     klu_common kc;
     klu_defaults(&kc);
     kc.halt_if_singular = 1;
-    static double A0[2 * MS_DENSE_MAX * MS_DENSE_MAX], A1[2 * MS_DENSE_MAX * MS_DENSE_MAX];
+    static double A0[2 * MS_DENSE_MAX * MS_DENSE_MAX], A1[2 * MS_DENSE_MAX * MS_DENSE_MAX], A2[2 * MS_DENSE_MAX * MS_DENSE_MAX];
+    long npair = 0, npair_bad = 0, npair_refused = 0;
     double complex b[MS_DENSE_MAX], xk[MS_DENSE_MAX], xd[MS_DENSE_MAX], r[MS_DENSE_MAX];
     pattern p;
     long nsys = 0, nsolve_bad = 0, nrc_bad = 0, nflag_bad = 0, nnear = 0, nrefuse_bad = 0, nberr_bad = 0, nenv_bad = 0, nenv = 0;
@@ -169,6 +173,59 @@ int main(void)
             nrefuse_bad++;
             snprintf(why, sizeof why, "trial %d: dense refused a matrix KLU factors with rcond %g", trial, kc.rcond);
         }
+        /* a second matrix beside A1, some entries exact zeros (one lane's
+         * update or solve step skipped, the other's not), some right-hand
+         * sides with zeros in one lane: the pair gives each the one-matrix
+         * bits (its random numbers a stream of their own, the checks above
+         * left on theirs) */
+        uint64_t keep = state;
+        state = 0x2545f4914f6cdd1dull ^ (uint64_t)(trial + 1) * 0x9e3779b97f4a7c15ull;
+        for (int q = 0; q < 2 * p.nnz; q += 2) {
+            double f = 1 + 0.2 * (2 * uni() - 1), z = trial % 4 == 0 && uni() < 0.1 ? 0 : 1;
+            A2[q] = A1[q] * f * z;
+            A2[q + 1] = A1[q + 1] * f * z;
+        }
+        {
+            double complex b1[MS_DENSE_MAX], b2[MS_DENSE_MAX], x1[MS_DENSE_MAX], x2[MS_DENSE_MAX];
+            double complex y1[MS_DENSE_MAX], y2[MS_DENSE_MAX];
+            for (int i = 0; i < n; i++) {
+                b1[i] = CMPLX(2 * uni() - 1, 2 * uni() - 1);
+                b2[i] = uni() < 0.3 ? 0 : CMPLX(2 * uni() - 1, 2 * uni() - 1);
+            }
+            int ok1 = ms_dense_factor(&d, A1) == 0;
+            double rc1 = d.rcond;
+            int wk1 = d.weakest;
+            memcpy(y1, b1, sizeof b1);
+            if (ok1) ms_dense_solve(&d, y1);
+            int ok2 = ms_dense_factor(&d, A2) == 0;
+            double rc2 = d.rcond;
+            int wk2 = d.weakest;
+            memcpy(y2, b2, sizeof b2);
+            if (ok2) ms_dense_solve(&d, y2);
+            if (ms_dense_factor2(&d, A1, A2) == 0) {
+                npair++;
+                memcpy(x1, b1, sizeof b1);
+                memcpy(x2, b2, sizeof b2);
+                ms_dense_solve2(&d, x1, x2);
+                int bad = !ok1 || !ok2 || memcmp(x1, y1, (size_t)n * sizeof *x1) || memcmp(x2, y2, (size_t)n * sizeof *x2) ||
+                          memcmp(&d.rcond2[0], &rc1, sizeof rc1) || memcmp(&d.rcond2[1], &rc2, sizeof rc2) ||
+                          d.weakest2[0] != wk1 || d.weakest2[1] != wk2;
+                for (int l = 0; l < 2 && !bad; l++) {   /* each lane's factors as the one point's */
+                    double complex xl[MS_DENSE_MAX];
+                    memcpy(xl, l ? b2 : b1, sizeof b1);
+                    ms_dense_lane(&d, l, 1);
+                    ms_dense_solve(&d, xl);
+                    bad = memcmp(xl, l ? y2 : y1, (size_t)n * sizeof *xl) || d.rcond != (l ? rc2 : rc1);
+                }
+                if (bad) {
+                    npair_bad++;
+                    snprintf(why, sizeof why, "trial %d n %d: the pair's bits differ from one at a time (ok %d %d)", trial, n,
+                             ok1, ok2);
+                }
+            } else if (ok1 && ok2)
+                npair_refused++;   /* both factor alone: only a square out of range refuses them as a pair */
+        }
+        state = keep;
         ms_dense_free(&d);
         ms_dense_free(&de);
         klu_z_free_numeric(&num, &kc);
@@ -182,8 +239,10 @@ int main(void)
     CHECK("dense-13", nberr_bad == 0, "%ld backward errors worse than KLU's: %s", nberr_bad, why);
     CHECK("dense-14", nenv_bad == 0, "%ld factorizations differ between the profile and the pattern: %s", nenv_bad, why);
     CHECK("dense-15", nenv > 1000, "only %ld systems whose pattern is smaller than their profile", nenv);
+    CHECK("dense-16", npair > 1500 && npair_bad == 0, "%ld of %ld pairs differ from one at a time: %s", npair_bad, npair, why);
+    CHECK("dense-17", npair_refused < npair / 10, "%ld pairs refused whose matrices factor alone", npair_refused);
     printf("# %ld systems, worst solution difference %.3g (values in a decade), worst rcond difference %.3g, "
-           "worst backward error %.3g times KLU's, %ld near singular\n", nsys, worst, worst_rc, worst_b, nnear);
+           "worst backward error %.3g times KLU's, %ld near singular, %ld pairs\n", nsys, worst, worst_rc, worst_b, nnear, npair);
 
     /* a 3 x 3 system of known solution, its pivot order the identity */
     {
@@ -223,7 +282,16 @@ int main(void)
             for (int i = 0; i < 3; i++) r[i] = b[i] - xs[i];
             CHECK(s ? "dense-12" : "dense-11", ok && norm(r, 3) < 1e-14 && close_rel(d.rcond, rc, 1e-14),
                   "scaled by %g: ok %d, solution off by %g, rcond %.17g vs %.17g", f, ok, norm(r, 3), d.rcond, rc);
+            /* as a pair, beside the unscaled one: refused (the one-matrix path's scaled arithmetic decides) */
+            CHECK(s ? "dense-19" : "dense-18", ms_dense_factor2(&d, Ax, Z) == -1 && ms_dense_factor2(&d, Z, Ax) == -1,
+                  "a pair with squares out of range factored");
         }
+        memcpy(Z, Ax, sizeof Z);
+        Z[0] = NAN;
+        CHECK("dense-20", ms_dense_factor2(&d, Ax, Z) == -1 && ms_dense_factor2(&d, Z, Ax) == -1, "a pair with a NaN pivot factored");
+        memcpy(Z, Ax, sizeof Z);
+        Z[2 * 1] = Z[2 * 1 + 1] = Z[2 * 4] = Z[2 * 4 + 1] = Z[2 * 7] = Z[2 * 7 + 1] = 0;
+        CHECK("dense-21", ms_dense_factor2(&d, Ax, Z) == -1, "a pair with a zero row factored");
         ms_dense_free(&d);
     }
     return unit_failures != 0;
