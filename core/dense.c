@@ -298,6 +298,13 @@ typedef double v2d __attribute__((vector_size(16)));
 typedef long long v2l __attribute__((vector_size(16)));
 
 static inline int both_in_range(v2d sq) { return in_range(sq[0]) && in_range(sq[1]); }
+/* bit l set: lane l's (re, im) is an exact zero (either sign) */
+static inline int zero_lanes(v2d re, v2d im)
+{
+    const v2d zero = {0, 0};
+    v2l z = (re == zero) & (im == zero);
+    return (int)(z[0] & 1) | (int)(z[1] & 2);
+}
 /* lane by lane, b where b > a (a NaN b leaves a), as the scalar max's test */
 static inline v2d vmax(v2d a, v2d b)
 {
@@ -364,10 +371,10 @@ int ms_dense_factor2(ms_dense *d, const double *Ax0, const double *Ax1)
         }
         for (int u = d->up[k]; u < d->up[k + 1]; u++) {
             v2d *cj = a + 2 * (size_t)d->upj[u] * ld, ur = cj[2 * k], ui = cj[2 * k + 1];
-            int z0 = ur[0] == 0 && ui[0] == 0, z1 = ur[1] == 0 && ui[1] == 0;
-            if (z0 && z1) continue;
-            if (z0 || z1) {   /* one lane skips, as its scalar path does */
-                int l = z0;
+            int z = zero_lanes(ur, ui);
+            if (z == 3) continue;
+            if (z) {   /* one lane skips, as its scalar path does */
+                int l = z & 1;
                 lane_update((double *)cj, (const double *)ck, l, ur[l], ui[l], ci, l0, l1);
                 continue;
             }
@@ -408,12 +415,13 @@ static void lane_step(double *y, const double *c, int l, double yr, double yi, c
 
 /* y's rows ci[q0 .. q1-1] less column c times (yr, yi), lane by lane where one lane's (yr, yi) is zero
  * (the scalar solve skips it) */
-static void pair_step(v2d *y, const v2d *c, v2d yr, v2d yi, const int *ci, int q0, int q1)
+static inline __attribute__((always_inline)) void pair_step(v2d *y, const v2d *c, v2d yr, v2d yi, const int *ci,
+                                                             int q0, int q1)
 {
-    int z0 = yr[0] == 0 && yi[0] == 0, z1 = yr[1] == 0 && yi[1] == 0;
-    if (z0 && z1) return;
-    if (z0 || z1) {
-        int l = z0;
+    int z = zero_lanes(yr, yi);
+    if (z == 3) return;
+    if (z) {
+        int l = z & 1;
         lane_step((double *)y, (const double *)c, l, yr[l], yi[l], ci, q0, q1);
         return;
     }

@@ -7,7 +7,30 @@
  * (of the rows scaled by their largest modulus, KLU's default scaling):
  * the matrix taken in the pivot order P A Q, no pivoting; each column's
  * work kept to the rows that can be nonzero (its profile with the fill,
- * found once per order). */
+ * found once per order).
+ *
+ * Two points at a time (ms_dense_factor2, the AC loop's default where one
+ * order serves both: core/solve.c's ms_ac_block). At a few tens of
+ * unknowns each factorization is a chain of dependent operations (each
+ * pivot's reciprocal waits for the updates before it), so one point
+ * leaves most of the core's arithmetic units idle; two independent
+ * points run in the two lanes of an SSE2 register through one pass over
+ * the pattern, the second's chain filling the first's latency. Each lane
+ * computes exactly what the one-point path does (the same operations in
+ * the same order, no fused multiply-add at the build's x86-64 baseline,
+ * and where the one-point path skips a step for an exact zero the lane
+ * that has it skips it alone), so every point keeps its bits: factors,
+ * solution, backward error, pivot ratio. Whatever the one-point path
+ * would do next that the pair cannot (a backward error above the loop's
+ * threshold: a fresh KLU factorization and a new order for that point and
+ * the ones after it; a zero or wide pivot; a segment's first point) falls
+ * back: the first point refused, both points take the one-point path in
+ * turn; the second alone refused, it takes the one-point path from its
+ * start after the first. A fresh factorization whose row order is the
+ * one held (most segments of a sweep re-find the last one's) keeps the
+ * order's structures instead of rebuilding them. $MSSPICE_DENSE=single:
+ * one point at a time and the order rebuilt at each fresh factorization,
+ * the same bits (tests/cli/dense-pair.sh). */
 #ifndef MS_DENSE_H
 #define MS_DENSE_H
 #include <complex.h>
