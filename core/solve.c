@@ -73,7 +73,7 @@ ms_ac_work *ms_ac_work_new(const ms_topo *t, const ms_common *cm)
         ms_stamp_alloc(&w->st2, (ms_pattern *)&t->pat);
         w->x2 = ms_xmalloc(n * sizeof *w->x2);
         w->r2 = ms_xmalloc(n * sizeof *w->r2);
-        w->den2 = ms_xmalloc(n * sizeof *w->den2);
+        w->den2 = ms_xmalloc(2 * n * sizeof *w->den2);   /* the pair's denominators, as pairs */
     }
     w->st_.rcond_min = 1;
     return w;
@@ -199,12 +199,12 @@ typedef double v2d __attribute__((vector_size(16)));
 typedef long long v2l __attribute__((vector_size(16)));
 
 /* ms_ac_berr of two points at once (A0 x0 = b0, A1 x1 = b1 on the same
- * pattern): the rows' sums on both in the two lanes of an SSE2 register,
- * each lane's operations those of the one point's in the same order (the
- * same bits); the largest quotient point by point. */
+ * pattern): each lane's operations those of the one point's in the same
+ * order (the same bits: the residuals, denominators, largest quotient and
+ * its row); a row's division where either lane's quotient may exceed its
+ * largest so far, lane by lane. rr, ri, dn: scratch of n pairs. */
 static void ac_berr2(const ms_pattern *p, const double *A0, const double *A1, const double *x0, const double *x1,
-                     const double *b0, const double *b1, double *r0, double *r1, double *den0, double *den1,
-                     double berr[2], int row[2])
+                     const double *b0, const double *b1, v2d *rr, v2d *ri, v2d *dn, double berr[2], int row[2])
 {
     int n = p->n;
     const int *Rp = p->Rp, *Rj = p->Rj, *Rq = p->Rq;
@@ -212,21 +212,46 @@ static void ac_berr2(const ms_pattern *p, const double *A0, const double *A1, co
 #define VABS(v) ((v2d)((v2l)(v) & mag))
     for (int i = 0; i < n; i++) {
         v2d br = {b0[2 * i], b1[2 * i]}, bi = {b0[2 * i + 1], b1[2 * i + 1]};
-        v2d rr = -br, ri = -bi, dn = VABS(br) + VABS(bi);
+        v2d sr = -br, si = -bi, sd = VABS(br) + VABS(bi);
         for (int u = Rp[i]; u < Rp[i + 1]; u++) {
             int j = Rj[u], k = Rq[u];
             v2d xr = {x0[2 * j], x1[2 * j]}, xi = {x0[2 * j + 1], x1[2 * j + 1]};
             v2d ar = {A0[2 * k], A1[2 * k]}, ai = {A0[2 * k + 1], A1[2 * k + 1]};
-            rr += ar * xr - ai * xi;
-            ri += ar * xi + ai * xr;
-            dn += (VABS(ar) + VABS(ai)) * (VABS(xr) + VABS(xi));
+            sr += ar * xr - ai * xi;
+            si += ar * xi + ai * xr;
+            sd += (VABS(ar) + VABS(ai)) * (VABS(xr) + VABS(xi));
         }
-        r0[2 * i] = rr[0]; r0[2 * i + 1] = ri[0]; den0[i] = dn[0];
-        r1[2 * i] = rr[1]; r1[2 * i + 1] = ri[1]; den1[i] = dn[1];
+        rr[i] = sr;
+        ri[i] = si;
+        dn[i] = sd;
+    }
+    /* berr_rows, both lanes: the largest denominator, the floor, the test
+     * that skips a division (a mask lane by lane, NaNs as the scalar
+     * comparisons take them) */
+    v2d dmax = {0, 0};
+    for (int i = 0; i < n; i++) {
+        v2l m = dn[i] > dmax;
+        dmax = (v2d)(((v2l)dn[i] & m) | ((v2l)dmax & ~m));
+    }
+    const v2d zero = {0, 0}, lo = {DBL_MIN, DBL_MIN}, shrink = {1 - 0x1p-50, 1 - 0x1p-50};
+    v2d floor_ = DEN_FLOOR * dmax, w = zero;
+    row[0] = row[1] = -1;
+    for (int i = 0; i < n; i++) {
+        v2d e = VABS(rr[i]) + VABS(ri[i]);
+        v2l m = dn[i] > floor_;
+        v2d dd = (v2d)(((v2l)dn[i] & m) | ((v2l)floor_ & ~m));
+        v2d t = w * dd * shrink;
+        v2l need = (e > zero) & ~((t >= lo) & (e <= t));
+        if (!(need[0] | need[1])) continue;
+        for (int l = 0; l < 2; l++)
+            if (need[l]) {
+                double q = dd[l] > 0 ? e[l] / dd[l] : INFINITY;
+                if (q > w[l]) w[l] = q, row[l] = i;
+            }
     }
 #undef VABS
-    berr[0] = berr_rows(n, r0, den0, &row[0]);
-    berr[1] = berr_rows(n, r1, den1, &row[1]);
+    berr[0] = w[0];
+    berr[1] = w[1];
 }
 
 /* The unknown (a column of A) of the smallest pivot of U: where a nearly
@@ -410,8 +435,7 @@ static int pair_solve(const ms_topo *t, ms_ac_work *w, double berr[2], int row[2
         memcpy(w->x2, w->st2.b, (size_t)t->n * sizeof *w->x2);
         ms_dense_solve2(&w->dn, w->x, w->x2);
         ac_berr2(p, (const double *)w->st.Ax, (const double *)w->st2.Ax, (const double *)w->x, (const double *)w->x2,
-                 (const double *)w->st.b, (const double *)w->st2.b, (double *)w->r, (double *)w->r2, w->den, w->den2,
-                 berr, row);
+                 (const double *)w->st.b, (const double *)w->st2.b, (v2d *)w->r, (v2d *)w->r2, (v2d *)w->den2, berr, row);
         served = !(berr[0] <= RESID_TOL) ? 0 : !(berr[1] <= RESID_TOL) ? 1 : 2;
         sa->refactor += served;
         sa->dense += served;
