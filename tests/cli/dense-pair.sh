@@ -31,14 +31,16 @@ X1 d box vb=3e-3
 .end
 EOD
 cat > "$t/dc.cir" <<'EOD'
-a sweep from 0 Hz, a capacitor in series
-V1 in 0 AC 1
-C1 in a 1u
-R1 a 0 1k
-L1 a b 1m
-R2 b 0 10
-.ac lin 70 0 10k
-.print ac v(a) v(b) i(v1)
+a sweep from 0 Hz into a series capacitor, a coil and a shunt tank
+I1 0 in AC 1m
+RS in 0 50
+CB in m 4.7u
+LS m o 220u
+RL o 0 8
+LT o t 1.5m
+CT t 0 10u
+.ac lin 41 0 20k
+.print ac vm(o) vp(o) vm(t) vm(m)
 .end
 EOD
 stats() { sed -n 's/^msspice: \([0-9]* variants.*re-pivoted\).*/\1/p' "$1"; }
