@@ -15,7 +15,9 @@ typedef struct ms_run {
     const char *label;           /* "vb=3e-06", for messages; NULL: the only variant */
 } ms_run;
 
-#define MS_BATCH_CHUNK 256       /* variants evaluated, solved and released together */
+#define MS_BATCH_CHUNK 32        /* variants evaluated, solved and released together; the
+                                  * chunks reuse the first one's result and row memory, new memory
+                                  * whose page faults made 1,000 small variants 16 % slower at 256 */
 
 /* Called for variant i once it is solved: `pre` on any thread, in any
  * order, and only for what is thread safe (formatting its output, into
