@@ -4,6 +4,7 @@
 #define EL_REGISTRY_H
 #include <complex.h>
 #include <math.h>
+#include <string.h>
 #include "../core/el.h"
 
 /* Type for an element card's first word: SPICE letter ("r12" -> resistor)
@@ -41,7 +42,12 @@ extern const ms_elem_type el_feacouple;
 static inline double complex el_recip(double complex z)
 {
     double x = cimag(z);
-    if (creal(z) == 0 && !signbit(creal(z)) && x >= 0x1p-1022 && x < 0x1p960) return CMPLX(0.0, -1.0 / x);
+    if (creal(z) == 0 && !signbit(creal(z)) && x >= 0x1p-1022 && x < 0x1p960) {
+        const double part[2] = {0.0, -1.0 / x};   /* a complex is laid out as its two parts (C11 6.2.5) */
+        double complex r;
+        memcpy(&r, part, sizeof r);
+        return r;
+    }
     return 1.0 / z;
 }
 
