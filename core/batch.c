@@ -161,10 +161,6 @@ static void emit(chunk *ch, int wait)
         r = ch->ready[j];
         if (!r) {
             if (!wait) return;
-            int s;
-#pragma omp atomic read seq_cst
-            s = ch->stop;
-            if (s) return;
             sched_yield();       /* another thread finishes it: a piece's time at most */
             continue;
         }
@@ -183,6 +179,15 @@ static void emit(chunk *ch, int wait)
     }
 }
 
+/* Variant j solved: finished, `pre` run on it, marked ready for emit. */
+static void finish(chunk *ch, int j)
+{
+    ms_ac_finish(ch->vals[j], &ch->res[j]);
+    ch->pstat[j] = ch->pre ? ch->pre(ch->ctx, ch->c0 + j, ch->vals[j], &ch->res[j]) : MS_OK;
+#pragma omp atomic write seq_cst
+    ch->ready[j] = 1;
+}
+
 static void run_chunk(chunk *ch, int me)
 {
     ms_ac_work *w = ch->work[me];
@@ -199,12 +204,7 @@ static void run_chunk(chunk *ch, int me)
         ms_ac_block(ch->t, ch->vals[j], pp->k0, pp->k1, w, &ch->res[j]);
 #pragma omp atomic capture
         l = --ch->left[j];
-        if (l == 0) {            /* this variant's last piece: every block of it is written */
-            ms_ac_finish(ch->vals[j], &ch->res[j]);
-            ch->pstat[j] = ch->pre ? ch->pre(ch->ctx, ch->c0 + j, ch->vals[j], &ch->res[j]) : MS_OK;
-#pragma omp atomic write seq_cst
-            ch->ready[j] = 1;
-        }
+        if (l == 0) finish(ch, j);   /* this variant's last piece: every block of it is written */
         long now;
 #pragma omp atomic capture
         now = ++ch->done;
@@ -290,14 +290,11 @@ static ms_status batch(const ms_design *dsn, const ms_run *runs, int n, int want
                     pc[q++] = (piece){j, k0, k1 < vals[j]->sweep.n ? k1 : vals[j]->sweep.n};
                     left[j]++;
                 }
-                if (!left[j]) {  /* no points: ready as it is */
-                    ms_ac_finish(vals[j], &res[j]);
-                    pstat[j] = pre ? pre(ctx, c0 + j, vals[j], &res[j]) : MS_OK;
-                    ready[j] = 1;
-                }
             }
             chunk ch = {t, runs + c0, vals, res, pc, npiece, nc, c0, left, ready, pstat, work, pre, sink, ctx, cm, told,
                         0, 0, 0, 0, MS_OK};
+            for (int j = 0; j < nc; j++)
+                if (!left[j]) finish(&ch, j);   /* no points: ready as it is */
             if (nt == 1) run_chunk(&ch, 0);
             else {
 #pragma omp parallel num_threads(nt)
